@@ -1,0 +1,32 @@
+# SPDX-License-Identifier: MIT
+# dactyl_core: hand model, FK, gestures, timing, release table, speller and
+# their files. No GL, no GUI, no window.
+add_library(dactyl_core STATIC
+  src/alphabet.cpp
+  src/alphabet_io.cpp
+  src/data_paths.cpp
+  src/dof.cpp
+  src/file_util.cpp
+  src/forward_kinematics.cpp
+  src/gesture_io.cpp
+  src/hand_model.cpp
+  src/hand_model_io.cpp
+  src/json_util.cpp
+  src/number_format.cpp
+  src/problem.cpp
+  src/release_table.cpp
+  src/release_table_io.cpp
+  src/sample.cpp
+  src/speller.cpp
+  src/text_segments.cpp
+  src/timing.cpp
+  src/xml_util.cpp
+)
+target_include_directories(dactyl_core PUBLIC include PRIVATE src)
+target_link_libraries(dactyl_core PRIVATE tinyxml2::tinyxml2
+  nlohmann_json::nlohmann_json PkgConfig::UTF8PROC)
+target_compile_options(dactyl_core PRIVATE -Wall -Wextra)
+target_compile_definitions(dactyl_core PRIVATE
+  DACTYL_SOURCE_DATA_DIR="${DACTYL_SOURCE_DATA_DIR}")
+
+add_subdirectory(apps)

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// dactyl check DIR: validate an alphabet and the hand model.
+#include <cstdio>
+
+#include "command.h"
+#include "dactyl/alphabet_io.h"
+#include "dactyl/data_paths.h"
+#include "dactyl/hand_model_io.h"
+
+namespace dactyl::cli {
+namespace {
+
+constexpr const char* kHelp = R"(Usage: dactyl check DIR [--data DIR] [--hand FILE] [--quiet]
+
+Loads the alphabet in DIR (its manifest, every gesture file and the release
+table) and the hand model, and lists every problem as FILE:LINE: message.
+Prints a summary with the share of letter pairs whose release is skipped.
+
+Options:
+  --data DIR    folder holding alphabets/ and assets/ (default: found from
+                the program's location)
+  --hand FILE   hand-model file (default: DATA/assets/hand/hand.json)
+  --quiet       print only the problems
+Exit status: 0 no errors (warnings allowed), 1 errors found, 2 bad usage.
+)";
+
+}  // namespace
+
+int RunCheck(int argc, char** argv) {
+  Args args;
+  if (!ParseArgs(argc, argv, 2, {"--data", "--hand"}, {"--quiet"}, &args)) {
+    return kExitUsage;
+  }
+  if (args.help) {
+    std::fputs(kHelp, stdout);
+    return kExitOk;
+  }
+  if (args.positional.size() != 1) {
+    std::fputs(kHelp, stderr);
+    return kExitUsage;
+  }
+  const std::string data = FindDataDir(args.Get("--data"));
+  const std::string dir = ResolveAlphabetDir(args.positional[0], data);
+  const Result<Alphabet> alphabet = LoadAlphabet(dir);
+  Problems problems = alphabet.problems;
+
+  const std::string hand_path =
+      args.Get("--hand", data.empty() ? "" : DefaultHandModelPath(data));
+  if (hand_path.empty()) {
+    problems.AddError("", 0, "no hand model found: pass --hand or --data");
+  } else {
+    problems.Append(LoadHandModel(hand_path).problems);
+  }
+  for (const Problem& p : problems) {
+    std::fprintf(stdout, "%s\n", p.ToString().c_str());
+  }
+  if (!args.Has("--quiet") && alphabet.value) {
+    const Alphabet& a = *alphabet.value;
+    int loaded = 0;
+    for (const Letter& letter : a.letters) loaded += letter.loaded;
+    const int n = static_cast<int>(a.letters.size());
+    const int pairs = n * n;
+    int skipped = 0;
+    for (const auto& [from, to] : a.release_table.skipped_pairs()) {
+      skipped += a.FindLetter(from) >= 0 && a.FindLetter(to) >= 0;
+    }
+    std::printf("%s: %s, %d of %d letters loaded\n", dir.c_str(),
+                a.name.c_str(), loaded, n);
+    std::printf("release skipped in %d of %d pairs (%.1f %%)\n", skipped,
+                pairs, pairs > 0 ? 100.0 * skipped / pairs : 0.0);
+  }
+  if (!args.Has("--quiet")) {
+    std::printf("%d error%s, %d warning%s\n", problems.ErrorCount(),
+                problems.ErrorCount() == 1 ? "" : "s", problems.WarningCount(),
+                problems.WarningCount() == 1 ? "" : "s");
+  }
+  return problems.HasErrors() ? kExitProblems : kExitOk;
+}
+
+}  // namespace dactyl::cli

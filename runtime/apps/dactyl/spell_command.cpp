@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: MIT
+// dactyl spell DIR TEXT: print the timeline of a spelled text.
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "command.h"
+#include "dactyl/alphabet_io.h"
+#include "dactyl/data_paths.h"
+#include "dactyl/speller.h"
+
+namespace dactyl::cli {
+namespace {
+
+constexpr const char* kHelp = R"(Usage: dactyl spell DIR [TEXT...] [--file FILE] [--speed S] [--keys]
+
+Spells TEXT (or the contents of FILE) with the alphabet in DIR and prints
+the timeline: for each letter its start time, duration and hold (seconds),
+and whether its release phase is played or skipped.
+
+Options:
+  --file FILE   spell the UTF-8 text in FILE
+  --speed S     global speed factor (1 = the alphabet's pace; 0.1..10)
+  --keys        also print every key of the timeline (time, letter, phase)
+  --data DIR    folder holding alphabets/ and assets/
+Exit status: 0 spelled, 1 the alphabet or file could not be read, 2 bad usage.
+)";
+
+constexpr size_t kMaxTextBytes = 256u << 20;
+
+bool ReadText(const std::string& path, std::string* out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  *out = buffer.str();
+  return !in.bad();
+}
+
+const char* ReasonText(SkippedText::Reason reason) {
+  switch (reason) {
+    case SkippedText::Reason::kNotInAlphabet: return "not in the alphabet";
+    case SkippedText::Reason::kLetterNotLoaded: return "letter failed to load";
+    case SkippedText::Reason::kInvalidUtf8: return "invalid UTF-8";
+  }
+  return "";
+}
+
+}  // namespace
+
+int RunSpell(int argc, char** argv) {
+  Args args;
+  if (!ParseArgs(argc, argv, 2, {"--data", "--file", "--speed"}, {"--keys"},
+                 &args)) {
+    return kExitUsage;
+  }
+  if (args.help) {
+    std::fputs(kHelp, stdout);
+    return kExitOk;
+  }
+  if (args.positional.empty() || (args.positional.size() == 1 && !args.Has("--file"))) {
+    std::fputs(kHelp, stderr);
+    return kExitUsage;
+  }
+  SpellOptions options;
+  if (args.Has("--speed")) {
+    char* end = nullptr;
+    const std::string s = args.Get("--speed");
+    options.speed = std::strtof(s.c_str(), &end);
+    if (s.empty() || *end != '\0' || !(options.speed >= kMinSpeed) ||
+        !(options.speed <= kMaxSpeed)) {
+      std::fprintf(stderr, "dactyl: --speed must be a number in 0.1..10, not '%s'\n",
+                   s.c_str());
+      return kExitUsage;
+    }
+  }
+  std::string text;
+  if (args.Has("--file")) {
+    if (!ReadText(args.Get("--file"), &text)) {
+      std::fprintf(stderr, "%s: error: cannot read the text file\n",
+                   args.Get("--file").c_str());
+      return kExitProblems;
+    }
+    if (text.size() > kMaxTextBytes) {
+      std::fprintf(stderr, "%s: error: text larger than %zu bytes\n",
+                   args.Get("--file").c_str(), kMaxTextBytes);
+      return kExitProblems;
+    }
+  }
+  for (size_t i = 1; i < args.positional.size(); ++i) {
+    if (!text.empty()) text += ' ';
+    text += args.positional[i];
+  }
+
+  const std::string data = FindDataDir(args.Get("--data"));
+  const std::string dir = ResolveAlphabetDir(args.positional[0], data);
+  const Result<Alphabet> loaded = LoadAlphabet(dir);
+  for (const Problem& p : loaded.problems) {
+    if (p.severity == Severity::kError) {
+      std::fprintf(stderr, "%s\n", p.ToString().c_str());
+    }
+  }
+  if (!loaded.value) return kExitProblems;
+  const Alphabet& alphabet = *loaded.value;
+
+  const SpellResult spelled = Spell(text, alphabet, options);
+  const Timeline& timeline = spelled.timeline;
+  std::printf("%4s  %-8s %8s %8s %8s  %-8s %s\n", "#", "letter", "start",
+              "duration", "hold", "release", "notes");
+  for (size_t i = 0; i < timeline.letters.size(); ++i) {
+    const TimelineLetter& l = timeline.letters[i];
+    std::string notes;
+    if (l.word_end) notes += "word end";
+    if (l.doubled) notes += notes.empty() ? "doubled" : ", doubled";
+    std::printf("%4zu  %-8s %8.3f %8.3f %8.3f  %-8s %s\n", i + 1,
+                alphabet.letters[l.letter_id].name.c_str(), l.start,
+                l.end - l.start, l.hold_end - l.hold_start,
+                l.release_played ? "played" : "skipped", notes.c_str());
+  }
+  if (args.Has("--keys")) {
+    std::printf("\n%8s  %-8s %5s  %s\n", "time", "letter", "phase", "stop");
+    for (const TimelineKey& k : timeline.keys) {
+      const std::string& name =
+          alphabet.letters[timeline.letters[k.letter].letter_id].name;
+      std::printf("%8.3f  %-8s %5d  %s\n", k.time, name.c_str(), k.phase + 1,
+                  k.stop ? "stop" : "");
+    }
+  }
+  for (const SkippedText& s : spelled.skipped) {
+    std::printf("skipped '%s' at byte %zu: %s\n",
+                s.reason == SkippedText::Reason::kInvalidUtf8
+                    ? "\\x??"
+                    : text.substr(s.offset, s.length).c_str(),
+                s.offset, ReasonText(s.reason));
+  }
+  const size_t n = timeline.letters.size();
+  const float duration = timeline.Duration();
+  int releases = 0;
+  for (const TimelineLetter& l : timeline.letters) releases += l.release_played;
+  std::printf("%zu letter%s in %.3f s (%.2f letters/s), %d release%s played, "
+              "%zu skipped\n",
+              n, n == 1 ? "" : "s", duration,
+              duration > 0 ? n / duration : 0.0, releases,
+              releases == 1 ? "" : "s", spelled.skipped.size());
+  return kExitOk;
+}
+
+}  // namespace dactyl::cli

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+// Alphabet: the letters of one manual alphabet with their gestures, the
+// timing settings and the release table.
+#ifndef DACTYL_ALPHABET_H_
+#define DACTYL_ALPHABET_H_
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dactyl/gesture.h"
+#include "dactyl/release_table.h"
+#include "dactyl/timing.h"
+
+namespace dactyl {
+
+enum class Handedness { kRight, kLeft };
+
+// One letter: its name as written (one or more characters, "A", "CH", "Č"),
+// the gesture file it comes from and the gesture itself.
+struct Letter {
+  std::string name;     // UTF-8, NFC.
+  std::string file;     // File name inside the alphabet folder ("A.xml").
+  Gesture gesture;
+  bool loaded = false;  // False when the gesture file could not be read.
+};
+
+struct Alphabet {
+  std::string name;               // "International manual alphabet".
+  std::string language;           // BCP 47 tag, "en", "cs", ...
+  Handedness handedness = Handedness::kRight;
+  TimingSettings timing;
+  std::string release_table_file = "release.xml";
+  std::vector<Letter> letters;    // In manifest order.
+  ReleaseTable release_table;
+
+  // Index of the letter named exactly `name`, or -1.
+  int FindLetter(std::string_view name) const;
+};
+
+std::string_view HandednessName(Handedness h);  // "right" / "left"
+
+}  // namespace dactyl
+
+#endif  // DACTYL_ALPHABET_H_

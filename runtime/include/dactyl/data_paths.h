@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+// Finding the bundled data (alphabets/ and assets/) from a program.
+#ifndef DACTYL_DATA_PATHS_H_
+#define DACTYL_DATA_PATHS_H_
+
+#include <string>
+
+namespace dactyl {
+
+// The folder holding alphabets/ and assets/. In order: `explicit_dir` when
+// not empty; the DACTYL_DATA environment variable; <exe>/../share/dactyl
+// (installed); the source tree the program was built from. Empty when none
+// of them holds the data.
+std::string FindDataDir(const std::string& explicit_dir = "");
+
+// An alphabet folder: `arg` itself when it holds alphabet.json, else
+// <data_dir>/alphabets/<arg> when that does; `arg` unchanged otherwise (the
+// loader then reports it missing).
+std::string ResolveAlphabetDir(const std::string& arg,
+                               const std::string& data_dir);
+
+// The bundled hand model, <data_dir>/assets/hand/hand.json.
+std::string DefaultHandModelPath(const std::string& data_dir);
+
+}  // namespace dactyl
+
+#endif  // DACTYL_DATA_PATHS_H_

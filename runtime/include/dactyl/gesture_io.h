@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+// Reading and writing gesture files: the paper's XML format, exactly.
+//
+//   <gesture>
+//     <phase><hand_tx>0</hand_tx> ... <pinky_2x>0</pinky_2x></phase>
+//     <phase> ... </phase>
+//   </gesture>
+//
+// Two or more <phase> elements, each with the 21 DOF elements in the paper's
+// order (dof.h), each holding one number. alphabets/gesture.dtd is the DTD;
+// every file written here validates against it.
+#ifndef DACTYL_GESTURE_IO_H_
+#define DACTYL_GESTURE_IO_H_
+
+#include <string>
+#include <string_view>
+
+#include "dactyl/gesture.h"
+#include "dactyl/problem.h"
+
+namespace dactyl {
+
+// Parses gesture XML; `path` only names the file in problems. Values outside
+// a DOF's limits, missing, repeated, unknown or misplaced elements and text
+// that is not a finite number are errors.
+Result<Gesture> ParseGesture(std::string_view xml, const std::string& path);
+Result<Gesture> LoadGesture(const std::string& path);
+
+// The XML text of a gesture. Numbers use the shortest form that reads back
+// to the same float, so load -> save -> load is identical.
+std::string FormatGesture(const Gesture& gesture);
+
+// Writes atomically (temporary file, flush, rename); an unchanged file is not
+// rewritten. `written`, when set, tells whether the file was written.
+Problems SaveGesture(const std::string& path, const Gesture& gesture,
+                     bool* written = nullptr);
+
+}  // namespace dactyl
+
+#endif  // DACTYL_GESTURE_IO_H_

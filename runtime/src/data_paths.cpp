@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+#include "dactyl/data_paths.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdlib>
+
+#include "dactyl/alphabet_io.h"
+#include "file_util.h"
+
+#ifndef DACTYL_SOURCE_DATA_DIR
+#define DACTYL_SOURCE_DATA_DIR ""
+#endif
+
+namespace dactyl {
+namespace {
+
+bool Exists(const std::string& path) {
+  struct stat st;
+  return stat(path.c_str(), &st) == 0;
+}
+
+bool HoldsData(const std::string& dir) {
+  return !dir.empty() && Exists(internal::JoinPath(dir, "alphabets")) &&
+         Exists(internal::JoinPath(dir, "assets"));
+}
+
+std::string ExecutableDir() {
+  char buffer[4096];
+  const ssize_t n = readlink("/proc/self/exe", buffer, sizeof buffer - 1);
+  if (n <= 0) return "";
+  std::string path(buffer, static_cast<size_t>(n));
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "" : path.substr(0, slash);
+}
+
+}  // namespace
+
+std::string FindDataDir(const std::string& explicit_dir) {
+  if (!explicit_dir.empty()) return explicit_dir;
+  if (const char* env = std::getenv("DACTYL_DATA"); env && *env) return env;
+  const std::string exe_dir = ExecutableDir();
+  if (!exe_dir.empty()) {
+    const std::string installed = exe_dir + "/../share/dactyl";
+    if (HoldsData(installed)) return installed;
+  }
+  if (HoldsData(DACTYL_SOURCE_DATA_DIR)) return DACTYL_SOURCE_DATA_DIR;
+  return "";
+}
+
+std::string ResolveAlphabetDir(const std::string& arg,
+                               const std::string& data_dir) {
+  if (Exists(internal::JoinPath(arg, kManifestFileName))) return arg;
+  if (!data_dir.empty() && IsSafeFileName(arg)) {
+    const std::string bundled =
+        internal::JoinPath(internal::JoinPath(data_dir, "alphabets"), arg);
+    if (Exists(internal::JoinPath(bundled, kManifestFileName))) return bundled;
+  }
+  return arg;
+}
+
+std::string DefaultHandModelPath(const std::string& data_dir) {
+  return internal::JoinPath(data_dir, "assets/hand/hand.json");
+}
+
+}  // namespace dactyl

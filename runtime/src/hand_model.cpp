@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+#include "dactyl/hand_model.h"
+
+#include "dactyl/dof.h"
+
+namespace dactyl {
+
+int HandModel::FindNode(const std::string& name) const {
+  for (int i = 0; i < node_count(); ++i) {
+    if (nodes_[i].name == name) return i;
+  }
+  return -1;
+}
+
+bool HandModel::Set(std::vector<HandNode> nodes, float dip_factor) {
+  std::vector<Channel> channels;
+  std::vector<int> begin{0};
+  for (int i = 0; i < static_cast<int>(nodes.size()); ++i) {
+    const HandNode& node = nodes[i];
+    if (node.parent >= i || (node.parent < 0 && i != 0)) return false;
+    for (const Channel& c : node.channels) {
+      if (c.dof < 0 || c.dof >= kDofCount || c.axis < 0 || c.axis > 2) {
+        return false;
+      }
+      channels.push_back(c);
+    }
+    begin.push_back(static_cast<int>(channels.size()));
+  }
+  nodes_ = std::move(nodes);
+  dip_factor_ = dip_factor;
+  channels_ = std::move(channels);
+  channel_begin_ = std::move(begin);
+  return true;
+}
+
+}  // namespace dactyl

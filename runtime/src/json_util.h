@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// nlohmann-json helpers shared by the JSON loaders: parse errors with
+// lines, and the line where a key is written (nlohmann keeps no positions).
+#ifndef DACTYL_SRC_JSON_UTIL_H_
+#define DACTYL_SRC_JSON_UTIL_H_
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <string_view>
+
+#include "dactyl/problem.h"
+
+namespace dactyl::internal {
+
+// Parses `text` as one JSON object into `out`; false after an error naming
+// the line.
+bool ParseJsonObject(const std::string& text, const std::string& path,
+                     nlohmann::json* out, Problems* problems);
+
+// Finds where keys are written in a JSON text.
+class JsonLines {
+ public:
+  explicit JsonLines(const std::string& text) : text_(text) {}
+  // Line of the `occurrence`-th (0-based) appearance of "key" as a key, or 0.
+  int Of(std::string_view key, int occurrence = 0) const;
+
+ private:
+  const std::string& text_;
+};
+
+// `j` as a finite number, or false.
+bool GetNumber(const nlohmann::json& j, double* value);
+
+}  // namespace dactyl::internal
+
+#endif  // DACTYL_SRC_JSON_UTIL_H_

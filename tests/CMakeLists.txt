@@ -1,0 +1,64 @@
+# SPDX-License-Identifier: MIT
+find_package(GTest REQUIRED)
+find_package(glm REQUIRED)
+find_program(XMLLINT xmllint REQUIRED)
+include(GoogleTest)
+
+# The obvious FK (glm::rotate per axis, full mat4 products): the reference the
+# tests and the benchmark compare the runtime's FK with.
+add_library(dactyl_test_support STATIC support/naive_forward_kinematics.cpp)
+target_include_directories(dactyl_test_support PUBLIC support)
+target_link_libraries(dactyl_test_support PUBLIC dactyl_core glm::glm)
+
+add_executable(dactyl_runtime_tests
+  runtime/alphabet_io_tests.cpp
+  runtime/dof_tests.cpp
+  runtime/forward_kinematics_tests.cpp
+  runtime/gesture_io_tests.cpp
+  runtime/hand_model_io_tests.cpp
+  runtime/malformed_files_tests.cpp
+  runtime/release_table_tests.cpp
+  runtime/sample_tests.cpp
+  runtime/speller_tests.cpp
+  runtime/timing_tests.cpp
+)
+target_link_libraries(dactyl_runtime_tests PRIVATE dactyl_core
+  dactyl_test_support GTest::gtest_main)
+target_compile_definitions(dactyl_runtime_tests PRIVATE
+  DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DACTYL_XMLLINT="${XMLLINT}")
+gtest_discover_tests(dactyl_runtime_tests DISCOVERY_TIMEOUT 60)
+
+# Every gesture and release-table file in the repository validates against
+# the DTDs.
+add_test(NAME dtd_validation
+  COMMAND ${CMAKE_COMMAND} -DXMLLINT=${XMLLINT} -DROOT=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_dtd.cmake)
+
+# The CLI, end to end.
+set(FIXTURE ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
+add_test(NAME cli_check_fixture COMMAND dactyl check ${FIXTURE})
+set_tests_properties(cli_check_fixture PROPERTIES
+  PASS_REGULAR_EXPRESSION "10 of 10 letters loaded.*0 errors")
+add_test(NAME cli_check_broken COMMAND dactyl check
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_alphabet)
+set_tests_properties(cli_check_broken PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_check_broken_lists_problems COMMAND dactyl check
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_alphabet)
+set_tests_properties(cli_check_broken_lists_problems PROPERTIES
+  PASS_REGULAR_EXPRESSION "B.xml:[0-9]+: error: phase 2: missing <wrist_x>.*2 of 3 letters loaded")
+add_test(NAME cli_spell_fixture COMMAND dactyl spell ${FIXTURE} "Hello!")
+set_tests_properties(cli_spell_fixture PROPERTIES
+  PASS_REGULAR_EXPRESSION "4  L .* doubled.*5 letters in [0-9.]+ s")
+add_test(NAME cli_spell_reports_skipped COMMAND dactyl spell ${FIXTURE} "A1")
+set_tests_properties(cli_spell_reports_skipped PROPERTIES
+  PASS_REGULAR_EXPRESSION "skipped '1' at byte 1: not in the alphabet")
+add_test(NAME cli_help COMMAND dactyl --help)
+set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "check DIR.*spell DIR")
+add_test(NAME cli_bad_option COMMAND dactyl spell ${FIXTURE} A --sped 2)
+set_tests_properties(cli_bad_option PROPERTIES WILL_FAIL TRUE)
+
+if(DACTYL_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,26 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<gesture>
+  <phase>
+    <hand_tx>0</hand_tx>
+    <hand_ty>0</hand_ty>
+    <hand_y>0</hand_y>
+    <wrist_z>0</wrist_z>
+    <wrist_x>0</wrist_x>
+    <thumb_1x>0</thumb_1x>
+    <thumb_1y>0</thumb_1y>
+    <thumb_1z>0</thumb_1z>
+    <thumb_2x>0</thumb_2x>
+    <index_1z>0</index_1z>
+    <index_1x>0</index_1x>
+    <index_2x>0</index_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>0</middle_1x>
+    <middle_2x>0</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>0</ring_1x>
+    <ring_2x>0</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>0</pinky_1x>
+    <pinky_2x>0</pinky_2x>
+  </phase>
+</gesture>

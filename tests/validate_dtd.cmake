@@ -1,0 +1,27 @@
+# SPDX-License-Identifier: MIT
+# Validates every gesture file and release table under alphabets/ and
+# tests/data/fixture with xmllint against the DTDs. Run by ctest.
+file(GLOB_RECURSE files "${ROOT}/alphabets/*.xml" "${ROOT}/tests/data/fixture/*.xml")
+list(LENGTH files count)
+if(count EQUAL 0)
+  message(FATAL_ERROR "no gesture files found under ${ROOT}")
+endif()
+set(failed 0)
+foreach(f IN LISTS files)
+  get_filename_component(name "${f}" NAME)
+  if(name STREQUAL "release.xml")
+    set(dtd "${ROOT}/alphabets/release-table.dtd")
+  else()
+    set(dtd "${ROOT}/alphabets/gesture.dtd")
+  endif()
+  execute_process(COMMAND ${XMLLINT} --noout --dtdvalid "${dtd}" "${f}"
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(SEND_ERROR "${f} does not validate against ${dtd}:\n${err}")
+    math(EXPR failed "${failed} + 1")
+  endif()
+endforeach()
+message(STATUS "${count} files checked against the DTDs, ${failed} invalid")
+if(failed GREATER 0)
+  message(FATAL_ERROR "${failed} files do not validate")
+endif()
