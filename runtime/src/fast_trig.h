@@ -1,36 +1,49 @@
 // SPDX-License-Identifier: MIT
-// Sine and cosine of many angles at once, branch-free so the loop
-// vectorizes. Accurate to about 1e-7 for |angle| < 1e4 radians.
+// Sine and cosine of many angles at once, four at a time in SSE registers
+// (GCC and Clang vector extensions). Accurate to about 1e-7 for
+// |angle| < 1e4 radians.
 #ifndef DACTYL_SRC_FAST_TRIG_H_
 #define DACTYL_SRC_FAST_TRIG_H_
 
-#include <cmath>
-
 namespace dactyl::internal {
 
-// s[i] = sin(a[i]), c[i] = cos(a[i]) for i < n (angles in radians).
-inline void SinCos(const float* a, float* s, float* c, int n) {
-  constexpr float kTwoOverPi = 0.636619772367581343f;
+typedef float V4 __attribute__((vector_size(16)));
+typedef int I4 __attribute__((vector_size(16)));
+
+// s = sin(a), c = cos(a), lane by lane (radians).
+inline void SinCos4(V4 a, V4* s, V4* c) {
+  const V4 two_over_pi = a * 0.636619772367581343f;
+  // Round to the nearest quadrant (truncation after adding +-0.5).
+  const V4 half = two_over_pi >= 0 ? V4{0.5f, 0.5f, 0.5f, 0.5f}
+                                   : V4{-0.5f, -0.5f, -0.5f, -0.5f};
+  const I4 qi = __builtin_convertvector(two_over_pi + half, I4);
+  const V4 q = __builtin_convertvector(qi, V4);
   // pi/2 split in two parts for an exact-enough range reduction.
-  constexpr float kPiOver2Hi = 1.5707962513f;
-  constexpr float kPiOver2Lo = 7.5497894159e-08f;
-  for (int i = 0; i < n; ++i) {
-    const float q = std::nearbyint(a[i] * kTwoOverPi);
-    const float r = (a[i] - q * kPiOver2Hi) - q * kPiOver2Lo;  // |r| <= pi/4
-    const float r2 = r * r;
-    const float sr =
-        r + r * r2 *
-                (-1.f / 6 +
-                 r2 * (1.f / 120 + r2 * (-1.f / 5040 + r2 * (1.f / 362880))));
-    const float cr =
-        1 + r2 * (-0.5f +
-                  r2 * (1.f / 24 + r2 * (-1.f / 720 + r2 * (1.f / 40320))));
-    const int quadrant = static_cast<int>(q) & 3;
-    const bool swap = quadrant & 1;
-    const float sin_abs = swap ? cr : sr;
-    const float cos_abs = swap ? sr : cr;
-    s[i] = (quadrant & 2) ? -sin_abs : sin_abs;
-    c[i] = ((quadrant + 1) & 2) ? -cos_abs : cos_abs;
+  const V4 r = (a - q * 1.5707962513f) - q * 7.5497894159e-08f;  // |r| <= pi/4
+  const V4 r2 = r * r;
+  const V4 sr =
+      r + r * r2 *
+              (-1.f / 6 +
+               r2 * (1.f / 120 + r2 * (-1.f / 5040 + r2 * (1.f / 362880))));
+  const V4 cr =
+      1 + r2 * (-0.5f +
+                r2 * (1.f / 24 + r2 * (-1.f / 720 + r2 * (1.f / 40320))));
+  const I4 swap = (qi & 1) != 0;
+  const V4 sin_abs = swap ? cr : sr;
+  const V4 cos_abs = swap ? sr : cr;
+  *s = (qi & 2) != 0 ? -sin_abs : sin_abs;
+  *c = ((qi + 1) & 2) != 0 ? -cos_abs : cos_abs;
+}
+
+// s[i] = sin(a[i]), c[i] = cos(a[i]) for i < n, rounded up to a multiple of
+// 4: the arrays must hold that many floats.
+inline void SinCos(const float* a, float* s, float* c, int n) {
+  for (int i = 0; i < n; i += 4) {
+    V4 v, sv, cv;
+    __builtin_memcpy(&v, a + i, sizeof v);
+    SinCos4(v, &sv, &cv);
+    __builtin_memcpy(s + i, &sv, sizeof sv);
+    __builtin_memcpy(c + i, &cv, sizeof cv);
   }
 }
 

@@ -14,7 +14,9 @@ int HandModel::FindNode(const std::string& name) const {
 
 bool HandModel::Set(std::vector<HandNode> nodes, float dip_factor) {
   std::vector<Channel> channels;
+  std::vector<ChannelFactor> factors;
   std::vector<int> begin{0};
+  std::vector<char> hinge;
   for (int i = 0; i < static_cast<int>(nodes.size()); ++i) {
     const HandNode& node = nodes[i];
     if (node.parent >= i || (node.parent < 0 && i != 0)) return false;
@@ -23,13 +25,23 @@ bool HandModel::Set(std::vector<HandNode> nodes, float dip_factor) {
         return false;
       }
       channels.push_back(c);
+      constexpr float kDegToRad = 0.0174532925199432958f;
+      factors.push_back(
+          {c.dof, c.scale * (c.kind == Channel::Kind::kRotate ? kDegToRad : 1.f)});
     }
     begin.push_back(static_cast<int>(channels.size()));
+    hinge.push_back(node.parent >= 0 && node.offset.x == 0 &&
+                    node.offset.z == 0 && !node.has_rest &&
+                    node.channels.size() == 1 &&
+                    node.channels[0].kind == Channel::Kind::kRotate &&
+                    node.channels[0].axis == 0);
   }
   nodes_ = std::move(nodes);
   dip_factor_ = dip_factor;
   channels_ = std::move(channels);
+  channel_factors_ = std::move(factors);
   channel_begin_ = std::move(begin);
+  is_hinge_ = std::move(hinge);
   return true;
 }
 

@@ -169,6 +169,50 @@ TEST_F(ForwardKinematicsTest, AgreesWithTheNaiveImplementationOnRandomPoses) {
   }
 }
 
+TEST_F(ForwardKinematicsTest, PortableKernelAgreesWithTheNaiveImplementation) {
+  std::mt19937 rng(9);
+  std::vector<glm::mat4> naive;
+  std::vector<Transform> portable(model_.node_count());
+  for (int trial = 0; trial < 500; ++trial) {
+    Phase p;
+    for (int d = 0; d < kDofCount; ++d) {
+      const DofInfo& info = GetDofInfo(d);
+      p[d] = std::uniform_real_distribution<float>(info.min, info.max)(rng);
+    }
+    ForwardKinematicsJob job;
+    job.model = &model_;
+    job.phase = &p;
+    job.output = portable.data();
+    job.output_size = model_.node_count();
+    job.portable = true;
+    ASSERT_TRUE(job.Run());
+    testing::NaiveForwardKinematics(model_, p, &naive);
+    for (int i = 0; i < model_.node_count(); ++i) {
+      ASSERT_LT(testing::MaxDifference(portable[i], naive[i]), 1e-5f);
+    }
+  }
+}
+
+TEST_F(ForwardKinematicsTest, WritesNothingPastTheModelsNodes) {
+  // The kernel stores columns 16 bytes at a time; the last node must not
+  // spill into the caller's next element.
+  std::vector<Transform> big(model_.node_count() + 1);
+  big.back().x = {7, 7, 7};
+  for (bool portable : {false, true}) {
+    Phase p;
+    p[Dof::kPinky1x] = 45;
+    ForwardKinematicsJob job;
+    job.model = &model_;
+    job.phase = &p;
+    job.output = big.data();
+    job.output_size = static_cast<int>(big.size());
+    job.portable = portable;
+    ASSERT_TRUE(job.Run());
+    EXPECT_EQ(big.back().x.x, 7);
+    EXPECT_EQ(big.back().x.y, 7);
+  }
+}
+
 TEST_F(ForwardKinematicsTest, AgreesWithTheNaiveImplementationFarOutsideLimits) {
   // The fast sine/cosine must hold for any angle, not just anatomical ones.
   std::vector<glm::mat4> naive;

@@ -14,20 +14,28 @@
 
 namespace dactyl {
 
-// The largest number of channels a model may have for ForwardKinematicsJob.
-inline constexpr int kMaxChannels = 64;
+// The largest number of nodes and of channels a model may have for
+// ForwardKinematicsJob.
+inline constexpr int kMaxNodes = 64;
+inline constexpr int kMaxChannels = 128;
 
 struct ForwardKinematicsJob {
   const HandModel* model = nullptr;
   const Phase* phase = nullptr;
   Transform* output = nullptr;  // model->node_count() transforms.
   int output_size = 0;
+  // Use the baseline x86-64 kernel even where AVX2 and FMA are available
+  // (the tests compare both kernels; results agree to float rounding).
+  bool portable = false;
 
   // True when every input is set and the output is large enough.
   bool Validate() const;
   // Computes the transforms; returns false (writing nothing) when invalid.
   bool Run() const;
 };
+
+// True when this CPU runs the AVX2/FMA kernel (x86-64-v3).
+bool ForwardKinematicsUsesAvx2();
 
 // Convenience: FK of `phase` into `output`, sized to the model.
 bool ComputeForwardKinematics(const HandModel& model, const Phase& phase,

@@ -41,6 +41,12 @@ struct HandNode {
   float radius = 0;           // Collision capsule radius (m).
 };
 
+// Per-channel data the FK loop needs, derived by HandModel::Set.
+struct ChannelFactor {
+  int dof = 0;
+  float factor = 0;  // Multiplies the DOF value: scale, and deg -> rad.
+};
+
 class HandModel {
  public:
   // Nodes in parent-before-child order.
@@ -55,6 +61,15 @@ class HandModel {
   const std::vector<Channel>& channels() const { return channels_; }
   int channel_begin(int node) const { return channel_begin_[node]; }
   int channel_count() const { return static_cast<int>(channels_.size()); }
+  // channels()[k].dof and the factor turning its value into radians (for
+  // rotations) or metres (for translations).
+  const std::vector<ChannelFactor>& channel_factors() const {
+    return channel_factors_;
+  }
+  // True when node i is a plain hinge: a parent, an offset along the
+  // parent's y axis, no rest rotation and one rotation about x (the middle
+  // and distal segments of every digit). FK takes a shorter path for them.
+  bool is_hinge(int node) const { return is_hinge_[node] != 0; }
 
   // Builds a model; returns false (and leaves the model unchanged) when a
   // parent does not come before its child or a channel names no DOF. The
@@ -65,7 +80,9 @@ class HandModel {
   std::vector<HandNode> nodes_;
   float dip_factor_ = 1;
   std::vector<Channel> channels_;
+  std::vector<ChannelFactor> channel_factors_;
   std::vector<int> channel_begin_{0};
+  std::vector<char> is_hinge_;
 };
 
 }  // namespace dactyl

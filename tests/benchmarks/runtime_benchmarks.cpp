@@ -1,0 +1,185 @@
+// SPDX-License-Identifier: MIT
+// Runtime benchmarks: sampling + FK against the naive implementation,
+// spelling a long text, loading an alphabet. Results and the command that
+// reproduces them are in docs/benchmarks.md.
+#include <benchmark/benchmark.h>
+#include <stdlib.h>
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "dactyl/alphabet_io.h"
+#include "dactyl/forward_kinematics.h"
+#include "dactyl/hand_model_io.h"
+#include "dactyl/sample.h"
+#include "dactyl/speller.h"
+#include "naive_forward_kinematics.h"
+
+namespace dactyl {
+namespace {
+
+const std::string kSource = DACTYL_SOURCE_DIR;
+
+const HandModel& Hand() {
+  static const HandModel hand =
+      *LoadHandModel(kSource + "/assets/hand/hand.json").value;
+  return hand;
+}
+
+const Alphabet& Fixture() {
+  static const Alphabet alphabet =
+      *LoadAlphabet(kSource + "/tests/data/fixture").value;
+  return alphabet;
+}
+
+// A text of `letters` letters from the fixture, in words of 3 to 8.
+std::string Text(int letters) {
+  std::mt19937 rng(1);
+  const char* pool = "ABCEHJLO";
+  std::string text;
+  int in_word = 0, word = 5;
+  for (int i = 0; i < letters; ++i) {
+    text += pool[rng() % 8];
+    if (++in_word == word) {
+      text += rng() % 6 == 0 ? ". " : " ";
+      in_word = 0;
+      word = 3 + static_cast<int>(rng() % 6);
+    }
+  }
+  return text;
+}
+
+const Timeline& SpelledTimeline() {
+  static const Timeline timeline = Spell(Text(300), Fixture()).timeline;
+  return timeline;
+}
+
+constexpr float kFrame = 1.f / 240;
+
+// The obvious way: binary search for every sample, glm::rotate per axis and
+// full 4x4 products.
+void BM_SampleFk_Naive(benchmark::State& state) {
+  const Timeline& timeline = SpelledTimeline();
+  std::vector<glm::mat4> out;
+  Phase pose;
+  float t = 0;
+  for (auto _ : state) {
+    SampleTimeline(timeline, t, &pose);
+    testing::NaiveForwardKinematics(Hand(), pose, &out);
+    benchmark::DoNotOptimize(out.data());
+    t += kFrame;
+    if (t > timeline.Duration()) t = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SampleFk_Naive);
+
+// dactyl: the cursor sampler and the FK job into a caller-owned buffer.
+// Argument 1 forces the baseline x86-64 kernel.
+void BM_SampleFk_Dactyl(benchmark::State& state) {
+  const Timeline& timeline = SpelledTimeline();
+  TimelineSampler sampler(timeline);
+  std::vector<Transform> out(Hand().node_count());
+  Phase pose;
+  ForwardKinematicsJob job;
+  job.model = &Hand();
+  job.phase = &pose;
+  job.output = out.data();
+  job.output_size = static_cast<int>(out.size());
+  job.portable = state.range(0) == 1;
+  state.SetLabel(job.portable || !ForwardKinematicsUsesAvx2() ? "portable"
+                                                               : "avx2");
+  float t = 0;
+  for (auto _ : state) {
+    sampler.Sample(t, &pose);
+    job.Run();
+    benchmark::DoNotOptimize(out.data());
+    t += kFrame;
+    if (t > timeline.Duration()) t = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SampleFk_Dactyl)->Arg(0)->Arg(1);
+
+std::vector<Phase> RandomPoses(int n) {
+  std::mt19937 rng(2);
+  std::vector<Phase> poses(n);
+  for (Phase& p : poses) {
+    for (int d = 0; d < kDofCount; ++d) {
+      const DofInfo& info = GetDofInfo(d);
+      p[d] = std::uniform_real_distribution<float>(info.min, info.max)(rng);
+    }
+  }
+  return poses;
+}
+
+void BM_Fk_Naive(benchmark::State& state) {
+  const std::vector<Phase> poses = RandomPoses(1024);
+  std::vector<glm::mat4> out;
+  size_t i = 0;
+  for (auto _ : state) {
+    testing::NaiveForwardKinematics(Hand(), poses[i++ & 1023], &out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Fk_Naive);
+
+void BM_Fk_Dactyl(benchmark::State& state) {
+  const std::vector<Phase> poses = RandomPoses(1024);
+  std::vector<Transform> out(Hand().node_count());
+  ForwardKinematicsJob job;
+  job.model = &Hand();
+  job.output = out.data();
+  job.output_size = static_cast<int>(out.size());
+  job.portable = state.range(0) == 1;
+  size_t i = 0;
+  for (auto _ : state) {
+    job.phase = &poses[i++ & 1023];
+    job.Run();
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Fk_Dactyl)->Arg(0)->Arg(1);
+
+void BM_Spell10000Letters(benchmark::State& state) {
+  const std::string text = Text(10000);
+  for (auto _ : state) {
+    SpellResult r = Spell(text, Fixture());
+    benchmark::DoNotOptimize(r.timeline.keys.data());
+  }
+  state.SetItemsProcessed(state.iterations() * 10000);
+}
+BENCHMARK(BM_Spell10000Letters)->Unit(benchmark::kMillisecond);
+
+// An alphabet of 26 letters (A..Z, each a fixture gesture) written to a
+// temporary folder, loaded from disk each iteration.
+void BM_LoadAlphabet26(benchmark::State& state) {
+  char pattern[] = "/tmp/dactyl-bench-XXXXXX";
+  const std::string dir = mkdtemp(pattern);
+  Alphabet a = Fixture();
+  const std::vector<Letter> fixture_letters = a.letters;
+  a.letters.clear();
+  for (char c = 'A'; c <= 'Z'; ++c) {
+    Letter l = fixture_letters[(c - 'A') % fixture_letters.size()];
+    l.name = std::string(1, c);
+    l.file = l.name + ".xml";
+    l.gesture.phases[0][Dof::kWristX] = static_cast<float>(c - 'A');
+    a.letters.push_back(l);
+  }
+  SaveAlphabet(dir, a);
+  for (auto _ : state) {
+    Result<Alphabet> r = LoadAlphabet(dir);
+    if (!r.ok()) state.SkipWithError(r.problems.ToString().c_str());
+    benchmark::DoNotOptimize(r.value->letters.data());
+  }
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+BENCHMARK(BM_LoadAlphabet26)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace dactyl
+
+BENCHMARK_MAIN();
