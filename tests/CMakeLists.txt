@@ -16,6 +16,7 @@ add_executable(dactyl_runtime_tests
   runtime/forward_kinematics_tests.cpp
   runtime/gesture_io_tests.cpp
   runtime/hand_model_io_tests.cpp
+  runtime/data_paths_tests.cpp
   runtime/malformed_files_tests.cpp
   runtime/release_table_tests.cpp
   runtime/sample_tests.cpp
@@ -58,6 +59,12 @@ add_test(NAME cli_help COMMAND dactyl --help)
 set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "check DIR.*spell DIR")
 add_test(NAME cli_bad_option COMMAND dactyl spell ${FIXTURE} A --sped 2)
 set_tests_properties(cli_bad_option PROPERTIES WILL_FAIL TRUE)
+
+# cmake --install puts programs and data under the prefix, and the installed
+# program finds them there.
+add_test(NAME install_tree COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+  -DPREFIX=${PROJECT_BINARY_DIR}/install-test -DFIXTURE=${FIXTURE}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 
 if(DACTYL_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

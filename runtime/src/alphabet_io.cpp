@@ -183,8 +183,8 @@ bool IsSafeFileName(std::string_view file) {
          file.find('\0') == std::string_view::npos;
 }
 
-Result<Alphabet> ParseManifest(std::string_view text_view,
-                               const std::string& path) {
+static Result<Alphabet> ParseManifestUnguarded(std::string_view text_view,
+                                               const std::string& path) {
   Result<Alphabet> result;
   Problems& problems = result.problems;
   const std::string text(text_view);
@@ -260,6 +260,26 @@ Result<Alphabet> ParseManifest(std::string_view text_view,
   return result;
 }
 
+Result<Alphabet> ParseManifest(std::string_view text, const std::string& path) {
+  try {
+    return ParseManifestUnguarded(text, path);
+  } catch (const nlohmann::json::exception& e) {
+    // Every value is type-checked before use; this is a last line of defence.
+    Result<Alphabet> result;
+    result.problems.AddError(path, 0, std::string("unexpected JSON: ") + e.what());
+    return result;
+  }
+}
+
+// A timing value for JSON: whole numbers as integers ("400", not "400.0"),
+// others in their shortest form.
+nlohmann::ordered_json TimingNumber(float value) {
+  if (value == static_cast<float>(static_cast<long long>(value))) {
+    return static_cast<long long>(value);
+  }
+  return internal::FloatToShortDouble(value);
+}
+
 std::string FormatManifest(const Alphabet& alphabet) {
   nlohmann::ordered_json j;
   j["format"] = kFormat;
@@ -270,13 +290,13 @@ std::string FormatManifest(const Alphabet& alphabet) {
   j["release_table"] = alphabet.release_table_file;
   nlohmann::ordered_json timing;
   for (const TimingField& f : kTimingFields) {
-    timing[f.key] = internal::FloatToShortDouble(alphabet.timing.*(f.member));
+    timing[f.key] = TimingNumber(alphabet.timing.*(f.member));
   }
   nlohmann::ordered_json dof_speeds = nlohmann::ordered_json::object();
   for (int i = 0; i < kDofCount; ++i) {
     if (alphabet.timing.dof_speeds[i] > 0) {
       dof_speeds[std::string(GetDofInfo(i).name)] =
-          internal::FloatToShortDouble(alphabet.timing.dof_speeds[i]);
+          TimingNumber(alphabet.timing.dof_speeds[i]);
     }
   }
   timing["dof_speeds"] = dof_speeds;
@@ -325,14 +345,29 @@ Result<Alphabet> LoadAlphabet(const std::string& dir) {
     std::vector<internal::ReleaseEntry> entries;
     internal::ParseReleaseEntries(table_text, table_path, &entries,
                                   &result.problems);
+    // Letters match case-insensitively here as everywhere; the table keeps
+    // the manifest's spelling of each name.
+    std::map<std::string, std::string> canonical;
+    for (const Letter& letter : alphabet.letters) {
+      canonical.emplace(FoldForMatching(letter.name), letter.name);
+    }
     for (const internal::ReleaseEntry& e : entries) {
-      for (const std::string* name : {&e.from, &e.to}) {
-        if (alphabet.FindLetter(*name) < 0) {
+      std::string names[2];
+      bool known = true;
+      for (int k = 0; k < 2; ++k) {
+        const std::string& name = k == 0 ? e.from : e.to;
+        const auto it = canonical.find(FoldForMatching(name));
+        if (it == canonical.end()) {
           result.problems.AddWarning(table_path, e.line,
-                                     "unknown letter '" + *name + "'");
+                                     "unknown letter '" + name + "'");
+          known = false;
+        } else {
+          names[k] = it->second;
         }
       }
-      if (e.skip) alphabet.release_table.SetSkipped(e.from, e.to, true);
+      if (known && e.skip) {
+        alphabet.release_table.SetSkipped(names[0], names[1], true);
+      }
     }
   }
   result.problems.Append(ValidateAlphabet(alphabet, dir));
@@ -389,9 +424,14 @@ Problems SaveAlphabet(const std::string& dir, const Alphabet& alphabet,
                     &written);
     count(p, written);
   }
-  p = SaveReleaseTable(internal::JoinPath(dir, alphabet.release_table_file),
-                       alphabet.release_table, &written);
-  count(p, written);
+  if (!IsSafeFileName(alphabet.release_table_file)) {
+    problems.AddError(dir, 0, "unsafe release table file name '" +
+                                  alphabet.release_table_file + "'");
+  } else {
+    p = SaveReleaseTable(internal::JoinPath(dir, alphabet.release_table_file),
+                         alphabet.release_table, &written);
+    count(p, written);
+  }
   if (report != nullptr) *report = local;
   return problems;
 }

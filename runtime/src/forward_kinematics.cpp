@@ -75,11 +75,16 @@ __attribute__((always_inline)) inline void Kernel(const HandModel* model,
     // The columns live in registers until the node is done: a column chosen
     // by index would go through memory.
     Columns m;
-    if (model->is_hinge(i)) {
-      // A finger or thumb segment: offset along y, one flexion about x.
+    const HandModel::JointShape shape = model->joint_shape(i);
+    if (shape == HandModel::JointShape::kHinge) {
       m = work[node.parent];
       m.t += m.y * Splat(node.offset.y);
       Turn(m.y, m.z, sin_v[begin], cos_v[begin]);
+    } else if (shape == HandModel::JointShape::kKnuckle) {
+      m = work[node.parent];
+      m.t += RotateBy(m, node.offset);
+      Turn(m.x, m.y, sin_v[begin], cos_v[begin]);
+      Turn(m.y, m.z, sin_v[begin + 1], cos_v[begin + 1]);
     } else {
       if (node.parent < 0) {
         m.x = V4{1, 0, 0, 0};

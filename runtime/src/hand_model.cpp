@@ -16,7 +16,7 @@ bool HandModel::Set(std::vector<HandNode> nodes, float dip_factor) {
   std::vector<Channel> channels;
   std::vector<ChannelFactor> factors;
   std::vector<int> begin{0};
-  std::vector<char> hinge;
+  std::vector<JointShape> shapes;
   for (int i = 0; i < static_cast<int>(nodes.size()); ++i) {
     const HandNode& node = nodes[i];
     if (node.parent >= i || (node.parent < 0 && i != 0)) return false;
@@ -30,18 +30,28 @@ bool HandModel::Set(std::vector<HandNode> nodes, float dip_factor) {
           {c.dof, c.scale * (c.kind == Channel::Kind::kRotate ? kDegToRad : 1.f)});
     }
     begin.push_back(static_cast<int>(channels.size()));
-    hinge.push_back(node.parent >= 0 && node.offset.x == 0 &&
-                    node.offset.z == 0 && !node.has_rest &&
-                    node.channels.size() == 1 &&
-                    node.channels[0].kind == Channel::Kind::kRotate &&
-                    node.channels[0].axis == 0);
+    auto rotates_about = [&](size_t k, int axis) {
+      return node.channels[k].kind == Channel::Kind::kRotate &&
+             node.channels[k].axis == axis;
+    };
+    JointShape shape = JointShape::kGeneric;
+    if (node.parent >= 0 && !node.has_rest) {
+      if (node.offset.x == 0 && node.offset.z == 0 &&
+          node.channels.size() == 1 && rotates_about(0, 0)) {
+        shape = JointShape::kHinge;
+      } else if (node.channels.size() == 2 && rotates_about(0, 2) &&
+                 rotates_about(1, 0)) {
+        shape = JointShape::kKnuckle;
+      }
+    }
+    shapes.push_back(shape);
   }
   nodes_ = std::move(nodes);
   dip_factor_ = dip_factor;
   channels_ = std::move(channels);
   channel_factors_ = std::move(factors);
   channel_begin_ = std::move(begin);
-  is_hinge_ = std::move(hinge);
+  joint_shapes_ = std::move(shapes);
   return true;
 }
 

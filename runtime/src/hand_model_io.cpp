@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/hand_model_io.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 
 #include "dactyl/dof.h"
@@ -86,6 +88,14 @@ bool ParseChannel(const json& j, const std::string& context,
     return error("channel of " + dof_name +
                  " needs exactly one of \"rotate\" and \"translate\"");
   }
+  for (const auto& [key, value] : j.items()) {
+    if (key != "dof" && key != "rotate" && key != "translate" &&
+        key != "scale" && key != "dip") {
+      problems->AddWarning(path, line,
+                           context + "channel of " + dof_name +
+                               ": unknown key '" + key + "' ignored");
+    }
+  }
   const json& axis_json = rotate ? j["rotate"] : j["translate"];
   float sign = 1;
   if (!axis_json.is_string() ||
@@ -104,7 +114,10 @@ bool ParseChannel(const json& j, const std::string& context,
       (!internal::GetNumber(j["scale"], &scale) || std::fabs(scale) > 100)) {
     return error("channel of " + dof_name + ": 'scale' must be a number");
   }
-  const bool dip = j.value("dip", false);
+  if (j.contains("dip") && !j["dip"].is_boolean()) {
+    return error("channel of " + dof_name + ": 'dip' must be true or false");
+  }
+  const bool dip = j.contains("dip") && j["dip"].get<bool>();
   out->kind = rotate ? Channel::Kind::kRotate : Channel::Kind::kTranslate;
   out->dof = *dof;
   out->scale = sign * float(scale) * (dip ? dip_factor : 1.f) *
@@ -114,24 +127,37 @@ bool ParseChannel(const json& j, const std::string& context,
 
 }  // namespace
 
-Result<HandModel> ParseHandModel(std::string_view text_view,
-                                 const std::string& path) {
+static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
+                                          const std::string& path) {
   Result<HandModel> result;
   Problems& problems = result.problems;
   const std::string text(text_view);
   json j;
   if (!internal::ParseJsonObject(text, path, &j, &problems)) return result;
   const internal::JsonLines lines(text);
-  if (j.value("format", "") != kFormat) {
+  auto is_string = [&](const char* key, const char* value) {
+    return j.contains(key) && j[key].is_string() &&
+           j[key].get<std::string>() == value;
+  };
+  if (!is_string("format", kFormat)) {
     problems.AddError(path, lines.Of("format"),
                       std::string("'format' must be \"") + kFormat + "\"");
     return result;
   }
-  if (j.value("version", 0) != 1) {
+  if (!j.contains("version") || !j["version"].is_number_integer() ||
+      j["version"].get<long long>() != 1) {
     problems.AddError(path, lines.Of("version"), "'version' must be 1");
     return result;
   }
-  if (j.value("units", "") != "mm") {
+  static const char* const kKnown[] = {"format",       "version",     "units",
+                                       "comment",      "hand_length", "hand_breadth",
+                                       "dip_factor",   "nodes"};
+  for (const auto& [key, value] : j.items()) {
+    if (std::find(std::begin(kKnown), std::end(kKnown), key) == std::end(kKnown)) {
+      problems.AddWarning(path, lines.Of(key), "unknown key '" + key + "' ignored");
+    }
+  }
+  if (!is_string("units", "mm")) {
     problems.AddError(path, lines.Of("units"), "'units' must be \"mm\"");
     return result;
   }
@@ -160,6 +186,16 @@ Result<HandModel> ParseHandModel(std::string_view text_view,
     HandNode node;
     node.name = n["name"].get<std::string>();
     const std::string context = "node '" + node.name + "': ";
+    static const char* const kNodeKeys[] = {"name",   "parent", "offset",
+                                            "rest_rotation", "channels",
+                                            "length", "radius", "mesh"};
+    for (const auto& [key, value] : n.items()) {
+      if (std::find(std::begin(kNodeKeys), std::end(kNodeKeys), key) ==
+          std::end(kNodeKeys)) {
+        problems.AddWarning(path, line,
+                            context + "unknown key '" + key + "' ignored");
+      }
+    }
     if (index_of.count(node.name)) {
       problems.AddError(path, line, context + "name used twice");
       continue;
@@ -254,6 +290,17 @@ Result<HandModel> ParseHandModel(std::string_view text_view,
   }
   result.value = std::move(model);
   return result;
+}
+
+Result<HandModel> ParseHandModel(std::string_view text, const std::string& path) {
+  try {
+    return ParseHandModelUnguarded(text, path);
+  } catch (const nlohmann::json::exception& e) {
+    // Every value is type-checked before use; this is a last line of defence.
+    Result<HandModel> result;
+    result.problems.AddError(path, 0, std::string("unexpected JSON: ") + e.what());
+    return result;
+  }
 }
 
 Result<HandModel> LoadHandModel(const std::string& path) {

@@ -20,7 +20,10 @@ bool ParseFloat(std::string_view text, float* value) {
   };
   while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
   while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  if (!text.empty() && text.front() == '+') {
+    text.remove_prefix(1);
+    if (!text.empty() && text.front() == '-') return false;  // "+-5"
+  }
   if (text.empty()) return false;
   // from_chars also takes "inf" and "nan"; only digits may start a number.
   const char c = text.front() == '-' && text.size() > 1 ? text[1] : text.front();

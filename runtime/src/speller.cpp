@@ -31,7 +31,8 @@ class LetterMatcher {
       if (parts.empty()) continue;
       std::string key;
       for (const Grapheme& g : parts) key += g.folded;
-      // The first letter of a name wins; ValidateAlphabet reports duplicates.
+      // The first letter of a name wins; the manifest loader rejects
+      // duplicates.
       ids_.emplace(key, i);
       max_graphemes_ = std::max(max_graphemes_, static_cast<int>(parts.size()));
     }
@@ -107,7 +108,9 @@ std::vector<Token> Tokenize(std::string_view text, const Alphabet& alphabet) {
 class TimelineBuilder {
  public:
   TimelineBuilder(const TimingSettings& timing, float speed)
-      : timing_(timing), speed_(speed) {}
+      : pace_(SecondsPerUnit(timing)),
+        min_transition_(timing.min_transition),
+        speed_(speed) {}
 
   Timeline& timeline() { return timeline_; }
   float time() const { return time_; }
@@ -117,7 +120,8 @@ class TimelineBuilder {
     Add(pose, letter, phase, true);
   }
   void MoveTo(const Phase& pose, int letter, int phase, bool stop) {
-    time_ += TransitionDuration(timeline_.keys.back().pose, pose, timing_) /
+    time_ += TransitionDuration(timeline_.keys.back().pose, pose, pace_,
+                                min_transition_) /
              speed_;
     Add(pose, letter, phase, stop);
   }
@@ -142,14 +146,18 @@ class TimelineBuilder {
     timeline_.keys.push_back(key);
   }
 
-  const TimingSettings& timing_;
+  const DofPace pace_;
+  const float min_transition_;
   const float speed_;
   Timeline timeline_;
   float time_ = 0;
 };
 
+// The phase moved sideways by `offset_cm`, kept inside hand_tx's limits.
 Phase Slid(Phase phase, float offset_cm) {
-  phase[Dof::kHandTx] += offset_cm;
+  const DofInfo& tx = GetDofInfo(Dof::kHandTx);
+  phase[Dof::kHandTx] =
+      std::clamp(phase[Dof::kHandTx] + offset_cm, tx.min, tx.max);
   return phase;
 }
 
@@ -178,6 +186,13 @@ SpellResult Spell(std::string_view text, const Alphabet& alphabet,
       alphabet.handedness == Handedness::kRight ? -1.f : 1.f;
   TimelineBuilder builder(timing, speed);
   Timeline& timeline = builder.timeline();
+  size_t letter_tokens = 0, max_phases = 0;
+  for (const Token& token : tokens) letter_tokens += token.kind == Token::Kind::kLetter;
+  for (const Letter& letter : alphabet.letters) {
+    max_phases = std::max(max_phases, letter.gesture.phases.size());
+  }
+  timeline.letters.reserve(letter_tokens);
+  timeline.keys.reserve(letter_tokens * (max_phases + 2));
   std::vector<float> slide;  // hand_tx offset of each spelled letter, cm.
   bool separated = false;    // A separator came after the previous letter.
   float pause = 0;           // The longest pause among those separators.

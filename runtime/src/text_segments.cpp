@@ -36,6 +36,16 @@ GraphemeKind Classify(utf8proc_int32_t cp) {
 }  // namespace
 
 std::string Fold(std::string_view utf8) {
+  // ASCII needs neither normalization nor a table: the common case, fast.
+  bool ascii = true;
+  for (const char c : utf8) ascii &= static_cast<unsigned char>(c) < 0x80;
+  if (ascii) {
+    std::string out(utf8);
+    for (char& c : out) {
+      if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    }
+    return out;
+  }
   utf8proc_uint8_t* nfc = nullptr;
   const utf8proc_ssize_t n = utf8proc_map(
       reinterpret_cast<const utf8proc_uint8_t*>(utf8.data()),

@@ -21,12 +21,18 @@ bool TimingSettings::operator==(const TimingSettings& o) const {
          double_letter_slide == o.double_letter_slide;
 }
 
-float TransitionDuration(const Phase& a, const Phase& b,
-                         const TimingSettings& timing, int* limiting_dof) {
-  float longest = timing.min_transition;
+DofPace SecondsPerUnit(const TimingSettings& timing) {
+  DofPace pace;
+  for (int i = 0; i < kDofCount; ++i) pace[i] = 1.f / timing.SpeedOf(i);
+  return pace;
+}
+
+float TransitionDuration(const Phase& a, const Phase& b, const DofPace& pace,
+                         float min_transition, int* limiting_dof) {
+  float longest = min_transition;
   int limit = -1;
   for (int i = 0; i < kDofCount; ++i) {
-    const float t = std::fabs(b[i] - a[i]) / timing.SpeedOf(i);
+    const float t = std::fabs(b[i] - a[i]) * pace[i];
     if (t > longest) {
       longest = t;
       limit = i;
@@ -34,6 +40,12 @@ float TransitionDuration(const Phase& a, const Phase& b,
   }
   if (limiting_dof != nullptr) *limiting_dof = limit;
   return longest;
+}
+
+float TransitionDuration(const Phase& a, const Phase& b,
+                         const TimingSettings& timing, int* limiting_dof) {
+  return TransitionDuration(a, b, SecondsPerUnit(timing), timing.min_transition,
+                            limiting_dof);
 }
 
 }  // namespace dactyl

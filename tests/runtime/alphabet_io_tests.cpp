@@ -132,6 +132,26 @@ TEST(AlphabetIoTest, ManifestRoundTripsTimingAndOrder) {
   EXPECT_EQ(FormatManifest(*back.value), text);
 }
 
+TEST(AlphabetIoTest, TheFixtureManifestIsWrittenBackByteForByte) {
+  // Whole numbers stay whole ("400", not "400.0"): load -> save changes
+  // nothing.
+  EXPECT_EQ(FormatManifest(testing::LoadFixture()),
+            testing::ReadAll(testing::FixtureDir() + "/alphabet.json"));
+}
+
+TEST(AlphabetIoTest, ReleaseTableNamesLettersCaseInsensitively) {
+  TempDir dir;
+  CopyFixtureTo(dir);
+  testing::WriteAll(dir.File("release.xml"),
+                    "<release-table><skip from='a' to='š'/>"
+                    "<skip from='ch' to='O'/></release-table>");
+  const Result<Alphabet> r = LoadAlphabet(dir.path());
+  ASSERT_TRUE(r.ok()) << r.problems.ToString();
+  EXPECT_TRUE(r.problems.empty()) << r.problems.ToString();
+  EXPECT_TRUE(r.value->release_table.IsSkipped("A", "Š"));
+  EXPECT_TRUE(r.value->release_table.IsSkipped("CH", "O"));
+}
+
 TEST(AlphabetIoTest, UnknownKeysAreWarnings) {
   const Result<Alphabet> r = ParseManifest(
       "{\"format\": \"dactyl-alphabet\", \"version\": 1, \"name\": \"x\",\n"

@@ -92,7 +92,7 @@ TEST(MalformedCorpusTest, EveryFileInTheFolderHasAnExpectation) {
   }
   closedir(dir);
   EXPECT_EQ(present, listed);
-  EXPECT_GE(present.size(), 34u);
+  EXPECT_GE(present.size(), 37u);
 }
 
 }  // namespace

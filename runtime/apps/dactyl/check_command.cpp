@@ -68,6 +68,7 @@ int RunCheck(int argc, char** argv) {
                 a.name.c_str(), loaded, n);
     std::printf("release skipped in %d of %d pairs (%.1f %%)\n", skipped,
                 pairs, pairs > 0 ? 100.0 * skipped / pairs : 0.0);
+    std::printf("hand model: %s\n", hand_path.c_str());
   }
   if (!args.Has("--quiet")) {
     std::printf("%d error%s, %d warning%s\n", problems.ErrorCount(),

@@ -26,13 +26,15 @@ std::string FormatManifest(const Alphabet& alphabet);
 
 // Loads the manifest, every letter and the release table of folder `dir`.
 // One bad letter does not stop the others from loading: it stays in the
-// list with loaded == false and its problems are reported. The value is
-// missing only when the manifest itself cannot be read.
+// list with loaded == false and its problems are reported. Release-table
+// entries name letters case-insensitively. The value is missing only when
+// the manifest itself cannot be read.
 Result<Alphabet> LoadAlphabet(const std::string& dir);
 
-// Problems of a loaded alphabet beyond those of each file: duplicate letters
-// or files, release-table pairs naming unknown letters, letters whose
-// gestures are identical. Paths in problems are inside `dir`.
+// Problems of a whole alphabet that no single file shows: no letters at
+// all, letters whose gestures are identical. (Duplicate letters and files
+// and release-table pairs naming unknown letters are found while loading,
+// where their lines are known.) Paths in problems are inside `dir`.
 Problems ValidateAlphabet(const Alphabet& alphabet, const std::string& dir);
 
 // What SaveAlphabet did.

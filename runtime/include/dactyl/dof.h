@@ -5,9 +5,10 @@
 // All zeros is the rest pose: a right hand, fingers straight up (+y) and
 // together, palm facing the viewer (+z), thumb relaxed beside the index.
 // Rotations are in degrees, hand_tx and hand_ty in centimetres. Flexion
-// (`*_1x`, `*_2x`, `thumb_2x`) is positive toward the palm; abduction
-// (`*_1z`) is positive toward the thumb side. docs/dofs.md gives every DOF's
-// joint, axis, sign and anatomical limits with their sources.
+// (`*_1x`, `*_2x`, `thumb_2x`) is positive toward the palm; `*_1z` is
+// positive toward the thumb side (abduction for the index, adduction for the
+// ring and pinky). docs/dofs.md gives every DOF's joint, axis, sign and
+// limits with their sources.
 #ifndef DACTYL_DOF_H_
 #define DACTYL_DOF_H_
 
@@ -49,8 +50,10 @@ enum class DofUnit { kDegrees, kCentimetres };
 struct DofInfo {
   std::string_view name;   // Element name in the gesture XML ("index_1x").
   DofUnit unit;
-  float min;               // Anatomical lower limit, in the DOF's unit.
-  float max;               // Anatomical upper limit, in the DOF's unit.
+  float min;               // Lower limit, in the DOF's unit.
+  float max;               // Upper limit, in the DOF's unit. Rotations: the
+                           // anatomical range (docs/dofs.md says where it is
+                           // a modelling choice); translations: signing space.
   std::string_view group;  // "Hand", "Wrist", "Thumb", "Index", ...
   std::string_view label;  // Short human label ("Index MCP flexion").
 };

@@ -66,10 +66,15 @@ class HandModel {
   const std::vector<ChannelFactor>& channel_factors() const {
     return channel_factors_;
   }
-  // True when node i is a plain hinge: a parent, an offset along the
-  // parent's y axis, no rest rotation and one rotation about x (the middle
-  // and distal segments of every digit). FK takes a shorter path for them.
-  bool is_hinge(int node) const { return is_hinge_[node] != 0; }
+  // The shape of node i's joint, for FK's short paths (derived by Set).
+  enum class JointShape : char {
+    kGeneric,
+    kHinge,    // Offset along the parent's y, one rotation about x: the
+               // middle and distal segments of every digit.
+    kKnuckle,  // No rest rotation, a rotation about z then one about x: the
+               // finger MCPs.
+  };
+  JointShape joint_shape(int node) const { return joint_shapes_[node]; }
 
   // Builds a model; returns false (and leaves the model unchanged) when a
   // parent does not come before its child or a channel names no DOF. The
@@ -82,7 +87,7 @@ class HandModel {
   std::vector<Channel> channels_;
   std::vector<ChannelFactor> channel_factors_;
   std::vector<int> channel_begin_{0};
-  std::vector<char> is_hinge_;
+  std::vector<JointShape> joint_shapes_;
 };
 
 }  // namespace dactyl

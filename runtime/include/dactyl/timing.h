@@ -41,6 +41,14 @@ float TransitionDuration(const Phase& a, const Phase& b,
                          const TimingSettings& timing,
                          int* limiting_dof = nullptr);
 
+// 1 / SpeedOf(dof) for every DOF, for code that times many transitions.
+using DofPace = std::array<float, kDofCount>;
+DofPace SecondsPerUnit(const TimingSettings& timing);
+
+// The same rule with the pace computed once.
+float TransitionDuration(const Phase& a, const Phase& b, const DofPace& pace,
+                         float min_transition, int* limiting_dof = nullptr);
+
 }  // namespace dactyl
 
 #endif  // DACTYL_TIMING_H_

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# One command for everything Dactyl needs on Debian 12:
+#   bash scripts/setup.sh run    install what is missing, build, and start
+#                                Dactyl on the bundled alphabet
+#   bash scripts/setup.sh test   install what is missing, build, and run the
+#                                whole test suite through ctest
+# Packages come from Debian only (scripts/debian-packages.txt); nothing is
+# downloaded at configure time. BUILD_DIR (default: build) names the build
+# folder.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${BUILD_DIR:-$root/build}"
+mode="${1:-}"
+case "$mode" in
+  run|test) ;;
+  *) echo "usage: bash scripts/setup.sh run|test" >&2; exit 2 ;;
+esac
+
+install_missing() {
+  local missing=()
+  while read -r pkg; do
+    [[ -z "$pkg" || "$pkg" == \#* ]] && continue
+    if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$pkg")
+    fi
+  done < "$root/scripts/debian-packages.txt"
+  if ((${#missing[@]})); then
+    echo "setup: installing ${missing[*]}"
+    local sudo=""
+    [[ "$(id -u)" -ne 0 ]] && sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  fi
+}
+
+build_all() {
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
+  cmake --build "$build" -j"$(nproc)"
+}
+
+install_missing
+build_all
+if [[ "$mode" == test ]]; then
+  cd "$build"
+  ctest --output-on-failure -j"$(nproc)"
+else
+  dactyl="$build/runtime/apps/dactyl"
+  "$dactyl" check "$root/tests/data/fixture"
+  "$dactyl" spell "$root/tests/data/fixture" "Hello, Bob."
+fi
