@@ -261,14 +261,8 @@ static Result<Alphabet> ParseManifestUnguarded(std::string_view text_view,
 }
 
 Result<Alphabet> ParseManifest(std::string_view text, const std::string& path) {
-  try {
-    return ParseManifestUnguarded(text, path);
-  } catch (const nlohmann::json::exception& e) {
-    // Every value is type-checked before use; this is a last line of defence.
-    Result<Alphabet> result;
-    result.problems.AddError(path, 0, std::string("unexpected JSON: ") + e.what());
-    return result;
-  }
+  return internal::GuardJson<Alphabet>(
+      path, [&] { return ParseManifestUnguarded(text, path); });
 }
 
 // A timing value for JSON: whole numbers as integers ("400", not "400.0"),

@@ -293,14 +293,8 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
 }
 
 Result<HandModel> ParseHandModel(std::string_view text, const std::string& path) {
-  try {
-    return ParseHandModelUnguarded(text, path);
-  } catch (const nlohmann::json::exception& e) {
-    // Every value is type-checked before use; this is a last line of defence.
-    Result<HandModel> result;
-    result.problems.AddError(path, 0, std::string("unexpected JSON: ") + e.what());
-    return result;
-  }
+  return internal::GuardJson<HandModel>(
+      path, [&] { return ParseHandModelUnguarded(text, path); });
 }
 
 Result<HandModel> LoadHandModel(const std::string& path) {

@@ -29,6 +29,20 @@ class JsonLines {
   const std::string& text_;
 };
 
+// Runs `parse` (returning Result<T>) and turns a stray nlohmann exception
+// into an error naming `path`. The loaders type-check every value before
+// using it; this is their last line of defence.
+template <typename T, typename Parse>
+Result<T> GuardJson(const std::string& path, Parse parse) {
+  try {
+    return parse();
+  } catch (const nlohmann::json::exception& e) {
+    Result<T> result;
+    result.problems.AddError(path, 0, std::string("unexpected JSON: ") + e.what());
+    return result;
+  }
+}
+
 // `j` as a finite number, or false.
 bool GetNumber(const nlohmann::json& j, double* value);
 
