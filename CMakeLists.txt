@@ -16,7 +16,12 @@ include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyobjloader REQUIRED)
 pkg_check_modules(UTF8PROC REQUIRED IMPORTED_TARGET libutf8proc)
+find_package(glm REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(GIF REQUIRED)
 
 # Where the programs look for alphabets/ and assets/ when run from the build
 # tree; installed programs look in ../share/dactyl relative to themselves.
@@ -30,5 +35,6 @@ if(DACTYL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-install(DIRECTORY alphabets assets DESTINATION ${DACTYL_INSTALL_DATA_DIR})
+install(DIRECTORY alphabets assets DESTINATION ${DACTYL_INSTALL_DATA_DIR}
+  PATTERN generator EXCLUDE)
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -12,6 +12,7 @@ add_library(dactyl_core STATIC
   src/hand_model.cpp
   src/hand_model_io.cpp
   src/json_util.cpp
+  src/mesh_io.cpp
   src/number_format.cpp
   src/problem.cpp
   src/release_table.cpp
@@ -24,9 +25,18 @@ add_library(dactyl_core STATIC
 )
 target_include_directories(dactyl_core PUBLIC include PRIVATE src)
 target_link_libraries(dactyl_core PRIVATE tinyxml2::tinyxml2
-  nlohmann_json::nlohmann_json PkgConfig::UTF8PROC)
+  nlohmann_json::nlohmann_json PkgConfig::UTF8PROC
+  tinyobjloader::tinyobjloader)
 target_compile_options(dactyl_core PRIVATE -Wall -Wextra)
 target_compile_definitions(dactyl_core PRIVATE
   DACTYL_SOURCE_DATA_DIR="${DACTYL_SOURCE_DATA_DIR}")
 
+# Writes assets/hand/*.obj from assets/hand/hand.json (docs/hand-meshes.md).
+# A developer tool: not installed.
+add_executable(dactyl-hand-mesh-generator
+  ${PROJECT_SOURCE_DIR}/assets/hand/generator/hand_mesh_generator.cpp)
+target_link_libraries(dactyl-hand-mesh-generator PRIVATE dactyl_core)
+target_compile_options(dactyl-hand-mesh-generator PRIVATE -Wall -Wextra)
+
+add_subdirectory(gl)
 add_subdirectory(apps)

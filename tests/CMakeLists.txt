@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: MIT
 find_package(GTest REQUIRED)
-find_package(glm REQUIRED)
 find_program(XMLLINT xmllint REQUIRED)
 include(GoogleTest)
 
@@ -18,6 +17,7 @@ add_executable(dactyl_runtime_tests
   runtime/hand_model_io_tests.cpp
   runtime/data_paths_tests.cpp
   runtime/malformed_files_tests.cpp
+  runtime/mesh_io_tests.cpp
   runtime/release_table_tests.cpp
   runtime/sample_tests.cpp
   runtime/speller_tests.cpp
@@ -30,6 +30,32 @@ target_compile_definitions(dactyl_runtime_tests PRIVATE
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DACTYL_XMLLINT="${XMLLINT}")
 gtest_discover_tests(dactyl_runtime_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(dactyl_gl_tests
+  gl/camera_tests.cpp
+  gl/image_tests.cpp
+  gl/render_golden_tests.cpp
+)
+target_link_libraries(dactyl_gl_tests PRIVATE dactyl_core dactyl_gl GIF::GIF
+  GTest::gtest_main)
+target_compile_definitions(dactyl_gl_tests PRIVATE
+  DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(dactyl_gl_tests DISCOVERY_TIMEOUT 60)
+
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_executable(dactyl_e2e_tests
+  e2e/player_tests.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/apps/play/player_state.cpp
+)
+target_include_directories(dactyl_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/apps)
+target_link_libraries(dactyl_e2e_tests PRIVATE dactyl_core dactyl_gl GTest::gtest_main)
+target_compile_definitions(dactyl_e2e_tests PRIVATE
+  DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DACTYL_PLAY="$<TARGET_FILE:dactyl-play>")
+add_dependencies(dactyl_e2e_tests dactyl-play)
+gtest_discover_tests(dactyl_e2e_tests DISCOVERY_TIMEOUT 60)
 
 # Every gesture and release-table file in the repository validates against
 # the DTDs.

@@ -11,7 +11,7 @@
 #include "dactyl/gesture_io.h"
 #include "dactyl/release_table_io.h"
 #include "dactyl/speller.h"
-#include "file_util.h"
+#include "dactyl/file_util.h"
 #include "json_util.h"
 #include "number_format.h"
 #include "release_table_entries.h"
@@ -305,13 +305,13 @@ std::string FormatManifest(const Alphabet& alphabet) {
 
 Result<Alphabet> LoadAlphabet(const std::string& dir) {
   Result<Alphabet> result;
-  const std::string manifest_path = internal::JoinPath(dir, kManifestFileName);
+  const std::string manifest_path = JoinPath(dir, kManifestFileName);
   if (!IsDirectory(dir)) {
     result.problems.AddError(dir, 0, "no such alphabet folder");
     return result;
   }
   std::string text;
-  if (!internal::ReadFile(manifest_path, &text, &result.problems)) {
+  if (!ReadFile(manifest_path, &text, &result.problems)) {
     return result;
   }
   result = ParseManifest(text, manifest_path);
@@ -320,7 +320,7 @@ Result<Alphabet> LoadAlphabet(const std::string& dir) {
 
   for (Letter& letter : alphabet.letters) {
     Result<Gesture> gesture =
-        LoadGesture(internal::JoinPath(dir, letter.file));
+        LoadGesture(JoinPath(dir, letter.file));
     result.problems.Append(gesture.problems);
     if (gesture.value) {
       letter.gesture = std::move(*gesture.value);
@@ -329,10 +329,10 @@ Result<Alphabet> LoadAlphabet(const std::string& dir) {
   }
 
   const std::string table_path =
-      internal::JoinPath(dir, alphabet.release_table_file);
+      JoinPath(dir, alphabet.release_table_file);
   std::string table_text;
   Problems read_problems;
-  if (!internal::ReadFile(table_path, &table_text, &read_problems)) {
+  if (!ReadFile(table_path, &table_text, &read_problems)) {
     result.problems.AddWarning(table_path, 0,
                                "no release table: every release is played");
   } else {
@@ -370,7 +370,7 @@ Result<Alphabet> LoadAlphabet(const std::string& dir) {
 
 Problems ValidateAlphabet(const Alphabet& alphabet, const std::string& dir) {
   Problems problems;
-  const std::string manifest_path = internal::JoinPath(dir, kManifestFileName);
+  const std::string manifest_path = JoinPath(dir, kManifestFileName);
   if (alphabet.letters.empty()) {
     problems.AddWarning(manifest_path, 0, "the alphabet has no letters");
   }
@@ -380,7 +380,7 @@ Problems ValidateAlphabet(const Alphabet& alphabet, const std::string& dir) {
     for (size_t k = i + 1; k < alphabet.letters.size(); ++k) {
       const Letter& b = alphabet.letters[k];
       if (b.loaded && a.gesture == b.gesture) {
-        problems.AddWarning(internal::JoinPath(dir, b.file), 0,
+        problems.AddWarning(JoinPath(dir, b.file), 0,
                             "gesture of '" + b.name + "' is identical to '" +
                                 a.name + "'");
       }
@@ -403,8 +403,8 @@ Problems SaveAlphabet(const std::string& dir, const Alphabet& alphabet,
     problems.Append(p);
   };
   bool written = false;
-  Problems p = internal::WriteFileIfChanged(
-      internal::JoinPath(dir, kManifestFileName), FormatManifest(alphabet),
+  Problems p = WriteFileIfChanged(
+      JoinPath(dir, kManifestFileName), FormatManifest(alphabet),
       &written);
   count(p, written);
   for (const Letter& letter : alphabet.letters) {
@@ -414,7 +414,7 @@ Problems SaveAlphabet(const std::string& dir, const Alphabet& alphabet,
                                     letter.file + "'");
       continue;
     }
-    p = SaveGesture(internal::JoinPath(dir, letter.file), letter.gesture,
+    p = SaveGesture(JoinPath(dir, letter.file), letter.gesture,
                     &written);
     count(p, written);
   }
@@ -422,7 +422,7 @@ Problems SaveAlphabet(const std::string& dir, const Alphabet& alphabet,
     problems.AddError(dir, 0, "unsafe release table file name '" +
                                   alphabet.release_table_file + "'");
   } else {
-    p = SaveReleaseTable(internal::JoinPath(dir, alphabet.release_table_file),
+    p = SaveReleaseTable(JoinPath(dir, alphabet.release_table_file),
                          alphabet.release_table, &written);
     count(p, written);
   }

@@ -7,7 +7,7 @@
 #include <cstdlib>
 
 #include "dactyl/alphabet_io.h"
-#include "file_util.h"
+#include "dactyl/file_util.h"
 
 #ifndef DACTYL_SOURCE_DATA_DIR
 #define DACTYL_SOURCE_DATA_DIR ""
@@ -22,8 +22,8 @@ bool Exists(const std::string& path) {
 }
 
 bool HoldsData(const std::string& dir) {
-  return !dir.empty() && Exists(internal::JoinPath(dir, "alphabets")) &&
-         Exists(internal::JoinPath(dir, "assets"));
+  return !dir.empty() && Exists(JoinPath(dir, "alphabets")) &&
+         Exists(JoinPath(dir, "assets"));
 }
 
 std::string ExecutableDir() {
@@ -51,17 +51,17 @@ std::string FindDataDir(const std::string& explicit_dir) {
 
 std::string ResolveAlphabetDir(const std::string& arg,
                                const std::string& data_dir) {
-  if (Exists(internal::JoinPath(arg, kManifestFileName))) return arg;
+  if (Exists(JoinPath(arg, kManifestFileName))) return arg;
   if (!data_dir.empty() && IsSafeFileName(arg)) {
     const std::string bundled =
-        internal::JoinPath(internal::JoinPath(data_dir, "alphabets"), arg);
-    if (Exists(internal::JoinPath(bundled, kManifestFileName))) return bundled;
+        JoinPath(JoinPath(data_dir, "alphabets"), arg);
+    if (Exists(JoinPath(bundled, kManifestFileName))) return bundled;
   }
   return arg;
 }
 
 std::string DefaultHandModelPath(const std::string& data_dir) {
-  return internal::JoinPath(data_dir, "assets/hand/hand.json");
+  return JoinPath(data_dir, "assets/hand/hand.json");
 }
 
 }  // namespace dactyl

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "file_util.h"
+#include "dactyl/file_util.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -11,9 +11,10 @@
 #include <cstring>
 #include <vector>
 
-namespace dactyl::internal {
+namespace dactyl {
 
-bool ReadFile(const std::string& path, std::string* out, Problems* problems) {
+bool ReadFile(const std::string& path, std::string* out, Problems* problems,
+              size_t max_bytes) {
   const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) {
     problems->AddError(path, 0,
@@ -26,15 +27,16 @@ bool ReadFile(const std::string& path, std::string* out, Problems* problems) {
     close(fd);
     return false;
   }
-  if (static_cast<size_t>(st.st_size) > kMaxFileBytes) {
+  if (static_cast<size_t>(st.st_size) > max_bytes) {
     problems->AddError(path, 0,
                        "file too large (" + std::to_string(st.st_size) +
                            " bytes; the limit is " +
-                           std::to_string(kMaxFileBytes) + ")");
+                           std::to_string(max_bytes) + ")");
     close(fd);
     return false;
   }
   out->clear();
+  out->reserve(static_cast<size_t>(st.st_size));
   char buffer[1 << 16];
   for (;;) {
     const ssize_t n = read(fd, buffer, sizeof buffer);
@@ -47,7 +49,7 @@ bool ReadFile(const std::string& path, std::string* out, Problems* problems) {
     }
     if (n == 0) break;
     out->append(buffer, static_cast<size_t>(n));
-    if (out->size() > kMaxFileBytes) {
+    if (out->size() > max_bytes) {
       problems->AddError(path, 0, "file too large");
       close(fd);
       return false;
@@ -129,4 +131,4 @@ int LineOfOffset(const std::string& text, size_t offset) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
 }
 
-}  // namespace dactyl::internal
+}  // namespace dactyl

@@ -5,7 +5,7 @@
 
 #include <array>
 
-#include "file_util.h"
+#include "dactyl/file_util.h"
 #include "number_format.h"
 #include "xml_util.h"
 
@@ -133,7 +133,7 @@ Result<Gesture> ParseGesture(std::string_view xml, const std::string& path) {
 Result<Gesture> LoadGesture(const std::string& path) {
   std::string text;
   Result<Gesture> result;
-  if (!internal::ReadFile(path, &text, &result.problems)) return result;
+  if (!ReadFile(path, &text, &result.problems)) return result;
   return ParseGesture(text, path);
 }
 
@@ -154,7 +154,7 @@ std::string FormatGesture(const Gesture& gesture) {
 
 Problems SaveGesture(const std::string& path, const Gesture& gesture,
                      bool* written) {
-  return internal::WriteFileIfChanged(path, FormatGesture(gesture), written);
+  return WriteFileIfChanged(path, FormatGesture(gesture), written);
 }
 
 }  // namespace dactyl

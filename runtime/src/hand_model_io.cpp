@@ -7,7 +7,7 @@
 #include <map>
 
 #include "dactyl/dof.h"
-#include "file_util.h"
+#include "dactyl/file_util.h"
 #include "json_util.h"
 
 namespace dactyl {
@@ -300,7 +300,7 @@ Result<HandModel> ParseHandModel(std::string_view text, const std::string& path)
 Result<HandModel> LoadHandModel(const std::string& path) {
   std::string text;
   Result<HandModel> result;
-  if (!internal::ReadFile(path, &text, &result.problems)) return result;
+  if (!ReadFile(path, &text, &result.problems)) return result;
   return ParseHandModel(text, path);
 }
 

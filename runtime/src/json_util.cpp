@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "file_util.h"
+#include "dactyl/file_util.h"
 
 namespace dactyl::internal {
 

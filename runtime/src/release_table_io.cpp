@@ -5,7 +5,7 @@
 
 #include <map>
 
-#include "file_util.h"
+#include "dactyl/file_util.h"
 #include "release_table_entries.h"
 #include "xml_util.h"
 
@@ -91,7 +91,7 @@ Result<ReleaseTable> ParseReleaseTable(std::string_view xml,
 Result<ReleaseTable> LoadReleaseTable(const std::string& path) {
   std::string text;
   Result<ReleaseTable> result;
-  if (!internal::ReadFile(path, &text, &result.problems)) return result;
+  if (!ReadFile(path, &text, &result.problems)) return result;
   return ParseReleaseTable(text, path);
 }
 
@@ -110,7 +110,7 @@ std::string FormatReleaseTable(const ReleaseTable& table) {
 
 Problems SaveReleaseTable(const std::string& path, const ReleaseTable& table,
                           bool* written) {
-  return internal::WriteFileIfChanged(path, FormatReleaseTable(table), written);
+  return WriteFileIfChanged(path, FormatReleaseTable(table), written);
 }
 
 }  // namespace dactyl

@@ -9,3 +9,11 @@ target_compile_definitions(dactyl_runtime_benchmarks PRIVATE
 # its numbers are read from a full run (docs/benchmarks.md), never asserted.
 add_test(NAME runtime_benchmarks_smoke
   COMMAND dactyl_runtime_benchmarks --benchmark_min_time=0.001)
+
+add_executable(dactyl_gl_benchmarks gl_benchmarks.cpp)
+target_link_libraries(dactyl_gl_benchmarks PRIVATE dactyl_core dactyl_gl
+  PkgConfig::EPOXY benchmark::benchmark)
+target_compile_definitions(dactyl_gl_benchmarks PRIVATE
+  DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME gl_benchmarks_smoke
+  COMMAND dactyl_gl_benchmarks --benchmark_min_time=0.001)

@@ -2,13 +2,12 @@
 // dactyl spell DIR TEXT: print the timeline of a spelled text.
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "command.h"
 #include "dactyl/alphabet_io.h"
 #include "dactyl/data_paths.h"
 #include "dactyl/speller.h"
+#include "text_input.h"
 
 namespace dactyl::cli {
 namespace {
@@ -26,17 +25,6 @@ Options:
   --data DIR    folder holding alphabets/ and assets/
 Exit status: 0 spelled, 1 the alphabet or file could not be read, 2 bad usage.
 )";
-
-constexpr size_t kMaxTextBytes = 256u << 20;
-
-bool ReadText(const std::string& path, std::string* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  *out = buffer.str();
-  return !in.bad();
-}
 
 const char* ReasonText(SkippedText::Reason reason) {
   switch (reason) {
@@ -76,22 +64,7 @@ int RunSpell(int argc, char** argv) {
     }
   }
   std::string text;
-  if (args.Has("--file")) {
-    if (!ReadText(args.Get("--file"), &text)) {
-      std::fprintf(stderr, "%s: error: cannot read the text file\n",
-                   args.Get("--file").c_str());
-      return kExitProblems;
-    }
-    if (text.size() > kMaxTextBytes) {
-      std::fprintf(stderr, "%s: error: text larger than %zu bytes\n",
-                   args.Get("--file").c_str(), kMaxTextBytes);
-      return kExitProblems;
-    }
-  }
-  for (size_t i = 1; i < args.positional.size(); ++i) {
-    if (!text.empty()) text += ' ';
-    text += args.positional[i];
-  }
+  if (!GatherText(args, 1, &text)) return kExitProblems;
 
   const std::string data = FindDataDir(args.Get("--data"));
   const std::string dir = ResolveAlphabetDir(args.positional[0], data);

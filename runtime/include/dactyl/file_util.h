@@ -1,20 +1,23 @@
 // SPDX-License-Identifier: MIT
-// Reading whole files and writing them atomically.
-#ifndef DACTYL_SRC_FILE_UTIL_H_
-#define DACTYL_SRC_FILE_UTIL_H_
+// Reading whole files and writing them atomically: every file Dactyl writes
+// (alphabets, images, exports) goes through WriteFileAtomic.
+#ifndef DACTYL_FILE_UTIL_H_
+#define DACTYL_FILE_UTIL_H_
 
 #include <cstddef>
 #include <string>
 
 #include "dactyl/problem.h"
 
-namespace dactyl::internal {
+namespace dactyl {
 
 // Largest file the loaders read (a gesture file is a few kilobytes).
 inline constexpr size_t kMaxFileBytes = 64u << 20;
 
-// Reads `path` into `out`; on failure adds an error naming the path.
-bool ReadFile(const std::string& path, std::string* out, Problems* problems);
+// Reads `path` into `out`; on failure (including a file larger than
+// `max_bytes`) adds an error naming the path.
+bool ReadFile(const std::string& path, std::string* out, Problems* problems,
+              size_t max_bytes = kMaxFileBytes);
 
 // Writes `content` to a temporary file beside `path`, flushes it to disk and
 // renames it over `path`: readers see the old file or the new one, never a
@@ -32,6 +35,6 @@ std::string JoinPath(const std::string& dir, const std::string& name);
 // The 1-based line of byte `offset` in `text`.
 int LineOfOffset(const std::string& text, size_t offset);
 
-}  // namespace dactyl::internal
+}  // namespace dactyl
 
-#endif  // DACTYL_SRC_FILE_UTIL_H_
+#endif  // DACTYL_FILE_UTIL_H_

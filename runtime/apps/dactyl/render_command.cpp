@@ -1,0 +1,330 @@
+// SPDX-License-Identifier: MIT
+// dactyl render DIR: headless images of the hand (EGL, no X server): one
+// frame, a PNG sequence, an animated GIF or an alphabet's contact sheet.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "command.h"
+#include "dactyl/alphabet_io.h"
+#include "dactyl/data_paths.h"
+#include "dactyl/forward_kinematics.h"
+#include "dactyl/gl/camera.h"
+#include "dactyl/gl/gif_writer.h"
+#include "dactyl/gl/hand_renderer.h"
+#include "dactyl/gl/headless_context.h"
+#include "dactyl/gl/offscreen_target.h"
+#include "dactyl/gl/text_raster.h"
+#include "dactyl/hand_model_io.h"
+#include "dactyl/mesh_io.h"
+#include "dactyl/sample.h"
+#include "dactyl/speller.h"
+#include "text_input.h"
+
+namespace dactyl::cli {
+namespace {
+
+constexpr const char* kHelp = R"(Usage: dactyl render DIR [TEXT] [OPTIONS]
+
+Renders the hand without any display (EGL on Mesa's surfaceless platform).
+TEXT (or --text, or --file) is spelled with the alphabet in DIR.
+
+Outputs (at least one):
+  --out FILE.png          one frame at --time (default: the first letter's hold)
+  --frames FOLDER         a PNG sequence of the whole text at --fps
+  --gif FILE.gif          an animated GIF of the whole text at --fps
+  --contact-sheet FILE.png  every letter's hold phase in a labelled grid
+
+Options:
+  --text TEXT             the text to spell
+  --file FILE             spell the UTF-8 text in FILE
+  --time SECONDS          time of the --out frame
+  --view NAME             viewer (default: facing the palm), signer, side, top
+  --yaw DEG, --pitch DEG  turn the camera from the chosen view
+  --size WxH              image size (default 480x480; contact-sheet cells 240)
+  --fps N                 frames per second for --frames and --gif (default 25)
+  --speed S               spelling speed factor (default 1)
+  --skeleton              draw bones, joints and joint axes over the hand
+  --left                  a left hand (mirrored)
+  --data DIR              folder holding alphabets/ and assets/
+)";
+
+struct Size {
+  int width = 480, height = 480;
+};
+
+bool ParseNumber(const std::string& text, float lo, float hi, float* value) {
+  char* end = nullptr;
+  const float v = std::strtof(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(v >= lo && v <= hi)) return false;
+  *value = v;
+  return true;
+}
+
+// Draws poses of one hand into an offscreen image.
+class Renderer {
+ public:
+  bool Init(const HandModel& model, const std::vector<Mesh>& meshes, Size size,
+            std::string* error) {
+    context_ = gl::HeadlessContext::Create(error);
+    if (!context_) return false;
+    if (!target_.Create(size.width, size.height, 8, error)) return false;
+    if (!renderer_.Init(model, meshes, error)) return false;
+    model_ = &model;
+    nodes_.resize(model.node_count());
+    return true;
+  }
+  // The middle of the posed hand: the centre of the box around every
+  // segment's joint and tip except the forearm's.
+  glm::vec3 HandCentre(const Phase& pose) {
+    ComputeForwardKinematics(*model_, pose, nodes_.data(),
+                             static_cast<int>(nodes_.size()));
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (int i = 1; i < model_->node_count(); ++i) {
+      const Vec3 tip = nodes_[i].Apply({0, model_->nodes()[i].length, 0});
+      for (const Vec3& p : {nodes_[i].t, tip}) {
+        lo = glm::min(lo, glm::vec3(p.x, p.y, p.z));
+        hi = glm::max(hi, glm::vec3(p.x, p.y, p.z));
+      }
+    }
+    return (lo + hi) * 0.5f;
+  }
+  gl::Image Render(const Phase& pose, const gl::Camera& camera,
+                   const gl::RenderOptions& options) {
+    ComputeForwardKinematics(*model_, pose, nodes_.data(),
+                             static_cast<int>(nodes_.size()));
+    target_.Bind();
+    renderer_.Draw(nodes_.data(), camera, target_.width(), target_.height(),
+                   options);
+    gl::Image image;
+    target_.Read(&image);
+    return image;
+  }
+
+ private:
+  std::unique_ptr<gl::HeadlessContext> context_;
+  gl::OffscreenTarget target_;
+  gl::HandRenderer renderer_;
+  const HandModel* model_ = nullptr;
+  std::vector<Transform> nodes_;
+};
+
+// Prints "rendering 12/250" on one terminal line for long renders.
+void Progress(const char* what, int done, int total) {
+  if (total < 20) return;
+  if (isatty(2)) {
+    std::fprintf(stderr, "\r%s %d/%d", what, done, total);
+    if (done == total) std::fputc('\n', stderr);
+  } else if (done == total || done % (total / 10) == 0) {
+    std::fprintf(stderr, "%s %d/%d\n", what, done, total);
+  }
+}
+
+bool Report(const Problems& problems) {
+  for (const Problem& p : problems) std::fprintf(stderr, "%s\n", p.ToString().c_str());
+  return !problems.HasErrors();
+}
+
+gl::Image ContactSheet(const Alphabet& alphabet, Renderer& renderer,
+                       const gl::Camera& camera, const gl::RenderOptions& options,
+                       int cell, const gl::TextRasterizer& font,
+                       const std::string& title) {
+  const int n = static_cast<int>(alphabet.letters.size());
+  const int columns = std::max(1, static_cast<int>(std::ceil(std::sqrt(n * 1.6))));
+  const int rows = (n + columns - 1) / columns;
+  const int header = cell / 5;
+  const int gap = 4;
+  gl::Image sheet(columns * (cell + gap) + gap, header + rows * (cell + gap) + gap,
+                  0xf4f4f2ff);
+  font.Draw(title, gap + 6, header / 5, header * 0.45f, 0x202428ff, &sheet);
+  for (int i = 0; i < n; ++i) {
+    const Letter& letter = alphabet.letters[i];
+    const int x = gap + (i % columns) * (cell + gap);
+    const int y = header + gap + (i / columns) * (cell + gap);
+    gl::Image image(cell, cell, 0xddddddff);
+    if (letter.loaded) {
+      // Each cell frames its own handshape, so letters held low or
+      // sideways stay in view.
+      gl::Camera framed = camera;
+      glm::vec3 centre = renderer.HandCentre(letter.gesture.Hold());
+      if (options.mirror) centre.x = -centre.x;
+      framed.set_target(centre);
+      image = renderer.Render(letter.gesture.Hold(), framed, options);
+    }
+    const float size = cell * 0.16f;
+    font.Draw(letter.name, 8, 4, size, 0x1a1d22ff, &image);
+    if (!letter.loaded) {
+      font.Draw("failed to load", 8, cell / 2, cell * 0.08f, 0xaa2020ff, &image);
+    } else if (letter.gesture.HoldIndex() > 0) {
+      font.Draw("moves", cell - font.Measure("moves", cell * 0.08f) - 8, 8,
+                cell * 0.08f, 0x3a4a7aff, &image);
+    }
+    gl::Blit(image, x, y, &sheet);
+    Progress("rendering letter", i + 1, n);
+  }
+  return sheet;
+}
+
+}  // namespace
+
+int RunRender(int argc, char** argv) {
+  Args args;
+  if (!ParseArgs(argc, argv, 2,
+                 {"--data", "--text", "--file", "--out", "--frames", "--gif",
+                  "--contact-sheet", "--time", "--view", "--yaw", "--pitch",
+                  "--size", "--fps", "--speed"},
+                 {"--skeleton", "--left"}, &args)) {
+    return kExitUsage;
+  }
+  if (args.help) {
+    std::fputs(kHelp, stdout);
+    return kExitOk;
+  }
+  const bool any_output = args.Has("--out") || args.Has("--frames") ||
+                          args.Has("--gif") || args.Has("--contact-sheet");
+  if (args.positional.empty() || args.positional.size() > 2 || !any_output) {
+    std::fputs(kHelp, stderr);
+    return kExitUsage;
+  }
+  Size size;
+  if (args.Has("--size") &&
+      !ParseSize(args.Get("--size"), 16, 8192, &size.width, &size.height)) {
+    std::fprintf(stderr, "dactyl: --size must be WIDTHxHEIGHT (16..8192), not '%s'\n",
+                 args.Get("--size").c_str());
+    return kExitUsage;
+  }
+  float fps = 25, speed = 1, time = -1, yaw = 0, pitch = 0;
+  if ((args.Has("--fps") && !ParseNumber(args.Get("--fps"), 1, 120, &fps)) ||
+      (args.Has("--speed") &&
+       !ParseNumber(args.Get("--speed"), kMinSpeed, kMaxSpeed, &speed)) ||
+      (args.Has("--time") && !ParseNumber(args.Get("--time"), 0, 1e6f, &time)) ||
+      (args.Has("--yaw") && !ParseNumber(args.Get("--yaw"), -360, 360, &yaw)) ||
+      (args.Has("--pitch") && !ParseNumber(args.Get("--pitch"), -89, 89, &pitch))) {
+    std::fputs("dactyl: --fps (1..120), --speed (0.1..10), --time (>= 0), "
+               "--yaw (-360..360) and --pitch (-89..89) take numbers\n", stderr);
+    return kExitUsage;
+  }
+  gl::Camera camera;
+  if (args.Has("--view")) {
+    const std::optional<gl::View> view = gl::ParseView(args.Get("--view"));
+    if (!view) {
+      std::fprintf(stderr, "dactyl: --view must be viewer, signer, side or top\n");
+      return kExitUsage;
+    }
+    camera.SetView(*view);
+  }
+  camera.set_yaw(camera.yaw() + yaw);
+  camera.set_pitch(camera.pitch() + pitch);
+  gl::RenderOptions options;
+  options.skeleton = options.joint_axes = args.Has("--skeleton");
+  options.mirror = args.Has("--left");
+
+  std::string text;
+  if (!GatherText(args, 1, &text)) return kExitProblems;
+
+  const std::string data = FindDataDir(args.Get("--data"));
+  const std::string dir = ResolveAlphabetDir(args.positional[0], data);
+  const Result<Alphabet> alphabet = LoadAlphabet(dir);
+  Report(alphabet.problems);
+  if (!alphabet.value) return kExitProblems;
+  const std::string hand_path = DefaultHandModelPath(data);
+  Result<HandModel> model = LoadHandModel(hand_path);
+  if (!Report(model.problems)) return kExitProblems;
+  Result<std::vector<Mesh>> meshes = LoadHandMeshes(*model.value, hand_path);
+  if (!Report(meshes.problems)) return kExitProblems;
+
+  Renderer renderer;
+  std::string error;
+  const bool sheet = args.Has("--contact-sheet");
+  Size render_size = size;
+  if (sheet && !args.Has("--size")) render_size = {240, 240};
+  if (!renderer.Init(*model.value, *meshes.value, render_size, &error)) {
+    std::fprintf(stderr, "dactyl: cannot render: %s\n", error.c_str());
+    return kExitProblems;
+  }
+
+  if (sheet) {
+    gl::TextRasterizer font;
+    const std::string font_path = gl::FindDefaultFont(data);
+    if (font_path.empty() || !font.Load(font_path, &error)) {
+      std::fprintf(stderr, "dactyl: no font for the labels (install fonts-dejavu-core)%s\n",
+                   error.c_str());
+      return kExitProblems;
+    }
+    const std::string view = args.Get("--view", "viewer");
+    const std::string title =
+        alphabet.value->name + " — hold phases, " +
+        (view == "viewer" || view == "signer" ? view + "'s view" : view + " view");
+    // Closer than a single frame: each cell shows one handshape.
+    gl::Camera sheet_camera = camera;
+    sheet_camera.set_distance(camera.distance() * 0.8f);
+    const gl::Image image = ContactSheet(*alphabet.value, renderer, sheet_camera, options,
+                                         render_size.width, font, title);
+    if (!Report(gl::WritePng(args.Get("--contact-sheet"), image))) return kExitProblems;
+    std::printf("wrote %s (%dx%d, %zu letters)\n", args.Get("--contact-sheet").c_str(),
+                image.width, image.height, alphabet.value->letters.size());
+  }
+
+  SpellOptions spell_options;
+  spell_options.speed = speed;
+  const SpellResult spelled = Spell(text, *alphabet.value, spell_options);
+  for (const SkippedText& s : spelled.skipped) {
+    std::fprintf(stderr, "skipped '%s' at byte %zu\n",
+                 text.substr(s.offset, s.length).c_str(), s.offset);
+  }
+  const Timeline& timeline = spelled.timeline;
+  Phase pose;
+  if (args.Has("--out")) {
+    if (time < 0 && !timeline.letters.empty()) {
+      const TimelineLetter& first = timeline.letters.front();
+      time = (first.hold_start + first.hold_end) / 2;
+    }
+    SampleTimeline(timeline, std::max(time, 0.f), &pose);
+    if (!Report(gl::WritePng(args.Get("--out"), renderer.Render(pose, camera, options)))) {
+      return kExitProblems;
+    }
+    std::printf("wrote %s\n", args.Get("--out").c_str());
+  }
+  const int frame_count =
+      std::max(1, static_cast<int>(std::ceil(timeline.Duration() * fps)) + 1);
+  if (args.Has("--frames")) {
+    const std::string folder = args.Get("--frames");
+    TimelineSampler sampler(timeline);
+    for (int f = 0; f < frame_count; ++f) {
+      sampler.Sample(f / fps, &pose);
+      char name[32];
+      std::snprintf(name, sizeof name, "/frame_%05d.png", f);
+      if (!Report(gl::WritePng(folder + name, renderer.Render(pose, camera, options)))) {
+        return kExitProblems;
+      }
+      Progress("rendering frame", f + 1, frame_count);
+    }
+    std::printf("wrote %d frames to %s\n", frame_count, folder.c_str());
+  }
+  if (args.Has("--gif")) {
+    gl::GifWriter gif;
+    if (!Report(gif.Open(args.Get("--gif"), render_size.width, render_size.height,
+                         static_cast<int>(std::lround(100 / fps))))) {
+      return kExitProblems;
+    }
+    TimelineSampler sampler(timeline);
+    for (int f = 0; f < frame_count; ++f) {
+      sampler.Sample(f / fps, &pose);
+      if (!Report(gif.AddFrame(renderer.Render(pose, camera, options)))) {
+        return kExitProblems;
+      }
+      Progress("rendering frame", f + 1, frame_count);
+    }
+    if (!Report(gif.Finish())) return kExitProblems;
+    std::printf("wrote %s (%d frames, %.2f s)\n", args.Get("--gif").c_str(),
+                frame_count, timeline.Duration());
+  }
+  return kExitOk;
+}
+
+}  // namespace dactyl::cli

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+// The text a command spells: --file, --text and positional words.
+#ifndef DACTYL_APPS_DACTYL_TEXT_INPUT_H_
+#define DACTYL_APPS_DACTYL_TEXT_INPUT_H_
+
+#include <string>
+
+#include "args.h"
+
+namespace dactyl::cli {
+
+// The largest text file a command reads.
+inline constexpr size_t kMaxTextBytes = 256u << 20;
+
+// Appends, separated by spaces, the contents of --file, then --text, then
+// the positional arguments from `first_positional` on. False after printing
+// a message naming the file when it cannot be read.
+bool GatherText(const Args& args, size_t first_positional, std::string* text);
+
+}  // namespace dactyl::cli
+
+#endif  // DACTYL_APPS_DACTYL_TEXT_INPUT_H_

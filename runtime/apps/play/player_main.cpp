@@ -1,0 +1,407 @@
+// SPDX-License-Identifier: MIT
+// dactyl-play: the paper's application. Spells text with the 3D hand in a
+// window; typed letters are appended and spelled; the hand can be turned to
+// test a letter from any side. `dactyl-play --help` lists the keys.
+#include <epoxy/gl.h>
+// GLFW after the GL loader.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "../dactyl/args.h"
+#include "../dactyl/text_input.h"
+#include "dactyl/alphabet_io.h"
+#include "dactyl/data_paths.h"
+#include "dactyl/forward_kinematics.h"
+#include "dactyl/gl/camera.h"
+#include "dactyl/gl/hand_renderer.h"
+#include "dactyl/gl/offscreen_target.h"
+#include "dactyl/gl/text_raster.h"
+#include "dactyl/hand_model_io.h"
+#include "dactyl/mesh_io.h"
+#include "player_state.h"
+#include "text_strip.h"
+
+namespace {
+
+using namespace dactyl;
+
+constexpr const char* kHelp = R"(Usage: dactyl-play [OPTIONS] [TEXT...]
+
+Spells TEXT with a 3D hand. Letters typed in the window are appended and
+spelled as they come.
+
+Options:
+  --alphabet DIR      alphabet folder or bundled name (default: international)
+  --file FILE         spell the UTF-8 text in FILE
+  --speed S           speed factor (default 1; 0.1..10)
+  --view NAME         viewer (default), signer, side or top
+  --left              a left hand (mirrored)
+  --fullscreen        start in full screen
+  --size WxH          window size (default 1280x800)
+  --frames N          run N frames (at a fixed 1/60 s each), then exit
+  --screenshot FILE   with --frames: save the last frame as a PNG
+  --data DIR          folder holding alphabets/ and assets/
+
+Keys and mouse:
+  typing              append letters, spaces and punctuation
+  Backspace / Delete  remove the last character / clear the text
+  F1                  show or hide the help
+  F2 F3 F4 F5         viewer's, signer's, side and top view
+  F6                  pause or resume
+  F7                  restart from the beginning
+  Page Up / Page Down faster / slower
+  F11, Alt+Enter      full screen or windowed
+  Esc                 leave full screen, or quit
+  left drag           turn the hand    right drag  pan    wheel  zoom
+)";
+
+constexpr const char* kHelpLine =
+    "type to spell  ·  F1 help  ·  F2–F5 views  ·  F6 pause  ·  F7 restart  ·  "
+    "PgUp/PgDn speed  ·  F11 full screen  ·  drag to turn";
+
+struct App {
+  play::PlayerState* state = nullptr;
+  gl::Camera camera;
+  gl::View view = gl::View::kViewer;  // The last preset chosen.
+  GLFWwindow* window = nullptr;
+  bool show_help = false;
+  bool fullscreen = false;
+  int windowed_x = 100, windowed_y = 100, windowed_w = 1280, windowed_h = 800;
+  double last_x = 0, last_y = 0;
+  float wheel = 0;
+};
+
+App* AppOf(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
+
+void SetFullscreen(App& app, bool on) {
+  if (on == app.fullscreen) return;
+  GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+  if (on && monitor != nullptr) {
+    glfwGetWindowPos(app.window, &app.windowed_x, &app.windowed_y);
+    glfwGetWindowSize(app.window, &app.windowed_w, &app.windowed_h);
+    const GLFWvidmode* mode = glfwGetVideoMode(monitor);
+    glfwSetWindowMonitor(app.window, monitor, 0, 0, mode->width, mode->height,
+                         mode->refreshRate);
+    app.fullscreen = true;
+  } else if (!on) {
+    glfwSetWindowMonitor(app.window, nullptr, app.windowed_x, app.windowed_y,
+                         app.windowed_w, app.windowed_h, 0);
+    app.fullscreen = false;
+  }
+}
+
+void SetView(App& app, gl::View view) {
+  app.view = view;
+  app.camera.SetView(view);
+}
+
+void OnChar(GLFWwindow* w, unsigned int codepoint) {
+  if (ImGui::GetIO().KeyCtrl || ImGui::GetIO().KeyAlt) return;
+  char utf8[5] = {};
+  if (codepoint < 0x80) {
+    utf8[0] = char(codepoint);
+  } else if (codepoint < 0x800) {
+    utf8[0] = char(0xC0 | codepoint >> 6);
+    utf8[1] = char(0x80 | (codepoint & 0x3F));
+  } else if (codepoint < 0x10000) {
+    utf8[0] = char(0xE0 | codepoint >> 12);
+    utf8[1] = char(0x80 | (codepoint >> 6 & 0x3F));
+    utf8[2] = char(0x80 | (codepoint & 0x3F));
+  } else {
+    utf8[0] = char(0xF0 | codepoint >> 18);
+    utf8[1] = char(0x80 | (codepoint >> 12 & 0x3F));
+    utf8[2] = char(0x80 | (codepoint >> 6 & 0x3F));
+    utf8[3] = char(0x80 | (codepoint & 0x3F));
+  }
+  AppOf(w)->state->Append(utf8);
+}
+
+void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
+  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+  App& app = *AppOf(w);
+  switch (key) {
+    case GLFW_KEY_BACKSPACE: app.state->Backspace(); break;
+    case GLFW_KEY_DELETE: app.state->Clear(); break;
+    case GLFW_KEY_F1: app.show_help = !app.show_help; break;
+    case GLFW_KEY_F2: SetView(app, gl::View::kViewer); break;
+    case GLFW_KEY_F3: SetView(app, gl::View::kSigner); break;
+    case GLFW_KEY_F4: SetView(app, gl::View::kSide); break;
+    case GLFW_KEY_F5: SetView(app, gl::View::kTop); break;
+    case GLFW_KEY_F6: if (action == GLFW_PRESS) app.state->TogglePause(); break;
+    case GLFW_KEY_F7: app.state->Restart(); break;
+    case GLFW_KEY_PAGE_UP: app.state->ScaleSpeed(1.25f); break;
+    case GLFW_KEY_PAGE_DOWN: app.state->ScaleSpeed(0.8f); break;
+    case GLFW_KEY_F11: if (action == GLFW_PRESS) SetFullscreen(app, !app.fullscreen); break;
+    case GLFW_KEY_ENTER:
+      if ((mods & GLFW_MOD_ALT) && action == GLFW_PRESS) {
+        SetFullscreen(app, !app.fullscreen);
+      } else if (!(mods & GLFW_MOD_ALT)) {
+        app.state->Append(" ");
+      }
+      break;
+    case GLFW_KEY_ESCAPE:
+      if (app.fullscreen) {
+        SetFullscreen(app, false);
+      } else {
+        glfwSetWindowShouldClose(w, GLFW_TRUE);
+      }
+      break;
+    default: break;
+  }
+}
+
+void OnScroll(GLFWwindow* w, double, double dy) { AppOf(w)->wheel += float(dy); }
+
+// Letters beyond ASCII that spelled text may hold: Latin-1, Latin
+// Extended-A and -B, Greek and Cyrillic, and the punctuation we print.
+const ImWchar* GlyphRanges() {
+  static ImVector<ImWchar> ranges;
+  if (ranges.empty()) {
+    ImFontGlyphRangesBuilder builder;
+    static const ImWchar extra[] = {0x0020, 0x024F, 0x0370, 0x03FF, 0x0400, 0x052F,
+                                    0x1E00, 0x1EFF, 0x2000, 0x206F, 0x2190, 0x21FF,
+                                    0};
+    builder.AddRanges(extra);
+    builder.BuildRanges(&ranges);
+  }
+  return ranges.Data;
+}
+
+void DrawOverlay(App& app, int width, int height, float scale, ImFont* text_font) {
+  const play::PlayerState& state = *app.state;
+  Phase pose;
+  const int current = state.Sample(&pose).letter;
+  if (text_font != nullptr) ImGui::PushFont(text_font);
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(float(width), 0));
+  ImGui::SetNextWindowBgAlpha(0.82f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration |
+                                 ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoFocusOnAppearing;
+  ImGui::Begin("text", nullptr, flags);
+  if (state.text().empty()) {
+    ImGui::TextColored(ImVec4(0.45f, 0.47f, 0.5f, 1), "Type to spell...");
+  } else {
+    play::DrawTextStrip(state.text(), state.spelled(), current,
+                        float(width) - 16 * scale);
+  }
+  ImGui::End();
+  if (text_font != nullptr) ImGui::PopFont();
+
+  ImGui::SetNextWindowPos(ImVec2(0, float(height)), 0, ImVec2(0, 1));
+  ImGui::SetNextWindowSize(ImVec2(float(width), 0));
+  ImGui::SetNextWindowBgAlpha(0.6f);
+  ImGui::Begin("status", nullptr, flags);
+  ImGui::Text("%s  ·  speed %.2f×  ·  view: %s%s", kHelpLine, state.speed(),
+              std::string(gl::ViewName(app.view)).c_str(),
+              state.paused() ? "  ·  PAUSED" : "");
+  ImGui::End();
+
+  if (app.show_help) {
+    ImGui::SetNextWindowPos(ImVec2(width * 0.5f, height * 0.5f), ImGuiCond_Always,
+                            ImVec2(0.5f, 0.5f));
+    ImGui::Begin("Help", &app.show_help,
+                 ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextUnformatted(kHelp + std::string(kHelp).find("Keys and mouse"));
+    ImGui::End();
+  }
+}
+
+int Run(int argc, char** argv) {
+  using namespace dactyl::cli;
+  Args args;
+  if (!ParseArgs(argc, argv, 1,
+                 {"--alphabet", "--data", "--file", "--text", "--speed", "--view",
+                  "--size", "--frames", "--screenshot"},
+                 {"--left", "--fullscreen"}, &args)) {
+    return kExitUsage;
+  }
+  if (args.help) {
+    std::fputs(kHelp, stdout);
+    return kExitOk;
+  }
+  std::string text;
+  if (!GatherText(args, 0, &text)) return kExitProblems;
+  float speed = 1;
+  if (args.Has("--speed")) {
+    char* end = nullptr;
+    speed = std::strtof(args.Get("--speed").c_str(), &end);
+    if (*end != '\0' || !(speed >= kMinSpeed && speed <= kMaxSpeed)) {
+      std::fputs("dactyl-play: --speed must be a number in 0.1..10\n", stderr);
+      return kExitUsage;
+    }
+  }
+  int frames_limit = -1;
+  if (args.Has("--frames")) {
+    frames_limit = std::atoi(args.Get("--frames").c_str());
+    if (frames_limit < 1) {
+      std::fputs("dactyl-play: --frames must be a positive number\n", stderr);
+      return kExitUsage;
+    }
+  }
+  int width = 1280, height = 800;
+  if (args.Has("--size") && !ParseSize(args.Get("--size"), 160, 8192, &width, &height)) {
+    std::fputs("dactyl-play: --size must be WIDTHxHEIGHT\n", stderr);
+    return kExitUsage;
+  }
+  App app;
+  if (args.Has("--view")) {
+    const std::optional<gl::View> view = gl::ParseView(args.Get("--view"));
+    if (!view) {
+      std::fputs("dactyl-play: --view must be viewer, signer, side or top\n", stderr);
+      return kExitUsage;
+    }
+    SetView(app, *view);
+  }
+
+  const std::string data = FindDataDir(args.Get("--data"));
+  const std::string dir = ResolveAlphabetDir(args.Get("--alphabet", "international"), data);
+  const Result<Alphabet> alphabet = LoadAlphabet(dir);
+  for (const Problem& p : alphabet.problems) std::fprintf(stderr, "%s\n", p.ToString().c_str());
+  if (!alphabet.value) return kExitProblems;
+  const std::string hand_path = DefaultHandModelPath(data);
+  const Result<HandModel> model = LoadHandModel(hand_path);
+  if (!model.ok()) {
+    std::fputs(model.problems.ToString().c_str(), stderr);
+    return kExitProblems;
+  }
+  const Result<std::vector<Mesh>> meshes = LoadHandMeshes(*model.value, hand_path);
+  if (!meshes.ok()) {
+    std::fputs(meshes.problems.ToString().c_str(), stderr);
+    return kExitProblems;
+  }
+
+  if (!glfwInit()) {
+    std::fputs("dactyl-play: cannot open a window (no display?)\n", stderr);
+    return kExitProblems;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_SAMPLES, 8);
+  app.window = glfwCreateWindow(width, height, "Dactyl", nullptr, nullptr);
+  if (app.window == nullptr) {
+    std::fputs("dactyl-play: cannot create an OpenGL 3.3 window\n", stderr);
+    glfwTerminate();
+    return kExitProblems;
+  }
+  glfwMakeContextCurrent(app.window);
+  glfwSwapInterval(frames_limit > 0 ? 0 : 1);
+
+  play::PlayerState state(*alphabet.value, speed);
+  state.SetText(text);
+  app.state = &state;
+  glfwSetWindowUserPointer(app.window, &app);
+  glfwSetCharCallback(app.window, OnChar);
+  glfwSetKeyCallback(app.window, OnKey);
+  glfwSetScrollCallback(app.window, OnScroll);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  float scale_x = 1, scale_y = 1;
+  glfwGetWindowContentScale(app.window, &scale_x, &scale_y);
+  const float scale = std::max(scale_x, 1.f);
+  const std::string font = gl::FindDefaultFont(data);
+  ImFont* text_font = nullptr;
+  if (!font.empty()) {
+    io.Fonts->AddFontFromFileTTF(font.c_str(), 17 * scale, nullptr, GlyphRanges());
+    text_font = io.Fonts->AddFontFromFileTTF(font.c_str(), 34 * scale, nullptr,
+                                             GlyphRanges());
+  }
+  ImGui::StyleColorsLight();
+  ImGui::GetStyle().ScaleAllSizes(scale);
+  ImGui_ImplGlfw_InitForOpenGL(app.window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  // Destroyed before the window: its GL objects need the context.
+  auto renderer = std::make_unique<gl::HandRenderer>();
+  std::string error;
+  if (!renderer->Init(*model.value, *meshes.value, &error)) {
+    std::fprintf(stderr, "dactyl-play: %s\n", error.c_str());
+    return kExitProblems;
+  }
+  if (args.Has("--fullscreen")) SetFullscreen(app, true);
+  gl::RenderOptions options;
+  options.mirror = args.Has("--left");
+  std::vector<Transform> nodes(model.value->node_count());
+  Phase pose;
+  double last = glfwGetTime();
+  int frame = 0;
+  int exit_code = kExitOk;
+  glfwGetCursorPos(app.window, &app.last_x, &app.last_y);
+  while (!glfwWindowShouldClose(app.window)) {
+    glfwPollEvents();
+    const double now = glfwGetTime();
+    state.Advance(frames_limit > 0 ? 1.f / 60 : float(now - last));
+    last = now;
+
+    int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
+    glfwGetFramebufferSize(app.window, &fb_w, &fb_h);
+    glfwGetWindowSize(app.window, &win_w, &win_h);
+    double x = 0, y = 0;
+    glfwGetCursorPos(app.window, &x, &y);
+    if (!io.WantCaptureMouse) {
+      if (glfwGetMouseButton(app.window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
+        app.camera.Orbit(float(x - app.last_x), float(y - app.last_y), float(win_h));
+      } else if (glfwGetMouseButton(app.window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
+                 glfwGetMouseButton(app.window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS) {
+        app.camera.Pan(float(x - app.last_x), float(y - app.last_y), float(win_h));
+      }
+      if (app.wheel != 0) app.camera.Zoom(app.wheel);
+    }
+    app.wheel = 0;
+    app.last_x = x;
+    app.last_y = y;
+
+    state.Sample(&pose);
+    ComputeForwardKinematics(*model.value, pose, nodes.data(),
+                             static_cast<int>(nodes.size()));
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    renderer->Draw(nodes.data(), app.camera, fb_w, fb_h, options);
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    DrawOverlay(app, win_w, win_h, scale, text_font);
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+    ++frame;
+    if (frames_limit > 0 && frame >= frames_limit) {
+      if (args.Has("--screenshot")) {
+        glReadBuffer(GL_BACK);
+        gl::Image image;
+        gl::ReadFramebuffer(fb_w, fb_h, &image);
+        const Problems p = gl::WritePng(args.Get("--screenshot"), image);
+        if (p.HasErrors()) {
+          std::fputs(p.ToString().c_str(), stderr);
+          exit_code = kExitProblems;
+        }
+      }
+      break;
+    }
+    glfwSwapBuffers(app.window);
+  }
+  renderer.reset();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(app.window);
+  glfwTerminate();
+  return exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return Run(argc, argv); }

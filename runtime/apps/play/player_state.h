@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+// The player's state apart from any window: the text, its timeline, the
+// playhead, pause and speed. Appending text keeps the playhead, so typed
+// letters are spelled as they come.
+#ifndef DACTYL_APPS_PLAY_PLAYER_STATE_H_
+#define DACTYL_APPS_PLAY_PLAYER_STATE_H_
+
+#include <string>
+#include <string_view>
+
+#include "dactyl/alphabet.h"
+#include "dactyl/sample.h"
+#include "dactyl/speller.h"
+
+namespace dactyl::play {
+
+class PlayerState {
+ public:
+  explicit PlayerState(const Alphabet& alphabet, float speed = 1);
+
+  void SetText(std::string text);
+  void Append(std::string_view utf8);
+  // Removes the last code point.
+  void Backspace();
+  void Clear() { SetText(""); }
+
+  // Moves the playhead by `seconds` of wall time unless paused.
+  void Advance(float seconds);
+  void Restart() { time_ = 0; }
+  void TogglePause() { paused_ = !paused_; }
+  // Multiplies the speed (clamped to kMinSpeed..kMaxSpeed); the playhead
+  // stays on the same point of the text.
+  void ScaleSpeed(float factor);
+
+  // The pose at the playhead; the letter is an index into
+  // spelled().timeline.letters, or -1.
+  TimelineSample Sample(Phase* pose) const;
+
+  const std::string& text() const { return text_; }
+  const SpellResult& spelled() const { return spelled_; }
+  float time() const { return time_; }
+  float speed() const { return speed_; }
+  bool paused() const { return paused_; }
+  bool finished() const { return time_ >= spelled_.timeline.Duration(); }
+
+ private:
+  void Respell();
+
+  const Alphabet& alphabet_;
+  std::string text_;
+  SpellResult spelled_;
+  float time_ = 0;
+  float speed_ = 1;
+  bool paused_ = false;
+};
+
+}  // namespace dactyl::play
+
+#endif  // DACTYL_APPS_PLAY_PLAYER_STATE_H_

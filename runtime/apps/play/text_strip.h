@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+// The text being spelled, drawn across the top of the window with ImGui:
+// the current letter highlighted, letters already spelled dimmed, skipped
+// characters struck through. Long texts scroll to keep the current letter
+// in view.
+#ifndef DACTYL_APPS_PLAY_TEXT_STRIP_H_
+#define DACTYL_APPS_PLAY_TEXT_STRIP_H_
+
+#include <string>
+
+#include "dactyl/speller.h"
+
+namespace dactyl::play {
+
+// Draws into the current ImGui window's draw list at the cursor, `width`
+// pixels wide. `current` is the letter index the hand is at (or -1).
+void DrawTextStrip(const std::string& text, const SpellResult& spelled,
+                   int current, float width);
+
+}  // namespace dactyl::play
+
+#endif  // DACTYL_APPS_PLAY_TEXT_STRIP_H_

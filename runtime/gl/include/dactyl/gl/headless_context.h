@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+// An OpenGL context without any window or X server: EGL on Mesa's
+// surfaceless platform (EGL_PLATFORM_SURFACELESS_MESA), no config, an
+// OpenGL 3.3+ core context made current on the calling thread. Rendering
+// goes into an OffscreenTarget.
+#ifndef DACTYL_GL_HEADLESS_CONTEXT_H_
+#define DACTYL_GL_HEADLESS_CONTEXT_H_
+
+#include <memory>
+#include <string>
+
+namespace dactyl::gl {
+
+class HeadlessContext {
+ public:
+  // Creates and makes current a context; null with `error` set when the
+  // machine has no usable EGL (the message says what failed).
+  static std::unique_ptr<HeadlessContext> Create(std::string* error);
+  ~HeadlessContext();
+  HeadlessContext(const HeadlessContext&) = delete;
+  HeadlessContext& operator=(const HeadlessContext&) = delete;
+
+  // "4.5 (Core Profile) Mesa 22.3.6" and "llvmpipe (LLVM 15.0.6, 256 bits)".
+  std::string Version() const;
+  std::string Renderer() const;
+
+ private:
+  HeadlessContext() = default;
+  void* display_ = nullptr;
+  void* context_ = nullptr;
+};
+
+}  // namespace dactyl::gl
+
+#endif  // DACTYL_GL_HEADLESS_CONTEXT_H_

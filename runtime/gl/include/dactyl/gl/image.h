@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+// RGBA images: PNG files, comparison (for golden-image tests) and blitting
+// (for contact sheets). No GL.
+#ifndef DACTYL_GL_IMAGE_H_
+#define DACTYL_GL_IMAGE_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dactyl/problem.h"
+
+namespace dactyl::gl {
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> rgba;  // Rows top to bottom, 4 bytes a pixel.
+
+  Image() = default;
+  Image(int w, int h, uint32_t fill_rgba = 0xffffffff);
+  uint8_t* Pixel(int x, int y) { return &rgba[(size_t(y) * width + x) * 4]; }
+  const uint8_t* Pixel(int x, int y) const {
+    return &rgba[(size_t(y) * width + x) * 4];
+  }
+};
+
+// Writes a PNG atomically (temporary file, then rename).
+Problems WritePng(const std::string& path, const Image& image);
+Result<Image> ReadPng(const std::string& path);
+
+struct ImageDifference {
+  bool same_size = false;
+  int max_channel_difference = 0;  // 0..255 over all pixels and channels.
+  int64_t differing_pixels = 0;    // Pixels with any channel over tolerance.
+  double differing_fraction = 0;
+};
+
+// Compares two images pixel by pixel; a pixel differs when any channel
+// differs by more than `tolerance`.
+ImageDifference CompareImages(const Image& a, const Image& b, int tolerance);
+
+// Copies `src` into `dst` with its top-left corner at (x, y), clipped.
+void Blit(const Image& src, int x, int y, Image* dst);
+
+// The fraction of pixels that differ from the top-left pixel by more than
+// `tolerance` in some channel: 0 for a blank image.
+double NonBackgroundFraction(const Image& image, int tolerance);
+
+}  // namespace dactyl::gl
+
+#endif  // DACTYL_GL_IMAGE_H_

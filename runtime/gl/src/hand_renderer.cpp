@@ -1,0 +1,324 @@
+// SPDX-License-Identifier: MIT
+#include "dactyl/gl/hand_renderer.h"
+
+#include <epoxy/gl.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+
+#include "shader.h"
+
+namespace dactyl::gl {
+namespace {
+
+constexpr const char* kSkinVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;
+uniform mat4 u_view_projection;
+out vec3 v_position;
+out vec3 v_normal;
+void main() {
+  vec4 world = u_model * vec4(a_position, 1.0);
+  v_position = world.xyz;
+  v_normal = u_normal_matrix * a_normal;
+  gl_Position = u_view_projection * world;
+}
+)";
+
+// Skin: a wrapped diffuse term (light bleeds a little past the terminator,
+// as through skin), Blinn-Phong highlights, a sky/ground ambient and a rim.
+// Lights follow the camera, so every view of the hand is lit alike.
+constexpr const char* kSkinFragment = R"(#version 330 core
+in vec3 v_position;
+in vec3 v_normal;
+uniform vec3 u_eye;
+uniform vec3 u_key_direction;
+uniform vec3 u_fill_direction;
+uniform vec4 u_tint;
+out vec4 o_color;
+vec3 ToSrgb(vec3 c) { return pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)); }
+void main() {
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;
+  vec3 v = normalize(u_eye - v_position);
+  vec3 albedo = mix(vec3(0.80, 0.52, 0.38), u_tint.rgb, u_tint.a);
+  const float wrap = 0.35;
+  float key = max((dot(n, u_key_direction) + wrap) / (1.0 + wrap), 0.0);
+  float fill = max((dot(n, u_fill_direction) + wrap) / (1.0 + wrap), 0.0);
+  vec3 h = normalize(u_key_direction + v);
+  float specular = pow(max(dot(n, h), 0.0), 40.0) * 0.18;
+  float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * 0.22;
+  vec3 ambient = mix(vec3(0.20, 0.17, 0.16), vec3(0.30, 0.32, 0.36), n.y * 0.5 + 0.5);
+  vec3 color = albedo * (ambient + 0.85 * key * vec3(1.0, 0.97, 0.92) +
+                         0.30 * fill * vec3(0.85, 0.90, 1.0));
+  color += vec3(specular) + rim * vec3(0.9, 0.85, 0.8);
+  o_color = vec4(ToSrgb(color), 1.0);
+}
+)";
+
+constexpr const char* kBackgroundVertex = R"(#version 330 core
+out float v_height;
+void main() {
+  // One triangle covering the screen.
+  vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2) * 2.0 - 1.0;
+  v_height = p.y * 0.5 + 0.5;
+  gl_Position = vec4(p, 0.999, 1.0);
+}
+)";
+
+constexpr const char* kBackgroundFragment = R"(#version 330 core
+in float v_height;
+out vec4 o_color;
+void main() {
+  vec3 bottom = vec3(0.74, 0.77, 0.81);
+  vec3 top = vec3(0.93, 0.94, 0.96);
+  o_color = vec4(mix(bottom, top, v_height), 1.0);
+}
+)";
+
+constexpr const char* kLineVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_color;
+uniform mat4 u_view_projection;
+out vec3 v_color;
+void main() {
+  v_color = a_color;
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+  gl_PointSize = 7.0;
+}
+)";
+
+constexpr const char* kLineFragment = R"(#version 330 core
+in vec3 v_color;
+out vec4 o_color;
+void main() { o_color = vec4(v_color, 1.0); }
+)";
+
+// Overlay vertices per node: a bone (2), a joint point (1), three axes (6).
+constexpr int kOverlayVerticesPerNode = 9;
+constexpr int kFloatsPerOverlayVertex = 6;
+constexpr float kAxisLength = 0.012f;
+
+glm::mat4 ToMat4(const Transform& t) {
+  return glm::mat4(t.x.x, t.x.y, t.x.z, 0, t.y.x, t.y.y, t.y.z, 0, t.z.x,
+                   t.z.y, t.z.z, 0, t.t.x, t.t.y, t.t.z, 1);
+}
+
+void PutVertex(float* out, glm::vec3 p, glm::vec3 color) {
+  out[0] = p.x;
+  out[1] = p.y;
+  out[2] = p.z;
+  out[3] = color.r;
+  out[4] = color.g;
+  out[5] = color.b;
+}
+
+}  // namespace
+
+HandRenderer::~HandRenderer() {
+  for (Part& p : parts_) {
+    glDeleteVertexArrays(1, &p.vao);
+    glDeleteBuffers(1, &p.vbo);
+    glDeleteBuffers(1, &p.ibo);
+  }
+  if (skin_program_ != 0) {
+    glDeleteProgram(skin_program_);
+    glDeleteProgram(background_program_);
+    glDeleteProgram(line_program_);
+    glDeleteVertexArrays(1, &background_vao_);
+    glDeleteVertexArrays(1, &overlay_vao_);
+    glDeleteBuffers(1, &overlay_vbo_);
+  }
+}
+
+bool HandRenderer::Init(const HandModel& model, const std::vector<Mesh>& meshes,
+                        std::string* error) {
+  if (static_cast<int>(meshes.size()) != model.node_count()) {
+    *error = "one mesh per hand-model node is needed";
+    return false;
+  }
+  skin_program_ = internal::CompileProgram(kSkinVertex, kSkinFragment, error);
+  background_program_ =
+      internal::CompileProgram(kBackgroundVertex, kBackgroundFragment, error);
+  line_program_ = internal::CompileProgram(kLineVertex, kLineFragment, error);
+  if (skin_program_ == 0 || background_program_ == 0 || line_program_ == 0) {
+    return false;
+  }
+  glGenVertexArrays(1, &background_vao_);
+
+  parts_.resize(meshes.size());
+  triangle_count_ = 0;
+  std::vector<float> interleaved;
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    const Mesh& mesh = meshes[i];
+    Part& part = parts_[i];
+    part.index_count = static_cast<int>(mesh.indices.size());
+    if (part.index_count == 0) continue;
+    triangle_count_ += mesh.triangle_count();
+    interleaved.clear();
+    for (size_t v = 0; v < mesh.positions.size(); ++v) {
+      const Vec3& p = mesh.positions[v];
+      const Vec3& n = mesh.normals[v];
+      interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+    }
+    glGenVertexArrays(1, &part.vao);
+    glGenBuffers(1, &part.vbo);
+    glGenBuffers(1, &part.ibo);
+    glBindVertexArray(part.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, part.vbo);
+    glBufferData(GL_ARRAY_BUFFER, interleaved.size() * sizeof(float),
+                 interleaved.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, part.ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(uint32_t),
+                 mesh.indices.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<void*>(3 * sizeof(float)));
+  }
+  tints_.assign(meshes.size(), glm::vec4(0));
+  parents_.clear();
+  lengths_.clear();
+  for (const HandNode& node : model.nodes()) {
+    parents_.push_back(node.parent);
+    lengths_.push_back(node.length);
+  }
+  overlay_vertices_.assign(
+      meshes.size() * kOverlayVerticesPerNode * kFloatsPerOverlayVertex, 0);
+  glGenVertexArrays(1, &overlay_vao_);
+  glGenBuffers(1, &overlay_vbo_);
+  glBindVertexArray(overlay_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, overlay_vertices_.size() * sizeof(float),
+               nullptr, GL_DYNAMIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE,
+                        kFloatsPerOverlayVertex * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE,
+                        kFloatsPerOverlayVertex * sizeof(float),
+                        reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+  return true;
+}
+
+void HandRenderer::SetTint(int node, glm::vec4 rgba) {
+  if (node >= 0 && node < static_cast<int>(tints_.size())) tints_[node] = rgba;
+}
+
+void HandRenderer::ClearTints() {
+  for (glm::vec4& t : tints_) t = glm::vec4(0);
+}
+
+void HandRenderer::DrawBackground() {
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(background_program_);
+  glBindVertexArray(background_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void HandRenderer::Draw(const Transform* nodes, const Camera& camera, int width,
+                        int height, const RenderOptions& options) {
+  glViewport(0, 0, width, height);
+  glEnable(GL_MULTISAMPLE);
+  if (options.background) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    DrawBackground();
+  } else {
+    glClear(GL_DEPTH_BUFFER_BIT);
+  }
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  // Mirroring flips the winding of every triangle.
+  glFrontFace(options.mirror ? GL_CW : GL_CCW);
+
+  const glm::mat4 view = camera.ViewMatrix();
+  const glm::mat4 view_projection =
+      camera.ProjectionMatrix(float(width) / float(std::max(height, 1))) * view;
+  const glm::mat4 mirror =
+      glm::scale(glm::mat4(1), glm::vec3(options.mirror ? -1 : 1, 1, 1));
+  // Key light from the camera's upper left, fill from its right.
+  const glm::mat3 camera_to_world = glm::transpose(glm::mat3(view));
+  const glm::vec3 key = glm::normalize(camera_to_world * glm::vec3(-0.5f, 0.7f, 0.6f));
+  const glm::vec3 fill = glm::normalize(camera_to_world * glm::vec3(0.8f, -0.2f, 0.5f));
+  const glm::vec3 eye = camera.Eye();
+
+  glUseProgram(skin_program_);
+  const GLint u_model = glGetUniformLocation(skin_program_, "u_model");
+  const GLint u_normal = glGetUniformLocation(skin_program_, "u_normal_matrix");
+  const GLint u_tint = glGetUniformLocation(skin_program_, "u_tint");
+  glUniformMatrix4fv(glGetUniformLocation(skin_program_, "u_view_projection"), 1,
+                     GL_FALSE, glm::value_ptr(view_projection));
+  glUniform3fv(glGetUniformLocation(skin_program_, "u_eye"), 1, glm::value_ptr(eye));
+  glUniform3fv(glGetUniformLocation(skin_program_, "u_key_direction"), 1,
+               glm::value_ptr(key));
+  glUniform3fv(glGetUniformLocation(skin_program_, "u_fill_direction"), 1,
+               glm::value_ptr(fill));
+  for (size_t i = 0; i < parts_.size(); ++i) {
+    const Part& part = parts_[i];
+    if (part.index_count == 0) continue;
+    const glm::mat4 model = mirror * ToMat4(nodes[i]);
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model)));
+    glUniformMatrix4fv(u_model, 1, GL_FALSE, glm::value_ptr(model));
+    glUniformMatrix3fv(u_normal, 1, GL_FALSE, glm::value_ptr(normal_matrix));
+    glUniform4fv(u_tint, 1, glm::value_ptr(tints_[i]));
+    glBindVertexArray(part.vao);
+    glDrawElements(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+  glFrontFace(GL_CCW);
+  if (options.skeleton || options.joint_axes) {
+    DrawOverlay(nodes, view_projection * mirror, options);
+  }
+  glBindVertexArray(0);
+}
+
+void HandRenderer::DrawOverlay(const Transform* nodes,
+                               const glm::mat4& view_projection,
+                               const RenderOptions& options) {
+  float* out = overlay_vertices_.data();
+  const glm::vec3 bone_color(0.10f, 0.22f, 0.55f);
+  const glm::vec3 joint_color(0.95f, 0.80f, 0.10f);
+  const int n = static_cast<int>(parts_.size());
+  for (int i = 0; i < n; ++i) {
+    const Transform& t = nodes[i];
+    const glm::vec3 origin(t.t.x, t.t.y, t.t.z);
+    const glm::vec3 y_axis(t.y.x, t.y.y, t.y.z);
+    float* v = out + i * kOverlayVerticesPerNode * kFloatsPerOverlayVertex;
+    PutVertex(v, origin, bone_color);
+    PutVertex(v + 6, origin + y_axis * lengths_[i], bone_color);
+    PutVertex(v + 12, origin, joint_color);
+    const glm::vec3 axes[3] = {{t.x.x, t.x.y, t.x.z}, y_axis, {t.z.x, t.z.y, t.z.z}};
+    for (int a = 0; a < 3; ++a) {
+      glm::vec3 color(0);
+      color[a] = 0.9f;
+      PutVertex(v + 18 + a * 12, origin, color);
+      PutVertex(v + 24 + a * 12, origin + axes[a] * kAxisLength, color);
+    }
+  }
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  glUseProgram(line_program_);
+  glUniformMatrix4fv(glGetUniformLocation(line_program_, "u_view_projection"), 1,
+                     GL_FALSE, glm::value_ptr(view_projection));
+  glBindVertexArray(overlay_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo_);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, overlay_vertices_.size() * sizeof(float),
+                  overlay_vertices_.data());
+  for (int i = 0; i < n; ++i) {
+    const int first = i * kOverlayVerticesPerNode;
+    if (options.skeleton) {
+      glDrawArrays(GL_LINES, first, 2);
+      glDrawArrays(GL_POINTS, first + 2, 1);
+    }
+    if (options.joint_axes) glDrawArrays(GL_LINES, first + 3, 6);
+  }
+  glEnable(GL_DEPTH_TEST);
+}
+
+}  // namespace dactyl::gl

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: MIT
+#include "dactyl/gl/offscreen_target.h"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+
+namespace dactyl::gl {
+
+OffscreenTarget::~OffscreenTarget() { Release(); }
+
+void OffscreenTarget::Release() {
+  if (msaa_fbo_ == 0) return;
+  glDeleteFramebuffers(1, &msaa_fbo_);
+  glDeleteFramebuffers(1, &resolve_fbo_);
+  glDeleteRenderbuffers(1, &msaa_color_);
+  glDeleteRenderbuffers(1, &msaa_depth_);
+  glDeleteRenderbuffers(1, &resolve_color_);
+  msaa_fbo_ = resolve_fbo_ = msaa_color_ = msaa_depth_ = resolve_color_ = 0;
+}
+
+bool OffscreenTarget::Create(int width, int height, int samples,
+                             std::string* error) {
+  Release();
+  GLint max_samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  samples = std::clamp(samples, 0, int(max_samples));
+  width_ = width;
+  height_ = height;
+  glGenFramebuffers(1, &msaa_fbo_);
+  glGenRenderbuffers(1, &msaa_color_);
+  glGenRenderbuffers(1, &msaa_depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24,
+                                   width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                            msaa_color_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                            msaa_depth_);
+  bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glGenFramebuffers(1, &resolve_fbo_);
+  glGenRenderbuffers(1, &resolve_color_);
+  glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                            resolve_color_);
+  ok = ok && glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (!ok) *error = "the offscreen framebuffer is incomplete";
+  return ok;
+}
+
+void OffscreenTarget::Bind() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glViewport(0, 0, width_, height_);
+}
+
+void OffscreenTarget::Read(Image* image) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_,
+                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  ReadFramebuffer(width_, height_, image);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void ReadFramebuffer(int width, int height, Image* image) {
+  image->width = width;
+  image->height = height;
+  image->rgba.resize(size_t(width) * height * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image->rgba.data());
+  // GL's rows run bottom to top.
+  const size_t row = size_t(width) * 4;
+  for (int y = 0; y < height / 2; ++y) {
+    std::swap_ranges(image->rgba.begin() + y * row, image->rgba.begin() + (y + 1) * row,
+                     image->rgba.begin() + (height - 1 - y) * row);
+  }
+  // The framebuffer's alpha is not meaningful for a picture.
+  for (size_t i = 3; i < image->rgba.size(); i += 4) image->rgba[i] = 255;
+}
+
+}  // namespace dactyl::gl

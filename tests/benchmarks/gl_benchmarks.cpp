@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+// Renderer benchmarks on the headless context (Mesa llvmpipe here: no GPU).
+// BM_DrawHand_Cpu times the CPU work of HandRenderer::Draw on the calling
+// thread (uniforms, draw calls); BM_DrawHand_Frame a whole frame, finished
+// and read back. Results in docs/benchmarks.md.
+#include <benchmark/benchmark.h>
+#include <epoxy/gl.h>
+
+#include <memory>
+
+#include "dactyl/forward_kinematics.h"
+#include "dactyl/gl/hand_renderer.h"
+#include "dactyl/gl/headless_context.h"
+#include "dactyl/gl/offscreen_target.h"
+#include "dactyl/hand_model_io.h"
+#include "dactyl/mesh_io.h"
+
+namespace dactyl::gl {
+namespace {
+
+struct Scene {
+  std::unique_ptr<HeadlessContext> context;
+  HandModel model;
+  OffscreenTarget target;
+  std::unique_ptr<HandRenderer> renderer;
+  std::vector<Transform> nodes;
+  Camera camera;
+
+  // tiny: one triangle a segment, so that the timing holds only our work
+  // and the driver's per-call cost, not llvmpipe's software vertex shading.
+  bool Init(int size, std::string* error, bool tiny = false) {
+    context = HeadlessContext::Create(error);
+    if (!context) return false;
+    const std::string path = std::string(DACTYL_SOURCE_DIR) + "/assets/hand/hand.json";
+    model = *LoadHandModel(path).value;
+    Result<std::vector<Mesh>> meshes = LoadHandMeshes(model, path);
+    if (!meshes.ok() || !target.Create(size, size, 8, error)) return false;
+    if (tiny) {
+      for (Mesh& m : *meshes.value) {
+        m.positions.resize(3);
+        m.normals.resize(3);
+        m.indices = {0, 1, 2};
+      }
+    }
+    renderer = std::make_unique<HandRenderer>();
+    if (!renderer->Init(model, *meshes.value, error)) return false;
+    nodes.resize(model.node_count());
+    Phase pose;
+    pose[Dof::kIndex1x] = 40;
+    ComputeForwardKinematics(model, pose, nodes.data(), model.node_count());
+    return true;
+  }
+};
+
+// Argument 1: one triangle a segment (17 draw calls, our CPU work alone).
+void BM_DrawHand_Cpu(benchmark::State& state) {
+  Scene scene;
+  std::string error;
+  if (!scene.Init(480, &error, state.range(0) == 1)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  scene.target.Bind();
+  int n = 0;
+  for (auto _ : state) {
+    scene.renderer->Draw(scene.nodes.data(), scene.camera, 480, 480, {});
+    if (++n % 64 == 0) {
+      state.PauseTiming();
+      glFinish();  // Keep the driver's queue short, outside the timing.
+      state.ResumeTiming();
+    }
+  }
+  state.counters["triangles"] = scene.renderer->triangle_count();
+}
+BENCHMARK(BM_DrawHand_Cpu)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+void BM_DrawHand_Frame(benchmark::State& state) {
+  const int size = static_cast<int>(state.range(0));
+  Scene scene;
+  std::string error;
+  if (!scene.Init(size, &error)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  Image image;
+  for (auto _ : state) {
+    scene.target.Bind();
+    scene.renderer->Draw(scene.nodes.data(), scene.camera, size, size, {});
+    scene.target.Read(&image);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_DrawHand_Frame)->Arg(240)->Arg(480)->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace dactyl::gl
+
+BENCHMARK_MAIN();

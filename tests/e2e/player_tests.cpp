@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+// The player, end to end: started under Xvfb with a scripted text, it runs
+// a fixed number of frames, saves a screenshot and exits 0. Also the
+// player's state without a window.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "../runtime/test_util.h"
+#include "dactyl/gl/image.h"
+#include "play/player_state.h"
+
+namespace dactyl {
+namespace {
+
+TEST(PlayerStateTest, AppendingKeepsThePlayhead) {
+  const Alphabet alphabet = testing::LoadFixture();
+  play::PlayerState state(alphabet);
+  state.SetText("AB");
+  state.Advance(0.2f);
+  EXPECT_FLOAT_EQ(state.time(), 0.2f);
+  state.Append("L");
+  EXPECT_FLOAT_EQ(state.time(), 0.2f);
+  EXPECT_EQ(state.spelled().timeline.letters.size(), 3u);
+  state.Advance(100);
+  EXPECT_TRUE(state.finished());
+  const float end = state.time();
+  state.Append("O");  // Typed after the end: spelled from there.
+  EXPECT_FLOAT_EQ(state.time(), end);
+  EXPECT_FALSE(state.finished());
+  state.Backspace();
+  EXPECT_EQ(state.text(), "ABL");
+  state.Append("Š");
+  state.Backspace();  // One code point, not one byte.
+  EXPECT_EQ(state.text(), "ABL");
+}
+
+TEST(PlayerStateTest, PauseSpeedAndRestart) {
+  const Alphabet alphabet = testing::LoadFixture();
+  play::PlayerState state(alphabet);
+  state.SetText("HELLO");
+  state.Advance(0.5f);
+  state.TogglePause();
+  state.Advance(1);
+  EXPECT_FLOAT_EQ(state.time(), 0.5f);
+  state.TogglePause();
+  const float duration = state.spelled().timeline.Duration();
+  state.ScaleSpeed(2);
+  EXPECT_FLOAT_EQ(state.time(), 0.25f);  // Same point of the text.
+  EXPECT_NEAR(state.spelled().timeline.Duration(), duration / 2, 1e-4);
+  state.Restart();
+  EXPECT_EQ(state.time(), 0);
+}
+
+int RunPlayer(const std::string& arguments) {
+  const std::string command =
+      "xvfb-run -a -s '-screen 0 1280x800x24' '" + std::string(DACTYL_PLAY) +
+      "' --alphabet '" + testing::FixtureDir() + "' " + arguments;
+  return std::system(command.c_str());
+}
+
+TEST(PlayerSmokeTest, RunsScriptedFramesAndSavesAScreenshot) {
+  testing::TempDir dir;
+  const std::string shot = dir.File("player.png");
+  ASSERT_EQ(RunPlayer("--size 960x600 --frames 40 --screenshot '" + shot + "' HELLO"), 0);
+  const Result<gl::Image> image = gl::ReadPng(shot);
+  ASSERT_TRUE(image.ok()) << image.problems.ToString();
+  EXPECT_EQ(image.value->width, 960);
+  EXPECT_EQ(image.value->height, 600);
+  // Not blank: the hand covers a good part of the window...
+  EXPECT_GT(gl::NonBackgroundFraction(*image.value, 40), 0.08);
+  // ...and the text strip across the top has dark text on it.
+  int dark = 0;
+  for (int y = 0; y < 50; ++y) {
+    for (int x = 0; x < 300; ++x) dark += image.value->Pixel(x, y)[0] < 90;
+  }
+  EXPECT_GT(dark, 30);
+}
+
+TEST(PlayerSmokeTest, BadArgumentsFailCleanly) {
+  EXPECT_NE(RunPlayer("--frames 0 A"), 0);
+  EXPECT_NE(RunPlayer("--view sideways A"), 0);
+}
+
+}  // namespace
+}  // namespace dactyl

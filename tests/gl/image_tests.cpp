@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+#include "dactyl/gl/image.h"
+
+#include <gif_lib.h>
+#include <gtest/gtest.h>
+
+#include "../runtime/test_util.h"
+#include "dactyl/gl/gif_writer.h"
+#include "dactyl/gl/text_raster.h"
+
+namespace dactyl::gl {
+namespace {
+
+TEST(ImageTest, PngRoundTrip) {
+  Image image(7, 5, 0x102030ff);
+  image.Pixel(3, 2)[0] = 250;
+  testing::TempDir dir;
+  ASSERT_FALSE(WritePng(dir.File("a.png"), image).HasErrors());
+  const Result<Image> back = ReadPng(dir.File("a.png"));
+  ASSERT_TRUE(back.ok()) << back.problems.ToString();
+  EXPECT_EQ(back.value->width, 7);
+  EXPECT_EQ(back.value->rgba, image.rgba);
+}
+
+TEST(ImageTest, ReadingAMissingOrBrokenPngIsAnError) {
+  EXPECT_FALSE(ReadPng("/nonexistent.png").ok());
+  testing::TempDir dir;
+  testing::WriteAll(dir.File("bad.png"), "not a png");
+  const Result<Image> r = ReadPng(dir.File("bad.png"));
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.problems[0].message.find("not a readable image"), std::string::npos);
+}
+
+TEST(ImageTest, CompareCountsPixelsOverTheTolerance) {
+  Image a(10, 10, 0x808080ff), b = a;
+  b.Pixel(1, 1)[1] += 5;
+  b.Pixel(2, 2)[2] += 40;
+  const ImageDifference d = CompareImages(a, b, 8);
+  EXPECT_TRUE(d.same_size);
+  EXPECT_EQ(d.differing_pixels, 1);
+  EXPECT_EQ(d.max_channel_difference, 40);
+  EXPECT_FALSE(CompareImages(a, Image(10, 9), 8).same_size);
+}
+
+TEST(ImageTest, BlitClipsAtTheEdges) {
+  Image dst(4, 4, 0x000000ff);
+  const Image src(3, 3, 0xffffffff);
+  Blit(src, 2, 2, &dst);
+  EXPECT_EQ(dst.Pixel(3, 3)[0], 255);
+  EXPECT_EQ(dst.Pixel(1, 1)[0], 0);
+  EXPECT_NEAR(NonBackgroundFraction(dst, 10), 4.0 / 16, 1e-9);
+}
+
+TEST(TextRasterTest, DrawsUnicodeText) {
+  TextRasterizer font;
+  std::string error;
+  const std::string path = FindDefaultFont("");
+  ASSERT_FALSE(path.empty()) << "install fonts-dejavu-core";
+  ASSERT_TRUE(font.Load(path, &error)) << error;
+  Image image(200, 40, 0xffffffff);
+  font.Draw("Šč Ж", 2, 2, 30, 0x000000ff, &image);
+  EXPECT_GT(NonBackgroundFraction(image, 30), 0.05);
+  EXPECT_GT(font.Measure("Šč Ж", 30), 40);
+  EXPECT_FALSE(font.Load("/nonexistent.ttf", &error));
+}
+
+TEST(GifWriterTest, WritesALoopingAnimation) {
+  testing::TempDir dir;
+  const std::string path = dir.File("a.gif");
+  GifWriter gif;
+  ASSERT_FALSE(gif.Open(path, 16, 12, 4).HasErrors());
+  for (int f = 0; f < 3; ++f) {
+    Image frame(16, 12, 0x336699ff);
+    frame.Pixel(f, f)[0] = 255;
+    ASSERT_FALSE(gif.AddFrame(frame).HasErrors());
+  }
+  EXPECT_TRUE(gif.AddFrame(Image(8, 8)).HasErrors());  // Wrong size.
+  ASSERT_FALSE(gif.Finish().HasErrors());
+  int error = 0;
+  GifFileType* in = DGifOpenFileName(path.c_str(), &error);
+  ASSERT_NE(in, nullptr);
+  ASSERT_EQ(DGifSlurp(in), GIF_OK);
+  EXPECT_EQ(in->SWidth, 16);
+  EXPECT_EQ(in->SHeight, 12);
+  EXPECT_EQ(in->ImageCount, 3);
+  GraphicsControlBlock gcb;
+  ASSERT_EQ(DGifSavedExtensionToGCB(in, 1, &gcb), GIF_OK);
+  EXPECT_EQ(gcb.DelayTime, 4);
+  DGifCloseFile(in, &error);
+}
+
+TEST(GifWriterTest, AnUnfinishedGifLeavesNoFile) {
+  testing::TempDir dir;
+  {
+    GifWriter gif;
+    ASSERT_FALSE(gif.Open(dir.File("b.gif"), 8, 8, 4).HasErrors());
+    ASSERT_FALSE(gif.AddFrame(Image(8, 8)).HasErrors());
+  }
+  EXPECT_FALSE(ReadPng(dir.File("b.gif")).problems.empty());
+  EXPECT_TRUE(testing::ReadAll(dir.File("b.gif")).empty());
+}
+
+}  // namespace
+}  // namespace dactyl::gl
