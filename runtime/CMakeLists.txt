@@ -3,7 +3,9 @@
 # their files. No GL, no GUI, no window.
 add_library(dactyl_core STATIC
   src/alphabet.cpp
+  src/alphabet_collisions.cpp
   src/alphabet_io.cpp
+  src/collision.cpp
   src/data_paths.cpp
   src/dof.cpp
   src/file_util.cpp

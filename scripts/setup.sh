@@ -46,7 +46,8 @@ if [[ "$mode" == test ]]; then
   cd "$build"
   ctest --output-on-failure -j"$(nproc)"
 else
+  # Until the editor exists: the CLI on the bundled international alphabet.
   dactyl="$build/runtime/apps/dactyl"
-  "$dactyl" check "$root/tests/data/fixture"
-  "$dactyl" spell "$root/tests/data/fixture" "Hello, Bob."
+  "$dactyl" check "$root/alphabets/international"
+  "$dactyl" spell "$root/alphabets/international" "Hello, world."
 fi

@@ -11,6 +11,8 @@ target_link_libraries(dactyl_test_support PUBLIC dactyl_core glm::glm)
 
 add_executable(dactyl_runtime_tests
   runtime/alphabet_io_tests.cpp
+  runtime/collision_tests.cpp
+  runtime/international_alphabet_tests.cpp
   runtime/dof_tests.cpp
   runtime/forward_kinematics_tests.cpp
   runtime/gesture_io_tests.cpp

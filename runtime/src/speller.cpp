@@ -167,19 +167,25 @@ std::string FoldForMatching(std::string_view utf8) {
   return internal::Fold(utf8);
 }
 
-SpellResult Spell(std::string_view text, const Alphabet& alphabet,
-                  const SpellOptions& options) {
+namespace {
+
+// Builds the timeline of tokens (letters, separators, skipped text).
+SpellResult SpellTokens(const std::vector<Token>& tokens,
+                        const Alphabet& alphabet, const SpellOptions& options) {
   SpellResult result;
   const TimingSettings& timing = alphabet.timing;
   const float speed = std::clamp(options.speed, kMinSpeed, kMaxSpeed);
-  const std::vector<Token> tokens = Tokenize(text, alphabet);
 
   const int n = static_cast<int>(alphabet.letters.size());
-  std::vector<char> skip(static_cast<size_t>(n) * n, 0);
-  for (const auto& [from, to] : alphabet.release_table.skipped_pairs()) {
-    const int a = alphabet.FindLetter(from);
-    const int b = alphabet.FindLetter(to);
-    if (a >= 0 && b >= 0) skip[static_cast<size_t>(a) * n + b] = 1;
+  using Releases = SpellOptions::Releases;
+  std::vector<char> skip(static_cast<size_t>(n) * n,
+                         options.releases == Releases::kAlwaysSkip);
+  if (options.releases == Releases::kTable) {
+    for (const auto& [from, to] : alphabet.release_table.skipped_pairs()) {
+      const int a = alphabet.FindLetter(from);
+      const int b = alphabet.FindLetter(to);
+      if (a >= 0 && b >= 0) skip[static_cast<size_t>(a) * n + b] = 1;
+    }
   }
 
   const float slide_direction =
@@ -275,6 +281,34 @@ SpellResult Spell(std::string_view text, const Alphabet& alphabet,
   }
   result.timeline = std::move(timeline);
   return result;
+}
+
+}  // namespace
+
+SpellResult Spell(std::string_view text, const Alphabet& alphabet,
+                  const SpellOptions& options) {
+  return SpellTokens(Tokenize(text, alphabet), alphabet, options);
+}
+
+SpellResult SpellLetters(const std::vector<int>& ids, const Alphabet& alphabet,
+                         const SpellOptions& options) {
+  std::vector<Token> tokens;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    Token token;
+    token.offset = i;
+    token.length = 1;
+    const int id = ids[i];
+    const bool valid = id >= 0 && id < static_cast<int>(alphabet.letters.size());
+    if (valid && alphabet.letters[id].loaded) {
+      token.kind = Token::Kind::kLetter;
+      token.letter_id = id;
+    } else {
+      token.reason = valid ? SkippedText::Reason::kLetterNotLoaded
+                           : SkippedText::Reason::kNotInAlphabet;
+    }
+    tokens.push_back(token);
+  }
+  return SpellTokens(tokens, alphabet, options);
 }
 
 }  // namespace dactyl

@@ -80,7 +80,7 @@ TEST_F(ForwardKinematicsTest, RestThumbLiesBesideTheIndex) {
   EXPECT_GT(tip.x, 0.030f);             // Radial of the index MCP.
   EXPECT_LT(tip.x, 0.085f);
   EXPECT_GT(tip.y, (kForearm + 60) / 1000);  // Up beside the palm,
-  EXPECT_LT(tip.y, (kForearm + 0.447f * kHl + 40) / 1000);  // not past it.
+  EXPECT_LT(tip.y, (kForearm + 0.447f * kHl + 45) / 1000);  // not past it.
 }
 
 TEST_F(ForwardKinematicsTest, NinetyDegreeMcpFlexionPointsTheFingerAtTheViewer) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "command.h"
+#include "dactyl/alphabet_collisions.h"
 #include "dactyl/alphabet_io.h"
 #include "dactyl/data_paths.h"
 #include "dactyl/hand_model_io.h"
@@ -13,7 +14,8 @@ namespace {
 constexpr const char* kHelp = R"(Usage: dactyl check DIR [--data DIR] [--hand FILE] [--quiet]
 
 Loads the alphabet in DIR (its manifest, every gesture file and the release
-table) and the hand model, and lists every problem as FILE:LINE: message.
+table) and the hand model, checks every hold phase for parts of the hand
+passing through each other, and lists every problem as FILE:LINE: message.
 Prints a summary with the share of letter pairs whose release is skipped.
 
 Options:
@@ -49,7 +51,11 @@ int RunCheck(int argc, char** argv) {
   if (hand_path.empty()) {
     problems.AddError("", 0, "no hand model found: pass --hand or --data");
   } else {
-    problems.Append(LoadHandModel(hand_path).problems);
+    const Result<HandModel> model = LoadHandModel(hand_path);
+    problems.Append(model.problems);
+    if (model.value && alphabet.value) {
+      problems.Append(CheckHoldCollisions(*alphabet.value, *model.value, dir));
+    }
   }
   for (const Problem& p : problems) {
     std::fprintf(stdout, "%s\n", p.ToString().c_str());

@@ -10,6 +10,7 @@ namespace dactyl::cli {
 int RunCheck(int argc, char** argv);
 int RunSpell(int argc, char** argv);
 int RunRender(int argc, char** argv);
+int RunRelease(int argc, char** argv);
 
 }  // namespace dactyl::cli
 

@@ -20,6 +20,8 @@ Commands:
   render DIR TEXT...    images without a display: --out a frame, --frames a
                         PNG sequence, --gif an animation, --contact-sheet
                         every letter's hold phase in a labelled grid
+  release suggest DIR   sweep every letter pair for fingers passing through
+                        each other; suggest (--write) the release table
 
 DIR is an alphabet folder (holding alphabet.json) or the name of a bundled
 alphabet, such as "international".
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
   if (command == "check") return RunCheck(argc, argv);
   if (command == "spell") return RunSpell(argc, argv);
   if (command == "render") return RunRender(argc, argv);
+  if (command == "release") return RunRelease(argc, argv);
   std::fprintf(stderr, "dactyl: unknown command '%s' (see dactyl --help)\n",
                command.c_str());
   return kExitUsage;

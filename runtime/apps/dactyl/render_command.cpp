@@ -130,6 +130,19 @@ bool Report(const Problems& problems) {
   return !problems.HasErrors();
 }
 
+// True when the gesture's leading phases move the hand itself (J, Z), not
+// only the fingers on their way into the handshape.
+bool TracesAPath(const Gesture& g) {
+  const Dof placement[] = {Dof::kHandTx, Dof::kHandTy, Dof::kHandY, Dof::kWristZ,
+                           Dof::kWristX};
+  for (int p = 0; p < g.HoldIndex(); ++p) {
+    for (Dof d : placement) {
+      if (g.phases[p][d] != g.Hold()[d]) return true;
+    }
+  }
+  return false;
+}
+
 gl::Image ContactSheet(const Alphabet& alphabet, Renderer& renderer,
                        const gl::Camera& camera, const gl::RenderOptions& options,
                        int cell, const gl::TextRasterizer& font,
@@ -160,7 +173,7 @@ gl::Image ContactSheet(const Alphabet& alphabet, Renderer& renderer,
     font.Draw(letter.name, 8, 4, size, 0x1a1d22ff, &image);
     if (!letter.loaded) {
       font.Draw("failed to load", 8, cell / 2, cell * 0.08f, 0xaa2020ff, &image);
-    } else if (letter.gesture.HoldIndex() > 0) {
+    } else if (TracesAPath(letter.gesture)) {
       font.Draw("moves", cell - font.Measure("moves", cell * 0.08f) - 8, 8,
                 cell * 0.08f, 0x3a4a7aff, &image);
     }

@@ -25,6 +25,10 @@ struct SpellOptions {
   // Global speed factor: 1 is the alphabet's own pace, 2 twice as fast.
   // Clamped to [kMinSpeed, kMaxSpeed].
   float speed = 1;
+  // Who decides each release: the alphabet's release table, or (to compare
+  // the two paths of a transition) always play or always skip it.
+  enum class Releases { kTable, kAlwaysPlay, kAlwaysSkip };
+  Releases releases = Releases::kTable;
 };
 
 inline constexpr float kMinSpeed = 0.1f;
@@ -45,6 +49,11 @@ struct SpellResult {
 
 SpellResult Spell(std::string_view text, const Alphabet& alphabet,
                   const SpellOptions& options = {});
+
+// Spells the letters alphabet.letters[ids[i]] one after another, as one
+// word, with no text to match: for tools that time or check transitions.
+SpellResult SpellLetters(const std::vector<int>& ids, const Alphabet& alphabet,
+                         const SpellOptions& options = {});
 
 // The key under which letter names and text are matched: NFC, lower case.
 std::string FoldForMatching(std::string_view utf8);

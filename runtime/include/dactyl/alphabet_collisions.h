@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+// Collisions of an alphabet's gestures: penetrations in hold phases, and
+// for every ordered pair of letters whether the direct transition (release
+// skipped) and the path through the release are free of them. The release
+// table is tuned from the latter.
+#ifndef DACTYL_ALPHABET_COLLISIONS_H_
+#define DACTYL_ALPHABET_COLLISIONS_H_
+
+#include <string>
+#include <vector>
+
+#include "dactyl/alphabet.h"
+#include "dactyl/collision.h"
+#include "dactyl/hand_model.h"
+#include "dactyl/problem.h"
+
+namespace dactyl {
+
+// A warning for every hold phase whose parts penetrate each other by more
+// than `tolerance`, naming the parts and the depth in mm.
+Problems CheckHoldCollisions(const Alphabet& alphabet, const HandModel& model,
+                             const std::string& dir,
+                             float tolerance = kDefaultCollisionTolerance);
+
+// What the collision check says about one ordered pair.
+struct ReleaseSuggestion {
+  int from = -1, to = -1;       // Indices into Alphabet::letters.
+  bool direct_collides = false; // hold(from) -> first(to) without release.
+  bool release_collides = false;// The same through from's release phase.
+  SweptContact direct_worst;    // The deepest contact of each path, if any.
+  SweptContact release_worst;
+  // Skip the release where the direct transition is free.
+  bool skip() const { return !direct_collides; }
+};
+
+// Every ordered pair of loaded letters, in letter order.
+std::vector<ReleaseSuggestion> SuggestReleases(
+    const Alphabet& alphabet, const HandModel& model,
+    float tolerance = kDefaultCollisionTolerance);
+
+// "thumb_3 / index_2 4.1 mm" for a contact.
+std::string DescribeContact(const CollisionModel& collisions, const Contact& c);
+
+}  // namespace dactyl
+
+#endif  // DACTYL_ALPHABET_COLLISIONS_H_
