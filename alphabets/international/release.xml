@@ -2,8 +2,10 @@
 <!-- Pairs not listed play the release phase. -->
 <release-table>
   <skip from="A" to="A"/>
+  <skip from="A" to="L"/>
   <skip from="B" to="B"/>
   <skip from="B" to="C"/>
+  <skip from="B" to="D"/>
   <skip from="B" to="E"/>
   <skip from="B" to="F"/>
   <skip from="B" to="J"/>
@@ -11,8 +13,10 @@
   <skip from="B" to="O"/>
   <skip from="B" to="P"/>
   <skip from="B" to="W"/>
+  <skip from="C" to="A"/>
   <skip from="C" to="B"/>
   <skip from="C" to="C"/>
+  <skip from="C" to="D"/>
   <skip from="C" to="E"/>
   <skip from="C" to="F"/>
   <skip from="C" to="G"/>
@@ -43,6 +47,7 @@
   <skip from="D" to="V"/>
   <skip from="D" to="W"/>
   <skip from="E" to="E"/>
+  <skip from="E" to="O"/>
   <skip from="F" to="B"/>
   <skip from="F" to="C"/>
   <skip from="F" to="D"/>
@@ -50,6 +55,7 @@
   <skip from="F" to="F"/>
   <skip from="F" to="G"/>
   <skip from="F" to="H"/>
+  <skip from="F" to="I"/>
   <skip from="F" to="J"/>
   <skip from="F" to="K"/>
   <skip from="F" to="L"/>
@@ -70,20 +76,25 @@
   <skip from="G" to="L"/>
   <skip from="G" to="P"/>
   <skip from="G" to="Q"/>
+  <skip from="G" to="R"/>
   <skip from="G" to="T"/>
   <skip from="G" to="W"/>
+  <skip from="H" to="F"/>
   <skip from="H" to="H"/>
   <skip from="H" to="U"/>
   <skip from="H" to="V"/>
+  <skip from="H" to="W"/>
   <skip from="I" to="B"/>
   <skip from="I" to="J"/>
   <skip from="J" to="B"/>
   <skip from="J" to="J"/>
   <skip from="K" to="C"/>
   <skip from="K" to="D"/>
+  <skip from="K" to="E"/>
   <skip from="K" to="F"/>
   <skip from="K" to="I"/>
   <skip from="K" to="K"/>
+  <skip from="K" to="M"/>
   <skip from="K" to="P"/>
   <skip from="K" to="R"/>
   <skip from="K" to="W"/>
@@ -103,12 +114,18 @@
   <skip from="L" to="M"/>
   <skip from="L" to="P"/>
   <skip from="L" to="Q"/>
+  <skip from="L" to="R"/>
   <skip from="L" to="S"/>
   <skip from="L" to="T"/>
   <skip from="L" to="U"/>
   <skip from="L" to="V"/>
   <skip from="L" to="W"/>
   <skip from="L" to="X"/>
+  <skip from="L" to="Y"/>
+  <skip from="M" to="F"/>
+  <skip from="M" to="H"/>
+  <skip from="M" to="U"/>
+  <skip from="M" to="V"/>
   <skip from="N" to="H"/>
   <skip from="N" to="U"/>
   <skip from="N" to="V"/>
@@ -120,16 +137,20 @@
   <skip from="O" to="F"/>
   <skip from="O" to="H"/>
   <skip from="O" to="K"/>
+  <skip from="O" to="M"/>
   <skip from="O" to="O"/>
   <skip from="O" to="P"/>
+  <skip from="O" to="R"/>
   <skip from="O" to="U"/>
   <skip from="O" to="V"/>
   <skip from="O" to="W"/>
   <skip from="P" to="C"/>
   <skip from="P" to="D"/>
+  <skip from="P" to="E"/>
   <skip from="P" to="F"/>
   <skip from="P" to="I"/>
   <skip from="P" to="K"/>
+  <skip from="P" to="M"/>
   <skip from="P" to="P"/>
   <skip from="P" to="R"/>
   <skip from="P" to="W"/>
@@ -144,6 +165,7 @@
   <skip from="Q" to="L"/>
   <skip from="Q" to="P"/>
   <skip from="Q" to="Q"/>
+  <skip from="Q" to="R"/>
   <skip from="Q" to="T"/>
   <skip from="Q" to="W"/>
   <skip from="R" to="C"/>
@@ -151,31 +173,48 @@
   <skip from="R" to="I"/>
   <skip from="R" to="R"/>
   <skip from="R" to="W"/>
+  <skip from="R" to="X"/>
   <skip from="S" to="C"/>
   <skip from="S" to="D"/>
   <skip from="S" to="E"/>
   <skip from="S" to="S"/>
   <skip from="S" to="T"/>
+  <skip from="S" to="W"/>
+  <skip from="S" to="Y"/>
+  <skip from="T" to="C"/>
   <skip from="T" to="D"/>
   <skip from="T" to="G"/>
+  <skip from="T" to="K"/>
   <skip from="T" to="L"/>
+  <skip from="T" to="M"/>
+  <skip from="T" to="P"/>
   <skip from="T" to="Q"/>
+  <skip from="T" to="S"/>
   <skip from="T" to="T"/>
+  <skip from="U" to="F"/>
   <skip from="U" to="H"/>
   <skip from="U" to="U"/>
   <skip from="U" to="V"/>
+  <skip from="U" to="W"/>
+  <skip from="V" to="F"/>
   <skip from="V" to="H"/>
   <skip from="V" to="U"/>
   <skip from="V" to="V"/>
+  <skip from="V" to="W"/>
   <skip from="W" to="C"/>
   <skip from="W" to="D"/>
+  <skip from="W" to="E"/>
+  <skip from="W" to="F"/>
   <skip from="W" to="H"/>
   <skip from="W" to="K"/>
+  <skip from="W" to="M"/>
   <skip from="W" to="O"/>
   <skip from="W" to="P"/>
   <skip from="W" to="U"/>
   <skip from="W" to="V"/>
   <skip from="W" to="W"/>
+  <skip from="X" to="R"/>
+  <skip from="X" to="W"/>
   <skip from="X" to="X"/>
   <skip from="Y" to="A"/>
   <skip from="Y" to="C"/>
@@ -186,6 +225,7 @@
   <skip from="Y" to="K"/>
   <skip from="Y" to="L"/>
   <skip from="Y" to="M"/>
+  <skip from="Y" to="N"/>
   <skip from="Y" to="P"/>
   <skip from="Y" to="Q"/>
   <skip from="Y" to="R"/>
@@ -196,6 +236,7 @@
   <skip from="Y" to="W"/>
   <skip from="Y" to="X"/>
   <skip from="Y" to="Y"/>
+  <skip from="Z" to="R"/>
   <skip from="Z" to="X"/>
   <skip from="Z" to="Z"/>
 </release-table>

@@ -13,6 +13,10 @@ namespace {
 
 // The palm capsules' radius as a share of the palm's half thickness.
 constexpr float kPalmCapsuleScale = 0.75f;
+// A digit's mesh has an elliptical cross-section, `radius` wide and 0.85 x
+// `radius` deep (docs/hand-meshes.md); the capsule fitted to it takes the
+// mean of the two.
+constexpr float kSegmentCapsuleScale = 0.925f;
 
 float Clamp01(float v) { return v < 0 ? 0 : v > 1 ? 1 : v; }
 
@@ -81,7 +85,9 @@ CollisionModel::CollisionModel(const HandModel& model) {
     // rounded end meets the palm instead of swallowing the thumb's base.
     const float end = node.parent < 0 ? std::max(node.length - node.radius, 0.f)
                                       : node.length;
-    capsules_.push_back({i, node.name, {0, 0, 0}, {0, end, 0}, node.radius});
+    const float radius = node.parent < 0 ? node.radius
+                                         : node.radius * kSegmentCapsuleScale;
+    capsules_.push_back({i, node.name, {0, 0, 0}, {0, end, 0}, radius});
   }
   // Adjacent parts touch by construction and are not checked: a segment
   // and its parent, and a segment and its grandparent when its joint lies
