@@ -7,21 +7,21 @@
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
     <thumb_1x>-20</thumb_1x>
-    <thumb_1y>-3.3</thumb_1y>
-    <thumb_1z>22.8</thumb_1z>
-    <thumb_2x>13.2</thumb_2x>
-    <index_1z>5.5</index_1z>
-    <index_1x>77.8</index_1x>
-    <index_2x>109.3</index_2x>
-    <middle_1z>-13.1</middle_1z>
-    <middle_1x>87</middle_1x>
-    <middle_2x>92.9</middle_2x>
-    <ring_1z>1</ring_1z>
-    <ring_1x>89.9</ring_1x>
-    <ring_2x>97.7</ring_2x>
-    <pinky_1z>-2.4</pinky_1z>
-    <pinky_1x>90</pinky_1x>
-    <pinky_2x>94.1</pinky_2x>
+    <thumb_1y>-5.2</thumb_1y>
+    <thumb_1z>40.9</thumb_1z>
+    <thumb_2x>9</thumb_2x>
+    <index_1z>11.1</index_1z>
+    <index_1x>89</index_1x>
+    <index_2x>91.3</index_2x>
+    <middle_1z>0.3</middle_1z>
+    <middle_1x>88.2</middle_1x>
+    <middle_2x>93.5</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>90.1</ring_1x>
+    <ring_2x>84.2</ring_2x>
+    <pinky_1z>5.7</pinky_1z>
+    <pinky_1x>90.3</pinky_1x>
+    <pinky_2x>84.1</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -30,21 +30,21 @@
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
     <thumb_1x>-20</thumb_1x>
-    <thumb_1y>-24.3</thumb_1y>
-    <thumb_1z>7.1</thumb_1z>
-    <thumb_2x>27.4</thumb_2x>
+    <thumb_1y>-7.6</thumb_1y>
+    <thumb_1z>2.8</thumb_1z>
+    <thumb_2x>24.2</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>84.8</index_1x>
-    <index_2x>94.6</index_2x>
+    <index_1x>89</index_1x>
+    <index_2x>95</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>90</middle_1x>
-    <middle_2x>95.1</middle_2x>
+    <middle_1x>89.9</middle_1x>
+    <middle_2x>95</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>89.9</ring_1x>
-    <ring_2x>94.8</ring_2x>
+    <ring_1x>90.1</ring_1x>
+    <ring_2x>94.9</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>90</pinky_1x>
-    <pinky_2x>94.9</pinky_2x>
+    <pinky_1x>90.3</pinky_1x>
+    <pinky_2x>95</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -53,20 +53,20 @@
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
     <thumb_1x>-4</thumb_1x>
-    <thumb_1y>-10.8</thumb_1y>
+    <thumb_1y>-1.5</thumb_1y>
     <thumb_1z>45</thumb_1z>
-    <thumb_2x>3</thumb_2x>
+    <thumb_2x>4.8</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>39.4</index_1x>
-    <index_2x>42.6</index_2x>
+    <index_1x>40.1</index_1x>
+    <index_2x>42.8</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>42.3</middle_1x>
-    <middle_2x>34.8</middle_2x>
+    <middle_1x>40.5</middle_1x>
+    <middle_2x>42.8</middle_2x>
     <ring_1z>0</ring_1z>
     <ring_1x>40.5</ring_1x>
     <ring_2x>42.7</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>44.1</pinky_1x>
-    <pinky_2x>47.6</pinky_2x>
+    <pinky_1x>40.6</pinky_1x>
+    <pinky_2x>42.8</pinky_2x>
   </phase>
 </gesture>

@@ -6,21 +6,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>6.8</thumb_1x>
+    <thumb_1x>10.5</thumb_1x>
     <thumb_1y>11</thumb_1y>
     <thumb_1z>53.6</thumb_1z>
-    <thumb_2x>16.1</thumb_2x>
+    <thumb_2x>16</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>1.2</index_1x>
-    <index_2x>7.7</index_2x>
+    <index_2x>0</index_2x>
     <middle_1z>6.9</middle_1z>
-    <middle_1x>54</middle_1x>
-    <middle_2x>63.5</middle_2x>
+    <middle_1x>53.5</middle_1x>
+    <middle_2x>63.8</middle_2x>
     <ring_1z>-9</ring_1z>
-    <ring_1x>53.5</ring_1x>
-    <ring_2x>50.8</ring_2x>
+    <ring_1x>54.1</ring_1x>
+    <ring_2x>50.4</ring_2x>
     <pinky_1z>7.1</pinky_1z>
-    <pinky_1x>63.6</pinky_1x>
+    <pinky_1x>63.7</pinky_1x>
     <pinky_2x>68.5</pinky_2x>
   </phase>
   <phase>
@@ -29,21 +29,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>38</thumb_1x>
+    <thumb_1x>39.1</thumb_1x>
     <thumb_1y>55</thumb_1y>
-    <thumb_1z>37.5</thumb_1z>
-    <thumb_2x>21.4</thumb_2x>
+    <thumb_1z>36.3</thumb_1z>
+    <thumb_2x>20.9</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>0</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>60.5</middle_1x>
-    <middle_2x>69.7</middle_2x>
+    <middle_1x>60</middle_1x>
+    <middle_2x>70</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>53.5</ring_1x>
-    <ring_2x>69.9</ring_2x>
+    <ring_1x>54.1</ring_1x>
+    <ring_2x>69.5</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>60</pinky_1x>
+    <pinky_1x>60.1</pinky_1x>
     <pinky_2x>70</pinky_2x>
   </phase>
   <phase>
@@ -55,16 +55,16 @@
     <thumb_1x>0</thumb_1x>
     <thumb_1y>11</thumb_1y>
     <thumb_1z>45</thumb_1z>
-    <thumb_2x>4.3</thumb_2x>
+    <thumb_2x>4.2</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>0</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>27.2</middle_1x>
-    <middle_2x>31.4</middle_2x>
+    <middle_1x>27</middle_1x>
+    <middle_2x>31.5</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>24.1</ring_1x>
-    <ring_2x>31.5</ring_2x>
+    <ring_1x>24.3</ring_1x>
+    <ring_2x>31.3</ring_2x>
     <pinky_1z>0</pinky_1z>
     <pinky_1x>27</pinky_1x>
     <pinky_2x>31.5</pinky_2x>

@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>29.2</thumb_1x>
-    <thumb_1y>26.7</thumb_1y>
-    <thumb_1z>47.5</thumb_1z>
-    <thumb_2x>30.7</thumb_2x>
-    <index_1z>0.1</index_1z>
-    <index_1x>65.1</index_1x>
-    <index_2x>93.6</index_2x>
-    <middle_1z>-3.7</middle_1z>
-    <middle_1x>48.1</middle_1x>
-    <middle_2x>97.7</middle_2x>
-    <ring_1z>-9.1</ring_1z>
-    <ring_1x>27.2</ring_1x>
-    <ring_2x>78.8</ring_2x>
-    <pinky_1z>-0.4</pinky_1z>
-    <pinky_1x>55.7</pinky_1x>
-    <pinky_2x>99.4</pinky_2x>
+    <thumb_1x>0</thumb_1x>
+    <thumb_1y>-0.6</thumb_1y>
+    <thumb_1z>45</thumb_1z>
+    <thumb_2x>12</thumb_2x>
+    <index_1z>0</index_1z>
+    <index_1x>55.1</index_1x>
+    <index_2x>105.1</index_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>54.8</middle_1x>
+    <middle_2x>105</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>53.9</ring_1x>
+    <ring_2x>105.8</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>55.4</pinky_1x>
+    <pinky_2x>105.2</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -29,22 +29,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>44</thumb_1x>
-    <thumb_1y>42.7</thumb_1y>
-    <thumb_1z>-8.9</thumb_1z>
+    <thumb_1x>36.5</thumb_1x>
+    <thumb_1y>-3.1</thumb_1y>
+    <thumb_1z>23.4</thumb_1z>
     <thumb_2x>60</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>54.9</index_1x>
-    <index_2x>103.2</index_2x>
+    <index_1x>55.1</index_1x>
+    <index_2x>105.1</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>54.5</middle_1x>
-    <middle_2x>104.9</middle_2x>
+    <middle_1x>54.8</middle_1x>
+    <middle_2x>105</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>48.7</ring_1x>
-    <ring_2x>95</ring_2x>
+    <ring_1x>53.9</ring_1x>
+    <ring_2x>105.8</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>55.1</pinky_1x>
-    <pinky_2x>105.1</pinky_2x>
+    <pinky_1x>55.4</pinky_1x>
+    <pinky_2x>105.2</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -52,21 +52,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>0</thumb_1x>
-    <thumb_1y>15.4</thumb_1y>
-    <thumb_1z>50.4</thumb_1z>
-    <thumb_2x>16.2</thumb_2x>
+    <thumb_1x>33.8</thumb_1x>
+    <thumb_1y>22</thumb_1y>
+    <thumb_1z>59.9</thumb_1z>
+    <thumb_2x>7.7</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>27.5</index_1x>
-    <index_2x>35.8</index_2x>
+    <index_1x>33.8</index_1x>
+    <index_2x>37.8</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>35.9</middle_1x>
-    <middle_2x>47.2</middle_2x>
-    <ring_1z>0.1</ring_1z>
-    <ring_1x>21.3</ring_1x>
-    <ring_2x>34.9</ring_2x>
-    <pinky_1z>-17</pinky_1z>
-    <pinky_1x>8.8</pinky_1x>
-    <pinky_2x>60</pinky_2x>
+    <middle_1x>24.1</middle_1x>
+    <middle_2x>34</middle_2x>
+    <ring_1z>-4.9</ring_1z>
+    <ring_1x>14.6</ring_1x>
+    <ring_2x>60.7</ring_2x>
+    <pinky_1z>-0.4</pinky_1z>
+    <pinky_1x>25.5</pinky_1x>
+    <pinky_2x>48.1</pinky_2x>
   </phase>
 </gesture>

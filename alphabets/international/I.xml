@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>24.6</thumb_1x>
-    <thumb_1y>17.9</thumb_1y>
-    <thumb_1z>69.1</thumb_1z>
-    <thumb_2x>19.8</thumb_2x>
-    <index_1z>-0.1</index_1z>
+    <thumb_1x>10.5</thumb_1x>
+    <thumb_1y>7</thumb_1y>
+    <thumb_1z>53.6</thumb_1z>
+    <thumb_2x>10.4</thumb_2x>
+    <index_1z>0</index_1z>
     <index_1x>90</index_1x>
-    <index_2x>95.4</index_2x>
-    <middle_1z>-1.1</middle_1z>
-    <middle_1x>78.8</middle_1x>
-    <middle_2x>42.3</middle_2x>
-    <ring_1z>-9.8</ring_1z>
-    <ring_1x>100</ring_1x>
-    <ring_2x>74.6</ring_2x>
-    <pinky_1z>-0.1</pinky_1z>
+    <index_2x>100.2</index_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>69.4</middle_1x>
+    <middle_2x>110</middle_2x>
+    <ring_1z>-9.1</ring_1z>
+    <ring_1x>90</ring_1x>
+    <ring_2x>95</ring_2x>
+    <pinky_1z>0</pinky_1z>
     <pinky_1x>0</pinky_1x>
-    <pinky_2x>0</pinky_2x>
+    <pinky_2x>0.7</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -29,19 +29,19 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>38.5</thumb_1x>
-    <thumb_1y>23.9</thumb_1y>
-    <thumb_1z>-1.1</thumb_1z>
-    <thumb_2x>22.4</thumb_2x>
+    <thumb_1x>31.6</thumb_1x>
+    <thumb_1y>34.9</thumb_1y>
+    <thumb_1z>36.6</thumb_1z>
+    <thumb_2x>-7</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>89.7</index_1x>
-    <index_2x>95</index_2x>
+    <index_1x>90</index_1x>
+    <index_2x>94.8</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>89.7</middle_1x>
-    <middle_2x>81.8</middle_2x>
+    <middle_1x>69.4</middle_1x>
+    <middle_2x>110</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>74.7</ring_1x>
-    <ring_2x>86.3</ring_2x>
+    <ring_1x>90</ring_1x>
+    <ring_2x>95</ring_2x>
     <pinky_1z>0</pinky_1z>
     <pinky_1x>0</pinky_1x>
     <pinky_2x>0</pinky_2x>
@@ -52,21 +52,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>4.7</thumb_1x>
-    <thumb_1y>-15.6</thumb_1y>
-    <thumb_1z>34.5</thumb_1z>
-    <thumb_2x>9</thumb_2x>
-    <index_1z>-0.5</index_1z>
-    <index_1x>40.6</index_1x>
-    <index_2x>41.2</index_2x>
-    <middle_1z>0.9</middle_1z>
-    <middle_1x>27.6</middle_1x>
-    <middle_2x>28.7</middle_2x>
-    <ring_1z>-17.5</ring_1z>
-    <ring_1x>39.5</ring_1x>
-    <ring_2x>12.4</ring_2x>
-    <pinky_1z>-2.7</pinky_1z>
-    <pinky_1x>0.8</pinky_1x>
-    <pinky_2x>0.5</pinky_2x>
+    <thumb_1x>10.5</thumb_1x>
+    <thumb_1y>7</thumb_1y>
+    <thumb_1z>53.6</thumb_1z>
+    <thumb_2x>10.4</thumb_2x>
+    <index_1z>0</index_1z>
+    <index_1x>40.5</index_1x>
+    <index_2x>48.1</index_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>31.2</middle_1x>
+    <middle_2x>49.5</middle_2x>
+    <ring_1z>-9.1</ring_1z>
+    <ring_1x>40.5</ring_1x>
+    <ring_2x>42.8</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>0</pinky_1x>
+    <pinky_2x>0.7</pinky_2x>
   </phase>
 </gesture>

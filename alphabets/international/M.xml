@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>5.8</thumb_1x>
-    <thumb_1y>49</thumb_1y>
-    <thumb_1z>53.6</thumb_1z>
-    <thumb_2x>7.6</thumb_2x>
-    <index_1z>-1.5</index_1z>
-    <index_1x>81.3</index_1x>
-    <index_2x>81.1</index_2x>
-    <middle_1z>-15</middle_1z>
-    <middle_1x>72.4</middle_1x>
-    <middle_2x>39.1</middle_2x>
-    <ring_1z>-20</ring_1z>
+    <thumb_1x>17.5</thumb_1x>
+    <thumb_1y>8.7</thumb_1y>
+    <thumb_1z>38.7</thumb_1z>
+    <thumb_2x>-10</thumb_2x>
+    <index_1z>-9.2</index_1z>
+    <index_1x>80.9</index_1x>
+    <index_2x>92.6</index_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>90</middle_1x>
+    <middle_2x>52.8</middle_2x>
+    <ring_1z>-8</ring_1z>
     <ring_1x>100</ring_1x>
-    <ring_2x>57.7</ring_2x>
-    <pinky_1z>-1.3</pinky_1z>
-    <pinky_1x>87.2</pinky_1x>
-    <pinky_2x>104.5</pinky_2x>
+    <ring_2x>70.4</ring_2x>
+    <pinky_1z>2.8</pinky_1z>
+    <pinky_1x>86.2</pinky_1x>
+    <pinky_2x>105.4</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -29,22 +29,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>54</thumb_1x>
-    <thumb_1y>38.2</thumb_1y>
-    <thumb_1z>28.7</thumb_1z>
-    <thumb_2x>-6.6</thumb_2x>
+    <thumb_1x>48.2</thumb_1x>
+    <thumb_1y>29.9</thumb_1y>
+    <thumb_1z>21</thumb_1z>
+    <thumb_2x>2.2</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>85.1</index_1x>
-    <index_2x>77.8</index_2x>
+    <index_1x>85</index_1x>
+    <index_2x>78</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>81.7</middle_1x>
-    <middle_2x>76.6</middle_2x>
+    <middle_1x>83.9</middle_1x>
+    <middle_2x>76.2</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>76.8</ring_1x>
-    <ring_2x>65.5</ring_2x>
+    <ring_1x>73.4</ring_1x>
+    <ring_2x>67</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>87.1</pinky_1x>
-    <pinky_2x>105.7</pinky_2x>
+    <pinky_1x>86.1</pinky_1x>
+    <pinky_2x>105.6</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -52,21 +52,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>29.2</thumb_1x>
-    <thumb_1y>19.8</thumb_1y>
-    <thumb_1z>53.6</thumb_1z>
-    <thumb_2x>14.7</thumb_2x>
-    <index_1z>1.5</index_1z>
-    <index_1x>39.9</index_1x>
-    <index_2x>26.7</index_2x>
+    <thumb_1x>26.2</thumb_1x>
+    <thumb_1y>-4.4</thumb_1y>
+    <thumb_1z>47.7</thumb_1z>
+    <thumb_2x>16.4</thumb_2x>
+    <index_1z>0</index_1z>
+    <index_1x>39.8</index_1x>
+    <index_2x>26.8</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>35</middle_1x>
-    <middle_2x>34.5</middle_2x>
+    <middle_1x>37.8</middle_1x>
+    <middle_2x>39.2</middle_2x>
     <ring_1z>-9</ring_1z>
-    <ring_1x>34.9</ring_1x>
-    <ring_2x>10.9</ring_2x>
-    <pinky_1z>-10.3</pinky_1z>
-    <pinky_1x>39.8</pinky_1x>
-    <pinky_2x>43.4</pinky_2x>
+    <ring_1x>33</ring_1x>
+    <ring_2x>11.1</ring_2x>
+    <pinky_1z>2.2</pinky_1z>
+    <pinky_1x>43.6</pinky_1x>
+    <pinky_2x>43.3</pinky_2x>
   </phase>
 </gesture>

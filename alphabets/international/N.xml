@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>10</thumb_1x>
-    <thumb_1y>-30</thumb_1y>
-    <thumb_1z>38.3</thumb_1z>
-    <thumb_2x>1.2</thumb_2x>
-    <index_1z>-14.8</index_1z>
-    <index_1x>77.8</index_1x>
-    <index_2x>101.4</index_2x>
-    <middle_1z>-12.7</middle_1z>
-    <middle_1x>88.9</middle_1x>
-    <middle_2x>48.6</middle_2x>
-    <ring_1z>0.3</ring_1z>
+    <thumb_1x>15.4</thumb_1x>
+    <thumb_1y>-5.7</thumb_1y>
+    <thumb_1z>37.2</thumb_1z>
+    <thumb_2x>-9.3</thumb_2x>
+    <index_1z>-3</index_1z>
+    <index_1x>78.4</index_1x>
+    <index_2x>100.3</index_2x>
+    <middle_1z>-8.8</middle_1z>
+    <middle_1x>89</middle_1x>
+    <middle_2x>51.6</middle_2x>
+    <ring_1z>-17.6</ring_1z>
     <ring_1x>100</ring_1x>
-    <ring_2x>79.6</ring_2x>
-    <pinky_1z>-0</pinky_1z>
-    <pinky_1x>90.1</pinky_1x>
-    <pinky_2x>99.6</pinky_2x>
+    <ring_2x>75.5</ring_2x>
+    <pinky_1z>5</pinky_1z>
+    <pinky_1x>88.5</pinky_1x>
+    <pinky_2x>101.1</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -29,22 +29,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>43.7</thumb_1x>
-    <thumb_1y>9.2</thumb_1y>
-    <thumb_1z>24.1</thumb_1z>
-    <thumb_2x>16</thumb_2x>
+    <thumb_1x>43.6</thumb_1x>
+    <thumb_1y>34.5</thumb_1y>
+    <thumb_1z>16.6</thumb_1z>
+    <thumb_2x>17.7</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>84.8</index_1x>
+    <index_1x>84.9</index_1x>
     <index_2x>79.5</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>83.8</middle_1x>
-    <middle_2x>70.9</middle_2x>
+    <middle_1x>85</middle_1x>
+    <middle_2x>76.5</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>75</ring_1x>
-    <ring_2x>61.1</ring_2x>
+    <ring_1x>72.2</ring_1x>
+    <ring_2x>69.5</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>90</pinky_1x>
-    <pinky_2x>95.5</pinky_2x>
+    <pinky_1x>89.1</pinky_1x>
+    <pinky_2x>102.2</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -52,21 +52,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>26.2</thumb_1x>
-    <thumb_1y>-8.6</thumb_1y>
-    <thumb_1z>45</thumb_1z>
-    <thumb_2x>7.4</thumb_2x>
+    <thumb_1x>19.4</thumb_1x>
+    <thumb_1y>-3.5</thumb_1y>
+    <thumb_1z>47.7</thumb_1z>
+    <thumb_2x>19.5</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>39.8</index_1x>
-    <index_2x>27.5</index_2x>
+    <index_1x>38.2</index_1x>
+    <index_2x>28.7</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>37.7</middle_1x>
-    <middle_2x>36.8</middle_2x>
-    <ring_1z>0.1</ring_1z>
-    <ring_1x>33.2</ring_1x>
-    <ring_2x>8.4</ring_2x>
+    <middle_1x>38.2</middle_1x>
+    <middle_2x>39.3</middle_2x>
+    <ring_1z>-9</ring_1z>
+    <ring_1x>32.5</ring_1x>
+    <ring_2x>12.2</ring_2x>
     <pinky_1z>2.2</pinky_1z>
-    <pinky_1x>41.1</pinky_1x>
-    <pinky_2x>38.8</pinky_2x>
+    <pinky_1x>45</pinky_1x>
+    <pinky_2x>41.8</pinky_2x>
   </phase>
 </gesture>

@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>-0.4</thumb_1x>
-    <thumb_1y>3</thumb_1y>
+    <thumb_1x>-0.2</thumb_1x>
+    <thumb_1y>4.5</thumb_1y>
     <thumb_1z>45</thumb_1z>
-    <thumb_2x>9.3</thumb_2x>
-    <index_1z>-3.2</index_1z>
-    <index_1x>21.1</index_1x>
+    <thumb_2x>9.6</thumb_2x>
+    <index_1z>-4.9</index_1z>
+    <index_1x>19.8</index_1x>
     <index_2x>0</index_2x>
-    <middle_1z>2.9</middle_1z>
+    <middle_1z>2.8</middle_1z>
     <middle_1x>0</middle_1x>
     <middle_2x>0</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>89.9</ring_1x>
-    <ring_2x>94.7</ring_2x>
+    <ring_1x>90.3</ring_1x>
+    <ring_2x>95</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>89.8</pinky_1x>
-    <pinky_2x>96.5</pinky_2x>
+    <pinky_1x>90</pinky_1x>
+    <pinky_2x>95</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -29,22 +29,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>-2.2</thumb_1x>
-    <thumb_1y>15.2</thumb_1y>
-    <thumb_1z>13.1</thumb_1z>
-    <thumb_2x>46.3</thumb_2x>
-    <index_1z>-6.5</index_1z>
-    <index_1x>21.1</index_1x>
+    <thumb_1x>-1.2</thumb_1x>
+    <thumb_1y>22.6</thumb_1y>
+    <thumb_1z>7.2</thumb_1z>
+    <thumb_2x>47.8</thumb_2x>
+    <index_1z>-9.8</index_1z>
+    <index_1x>19.8</index_1x>
     <index_2x>0</index_2x>
-    <middle_1z>5.7</middle_1z>
+    <middle_1z>5.5</middle_1z>
     <middle_1x>0</middle_1x>
     <middle_2x>0</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>89.9</ring_1x>
-    <ring_2x>94.7</ring_2x>
+    <ring_1x>90.3</ring_1x>
+    <ring_2x>95</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>89.8</pinky_1x>
-    <pinky_2x>96.5</pinky_2x>
+    <pinky_1x>90</pinky_1x>
+    <pinky_2x>95</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -52,21 +52,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>-0.4</thumb_1x>
-    <thumb_1y>3</thumb_1y>
+    <thumb_1x>-0.2</thumb_1x>
+    <thumb_1y>4.5</thumb_1y>
     <thumb_1z>45</thumb_1z>
-    <thumb_2x>9.3</thumb_2x>
-    <index_1z>-3.2</index_1z>
-    <index_1x>9.5</index_1x>
+    <thumb_2x>9.6</thumb_2x>
+    <index_1z>-4.9</index_1z>
+    <index_1x>8.9</index_1x>
     <index_2x>0</index_2x>
-    <middle_1z>2.9</middle_1z>
+    <middle_1z>2.8</middle_1z>
     <middle_1x>-6.5</middle_1x>
     <middle_2x>0</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>40.5</ring_1x>
-    <ring_2x>42.6</ring_2x>
+    <ring_1x>40.6</ring_1x>
+    <ring_2x>42.8</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>40.4</pinky_1x>
-    <pinky_2x>37</pinky_2x>
+    <pinky_1x>40.5</pinky_1x>
+    <pinky_2x>36.4</pinky_2x>
   </phase>
 </gesture>

@@ -6,21 +6,44 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>0</thumb_1x>
-    <thumb_1y>6.8</thumb_1y>
-    <thumb_1z>45</thumb_1z>
-    <thumb_2x>0.7</thumb_2x>
+    <thumb_1x>20.3</thumb_1x>
+    <thumb_1y>-9.9</thumb_1y>
+    <thumb_1z>53.6</thumb_1z>
+    <thumb_2x>15.2</thumb_2x>
+    <index_1z>4.5</index_1z>
+    <index_1x>89.9</index_1x>
+    <index_2x>110</index_2x>
+    <middle_1z>-15</middle_1z>
+    <middle_1x>64.5</middle_1x>
+    <middle_2x>17.5</middle_2x>
+    <ring_1z>-9.1</ring_1z>
+    <ring_1x>99.4</ring_1x>
+    <ring_2x>73.2</ring_2x>
+    <pinky_1z>13.4</pinky_1z>
+    <pinky_1x>89.4</pinky_1x>
+    <pinky_2x>77.7</pinky_2x>
+  </phase>
+  <phase>
+    <hand_tx>0</hand_tx>
+    <hand_ty>0</hand_ty>
+    <hand_y>0</hand_y>
+    <wrist_z>0</wrist_z>
+    <wrist_x>0</wrist_x>
+    <thumb_1x>29.9</thumb_1x>
+    <thumb_1y>27</thumb_1y>
+    <thumb_1z>28</thumb_1z>
+    <thumb_2x>17.1</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>81.9</index_1x>
-    <index_2x>105.2</index_2x>
+    <index_1x>89.9</index_1x>
+    <index_2x>95.1</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>88.7</middle_1x>
-    <middle_2x>104.3</middle_2x>
+    <middle_1x>76.3</middle_1x>
+    <middle_2x>57.8</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>89.8</ring_1x>
-    <ring_2x>94.8</ring_2x>
+    <ring_1x>91.9</ring_1x>
+    <ring_2x>95.1</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>89.9</pinky_1x>
+    <pinky_1x>90.1</pinky_1x>
     <pinky_2x>95</pinky_2x>
   </phase>
   <phase>
@@ -29,44 +52,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>14</thumb_1x>
-    <thumb_1y>34.1</thumb_1y>
-    <thumb_1z>39</thumb_1z>
-    <thumb_2x>3.4</thumb_2x>
-    <index_1z>0</index_1z>
-    <index_1x>81.9</index_1x>
-    <index_2x>105.2</index_2x>
-    <middle_1z>0</middle_1z>
-    <middle_1x>88.7</middle_1x>
-    <middle_2x>104.3</middle_2x>
+    <thumb_1x>17.3</thumb_1x>
+    <thumb_1y>7.3</thumb_1y>
+    <thumb_1z>39.1</thumb_1z>
+    <thumb_2x>0.9</thumb_2x>
+    <index_1z>-6.9</index_1z>
+    <index_1x>44.7</index_1x>
+    <index_2x>75.5</index_2x>
+    <middle_1z>-11.8</middle_1z>
+    <middle_1x>29.7</middle_1x>
+    <middle_2x>24.5</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>89.8</ring_1x>
-    <ring_2x>94.8</ring_2x>
-    <pinky_1z>0</pinky_1z>
-    <pinky_1x>89.9</pinky_1x>
-    <pinky_2x>95</pinky_2x>
-  </phase>
-  <phase>
-    <hand_tx>0</hand_tx>
-    <hand_ty>0</hand_ty>
-    <hand_y>0</hand_y>
-    <wrist_z>0</wrist_z>
-    <wrist_x>0</wrist_x>
-    <thumb_1x>10.5</thumb_1x>
-    <thumb_1y>6.8</thumb_1y>
-    <thumb_1z>45</thumb_1z>
-    <thumb_2x>0.7</thumb_2x>
-    <index_1z>0</index_1z>
-    <index_1x>36.9</index_1x>
-    <index_2x>52.7</index_2x>
-    <middle_1z>0</middle_1z>
-    <middle_1x>39.9</middle_1x>
-    <middle_2x>46.9</middle_2x>
-    <ring_1z>0</ring_1z>
-    <ring_1x>40.4</ring_1x>
-    <ring_2x>42.7</ring_2x>
-    <pinky_1z>0</pinky_1z>
-    <pinky_1x>40.5</pinky_1x>
-    <pinky_2x>43.5</pinky_2x>
+    <ring_1x>45.3</ring_1x>
+    <ring_2x>42.8</ring_2x>
+    <pinky_1z>-10.3</pinky_1z>
+    <pinky_1x>44.1</pinky_1x>
+    <pinky_2x>24.8</pinky_2x>
   </phase>
 </gesture>

@@ -7,21 +7,21 @@
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
     <thumb_1x>0</thumb_1x>
-    <thumb_1y>1.7</thumb_1y>
+    <thumb_1y>9.4</thumb_1y>
     <thumb_1z>45</thumb_1z>
-    <thumb_2x>6</thumb_2x>
+    <thumb_2x>-1.3</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>57.3</index_1x>
-    <index_2x>83</index_2x>
+    <index_1x>70.9</index_1x>
+    <index_2x>109.3</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>90.3</middle_1x>
-    <middle_2x>95</middle_2x>
+    <middle_1x>89.4</middle_1x>
+    <middle_2x>109.4</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>90.4</ring_1x>
-    <ring_2x>95</ring_2x>
+    <ring_1x>89.9</ring_1x>
+    <ring_2x>94.8</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>90</pinky_1x>
-    <pinky_2x>94.6</pinky_2x>
+    <pinky_1x>90.1</pinky_1x>
+    <pinky_2x>95</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -29,22 +29,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>8.6</thumb_1x>
-    <thumb_1y>8.7</thumb_1y>
-    <thumb_1z>35.6</thumb_1z>
-    <thumb_2x>30.1</thumb_2x>
+    <thumb_1x>14.2</thumb_1x>
+    <thumb_1y>46.8</thumb_1y>
+    <thumb_1z>33.5</thumb_1z>
+    <thumb_2x>-6.7</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>57.3</index_1x>
-    <index_2x>83</index_2x>
+    <index_1x>70.9</index_1x>
+    <index_2x>109.3</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>90.3</middle_1x>
-    <middle_2x>95</middle_2x>
+    <middle_1x>89.4</middle_1x>
+    <middle_2x>109.4</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>90.4</ring_1x>
-    <ring_2x>95</ring_2x>
+    <ring_1x>89.9</ring_1x>
+    <ring_2x>94.8</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>90</pinky_1x>
-    <pinky_2x>94.6</pinky_2x>
+    <pinky_1x>90.1</pinky_1x>
+    <pinky_2x>95</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -53,20 +53,20 @@
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
     <thumb_1x>0</thumb_1x>
-    <thumb_1y>1.7</thumb_1y>
+    <thumb_1y>9.4</thumb_1y>
     <thumb_1z>45</thumb_1z>
-    <thumb_2x>6</thumb_2x>
+    <thumb_2x>-1.3</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>25.8</index_1x>
-    <index_2x>37.4</index_2x>
-    <middle_1z>6.9</middle_1z>
-    <middle_1x>40.6</middle_1x>
-    <middle_2x>42.8</middle_2x>
+    <index_1x>31.9</index_1x>
+    <index_2x>49.2</index_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>40.2</middle_1x>
+    <middle_2x>49.2</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>40.7</ring_1x>
-    <ring_2x>42.8</ring_2x>
+    <ring_1x>40.5</ring_1x>
+    <ring_2x>42.7</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>44.1</pinky_1x>
-    <pinky_2x>42.6</pinky_2x>
+    <pinky_1x>40.5</pinky_1x>
+    <pinky_2x>42.8</pinky_2x>
   </phase>
 </gesture>

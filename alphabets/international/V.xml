@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>18.7</thumb_1x>
-    <thumb_1y>6.4</thumb_1y>
-    <thumb_1z>32.6</thumb_1z>
-    <thumb_2x>25</thumb_2x>
-    <index_1z>8.6</index_1z>
-    <index_1x>-1.8</index_1x>
+    <thumb_1x>-0.9</thumb_1x>
+    <thumb_1y>-0.1</thumb_1y>
+    <thumb_1z>45</thumb_1z>
+    <thumb_2x>9.7</thumb_2x>
+    <index_1z>7</index_1z>
+    <index_1x>0</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>-6</middle_1z>
-    <middle_1x>-1.8</middle_1x>
+    <middle_1x>0</middle_1x>
     <middle_2x>0</middle_2x>
-    <ring_1z>-1.7</ring_1z>
-    <ring_1x>27.6</ring_1x>
-    <ring_2x>25.8</ring_2x>
-    <pinky_1z>-1</pinky_1z>
-    <pinky_1x>90.3</pinky_1x>
-    <pinky_2x>86.3</pinky_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>89.8</ring_1x>
+    <ring_2x>95</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>90</pinky_1x>
+    <pinky_2x>95</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -29,10 +29,10 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>23.4</thumb_1x>
-    <thumb_1y>20.4</thumb_1y>
-    <thumb_1z>4.8</thumb_1z>
-    <thumb_2x>31.7</thumb_2x>
+    <thumb_1x>-4.3</thumb_1x>
+    <thumb_1y>-0.4</thumb_1y>
+    <thumb_1z>24.3</thumb_1z>
+    <thumb_2x>48.6</thumb_2x>
     <index_1z>14</index_1z>
     <index_1x>0</index_1x>
     <index_2x>0</index_2x>
@@ -40,11 +40,11 @@
     <middle_1x>0</middle_1x>
     <middle_2x>0</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>49.1</ring_1x>
-    <ring_2x>71.8</ring_2x>
+    <ring_1x>89.8</ring_1x>
+    <ring_2x>95</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>89.7</pinky_1x>
-    <pinky_2x>95.1</pinky_2x>
+    <pinky_1x>90</pinky_1x>
+    <pinky_2x>95</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -52,21 +52,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>17.3</thumb_1x>
-    <thumb_1y>-6.3</thumb_1y>
-    <thumb_1z>53.6</thumb_1z>
-    <thumb_2x>22.3</thumb_2x>
-    <index_1z>8.5</index_1z>
-    <index_1x>1.6</index_1x>
+    <thumb_1x>-0.9</thumb_1x>
+    <thumb_1y>-0.1</thumb_1y>
+    <thumb_1z>45</thumb_1z>
+    <thumb_2x>9.7</thumb_2x>
+    <index_1z>7</index_1z>
+    <index_1x>0</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>-6</middle_1z>
-    <middle_1x>-1.8</middle_1x>
-    <middle_2x>9.6</middle_2x>
-    <ring_1z>-9</ring_1z>
-    <ring_1x>21.5</ring_1x>
-    <ring_2x>2.5</ring_2x>
-    <pinky_1z>-4.1</pinky_1z>
-    <pinky_1x>41</pinky_1x>
+    <middle_1x>0</middle_1x>
+    <middle_2x>0</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>40.4</ring_1x>
+    <ring_2x>42.8</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>40.5</pinky_1x>
     <pinky_2x>42.8</pinky_2x>
   </phase>
 </gesture>

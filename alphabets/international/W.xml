@@ -7,7 +7,7 @@
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
     <thumb_1x>0</thumb_1x>
-    <thumb_1y>0.2</thumb_1y>
+    <thumb_1y>0.7</thumb_1y>
     <thumb_1z>45</thumb_1z>
     <thumb_2x>9.9</thumb_2x>
     <index_1z>7</index_1z>
@@ -20,8 +20,8 @@
     <ring_1x>0</ring_1x>
     <ring_2x>0</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>97.6</pinky_1x>
-    <pinky_2x>95.1</pinky_2x>
+    <pinky_1x>96.4</pinky_1x>
+    <pinky_2x>95.4</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -29,10 +29,10 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>4.7</thumb_1x>
-    <thumb_1y>0.9</thumb_1y>
-    <thumb_1z>5.4</thumb_1z>
-    <thumb_2x>49.7</thumb_2x>
+    <thumb_1x>5.7</thumb_1x>
+    <thumb_1y>3.4</thumb_1y>
+    <thumb_1z>5</thumb_1z>
+    <thumb_2x>49.5</thumb_2x>
     <index_1z>14</index_1z>
     <index_1x>0</index_1x>
     <index_2x>0</index_2x>
@@ -43,8 +43,8 @@
     <ring_1x>0</ring_1x>
     <ring_2x>0</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>97.6</pinky_1x>
-    <pinky_2x>95.1</pinky_2x>
+    <pinky_1x>96.4</pinky_1x>
+    <pinky_2x>95.4</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -53,7 +53,7 @@
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
     <thumb_1x>0</thumb_1x>
-    <thumb_1y>0.2</thumb_1y>
+    <thumb_1y>0.7</thumb_1y>
     <thumb_1z>45</thumb_1z>
     <thumb_2x>9.9</thumb_2x>
     <index_1z>7</index_1z>
@@ -66,7 +66,7 @@
     <ring_1x>0</ring_1x>
     <ring_2x>0</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>43.9</pinky_1x>
-    <pinky_2x>42.8</pinky_2x>
+    <pinky_1x>43.4</pinky_1x>
+    <pinky_2x>42.9</pinky_2x>
   </phase>
 </gesture>

@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>20.3</thumb_1x>
-    <thumb_1y>-7.2</thumb_1y>
-    <thumb_1z>57.7</thumb_1z>
-    <thumb_2x>18</thumb_2x>
-    <index_1z>-0.7</index_1z>
-    <index_1x>18</index_1x>
-    <index_2x>99.8</index_2x>
-    <middle_1z>-15</middle_1z>
-    <middle_1x>62</middle_1x>
-    <middle_2x>10.9</middle_2x>
-    <ring_1z>-2.8</ring_1z>
-    <ring_1x>89.4</ring_1x>
-    <ring_2x>95.5</ring_2x>
-    <pinky_1z>5.3</pinky_1z>
-    <pinky_1x>89.5</pinky_1x>
-    <pinky_2x>93.6</pinky_2x>
+    <thumb_1x>11.1</thumb_1x>
+    <thumb_1y>0.9</thumb_1y>
+    <thumb_1z>44.1</thumb_1z>
+    <thumb_2x>7.8</thumb_2x>
+    <index_1z>0.5</index_1z>
+    <index_1x>6.6</index_1x>
+    <index_2x>94.9</index_2x>
+    <middle_1z>8.4</middle_1z>
+    <middle_1x>77.4</middle_1x>
+    <middle_2x>37.6</middle_2x>
+    <ring_1z>-20</ring_1z>
+    <ring_1x>79.6</ring_1x>
+    <ring_2x>110</ring_2x>
+    <pinky_1z>-0.3</pinky_1z>
+    <pinky_1x>91.5</pinky_1x>
+    <pinky_2x>97</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -29,22 +29,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>29.3</thumb_1x>
-    <thumb_1y>13.9</thumb_1y>
-    <thumb_1z>28.6</thumb_1z>
-    <thumb_2x>17.3</thumb_2x>
+    <thumb_1x>28.4</thumb_1x>
+    <thumb_1y>35.2</thumb_1y>
+    <thumb_1z>-3.6</thumb_1z>
+    <thumb_2x>32.6</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>9.8</index_1x>
+    <index_1x>10.1</index_1x>
     <index_2x>94.9</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>70.8</middle_1x>
-    <middle_2x>60.2</middle_2x>
+    <middle_1x>88</middle_1x>
+    <middle_2x>87.5</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>90</ring_1x>
-    <ring_2x>105</ring_2x>
+    <ring_1x>63.6</ring_1x>
+    <ring_2x>63</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>90.2</pinky_1x>
-    <pinky_2x>95.1</pinky_2x>
+    <pinky_1x>91.4</pinky_1x>
+    <pinky_2x>95</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -52,21 +52,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>10.5</thumb_1x>
-    <thumb_1y>-6.6</thumb_1y>
-    <thumb_1z>53.6</thumb_1z>
-    <thumb_2x>15.3</thumb_2x>
-    <index_1z>4.5</index_1z>
-    <index_1x>4.4</index_1x>
-    <index_2x>51</index_2x>
-    <middle_1z>-14.3</middle_1z>
-    <middle_1x>26.6</middle_1x>
-    <middle_2x>15.2</middle_2x>
-    <ring_1z>-9.1</ring_1z>
-    <ring_1x>44.4</ring_1x>
-    <ring_2x>36.5</ring_2x>
-    <pinky_1z>6.3</pinky_1z>
-    <pinky_1x>55.1</pinky_1x>
-    <pinky_2x>42.8</pinky_2x>
+    <thumb_1x>17.3</thumb_1x>
+    <thumb_1y>7</thumb_1y>
+    <thumb_1z>47.7</thumb_1z>
+    <thumb_2x>18.3</thumb_2x>
+    <index_1z>0</index_1z>
+    <index_1x>5.7</index_1x>
+    <index_2x>50.4</index_2x>
+    <middle_1z>6.9</middle_1z>
+    <middle_1x>33.1</middle_1x>
+    <middle_2x>21.3</middle_2x>
+    <ring_1z>-9</ring_1z>
+    <ring_1x>28.6</ring_1x>
+    <ring_2x>9.3</ring_2x>
+    <pinky_1z>13.4</pinky_1z>
+    <pinky_1x>44.7</pinky_1x>
+    <pinky_2x>41.3</pinky_2x>
   </phase>
 </gesture>

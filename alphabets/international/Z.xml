@@ -6,22 +6,45 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>-5.6</thumb_1x>
-    <thumb_1y>30</thumb_1y>
-    <thumb_1z>2.1</thumb_1z>
-    <thumb_2x>55.1</thumb_2x>
+    <thumb_1x>20.3</thumb_1x>
+    <thumb_1y>-1.2</thumb_1y>
+    <thumb_1z>53.6</thumb_1z>
+    <thumb_2x>19</thumb_2x>
+    <index_1z>1.5</index_1z>
+    <index_1x>16.2</index_1x>
+    <index_2x>16</index_2x>
+    <middle_1z>-5.6</middle_1z>
+    <middle_1x>56.2</middle_1x>
+    <middle_2x>45.6</middle_2x>
+    <ring_1z>-9.1</ring_1z>
+    <ring_1x>100</ring_1x>
+    <ring_2x>81.4</ring_2x>
+    <pinky_1z>13.4</pinky_1z>
+    <pinky_1x>91.9</pinky_1x>
+    <pinky_2x>93.2</pinky_2x>
+  </phase>
+  <phase>
+    <hand_tx>-3</hand_tx>
+    <hand_ty>2</hand_ty>
+    <hand_y>0</hand_y>
+    <wrist_z>0</wrist_z>
+    <wrist_x>0</wrist_x>
+    <thumb_1x>24.8</thumb_1x>
+    <thumb_1y>41.2</thumb_1y>
+    <thumb_1z>18.3</thumb_1z>
+    <thumb_2x>36.1</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>15</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>64.1</middle_1x>
-    <middle_2x>60.7</middle_2x>
+    <middle_1x>68</middle_1x>
+    <middle_2x>63.7</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>88.2</ring_1x>
-    <ring_2x>94.8</ring_2x>
+    <ring_1x>90.4</ring_1x>
+    <ring_2x>103.3</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>90</pinky_1x>
-    <pinky_2x>94.9</pinky_2x>
+    <pinky_1x>88.3</pinky_1x>
+    <pinky_2x>94.7</pinky_2x>
   </phase>
   <phase>
     <hand_tx>3</hand_tx>
@@ -29,22 +52,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>-5.6</thumb_1x>
-    <thumb_1y>30</thumb_1y>
-    <thumb_1z>2.1</thumb_1z>
-    <thumb_2x>55.1</thumb_2x>
+    <thumb_1x>24.8</thumb_1x>
+    <thumb_1y>41.2</thumb_1y>
+    <thumb_1z>18.3</thumb_1z>
+    <thumb_2x>36.1</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>15</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>64.1</middle_1x>
-    <middle_2x>60.7</middle_2x>
+    <middle_1x>68</middle_1x>
+    <middle_2x>63.7</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>88.2</ring_1x>
-    <ring_2x>94.8</ring_2x>
+    <ring_1x>90.4</ring_1x>
+    <ring_2x>103.3</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>90</pinky_1x>
-    <pinky_2x>94.9</pinky_2x>
+    <pinky_1x>88.3</pinky_1x>
+    <pinky_2x>94.7</pinky_2x>
   </phase>
   <phase>
     <hand_tx>-3</hand_tx>
@@ -52,22 +75,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>-5.6</thumb_1x>
-    <thumb_1y>30</thumb_1y>
-    <thumb_1z>2.1</thumb_1z>
-    <thumb_2x>55.1</thumb_2x>
+    <thumb_1x>24.8</thumb_1x>
+    <thumb_1y>41.2</thumb_1y>
+    <thumb_1z>18.3</thumb_1z>
+    <thumb_2x>36.1</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>15</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>64.1</middle_1x>
-    <middle_2x>60.7</middle_2x>
+    <middle_1x>68</middle_1x>
+    <middle_2x>63.7</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>88.2</ring_1x>
-    <ring_2x>94.8</ring_2x>
+    <ring_1x>90.4</ring_1x>
+    <ring_2x>103.3</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>90</pinky_1x>
-    <pinky_2x>94.9</pinky_2x>
+    <pinky_1x>88.3</pinky_1x>
+    <pinky_2x>94.7</pinky_2x>
   </phase>
   <phase>
     <hand_tx>3</hand_tx>
@@ -75,22 +98,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>-5.6</thumb_1x>
-    <thumb_1y>30</thumb_1y>
-    <thumb_1z>2.1</thumb_1z>
-    <thumb_2x>55.1</thumb_2x>
+    <thumb_1x>24.8</thumb_1x>
+    <thumb_1y>41.2</thumb_1y>
+    <thumb_1z>18.3</thumb_1z>
+    <thumb_2x>36.1</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>15</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>64.1</middle_1x>
-    <middle_2x>60.7</middle_2x>
+    <middle_1x>68</middle_1x>
+    <middle_2x>63.7</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>88.2</ring_1x>
-    <ring_2x>94.8</ring_2x>
+    <ring_1x>90.4</ring_1x>
+    <ring_2x>103.3</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>90</pinky_1x>
-    <pinky_2x>94.9</pinky_2x>
+    <pinky_1x>88.3</pinky_1x>
+    <pinky_2x>94.7</pinky_2x>
   </phase>
   <phase>
     <hand_tx>3</hand_tx>
@@ -98,21 +121,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>-1.1</thumb_1x>
-    <thumb_1y>6</thumb_1y>
+    <thumb_1x>10.5</thumb_1x>
+    <thumb_1y>8.2</thumb_1y>
     <thumb_1z>39.1</thumb_1z>
-    <thumb_2x>11</thumb_2x>
+    <thumb_2x>7.2</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>6.8</index_1x>
     <index_2x>0</index_2x>
-    <middle_1z>6.9</middle_1z>
-    <middle_1x>28.8</middle_1x>
-    <middle_2x>15.4</middle_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>30.6</middle_1x>
+    <middle_2x>28.7</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>39.7</ring_1x>
-    <ring_2x>42.7</ring_2x>
-    <pinky_1z>6.3</pinky_1z>
-    <pinky_1x>55</pinky_1x>
-    <pinky_2x>42.7</pinky_2x>
+    <ring_1x>40.7</ring_1x>
+    <ring_2x>46.5</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>39.7</pinky_1x>
+    <pinky_2x>42.6</pinky_2x>
   </phase>
 </gesture>

@@ -2,13 +2,14 @@
 <!-- Pairs not listed play the release phase. -->
 <release-table>
   <skip from="A" to="A"/>
+  <skip from="A" to="G"/>
+  <skip from="A" to="K"/>
   <skip from="A" to="L"/>
+  <skip from="A" to="P"/>
+  <skip from="A" to="Q"/>
   <skip from="B" to="B"/>
   <skip from="B" to="C"/>
-  <skip from="B" to="D"/>
-  <skip from="B" to="E"/>
   <skip from="B" to="F"/>
-  <skip from="B" to="J"/>
   <skip from="B" to="K"/>
   <skip from="B" to="O"/>
   <skip from="B" to="P"/>
@@ -22,14 +23,14 @@
   <skip from="C" to="G"/>
   <skip from="C" to="H"/>
   <skip from="C" to="I"/>
+  <skip from="C" to="J"/>
   <skip from="C" to="K"/>
   <skip from="C" to="L"/>
-  <skip from="C" to="N"/>
+  <skip from="C" to="M"/>
   <skip from="C" to="O"/>
   <skip from="C" to="P"/>
   <skip from="C" to="Q"/>
   <skip from="C" to="R"/>
-  <skip from="C" to="S"/>
   <skip from="C" to="T"/>
   <skip from="C" to="U"/>
   <skip from="C" to="V"/>
@@ -39,15 +40,10 @@
   <skip from="D" to="B"/>
   <skip from="D" to="C"/>
   <skip from="D" to="D"/>
-  <skip from="D" to="E"/>
   <skip from="D" to="F"/>
-  <skip from="D" to="H"/>
   <skip from="D" to="O"/>
-  <skip from="D" to="U"/>
-  <skip from="D" to="V"/>
   <skip from="D" to="W"/>
   <skip from="E" to="E"/>
-  <skip from="E" to="O"/>
   <skip from="F" to="B"/>
   <skip from="F" to="C"/>
   <skip from="F" to="D"/>
@@ -55,8 +51,6 @@
   <skip from="F" to="F"/>
   <skip from="F" to="G"/>
   <skip from="F" to="H"/>
-  <skip from="F" to="I"/>
-  <skip from="F" to="J"/>
   <skip from="F" to="K"/>
   <skip from="F" to="L"/>
   <skip from="F" to="O"/>
@@ -66,39 +60,61 @@
   <skip from="F" to="U"/>
   <skip from="F" to="V"/>
   <skip from="F" to="W"/>
-  <skip from="F" to="X"/>
   <skip from="G" to="A"/>
   <skip from="G" to="C"/>
   <skip from="G" to="D"/>
+  <skip from="G" to="E"/>
   <skip from="G" to="F"/>
   <skip from="G" to="G"/>
+  <skip from="G" to="H"/>
   <skip from="G" to="K"/>
   <skip from="G" to="L"/>
   <skip from="G" to="P"/>
   <skip from="G" to="Q"/>
-  <skip from="G" to="R"/>
   <skip from="G" to="T"/>
+  <skip from="G" to="U"/>
+  <skip from="G" to="V"/>
   <skip from="G" to="W"/>
-  <skip from="H" to="F"/>
+  <skip from="G" to="X"/>
+  <skip from="H" to="C"/>
+  <skip from="H" to="D"/>
+  <skip from="H" to="E"/>
+  <skip from="H" to="G"/>
   <skip from="H" to="H"/>
+  <skip from="H" to="I"/>
+  <skip from="H" to="J"/>
+  <skip from="H" to="K"/>
+  <skip from="H" to="L"/>
+  <skip from="H" to="P"/>
+  <skip from="H" to="Q"/>
+  <skip from="H" to="R"/>
+  <skip from="H" to="S"/>
+  <skip from="H" to="T"/>
   <skip from="H" to="U"/>
   <skip from="H" to="V"/>
   <skip from="H" to="W"/>
-  <skip from="I" to="B"/>
+  <skip from="H" to="Z"/>
+  <skip from="I" to="C"/>
+  <skip from="I" to="E"/>
+  <skip from="I" to="I"/>
   <skip from="I" to="J"/>
-  <skip from="J" to="B"/>
+  <skip from="I" to="T"/>
+  <skip from="J" to="C"/>
+  <skip from="J" to="E"/>
+  <skip from="J" to="I"/>
   <skip from="J" to="J"/>
+  <skip from="J" to="T"/>
   <skip from="K" to="C"/>
   <skip from="K" to="D"/>
-  <skip from="K" to="E"/>
   <skip from="K" to="F"/>
-  <skip from="K" to="I"/>
+  <skip from="K" to="H"/>
   <skip from="K" to="K"/>
-  <skip from="K" to="M"/>
   <skip from="K" to="P"/>
   <skip from="K" to="R"/>
+  <skip from="K" to="S"/>
+  <skip from="K" to="U"/>
+  <skip from="K" to="V"/>
   <skip from="K" to="W"/>
-  <skip from="K" to="X"/>
   <skip from="K" to="Z"/>
   <skip from="L" to="A"/>
   <skip from="L" to="B"/>
@@ -109,35 +125,27 @@
   <skip from="L" to="G"/>
   <skip from="L" to="H"/>
   <skip from="L" to="I"/>
+  <skip from="L" to="J"/>
   <skip from="L" to="K"/>
   <skip from="L" to="L"/>
-  <skip from="L" to="M"/>
   <skip from="L" to="P"/>
   <skip from="L" to="Q"/>
-  <skip from="L" to="R"/>
-  <skip from="L" to="S"/>
   <skip from="L" to="T"/>
   <skip from="L" to="U"/>
   <skip from="L" to="V"/>
   <skip from="L" to="W"/>
   <skip from="L" to="X"/>
   <skip from="L" to="Y"/>
-  <skip from="M" to="F"/>
-  <skip from="M" to="H"/>
-  <skip from="M" to="U"/>
-  <skip from="M" to="V"/>
-  <skip from="N" to="H"/>
-  <skip from="N" to="U"/>
-  <skip from="N" to="V"/>
-  <skip from="N" to="W"/>
+  <skip from="L" to="Z"/>
   <skip from="O" to="B"/>
   <skip from="O" to="C"/>
   <skip from="O" to="D"/>
   <skip from="O" to="E"/>
   <skip from="O" to="F"/>
   <skip from="O" to="H"/>
+  <skip from="O" to="I"/>
+  <skip from="O" to="J"/>
   <skip from="O" to="K"/>
-  <skip from="O" to="M"/>
   <skip from="O" to="O"/>
   <skip from="O" to="P"/>
   <skip from="O" to="R"/>
@@ -146,97 +154,113 @@
   <skip from="O" to="W"/>
   <skip from="P" to="C"/>
   <skip from="P" to="D"/>
-  <skip from="P" to="E"/>
   <skip from="P" to="F"/>
-  <skip from="P" to="I"/>
+  <skip from="P" to="H"/>
   <skip from="P" to="K"/>
-  <skip from="P" to="M"/>
   <skip from="P" to="P"/>
   <skip from="P" to="R"/>
+  <skip from="P" to="S"/>
+  <skip from="P" to="U"/>
+  <skip from="P" to="V"/>
   <skip from="P" to="W"/>
-  <skip from="P" to="X"/>
   <skip from="P" to="Z"/>
   <skip from="Q" to="A"/>
   <skip from="Q" to="C"/>
   <skip from="Q" to="D"/>
+  <skip from="Q" to="E"/>
   <skip from="Q" to="F"/>
   <skip from="Q" to="G"/>
+  <skip from="Q" to="H"/>
   <skip from="Q" to="K"/>
   <skip from="Q" to="L"/>
   <skip from="Q" to="P"/>
   <skip from="Q" to="Q"/>
-  <skip from="Q" to="R"/>
   <skip from="Q" to="T"/>
+  <skip from="Q" to="U"/>
+  <skip from="Q" to="V"/>
   <skip from="Q" to="W"/>
+  <skip from="Q" to="X"/>
   <skip from="R" to="C"/>
   <skip from="R" to="E"/>
-  <skip from="R" to="I"/>
+  <skip from="R" to="H"/>
   <skip from="R" to="R"/>
+  <skip from="R" to="V"/>
   <skip from="R" to="W"/>
-  <skip from="R" to="X"/>
-  <skip from="S" to="C"/>
-  <skip from="S" to="D"/>
-  <skip from="S" to="E"/>
   <skip from="S" to="S"/>
-  <skip from="S" to="T"/>
-  <skip from="S" to="W"/>
-  <skip from="S" to="Y"/>
   <skip from="T" to="C"/>
   <skip from="T" to="D"/>
-  <skip from="T" to="G"/>
-  <skip from="T" to="K"/>
-  <skip from="T" to="L"/>
-  <skip from="T" to="M"/>
-  <skip from="T" to="P"/>
-  <skip from="T" to="Q"/>
-  <skip from="T" to="S"/>
+  <skip from="T" to="E"/>
+  <skip from="T" to="I"/>
+  <skip from="T" to="J"/>
   <skip from="T" to="T"/>
-  <skip from="U" to="F"/>
+  <skip from="T" to="Y"/>
+  <skip from="U" to="C"/>
+  <skip from="U" to="D"/>
+  <skip from="U" to="E"/>
+  <skip from="U" to="G"/>
   <skip from="U" to="H"/>
+  <skip from="U" to="I"/>
+  <skip from="U" to="J"/>
+  <skip from="U" to="K"/>
+  <skip from="U" to="L"/>
+  <skip from="U" to="P"/>
+  <skip from="U" to="Q"/>
+  <skip from="U" to="R"/>
+  <skip from="U" to="S"/>
+  <skip from="U" to="T"/>
   <skip from="U" to="U"/>
   <skip from="U" to="V"/>
   <skip from="U" to="W"/>
-  <skip from="V" to="F"/>
+  <skip from="U" to="Z"/>
+  <skip from="V" to="C"/>
+  <skip from="V" to="D"/>
+  <skip from="V" to="E"/>
+  <skip from="V" to="G"/>
   <skip from="V" to="H"/>
+  <skip from="V" to="I"/>
+  <skip from="V" to="J"/>
+  <skip from="V" to="K"/>
+  <skip from="V" to="L"/>
+  <skip from="V" to="P"/>
+  <skip from="V" to="Q"/>
+  <skip from="V" to="R"/>
+  <skip from="V" to="S"/>
+  <skip from="V" to="T"/>
   <skip from="V" to="U"/>
   <skip from="V" to="V"/>
   <skip from="V" to="W"/>
+  <skip from="V" to="Z"/>
   <skip from="W" to="C"/>
   <skip from="W" to="D"/>
-  <skip from="W" to="E"/>
   <skip from="W" to="F"/>
-  <skip from="W" to="H"/>
   <skip from="W" to="K"/>
-  <skip from="W" to="M"/>
   <skip from="W" to="O"/>
   <skip from="W" to="P"/>
-  <skip from="W" to="U"/>
-  <skip from="W" to="V"/>
   <skip from="W" to="W"/>
-  <skip from="X" to="R"/>
+  <skip from="X" to="F"/>
   <skip from="X" to="W"/>
-  <skip from="X" to="X"/>
   <skip from="Y" to="A"/>
   <skip from="Y" to="C"/>
   <skip from="Y" to="E"/>
   <skip from="Y" to="G"/>
   <skip from="Y" to="H"/>
   <skip from="Y" to="I"/>
+  <skip from="Y" to="J"/>
   <skip from="Y" to="K"/>
   <skip from="Y" to="L"/>
-  <skip from="Y" to="M"/>
-  <skip from="Y" to="N"/>
   <skip from="Y" to="P"/>
   <skip from="Y" to="Q"/>
   <skip from="Y" to="R"/>
-  <skip from="Y" to="S"/>
   <skip from="Y" to="T"/>
   <skip from="Y" to="U"/>
   <skip from="Y" to="V"/>
   <skip from="Y" to="W"/>
   <skip from="Y" to="X"/>
   <skip from="Y" to="Y"/>
-  <skip from="Z" to="R"/>
-  <skip from="Z" to="X"/>
+  <skip from="Y" to="Z"/>
+  <skip from="Z" to="H"/>
+  <skip from="Z" to="S"/>
+  <skip from="Z" to="U"/>
+  <skip from="Z" to="V"/>
   <skip from="Z" to="Z"/>
 </release-table>
