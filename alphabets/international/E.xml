@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>0</thumb_1x>
-    <thumb_1y>-0.6</thumb_1y>
-    <thumb_1z>45</thumb_1z>
-    <thumb_2x>12</thumb_2x>
+    <thumb_1x>60</thumb_1x>
+    <thumb_1y>23.2</thumb_1y>
+    <thumb_1z>38.3</thumb_1z>
+    <thumb_2x>48.8</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>55.1</index_1x>
-    <index_2x>105.1</index_2x>
+    <index_1x>19.3</index_1x>
+    <index_2x>25.5</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>54.8</middle_1x>
-    <middle_2x>105</middle_2x>
-    <ring_1z>0</ring_1z>
-    <ring_1x>53.9</ring_1x>
-    <ring_2x>105.8</ring_2x>
-    <pinky_1z>0</pinky_1z>
-    <pinky_1x>55.4</pinky_1x>
-    <pinky_2x>105.2</pinky_2x>
+    <middle_1x>15.8</middle_1x>
+    <middle_2x>18.3</middle_2x>
+    <ring_1z>0.9</ring_1z>
+    <ring_1x>6.5</ring_1x>
+    <ring_2x>52.7</ring_2x>
+    <pinky_1z>-0.4</pinky_1z>
+    <pinky_1x>17.2</pinky_1x>
+    <pinky_2x>32.4</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>

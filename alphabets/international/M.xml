@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>17.5</thumb_1x>
-    <thumb_1y>8.7</thumb_1y>
-    <thumb_1z>38.7</thumb_1z>
-    <thumb_2x>-10</thumb_2x>
-    <index_1z>-9.2</index_1z>
-    <index_1x>80.9</index_1x>
-    <index_2x>92.6</index_2x>
+    <thumb_1x>32</thumb_1x>
+    <thumb_1y>56.2</thumb_1y>
+    <thumb_1z>31.8</thumb_1z>
+    <thumb_2x>-3.7</thumb_2x>
+    <index_1z>2.8</index_1z>
+    <index_1x>22.1</index_1x>
+    <index_2x>18.7</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>90</middle_1x>
-    <middle_2x>52.8</middle_2x>
-    <ring_1z>-8</ring_1z>
-    <ring_1x>100</ring_1x>
-    <ring_2x>70.4</ring_2x>
-    <pinky_1z>2.8</pinky_1z>
-    <pinky_1x>86.2</pinky_1x>
-    <pinky_2x>105.4</pinky_2x>
+    <middle_1x>36</middle_1x>
+    <middle_2x>27.9</middle_2x>
+    <ring_1z>-1.5</ring_1z>
+    <ring_1x>21.4</ring_1x>
+    <ring_2x>17.3</ring_2x>
+    <pinky_1z>-11.3</pinky_1z>
+    <pinky_1x>17.2</pinky_1x>
+    <pinky_2x>44.4</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>

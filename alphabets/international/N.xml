@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>15.4</thumb_1x>
-    <thumb_1y>-5.7</thumb_1y>
-    <thumb_1z>37.2</thumb_1z>
-    <thumb_2x>-9.3</thumb_2x>
-    <index_1z>-3</index_1z>
-    <index_1x>78.4</index_1x>
-    <index_2x>100.3</index_2x>
-    <middle_1z>-8.8</middle_1z>
-    <middle_1x>89</middle_1x>
-    <middle_2x>51.6</middle_2x>
-    <ring_1z>-17.6</ring_1z>
-    <ring_1x>100</ring_1x>
-    <ring_2x>75.5</ring_2x>
-    <pinky_1z>5</pinky_1z>
-    <pinky_1x>88.5</pinky_1x>
-    <pinky_2x>101.1</pinky_2x>
+    <thumb_1x>27.4</thumb_1x>
+    <thumb_1y>60</thumb_1y>
+    <thumb_1z>26.5</thumb_1z>
+    <thumb_2x>18.6</thumb_2x>
+    <index_1z>0</index_1z>
+    <index_1x>28.3</index_1x>
+    <index_2x>20.3</index_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>36.9</middle_1x>
+    <middle_2x>33.8</middle_2x>
+    <ring_1z>-14</ring_1z>
+    <ring_1x>21.1</ring_1x>
+    <ring_2x>18</ring_2x>
+    <pinky_1z>-11.3</pinky_1z>
+    <pinky_1x>10.7</pinky_1x>
+    <pinky_2x>43.4</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>

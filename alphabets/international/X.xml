@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>11.1</thumb_1x>
-    <thumb_1y>0.9</thumb_1y>
-    <thumb_1z>44.1</thumb_1z>
-    <thumb_2x>7.8</thumb_2x>
-    <index_1z>0.5</index_1z>
-    <index_1x>6.6</index_1x>
-    <index_2x>94.9</index_2x>
-    <middle_1z>8.4</middle_1z>
-    <middle_1x>77.4</middle_1x>
-    <middle_2x>37.6</middle_2x>
-    <ring_1z>-20</ring_1z>
-    <ring_1x>79.6</ring_1x>
-    <ring_2x>110</ring_2x>
-    <pinky_1z>-0.3</pinky_1z>
-    <pinky_1x>91.5</pinky_1x>
-    <pinky_2x>97</pinky_2x>
+    <thumb_1x>12.2</thumb_1x>
+    <thumb_1y>51.1</thumb_1y>
+    <thumb_1z>6.3</thumb_1z>
+    <thumb_2x>41.9</thumb_2x>
+    <index_1z>0</index_1z>
+    <index_1x>5.8</index_1x>
+    <index_2x>25</index_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>39.6</middle_1x>
+    <middle_2x>26.2</middle_2x>
+    <ring_1z>-9</ring_1z>
+    <ring_1x>19.1</ring_1x>
+    <ring_2x>11</ring_2x>
+    <pinky_1z>-11.3</pinky_1z>
+    <pinky_1x>35.9</pinky_1x>
+    <pinky_2x>41.2</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>

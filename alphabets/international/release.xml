@@ -7,13 +7,19 @@
   <skip from="A" to="L"/>
   <skip from="A" to="P"/>
   <skip from="A" to="Q"/>
+  <skip from="A" to="T"/>
   <skip from="B" to="B"/>
   <skip from="B" to="C"/>
+  <skip from="B" to="E"/>
   <skip from="B" to="F"/>
   <skip from="B" to="K"/>
+  <skip from="B" to="M"/>
+  <skip from="B" to="N"/>
   <skip from="B" to="O"/>
   <skip from="B" to="P"/>
+  <skip from="B" to="T"/>
   <skip from="B" to="W"/>
+  <skip from="B" to="X"/>
   <skip from="C" to="A"/>
   <skip from="C" to="B"/>
   <skip from="C" to="C"/>
@@ -27,6 +33,7 @@
   <skip from="C" to="K"/>
   <skip from="C" to="L"/>
   <skip from="C" to="M"/>
+  <skip from="C" to="N"/>
   <skip from="C" to="O"/>
   <skip from="C" to="P"/>
   <skip from="C" to="Q"/>
@@ -40,9 +47,14 @@
   <skip from="D" to="B"/>
   <skip from="D" to="C"/>
   <skip from="D" to="D"/>
+  <skip from="D" to="E"/>
   <skip from="D" to="F"/>
+  <skip from="D" to="M"/>
+  <skip from="D" to="N"/>
   <skip from="D" to="O"/>
+  <skip from="D" to="T"/>
   <skip from="D" to="W"/>
+  <skip from="D" to="X"/>
   <skip from="E" to="E"/>
   <skip from="F" to="B"/>
   <skip from="F" to="C"/>
@@ -53,17 +65,20 @@
   <skip from="F" to="H"/>
   <skip from="F" to="K"/>
   <skip from="F" to="L"/>
+  <skip from="F" to="M"/>
+  <skip from="F" to="N"/>
   <skip from="F" to="O"/>
   <skip from="F" to="P"/>
   <skip from="F" to="Q"/>
   <skip from="F" to="R"/>
+  <skip from="F" to="T"/>
   <skip from="F" to="U"/>
   <skip from="F" to="V"/>
   <skip from="F" to="W"/>
+  <skip from="F" to="X"/>
   <skip from="G" to="A"/>
   <skip from="G" to="C"/>
   <skip from="G" to="D"/>
-  <skip from="G" to="E"/>
   <skip from="G" to="F"/>
   <skip from="G" to="G"/>
   <skip from="G" to="H"/>
@@ -75,10 +90,8 @@
   <skip from="G" to="U"/>
   <skip from="G" to="V"/>
   <skip from="G" to="W"/>
-  <skip from="G" to="X"/>
   <skip from="H" to="C"/>
   <skip from="H" to="D"/>
-  <skip from="H" to="E"/>
   <skip from="H" to="G"/>
   <skip from="H" to="H"/>
   <skip from="H" to="I"/>
@@ -95,15 +108,11 @@
   <skip from="H" to="W"/>
   <skip from="H" to="Z"/>
   <skip from="I" to="C"/>
-  <skip from="I" to="E"/>
   <skip from="I" to="I"/>
   <skip from="I" to="J"/>
-  <skip from="I" to="T"/>
   <skip from="J" to="C"/>
-  <skip from="J" to="E"/>
   <skip from="J" to="I"/>
   <skip from="J" to="J"/>
-  <skip from="J" to="T"/>
   <skip from="K" to="C"/>
   <skip from="K" to="D"/>
   <skip from="K" to="F"/>
@@ -112,6 +121,7 @@
   <skip from="K" to="P"/>
   <skip from="K" to="R"/>
   <skip from="K" to="S"/>
+  <skip from="K" to="T"/>
   <skip from="K" to="U"/>
   <skip from="K" to="V"/>
   <skip from="K" to="W"/>
@@ -120,7 +130,6 @@
   <skip from="L" to="B"/>
   <skip from="L" to="C"/>
   <skip from="L" to="D"/>
-  <skip from="L" to="E"/>
   <skip from="L" to="F"/>
   <skip from="L" to="G"/>
   <skip from="L" to="H"/>
@@ -134,9 +143,14 @@
   <skip from="L" to="U"/>
   <skip from="L" to="V"/>
   <skip from="L" to="W"/>
-  <skip from="L" to="X"/>
   <skip from="L" to="Y"/>
   <skip from="L" to="Z"/>
+  <skip from="M" to="M"/>
+  <skip from="M" to="N"/>
+  <skip from="M" to="X"/>
+  <skip from="N" to="M"/>
+  <skip from="N" to="N"/>
+  <skip from="N" to="X"/>
   <skip from="O" to="B"/>
   <skip from="O" to="C"/>
   <skip from="O" to="D"/>
@@ -146,12 +160,16 @@
   <skip from="O" to="I"/>
   <skip from="O" to="J"/>
   <skip from="O" to="K"/>
+  <skip from="O" to="M"/>
+  <skip from="O" to="N"/>
   <skip from="O" to="O"/>
   <skip from="O" to="P"/>
   <skip from="O" to="R"/>
+  <skip from="O" to="T"/>
   <skip from="O" to="U"/>
   <skip from="O" to="V"/>
   <skip from="O" to="W"/>
+  <skip from="O" to="X"/>
   <skip from="P" to="C"/>
   <skip from="P" to="D"/>
   <skip from="P" to="F"/>
@@ -160,6 +178,7 @@
   <skip from="P" to="P"/>
   <skip from="P" to="R"/>
   <skip from="P" to="S"/>
+  <skip from="P" to="T"/>
   <skip from="P" to="U"/>
   <skip from="P" to="V"/>
   <skip from="P" to="W"/>
@@ -167,7 +186,6 @@
   <skip from="Q" to="A"/>
   <skip from="Q" to="C"/>
   <skip from="Q" to="D"/>
-  <skip from="Q" to="E"/>
   <skip from="Q" to="F"/>
   <skip from="Q" to="G"/>
   <skip from="Q" to="H"/>
@@ -179,9 +197,7 @@
   <skip from="Q" to="U"/>
   <skip from="Q" to="V"/>
   <skip from="Q" to="W"/>
-  <skip from="Q" to="X"/>
   <skip from="R" to="C"/>
-  <skip from="R" to="E"/>
   <skip from="R" to="H"/>
   <skip from="R" to="R"/>
   <skip from="R" to="V"/>
@@ -189,14 +205,12 @@
   <skip from="S" to="S"/>
   <skip from="T" to="C"/>
   <skip from="T" to="D"/>
-  <skip from="T" to="E"/>
   <skip from="T" to="I"/>
   <skip from="T" to="J"/>
   <skip from="T" to="T"/>
   <skip from="T" to="Y"/>
   <skip from="U" to="C"/>
   <skip from="U" to="D"/>
-  <skip from="U" to="E"/>
   <skip from="U" to="G"/>
   <skip from="U" to="H"/>
   <skip from="U" to="I"/>
@@ -214,7 +228,6 @@
   <skip from="U" to="Z"/>
   <skip from="V" to="C"/>
   <skip from="V" to="D"/>
-  <skip from="V" to="E"/>
   <skip from="V" to="G"/>
   <skip from="V" to="H"/>
   <skip from="V" to="I"/>
@@ -234,14 +247,19 @@
   <skip from="W" to="D"/>
   <skip from="W" to="F"/>
   <skip from="W" to="K"/>
+  <skip from="W" to="M"/>
+  <skip from="W" to="N"/>
   <skip from="W" to="O"/>
   <skip from="W" to="P"/>
+  <skip from="W" to="T"/>
   <skip from="W" to="W"/>
   <skip from="X" to="F"/>
+  <skip from="X" to="M"/>
+  <skip from="X" to="N"/>
   <skip from="X" to="W"/>
+  <skip from="X" to="X"/>
   <skip from="Y" to="A"/>
   <skip from="Y" to="C"/>
-  <skip from="Y" to="E"/>
   <skip from="Y" to="G"/>
   <skip from="Y" to="H"/>
   <skip from="Y" to="I"/>
@@ -255,7 +273,6 @@
   <skip from="Y" to="U"/>
   <skip from="Y" to="V"/>
   <skip from="Y" to="W"/>
-  <skip from="Y" to="X"/>
   <skip from="Y" to="Y"/>
   <skip from="Y" to="Z"/>
   <skip from="Z" to="H"/>
