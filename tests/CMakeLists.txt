@@ -88,6 +88,12 @@ set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "check DIR.*spe
 add_test(NAME cli_bad_option COMMAND dactyl spell ${FIXTURE} A --sped 2)
 set_tests_properties(cli_bad_option PROPERTIES WILL_FAIL TRUE)
 
+add_test(NAME cli_render COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl>
+  -DWORK=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.cmake)
+add_test(NAME cli_check_international COMMAND dactyl check international)
+set_tests_properties(cli_check_international PROPERTIES
+  PASS_REGULAR_EXPRESSION "26 of 26 letters loaded.*release skipped in [0-9]+ of 676 pairs.*0 errors, 0 warnings")
+
 # cmake --install puts programs and data under the prefix, and the installed
 # program finds them there.
 add_test(NAME install_tree COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
