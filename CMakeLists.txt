@@ -29,6 +29,7 @@ set(DACTYL_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 set(DACTYL_INSTALL_DATA_DIR "${CMAKE_INSTALL_DATADIR}/dactyl")
 
 add_subdirectory(runtime)
+add_subdirectory(editor)
 
 if(DACTYL_BUILD_TESTS)
   enable_testing()

@@ -45,6 +45,13 @@ target_compile_definitions(dactyl_gl_tests PRIVATE
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dactyl_gl_tests DISCOVERY_TIMEOUT 60)
 
+add_executable(dactyl_editor_tests editor/history_tests.cpp)
+target_link_libraries(dactyl_editor_tests PRIVATE dactyl_editor_core GTest::gtest_main)
+target_compile_definitions(dactyl_editor_tests PRIVATE
+  DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(dactyl_editor_tests DISCOVERY_TIMEOUT 60)
+
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_executable(dactyl_e2e_tests
   e2e/player_tests.cpp

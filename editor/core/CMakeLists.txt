@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: MIT
+# dactyl_editor_core: the editor's document, commands and undo history.
+# Never includes imgui.h; tested without a window.
+add_library(dactyl_editor_core STATIC
+  src/commands.cpp
+  src/document.cpp
+  src/history.cpp
+)
+target_include_directories(dactyl_editor_core PUBLIC include)
+target_link_libraries(dactyl_editor_core PUBLIC dactyl_core)
+target_compile_options(dactyl_editor_core PRIVATE -Wall -Wextra)

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+// Commands: the only way the document changes. Each stores the values it
+// needs to redo and undo itself (never pointers into the document) and
+// addresses letters by id.
+#ifndef DACTYL_EDITOR_COMMAND_H_
+#define DACTYL_EDITOR_COMMAND_H_
+
+#include <memory>
+#include <string>
+
+#include "dactyl/editor/document.h"
+
+namespace dactyl::editor {
+
+class Command {
+ public:
+  virtual ~Command() = default;
+  // Applies the change (also for redo).
+  virtual void Do(Document& doc) = 0;
+  virtual void Undo(Document& doc) = 0;
+  // "Set index_1x", "Delete phase 2 of B", ...
+  virtual std::string Label() const = 0;
+  // Folds `next` (executed right after this one) into this command, as one
+  // slider drag becomes one undo step. False when they do not combine.
+  virtual bool MergeWith(const Command& next) { (void)next; return false; }
+};
+
+// Sets one DOF of one phase. Consecutive sets of the same value merge.
+std::unique_ptr<Command> SetDof(LetterId letter, int phase, int dof,
+                                float before, float after);
+
+// Replaces a letter's whole gesture: every structural phase edit (add,
+// insert, duplicate, delete, move, paste, reset) is one of these.
+std::unique_ptr<Command> ReplaceGesture(LetterId letter, Gesture before,
+                                        Gesture after, std::string label);
+
+// Adds a letter at `index` (a new id is chosen on first Do and kept).
+std::unique_ptr<Command> AddLetter(int index, Letter letter);
+// Deletes a letter, remembering it and its place.
+std::unique_ptr<Command> DeleteLetter(const Document& doc, LetterId letter);
+// Renames a letter and its file.
+std::unique_ptr<Command> RenameLetter(const Document& doc, LetterId letter,
+                                      std::string name, std::string file);
+// Marks a release-table pair as skipped or released.
+std::unique_ptr<Command> SetReleaseSkip(std::string from, std::string to,
+                                        bool before, bool after);
+
+}  // namespace dactyl::editor
+
+#endif  // DACTYL_EDITOR_COMMAND_H_

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+// The editor's document: one alphabet folder being edited. Knows nothing of
+// ImGui. Letters carry stable ids, so that commands keep addressing the
+// right letter when others are added, deleted or renamed.
+#ifndef DACTYL_EDITOR_DOCUMENT_H_
+#define DACTYL_EDITOR_DOCUMENT_H_
+
+#include <string>
+#include <vector>
+
+#include "dactyl/alphabet.h"
+#include "dactyl/problem.h"
+
+namespace dactyl::editor {
+
+using LetterId = int;
+
+class Document {
+ public:
+  Document() = default;
+  // Wraps a loaded alphabet; `dir` is where it is saved.
+  Document(Alphabet alphabet, std::string dir);
+
+  const Alphabet& alphabet() const { return alphabet_; }
+  const std::string& dir() const { return dir_; }
+
+  // Index of the letter with `id` in alphabet().letters, or -1.
+  int IndexOf(LetterId id) const;
+  LetterId IdAt(int index) const { return ids_[index]; }
+  int letter_count() const { return static_cast<int>(ids_.size()); }
+  Letter* FindLetter(LetterId id);
+  const Letter* FindLetter(LetterId id) const;
+
+  // Edits, for commands only (see history.h). Each returns false when the
+  // target does not exist (the document is left unchanged).
+  bool SetGesture(LetterId id, const Gesture& gesture);
+  bool SetPhaseValue(LetterId id, int phase, int dof, float value);
+  // Inserts `letter` at `index` (clamped) under `id`; a new id when -1.
+  LetterId InsertLetter(int index, Letter letter, LetterId id = -1);
+  bool RemoveLetter(LetterId id);
+  bool RenameLetter(LetterId id, const std::string& name, const std::string& file);
+  void SetReleaseSkipped(const std::string& from, const std::string& to, bool skip);
+
+  // Writes every file that changed; see SaveAlphabet.
+  Problems Save() const;
+
+  bool operator==(const Document& o) const;
+  bool operator!=(const Document& o) const { return !(*this == o); }
+
+ private:
+  Alphabet alphabet_;
+  std::string dir_;
+  std::vector<LetterId> ids_;  // Parallel to alphabet_.letters.
+  LetterId next_id_ = 1;
+};
+
+}  // namespace dactyl::editor
+
+#endif  // DACTYL_EDITOR_DOCUMENT_H_

@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: MIT
+#include <utility>
+
+#include "dactyl/editor/command.h"
+
+namespace dactyl::editor {
+namespace {
+
+class SetDofCommand : public Command {
+ public:
+  SetDofCommand(LetterId letter, int phase, int dof, float before, float after)
+      : letter_(letter), phase_(phase), dof_(dof), before_(before), after_(after) {}
+  void Do(Document& doc) override { doc.SetPhaseValue(letter_, phase_, dof_, after_); }
+  void Undo(Document& doc) override { doc.SetPhaseValue(letter_, phase_, dof_, before_); }
+  std::string Label() const override {
+    return "Set " + std::string(GetDofInfo(dof_).name);
+  }
+  bool MergeWith(const Command& next) override {
+    const auto* other = dynamic_cast<const SetDofCommand*>(&next);
+    if (other == nullptr || other->letter_ != letter_ || other->phase_ != phase_ ||
+        other->dof_ != dof_) {
+      return false;
+    }
+    after_ = other->after_;
+    return true;
+  }
+
+ private:
+  LetterId letter_;
+  int phase_, dof_;
+  float before_, after_;
+};
+
+class ReplaceGestureCommand : public Command {
+ public:
+  ReplaceGestureCommand(LetterId letter, Gesture before, Gesture after,
+                        std::string label)
+      : letter_(letter), before_(std::move(before)), after_(std::move(after)),
+        label_(std::move(label)) {}
+  void Do(Document& doc) override { doc.SetGesture(letter_, after_); }
+  void Undo(Document& doc) override { doc.SetGesture(letter_, before_); }
+  std::string Label() const override { return label_; }
+
+ private:
+  LetterId letter_;
+  Gesture before_, after_;
+  std::string label_;
+};
+
+class AddLetterCommand : public Command {
+ public:
+  AddLetterCommand(int index, Letter letter) : index_(index), letter_(std::move(letter)) {}
+  void Do(Document& doc) override { id_ = doc.InsertLetter(index_, letter_, id_); }
+  void Undo(Document& doc) override { doc.RemoveLetter(id_); }
+  std::string Label() const override { return "Add letter " + letter_.name; }
+
+ private:
+  int index_;
+  Letter letter_;
+  LetterId id_ = -1;
+};
+
+class DeleteLetterCommand : public Command {
+ public:
+  DeleteLetterCommand(LetterId id, int index, Letter letter)
+      : id_(id), index_(index), letter_(std::move(letter)) {}
+  void Do(Document& doc) override { doc.RemoveLetter(id_); }
+  void Undo(Document& doc) override { doc.InsertLetter(index_, letter_, id_); }
+  std::string Label() const override { return "Delete letter " + letter_.name; }
+
+ private:
+  LetterId id_;
+  int index_;
+  Letter letter_;
+};
+
+class RenameLetterCommand : public Command {
+ public:
+  RenameLetterCommand(LetterId id, std::string old_name, std::string old_file,
+                      std::string name, std::string file)
+      : id_(id), old_name_(std::move(old_name)), old_file_(std::move(old_file)),
+        name_(std::move(name)), file_(std::move(file)) {}
+  void Do(Document& doc) override { doc.RenameLetter(id_, name_, file_); }
+  void Undo(Document& doc) override { doc.RenameLetter(id_, old_name_, old_file_); }
+  std::string Label() const override { return "Rename " + old_name_ + " to " + name_; }
+
+ private:
+  LetterId id_;
+  std::string old_name_, old_file_, name_, file_;
+};
+
+class SetReleaseSkipCommand : public Command {
+ public:
+  SetReleaseSkipCommand(std::string from, std::string to, bool before, bool after)
+      : from_(std::move(from)), to_(std::move(to)), before_(before), after_(after) {}
+  void Do(Document& doc) override { doc.SetReleaseSkipped(from_, to_, after_); }
+  void Undo(Document& doc) override { doc.SetReleaseSkipped(from_, to_, before_); }
+  std::string Label() const override {
+    return std::string(after_ ? "Skip" : "Play") + " release " + from_ + " → " + to_;
+  }
+
+ private:
+  std::string from_, to_;
+  bool before_, after_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> SetDof(LetterId letter, int phase, int dof, float before,
+                                float after) {
+  return std::make_unique<SetDofCommand>(letter, phase, dof, before, after);
+}
+
+std::unique_ptr<Command> ReplaceGesture(LetterId letter, Gesture before,
+                                        Gesture after, std::string label) {
+  return std::make_unique<ReplaceGestureCommand>(letter, std::move(before),
+                                                 std::move(after), std::move(label));
+}
+
+std::unique_ptr<Command> AddLetter(int index, Letter letter) {
+  return std::make_unique<AddLetterCommand>(index, std::move(letter));
+}
+
+std::unique_ptr<Command> DeleteLetter(const Document& doc, LetterId letter) {
+  const Letter* l = doc.FindLetter(letter);
+  return std::make_unique<DeleteLetterCommand>(letter, doc.IndexOf(letter),
+                                               l != nullptr ? *l : Letter{});
+}
+
+std::unique_ptr<Command> RenameLetter(const Document& doc, LetterId letter,
+                                      std::string name, std::string file) {
+  const Letter* l = doc.FindLetter(letter);
+  return std::make_unique<RenameLetterCommand>(
+      letter, l != nullptr ? l->name : "", l != nullptr ? l->file : "",
+      std::move(name), std::move(file));
+}
+
+std::unique_ptr<Command> SetReleaseSkip(std::string from, std::string to, bool before,
+                                        bool after) {
+  return std::make_unique<SetReleaseSkipCommand>(std::move(from), std::move(to),
+                                                 before, after);
+}
+
+}  // namespace dactyl::editor

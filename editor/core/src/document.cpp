@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: MIT
+#include "dactyl/editor/document.h"
+
+#include <algorithm>
+
+#include "dactyl/alphabet_io.h"
+
+namespace dactyl::editor {
+
+Document::Document(Alphabet alphabet, std::string dir)
+    : alphabet_(std::move(alphabet)), dir_(std::move(dir)) {
+  for (size_t i = 0; i < alphabet_.letters.size(); ++i) ids_.push_back(next_id_++);
+}
+
+int Document::IndexOf(LetterId id) const {
+  const auto it = std::find(ids_.begin(), ids_.end(), id);
+  return it == ids_.end() ? -1 : static_cast<int>(it - ids_.begin());
+}
+
+Letter* Document::FindLetter(LetterId id) {
+  const int i = IndexOf(id);
+  return i < 0 ? nullptr : &alphabet_.letters[i];
+}
+
+const Letter* Document::FindLetter(LetterId id) const {
+  const int i = IndexOf(id);
+  return i < 0 ? nullptr : &alphabet_.letters[i];
+}
+
+bool Document::SetGesture(LetterId id, const Gesture& gesture) {
+  Letter* letter = FindLetter(id);
+  if (letter == nullptr) return false;
+  letter->gesture = gesture;
+  letter->loaded = true;
+  return true;
+}
+
+bool Document::SetPhaseValue(LetterId id, int phase, int dof, float value) {
+  Letter* letter = FindLetter(id);
+  if (letter == nullptr || phase < 0 ||
+      phase >= static_cast<int>(letter->gesture.phases.size()) || dof < 0 ||
+      dof >= kDofCount) {
+    return false;
+  }
+  letter->gesture.phases[phase][dof] = value;
+  return true;
+}
+
+LetterId Document::InsertLetter(int index, Letter letter, LetterId id) {
+  index = std::clamp(index, 0, letter_count());
+  if (id < 0) id = next_id_;
+  next_id_ = std::max(next_id_, id + 1);
+  alphabet_.letters.insert(alphabet_.letters.begin() + index, std::move(letter));
+  ids_.insert(ids_.begin() + index, id);
+  return id;
+}
+
+bool Document::RemoveLetter(LetterId id) {
+  const int i = IndexOf(id);
+  if (i < 0) return false;
+  alphabet_.letters.erase(alphabet_.letters.begin() + i);
+  ids_.erase(ids_.begin() + i);
+  return true;
+}
+
+bool Document::RenameLetter(LetterId id, const std::string& name,
+                            const std::string& file) {
+  Letter* letter = FindLetter(id);
+  if (letter == nullptr) return false;
+  letter->name = name;
+  letter->file = file;
+  return true;
+}
+
+void Document::SetReleaseSkipped(const std::string& from, const std::string& to,
+                                 bool skip) {
+  alphabet_.release_table.SetSkipped(from, to, skip);
+}
+
+Problems Document::Save() const { return SaveAlphabet(dir_, alphabet_); }
+
+bool Document::operator==(const Document& o) const {
+  if (ids_ != o.ids_ || alphabet_.release_table != o.alphabet_.release_table ||
+      alphabet_.letters.size() != o.alphabet_.letters.size()) {
+    return false;
+  }
+  for (size_t i = 0; i < alphabet_.letters.size(); ++i) {
+    const Letter& a = alphabet_.letters[i];
+    const Letter& b = o.alphabet_.letters[i];
+    if (a.name != b.name || a.file != b.file || a.gesture != b.gesture ||
+        a.loaded != b.loaded) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace dactyl::editor

@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: MIT
+// The editor's document model and undo history, without a window.
+#include "dactyl/editor/history.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "../runtime/test_util.h"
+#include "dactyl/alphabet_io.h"
+
+namespace dactyl::editor {
+namespace {
+
+Document FixtureDocument() {
+  return Document(testing::LoadFixture(), testing::FixtureDir());
+}
+
+TEST(HistoryTest, ASliderDragIsOneStep) {
+  Document doc = FixtureDocument();
+  History history;
+  const LetterId a = doc.IdAt(0);
+  float value = doc.FindLetter(a)->gesture.phases[0][Dof::kWristX];
+  for (float v : {1.f, 2.f, 5.f, 9.f}) {
+    history.Execute(doc, SetDof(a, 0, static_cast<int>(Dof::kWristX), value, v));
+    value = v;
+  }
+  history.Seal();  // The slider was released.
+  EXPECT_EQ(history.size(), 1);
+  EXPECT_EQ(doc.FindLetter(a)->gesture.phases[0][Dof::kWristX], 9);
+  EXPECT_EQ(history.UndoLabel(), "Set wrist_x");
+  history.Execute(doc, SetDof(a, 0, static_cast<int>(Dof::kWristX), 9, 12));
+  EXPECT_EQ(history.size(), 2);
+  ASSERT_TRUE(history.Undo(doc));
+  ASSERT_TRUE(history.Undo(doc));
+  EXPECT_EQ(doc.FindLetter(a)->gesture.phases[0][Dof::kWristX], 0);
+  EXPECT_FALSE(history.Undo(doc));
+  ASSERT_TRUE(history.Redo(doc));
+  EXPECT_EQ(doc.FindLetter(a)->gesture.phases[0][Dof::kWristX], 9);
+}
+
+TEST(HistoryTest, DifferentDofsDoNotMerge) {
+  Document doc = FixtureDocument();
+  History history;
+  history.Execute(doc, SetDof(doc.IdAt(0), 0, 3, 0, 5));
+  history.Execute(doc, SetDof(doc.IdAt(0), 0, 4, 0, 5));
+  EXPECT_EQ(history.size(), 2);
+}
+
+TEST(HistoryTest, DirtyFollowsTheSavedState) {
+  Document doc = FixtureDocument();
+  History history;
+  EXPECT_FALSE(history.IsDirty());
+  history.Execute(doc, SetDof(doc.IdAt(1), 0, 4, 0, 10));
+  EXPECT_TRUE(history.IsDirty());
+  history.MarkSaved();
+  EXPECT_FALSE(history.IsDirty());
+  // A drag after saving does not merge into the saved step.
+  history.Execute(doc, SetDof(doc.IdAt(1), 0, 4, 10, 20));
+  EXPECT_TRUE(history.IsDirty());
+  history.Undo(doc);
+  EXPECT_FALSE(history.IsDirty());
+  EXPECT_EQ(doc.FindLetter(doc.IdAt(1))->gesture.phases[0][4], 10);
+  history.Undo(doc);
+  EXPECT_TRUE(history.IsDirty());
+  // A new branch after undoing past the save can never be clean again.
+  history.Execute(doc, SetDof(doc.IdAt(1), 0, 5, 0, 1));
+  EXPECT_TRUE(history.IsDirty());
+}
+
+TEST(HistoryTest, LetterIdsSurviveDeletesAndUndo) {
+  Document doc = FixtureDocument();
+  History history;
+  const LetterId b = doc.IdAt(1);
+  const LetterId c = doc.IdAt(2);
+  history.Execute(doc, DeleteLetter(doc, b));
+  EXPECT_EQ(doc.IndexOf(b), -1);
+  EXPECT_EQ(doc.IndexOf(c), 1);
+  history.Execute(doc, SetDof(c, 0, 4, 0, 7));  // Edit another letter.
+  history.Undo(doc);
+  history.Undo(doc);
+  EXPECT_EQ(doc.IndexOf(b), 1);
+  EXPECT_EQ(doc.FindLetter(b)->name, "B");
+  EXPECT_EQ(doc, FixtureDocument());
+}
+
+// A random edit of `doc` (through commands only).
+std::unique_ptr<Command> RandomEdit(const Document& doc, std::mt19937& rng) {
+  auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  const LetterId id = doc.IdAt(pick(doc.letter_count()));
+  const Letter& letter = *doc.FindLetter(id);
+  const Gesture& g = letter.gesture;
+  switch (pick(7)) {
+    case 0:
+    case 1: {
+      const int phase = pick(static_cast<int>(g.phases.size()));
+      const int dof = pick(kDofCount);
+      const DofInfo& info = GetDofInfo(dof);
+      return SetDof(id, phase, dof, g.phases[phase][dof],
+                    std::uniform_real_distribution<float>(info.min, info.max)(rng));
+    }
+    case 2: {  // Insert a phase (a copy of one).
+      Gesture after = g;
+      const int at = pick(static_cast<int>(g.phases.size()));
+      after.phases.insert(after.phases.begin() + at, g.phases[at]);
+      return ReplaceGesture(id, g, after, "Duplicate phase");
+    }
+    case 3: {  // Delete a phase, keeping two.
+      Gesture after = g;
+      if (after.phases.size() > 2) after.phases.erase(after.phases.begin() + pick(static_cast<int>(g.phases.size())));
+      return ReplaceGesture(id, g, after, "Delete phase");
+    }
+    case 4: {
+      Letter copy = letter;
+      copy.name = letter.name + "x";
+      copy.file = copy.name + ".xml";
+      return AddLetter(pick(doc.letter_count() + 1), copy);
+    }
+    case 5:
+      if (doc.letter_count() > 3) return DeleteLetter(doc, id);
+      return RenameLetter(doc, id, letter.name + "r", letter.name + "r.xml");
+    default: {
+      const std::string& to = doc.alphabet().letters[pick(doc.letter_count())].name;
+      const bool skipped = doc.alphabet().release_table.IsSkipped(letter.name, to);
+      return SetReleaseSkip(letter.name, to, skipped, !skipped);
+    }
+  }
+}
+
+TEST(HistoryTest, RandomEditsUndoToTheOriginalAndRedoToTheEdited) {
+  std::mt19937 rng(2026);
+  for (int round = 0; round < 5; ++round) {
+    Document doc = FixtureDocument();
+    const Document original = doc;
+    History history;
+    for (int i = 0; i < 400; ++i) {
+      history.Execute(doc, RandomEdit(doc, rng));
+      if (rng() % 3 == 0) history.Seal();
+    }
+    const Document edited = doc;
+    EXPECT_NE(edited, original);
+    while (history.Undo(doc)) {
+    }
+    EXPECT_EQ(doc, original) << "round " << round;
+    while (history.Redo(doc)) {
+    }
+    EXPECT_EQ(doc, edited) << "round " << round;
+  }
+}
+
+TEST(DocumentTest, SavingWritesOnlyTheChangedLetter) {
+  testing::TempDir dir;
+  ASSERT_EQ(std::system(("cp -r '" + testing::FixtureDir() + "/.' '" + dir.path() + "'").c_str()), 0);
+  Document doc(*LoadAlphabet(dir.path()).value, dir.path());
+  ASSERT_FALSE(doc.Save().HasErrors());  // Normalizes the fixture's files.
+  History history;
+  history.Execute(doc, SetDof(doc.IdAt(0), 0, 4, 0, 33));
+  ASSERT_FALSE(doc.Save().HasErrors());
+  history.MarkSaved();
+  const Result<Alphabet> back = LoadAlphabet(dir.path());
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back.value->letters[0].gesture.phases[0][4], 33);
+  EXPECT_FALSE(history.IsDirty());
+}
+
+}  // namespace
+}  // namespace dactyl::editor
