@@ -22,6 +22,8 @@ find_package(glm REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(GIF REQUIRED)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 # Where the programs look for alphabets/ and assets/ when run from the build
 # tree; installed programs look in ../share/dactyl relative to themselves.

@@ -2,3 +2,18 @@
 # The gesture editor. core/ is the document model and its undo history (no
 # ImGui); the ImGui panels and app come on top of it.
 add_subdirectory(core)
+
+add_executable(dactyl-editor
+  app/editor_app.cpp
+  app/main.cpp
+  panels/alphabet_panel.cpp
+  panels/gesture_panel.cpp
+  panels/phase_panel.cpp
+  panels/problems_panel.cpp
+  panels/timeline_panel.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/apps/dactyl/args.cpp
+)
+target_link_libraries(dactyl-editor PRIVATE dactyl_editor_core dactyl_gl
+  PkgConfig::GLFW PkgConfig::IMGUI PkgConfig::EPOXY dl)
+target_compile_options(dactyl-editor PRIVATE -Wall -Wextra)
+install(TARGETS dactyl-editor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -46,8 +46,12 @@ if [[ "$mode" == test ]]; then
   cd "$build"
   ctest --output-on-failure -j"$(nproc)"
 else
-  # Until the editor exists: the CLI on the bundled international alphabet.
   dactyl="$build/runtime/apps/dactyl"
   "$dactyl" check "$root/alphabets/international"
+  if [[ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]]; then
+    exec "$build/editor/dactyl-editor" "$root/alphabets/international"
+  fi
+  echo "setup: no display; run $build/editor/dactyl-editor on a desktop" \
+       "(or under xvfb-run). Spelling from the command line instead:"
   "$dactyl" spell "$root/alphabets/international" "Hello, world."
 fi

@@ -62,8 +62,9 @@ target_link_libraries(dactyl_e2e_tests PRIVATE dactyl_core dactyl_gl GTest::gtes
 target_compile_definitions(dactyl_e2e_tests PRIVATE
   DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  DACTYL_PLAY="$<TARGET_FILE:dactyl-play>")
-add_dependencies(dactyl_e2e_tests dactyl-play)
+  DACTYL_PLAY="$<TARGET_FILE:dactyl-play>"
+  DACTYL_EDITOR="$<TARGET_FILE:dactyl-editor>")
+add_dependencies(dactyl_e2e_tests dactyl-play dactyl-editor)
 gtest_discover_tests(dactyl_e2e_tests DISCOVERY_TIMEOUT 60)
 
 # Every gesture and release-table file in the repository validates against

@@ -4,6 +4,7 @@
 add_library(dactyl_editor_core STATIC
   src/commands.cpp
   src/document.cpp
+  src/editor_state.cpp
   src/history.cpp
 )
 target_include_directories(dactyl_editor_core PUBLIC include)

@@ -12,8 +12,6 @@ target_link_libraries(dactyl PRIVATE dactyl_core dactyl_gl)
 target_compile_options(dactyl PRIVATE -Wall -Wextra)
 install(TARGETS dactyl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_executable(dactyl-play
   play/player_main.cpp
   play/player_state.cpp

@@ -4,6 +4,7 @@
 // player's state without a window.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "../runtime/test_util.h"
@@ -75,6 +76,33 @@ TEST(PlayerSmokeTest, RunsScriptedFramesAndSavesAScreenshot) {
     for (int x = 0; x < 300; ++x) dark += image.value->Pixel(x, y)[0] < 90;
   }
   EXPECT_GT(dark, 30);
+}
+
+TEST(EditorSmokeTest, OpensTheBundledAlphabetAndDrawsItsPanels) {
+  testing::TempDir dir;
+  const std::string shot = dir.File("editor.png");
+  const std::string command = "xvfb-run -a -s '-screen 0 1280x800x24' '" +
+                              std::string(DACTYL_EDITOR) +
+                              "' international --size 1280x800 --frames 20 --screenshot '" +
+                              shot + "'";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const Result<gl::Image> image = gl::ReadPng(shot);
+  ASSERT_TRUE(image.ok()) << image.problems.ToString();
+  EXPECT_EQ(image.value->width, 1280);
+  // The hand in the middle, text in the panels at the sides.
+  gl::Image middle(400, 300);
+  for (int y = 0; y < 300; ++y) {
+    for (int x = 0; x < 400; ++x) {
+      std::copy(image.value->Pixel(440 + x, 200 + y), image.value->Pixel(440 + x, 200 + y) + 4,
+                middle.Pixel(x, y));
+    }
+  }
+  EXPECT_GT(gl::NonBackgroundFraction(middle, 40), 0.05);
+  int dark = 0;
+  for (int y = 100; y < 500; ++y) {
+    for (int x = 1000; x < 1270; ++x) dark += image.value->Pixel(x, y)[0] < 90;
+  }
+  EXPECT_GT(dark, 200);  // The slider labels.
 }
 
 TEST(PlayerSmokeTest, BadArgumentsFailCleanly) {

@@ -380,10 +380,7 @@ int Run(int argc, char** argv) {
     ++frame;
     if (frames_limit > 0 && frame >= frames_limit) {
       if (args.Has("--screenshot")) {
-        glReadBuffer(GL_BACK);
-        gl::Image image;
-        gl::ReadFramebuffer(fb_w, fb_h, &image);
-        const Problems p = gl::WritePng(args.Get("--screenshot"), image);
+        const Problems p = gl::SaveBackBufferPng(fb_w, fb_h, args.Get("--screenshot"));
         if (p.HasErrors()) {
           std::fputs(p.ToString().c_str(), stderr);
           exit_code = kExitProblems;

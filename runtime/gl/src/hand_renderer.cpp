@@ -221,9 +221,12 @@ void HandRenderer::DrawBackground() {
   glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void HandRenderer::Draw(const Transform* nodes, const Camera& camera, int width,
-                        int height, const RenderOptions& options) {
-  glViewport(0, 0, width, height);
+void HandRenderer::DrawInto(const Transform* nodes, const Camera& camera, int x,
+                            int y, int width, int height,
+                            const RenderOptions& options) {
+  glViewport(x, y, width, height);
+  glScissor(x, y, width, height);
+  glEnable(GL_SCISSOR_TEST);
   glEnable(GL_MULTISAMPLE);
   if (options.background) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -276,6 +279,7 @@ void HandRenderer::Draw(const Transform* nodes, const Camera& camera, int width,
     DrawOverlay(nodes, view_projection * mirror, options);
   }
   glBindVertexArray(0);
+  glDisable(GL_SCISSOR_TEST);
 }
 
 void HandRenderer::DrawOverlay(const Transform* nodes,

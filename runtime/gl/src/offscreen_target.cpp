@@ -85,4 +85,12 @@ void ReadFramebuffer(int width, int height, Image* image) {
   for (size_t i = 3; i < image->rgba.size(); i += 4) image->rgba[i] = 255;
 }
 
+Problems SaveBackBufferPng(int width, int height, const std::string& path) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  Image image;
+  ReadFramebuffer(width, height, &image);
+  return WritePng(path, image);
+}
+
 }  // namespace dactyl::gl

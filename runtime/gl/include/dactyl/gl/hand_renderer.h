@@ -41,7 +41,13 @@ class HandRenderer {
   // Draws the hand posed by `nodes` (model.node_count() transforms from
   // forward kinematics) into the bound framebuffer's viewport.
   void Draw(const Transform* nodes, const Camera& camera, int width, int height,
-            const RenderOptions& options);
+            const RenderOptions& options) {
+    DrawInto(nodes, camera, 0, 0, width, height, options);
+  }
+  // The same into the rectangle (x, y, width, height) of the framebuffer
+  // (GL's bottom-left origin), leaving the rest untouched.
+  void DrawInto(const Transform* nodes, const Camera& camera, int x, int y,
+                int width, int height, const RenderOptions& options);
 
   // Tints node `node`: rgb is the colour, a how strongly it replaces the
   // skin (0 none, 1 fully).

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "dactyl/gl/image.h"
+#include "dactyl/problem.h"
 
 namespace dactyl::gl {
 
@@ -37,6 +38,10 @@ class OffscreenTarget {
 // Reads the bound read framebuffer (for a window: the back buffer, before
 // the swap) into `image`, top row first.
 void ReadFramebuffer(int width, int height, Image* image);
+
+// A window screenshot: reads the back buffer (before the swap) and writes
+// it as a PNG.
+Problems SaveBackBufferPng(int width, int height, const std::string& path);
 
 }  // namespace dactyl::gl
 

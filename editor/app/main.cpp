@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: MIT
+// dactyl-editor [DIR]: GLFW + Dear ImGui setup and the main loop only; the
+// window's contents are EditorApp's.
+#include <epoxy/gl.h>
+// GLFW after the GL loader.
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "../../runtime/apps/dactyl/args.h"
+#include "dactyl/data_paths.h"
+#include "dactyl/gl/image.h"
+#include "dactyl/gl/offscreen_target.h"
+#include "dactyl/gl/text_raster.h"
+#include "editor_app.h"
+
+namespace {
+
+using namespace dactyl;
+
+constexpr const char* kHelp = R"(Usage: dactyl-editor [DIR] [OPTIONS]
+
+Opens the alphabet in DIR (a folder holding alphabet.json, or the name of a
+bundled alphabet; default: international) for editing.
+
+Options:
+  --size WxH          window size (default 1600x900)
+  --frames N          run N frames, then exit (for tests)
+  --screenshot FILE   with --frames: save the last frame as a PNG
+  --data DIR          folder holding alphabets/ and assets/
+
+Keys: Ctrl+S save, Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo; drag in the
+viewport to turn the hand, right-drag to pan, wheel to zoom.
+)";
+
+struct Window {
+  editor::EditorApp* app = nullptr;
+  double last_x = 0, last_y = 0;
+  float wheel = 0;
+};
+
+void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
+  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+  auto* win = static_cast<Window*>(glfwGetWindowUserPointer(w));
+  if (!(mods & GLFW_MOD_CONTROL)) return;
+  if (key == GLFW_KEY_S) win->app->Save();
+  if (key == GLFW_KEY_Z && (mods & GLFW_MOD_SHIFT)) win->app->Redo();
+  else if (key == GLFW_KEY_Z) win->app->Undo();
+  if (key == GLFW_KEY_Y) win->app->Redo();
+}
+
+void OnScroll(GLFWwindow* w, double, double dy) {
+  static_cast<Window*>(glfwGetWindowUserPointer(w))->wheel += float(dy);
+}
+
+int Run(int argc, char** argv) {
+  using namespace dactyl::cli;
+  Args args;
+  if (!ParseArgs(argc, argv, 1, {"--data", "--size", "--frames", "--screenshot"}, {},
+                 &args)) {
+    return kExitUsage;
+  }
+  if (args.help) {
+    std::fputs(kHelp, stdout);
+    return kExitOk;
+  }
+  int width = 1600, height = 900;
+  if (args.Has("--size") && !ParseSize(args.Get("--size"), 640, 8192, &width, &height)) {
+    std::fputs("dactyl-editor: --size must be WIDTHxHEIGHT (at least 640x480)\n", stderr);
+    return kExitUsage;
+  }
+  const int frames_limit = args.Has("--frames") ? std::atoi(args.Get("--frames").c_str()) : -1;
+  if (args.Has("--frames") && frames_limit < 1) {
+    std::fputs("dactyl-editor: --frames must be a positive number\n", stderr);
+    return kExitUsage;
+  }
+  const std::string data = FindDataDir(args.Get("--data"));
+  const std::string dir = ResolveAlphabetDir(
+      args.positional.empty() ? "international" : args.positional[0], data);
+
+  if (!glfwInit()) {
+    std::fputs("dactyl-editor: cannot open a window (no display?)\n", stderr);
+    return kExitProblems;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_SAMPLES, 8);
+  GLFWwindow* window = glfwCreateWindow(width, height, "Dactyl editor", nullptr, nullptr);
+  if (window == nullptr) {
+    std::fputs("dactyl-editor: cannot create an OpenGL 3.3 window\n", stderr);
+    glfwTerminate();
+    return kExitProblems;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(frames_limit > 0 ? 0 : 1);
+
+  int exit_code = kExitOk;
+  {
+    editor::EditorApp app;
+    std::string error;
+    if (!app.Init(data, &error)) {
+      std::fprintf(stderr, "dactyl-editor: %s\n", error.c_str());
+      return kExitProblems;
+    }
+    app.Open(dir);
+    Window win;
+    win.app = &app;
+    glfwSetWindowUserPointer(window, &win);
+    glfwSetKeyCallback(window, OnKey);
+    glfwSetScrollCallback(window, OnScroll);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    float sx = 1, sy = 1;
+    glfwGetWindowContentScale(window, &sx, &sy);
+    const float scale = std::max(sx, 1.f);
+    const std::string font = gl::FindDefaultFont(data);
+    if (!font.empty()) {
+      static const ImWchar ranges[] = {0x0020, 0x024F, 0x0370, 0x03FF, 0x0400, 0x052F,
+                                       0x2000, 0x21FF, 0};
+      io.Fonts->AddFontFromFileTTF(font.c_str(), 16 * scale, nullptr, ranges);
+    }
+    ImGui::StyleColorsLight();
+    ImGui::GetStyle().ScaleAllSizes(scale);
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+
+    double last = glfwGetTime();
+    glfwGetCursorPos(window, &win.last_x, &win.last_y);
+    for (int frame = 1;; ++frame) {
+      glfwPollEvents();
+      if (app.close_allowed()) break;
+      if (glfwWindowShouldClose(window)) {
+        if (frames_limit > 0 || app.RequestClose()) break;
+        glfwSetWindowShouldClose(window, GLFW_FALSE);  // Ask first.
+      }
+      const double now = glfwGetTime();
+      const float dt = frames_limit > 0 ? 1.f / 60 : float(now - last);
+      last = now;
+      int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
+      glfwGetFramebufferSize(window, &fb_w, &fb_h);
+      glfwGetWindowSize(window, &win_w, &win_h);
+
+      double x = 0, y = 0;
+      glfwGetCursorPos(window, &x, &y);
+      const editor::EditorApp::Rect v = app.viewport();
+      const bool inside = x >= v.x && x < v.x + v.w && y >= v.y && y < v.y + v.h;
+      if (!io.WantCaptureMouse && inside) {
+        if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
+          app.camera().Orbit(float(x - win.last_x), float(y - win.last_y), v.h);
+        } else if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) {
+          app.camera().Pan(float(x - win.last_x), float(y - win.last_y), v.h);
+        }
+        if (win.wheel != 0) app.camera().Zoom(win.wheel);
+      }
+      win.wheel = 0;
+      win.last_x = x;
+      win.last_y = y;
+
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      app.Frame(win_w, win_h, dt);
+      ImGui::Render();
+      glfwSetWindowTitle(window, app.Title().c_str());
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glViewport(0, 0, fb_w, fb_h);
+      glClearColor(0.92f, 0.92f, 0.92f, 1);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      app.DrawViewport(fb_w, fb_h);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (frames_limit > 0 && frame >= frames_limit) {
+        if (args.Has("--screenshot")) {
+          const Problems p = gl::SaveBackBufferPng(fb_w, fb_h, args.Get("--screenshot"));
+          if (p.HasErrors()) {
+            std::fputs(p.ToString().c_str(), stderr);
+            exit_code = kExitProblems;
+          }
+        }
+        break;
+      }
+      glfwSwapBuffers(window);
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }  // The app's GL objects go before the context.
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return Run(argc, argv); }

@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: MIT
+#include "dactyl/editor/editor_state.h"
+
+#include <algorithm>
+
+namespace dactyl::editor {
+
+void EditorState::Clamp(const Document& doc) {
+  if (doc.letter_count() == 0) {
+    letter = -1;
+    phase = 0;
+    return;
+  }
+  if (doc.IndexOf(letter) < 0) letter = doc.IdAt(0);
+  const int phases = static_cast<int>(doc.FindLetter(letter)->gesture.phases.size());
+  phase = std::clamp(phase, 0, std::max(phases - 1, 0));
+}
+
+}  // namespace dactyl::editor

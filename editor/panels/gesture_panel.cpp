@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+// The phases of the selected letter: select, add, duplicate, delete, move,
+// reset to rest, copy and paste.
+#include <string>
+
+#include "../app/editor_app.h"
+#include "panels.h"
+
+namespace dactyl::editor {
+namespace {
+
+Phase g_clipboard;  // Copied phase (shared across letters).
+bool g_has_clipboard = false;
+
+}  // namespace
+
+void DrawGesturePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
+  ImGui::SetNextWindowPos(pos);
+  ImGui::SetNextWindowSize(size);
+  ImGui::Begin("Gesture", nullptr, kPanelFlags);
+  EditorState& state = app.state();
+  const Letter* letter = app.doc().FindLetter(state.letter);
+  if (letter == nullptr) {
+    ImGui::TextDisabled("No letter selected");
+    ImGui::End();
+    return;
+  }
+  const Gesture& g = letter->gesture;
+  ImGui::Text("Letter %s — %zu phases", letter->name.c_str(), g.phases.size());
+  for (int p = 0; p < static_cast<int>(g.phases.size()); ++p) {
+    std::string label = "Phase " + std::to_string(p + 1);
+    if (p == g.HoldIndex()) label += "  (hold)";
+    if (p == g.ReleaseIndex()) label += "  (release)";
+    ImGui::PushID(p);
+    if (ImGui::Selectable(label.c_str(), state.phase == p)) state.phase = p;
+    ImGui::PopID();
+  }
+  ImGui::Separator();
+  const int p = state.phase;
+  auto edit = [&](Gesture after, const char* what, int select) {
+    app.Execute(ReplaceGesture(state.letter, g, std::move(after),
+                               std::string(what) + " of " + letter->name));
+    app.history().Seal();
+    state.phase = select;
+  };
+  if (ImGui::Button("Duplicate")) {
+    Gesture after = g;
+    after.phases.insert(after.phases.begin() + p, g.phases[p]);
+    edit(after, "Duplicate phase", p + 1);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Insert rest")) {
+    Gesture after = g;
+    after.phases.insert(after.phases.begin() + p, Phase{});
+    edit(after, "Insert phase", p);
+  }
+  ImGui::SameLine();
+  ImGui::BeginDisabled(g.phases.size() <= 2);
+  if (ImGui::Button("Delete")) {
+    Gesture after = g;
+    after.phases.erase(after.phases.begin() + p);
+    edit(after, "Delete phase", std::max(0, p - 1));
+  }
+  ImGui::EndDisabled();
+  ImGui::BeginDisabled(p == 0);
+  if (ImGui::ArrowButton("up", ImGuiDir_Up)) {
+    Gesture after = g;
+    std::swap(after.phases[p], after.phases[p - 1]);
+    edit(after, "Move phase up", p - 1);
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(p + 1 >= static_cast<int>(g.phases.size()));
+  if (ImGui::ArrowButton("down", ImGuiDir_Down)) {
+    Gesture after = g;
+    std::swap(after.phases[p], after.phases[p + 1]);
+    edit(after, "Move phase down", p + 1);
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Reset to rest")) {
+    Gesture after = g;
+    after.phases[p] = Phase{};
+    edit(after, "Reset phase", p);
+  }
+  if (ImGui::Button("Copy phase")) {
+    g_clipboard = g.phases[p];
+    g_has_clipboard = true;
+  }
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!g_has_clipboard);
+  if (ImGui::Button("Paste phase")) {
+    Gesture after = g;
+    after.phases[p] = g_clipboard;
+    edit(after, "Paste phase", p);
+  }
+  ImGui::EndDisabled();
+  ImGui::End();
+}
+
+}  // namespace dactyl::editor

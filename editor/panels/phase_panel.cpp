@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: MIT
+// Sliders for all 21 DOFs of the selected phase, grouped, with units and
+// the anatomical limits as ranges. Ctrl+click types a value. One drag is
+// one undo step.
+#include <string>
+
+#include "../app/editor_app.h"
+#include "panels.h"
+
+namespace dactyl::editor {
+
+void DrawPhasePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
+  ImGui::SetNextWindowPos(pos);
+  ImGui::SetNextWindowSize(size);
+  ImGui::Begin("Phase", nullptr, kPanelFlags);
+  EditorState& state = app.state();
+  state.hovered_dof = -1;
+  const Letter* letter = app.doc().FindLetter(state.letter);
+  if (letter == nullptr || letter->gesture.phases.empty()) {
+    ImGui::TextDisabled("No phase selected");
+    ImGui::End();
+    return;
+  }
+  const Phase phase = letter->gesture.phases[state.phase];
+  ImGui::Text("%s, phase %d", letter->name.c_str(), state.phase + 1);
+  std::string_view group;
+  for (int d = 0; d < kDofCount; ++d) {
+    const DofInfo& info = GetDofInfo(d);
+    if (info.group != group) {
+      group = info.group;
+      ImGui::Spacing();
+      ImGui::TextDisabled("%.*s", static_cast<int>(group.size()), group.data());
+      ImGui::Separator();
+    }
+    ImGui::PushID(d);
+    float value = phase[d];
+    const std::string format =
+        "%.1f " + std::string(UnitSymbol(info.unit));
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+    if (ImGui::SliderFloat("##v", &value, info.min, info.max, format.c_str())) {
+      app.Execute(SetDof(state.letter, state.phase, d, phase[d], value));
+    }
+    if (ImGui::IsItemDeactivatedAfterEdit()) app.history().Seal();
+    if (ImGui::IsItemHovered() || ImGui::IsItemActive()) state.hovered_dof = d;
+    ImGui::SameLine();
+    if (ImGui::SmallButton("0") && phase[d] != 0) {
+      app.Execute(SetDof(state.letter, state.phase, d, phase[d], 0));
+      app.history().Seal();
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Reset %s to 0", info.name.data());
+    ImGui::SameLine();
+    ImGui::TextUnformatted(info.label.data(), info.label.data() + info.label.size());
+    ImGui::PopID();
+  }
+  ImGui::End();
+}
+
+}  // namespace dactyl::editor

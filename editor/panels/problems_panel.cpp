@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+// What `dactyl check` finds (file:line); clicking one selects its letter.
+#include <string>
+
+#include "../app/editor_app.h"
+#include "panels.h"
+
+namespace dactyl::editor {
+
+void DrawProblemsPanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
+  ImGui::SetNextWindowPos(pos);
+  ImGui::SetNextWindowSize(size);
+  const std::string title = "Problems (" + std::to_string(app.problems().size()) + ")###Problems";
+  ImGui::Begin(title.c_str(), nullptr, kPanelFlags);
+  if (app.problems().empty()) ImGui::TextDisabled("No problems.");
+  int i = 0;
+  for (const Problem& p : app.problems()) {
+    ImGui::PushID(i++);
+    const ImVec4 color = p.severity == Severity::kError ? ImVec4(0.75f, 0.1f, 0.1f, 1)
+                                                        : ImVec4(0.6f, 0.45f, 0.05f, 1);
+    ImGui::PushStyleColor(ImGuiCol_Text, color);
+    if (ImGui::Selectable(p.ToString().c_str())) {
+      // Select the letter whose file the problem names.
+      const Document& doc = app.doc();
+      for (int k = 0; k < doc.letter_count(); ++k) {
+        const std::string& file = doc.alphabet().letters[k].file;
+        if (p.path.size() >= file.size() &&
+            p.path.compare(p.path.size() - file.size(), file.size(), file) == 0) {
+          app.state().letter = doc.IdAt(k);
+        }
+      }
+    }
+    ImGui::PopStyleColor();
+    ImGui::PopID();
+  }
+  ImGui::End();
+}
+
+}  // namespace dactyl::editor
