@@ -4,11 +4,13 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "../panels/panels.h"
 #include "dactyl/alphabet_collisions.h"
 #include "dactyl/alphabet_io.h"
 #include "dactyl/data_paths.h"
+#include "dactyl/file_util.h"
 #include "dactyl/forward_kinematics.h"
 #include "dactyl/hand_model_io.h"
 #include "dactyl/mesh_io.h"
@@ -21,6 +23,16 @@ namespace {
 constexpr float kLeftWidth = 250;
 constexpr float kRightWidth = 400;
 constexpr float kBottomHeight = 170;
+constexpr float kAutosaveSeconds = 20;
+constexpr size_t kMaxRecent = 8;
+
+std::string RecentFile() {
+  const char* config = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  const std::string base = config && *config ? config
+                           : std::string(home && *home ? home : "/tmp") + "/.config";
+  return base + "/dactyl/recent.txt";
+}
 
 }  // namespace
 
@@ -43,7 +55,43 @@ bool EditorApp::Init(const std::string& data_dir, std::string* error) {
   return renderer_->Init(model_, meshes_, error);
 }
 
+void EditorApp::RequestOpen(const std::string& dir) {
+  if (!dirty()) {
+    Open(dir);
+    return;
+  }
+  pending_open_ = dir;
+  asking_to_open_ = true;
+}
+
+void EditorApp::LoadRecent() {
+  recent_.clear();
+  std::string text;
+  Problems ignored;
+  if (!ReadFile(RecentFile(), &text, &ignored)) return;
+  size_t at = 0;
+  while (at < text.size() && recent_.size() < kMaxRecent) {
+    const size_t end = text.find('\n', at);
+    const std::string line = text.substr(at, end == std::string::npos ? end : end - at);
+    if (!line.empty()) recent_.push_back(line);
+    if (end == std::string::npos) break;
+    at = end + 1;
+  }
+}
+
+void EditorApp::SaveRecent() const {
+  std::string text;
+  for (const std::string& r : recent_) text += r + "\n";
+  const std::string path = RecentFile();
+  const std::string folder = path.substr(0, path.find_last_of('/'));
+  std::system(("mkdir -p '" + folder + "'").c_str());
+  WriteFileIfChanged(path, text, nullptr);
+}
+
 void EditorApp::Open(const std::string& dir) {
+  if (const char* root = std::getenv("DACTYL_RECOVERY_DIR"); root && *root) {
+    recovery_ = Recovery(root);
+  }
   Result<Alphabet> loaded = LoadAlphabet(dir);
   Alphabet alphabet = loaded.value ? std::move(*loaded.value) : Alphabet{};
   doc_ = Document(alphabet, dir);
@@ -56,6 +104,57 @@ void EditorApp::Open(const std::string& dir) {
   }
   problems_ = loaded.problems;
   Recheck();
+  if (loaded.value) {
+    LoadRecent();
+    recent_.erase(std::remove(recent_.begin(), recent_.end(), dir), recent_.end());
+    recent_.insert(recent_.begin(), dir);
+    if (recent_.size() > kMaxRecent) recent_.resize(kMaxRecent);
+    SaveRecent();
+  }
+  recovered_ = recovery_.Read(dir);
+  asking_to_restore_ = recovered_.has_value();
+  autosaved_at_ = size_t(-1);
+}
+
+void EditorApp::RestoreRecovery() {
+  // The recovered state comes back as ordinary, undoable edits.
+  const Alphabet& r = *recovered_;
+  for (const Letter& letter : r.letters) {
+    const int i = doc_.alphabet().FindLetter(letter.name);
+    if (i < 0) {
+      Execute(AddLetter(doc_.letter_count(), letter));
+    } else if (doc_.alphabet().letters[i].gesture != letter.gesture) {
+      Execute(ReplaceGesture(doc_.IdAt(i), doc_.alphabet().letters[i].gesture,
+                             letter.gesture, "Restore " + letter.name));
+    }
+    history_.Seal();
+  }
+  for (int i = doc_.letter_count() - 1; i >= 0; --i) {
+    if (r.FindLetter(doc_.alphabet().letters[i].name) < 0) {
+      Execute(DeleteLetter(doc_, doc_.IdAt(i)));
+      history_.Seal();
+    }
+  }
+  const ReleaseTable current = doc_.alphabet().release_table;
+  for (const auto& [from, to] : current.skipped_pairs()) {
+    if (!r.release_table.IsSkipped(from, to)) Execute(SetReleaseSkip(from, to, true, false));
+  }
+  for (const auto& [from, to] : r.release_table.skipped_pairs()) {
+    if (!current.IsSkipped(from, to)) Execute(SetReleaseSkip(from, to, false, true));
+  }
+  history_.Seal();
+  recovered_.reset();
+  status_ = "Restored the unsaved changes of the last session";
+}
+
+void EditorApp::Autosave(float dt) {
+  since_autosave_ += dt;
+  if (since_autosave_ < kAutosaveSeconds) return;
+  since_autosave_ = 0;
+  if (!dirty() || static_cast<size_t>(history_.size()) == autosaved_at_) return;
+  if (!recovery_.Write(doc_.dir(), doc_.alphabet()).HasErrors()) {
+    autosaved_at_ = static_cast<size_t>(history_.size());
+  }
 }
 
 void EditorApp::Recheck() {
@@ -79,6 +178,7 @@ void EditorApp::Save() {
   }
   history_.MarkSaved();
   saved_ = doc_.alphabet();
+  recovery_.Remove(doc_.dir());
   status_ = "Saved " + doc_.dir();
 }
 
@@ -96,6 +196,7 @@ void EditorApp::Redo() {
 }
 
 bool EditorApp::RequestClose() {
+  if (!dirty()) recovery_.Remove(doc_.dir());
   if (close_allowed_ || !dirty()) return true;
   asking_to_close_ = true;
   return false;
@@ -131,6 +232,20 @@ void EditorApp::Frame(int width, int height, float dt) {
 
   if (ImGui::BeginMainMenuBar()) {
     if (ImGui::BeginMenu("File")) {
+      if (ImGui::BeginMenu("Open recent", !recent_.empty())) {
+        for (const std::string& r : recent_) {
+          if (ImGui::MenuItem(r.c_str())) RequestOpen(r);
+        }
+        ImGui::EndMenu();
+      }
+      static char path[1024] = "";
+      ImGui::SetNextItemWidth(280);
+      if (ImGui::InputTextWithHint("##open", "alphabet folder, Enter to open", path,
+                                   sizeof path, ImGuiInputTextFlags_EnterReturnsTrue)) {
+        RequestOpen(path);
+        ImGui::CloseCurrentPopup();
+      }
+      ImGui::TextDisabled("(or drop a folder or gesture file on the window)");
       if (ImGui::MenuItem("Save", "Ctrl+S", false, dirty())) Save();
       ImGui::EndMenu();
     }
@@ -165,25 +280,61 @@ void EditorApp::Frame(int width, int height, float dt) {
                     ImVec2(center_w * 0.45f, kBottomHeight));
   viewport_ = {kLeftWidth, top, center_w, h - top - kBottomHeight};
 
+  Autosave(dt);
+  DrawDialogs();
+}
+
+void EditorApp::DrawDialogs() {
   if (asking_to_close_) {
     ImGui::OpenPopup("Unsaved changes");
     asking_to_close_ = false;
   }
-  if (ImGui::BeginPopupModal("Unsaved changes", nullptr,
-                             ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("Save the changes to %s before closing?", doc_.alphabet().name.c_str());
+  if (asking_to_open_) {
+    ImGui::OpenPopup("Open another alphabet");
+    asking_to_open_ = false;
+  }
+  if (asking_to_restore_) {
+    ImGui::OpenPopup("Restore unsaved work");
+    asking_to_restore_ = false;
+  }
+  // Save / Discard / Cancel, then `then` when not cancelled.
+  auto ask_to_save = [&](const char* title, const char* question, auto then) {
+    if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::Text(question, doc_.alphabet().name.c_str());
     if (ImGui::Button("Save")) {
       Save();
-      close_allowed_ = !dirty();
+      if (!dirty()) then();
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
     if (ImGui::Button("Discard")) {
-      close_allowed_ = true;
+      recovery_.Remove(doc_.dir());
+      then();
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  };
+  ask_to_save("Unsaved changes", "Save the changes to %s before closing?",
+              [&] { close_allowed_ = true; });
+  ask_to_save("Open another alphabet", "Save the changes to %s first?",
+              [&] { Open(pending_open_); });
+  if (ImGui::BeginPopupModal("Restore unsaved work", nullptr,
+                             ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("Dactyl was closed with unsaved changes to %s.",
+                doc_.alphabet().name.c_str());
+    ImGui::Text("Restore them? (They come back as edits you can undo.)");
+    if (ImGui::Button("Restore")) {
+      RestoreRecovery();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard them")) {
+      recovery_.Remove(doc_.dir());
+      recovered_.reset();
+      ImGui::CloseCurrentPopup();
+    }
     ImGui::EndPopup();
   }
 }

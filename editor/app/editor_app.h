@@ -6,11 +6,13 @@
 #define DACTYL_EDITOR_APP_EDITOR_APP_H_
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dactyl/editor/editor_state.h"
 #include "dactyl/editor/history.h"
+#include "dactyl/editor/recovery.h"
 #include "dactyl/gl/camera.h"
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/hand_model.h"
@@ -24,7 +26,12 @@ class EditorApp {
   // Loads the hand (model and meshes) from `data_dir`; false with `error`.
   bool Init(const std::string& data_dir, std::string* error);
   // Opens an alphabet folder; problems are listed, good letters editable.
+  // Offers to restore a recovery left by a crash.
   void Open(const std::string& dir);
+  // Opens `dir` after asking to save unsaved changes.
+  void RequestOpen(const std::string& dir);
+  // Recently opened folders, newest first.
+  const std::vector<std::string>& recent() const { return recent_; }
   void Save();
 
   // One frame: the panels (ImGui) and the hand in the space between them.
@@ -76,8 +83,22 @@ class EditorApp {
   Timeline letter_timeline_;
   std::string status_;
   Rect viewport_;
+  void DrawDialogs();
+  void Autosave(float dt);
+  void RestoreRecovery();
+  void LoadRecent();
+  void SaveRecent() const;
+
   bool asking_to_close_ = false;
   bool close_allowed_ = false;
+  std::string pending_open_;     // A folder to open once the user answers.
+  bool asking_to_open_ = false;
+  std::optional<Alphabet> recovered_;  // Offered for restoring.
+  bool asking_to_restore_ = false;
+  Recovery recovery_{Recovery::DefaultRoot()};
+  float since_autosave_ = 0;
+  size_t autosaved_at_ = size_t(-1);   // History size at the last autosave.
+  std::vector<std::string> recent_;
 };
 
 }  // namespace dactyl::editor

@@ -8,6 +8,8 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -52,6 +54,17 @@ void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
   if (key == GLFW_KEY_Z && (mods & GLFW_MOD_SHIFT)) win->app->Redo();
   else if (key == GLFW_KEY_Z) win->app->Undo();
   if (key == GLFW_KEY_Y) win->app->Redo();
+}
+
+// A dropped alphabet folder (or a gesture file inside one) is opened.
+void OnDrop(GLFWwindow* w, int count, const char** paths) {
+  if (count < 1) return;
+  std::string path = paths[0];
+  struct stat st;
+  if (stat(path.c_str(), &st) == 0 && !S_ISDIR(st.st_mode)) {
+    path = path.substr(0, path.find_last_of('/'));
+  }
+  static_cast<Window*>(glfwGetWindowUserPointer(w))->app->RequestOpen(path);
 }
 
 void OnScroll(GLFWwindow* w, double, double dy) {
@@ -114,6 +127,7 @@ int Run(int argc, char** argv) {
     glfwSetWindowUserPointer(window, &win);
     glfwSetKeyCallback(window, OnKey);
     glfwSetScrollCallback(window, OnScroll);
+    glfwSetDropCallback(window, OnDrop);
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();

@@ -6,6 +6,7 @@ add_library(dactyl_editor_core STATIC
   src/document.cpp
   src/editor_state.cpp
   src/history.cpp
+  src/recovery.cpp
 )
 target_include_directories(dactyl_editor_core PUBLIC include)
 target_link_libraries(dactyl_editor_core PUBLIC dactyl_core)

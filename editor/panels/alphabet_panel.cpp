@@ -1,9 +1,113 @@
 // SPDX-License-Identifier: MIT
 // The letters of the alphabet, unsaved ones marked.
+#include <cstdio>
+#include <string>
+
 #include "../app/editor_app.h"
+#include "dactyl/alphabet_io.h"
+#include "dactyl/speller.h"
 #include "panels.h"
 
 namespace dactyl::editor {
+namespace {
+
+// Why `name` cannot be a new letter name of `doc` (except for letter
+// `self`), or "".
+std::string NameProblem(const Document& doc, const std::string& name, LetterId self) {
+  if (name.empty()) return "Type the letter (one or more characters).";
+  if (!IsSafeFileName(name + ".xml")) return "A letter name cannot hold / or \\.";
+  const std::string folded = FoldForMatching(name);
+  for (int i = 0; i < doc.letter_count(); ++i) {
+    if (doc.IdAt(i) != self &&
+        FoldForMatching(doc.alphabet().letters[i].name) == folded) {
+      return "The alphabet already has " + doc.alphabet().letters[i].name + ".";
+    }
+  }
+  return "";
+}
+
+// A popup asking for a letter name; true when confirmed with a valid one.
+bool NamePopup(const char* id, const Document& doc, LetterId self, char* buffer,
+               size_t size) {
+  bool done = false;
+  if (ImGui::BeginPopup(id)) {
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const bool enter = ImGui::InputText("##name", buffer, size,
+                                        ImGuiInputTextFlags_EnterReturnsTrue);
+    const std::string problem = NameProblem(doc, buffer, self);
+    if (!problem.empty()) ImGui::TextDisabled("%s", problem.c_str());
+    ImGui::BeginDisabled(!problem.empty());
+    if ((ImGui::Button("OK") || enter) && problem.empty()) {
+      done = true;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  return done;
+}
+
+// The buttons for adding, renaming, duplicating and deleting letters.
+void LetterActions(EditorApp& app) {
+  static char name[64] = "";
+  const Document& doc = app.doc();
+  EditorState& state = app.state();
+  const Letter* selected = doc.FindLetter(state.letter);
+  if (ImGui::Button("Add")) {
+    name[0] = '\0';
+    ImGui::OpenPopup("add letter");
+  }
+  if (NamePopup("add letter", doc, -1, name, sizeof name)) {
+    Letter letter;
+    letter.name = name;
+    letter.file = letter.name + ".xml";
+    letter.loaded = true;
+    letter.gesture.phases = {Phase{}, Phase{}};
+    app.Execute(AddLetter(doc.letter_count(), letter));
+    app.history().Seal();
+    state.letter = doc.IdAt(doc.letter_count() - 1);
+    state.phase = 0;
+  }
+  ImGui::SameLine();
+  ImGui::BeginDisabled(selected == nullptr);
+  if (ImGui::Button("Rename") && selected != nullptr) {
+    std::snprintf(name, sizeof name, "%s", selected->name.c_str());
+    ImGui::OpenPopup("rename letter");
+  }
+  if (NamePopup("rename letter", doc, state.letter, name, sizeof name)) {
+    app.Execute(RenameLetter(doc, state.letter, name, std::string(name) + ".xml"));
+    app.history().Seal();
+  }
+  if (ImGui::Button("Duplicate") && selected != nullptr) {
+    std::snprintf(name, sizeof name, "%s2", selected->name.c_str());
+    ImGui::OpenPopup("duplicate letter");
+  }
+  if (NamePopup("duplicate letter", doc, -1, name, sizeof name) && selected != nullptr) {
+    Letter copy = *selected;
+    copy.name = name;
+    copy.file = copy.name + ".xml";
+    app.Execute(AddLetter(doc.IndexOf(state.letter) + 1, copy));
+    app.history().Seal();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Delete") && selected != nullptr) ImGui::OpenPopup("delete letter");
+  if (ImGui::BeginPopup("delete letter")) {
+    ImGui::Text("Delete %s? (Ctrl+Z brings it back.)", selected ? selected->name.c_str() : "");
+    if (ImGui::Button("Delete") && selected != nullptr) {
+      app.Execute(DeleteLetter(doc, state.letter));
+      app.history().Seal();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  ImGui::EndDisabled();
+}
+
+}  // namespace
 
 void DrawAlphabetPanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
   ImGui::SetNextWindowPos(pos);
@@ -11,6 +115,8 @@ void DrawAlphabetPanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
   ImGui::Begin("Alphabet", nullptr, kPanelFlags);
   const Document& doc = app.doc();
   ImGui::TextDisabled("%s", doc.alphabet().name.c_str());
+  LetterActions(app);
+  ImGui::Separator();
   const float cell = ImGui::GetFontSize() * 2.4f;
   const int columns = std::max(1, static_cast<int>(ImGui::GetContentRegionAvail().x / (cell + 4)));
   for (int i = 0; i < doc.letter_count(); ++i) {

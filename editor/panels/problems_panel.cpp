@@ -11,7 +11,7 @@ void DrawProblemsPanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
   ImGui::SetNextWindowPos(pos);
   ImGui::SetNextWindowSize(size);
   const std::string title = "Problems (" + std::to_string(app.problems().size()) + ")###Problems";
-  ImGui::Begin(title.c_str(), nullptr, kPanelFlags);
+  ImGui::Begin(title.c_str(), nullptr, kPanelFlags | ImGuiWindowFlags_HorizontalScrollbar);
   if (app.problems().empty()) ImGui::TextDisabled("No problems.");
   int i = 0;
   for (const Problem& p : app.problems()) {
@@ -19,7 +19,8 @@ void DrawProblemsPanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
     const ImVec4 color = p.severity == Severity::kError ? ImVec4(0.75f, 0.1f, 0.1f, 1)
                                                         : ImVec4(0.6f, 0.45f, 0.05f, 1);
     ImGui::PushStyleColor(ImGuiCol_Text, color);
-    if (ImGui::Selectable(p.ToString().c_str())) {
+    if (ImGui::Selectable(p.ToString().c_str(), false, ImGuiSelectableFlags_None,
+                          ImVec2(ImGui::CalcTextSize(p.ToString().c_str()).x, 0))) {
       // Select the letter whose file the problem names.
       const Document& doc = app.doc();
       for (int k = 0; k < doc.letter_count(); ++k) {

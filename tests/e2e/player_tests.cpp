@@ -81,7 +81,8 @@ TEST(PlayerSmokeTest, RunsScriptedFramesAndSavesAScreenshot) {
 TEST(EditorSmokeTest, OpensTheBundledAlphabetAndDrawsItsPanels) {
   testing::TempDir dir;
   const std::string shot = dir.File("editor.png");
-  const std::string command = "xvfb-run -a -s '-screen 0 1280x800x24' '" +
+  const std::string command = "DACTYL_RECOVERY_DIR='" + dir.path() +
+                              "' XDG_CONFIG_HOME='" + dir.path() + "' xvfb-run -a -s '-screen 0 1280x800x24' '" +
                               std::string(DACTYL_EDITOR) +
                               "' international --size 1280x800 --frames 20 --screenshot '" +
                               shot + "'";
@@ -103,6 +104,16 @@ TEST(EditorSmokeTest, OpensTheBundledAlphabetAndDrawsItsPanels) {
     for (int x = 1000; x < 1270; ++x) dark += image.value->Pixel(x, y)[0] < 90;
   }
   EXPECT_GT(dark, 200);  // The slider labels.
+}
+
+TEST(EditorSmokeTest, ABrokenAlphabetOpensWithoutCrashing) {
+  testing::TempDir dir;
+  const std::string command =
+      "DACTYL_RECOVERY_DIR='" + dir.path() + "' XDG_CONFIG_HOME='" + dir.path() + "' xvfb-run -a -s '-screen 0 1280x800x24' '" +
+      std::string(DACTYL_EDITOR) + "' '" + testing::TestData("broken_alphabet") +
+      "' --frames 10 --screenshot '" + dir.File("broken.png") + "'";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_TRUE(gl::ReadPng(dir.File("broken.png")).ok());
 }
 
 TEST(PlayerSmokeTest, BadArgumentsFailCleanly) {

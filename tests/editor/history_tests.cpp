@@ -165,3 +165,29 @@ TEST(DocumentTest, SavingWritesOnlyTheChangedLetter) {
 
 }  // namespace
 }  // namespace dactyl::editor
+
+#include "dactyl/editor/recovery.h"
+
+namespace dactyl::editor {
+namespace {
+
+TEST(RecoveryTest, WritesReadsAndRemovesARecoveredAlphabet) {
+  testing::TempDir root;
+  const Recovery recovery(root.path());
+  Alphabet edited = testing::LoadFixture();
+  edited.letters[0].gesture.phases[0][Dof::kWristX] = 42;
+  EXPECT_FALSE(recovery.Read(testing::FixtureDir()).has_value());
+  ASSERT_FALSE(recovery.Write(testing::FixtureDir(), edited).HasErrors());
+  const std::optional<Alphabet> back = recovery.Read(testing::FixtureDir());
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->letters[0].gesture.phases[0][Dof::kWristX], 42);
+  // The user's folder is untouched.
+  EXPECT_EQ(LoadAlphabet(testing::FixtureDir()).value->letters[0].gesture.phases[0][Dof::kWristX], 0);
+  // Another alphabet has no recovery.
+  EXPECT_FALSE(recovery.Read(testing::TestData("broken_alphabet")).has_value());
+  recovery.Remove(testing::FixtureDir());
+  EXPECT_FALSE(recovery.Read(testing::FixtureDir()).has_value());
+}
+
+}  // namespace
+}  // namespace dactyl::editor

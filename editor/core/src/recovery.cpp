@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+#include "dactyl/editor/recovery.h"
+
+#include <limits.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+
+#include "dactyl/alphabet_io.h"
+#include "dactyl/file_util.h"
+
+namespace dactyl::editor {
+namespace {
+
+// Creates `path` and its parents.
+bool MakeDirs(const std::string& path) {
+  for (size_t at = 1; at <= path.size(); ++at) {
+    if (at == path.size() || path[at] == '/') {
+      const std::string part = path.substr(0, at);
+      struct stat st;
+      if (stat(part.c_str(), &st) != 0 && mkdir(part.c_str(), 0700) != 0) return false;
+    }
+  }
+  return true;
+}
+
+std::string Absolute(const std::string& dir) {
+  char buffer[PATH_MAX];
+  return realpath(dir.c_str(), buffer) != nullptr ? std::string(buffer) : dir;
+}
+
+}  // namespace
+
+std::string Recovery::DefaultRoot() {
+  if (const char* state = std::getenv("XDG_STATE_HOME"); state && *state) {
+    return std::string(state) + "/dactyl/recovery";
+  }
+  const char* home = std::getenv("HOME");
+  return std::string(home && *home ? home : "/tmp") + "/.local/state/dactyl/recovery";
+}
+
+std::string Recovery::FolderFor(const std::string& dir) const {
+  const std::string absolute = Absolute(dir);
+  char name[32];
+  std::snprintf(name, sizeof name, "%016zx", std::hash<std::string>{}(absolute));
+  return JoinPath(root_, name);
+}
+
+Problems Recovery::Write(const std::string& dir, const Alphabet& alphabet) const {
+  const std::string folder = FolderFor(dir);
+  if (!MakeDirs(folder)) {
+    Problems p;
+    p.AddError(folder, 0, "cannot create the recovery folder");
+    return p;
+  }
+  Problems p = SaveAlphabet(folder, alphabet);
+  p.Append(WriteFileIfChanged(JoinPath(folder, "SOURCE"), Absolute(dir) + "\n", nullptr));
+  return p;
+}
+
+std::optional<Alphabet> Recovery::Read(const std::string& dir) const {
+  const std::string folder = FolderFor(dir);
+  std::string source;
+  Problems ignored;
+  if (!ReadFile(JoinPath(folder, "SOURCE"), &source, &ignored) ||
+      source != Absolute(dir) + "\n") {
+    return std::nullopt;
+  }
+  Result<Alphabet> a = LoadAlphabet(folder);
+  if (!a.value) return std::nullopt;
+  return std::move(*a.value);
+}
+
+void Recovery::Remove(const std::string& dir) const {
+  const std::string folder = FolderFor(dir);
+  const std::string command = "rm -rf '" + folder + "'";
+  if (folder.find('\'') == std::string::npos) std::system(command.c_str());
+}
+
+}  // namespace dactyl::editor
