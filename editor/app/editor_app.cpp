@@ -3,6 +3,8 @@
 
 #include <imgui.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cstdlib>
 
@@ -22,7 +24,7 @@ namespace {
 
 constexpr float kLeftWidth = 250;
 constexpr float kRightWidth = 400;
-constexpr float kBottomHeight = 170;
+constexpr float kBottomHeight = 220;
 constexpr float kAutosaveSeconds = 20;
 constexpr size_t kMaxRecent = 8;
 
@@ -246,6 +248,7 @@ void EditorApp::Frame(int width, int height, float dt) {
         ImGui::CloseCurrentPopup();
       }
       ImGui::TextDisabled("(or drop a folder or gesture file on the window)");
+      if (ImGui::MenuItem("New alphabet...")) asking_new_ = true;
       if (ImGui::MenuItem("Save", "Ctrl+S", false, dirty())) Save();
       ImGui::EndMenu();
     }
@@ -262,6 +265,9 @@ void EditorApp::Frame(int width, int height, float dt) {
         const std::string name(gl::ViewName(v));
         if (ImGui::MenuItem((name + " view").c_str())) camera_.SetView(v);
       }
+      ImGui::Separator();
+      ImGui::MenuItem("Skeleton and joint axes", nullptr, &state_.skeleton);
+      ImGui::MenuItem("Ghosts of the previous and next phase", nullptr, &state_.ghosts);
       ImGui::EndMenu();
     }
     if (!status_.empty()) ImGui::TextDisabled("   %s", status_.c_str());
@@ -284,7 +290,52 @@ void EditorApp::Frame(int width, int height, float dt) {
   DrawDialogs();
 }
 
+Problems EditorApp::CreateAlphabet(const std::string& dir, bool copy) {
+  Problems problems;
+  struct stat st;
+  if (stat(JoinPath(dir, kManifestFileName).c_str(), &st) == 0) {
+    problems.AddError(dir, 0, "already holds an alphabet; choose an empty folder");
+    return problems;
+  }
+  Alphabet alphabet;
+  if (copy) {
+    alphabet = doc_.alphabet();
+    alphabet.name = "Copy of " + alphabet.name;
+  } else {
+    alphabet.name = "New alphabet";
+    alphabet.timing = doc_.alphabet().timing;
+  }
+  std::system(("mkdir -p '" + dir + "'").c_str());
+  problems = SaveAlphabet(dir, alphabet);
+  if (!problems.HasErrors()) RequestOpen(dir);
+  return problems;
+}
+
 void EditorApp::DrawDialogs() {
+  if (asking_new_) {
+    ImGui::OpenPopup("New alphabet");
+    asking_new_ = false;
+  }
+  if (ImGui::BeginPopupModal("New alphabet", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    static char folder[1024] = "";
+    static int copy = 1;
+    static std::string error;
+    ImGui::InputTextWithHint("folder", "path of a new, empty folder", folder, sizeof folder);
+    ImGui::RadioButton("Copy of the current alphabet", &copy, 1);
+    ImGui::RadioButton("Blank", &copy, 0);
+    if (!error.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", error.c_str());
+    if (ImGui::Button("Create") && folder[0] != '\0') {
+      const Problems p = CreateAlphabet(folder, copy == 1);
+      error = p.HasErrors() ? p[0].ToString() : "";
+      if (error.empty()) ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+      error.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
   if (asking_to_close_) {
     ImGui::OpenPopup("Unsaved changes");
     asking_to_close_ = false;
@@ -363,7 +414,21 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
   const int h = int(viewport_.h * scale.y);
   const int y = fb_height - int((viewport_.y + viewport_.h) * scale.y);
   if (w <= 0 || h <= 0 || x + w > fb_width) return;
-  renderer_->DrawInto(nodes_.data(), camera_, x, y, w, h, gl::RenderOptions{});
+  gl::RenderOptions options;
+  options.skeleton = options.joint_axes = state_.skeleton;
+  renderer_->DrawInto(nodes_.data(), camera_, x, y, w, h, options);
+  const bool still = !state_.playing && state_.time <= 0;
+  if (state_.ghosts && still && letter != nullptr && letter->loaded) {
+    renderer_->ClearTints();
+    gl::RenderOptions ghost;
+    ghost.opacity = 0.3f;
+    for (int p : {state_.phase - 1, state_.phase + 1}) {
+      if (p < 0 || p >= static_cast<int>(letter->gesture.phases.size())) continue;
+      ComputeForwardKinematics(model_, letter->gesture.phases[p], nodes_.data(),
+                               model_.node_count());
+      renderer_->DrawInto(nodes_.data(), camera_, x, y, w, h, ghost);
+    }
+  }
 }
 
 }  // namespace dactyl::editor

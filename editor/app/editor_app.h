@@ -30,6 +30,9 @@ class EditorApp {
   void Open(const std::string& dir);
   // Opens `dir` after asking to save unsaved changes.
   void RequestOpen(const std::string& dir);
+  // Writes a new alphabet into the empty folder `dir` (a copy of the
+  // current one, or blank) and opens it.
+  Problems CreateAlphabet(const std::string& dir, bool copy);
   // Recently opened folders, newest first.
   const std::vector<std::string>& recent() const { return recent_; }
   void Save();
@@ -89,6 +92,7 @@ class EditorApp {
   void LoadRecent();
   void SaveRecent() const;
 
+  bool asking_new_ = false;
   bool asking_to_close_ = false;
   bool close_allowed_ = false;
   std::string pending_open_;     // A folder to open once the user answers.

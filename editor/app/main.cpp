@@ -12,6 +12,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
+#include <optional>
 #include <string>
 
 #include "../../runtime/apps/dactyl/args.h"
@@ -35,6 +37,10 @@ Options:
   --frames N          run N frames, then exit (for tests)
   --screenshot FILE   with --frames: save the last frame as a PNG
   --data DIR          folder holding alphabets/ and assets/
+  --letter L          select letter L (its hold phase) at start
+  --view NAME         viewer (default), signer, side or top
+  --ghosts            show the previous and next phase see-through
+  --skeleton          draw bones and joint axes
 
 Keys: Ctrl+S save, Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo; drag in the
 viewport to turn the hand, right-drag to pan, wheel to zoom.
@@ -74,8 +80,9 @@ void OnScroll(GLFWwindow* w, double, double dy) {
 int Run(int argc, char** argv) {
   using namespace dactyl::cli;
   Args args;
-  if (!ParseArgs(argc, argv, 1, {"--data", "--size", "--frames", "--screenshot"}, {},
-                 &args)) {
+  if (!ParseArgs(argc, argv, 1,
+                 {"--data", "--size", "--frames", "--screenshot", "--letter", "--view"},
+                 {"--ghosts", "--skeleton"}, &args)) {
     return kExitUsage;
   }
   if (args.help) {
@@ -122,6 +129,26 @@ int Run(int argc, char** argv) {
       return kExitProblems;
     }
     app.Open(dir);
+    if (args.Has("--letter")) {
+      const int i = app.doc().alphabet().FindLetter(args.Get("--letter"));
+      if (i < 0) {
+        std::fprintf(stderr, "dactyl-editor: no letter '%s' in %s\n",
+                     args.Get("--letter").c_str(), dir.c_str());
+        return kExitUsage;
+      }
+      app.state().letter = app.doc().IdAt(i);
+      app.state().phase = std::max(0, app.doc().alphabet().letters[i].gesture.HoldIndex());
+    }
+    if (args.Has("--view")) {
+      const std::optional<gl::View> view = gl::ParseView(args.Get("--view"));
+      if (!view) {
+        std::fputs("dactyl-editor: --view must be viewer, signer, side or top\n", stderr);
+        return kExitUsage;
+      }
+      app.camera().SetView(*view);
+    }
+    app.state().ghosts = args.Has("--ghosts");
+    app.state().skeleton = args.Has("--skeleton");
     Window win;
     win.app = &app;
     glfwSetWindowUserPointer(window, &win);

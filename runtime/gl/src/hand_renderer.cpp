@@ -38,6 +38,7 @@ uniform vec3 u_eye;
 uniform vec3 u_key_direction;
 uniform vec3 u_fill_direction;
 uniform vec4 u_tint;
+uniform float u_opacity;
 out vec4 o_color;
 vec3 ToSrgb(vec3 c) { return pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)); }
 void main() {
@@ -55,7 +56,7 @@ void main() {
   vec3 color = albedo * (ambient + 0.85 * key * vec3(1.0, 0.97, 0.92) +
                          0.30 * fill * vec3(0.85, 0.90, 1.0));
   color += vec3(specular) + rim * vec3(0.9, 0.85, 0.8);
-  o_color = vec4(ToSrgb(color), 1.0);
+  o_color = vec4(ToSrgb(color), u_opacity);
 }
 )";
 
@@ -228,7 +229,12 @@ void HandRenderer::DrawInto(const Transform* nodes, const Camera& camera, int x,
   glScissor(x, y, width, height);
   glEnable(GL_SCISSOR_TEST);
   glEnable(GL_MULTISAMPLE);
-  if (options.background) {
+  const bool ghost = options.opacity < 1;
+  if (ghost) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+  } else if (options.background) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     DrawBackground();
   } else {
@@ -259,6 +265,7 @@ void HandRenderer::DrawInto(const Transform* nodes, const Camera& camera, int x,
   glUniformMatrix4fv(glGetUniformLocation(skin_program_, "u_view_projection"), 1,
                      GL_FALSE, glm::value_ptr(view_projection));
   glUniform3fv(glGetUniformLocation(skin_program_, "u_eye"), 1, glm::value_ptr(eye));
+  glUniform1f(glGetUniformLocation(skin_program_, "u_opacity"), options.opacity);
   glUniform3fv(glGetUniformLocation(skin_program_, "u_key_direction"), 1,
                glm::value_ptr(key));
   glUniform3fv(glGetUniformLocation(skin_program_, "u_fill_direction"), 1,
@@ -280,6 +287,10 @@ void HandRenderer::DrawInto(const Transform* nodes, const Camera& camera, int x,
   }
   glBindVertexArray(0);
   glDisable(GL_SCISSOR_TEST);
+  if (ghost) {
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+  }
 }
 
 void HandRenderer::DrawOverlay(const Transform* nodes,

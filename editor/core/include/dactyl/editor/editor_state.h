@@ -16,6 +16,8 @@ struct EditorState {
   float time = 0;         // Playhead in the letter's timeline, seconds.
   float speed = 1;        // Playback speed factor.
   int hovered_dof = -1;   // A slider under the mouse: its segment is tinted.
+  bool skeleton = false;  // Bones and joint axes over the hand.
+  bool ghosts = false;    // The previous and next phase, see-through.
 
   // Keeps the selection valid after the document changed (a letter deleted
   // by undo, a phase removed): falls back to the first letter and the last

@@ -24,6 +24,8 @@ struct RenderOptions {
   bool joint_axes = false;  // Each node's x (red), y (green), z (blue) axes.
   bool mirror = false;      // Draw a left hand: mirrored across x = 0.
   bool background = true;   // Clear to the gradient (false: keep the frame).
+  float opacity = 1;        // Below 1: a see-through "ghost" hand drawn over
+                            // the frame (no depth writes, no clearing).
 };
 
 class HandRenderer {
