@@ -18,6 +18,7 @@
 
 #include "../../runtime/apps/dactyl/args.h"
 #include "dactyl/data_paths.h"
+#include "dactyl/file_util.h"
 #include "dactyl/gl/image.h"
 #include "dactyl/gl/offscreen_target.h"
 #include "dactyl/gl/text_raster.h"
@@ -42,9 +43,40 @@ Options:
   --ghosts            show the previous and next phase see-through
   --skeleton          draw bones and joint axes
 
+The window keeps its size from one session to the next.
+
 Keys: Ctrl+S save, Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo; drag in the
 viewport to turn the hand, right-drag to pan, wheel to zoom.
 )";
+
+// The window size of the last session, in $XDG_CONFIG_HOME/dactyl.
+std::string WindowFile() {
+  const char* config = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  return (config && *config ? std::string(config)
+                            : std::string(home && *home ? home : "/tmp") + "/.config") +
+         "/dactyl/editor-window.txt";
+}
+
+bool LoadWindowSize(int* width, int* height) {
+  std::FILE* f = std::fopen(WindowFile().c_str(), "r");
+  if (f == nullptr) return false;
+  int w = 0, h = 0;
+  const bool ok = std::fscanf(f, "%d %d", &w, &h) == 2 && w >= 640 && h >= 480 &&
+                  w <= 8192 && h <= 8192;
+  std::fclose(f);
+  if (ok) {
+    *width = w;
+    *height = h;
+  }
+  return ok;
+}
+
+void SaveWindowSize(int width, int height) {
+  const std::string path = WindowFile();
+  std::system(("mkdir -p '" + path.substr(0, path.find_last_of('/')) + "'").c_str());
+  WriteFileAtomic(path, std::to_string(width) + " " + std::to_string(height) + "\n");
+}
 
 struct Window {
   editor::EditorApp* app = nullptr;
@@ -90,6 +122,7 @@ int Run(int argc, char** argv) {
     return kExitOk;
   }
   int width = 1600, height = 900;
+  LoadWindowSize(&width, &height);
   if (args.Has("--size") && !ParseSize(args.Get("--size"), 640, 8192, &width, &height)) {
     std::fputs("dactyl-editor: --size must be WIDTHxHEIGHT (at least 640x480)\n", stderr);
     return kExitUsage;
@@ -229,6 +262,11 @@ int Run(int argc, char** argv) {
         break;
       }
       glfwSwapBuffers(window);
+    }
+    if (frames_limit < 0) {
+      int w = 0, h = 0;
+      glfwGetWindowSize(window, &w, &h);
+      SaveWindowSize(w, h);
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
