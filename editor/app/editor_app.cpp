@@ -115,7 +115,7 @@ void EditorApp::Open(const std::string& dir) {
   }
   recovered_ = recovery_.Read(dir);
   asking_to_restore_ = recovered_.has_value();
-  autosaved_at_ = size_t(-1);
+  autosaved_at_ = -1;
 }
 
 void EditorApp::RestoreRecovery() {
@@ -150,12 +150,17 @@ void EditorApp::RestoreRecovery() {
 }
 
 void EditorApp::Autosave(float dt) {
+  static const float interval = [] {
+    const char* env = std::getenv("DACTYL_AUTOSAVE_SECONDS");  // For tests.
+    const float v = env ? std::strtof(env, nullptr) : 0.f;
+    return v > 0 ? v : kAutosaveSeconds;
+  }();
   since_autosave_ += dt;
-  if (since_autosave_ < kAutosaveSeconds) return;
+  if (since_autosave_ < interval) return;
   since_autosave_ = 0;
-  if (!dirty() || static_cast<size_t>(history_.size()) == autosaved_at_) return;
+  if (!dirty() || changes_ == autosaved_at_) return;
   if (!recovery_.Write(doc_.dir(), doc_.alphabet()).HasErrors()) {
-    autosaved_at_ = static_cast<size_t>(history_.size());
+    autosaved_at_ = changes_;
   }
 }
 
@@ -186,15 +191,22 @@ void EditorApp::Save() {
 
 void EditorApp::Execute(std::unique_ptr<Command> command) {
   history_.Execute(doc_, std::move(command));
+  ++changes_;
   Recheck();
 }
 
 void EditorApp::Undo() {
-  if (history_.Undo(doc_)) Recheck();
+  if (history_.Undo(doc_)) {
+    ++changes_;
+    Recheck();
+  }
 }
 
 void EditorApp::Redo() {
-  if (history_.Redo(doc_)) Recheck();
+  if (history_.Redo(doc_)) {
+    ++changes_;
+    Recheck();
+  }
 }
 
 bool EditorApp::RequestClose() {

@@ -101,7 +101,8 @@ class EditorApp {
   bool asking_to_restore_ = false;
   Recovery recovery_{Recovery::DefaultRoot()};
   float since_autosave_ = 0;
-  size_t autosaved_at_ = size_t(-1);   // History size at the last autosave.
+  long changes_ = 0;        // Counts every edit, undo and redo.
+  long autosaved_at_ = -1;  // changes_ at the last autosave.
   std::vector<std::string> recent_;
 };
 

@@ -45,7 +45,7 @@ Options:
 
 The window keeps its size from one session to the next.
 
-Keys: Ctrl+S save, Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo; drag in the
+Keys: Ctrl+S save, Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo, Ctrl+Q quit; drag in the
 viewport to turn the hand, right-drag to pan, wheel to zoom.
 )";
 
@@ -92,6 +92,7 @@ void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
   if (key == GLFW_KEY_Z && (mods & GLFW_MOD_SHIFT)) win->app->Redo();
   else if (key == GLFW_KEY_Z) win->app->Undo();
   if (key == GLFW_KEY_Y) win->app->Redo();
+  if (key == GLFW_KEY_Q) glfwSetWindowShouldClose(w, GLFW_TRUE);  // Asks first.
 }
 
 // A dropped alphabet folder (or a gesture file inside one) is opened.

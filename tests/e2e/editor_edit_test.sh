@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The editor through real input (xdotool under Xvfb): a slider drag, Ctrl+S,
+# Ctrl+Z and Ctrl+S again, then unsaved work that survives kill -9 in the
+# recovery folder, and a close that waits for an answer. Run by ctest as
+#   xvfb-run -a -s "-screen 0 1280x800x24" editor_edit_test.sh EDITOR FIXTURE
+set -euo pipefail
+editor="$1"
+fixture="$2"
+work="$(mktemp -d)"
+trap 'kill -9 "${pid:-0}" 2>/dev/null || true; rm -rf "$work"' EXIT
+cp -r "$fixture" "$work/alphabet"
+export XDG_CONFIG_HOME="$work/config" DACTYL_RECOVERY_DIR="$work/recovery"
+export DACTYL_AUTOSAVE_SECONDS=1
+fail() { echo "FAIL: $*"; exit 1; }
+hand_tx() { grep -m1 '<hand_tx>' "$1" | sed 's/[^0-9.-]//g'; }
+
+start() {
+  "$editor" "$work/alphabet" --size 1280x800 &
+  pid=$!
+  for _ in $(seq 100); do
+    xdotool search --name "Dactyl editor" >/dev/null 2>&1 && break
+    sleep 0.1
+  done
+  sleep 1
+}
+# Drags the first slider of the phase panel (hand_tx, range -30..30 cm).
+drag() {
+  xdotool mousemove 990 100 mousedown 1 mousemove 1010 100 sleep 0.2 \
+          mousemove 1040 100 sleep 0.2 mouseup 1
+  sleep 0.5
+}
+
+before_b="$(stat -c %Y.%i "$work/alphabet/B.xml")"
+start
+drag
+xdotool key ctrl+s
+sleep 0.7
+[[ "$(hand_tx "$work/alphabet/A.xml")" != 0 ]] || fail "Ctrl+S did not save the dragged value"
+xdotool key ctrl+z
+sleep 0.3
+xdotool key ctrl+s
+sleep 0.7
+[[ "$(hand_tx "$work/alphabet/A.xml")" == 0 ]] || fail "Ctrl+Z then Ctrl+S did not restore the value"
+[[ "$(stat -c %Y.%i "$work/alphabet/B.xml")" == "$before_b" ]] || fail "an unchanged file was rewritten"
+
+# Unsaved work: Ctrl+Q must not quit without an answer...
+drag
+xdotool key ctrl+q
+sleep 1
+kill -0 "$pid" 2>/dev/null || fail "the editor quit with unsaved changes without asking"
+# ...and after kill -9 the autosave holds it, the user's file untouched.
+sleep 1.5
+kill -9 "$pid"
+wait "$pid" 2>/dev/null || true
+recovered="$(find "$work/recovery" -name A.xml | head -1)"
+[[ -n "$recovered" ]] || fail "no recovery file after kill -9"
+[[ "$(hand_tx "$recovered")" != 0 ]] || fail "the recovery file lacks the unsaved edit"
+[[ "$(hand_tx "$work/alphabet/A.xml")" == 0 ]] || fail "the user's file changed without saving"
+echo "editor edit test: 1 passed, 0 failed"
