@@ -71,7 +71,8 @@ find_program(XDOTOOL xdotool REQUIRED)
 add_test(NAME editor_edit_through_real_input
   COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
           ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_edit_test.sh
-          $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
+          $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture
+          ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd)
 set_tests_properties(editor_edit_through_real_input PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Every gesture and release-table file in the repository validates against

@@ -10,11 +10,14 @@
 
 #include <sys/stat.h>
 
+#include <time.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <algorithm>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "../../runtime/apps/dactyl/args.h"
 #include "dactyl/data_paths.h"
@@ -42,6 +45,8 @@ Options:
   --view NAME         viewer (default), signer, side or top
   --ghosts            show the previous and next phase see-through
   --skeleton          draw bones and joint axes
+  --print-phase       print the selected phase's values as the editor shows
+                      them (for tests)
 
 The window keeps its size from one session to the next.
 
@@ -76,6 +81,13 @@ void SaveWindowSize(int width, int height) {
   const std::string path = WindowFile();
   std::system(("mkdir -p '" + path.substr(0, path.find_last_of('/')) + "'").c_str());
   WriteFileAtomic(path, std::to_string(width) + " " + std::to_string(height) + "\n");
+}
+
+// CPU time of the calling thread, seconds.
+double ThreadCpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
 struct Window {
@@ -115,7 +127,7 @@ int Run(int argc, char** argv) {
   Args args;
   if (!ParseArgs(argc, argv, 1,
                  {"--data", "--size", "--frames", "--screenshot", "--letter", "--view"},
-                 {"--ghosts", "--skeleton"}, &args)) {
+                 {"--ghosts", "--skeleton", "--print-phase"}, &args)) {
     return kExitUsage;
   }
   if (args.help) {
@@ -181,6 +193,17 @@ int Run(int argc, char** argv) {
       }
       app.camera().SetView(*view);
     }
+    if (args.Has("--print-phase")) {
+      const Letter* letter = app.doc().FindLetter(app.state().letter);
+      if (letter != nullptr && letter->loaded) {
+        const Phase& p = letter->gesture.phases[app.state().phase];
+        std::printf("%s phase %d:", letter->name.c_str(), app.state().phase + 1);
+        for (int d = 0; d < kDofCount; ++d) {
+          std::printf(" %s=%g", GetDofInfo(d).name.data(), p[d]);
+        }
+        std::printf("\n");
+      }
+    }
     app.state().ghosts = args.Has("--ghosts");
     app.state().skeleton = args.Has("--skeleton");
     Window win;
@@ -210,7 +233,10 @@ int Run(int argc, char** argv) {
 
     double last = glfwGetTime();
     glfwGetCursorPos(window, &win.last_x, &win.last_y);
+    std::vector<double> frame_cpu;  // Seconds a frame, swap excluded.
+    std::vector<double> ui_cpu;     // Of which building the UI (no GL).
     for (int frame = 1;; ++frame) {
+      const double cpu_start = ThreadCpuSeconds();
       glfwPollEvents();
       if (app.close_allowed()) break;
       if (glfwWindowShouldClose(window)) {
@@ -243,8 +269,10 @@ int Run(int argc, char** argv) {
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
+      const double ui_start = ThreadCpuSeconds();
       app.Frame(win_w, win_h, dt);
       ImGui::Render();
+      ui_cpu.push_back(ThreadCpuSeconds() - ui_start);
       glfwSetWindowTitle(window, app.Title().c_str());
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, fb_w, fb_h);
@@ -252,6 +280,7 @@ int Run(int argc, char** argv) {
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       app.DrawViewport(fb_w, fb_h);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      frame_cpu.push_back(ThreadCpuSeconds() - cpu_start);
       if (frames_limit > 0 && frame >= frames_limit) {
         if (args.Has("--screenshot")) {
           const Problems p = gl::SaveBackBufferPng(fb_w, fb_h, args.Get("--screenshot"));
@@ -263,6 +292,16 @@ int Run(int argc, char** argv) {
         break;
       }
       glfwSwapBuffers(window);
+    }
+    if (!frame_cpu.empty()) {
+      std::sort(frame_cpu.begin(), frame_cpu.end());
+      std::sort(ui_cpu.begin(), ui_cpu.end());
+      std::printf("frame CPU time (swap excluded): median %.2f ms, 90th percentile %.2f ms "
+                  "over %zu frames; building the UI: median %.2f ms; the rest is GL "
+                  "(on llvmpipe the driver shades vertices on this thread)\n",
+                  frame_cpu[frame_cpu.size() / 2] * 1000,
+                  frame_cpu[frame_cpu.size() * 9 / 10] * 1000, frame_cpu.size(),
+                  ui_cpu[ui_cpu.size() / 2] * 1000);
     }
     if (frames_limit < 0) {
       int w = 0, h = 0;

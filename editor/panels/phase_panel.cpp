@@ -23,14 +23,15 @@ void DrawPhasePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
   }
   const Phase phase = letter->gesture.phases[state.phase];
   ImGui::Text("%s, phase %d", letter->name.c_str(), state.phase + 1);
+  // Compact rows: all 21 fit at 1280x800.
+  ImGui::PushStyleVar(ImGuiStyleVar_FramePadding, ImVec2(4, 1));
+  ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(6, 3));
   std::string_view group;
   for (int d = 0; d < kDofCount; ++d) {
     const DofInfo& info = GetDofInfo(d);
     if (info.group != group) {
       group = info.group;
-      ImGui::Spacing();
       ImGui::TextDisabled("%.*s", static_cast<int>(group.size()), group.data());
-      ImGui::Separator();
     }
     ImGui::PushID(d);
     float value = phase[d];
@@ -49,9 +50,21 @@ void DrawPhasePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Reset %s to 0", info.name.data());
     ImGui::SameLine();
-    ImGui::TextUnformatted(info.label.data(), info.label.data() + info.label.size());
+    // The group is the heading: "Thumb CMC flexion" reads "CMC flexion".
+    std::string_view label = info.label;
+    if (label.size() > group.size() + 1 && label.substr(0, group.size()) == group) {
+      label.remove_prefix(group.size() + 1);
+    }
+    std::string text(label);
+    if (!text.empty() && text[0] >= 'a' && text[0] <= 'z') text[0] = char(text[0] - 'a' + 'A');
+    ImGui::TextUnformatted(text.c_str());
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("%s (%s), %g .. %g %s", info.label.data(), info.name.data(),
+                        info.min, info.max, UnitSymbol(info.unit).data());
+    }
     ImGui::PopID();
   }
+  ImGui::PopStyleVar(2);
   ImGui::End();
 }
 

@@ -80,9 +80,8 @@ void DrawTimelinePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
   ImGui::SameLine();
   if (ImGui::Button("|<")) state.time = 0;
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(120);
-  ImGui::SliderFloat("speed", &state.speed, 0.1f, 3.f, "%.2fx");
-  ImGui::SameLine();
+  ImGui::SetNextItemWidth(110);
+  ImGui::SliderFloat("##speed", &state.speed, 0.1f, 3.f, "speed %.2fx");
   ImGui::SetNextItemWidth(-1);
   ImGui::SliderFloat("##time", &state.time, 0, std::max(timeline.Duration(), 0.01f),
                      "%.3f s");

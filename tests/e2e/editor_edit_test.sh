@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # The editor through real input (xdotool under Xvfb): a slider drag, Ctrl+S,
-# Ctrl+Z and Ctrl+S again, then unsaved work that survives kill -9 in the
-# recovery folder, and a close that waits for an answer. Run by ctest as
-#   xvfb-run -a -s "-screen 0 1280x800x24" editor_edit_test.sh EDITOR FIXTURE
+# Ctrl+Z and Ctrl+S, Ctrl+Y and Ctrl+S (the file on disk follows and still
+# validates against the DTD, an unchanged file is left alone), Ctrl+Q; a
+# second run shows the saved value; then unsaved work: Ctrl+Q waits for an
+# answer and after kill -9 the recovery folder holds the work while the
+# user's file is untouched. Run by ctest as
+#   xvfb-run -a -s "-screen 0 1280x800x24" editor_edit_test.sh EDITOR FIXTURE DTD
 set -euo pipefail
 editor="$1"
 fixture="$2"
+dtd="$3"
 work="$(mktemp -d)"
 trap 'kill -9 "${pid:-0}" 2>/dev/null || true; rm -rf "$work"' EXIT
 cp -r "$fixture" "$work/alphabet"
@@ -24,16 +28,17 @@ start() {
   done
   sleep 1
 }
-# Drags the first slider of the phase panel (hand_tx, range -30..30 cm).
+# Drags the first slider of the phase panel (hand_tx, range -30..30 cm)
+# from its middle to x = $1.
 drag() {
   xdotool mousemove 990 100 mousedown 1 mousemove 1010 100 sleep 0.2 \
-          mousemove 1040 100 sleep 0.2 mouseup 1
+          mousemove "$1" 100 sleep 0.2 mouseup 1
   sleep 0.5
 }
 
 before_b="$(stat -c %Y.%i "$work/alphabet/B.xml")"
 start
-drag
+drag 1040
 xdotool key ctrl+s
 sleep 0.7
 [[ "$(hand_tx "$work/alphabet/A.xml")" != 0 ]] || fail "Ctrl+S did not save the dragged value"
@@ -43,9 +48,26 @@ xdotool key ctrl+s
 sleep 0.7
 [[ "$(hand_tx "$work/alphabet/A.xml")" == 0 ]] || fail "Ctrl+Z then Ctrl+S did not restore the value"
 [[ "$(stat -c %Y.%i "$work/alphabet/B.xml")" == "$before_b" ]] || fail "an unchanged file was rewritten"
+xdotool key ctrl+y
+sleep 0.3
+xdotool key ctrl+s
+sleep 0.7
+saved="$(hand_tx "$work/alphabet/A.xml")"
+[[ "$saved" != 0 ]] || fail "Ctrl+Y then Ctrl+S did not bring the value back"
+xmllint --noout --dtdvalid "$dtd" "$work/alphabet/A.xml" || fail "the saved file does not validate"
+xdotool key ctrl+q  # Nothing unsaved: quits at once.
+for _ in $(seq 30); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+kill -0 "$pid" 2>/dev/null && fail "Ctrl+Q did not quit a saved document"
+wait "$pid" || fail "the editor exited with an error"
+
+# A second run opens the file again and shows the saved value.
+shown="$("$editor" "$work/alphabet" --letter A --frames 3 --print-phase | grep '^A phase')"
+[[ "$shown" == *" hand_tx=$saved "* ]] || fail "the second run shows '$shown', not hand_tx=$saved"
+
+start
 
 # Unsaved work: Ctrl+Q must not quit without an answer...
-drag
+drag 1065
 xdotool key ctrl+q
 sleep 1
 kill -0 "$pid" 2>/dev/null || fail "the editor quit with unsaved changes without asking"
@@ -55,6 +77,6 @@ kill -9 "$pid"
 wait "$pid" 2>/dev/null || true
 recovered="$(find "$work/recovery" -name A.xml | head -1)"
 [[ -n "$recovered" ]] || fail "no recovery file after kill -9"
-[[ "$(hand_tx "$recovered")" != 0 ]] || fail "the recovery file lacks the unsaved edit"
-[[ "$(hand_tx "$work/alphabet/A.xml")" == 0 ]] || fail "the user's file changed without saving"
+[[ "$(hand_tx "$recovered")" != "$saved" ]] || fail "the recovery file lacks the unsaved edit"
+[[ "$(hand_tx "$work/alphabet/A.xml")" == "$saved" ]] || fail "the user's file changed without saving"
 echo "editor edit test: 1 passed, 0 failed"
