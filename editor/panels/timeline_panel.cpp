@@ -79,6 +79,22 @@ void DrawTimelinePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
   ImGui::Checkbox("Loop", &state.loop);
   ImGui::SameLine();
   if (ImGui::Button("|<")) state.time = 0;
+  // Step from phase to phase (stops playback, shows the phase itself).
+  const int phases = letter != nullptr ? static_cast<int>(letter->gesture.phases.size()) : 0;
+  ImGui::SameLine();
+  if (ImGui::ArrowButton("previous phase", ImGuiDir_Left) && phases > 0) {
+    state.playing = false;
+    state.time = 0;
+    state.phase = std::max(state.phase - 1, 0);
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Previous phase");
+  ImGui::SameLine();
+  if (ImGui::ArrowButton("next phase", ImGuiDir_Right) && phases > 0) {
+    state.playing = false;
+    state.time = 0;
+    state.phase = std::min(state.phase + 1, phases - 1);
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Next phase");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(110);
   ImGui::SliderFloat("##speed", &state.speed, 0.1f, 3.f, "speed %.2fx");
