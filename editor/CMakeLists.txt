@@ -11,9 +11,7 @@ add_executable(dactyl-editor
   panels/phase_panel.cpp
   panels/problems_panel.cpp
   panels/timeline_panel.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/apps/dactyl/args.cpp
 )
-target_link_libraries(dactyl-editor PRIVATE dactyl_editor_core dactyl_gl
-  PkgConfig::GLFW PkgConfig::IMGUI PkgConfig::EPOXY dl)
+target_link_libraries(dactyl-editor PRIVATE dactyl_editor_core dactyl_app_window)
 target_compile_options(dactyl-editor PRIVATE -Wall -Wextra)
 install(TARGETS dactyl-editor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "../../runtime/apps/common/app_window.h"
 #include "../../runtime/apps/dactyl/args.h"
 #include "dactyl/data_paths.h"
 #include "dactyl/file_util.h"
@@ -149,21 +150,8 @@ int Run(int argc, char** argv) {
   const std::string dir = ResolveAlphabetDir(
       args.positional.empty() ? "international" : args.positional[0], data);
 
-  if (!glfwInit()) {
-    std::fputs("dactyl-editor: cannot open a window (no display?)\n", stderr);
-    return kExitProblems;
-  }
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_SAMPLES, 8);
-  GLFWwindow* window = glfwCreateWindow(width, height, "Dactyl editor", nullptr, nullptr);
-  if (window == nullptr) {
-    std::fputs("dactyl-editor: cannot create an OpenGL 3.3 window\n", stderr);
-    glfwTerminate();
-    return kExitProblems;
-  }
-  glfwMakeContextCurrent(window);
+  GLFWwindow* window = cli::OpenGlWindow("dactyl-editor", width, height, "Dactyl editor");
+  if (window == nullptr) return kExitProblems;
   glfwSwapInterval(frames_limit > 0 ? 0 : 1);
 
   int exit_code = kExitOk;
@@ -213,23 +201,8 @@ int Run(int argc, char** argv) {
     glfwSetScrollCallback(window, OnScroll);
     glfwSetDropCallback(window, OnDrop);
 
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
+    cli::InitImGui(window, data, 16);
     ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    float sx = 1, sy = 1;
-    glfwGetWindowContentScale(window, &sx, &sy);
-    const float scale = std::max(sx, 1.f);
-    const std::string font = gl::FindDefaultFont(data);
-    if (!font.empty()) {
-      static const ImWchar ranges[] = {0x0020, 0x024F, 0x0370, 0x03FF, 0x0400, 0x052F,
-                                       0x2000, 0x21FF, 0};
-      io.Fonts->AddFontFromFileTTF(font.c_str(), 16 * scale, nullptr, ranges);
-    }
-    ImGui::StyleColorsLight();
-    ImGui::GetStyle().ScaleAllSizes(scale);
-    ImGui_ImplGlfw_InitForOpenGL(window, true);
-    ImGui_ImplOpenGL3_Init("#version 330 core");
 
     double last = glfwGetTime();
     glfwGetCursorPos(window, &win.last_x, &win.last_y);
@@ -282,12 +255,8 @@ int Run(int argc, char** argv) {
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       frame_cpu.push_back(ThreadCpuSeconds() - cpu_start);
       if (frames_limit > 0 && frame >= frames_limit) {
-        if (args.Has("--screenshot")) {
-          const Problems p = gl::SaveBackBufferPng(fb_w, fb_h, args.Get("--screenshot"));
-          if (p.HasErrors()) {
-            std::fputs(p.ToString().c_str(), stderr);
-            exit_code = kExitProblems;
-          }
+        if (!cli::SaveScreenshot(args.Get("--screenshot"), fb_w, fb_h)) {
+          exit_code = kExitProblems;
         }
         break;
       }
@@ -308,12 +277,8 @@ int Run(int argc, char** argv) {
       glfwGetWindowSize(window, &w, &h);
       SaveWindowSize(w, h);
     }
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
   }  // The app's GL objects go before the context.
-  glfwDestroyWindow(window);
-  glfwTerminate();
+  cli::CloseGlWindow(window);
   return exit_code;
 }
 

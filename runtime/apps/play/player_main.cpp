@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/app_window.h"
 #include "../dactyl/args.h"
 #include "../dactyl/text_input.h"
 #include "dactyl/alphabet_io.h"
@@ -160,21 +161,6 @@ void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
 
 void OnScroll(GLFWwindow* w, double, double dy) { AppOf(w)->wheel += float(dy); }
 
-// Letters beyond ASCII that spelled text may hold: Latin-1, Latin
-// Extended-A and -B, Greek and Cyrillic, and the punctuation we print.
-const ImWchar* GlyphRanges() {
-  static ImVector<ImWchar> ranges;
-  if (ranges.empty()) {
-    ImFontGlyphRangesBuilder builder;
-    static const ImWchar extra[] = {0x0020, 0x024F, 0x0370, 0x03FF, 0x0400, 0x052F,
-                                    0x1E00, 0x1EFF, 0x2000, 0x206F, 0x2190, 0x21FF,
-                                    0};
-    builder.AddRanges(extra);
-    builder.BuildRanges(&ranges);
-  }
-  return ranges.Data;
-}
-
 void DrawOverlay(App& app, int width, int height, float scale, ImFont* text_font) {
   const play::PlayerState& state = *app.state;
   Phase pose;
@@ -280,21 +266,8 @@ int Run(int argc, char** argv) {
     return kExitProblems;
   }
 
-  if (!glfwInit()) {
-    std::fputs("dactyl-play: cannot open a window (no display?)\n", stderr);
-    return kExitProblems;
-  }
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_SAMPLES, 8);
-  app.window = glfwCreateWindow(width, height, "Dactyl", nullptr, nullptr);
-  if (app.window == nullptr) {
-    std::fputs("dactyl-play: cannot create an OpenGL 3.3 window\n", stderr);
-    glfwTerminate();
-    return kExitProblems;
-  }
-  glfwMakeContextCurrent(app.window);
+  app.window = cli::OpenGlWindow("dactyl-play", width, height, "Dactyl");
+  if (app.window == nullptr) return kExitProblems;
   glfwSwapInterval(frames_limit > 0 ? 0 : 1);
 
   play::PlayerState state(*alphabet.value, speed);
@@ -305,24 +278,9 @@ int Run(int argc, char** argv) {
   glfwSetKeyCallback(app.window, OnKey);
   glfwSetScrollCallback(app.window, OnScroll);
 
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;
-  float scale_x = 1, scale_y = 1;
-  glfwGetWindowContentScale(app.window, &scale_x, &scale_y);
-  const float scale = std::max(scale_x, 1.f);
-  const std::string font = gl::FindDefaultFont(data);
   ImFont* text_font = nullptr;
-  if (!font.empty()) {
-    io.Fonts->AddFontFromFileTTF(font.c_str(), 17 * scale, nullptr, GlyphRanges());
-    text_font = io.Fonts->AddFontFromFileTTF(font.c_str(), 34 * scale, nullptr,
-                                             GlyphRanges());
-  }
-  ImGui::StyleColorsLight();
-  ImGui::GetStyle().ScaleAllSizes(scale);
-  ImGui_ImplGlfw_InitForOpenGL(app.window, true);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
+  const float scale = cli::InitImGui(app.window, data, 17, 34, &text_font);
+  ImGuiIO& io = ImGui::GetIO();
 
   // Destroyed before the window: its GL objects need the context.
   auto renderer = std::make_unique<gl::HandRenderer>();
@@ -379,23 +337,15 @@ int Run(int argc, char** argv) {
 
     ++frame;
     if (frames_limit > 0 && frame >= frames_limit) {
-      if (args.Has("--screenshot")) {
-        const Problems p = gl::SaveBackBufferPng(fb_w, fb_h, args.Get("--screenshot"));
-        if (p.HasErrors()) {
-          std::fputs(p.ToString().c_str(), stderr);
-          exit_code = kExitProblems;
-        }
+      if (!cli::SaveScreenshot(args.Get("--screenshot"), fb_w, fb_h)) {
+        exit_code = kExitProblems;
       }
       break;
     }
     glfwSwapBuffers(app.window);
   }
   renderer.reset();
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  glfwDestroyWindow(app.window);
-  glfwTerminate();
+  cli::CloseGlWindow(app.window);
   return exit_code;
 }
 

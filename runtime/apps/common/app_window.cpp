@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+#include "app_window.h"
+
+#include <epoxy/gl.h>
+// GLFW after the GL loader.
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "dactyl/gl/offscreen_target.h"
+#include "dactyl/gl/text_raster.h"
+
+namespace dactyl::cli {
+namespace {
+
+// Letters beyond ASCII that spelled text and letter names may hold, and
+// the punctuation and arrows the programs print.
+const ImWchar* GlyphRanges() {
+  static const ImWchar ranges[] = {0x0020, 0x024F, 0x0370, 0x03FF, 0x0400, 0x052F,
+                                   0x1E00, 0x1EFF, 0x2000, 0x206F, 0x2190, 0x21FF,
+                                   0};
+  return ranges;
+}
+
+}  // namespace
+
+GLFWwindow* OpenGlWindow(const char* program, int width, int height,
+                         const char* title) {
+  if (!glfwInit()) {
+    std::fprintf(stderr, "%s: cannot open a window (no display?)\n", program);
+    return nullptr;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_SAMPLES, 8);
+  GLFWwindow* window = glfwCreateWindow(width, height, title, nullptr, nullptr);
+  if (window == nullptr) {
+    std::fprintf(stderr, "%s: cannot create an OpenGL 3.3 window\n", program);
+    glfwTerminate();
+    return nullptr;
+  }
+  glfwMakeContextCurrent(window);
+  return window;
+}
+
+float InitImGui(GLFWwindow* window, const std::string& data_dir, float font_px,
+                float large_px, ImFont** large) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  float sx = 1, sy = 1;
+  glfwGetWindowContentScale(window, &sx, &sy);
+  const float scale = std::max(sx, 1.f);
+  const std::string font = gl::FindDefaultFont(data_dir);
+  if (large != nullptr) *large = nullptr;
+  if (!font.empty()) {
+    io.Fonts->AddFontFromFileTTF(font.c_str(), font_px * scale, nullptr, GlyphRanges());
+    if (large_px > 0 && large != nullptr) {
+      *large = io.Fonts->AddFontFromFileTTF(font.c_str(), large_px * scale, nullptr,
+                                            GlyphRanges());
+    }
+  }
+  ImGui::StyleColorsLight();
+  ImGui::GetStyle().ScaleAllSizes(scale);
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  return scale;
+}
+
+void CloseGlWindow(GLFWwindow* window) {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+}
+
+bool SaveScreenshot(const std::string& path, int fb_width, int fb_height) {
+  if (path.empty()) return true;
+  const Problems p = gl::SaveBackBufferPng(fb_width, fb_height, path);
+  if (p.HasErrors()) std::fputs(p.ToString().c_str(), stderr);
+  return !p.HasErrors();
+}
+
+}  // namespace dactyl::cli

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+// The window both desktop programs (dactyl-play, dactyl-editor) open: GLFW
+// with an OpenGL 3.3 core context, Dear ImGui with a Unicode font, and the
+// scripted-run screenshot.
+#ifndef DACTYL_APPS_COMMON_APP_WINDOW_H_
+#define DACTYL_APPS_COMMON_APP_WINDOW_H_
+
+#include <string>
+
+struct GLFWwindow;
+struct ImFont;
+
+namespace dactyl::cli {
+
+// Initializes GLFW and opens a width x height window with a GL 3.3 core
+// context (8x MSAA) made current; null, after a message naming `program`,
+// when there is no display or no such context.
+GLFWwindow* OpenGlWindow(const char* program, int width, int height,
+                         const char* title);
+
+// Sets up ImGui on `window` with DejaVu Sans (Latin, Latin Extended, Greek,
+// Cyrillic) at `font_px` scaled by the monitor's content scale, plus a
+// second size `large_px` (0 for none) returned in `large`. Returns the
+// scale.
+float InitImGui(GLFWwindow* window, const std::string& data_dir, float font_px,
+                float large_px = 0, ImFont** large = nullptr);
+
+// Shuts ImGui down, destroys the window and ends GLFW.
+void CloseGlWindow(GLFWwindow* window);
+
+// At the end of a `--frames N` run: writes the back buffer to `path` when
+// it is not empty. False (after printing why) when the PNG cannot be
+// written.
+bool SaveScreenshot(const std::string& path, int fb_width, int fb_height);
+
+}  // namespace dactyl::cli
+
+#endif  // DACTYL_APPS_COMMON_APP_WINDOW_H_
