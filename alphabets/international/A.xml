@@ -7,21 +7,21 @@
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
     <thumb_1x>-20</thumb_1x>
-    <thumb_1y>-5.2</thumb_1y>
-    <thumb_1z>40.9</thumb_1z>
-    <thumb_2x>9</thumb_2x>
-    <index_1z>11.1</index_1z>
-    <index_1x>89</index_1x>
-    <index_2x>91.3</index_2x>
-    <middle_1z>0.3</middle_1z>
-    <middle_1x>88.2</middle_1x>
-    <middle_2x>93.5</middle_2x>
+    <thumb_1y>7.3</thumb_1y>
+    <thumb_1z>25.3</thumb_1z>
+    <thumb_2x>4.8</thumb_2x>
+    <index_1z>0</index_1z>
+    <index_1x>79.8</index_1x>
+    <index_2x>100.4</index_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>83</middle_1x>
+    <middle_2x>84.4</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>90.1</ring_1x>
+    <ring_1x>89.8</ring_1x>
     <ring_2x>84.2</ring_2x>
-    <pinky_1z>5.7</pinky_1z>
+    <pinky_1z>0</pinky_1z>
     <pinky_1x>90.3</pinky_1x>
-    <pinky_2x>84.1</pinky_2x>
+    <pinky_2x>101.1</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>

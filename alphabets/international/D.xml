@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>10.5</thumb_1x>
-    <thumb_1y>11</thumb_1y>
-    <thumb_1z>53.6</thumb_1z>
-    <thumb_2x>16</thumb_2x>
+    <thumb_1x>7.1</thumb_1x>
+    <thumb_1y>-0.4</thumb_1y>
+    <thumb_1z>52.1</thumb_1z>
+    <thumb_2x>18.3</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>1.2</index_1x>
-    <index_2x>0</index_2x>
-    <middle_1z>6.9</middle_1z>
-    <middle_1x>53.5</middle_1x>
-    <middle_2x>63.8</middle_2x>
-    <ring_1z>-9</ring_1z>
-    <ring_1x>54.1</ring_1x>
-    <ring_2x>50.4</ring_2x>
-    <pinky_1z>7.1</pinky_1z>
-    <pinky_1x>63.7</pinky_1x>
-    <pinky_2x>68.5</pinky_2x>
+    <index_1x>0</index_1x>
+    <index_2x>1</index_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>54.7</middle_1x>
+    <middle_2x>66.7</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>48.2</ring_1x>
+    <ring_2x>61.5</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>60.1</pinky_1x>
+    <pinky_2x>70</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>

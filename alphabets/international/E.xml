@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>60</thumb_1x>
-    <thumb_1y>23.2</thumb_1y>
-    <thumb_1z>38.3</thumb_1z>
-    <thumb_2x>48.8</thumb_2x>
+    <thumb_1x>46.7</thumb_1x>
+    <thumb_1y>4.5</thumb_1y>
+    <thumb_1z>29.9</thumb_1z>
+    <thumb_2x>60</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>19.3</index_1x>
-    <index_2x>25.5</index_2x>
+    <index_1x>16.5</index_1x>
+    <index_2x>31.5</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>15.8</middle_1x>
-    <middle_2x>18.3</middle_2x>
-    <ring_1z>0.9</ring_1z>
-    <ring_1x>6.5</ring_1x>
-    <ring_2x>52.7</ring_2x>
-    <pinky_1z>-0.4</pinky_1z>
-    <pinky_1x>17.2</pinky_1x>
-    <pinky_2x>32.4</pinky_2x>
+    <middle_1x>15.1</middle_1x>
+    <middle_2x>22.5</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>0.9</ring_1x>
+    <ring_2x>65.1</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>16.6</pinky_1x>
+    <pinky_2x>31.6</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -52,21 +52,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>33.8</thumb_1x>
-    <thumb_1y>22</thumb_1y>
-    <thumb_1z>59.9</thumb_1z>
-    <thumb_2x>7.7</thumb_2x>
+    <thumb_1x>10.2</thumb_1x>
+    <thumb_1y>7</thumb_1y>
+    <thumb_1z>51.5</thumb_1z>
+    <thumb_2x>26.7</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>33.8</index_1x>
-    <index_2x>37.8</index_2x>
+    <index_1x>24.8</index_1x>
+    <index_2x>47.3</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>24.1</middle_1x>
-    <middle_2x>34</middle_2x>
-    <ring_1z>-4.9</ring_1z>
-    <ring_1x>14.6</ring_1x>
-    <ring_2x>60.7</ring_2x>
-    <pinky_1z>-0.4</pinky_1z>
-    <pinky_1x>25.5</pinky_1x>
-    <pinky_2x>48.1</pinky_2x>
+    <middle_1x>23.4</middle_1x>
+    <middle_2x>38.2</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>9</ring_1x>
+    <ring_2x>73.3</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>24.9</pinky_1x>
+    <pinky_2x>47.3</pinky_2x>
   </phase>
 </gesture>

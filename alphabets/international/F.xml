@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>9.8</thumb_1x>
+    <thumb_1x>17.1</thumb_1x>
     <thumb_1y>10</thumb_1y>
-    <thumb_1z>53.6</thumb_1z>
-    <thumb_2x>16.8</thumb_2x>
+    <thumb_1z>45</thumb_1z>
+    <thumb_2x>9.7</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>75</index_1x>
-    <index_2x>66</index_2x>
+    <index_1x>65.8</index_1x>
+    <index_2x>55.2</index_2x>
     <middle_1z>-1.5</middle_1z>
-    <middle_1x>7.5</middle_1x>
+    <middle_1x>-2</middle_1x>
     <middle_2x>0</middle_2x>
-    <ring_1z>-14</ring_1z>
-    <ring_1x>0.9</ring_1x>
+    <ring_1z>-5</ring_1z>
+    <ring_1x>9.8</ring_1x>
     <ring_2x>0</ring_2x>
     <pinky_1z>-11</pinky_1z>
     <pinky_1x>0</pinky_1x>
-    <pinky_2x>0.7</pinky_2x>
+    <pinky_2x>0</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>

@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>10.5</thumb_1x>
-    <thumb_1y>7</thumb_1y>
-    <thumb_1z>53.6</thumb_1z>
-    <thumb_2x>10.4</thumb_2x>
+    <thumb_1x>11.3</thumb_1x>
+    <thumb_1y>-4.4</thumb_1y>
+    <thumb_1z>45</thumb_1z>
+    <thumb_2x>8.9</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>90</index_1x>
-    <index_2x>100.2</index_2x>
+    <index_1x>80.8</index_1x>
+    <index_2x>94.8</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>69.4</middle_1x>
+    <middle_1x>74.8</middle_1x>
     <middle_2x>110</middle_2x>
-    <ring_1z>-9.1</ring_1z>
+    <ring_1z>0</ring_1z>
     <ring_1x>90</ring_1x>
-    <ring_2x>95</ring_2x>
+    <ring_2x>83.7</ring_2x>
     <pinky_1z>0</pinky_1z>
     <pinky_1x>0</pinky_1x>
-    <pinky_2x>0.7</pinky_2x>
+    <pinky_2x>0</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -121,21 +121,21 @@
     <hand_y>-75</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>20</wrist_x>
-    <thumb_1x>10.5</thumb_1x>
-    <thumb_1y>7</thumb_1y>
-    <thumb_1z>53.6</thumb_1z>
-    <thumb_2x>10.4</thumb_2x>
+    <thumb_1x>11.3</thumb_1x>
+    <thumb_1y>-4.4</thumb_1y>
+    <thumb_1z>45</thumb_1z>
+    <thumb_2x>8.9</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>40.5</index_1x>
-    <index_2x>48.1</index_2x>
+    <index_1x>31.3</index_1x>
+    <index_2x>42.7</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>31.2</middle_1x>
-    <middle_2x>49.5</middle_2x>
-    <ring_1z>-9.1</ring_1z>
+    <middle_1x>36.6</middle_1x>
+    <middle_2x>60.4</middle_2x>
+    <ring_1z>0</ring_1z>
     <ring_1x>40.5</ring_1x>
-    <ring_2x>42.8</ring_2x>
+    <ring_2x>31.5</ring_2x>
     <pinky_1z>0</pinky_1z>
     <pinky_1x>0</pinky_1x>
-    <pinky_2x>0.7</pinky_2x>
+    <pinky_2x>0</pinky_2x>
   </phase>
 </gesture>

@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>32</thumb_1x>
-    <thumb_1y>56.2</thumb_1y>
-    <thumb_1z>31.8</thumb_1z>
-    <thumb_2x>-3.7</thumb_2x>
-    <index_1z>2.8</index_1z>
-    <index_1x>22.1</index_1x>
-    <index_2x>18.7</index_2x>
+    <thumb_1x>31</thumb_1x>
+    <thumb_1y>30</thumb_1y>
+    <thumb_1z>30.8</thumb_1z>
+    <thumb_2x>22</thumb_2x>
+    <index_1z>0</index_1z>
+    <index_1x>32.4</index_1x>
+    <index_2x>23</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>36</middle_1x>
-    <middle_2x>27.9</middle_2x>
-    <ring_1z>-1.5</ring_1z>
-    <ring_1x>21.4</ring_1x>
-    <ring_2x>17.3</ring_2x>
-    <pinky_1z>-11.3</pinky_1z>
-    <pinky_1x>17.2</pinky_1x>
-    <pinky_2x>44.4</pinky_2x>
+    <middle_1x>32.5</middle_1x>
+    <middle_2x>17.8</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>15.3</ring_1x>
+    <ring_2x>18.2</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>6.6</pinky_1x>
+    <pinky_2x>61.4</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -52,21 +52,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>26.2</thumb_1x>
-    <thumb_1y>-4.4</thumb_1y>
-    <thumb_1z>47.7</thumb_1z>
-    <thumb_2x>16.4</thumb_2x>
+    <thumb_1x>18.4</thumb_1x>
+    <thumb_1y>0</thumb_1y>
+    <thumb_1z>41.3</thumb_1z>
+    <thumb_2x>15.2</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>39.8</index_1x>
-    <index_2x>26.8</index_2x>
+    <index_1x>38.2</index_1x>
+    <index_2x>23.8</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>37.8</middle_1x>
-    <middle_2x>39.2</middle_2x>
-    <ring_1z>-9</ring_1z>
-    <ring_1x>33</ring_1x>
-    <ring_2x>11.1</ring_2x>
-    <pinky_1z>2.2</pinky_1z>
-    <pinky_1x>43.6</pinky_1x>
-    <pinky_2x>43.3</pinky_2x>
+    <middle_1x>40</middle_1x>
+    <middle_2x>27.1</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>20.6</ring_1x>
+    <ring_2x>3.6</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>34.9</pinky_1x>
+    <pinky_2x>39.6</pinky_2x>
   </phase>
 </gesture>

@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>27.4</thumb_1x>
-    <thumb_1y>60</thumb_1y>
-    <thumb_1z>26.5</thumb_1z>
-    <thumb_2x>18.6</thumb_2x>
+    <thumb_1x>28.5</thumb_1x>
+    <thumb_1y>36.4</thumb_1y>
+    <thumb_1z>29</thumb_1z>
+    <thumb_2x>30.1</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>28.3</index_1x>
-    <index_2x>20.3</index_2x>
+    <index_1x>25.5</index_1x>
+    <index_2x>23.8</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>36.9</middle_1x>
-    <middle_2x>33.8</middle_2x>
-    <ring_1z>-14</ring_1z>
-    <ring_1x>21.1</ring_1x>
-    <ring_2x>18</ring_2x>
-    <pinky_1z>-11.3</pinky_1z>
-    <pinky_1x>10.7</pinky_1x>
-    <pinky_2x>43.4</pinky_2x>
+    <middle_1x>31.8</middle_1x>
+    <middle_2x>20</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>20.3</ring_1x>
+    <ring_2x>14.2</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>2.5</pinky_1x>
+    <pinky_2x>60.4</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -52,21 +52,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>19.4</thumb_1x>
-    <thumb_1y>-3.5</thumb_1y>
-    <thumb_1z>47.7</thumb_1z>
-    <thumb_2x>19.5</thumb_2x>
+    <thumb_1x>17.1</thumb_1x>
+    <thumb_1y>-1.7</thumb_1y>
+    <thumb_1z>39.9</thumb_1z>
+    <thumb_2x>17.8</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>38.2</index_1x>
-    <index_2x>28.7</index_2x>
+    <index_2x>35.8</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>38.2</middle_1x>
-    <middle_2x>39.3</middle_2x>
-    <ring_1z>-9</ring_1z>
-    <ring_1x>32.5</ring_1x>
-    <ring_2x>12.2</ring_2x>
-    <pinky_1z>2.2</pinky_1z>
-    <pinky_1x>45</pinky_1x>
-    <pinky_2x>41.8</pinky_2x>
+    <middle_1x>43.6</middle_1x>
+    <middle_2x>33.7</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>26.5</ring_1x>
+    <ring_2x>17.4</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>36.3</pinky_1x>
+    <pinky_2x>38.1</pinky_2x>
   </phase>
 </gesture>

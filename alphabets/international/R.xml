@@ -58,15 +58,15 @@
     <thumb_2x>9.6</thumb_2x>
     <index_1z>-4.9</index_1z>
     <index_1x>8.9</index_1x>
-    <index_2x>0</index_2x>
+    <index_2x>0.2</index_2x>
     <middle_1z>2.8</middle_1z>
-    <middle_1x>-6.5</middle_1x>
+    <middle_1x>-7.4</middle_1x>
     <middle_2x>0</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>40.6</ring_1x>
+    <ring_1x>50.4</ring_1x>
     <ring_2x>42.8</ring_2x>
     <pinky_1z>0</pinky_1z>
     <pinky_1x>40.5</pinky_1x>
-    <pinky_2x>36.4</pinky_2x>
+    <pinky_2x>42.8</pinky_2x>
   </phase>
 </gesture>

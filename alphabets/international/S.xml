@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>20.3</thumb_1x>
-    <thumb_1y>-9.9</thumb_1y>
-    <thumb_1z>53.6</thumb_1z>
-    <thumb_2x>15.2</thumb_2x>
-    <index_1z>4.5</index_1z>
-    <index_1x>89.9</index_1x>
-    <index_2x>110</index_2x>
-    <middle_1z>-15</middle_1z>
-    <middle_1x>64.5</middle_1x>
-    <middle_2x>17.5</middle_2x>
-    <ring_1z>-9.1</ring_1z>
-    <ring_1x>99.4</ring_1x>
-    <ring_2x>73.2</ring_2x>
-    <pinky_1z>13.4</pinky_1z>
-    <pinky_1x>89.4</pinky_1x>
-    <pinky_2x>77.7</pinky_2x>
+    <thumb_1x>28</thumb_1x>
+    <thumb_1y>23.4</thumb_1y>
+    <thumb_1z>51.7</thumb_1z>
+    <thumb_2x>43.4</thumb_2x>
+    <index_1z>0</index_1z>
+    <index_1x>93.7</index_1x>
+    <index_2x>91.1</index_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>70.4</middle_1x>
+    <middle_2x>44.9</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>100</ring_1x>
+    <ring_2x>88.8</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>94.5</pinky_1x>
+    <pinky_2x>91.6</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -52,21 +52,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>17.3</thumb_1x>
-    <thumb_1y>7.3</thumb_1y>
-    <thumb_1z>39.1</thumb_1z>
-    <thumb_2x>0.9</thumb_2x>
-    <index_1z>-6.9</index_1z>
-    <index_1x>44.7</index_1x>
-    <index_2x>75.5</index_2x>
-    <middle_1z>-11.8</middle_1z>
-    <middle_1x>29.7</middle_1x>
-    <middle_2x>24.5</middle_2x>
+    <thumb_1x>12.6</thumb_1x>
+    <thumb_1y>-6.6</thumb_1y>
+    <thumb_1z>56.4</thumb_1z>
+    <thumb_2x>15.9</thumb_2x>
+    <index_1z>0</index_1z>
+    <index_1x>21.7</index_1x>
+    <index_2x>58.4</index_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>24.3</middle_1x>
+    <middle_2x>11.2</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>45.3</ring_1x>
-    <ring_2x>42.8</ring_2x>
-    <pinky_1z>-10.3</pinky_1z>
-    <pinky_1x>44.1</pinky_1x>
-    <pinky_2x>24.8</pinky_2x>
+    <ring_1x>41.1</ring_1x>
+    <ring_2x>44</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>33.5</pinky_1x>
+    <pinky_2x>42.8</pinky_2x>
   </phase>
 </gesture>

@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>12.2</thumb_1x>
-    <thumb_1y>51.1</thumb_1y>
-    <thumb_1z>6.3</thumb_1z>
-    <thumb_2x>41.9</thumb_2x>
+    <thumb_1x>13.3</thumb_1x>
+    <thumb_1y>49.6</thumb_1y>
+    <thumb_1z>8.8</thumb_1z>
+    <thumb_2x>23</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>5.8</index_1x>
-    <index_2x>25</index_2x>
+    <index_1x>9.9</index_1x>
+    <index_2x>28.1</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>39.6</middle_1x>
-    <middle_2x>26.2</middle_2x>
-    <ring_1z>-9</ring_1z>
-    <ring_1x>19.1</ring_1x>
-    <ring_2x>11</ring_2x>
-    <pinky_1z>-11.3</pinky_1z>
-    <pinky_1x>35.9</pinky_1x>
-    <pinky_2x>41.2</pinky_2x>
+    <middle_1x>35.2</middle_1x>
+    <middle_2x>23.3</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>9.4</ring_1x>
+    <ring_2x>18.9</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>22.2</pinky_1x>
+    <pinky_2x>42</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -52,21 +52,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>17.3</thumb_1x>
-    <thumb_1y>7</thumb_1y>
-    <thumb_1z>47.7</thumb_1z>
-    <thumb_2x>18.3</thumb_2x>
+    <thumb_1x>17.1</thumb_1x>
+    <thumb_1y>1</thumb_1y>
+    <thumb_1z>40.1</thumb_1z>
+    <thumb_2x>17.1</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>5.7</index_1x>
-    <index_2x>50.4</index_2x>
-    <middle_1z>6.9</middle_1z>
-    <middle_1x>33.1</middle_1x>
-    <middle_2x>21.3</middle_2x>
-    <ring_1z>-9</ring_1z>
-    <ring_1x>28.6</ring_1x>
-    <ring_2x>9.3</ring_2x>
-    <pinky_1z>13.4</pinky_1z>
-    <pinky_1x>44.7</pinky_1x>
-    <pinky_2x>41.3</pinky_2x>
+    <index_1x>4.5</index_1x>
+    <index_2x>42.9</index_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>45.9</middle_1x>
+    <middle_2x>27.8</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>28.4</ring_1x>
+    <ring_2x>17.1</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>37.2</pinky_1x>
+    <pinky_2x>42.8</pinky_2x>
   </phase>
 </gesture>

@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>20.3</thumb_1x>
-    <thumb_1y>-1.2</thumb_1y>
-    <thumb_1z>53.6</thumb_1z>
-    <thumb_2x>19</thumb_2x>
-    <index_1z>1.5</index_1z>
-    <index_1x>16.2</index_1x>
-    <index_2x>16</index_2x>
-    <middle_1z>-5.6</middle_1z>
-    <middle_1x>56.2</middle_1x>
-    <middle_2x>45.6</middle_2x>
-    <ring_1z>-9.1</ring_1z>
-    <ring_1x>100</ring_1x>
-    <ring_2x>81.4</ring_2x>
-    <pinky_1z>13.4</pinky_1z>
-    <pinky_1x>91.9</pinky_1x>
-    <pinky_2x>93.2</pinky_2x>
+    <thumb_1x>7.1</thumb_1x>
+    <thumb_1y>-3.2</thumb_1y>
+    <thumb_1z>45</thumb_1z>
+    <thumb_2x>21.3</thumb_2x>
+    <index_1z>0</index_1z>
+    <index_1x>15</index_1x>
+    <index_2x>0</index_2x>
+    <middle_1z>0</middle_1z>
+    <middle_1x>55.3</middle_1x>
+    <middle_2x>22.6</middle_2x>
+    <ring_1z>0</ring_1z>
+    <ring_1x>93.7</ring_1x>
+    <ring_2x>84.3</ring_2x>
+    <pinky_1z>0</pinky_1z>
+    <pinky_1x>81.3</pinky_1x>
+    <pinky_2x>94.7</pinky_2x>
   </phase>
   <phase>
     <hand_tx>-3</hand_tx>
@@ -121,21 +121,21 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>10.5</thumb_1x>
-    <thumb_1y>8.2</thumb_1y>
-    <thumb_1z>39.1</thumb_1z>
-    <thumb_2x>7.2</thumb_2x>
+    <thumb_1x>0</thumb_1x>
+    <thumb_1y>-3.2</thumb_1y>
+    <thumb_1z>45</thumb_1z>
+    <thumb_2x>16.8</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>6.8</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>0</middle_1z>
     <middle_1x>30.6</middle_1x>
-    <middle_2x>28.7</middle_2x>
+    <middle_2x>19.4</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>40.7</ring_1x>
-    <ring_2x>46.5</ring_2x>
+    <ring_1x>34.2</ring_1x>
+    <ring_2x>35.2</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>39.7</pinky_1x>
+    <pinky_1x>32.7</pinky_1x>
     <pinky_2x>42.6</pinky_2x>
   </phase>
 </gesture>

@@ -10,6 +10,7 @@
   <skip from="A" to="T"/>
   <skip from="B" to="B"/>
   <skip from="B" to="C"/>
+  <skip from="B" to="D"/>
   <skip from="B" to="E"/>
   <skip from="B" to="F"/>
   <skip from="B" to="K"/>
@@ -38,12 +39,14 @@
   <skip from="C" to="P"/>
   <skip from="C" to="Q"/>
   <skip from="C" to="R"/>
+  <skip from="C" to="S"/>
   <skip from="C" to="T"/>
   <skip from="C" to="U"/>
   <skip from="C" to="V"/>
   <skip from="C" to="W"/>
   <skip from="C" to="X"/>
   <skip from="C" to="Y"/>
+  <skip from="C" to="Z"/>
   <skip from="D" to="B"/>
   <skip from="D" to="C"/>
   <skip from="D" to="D"/>
@@ -94,8 +97,6 @@
   <skip from="H" to="D"/>
   <skip from="H" to="G"/>
   <skip from="H" to="H"/>
-  <skip from="H" to="I"/>
-  <skip from="H" to="J"/>
   <skip from="H" to="K"/>
   <skip from="H" to="L"/>
   <skip from="H" to="P"/>
@@ -108,9 +109,11 @@
   <skip from="H" to="W"/>
   <skip from="H" to="Z"/>
   <skip from="I" to="C"/>
+  <skip from="I" to="D"/>
   <skip from="I" to="I"/>
   <skip from="I" to="J"/>
   <skip from="J" to="C"/>
+  <skip from="J" to="D"/>
   <skip from="J" to="I"/>
   <skip from="J" to="J"/>
   <skip from="K" to="C"/>
@@ -145,9 +148,11 @@
   <skip from="L" to="W"/>
   <skip from="L" to="Y"/>
   <skip from="L" to="Z"/>
+  <skip from="M" to="F"/>
   <skip from="M" to="M"/>
   <skip from="M" to="N"/>
   <skip from="M" to="X"/>
+  <skip from="N" to="F"/>
   <skip from="N" to="M"/>
   <skip from="N" to="N"/>
   <skip from="N" to="X"/>
@@ -157,8 +162,6 @@
   <skip from="O" to="E"/>
   <skip from="O" to="F"/>
   <skip from="O" to="H"/>
-  <skip from="O" to="I"/>
-  <skip from="O" to="J"/>
   <skip from="O" to="K"/>
   <skip from="O" to="M"/>
   <skip from="O" to="N"/>
@@ -200,6 +203,7 @@
   <skip from="R" to="C"/>
   <skip from="R" to="H"/>
   <skip from="R" to="R"/>
+  <skip from="R" to="T"/>
   <skip from="R" to="V"/>
   <skip from="R" to="W"/>
   <skip from="S" to="S"/>
@@ -213,8 +217,6 @@
   <skip from="U" to="D"/>
   <skip from="U" to="G"/>
   <skip from="U" to="H"/>
-  <skip from="U" to="I"/>
-  <skip from="U" to="J"/>
   <skip from="U" to="K"/>
   <skip from="U" to="L"/>
   <skip from="U" to="P"/>
@@ -230,14 +232,11 @@
   <skip from="V" to="D"/>
   <skip from="V" to="G"/>
   <skip from="V" to="H"/>
-  <skip from="V" to="I"/>
-  <skip from="V" to="J"/>
   <skip from="V" to="K"/>
   <skip from="V" to="L"/>
   <skip from="V" to="P"/>
   <skip from="V" to="Q"/>
   <skip from="V" to="R"/>
-  <skip from="V" to="S"/>
   <skip from="V" to="T"/>
   <skip from="V" to="U"/>
   <skip from="V" to="V"/>
@@ -247,19 +246,17 @@
   <skip from="W" to="D"/>
   <skip from="W" to="F"/>
   <skip from="W" to="K"/>
-  <skip from="W" to="M"/>
-  <skip from="W" to="N"/>
   <skip from="W" to="O"/>
   <skip from="W" to="P"/>
   <skip from="W" to="T"/>
   <skip from="W" to="W"/>
+  <skip from="W" to="X"/>
   <skip from="X" to="F"/>
-  <skip from="X" to="M"/>
-  <skip from="X" to="N"/>
   <skip from="X" to="W"/>
   <skip from="X" to="X"/>
   <skip from="Y" to="A"/>
   <skip from="Y" to="C"/>
+  <skip from="Y" to="D"/>
   <skip from="Y" to="G"/>
   <skip from="Y" to="H"/>
   <skip from="Y" to="I"/>
