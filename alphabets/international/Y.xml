@@ -6,7 +6,7 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>-3</thumb_1x>
+    <thumb_1x>-15</thumb_1x>
     <thumb_1y>0</thumb_1y>
     <thumb_1z>45</thumb_1z>
     <thumb_2x>0</thumb_2x>

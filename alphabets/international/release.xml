@@ -93,6 +93,7 @@
   <skip from="G" to="U"/>
   <skip from="G" to="V"/>
   <skip from="G" to="W"/>
+  <skip from="G" to="Y"/>
   <skip from="H" to="C"/>
   <skip from="H" to="D"/>
   <skip from="H" to="G"/>
@@ -107,6 +108,7 @@
   <skip from="H" to="U"/>
   <skip from="H" to="V"/>
   <skip from="H" to="W"/>
+  <skip from="H" to="Y"/>
   <skip from="H" to="Z"/>
   <skip from="I" to="C"/>
   <skip from="I" to="D"/>
@@ -200,6 +202,7 @@
   <skip from="Q" to="U"/>
   <skip from="Q" to="V"/>
   <skip from="Q" to="W"/>
+  <skip from="Q" to="Y"/>
   <skip from="R" to="C"/>
   <skip from="R" to="H"/>
   <skip from="R" to="R"/>
@@ -227,6 +230,7 @@
   <skip from="U" to="U"/>
   <skip from="U" to="V"/>
   <skip from="U" to="W"/>
+  <skip from="U" to="Y"/>
   <skip from="U" to="Z"/>
   <skip from="V" to="C"/>
   <skip from="V" to="D"/>
@@ -241,6 +245,7 @@
   <skip from="V" to="U"/>
   <skip from="V" to="V"/>
   <skip from="V" to="W"/>
+  <skip from="V" to="Y"/>
   <skip from="V" to="Z"/>
   <skip from="W" to="C"/>
   <skip from="W" to="D"/>
