@@ -12,6 +12,7 @@
 #include "dactyl/alphabet_collisions.h"
 #include "dactyl/alphabet_io.h"
 #include "dactyl/data_paths.h"
+#include "dactyl/editor/user_paths.h"
 #include "dactyl/file_util.h"
 #include "dactyl/forward_kinematics.h"
 #include "dactyl/hand_model_io.h"
@@ -28,13 +29,7 @@ constexpr float kBottomHeight = 220;
 constexpr float kAutosaveSeconds = 20;
 constexpr size_t kMaxRecent = 8;
 
-std::string RecentFile() {
-  const char* config = std::getenv("XDG_CONFIG_HOME");
-  const char* home = std::getenv("HOME");
-  const std::string base = config && *config ? config
-                           : std::string(home && *home ? home : "/tmp") + "/.config";
-  return base + "/dactyl/recent.txt";
-}
+std::string RecentFile() { return UserConfigDir() + "/recent.txt"; }
 
 }  // namespace
 
@@ -84,10 +79,7 @@ void EditorApp::LoadRecent() {
 void EditorApp::SaveRecent() const {
   std::string text;
   for (const std::string& r : recent_) text += r + "\n";
-  const std::string path = RecentFile();
-  const std::string folder = path.substr(0, path.find_last_of('/'));
-  std::system(("mkdir -p '" + folder + "'").c_str());
-  WriteFileIfChanged(path, text, nullptr);
+  if (MakeDirs(UserConfigDir())) WriteFileIfChanged(RecentFile(), text, nullptr);
 }
 
 void EditorApp::Open(const std::string& dir) {
@@ -317,7 +309,10 @@ Problems EditorApp::CreateAlphabet(const std::string& dir, bool copy) {
     alphabet.name = "New alphabet";
     alphabet.timing = doc_.alphabet().timing;
   }
-  std::system(("mkdir -p '" + dir + "'").c_str());
+  if (!MakeDirs(dir)) {
+    problems.AddError(dir, 0, "cannot create the folder");
+    return problems;
+  }
   problems = SaveAlphabet(dir, alphabet);
   if (!problems.HasErrors()) RequestOpen(dir);
   return problems;

@@ -22,6 +22,7 @@
 #include "../../runtime/apps/common/app_window.h"
 #include "../../runtime/apps/dactyl/args.h"
 #include "dactyl/data_paths.h"
+#include "dactyl/editor/user_paths.h"
 #include "dactyl/file_util.h"
 #include "dactyl/gl/image.h"
 #include "dactyl/gl/offscreen_target.h"
@@ -55,14 +56,8 @@ Keys: Ctrl+S save, Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo, Ctrl+Q quit; drag i
 viewport to turn the hand, right-drag to pan, wheel to zoom.
 )";
 
-// The window size of the last session, in $XDG_CONFIG_HOME/dactyl.
-std::string WindowFile() {
-  const char* config = std::getenv("XDG_CONFIG_HOME");
-  const char* home = std::getenv("HOME");
-  return (config && *config ? std::string(config)
-                            : std::string(home && *home ? home : "/tmp") + "/.config") +
-         "/dactyl/editor-window.txt";
-}
+// The window size of the last session.
+std::string WindowFile() { return editor::UserConfigDir() + "/editor-window.txt"; }
 
 bool LoadWindowSize(int* width, int* height) {
   std::FILE* f = std::fopen(WindowFile().c_str(), "r");
@@ -79,9 +74,8 @@ bool LoadWindowSize(int* width, int* height) {
 }
 
 void SaveWindowSize(int width, int height) {
-  const std::string path = WindowFile();
-  std::system(("mkdir -p '" + path.substr(0, path.find_last_of('/')) + "'").c_str());
-  WriteFileAtomic(path, std::to_string(width) + " " + std::to_string(height) + "\n");
+  if (!editor::MakeDirs(editor::UserConfigDir())) return;
+  WriteFileAtomic(WindowFile(), std::to_string(width) + " " + std::to_string(height) + "\n");
 }
 
 // CPU time of the calling thread, seconds.

@@ -191,3 +191,25 @@ TEST(RecoveryTest, WritesReadsAndRemovesARecoveredAlphabet) {
 
 }  // namespace
 }  // namespace dactyl::editor
+
+#include "dactyl/editor/user_paths.h"
+
+namespace dactyl::editor {
+namespace {
+
+TEST(UserPathsTest, FollowTheXdgVariablesAndCreateFolders) {
+  testing::TempDir dir;
+  setenv("XDG_CONFIG_HOME", dir.path().c_str(), 1);
+  setenv("XDG_STATE_HOME", (dir.path() + "/state").c_str(), 1);
+  EXPECT_EQ(UserConfigDir(), dir.path() + "/dactyl");
+  EXPECT_EQ(UserStateDir(), dir.path() + "/state/dactyl");
+  unsetenv("XDG_CONFIG_HOME");
+  unsetenv("XDG_STATE_HOME");
+  EXPECT_TRUE(MakeDirs(dir.File("a/b/c")));
+  EXPECT_TRUE(MakeDirs(dir.File("a/b/c")));  // Already there.
+  testing::WriteAll(dir.File("file"), "x");
+  EXPECT_FALSE(MakeDirs(dir.File("file")));  // A file is not a folder.
+}
+
+}  // namespace
+}  // namespace dactyl::editor

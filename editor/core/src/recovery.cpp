@@ -10,22 +10,11 @@
 #include <functional>
 
 #include "dactyl/alphabet_io.h"
+#include "dactyl/editor/user_paths.h"
 #include "dactyl/file_util.h"
 
 namespace dactyl::editor {
 namespace {
-
-// Creates `path` and its parents.
-bool MakeDirs(const std::string& path) {
-  for (size_t at = 1; at <= path.size(); ++at) {
-    if (at == path.size() || path[at] == '/') {
-      const std::string part = path.substr(0, at);
-      struct stat st;
-      if (stat(part.c_str(), &st) != 0 && mkdir(part.c_str(), 0700) != 0) return false;
-    }
-  }
-  return true;
-}
 
 std::string Absolute(const std::string& dir) {
   char buffer[PATH_MAX];
@@ -34,13 +23,7 @@ std::string Absolute(const std::string& dir) {
 
 }  // namespace
 
-std::string Recovery::DefaultRoot() {
-  if (const char* state = std::getenv("XDG_STATE_HOME"); state && *state) {
-    return std::string(state) + "/dactyl/recovery";
-  }
-  const char* home = std::getenv("HOME");
-  return std::string(home && *home ? home : "/tmp") + "/.local/state/dactyl/recovery";
-}
+std::string Recovery::DefaultRoot() { return UserStateDir() + "/recovery"; }
 
 std::string Recovery::FolderFor(const std::string& dir) const {
   const std::string absolute = Absolute(dir);
@@ -51,7 +34,7 @@ std::string Recovery::FolderFor(const std::string& dir) const {
 
 Problems Recovery::Write(const std::string& dir, const Alphabet& alphabet) const {
   const std::string folder = FolderFor(dir);
-  if (!MakeDirs(folder)) {
+  if (!MakeDirs(folder, 0700)) {
     Problems p;
     p.AddError(folder, 0, "cannot create the recovery folder");
     return p;
