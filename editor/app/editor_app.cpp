@@ -105,6 +105,7 @@ void EditorApp::Open(const std::string& dir) {
     if (recent_.size() > kMaxRecent) recent_.resize(kMaxRecent);
     SaveRecent();
   }
+  timeline_changes_ = -1;  // A new document: respell.
   recovered_ = recovery_.Read(dir);
   asking_to_restore_ = recovered_.has_value();
   autosaved_at_ = -1;
@@ -225,9 +226,14 @@ std::string EditorApp::Title() const {
 
 void EditorApp::Frame(int width, int height, float dt) {
   // Playback of the selected letter.
-  const int index = doc_.IndexOf(state_.letter);
-  letter_timeline_ = index >= 0 ? SpellLetters({index}, doc_.alphabet()).timeline
-                                : Timeline{};
+  // Respelled only when the letter or the document changed.
+  if (state_.letter != timeline_letter_ || changes_ != timeline_changes_) {
+    const int index = doc_.IndexOf(state_.letter);
+    letter_timeline_ = index >= 0 ? SpellLetters({index}, doc_.alphabet()).timeline
+                                  : Timeline{};
+    timeline_letter_ = state_.letter;
+    timeline_changes_ = changes_;
+  }
   if (state_.playing) {
     state_.time += dt * state_.speed;
     if (state_.time > letter_timeline_.Duration()) {

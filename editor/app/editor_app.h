@@ -103,6 +103,8 @@ class EditorApp {
   float since_autosave_ = 0;
   long changes_ = 0;        // Counts every edit, undo and redo.
   long autosaved_at_ = -1;  // changes_ at the last autosave.
+  LetterId timeline_letter_ = -1;  // What letter_timeline_ was spelled from.
+  long timeline_changes_ = -1;
   std::vector<std::string> recent_;
 };
 
