@@ -5,6 +5,7 @@ add_library(dactyl_core STATIC
   src/alphabet.cpp
   src/alphabet_collisions.cpp
   src/alphabet_io.cpp
+  src/batch_kinematics.cpp
   src/collision.cpp
   src/data_paths.cpp
   src/dof.cpp
@@ -23,6 +24,7 @@ add_library(dactyl_core STATIC
   src/speller.cpp
   src/text_segments.cpp
   src/timing.cpp
+  src/transition_sweep.cpp
   src/xml_util.cpp
 )
 target_include_directories(dactyl_core PUBLIC include PRIVATE src)
@@ -30,6 +32,10 @@ target_link_libraries(dactyl_core PRIVATE tinyxml2::tinyxml2
   nlohmann_json::nlohmann_json PkgConfig::UTF8PROC
   tinyobjloader::tinyobjloader)
 target_compile_options(dactyl_core PRIVATE -Wall -Wextra)
+# The batch kernels' square roots become one vector instruction when they
+# need not set errno (their arguments are never negative).
+set_source_files_properties(src/batch_kinematics.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-Wno-psabi")
 target_compile_definitions(dactyl_core PRIVATE
   DACTYL_SOURCE_DATA_DIR="${DACTYL_SOURCE_DATA_DIR}")
 

@@ -5,12 +5,14 @@ include(GoogleTest)
 
 # The obvious FK (glm::rotate per axis, full mat4 products): the reference the
 # tests and the benchmark compare the runtime's FK with.
-add_library(dactyl_test_support STATIC support/naive_forward_kinematics.cpp)
+add_library(dactyl_test_support STATIC support/naive_forward_kinematics.cpp
+  support/random_poses.cpp)
 target_include_directories(dactyl_test_support PUBLIC support)
 target_link_libraries(dactyl_test_support PUBLIC dactyl_core glm::glm)
 
 add_executable(dactyl_runtime_tests
   runtime/alphabet_io_tests.cpp
+  runtime/batch_kinematics_tests.cpp
   runtime/collision_tests.cpp
   runtime/international_alphabet_tests.cpp
   runtime/dof_tests.cpp

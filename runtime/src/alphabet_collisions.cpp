@@ -5,29 +5,9 @@
 
 #include "dactyl/file_util.h"
 #include "dactyl/forward_kinematics.h"
-#include "dactyl/speller.h"
+#include "dactyl/transition_sweep.h"
 
 namespace dactyl {
-namespace {
-
-// The swept contacts of the transition from letter 0 to letter 1 of a
-// two-letter timeline: from the first's hold to the second's first phase.
-std::vector<SweptContact> SweepTransition(const CollisionModel& collisions,
-                                          const HandModel& model,
-                                          const Timeline& timeline,
-                                          float tolerance) {
-  float end = timeline.letters[1].hold_start;
-  for (const TimelineKey& k : timeline.keys) {
-    if (k.letter == 1 && k.phase == 0) {
-      end = k.time;
-      break;
-    }
-  }
-  return SweepTimeline(collisions, model, timeline, timeline.letters[0].hold_end,
-                       end, tolerance);
-}
-
-}  // namespace
 
 std::string DescribeContact(const CollisionModel& collisions, const Contact& c) {
   char depth[32];
@@ -60,28 +40,48 @@ std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,
                                                const HandModel& model,
                                                float tolerance) {
   const CollisionModel collisions(model);
-  std::vector<ReleaseSuggestion> out;
+  TransitionSweeper sweeper(model, collisions);
+  sweeper.set_first_contact_only(true);  // Whether, not how deep.
   const int n = static_cast<int>(alphabet.letters.size());
-  SpellOptions direct, released;
-  direct.releases = SpellOptions::Releases::kAlwaysSkip;
-  released.releases = SpellOptions::Releases::kAlwaysPlay;
+  // Each letter's hold, release and first phase, prepared once; and the
+  // way into each release, the same whatever follows it.
+  struct Ends {
+    SweepEnd hold, release, first;
+  };
+  std::vector<Ends> ends(n);
+  std::vector<std::vector<SweptContact>> into_release(n);
+  for (int a = 0; a < n; ++a) {
+    const Letter& letter = alphabet.letters[a];
+    if (!letter.loaded) continue;
+    ends[a] = {sweeper.Prepare(letter.gesture.Hold()),
+               sweeper.Prepare(letter.gesture.Release()),
+               sweeper.Prepare(letter.gesture.phases.front())};
+    sweeper.Sweep(ends[a].hold, ends[a].release, tolerance, &into_release[a]);
+  }
+  std::vector<ReleaseSuggestion> out;
+  std::vector<SweptContact> contacts;
   for (int a = 0; a < n; ++a) {
     if (!alphabet.letters[a].loaded) continue;
     for (int b = 0; b < n; ++b) {
       if (!alphabet.letters[b].loaded) continue;
+      // The speller's paths: hold(from) -> first(to) when the release is
+      // skipped, hold(from) -> release(from) -> first(to) when it is played.
       ReleaseSuggestion s;
       s.from = a;
       s.to = b;
-      const std::vector<SweptContact> d = SweepTransition(
-          collisions, model, SpellLetters({a, b}, alphabet, direct).timeline,
-          tolerance);
-      const std::vector<SweptContact> r = SweepTransition(
-          collisions, model, SpellLetters({a, b}, alphabet, released).timeline,
-          tolerance);
-      s.direct_collides = !d.empty();
-      s.release_collides = !r.empty();
-      if (!d.empty()) s.direct_worst = d.front();
-      if (!r.empty()) s.release_worst = r.front();
+      sweeper.Sweep(ends[a].hold, ends[b].first, tolerance, &contacts);
+      s.direct_collides = !contacts.empty();
+      if (!contacts.empty()) s.direct_worst = contacts.front();
+      sweeper.Sweep(ends[a].release, ends[b].first, tolerance, &contacts);
+      s.release_collides = !contacts.empty() || !into_release[a].empty();
+      if (!contacts.empty()) {
+        s.release_worst = contacts.front();
+        s.release_worst.time += 1;  // On the second stretch.
+      }
+      if (!into_release[a].empty() &&
+          into_release[a].front().contact.depth > s.release_worst.contact.depth) {
+        s.release_worst = into_release[a].front();
+      }
       out.push_back(s);
     }
   }

@@ -3,10 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
-#include "dactyl/forward_kinematics.h"
-#include "dactyl/sample.h"
 
 namespace dactyl {
 namespace {
@@ -20,8 +17,18 @@ constexpr float kSegmentCapsuleScale = 0.925f;
 
 float Clamp01(float v) { return v < 0 ? 0 : v > 1 ? 1 : v; }
 
-// Squared distance between segments p1-q1 and p2-q2 (Ericson, Real-Time
-// Collision Detection, 5.1.9).
+Vec3 Cross(Vec3 a, Vec3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+bool IsFingerBase(const HandModel& model, int node, int palm) {
+  const HandNode& n = model.nodes()[node];
+  return n.parent == palm && n.name.rfind("thumb", 0) != 0;
+}
+
+}  // namespace
+
+// Ericson, Real-Time Collision Detection, 5.1.9.
 float SegmentDistanceSquared(Vec3 p1, Vec3 q1, Vec3 p2, Vec3 q2) {
   const Vec3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
   const float a = Dot(d1, d1), e = Dot(d2, d2), f = Dot(d2, r);
@@ -38,8 +45,14 @@ float SegmentDistanceSquared(Vec3 p1, Vec3 q1, Vec3 p2, Vec3 q2) {
       s = Clamp01(-c / a);
     } else {
       const float b = Dot(d1, d2);
-      const float denom = a * e - b * b;
-      s = denom > kEpsilon ? Clamp01((b * f - c * e) / denom) : 0;
+      // a * e - b * b and b * f - c * e as |d1 x d2|^2 and
+      // ((d1 x d2) x d2) . r: the same values without the cancellation
+      // that loses them in floats when the segments are nearly parallel.
+      const Vec3 n = Cross(d1, d2);
+      const float denom = Dot(n, n);
+      // Parallel only when the sine of the angle between them is below
+      // 1e-5: nearly parallel segments still get their exact closest pair.
+      s = denom > a * e * 1e-10f ? Clamp01(Dot(Cross(n, d2), r) / denom) : 0;
       t = (b * s + f) / e;
       if (t < 0) {
         t = 0;
@@ -53,13 +66,6 @@ float SegmentDistanceSquared(Vec3 p1, Vec3 q1, Vec3 p2, Vec3 q2) {
   const Vec3 diff = (p1 + d1 * s) - (p2 + d2 * t);
   return Dot(diff, diff);
 }
-
-bool IsFingerBase(const HandModel& model, int node, int palm) {
-  const HandNode& n = model.nodes()[node];
-  return n.parent == palm && n.name.rfind("thumb", 0) != 0;
-}
-
-}  // namespace
 
 CollisionModel::CollisionModel(const HandModel& model) {
   const int palm = model.FindNode("palm");
@@ -96,7 +102,7 @@ CollisionModel::CollisionModel(const HandModel& model) {
   const std::vector<HandNode>& nodes = model.nodes();
   auto adjacent = [&](int x, int y) {
     if (x == y || nodes[x].parent == y || nodes[y].parent == x) return true;
-    for (const auto [child, other] : {std::pair{x, y}, std::pair{y, x}}) {
+    for (const auto& [child, other] : {std::pair{x, y}, std::pair{y, x}}) {
       const int parent = nodes[child].parent;
       if (parent >= 0 && nodes[parent].parent == other) {
         const Vec3 o = nodes[child].offset;
@@ -131,59 +137,6 @@ void CollisionModel::Check(const Transform* nodes, float tolerance,
   }
   std::sort(out->begin(), out->end(),
             [](const Contact& x, const Contact& y) { return x.depth > y.depth; });
-}
-
-std::vector<SweptContact> SweepTimeline(const CollisionModel& collisions,
-                                        const HandModel& model,
-                                        const Timeline& timeline, float start,
-                                        float end, float tolerance) {
-  const int n = model.node_count();
-  std::vector<Transform> prev(n), next(n);
-  std::vector<Contact> contacts;
-  std::map<std::pair<int, int>, SweptContact> deepest;
-  auto record = [&](const std::vector<Transform>& nodes, float t) {
-    collisions.Check(nodes.data(), tolerance, &contacts);
-    for (const Contact& c : contacts) {
-      SweptContact& d = deepest[{c.capsule_a, c.capsule_b}];
-      if (c.depth > d.contact.depth) d = {c, t};
-    }
-  };
-  // The largest distance any capsule end moves between two poses.
-  auto motion = [&](const std::vector<Transform>& x, const std::vector<Transform>& y) {
-    float worst = 0;
-    for (const CollisionCapsule& c : collisions.capsules()) {
-      for (const Vec3& p : {c.a, c.b}) {
-        const Vec3 d = x[c.node].Apply(p) - y[c.node].Apply(p);
-        worst = std::max(worst, Dot(d, d));
-      }
-    }
-    return std::sqrt(worst);
-  };
-  Phase pose;
-  SampleTimeline(timeline, start, &pose);
-  ComputeForwardKinematics(model, pose, prev.data(), n);
-  record(prev, start);
-  float t = start;
-  float step = std::max((end - start) / 16, 1e-4f);
-  while (t < end) {
-    float t_next = std::min(t + step, end);
-    for (;;) {
-      SampleTimeline(timeline, t_next, &pose);
-      ComputeForwardKinematics(model, pose, next.data(), n);
-      if (motion(prev, next) <= kMaxStepMotion || t_next - t < 1e-6f) break;
-      t_next = t + (t_next - t) / 2;
-    }
-    record(next, t_next);
-    step = std::max(t_next - t, 1e-6f) * 2;  // Try a longer step next time.
-    t = t_next;
-    std::swap(prev, next);
-  }
-  std::vector<SweptContact> result;
-  for (const auto& [pair, contact] : deepest) result.push_back(contact);
-  std::sort(result.begin(), result.end(), [](const SweptContact& x, const SweptContact& y) {
-    return x.contact.depth > y.contact.depth;
-  });
-  return result;
 }
 
 }  // namespace dactyl

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Sine and cosine of many angles at once, four at a time in SSE registers
-// (GCC and Clang vector extensions). Accurate to about 1e-7 for
+// Sine and cosine of many angles at once, four or eight at a time in vector
+// registers (GCC and Clang vector extensions). Accurate to about 1e-7 for
 // |angle| < 1e4 radians.
 #ifndef DACTYL_SRC_FAST_TRIG_H_
 #define DACTYL_SRC_FAST_TRIG_H_
@@ -10,34 +10,65 @@ namespace dactyl::internal {
 typedef float V4 __attribute__((vector_size(16)));
 typedef int I4 __attribute__((vector_size(16)));
 
-// s = sin(a), c = cos(a), lane by lane (radians). Signs and the
-// sine/cosine swap of each quadrant are applied with integer bit operations.
-inline void SinCos4(V4 a, V4* s, V4* c) {
-  const I4 kSign = I4{} + static_cast<int>(0x80000000u);
-  const V4 two_over_pi = a * 0.636619772367581343f;
+typedef float V8 __attribute__((vector_size(32)));
+typedef int I8 __attribute__((vector_size(32)));
+
+// s = sin(a), c = cos(a), lane by lane (radians), for a float vector V and
+// the int vector I of its width. Signs and the sine/cosine swap of each
+// quadrant are applied with integer bit operations.
+template <typename V, typename I>
+inline void SinCosLanes(V a, V* s, V* c) {
+  const I kSign = I{} + static_cast<int>(0x80000000u);
+  const V two_over_pi = a * 0.636619772367581343f;
   // Round to the nearest quadrant: truncate after adding 0.5 with a's sign.
-  const V4 half =
-      (V4)((I4)(V4{} + 0.5f) | ((I4)two_over_pi & kSign));
-  const I4 qi = __builtin_convertvector(two_over_pi + half, I4);
-  const V4 q = __builtin_convertvector(qi, V4);
+  const V half =
+      (V)((I)(V{} + 0.5f) | ((I)two_over_pi & kSign));
+  const I qi = __builtin_convertvector(two_over_pi + half, I);
+  const V q = __builtin_convertvector(qi, V);
   // pi/2 split in two parts for an exact-enough range reduction.
-  const V4 r = (a - q * 1.5707962513f) - q * 7.5497894159e-08f;  // |r| <= pi/4
-  const V4 r2 = r * r;
-  const V4 sr =
+  const V r = (a - q * 1.5707962513f) - q * 7.5497894159e-08f;  // |r| <= pi/4
+  const V r2 = r * r;
+  const V sr =
       r + r * r2 *
               (-1.f / 6 +
                r2 * (1.f / 120 + r2 * (-1.f / 5040 + r2 * (1.f / 362880))));
-  const V4 cr =
+  const V cr =
       1 + r2 * (-0.5f +
                 r2 * (1.f / 24 + r2 * (-1.f / 720 + r2 * (1.f / 40320))));
   // Odd quadrants swap sine and cosine; quadrants 2, 3 negate the sine and
   // 1, 2 the cosine.
-  const I4 swap = -(qi & 1);
-  const I4 sin_abs = ((I4)cr & swap) | ((I4)sr & ~swap);
-  const I4 cos_abs = ((I4)sr & swap) | ((I4)cr & ~swap);
-  *s = (V4)(sin_abs ^ ((qi & 2) << 30));
-  *c = (V4)(cos_abs ^ (((qi + 1) & 2) << 30));
+  const I swap = -(qi & 1);
+  const I sin_abs = ((I)cr & swap) | ((I)sr & ~swap);
+  const I cos_abs = ((I)sr & swap) | ((I)cr & ~swap);
+  *s = (V)(sin_abs ^ ((qi & 2) << 30));
+  *c = (V)(cos_abs ^ (((qi + 1) & 2) << 30));
 }
+
+// The same for |a| <= pi only, in fewer steps: the Taylor series of the
+// half angle (|h| <= pi/2, to h^11 and h^12: error below 1e-7) and the
+// double-angle formulas.
+template <typename V>
+inline void SinCosWithinPi(V a, V* s, V* c) {
+  const V h = a * 0.5f;
+  const V h2 = h * h;
+  const V sh =
+      h + h * h2 *
+              (-1.f / 6 +
+               h2 * (1.f / 120 +
+                     h2 * (-1.f / 5040 +
+                           h2 * (1.f / 362880 + h2 * (-1.f / 39916800)))));
+  const V ch =
+      1 + h2 * (-0.5f +
+                h2 * (1.f / 24 +
+                      h2 * (-1.f / 720 +
+                            h2 * (1.f / 40320 +
+                                  h2 * (-1.f / 3628800 + h2 * (1.f / 479001600))))));
+  *s = 2 * sh * ch;
+  *c = (ch - sh) * (ch + sh);
+}
+
+inline void SinCos4(V4 a, V4* s, V4* c) { SinCosLanes<V4, I4>(a, s, c); }
+inline void SinCos8(V8 a, V8* s, V8* c) { SinCosLanes<V8, I8>(a, s, c); }
 
 // s[i] = sin(a[i]), c[i] = cos(a[i]) for i < n, rounded up to a multiple of
 // 4: the arrays must hold that many floats.

@@ -17,3 +17,14 @@ target_compile_definitions(dactyl_gl_benchmarks PRIVATE
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME gl_benchmarks_smoke
   COMMAND dactyl_gl_benchmarks --benchmark_min_time=0.001)
+
+# The collision benchmark compares with FCL, which nothing else uses.
+find_package(fcl REQUIRED)
+add_executable(dactyl_collision_benchmarks collision_benchmarks.cpp)
+target_link_libraries(dactyl_collision_benchmarks PRIVATE dactyl_core
+  dactyl_test_support fcl
+  benchmark::benchmark)
+target_compile_definitions(dactyl_collision_benchmarks PRIVATE
+  DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME collision_benchmarks_smoke
+  COMMAND dactyl_collision_benchmarks --benchmark_min_time=0.001)

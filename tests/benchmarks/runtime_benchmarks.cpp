@@ -10,11 +10,13 @@
 #include <vector>
 
 #include "dactyl/alphabet_io.h"
+#include "dactyl/batch_kinematics.h"
 #include "dactyl/forward_kinematics.h"
 #include "dactyl/hand_model_io.h"
 #include "dactyl/sample.h"
 #include "dactyl/speller.h"
 #include "naive_forward_kinematics.h"
+#include "random_poses.h"
 
 namespace dactyl {
 namespace {
@@ -102,17 +104,7 @@ void BM_SampleFk_Dactyl(benchmark::State& state) {
 }
 BENCHMARK(BM_SampleFk_Dactyl)->Arg(0)->Arg(1);
 
-std::vector<Phase> RandomPoses(int n) {
-  std::mt19937 rng(2);
-  std::vector<Phase> poses(n);
-  for (Phase& p : poses) {
-    for (int d = 0; d < kDofCount; ++d) {
-      const DofInfo& info = GetDofInfo(d);
-      p[d] = std::uniform_real_distribution<float>(info.min, info.max)(rng);
-    }
-  }
-  return poses;
-}
+std::vector<Phase> RandomPoses(int n) { return testing::RandomPoses(n, 2); }
 
 void BM_Fk_Naive(benchmark::State& state) {
   const std::vector<Phase> poses = RandomPoses(1024);
@@ -143,6 +135,23 @@ void BM_Fk_Dactyl(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_Fk_Dactyl)->Arg(0)->Arg(1);
+
+// FK of random poses at once, eight poses a vector (SIMD across poses):
+// Args(portable, poses); portable 1 is the baseline x86-64 kernel. Items
+// are poses. 64 poses' transforms (52 KB) stay in the cache, as the single
+// pose FK's do; 1,024 poses' (835 KB) go out to memory.
+void BM_Fk_Batch(benchmark::State& state) {
+  const std::vector<Phase> poses = RandomPoses(static_cast<int>(state.range(1)));
+  const PoseBatch batch = testing::BatchOf(poses);
+  TransformBatch out;
+  const bool portable = state.range(0) == 1;
+  for (auto _ : state) {
+    ComputeForwardKinematicsBatch(Hand(), batch, &out, portable);
+    benchmark::DoNotOptimize(&out);
+  }
+  state.SetItemsProcessed(state.iterations() * batch.size());
+}
+BENCHMARK(BM_Fk_Batch)->Args({0, 64})->Args({1, 64})->Args({0, 1024});
 
 void BM_Spell10000Letters(benchmark::State& state) {
   const std::string text = Text(10000);

@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/collision.h"
+#include "dactyl/transition_sweep.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
 
 #include "dactyl/alphabet_collisions.h"
 #include "dactyl/forward_kinematics.h"
@@ -87,23 +92,26 @@ TEST_F(CollisionTest, TheSweepCatchesAPassThroughThatTheEndsDoNotShow) {
   const Timeline t = SpellLetters({0, 0}, a, direct).timeline;
   const CollisionModel collisions(model_);
   EXPECT_TRUE(SweepTimeline(collisions, model_, t, 0, t.Duration(), kDefaultCollisionTolerance).empty());
-  // A fast crossing: far apart at both ends, through each other between.
+  // A fast crossing: free at both ends, through each other between. The
+  // index whirls past the middle finger spread into its way.
   Phase a_side, b_side;
-  a_side[Dof::kIndex1z] = 28;
-  a_side[Dof::kMiddle1z] = -14;
+  a_side[Dof::kMiddle1z] = 20;
+  a_side[Dof::kIndex1z] = -5;
+  a_side[Dof::kIndex1x] = -60;
   b_side = a_side;
+  b_side[Dof::kIndex1x] = 280;  // A whole turn past -80.
+  ASSERT_TRUE(Check(a_side).empty());
+  ASSERT_TRUE(Check(b_side).empty());
   a.letters[0].gesture.phases = {a_side, a_side};
-  b_side[Dof::kIndex1z] = -20;
-  b_side[Dof::kMiddle1z] = 14;
-  b_side[Dof::kIndex1x] = 0;
   a.letters[1].gesture.phases = {b_side, b_side};
-  a.timing.rotation_speed = 5000;  // Too fast for a fixed 60 Hz sampling.
+  a.timing.rotation_speed = 40000;  // Too fast for a fixed 60 Hz sampling.
   a.timing.min_transition = 0.001f;
   const Timeline fast = SpellLetters({0, 1}, a, direct).timeline;
   const std::vector<SweptContact> hits =
       SweepTimeline(collisions, model_, fast, fast.letters[0].hold_end,
                     fast.letters[1].hold_start, kDefaultCollisionTolerance);
   ASSERT_FALSE(hits.empty());
+  EXPECT_NE(Names(hits[0].contact).find("index"), std::string::npos);
   EXPECT_GT(hits[0].time, fast.letters[0].hold_end);
   EXPECT_LT(hits[0].time, fast.letters[1].hold_start);
   EXPECT_GT(fast.letters[1].hold_start - fast.letters[0].hold_end, 0.f);
@@ -120,6 +128,137 @@ TEST_F(CollisionTest, HoldCheckNamesTheLetterAndTheParts) {
   ASSERT_FALSE(p.empty());
   EXPECT_NE(p[0].ToString().find("fx/A.xml: warning: hold phase: parts pass through each other: index_"),
             std::string::npos) << p.ToString();
+}
+
+}  // namespace
+}  // namespace dactyl
+
+namespace dactyl {
+namespace {
+
+// The sweep against brute force: on random paths between collision-free
+// poses, every pair that a dense sampling (4,000 poses a path) finds
+// deeper than tolerance + kMaxHiddenPenetration is reported, and what is
+// reported is real (a sampled pose of the path at that depth).
+TEST_F(CollisionTest, TheSweepMissesNothingThatDenseSamplingFinds) {
+  const CollisionModel collisions(model_);
+  TransitionSweeper sweeper(model_, collisions);
+  std::mt19937 rng(21);
+  auto random_free_pose = [&] {
+    for (;;) {
+      Phase p;
+      for (int d = 0; d < kDofCount; ++d) {
+        const DofInfo& info = GetDofInfo(d);
+        p[d] = std::uniform_real_distribution<float>(info.min, info.max)(rng);
+      }
+      if (Check(p).empty()) return p;
+    }
+  };
+  const float tolerance = kDefaultCollisionTolerance;
+  std::vector<Transform> nodes(model_.node_count());
+  std::vector<Contact> contacts;
+  std::vector<SweptContact> swept;
+  int only_between = 0;  // Paths whose ends are free and middle is not.
+  int between_samples = 0;  // Deep contacts that 16 even samples miss.
+  for (int path = 0; path < 200; ++path) {
+    Phase a = random_free_pose(), b = random_free_pose();
+    if (path >= 150) {
+      // Whirls: the index turns almost a full circle at its knuckle past a
+      // middle finger spread into its way; the crossing is brief and often
+      // falls between 16 even samples.
+      a = b = Phase{};
+      a[Dof::kMiddle1z] = b[Dof::kMiddle1z] = 20;
+      a[Dof::kIndex1z] = b[Dof::kIndex1z] = -5;
+      a[Dof::kIndex1x] = std::uniform_real_distribution<float>(-180, 0)(rng);
+      b[Dof::kIndex1x] = a[Dof::kIndex1x] + 340;
+    }
+    sweeper.Sweep(a, b, tolerance, &swept);
+    std::map<std::pair<int, int>, float> dense, even;
+    for (int i = 0; i <= 4000; ++i) {
+      Phase p;
+      for (int d = 0; d < kDofCount; ++d) p[d] = a[d] + (b[d] - a[d]) * (i / 4000.f);
+      ComputeForwardKinematics(model_, p, nodes.data(), model_.node_count());
+      collisions.Check(nodes.data(), tolerance, &contacts);
+      for (const Contact& c : contacts) {
+        float& d = dense[{c.capsule_a, c.capsule_b}];
+        d = std::max(d, c.depth);
+        if (i % 266 == 0 || i == 4000) even[{c.capsule_a, c.capsule_b}] = c.depth;
+      }
+    }
+    only_between += !dense.empty();
+    for (const auto& [pair, depth] : dense) {
+      between_samples += depth > tolerance + kMaxHiddenPenetration && !even.count(pair);
+    }
+    for (const auto& [pair, depth] : dense) {
+      if (depth <= tolerance + kMaxHiddenPenetration) continue;
+      bool found = false;
+      for (const SweptContact& s : swept) {
+        found |= s.contact.capsule_a == pair.first && s.contact.capsule_b == pair.second;
+      }
+      EXPECT_TRUE(found) << "path " << path << ": missed "
+                         << Names({pair.first, pair.second, depth});
+    }
+    for (const SweptContact& s : swept) {
+      Phase p;
+      for (int d = 0; d < kDofCount; ++d) p[d] = a[d] + (b[d] - a[d]) * s.time;
+      ComputeForwardKinematics(model_, p, nodes.data(), model_.node_count());
+      collisions.Check(nodes.data(), tolerance, &contacts);
+      bool real = false;
+      for (const Contact& c : contacts) {
+        real |= c.capsule_a == s.contact.capsule_a && c.capsule_b == s.contact.capsule_b &&
+                std::fabs(c.depth - s.contact.depth) < 1e-5f;
+      }
+      EXPECT_TRUE(real) << "path " << path << ": " << Names(s.contact);
+    }
+  }
+  // The test means something only if many paths collide between free ends.
+  EXPECT_GE(only_between, 20);
+  EXPECT_GE(between_samples, 3);
+  // And the sweep is much cheaper than the dense sampling.
+  EXPECT_LT(sweeper.poses_evaluated(), 200 * 4001 / 10);
+  std::printf("%d paths collide between free ends; %d deep contacts lie between 16 even samples; %lld poses swept\n",
+              only_between, between_samples, sweeper.poses_evaluated());
+}
+
+}  // namespace
+}  // namespace dactyl
+
+namespace dactyl {
+namespace {
+
+// The suggestion's output on the fixture alphabet (10 letters, 100 pairs),
+// pinned: a change to the sweep or the capsules that changes any verdict
+// shows here. The fixture's A holds its thumb inside the index's base
+// (11.7 mm), so everything out of A collides; B -> B is free.
+TEST_F(CollisionTest, SuggestionOnTheFixtureAlphabet) {
+  const Alphabet a = testing::LoadFixture();
+  const std::vector<ReleaseSuggestion> s = SuggestReleases(a, model_);
+  ASSERT_EQ(s.size(), 100u);
+  int skips = 0, stuck = 0;
+  for (const ReleaseSuggestion& r : s) {
+    skips += r.skip();
+    stuck += r.release_collides;
+  }
+  EXPECT_EQ(skips, 26);
+  EXPECT_EQ(stuck, 74);
+  auto pair = [&](const std::string& from, const std::string& to) {
+    for (const ReleaseSuggestion& r : s) {
+      if (a.letters[r.from].name == from && a.letters[r.to].name == to) return r;
+    }
+    ADD_FAILURE() << from << " -> " << to;
+    return ReleaseSuggestion{};
+  };
+  const ReleaseSuggestion bb = pair("B", "B");
+  EXPECT_TRUE(bb.skip());
+  EXPECT_FALSE(bb.release_collides);
+  const ReleaseSuggestion ab = pair("A", "B");
+  EXPECT_FALSE(ab.skip());
+  EXPECT_EQ(Names(ab.direct_worst.contact), "thumb_2 / index_1 11.7 mm");
+  EXPECT_TRUE(ab.release_collides);
+  EXPECT_FLOAT_EQ(ab.release_worst.time, 0);  // Already in A's hold.
+  const ReleaseSuggestion lo = pair("L", "O");
+  EXPECT_FALSE(lo.skip());
+  EXPECT_FALSE(lo.release_collides);  // The release frees the way.
 }
 
 }  // namespace

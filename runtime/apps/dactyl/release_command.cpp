@@ -102,10 +102,12 @@ int RunRelease(int argc, char** argv) {
     }
     if (s.release_collides) {
       ++stuck;
-      std::printf("%s: warning: %s -> %s collides even through the release: %s at %.3f s\n",
+      const float at = s.release_worst.time;
+      std::printf("%s: warning: %s -> %s collides even through the release: %s, %s (%.0f %% of the way)\n",
                   JoinPath(dir, alphabet.letters[s.from].file).c_str(), from.c_str(),
                   to.c_str(), DescribeContact(collisions, s.release_worst.contact).c_str(),
-                  s.release_worst.time);
+                  at < 1 ? "on the way into the release" : "on the way out of the release",
+                  100.0 * (at < 1 ? at : at - 1));
     }
   }
   const int pairs = static_cast<int>(suggestions.size());

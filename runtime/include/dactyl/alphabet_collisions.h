@@ -27,7 +27,12 @@ struct ReleaseSuggestion {
   int from = -1, to = -1;       // Indices into Alphabet::letters.
   bool direct_collides = false; // hold(from) -> first(to) without release.
   bool release_collides = false;// The same through from's release phase.
-  SweptContact direct_worst;    // The deepest contact of each path, if any.
+  // The deepest contact found on each path, if any (the sweep stops at the
+  // first contacts it finds: not always the deepest of the path; see
+  // TransitionSweeper::set_first_contact_only). Its time is where on the path
+  // it is: the fraction of hold(from) -> first(to) for the direct path;
+  // 0 to 1 into the release and 1 to 2 from the release on for the other.
+  SweptContact direct_worst;
   SweptContact release_worst;
   // Skip the release where the direct transition is free.
   bool skip() const { return !direct_collides; }

@@ -4,26 +4,20 @@
 // radii), and four capsules spanning the palm. A check reports every pair of
 // non-adjacent parts (not a segment and its own parent) that penetrate each
 // other by more than a tolerance; contact is allowed.
-//
-// The swept check of a timeline samples it adaptively: it halves every step
-// until no capsule end moves more than kMaxStepMotion between two samples,
-// so two parts approach each other by at most twice that between samples,
-// and a penetration of tolerance + 2 * kMaxStepMotion (2 mm with the default
-// 1 mm tolerance) cannot slip between two samples at any speed.
+// The swept check of transitions is in transition_sweep.h.
 #ifndef DACTYL_COLLISION_H_
 #define DACTYL_COLLISION_H_
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dactyl/hand_model.h"
-#include "dactyl/timeline.h"
 #include "dactyl/transform.h"
 
 namespace dactyl {
 
 inline constexpr float kDefaultCollisionTolerance = 0.001f;  // 1 mm
-inline constexpr float kMaxStepMotion = 0.0005f;             // 0.5 mm
 
 // A capsule in its node's frame: the segment from a to b, swept by radius.
 struct CollisionCapsule {
@@ -48,6 +42,8 @@ class CollisionModel {
 
   const std::vector<CollisionCapsule>& capsules() const { return capsules_; }
   int pair_count() const { return static_cast<int>(pairs_.size()); }
+  // The pairs of capsule indices that are checked (a < b).
+  const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
 
   // The contacts deeper than `tolerance` at the pose given by FK `nodes`,
   // deepest first, appended to `out` (cleared first).
@@ -59,16 +55,14 @@ class CollisionModel {
   std::vector<std::pair<int, int>> pairs_;
 };
 
-// The deepest contact of each pair met while the hand moves from time
-// `start` to `end` of `timeline`, sampled as described above.
+// The deepest contact of one pair met along a motion.
 struct SweptContact {
   Contact contact;
-  float time = 0;  // When it was deepest.
+  float time = 0;  // When (or where along the path) it was deepest.
 };
-std::vector<SweptContact> SweepTimeline(const CollisionModel& collisions,
-                                        const HandModel& model,
-                                        const Timeline& timeline, float start,
-                                        float end, float tolerance);
+
+// Squared distance between segments p1-q1 and p2-q2.
+float SegmentDistanceSquared(Vec3 p1, Vec3 q1, Vec3 p2, Vec3 q2);
 
 }  // namespace dactyl
 

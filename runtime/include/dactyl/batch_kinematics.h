@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: MIT
+// Forward kinematics of many poses at once: eight poses side by side in the
+// lanes of one vector register (SIMD across poses), so every multiply of
+// the FK serves eight poses. The collision sweeps need hundreds of poses a
+// transition; this is their engine.
+//
+// Poses, transforms and capsule ends are stored in blocks of kBatchLanes
+// poses, component by component (structure of arrays); the accessors hide
+// the layout. Lanes past size() in the last block are padding: their poses
+// are the rest pose and their results are never read.
+#ifndef DACTYL_BATCH_KINEMATICS_H_
+#define DACTYL_BATCH_KINEMATICS_H_
+
+#include <utility>
+#include <vector>
+
+#include "dactyl/collision.h"
+#include "dactyl/hand_model.h"
+#include "dactyl/phase.h"
+#include "dactyl/transform.h"
+
+namespace dactyl {
+
+inline constexpr int kBatchLanes = 8;
+
+// Many phases: DOF d of pose i at dof(i / kBatchLanes, d)[i % kBatchLanes].
+class PoseBatch {
+ public:
+  // `count` rest poses.
+  void Resize(int count);
+  int size() const { return count_; }
+  int blocks() const { return (count_ + kBatchLanes - 1) / kBatchLanes; }
+
+  void Set(int i, const Phase& phase);
+  // pose i = a + (b - a) * s, the runtime's interpolation between two keys.
+  void SetLerp(int i, const Phase& a, const Phase& b, float s);
+  Phase Get(int i) const;
+  const float* dof(int block, int d) const {
+    return &values_[(static_cast<size_t>(block) * kDofCount + d) * kBatchLanes];
+  }
+
+ private:
+  int count_ = 0;
+  std::vector<float> values_;
+};
+
+// The model-space transform of every node of every pose of a batch.
+class TransformBatch {
+ public:
+  int size() const { return count_; }
+  Transform Get(int pose, int node) const;
+
+ private:
+  friend bool ComputeForwardKinematicsBatch(const HandModel&, const PoseBatch&,
+                                            TransformBatch*, bool);
+  int count_ = 0;
+  int nodes_ = 0;
+  std::vector<float> values_;  // [block][node][12 components][lane].
+};
+
+// FK of every pose of `poses` into `out` (resized). False, writing nothing,
+// when the model is too large for the FK (kMaxNodes, kMaxChannels).
+// `portable` picks the baseline x86-64 kernel even on AVX2 machines.
+bool ComputeForwardKinematicsBatch(const HandModel& model,
+                                   const PoseBatch& poses, TransformBatch* out,
+                                   bool portable = false);
+
+// The model-space ends of every collision capsule of every pose, and the
+// separation of capsule pairs: the distance between their axes minus both
+// radii (negative when they overlap).
+class CapsuleBatch {
+ public:
+  explicit CapsuleBatch(const CollisionModel& collisions)
+      : collisions_(&collisions) {}
+
+  int size() const { return count_; }
+  // Capsules of every pose of `poses`, FK included, in one pass per block
+  // (the node transforms stay in registers and are not stored).
+  bool Compute(const HandModel& model, const PoseBatch& poses,
+               bool portable = false);
+  // Capsules from transforms computed before.
+  void Compute(const TransformBatch& transforms);
+
+  Vec3 End(int pose, int capsule, int end) const;
+  // separation[i] for every pose i (rounded up to whole blocks: the array
+  // must hold blocks * kBatchLanes floats) of capsules `a` and `b`.
+  void Separations(int a, int b, float* separation) const;
+  // Separations of every pair of CollisionModel::pairs() at every pose:
+  // pair p's at separation[p * stride() + i].
+  void PairSeparations(float* separation) const;
+  int stride() const {
+    return (count_ + kBatchLanes - 1) / kBatchLanes * kBatchLanes;
+  }
+  // One pair at one pose (scalar).
+  float Separation(int pose, int a, int b) const;
+  // Separations of many (pose, capsule a, capsule b) tests, eight tests a
+  // vector: out[i] for tests[i].
+  struct Test {
+    int pose, a, b;
+  };
+  void Separations(const Test* tests, int count, float* out) const;
+
+ private:
+  const float* Block(int block, int capsule) const {
+    return &ends_[(static_cast<size_t>(block) * capsule_count() + capsule) * 6 *
+                  kBatchLanes];
+  }
+  int capsule_count() const {
+    return static_cast<int>(collisions_->capsules().size());
+  }
+  void Resize(int count);
+  void SeparationsOf(const std::pair<int, int>* pairs, int count,
+                     float* separation) const;
+
+  const CollisionModel* collisions_;
+  int count_ = 0;
+  std::vector<float> ends_;  // [block][capsule][ax ay az bx by bz][lane].
+};
+
+// out[i] = the distance between segments p1[i]-q1[i] and p2[i]-q2[i], eight
+// at a time (the kernel of CapsuleBatch's separations).
+void SegmentDistances(const Vec3* p1, const Vec3* q1, const Vec3* p2,
+                      const Vec3* q2, int count, float* out);
+
+}  // namespace dactyl
+
+#endif  // DACTYL_BATCH_KINEMATICS_H_

@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: MIT
+// The swept collision check of one transition, by conservative bounds.
+//
+// The runtime moves between two keys along a straight line in DOF space
+// (pose = a + (b - a) * f; easing changes how fast f grows, never the
+// path), so whether a transition collides does not depend on its speed.
+// Along that line every capsule point moves, relative to the palm, at most
+// V = sum over the DOFs below it of |b - a| * (the distance from that
+// joint to the point): a bound from the model's lengths alone. Two capsules'
+// separation g (axis distance minus radii) therefore changes at most
+// V_a + V_b per unit of f, and between two samples g_0, g_1 a distance h
+// apart it stays above (g_0 + g_1 - h (V_a + V_b)) / 2.
+//
+// The sweep starts from the separations of every pair at both ends (a
+// SweepEnd, computed once per phase and reused by every path that starts or
+// ends there), then halves, pair by pair, only the intervals where that
+// bound dips below -tolerance, until it proves the pair free or the
+// interval is so short that a penetration could exceed the samples' by at
+// most kMaxHiddenPenetration. So a contact deeper than tolerance +
+// kMaxHiddenPenetration (2 mm with the default 1 mm tolerance) is never
+// missed, at any speed. The midpoints of one level are computed together,
+// eight poses a vector (batch_kinematics.h).
+#ifndef DACTYL_TRANSITION_SWEEP_H_
+#define DACTYL_TRANSITION_SWEEP_H_
+
+#include <utility>
+#include <vector>
+
+#include "dactyl/batch_kinematics.h"
+#include "dactyl/collision.h"
+#include "dactyl/hand_model.h"
+#include "dactyl/phase.h"
+#include "dactyl/timeline.h"
+
+namespace dactyl {
+
+inline constexpr float kMaxHiddenPenetration = 0.001f;  // 1 mm
+
+// One end of a path: its pose and every pair's separation there.
+struct SweepEnd {
+  Phase pose;
+  std::vector<float> separations;  // By CollisionModel::pairs() index.
+};
+
+class TransitionSweeper {
+ public:
+  // Both must outlive the sweeper.
+  TransitionSweeper(const HandModel& model, const CollisionModel& collisions);
+
+  SweepEnd Prepare(const Phase& pose);
+
+  // The deepest sampled contact of each capsule pair that penetrates by
+  // more than `tolerance` on the path from `a` to `b`, deepest first, into
+  // `out` (cleared first); SweptContact::time is the path fraction f.
+  void Sweep(const SweepEnd& a, const SweepEnd& b, float tolerance,
+             std::vector<SweptContact>* out);
+  void Sweep(const Phase& a, const Phase& b, float tolerance,
+             std::vector<SweptContact>* out) {
+    Sweep(Prepare(a), Prepare(b), tolerance, out);
+  }
+
+  // With `first_only`, a sweep stops at the first level of halving that
+  // finds a contact and reports the contacts found there: enough to know
+  // that a path collides, and by what, without the deepest of every pair.
+  void set_first_contact_only(bool first_only) { first_only_ = first_only; }
+
+  // Poses whose capsules were computed, over all sweeps (for benchmarks
+  // and tests of the refinement).
+  long long poses_evaluated() const { return poses_evaluated_; }
+  // Every path fraction sampled by the last Sweep, unordered.
+  const std::vector<float>& last_samples() const { return samples_; }
+  // When set, every pair test of later sweeps between their ends is
+  // appended to `trace` (the benchmark repeats exactly these tests through
+  // another library; the ends' tests are Prepare's).
+  struct PairTest {
+    float s;   // Path fraction.
+    int pair;  // Index into CollisionModel::pairs().
+  };
+  void set_trace(std::vector<PairTest>* trace) { trace_ = trace; }
+
+ private:
+  // A pair still to be proven free on the interval [s0, s1].
+  struct Item {
+    int interval;  // Index into the level's intervals.
+    int pair;      // Index into CollisionModel::pairs().
+    float g0, g1;  // Its separation at both ends.
+  };
+  struct Interval {
+    float s0, s1;
+  };
+  // Pushes the halves of `item` split at `mid` (separation gm) that still
+  // need refinement into next_items_.
+  void Split(const Item& item, float gm, float tolerance);
+  bool NeedsRefinement(float g0, float g1, float h, int pair,
+                       float tolerance) const;
+  void Record(int pair, float separation, float s, float tolerance);
+
+  const HandModel* model_;
+  const CollisionModel* collisions_;
+  // Per capsule: (DOF, metres its points can move per DOF unit).
+  std::vector<std::vector<std::pair<int, float>>> reach_;
+  std::vector<float> capsule_speed_;  // This sweep's V per capsule.
+  std::vector<float> pair_speed_;     // V_a + V_b per pair.
+  std::vector<float> deepest_;        // Per pair: separation (-depth).
+  std::vector<float> deepest_at_;
+  PoseBatch poses_;
+  CapsuleBatch capsules_;
+  std::vector<float> separations_;
+  std::vector<CapsuleBatch::Test> tests_;
+  std::vector<float> midpoint_separations_;
+  std::vector<Interval> intervals_, next_intervals_;
+  std::vector<Item> items_, next_items_;
+  std::vector<int> child_;  // Next-level interval of each half, or -1.
+  std::vector<float> samples_;
+  long long poses_evaluated_ = 0;
+  std::vector<PairTest>* trace_ = nullptr;
+  bool first_only_ = false;
+};
+
+// The deepest contact of each pair met while the hand moves from time
+// `start` to `end` of `timeline`: every key-to-key stretch swept as above.
+// SweptContact::time is when it was deepest, to within the sampling.
+std::vector<SweptContact> SweepTimeline(const CollisionModel& collisions,
+                                        const HandModel& model,
+                                        const Timeline& timeline, float start,
+                                        float end, float tolerance);
+
+}  // namespace dactyl
+
+#endif  // DACTYL_TRANSITION_SWEEP_H_

@@ -1,0 +1,431 @@
+// SPDX-License-Identifier: MIT
+#include "dactyl/batch_kinematics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dactyl/forward_kinematics.h"
+#include "fast_trig.h"
+
+namespace dactyl {
+namespace {
+
+using internal::V8;
+
+// A 3-vector of eight lanes: one component of eight poses per register.
+struct V3 {
+  V8 x, y, z;
+};
+inline V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline V3 operator*(V3 a, V8 s) { return {a.x * s, a.y * s, a.z * s}; }
+inline V3 operator*(V3 a, float s) { return {a.x * s, a.y * s, a.z * s}; }
+inline V8 Dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline V3 Cross(V3 a, V3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+inline V8 Load(const float* p) {
+  V8 v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void Store(float* p, V8 v) { __builtin_memcpy(p, &v, sizeof v); }
+
+// A node's frame for eight poses, as twelve separate registers: the
+// rotation's columns x, y, z and the translation t, component by component.
+// (Kept out of structs and arrays: GCC copies aggregates of vectors through
+// general registers.)
+// u, v = u * c + v * s, v * c - u * s: a rotation in the plane of u and v.
+__attribute__((always_inline)) inline void Turn(V8& ux, V8& uy, V8& uz, V8& vx,
+                                                V8& vy, V8& vz, V8 s, V8 c) {
+  const V8 nx = ux * c + vx * s, ny = uy * c + vy * s, nz = uz * c + vz * s;
+  vx = vx * c - ux * s;
+  vy = vy * c - uy * s;
+  vz = vz * c - uz * s;
+  ux = nx;
+  uy = ny;
+  uz = nz;
+}
+
+// FK of one block of poses into `frames` (node by node, 12 components of
+// eight lanes a node); `sink(node, frame)` is called with every node's
+// frame once it is stored, in parent-before-child order. The same steps as
+// the one-pose kernel (forward_kinematics.cpp), on eight lanes.
+template <typename Sink>
+__attribute__((always_inline)) inline void BlockKernel(const HandModel& model,
+                                                       const PoseBatch& poses,
+                                                       int block, float* frames,
+                                                       Sink& sink) {
+  const Channel* channels = model.channels().data();
+  const ChannelFactor* factors = model.channel_factors().data();
+  const int channel_count = model.channel_count();
+  V8 value[kMaxChannels], sin_v[kMaxChannels], cos_v[kMaxChannels];
+  // Joint angles stay within +-pi (the DOF limits), where the shorter
+  // sine and cosine serve; a block with a larger one takes the general.
+  V8 largest{};
+  for (int k = 0; k < channel_count; ++k) {
+    value[k] = Load(poses.dof(block, factors[k].dof)) * factors[k].factor;
+    const V8 size = value[k] < V8{} ? -value[k] : value[k];
+    largest = size > largest ? size : largest;
+  }
+  bool within_pi = true;
+  for (int l = 0; l < kBatchLanes; ++l) within_pi &= largest[l] <= 3.14159f;
+  if (within_pi) {
+    for (int k = 0; k < channel_count; ++k) {
+      internal::SinCosWithinPi(value[k], &sin_v[k], &cos_v[k]);
+    }
+  } else {
+    for (int k = 0; k < channel_count; ++k) {
+      internal::SinCos8(value[k], &sin_v[k], &cos_v[k]);
+    }
+  }
+  const std::vector<HandNode>& nodes = model.nodes();
+  // The registers keep the last node's frame: a child that follows its
+  // parent (a finger's chain) starts from them without reloading.
+  V8 xx{}, xy{}, xz{}, yx{}, yy{}, yz{}, zx{}, zy{}, zz{}, tx{}, ty{}, tz{};
+  for (int i = 0; i < model.node_count(); ++i) {
+    const HandNode& node = nodes[i];
+    const int begin = model.channel_begin(i);
+    if (node.parent < 0) {
+      const V8 zero{}, one = zero + 1;
+      xx = one, xy = zero, xz = zero;
+      yx = zero, yy = one, yz = zero;
+      zx = zero, zy = zero, zz = one;
+      tx = zero + node.offset.x, ty = zero + node.offset.y, tz = zero + node.offset.z;
+    } else if (node.parent != i - 1) {
+      const float* p = frames + node.parent * 12 * kBatchLanes;
+      xx = Load(p + 0 * kBatchLanes), xy = Load(p + 1 * kBatchLanes);
+      xz = Load(p + 2 * kBatchLanes), yx = Load(p + 3 * kBatchLanes);
+      yy = Load(p + 4 * kBatchLanes), yz = Load(p + 5 * kBatchLanes);
+      zx = Load(p + 6 * kBatchLanes), zy = Load(p + 7 * kBatchLanes);
+      zz = Load(p + 8 * kBatchLanes), tx = Load(p + 9 * kBatchLanes);
+      ty = Load(p + 10 * kBatchLanes), tz = Load(p + 11 * kBatchLanes);
+    }
+    const HandModel::JointShape shape = model.joint_shape(i);
+    const Vec3 o = node.offset;
+    if (node.parent >= 0 && shape == HandModel::JointShape::kHinge) {
+      tx += yx * o.y, ty += yy * o.y, tz += yz * o.y;  // o.x = o.z = 0.
+    } else if (node.parent >= 0) {
+      tx += xx * o.x + yx * o.y + zx * o.z;
+      ty += xy * o.x + yy * o.y + zy * o.z;
+      tz += xz * o.x + yz * o.y + zz * o.z;
+    }
+    if (shape == HandModel::JointShape::kHinge) {
+      Turn(yx, yy, yz, zx, zy, zz, sin_v[begin], cos_v[begin]);
+    } else if (shape == HandModel::JointShape::kKnuckle) {
+      Turn(xx, xy, xz, yx, yy, yz, sin_v[begin], cos_v[begin]);
+      Turn(yx, yy, yz, zx, zy, zz, sin_v[begin + 1], cos_v[begin + 1]);
+    } else {
+      if (node.has_rest) {
+        const Transform& r = node.rest;
+        const V8 nxx = xx * r.x.x + yx * r.x.y + zx * r.x.z;
+        const V8 nxy = xy * r.x.x + yy * r.x.y + zy * r.x.z;
+        const V8 nxz = xz * r.x.x + yz * r.x.y + zz * r.x.z;
+        const V8 nyx = xx * r.y.x + yx * r.y.y + zx * r.y.z;
+        const V8 nyy = xy * r.y.x + yy * r.y.y + zy * r.y.z;
+        const V8 nyz = xz * r.y.x + yz * r.y.y + zz * r.y.z;
+        const V8 nzx = xx * r.z.x + yx * r.z.y + zx * r.z.z;
+        const V8 nzy = xy * r.z.x + yy * r.z.y + zy * r.z.z;
+        const V8 nzz = xz * r.z.x + yz * r.z.y + zz * r.z.z;
+        xx = nxx, xy = nxy, xz = nxz;
+        yx = nyx, yy = nyy, yz = nyz;
+        zx = nzx, zy = nzy, zz = nzz;
+      }
+      const int end = model.channel_begin(i + 1);
+      for (int k = begin; k < end; ++k) {
+        const Channel& ch = channels[k];
+        if (ch.kind == Channel::Kind::kRotate) {
+          switch (ch.axis) {
+            case 0: Turn(yx, yy, yz, zx, zy, zz, sin_v[k], cos_v[k]); break;
+            case 1: Turn(zx, zy, zz, xx, xy, xz, sin_v[k], cos_v[k]); break;
+            default: Turn(xx, xy, xz, yx, yy, yz, sin_v[k], cos_v[k]); break;
+          }
+        } else if (ch.axis == 0) {
+          tx += xx * value[k], ty += xy * value[k], tz += xz * value[k];
+        } else if (ch.axis == 1) {
+          tx += yx * value[k], ty += yy * value[k], tz += yz * value[k];
+        } else {
+          tx += zx * value[k], ty += zy * value[k], tz += zz * value[k];
+        }
+      }
+    }
+    float* out = frames + i * 12 * kBatchLanes;
+    Store(out + 0 * kBatchLanes, xx), Store(out + 1 * kBatchLanes, xy);
+    Store(out + 2 * kBatchLanes, xz), Store(out + 3 * kBatchLanes, yx);
+    Store(out + 4 * kBatchLanes, yy), Store(out + 5 * kBatchLanes, yz);
+    Store(out + 6 * kBatchLanes, zx), Store(out + 7 * kBatchLanes, zy);
+    Store(out + 8 * kBatchLanes, zz), Store(out + 9 * kBatchLanes, tx);
+    Store(out + 10 * kBatchLanes, ty), Store(out + 11 * kBatchLanes, tz);
+    sink(i, static_cast<const float*>(out));
+  }
+}
+
+inline V3 LoadEnd(const float* p) {
+  return {Load(p), Load(p + kBatchLanes), Load(p + 2 * kBatchLanes)};
+}
+
+// For FK alone: the frames are the result.
+struct NoSink {
+  __attribute__((always_inline)) void operator()(int, const float*) {}
+};
+
+// Writes the ends of the capsules of each node (capsules are stored node by
+// node, in node order).
+struct CapsuleSink {
+  const CollisionCapsule* capsule;
+  const CollisionCapsule* capsule_end;
+  float* out;
+  __attribute__((always_inline)) void operator()(int node, const float* frame) {
+    for (; capsule != capsule_end && capsule->node == node; ++capsule) {
+      const V3 x = LoadEnd(frame), y = LoadEnd(frame + 3 * kBatchLanes),
+               z = LoadEnd(frame + 6 * kBatchLanes), t = LoadEnd(frame + 9 * kBatchLanes);
+      const V3 a = x * capsule->a.x + y * capsule->a.y + z * capsule->a.z + t;
+      const V3 b = x * capsule->b.x + y * capsule->b.y + z * capsule->b.z + t;
+      Store(out + 0 * kBatchLanes, a.x);
+      Store(out + 1 * kBatchLanes, a.y);
+      Store(out + 2 * kBatchLanes, a.z);
+      Store(out + 3 * kBatchLanes, b.x);
+      Store(out + 4 * kBatchLanes, b.y);
+      Store(out + 5 * kBatchLanes, b.z);
+      out += 6 * kBatchLanes;
+    }
+  }
+};
+
+inline V8 Clamp01(V8 v) {
+  const V8 zero{}, one = zero + 1;
+  v = v < zero ? zero : v;
+  return v > one ? one : v;
+}
+
+// Distance between segments p1-q1 and p2-q2, lane by lane, without
+// branches: the closest point on the first for its clamped parameter, the
+// second's clamped closest point to it, then the first's again (Ericson,
+// Real-Time Collision Detection 5.1.9, with the clamping cases as selects).
+inline V8 SegmentDistance(V3 p1, V3 q1, V3 p2, V3 q2) {
+  const V3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const V8 tiny = V8{} + 1e-12f;
+  V8 a = Dot(d1, d1), e = Dot(d2, d2);
+  a = a < tiny ? tiny : a;
+  e = e < tiny ? tiny : e;
+  const V8 b = Dot(d1, d2), c = Dot(d1, r), f = Dot(d2, r);
+  // a e - b^2 and b f - c e through cross products (see collision.cpp).
+  const V3 n = Cross(d1, d2);
+  const V8 denom = Dot(n, n);
+  V8 s = denom > a * e * 1e-10f ? Clamp01(Dot(Cross(n, d2), r) / denom) : V8{};
+  const V8 t = Clamp01((b * s + f) / e);
+  s = Clamp01((b * t - c) / a);
+  const V3 diff = (p1 + d1 * s) - (p2 + d2 * t);
+  V8 d2sum = Dot(diff, diff);
+  for (int l = 0; l < kBatchLanes; ++l) d2sum[l] = std::sqrt(d2sum[l]);
+  return d2sum;
+}
+
+// The two instruction sets' copies of each loop (see forward_kinematics.cpp).
+template <typename Fn>
+void PortableLoop(Fn& fn, int blocks) {
+  for (int b = 0; b < blocks; ++b) fn(b);
+}
+template <typename Fn>
+__attribute__((target("arch=x86-64-v3"))) void Avx2Loop(Fn& fn, int blocks) {
+  for (int b = 0; b < blocks; ++b) fn(b);
+}
+template <typename Fn>
+void RunBlocks(Fn& fn, int blocks, bool portable) {
+  if (!portable && ForwardKinematicsUsesAvx2()) {
+    Avx2Loop(fn, blocks);
+  } else {
+    PortableLoop(fn, blocks);
+  }
+}
+
+bool FitsKernel(const HandModel& model) {
+  return model.node_count() > 0 && model.node_count() <= kMaxNodes &&
+         model.channel_count() <= kMaxChannels;
+}
+
+}  // namespace
+
+void PoseBatch::Resize(int count) {
+  count_ = count;
+  values_.assign(static_cast<size_t>(blocks()) * kDofCount * kBatchLanes, 0.f);
+}
+
+void PoseBatch::Set(int i, const Phase& phase) {
+  float* block = &values_[static_cast<size_t>(i / kBatchLanes) * kDofCount * kBatchLanes];
+  for (int d = 0; d < kDofCount; ++d) {
+    block[d * kBatchLanes + i % kBatchLanes] = phase.values[d];
+  }
+}
+
+void PoseBatch::SetLerp(int i, const Phase& a, const Phase& b, float s) {
+  float* block = &values_[static_cast<size_t>(i / kBatchLanes) * kDofCount * kBatchLanes];
+  for (int d = 0; d < kDofCount; ++d) {
+    block[d * kBatchLanes + i % kBatchLanes] =
+        a.values[d] + (b.values[d] - a.values[d]) * s;
+  }
+}
+
+Phase PoseBatch::Get(int i) const {
+  Phase phase;
+  for (int d = 0; d < kDofCount; ++d) {
+    phase.values[d] = dof(i / kBatchLanes, d)[i % kBatchLanes];
+  }
+  return phase;
+}
+
+Transform TransformBatch::Get(int pose, int node) const {
+  const float* p = &values_[(static_cast<size_t>(pose / kBatchLanes) * nodes_ + node) *
+                            12 * kBatchLanes] + pose % kBatchLanes;
+  auto at = [&](int c) { return p[c * kBatchLanes]; };
+  return {{at(0), at(1), at(2)}, {at(3), at(4), at(5)},
+          {at(6), at(7), at(8)}, {at(9), at(10), at(11)}};
+}
+
+bool ComputeForwardKinematicsBatch(const HandModel& model,
+                                   const PoseBatch& poses, TransformBatch* out,
+                                   bool portable) {
+  if (!FitsKernel(model)) return false;
+  out->count_ = poses.size();
+  out->nodes_ = model.node_count();
+  const size_t block_floats = static_cast<size_t>(out->nodes_) * 12 * kBatchLanes;
+  out->values_.resize(poses.blocks() * block_floats);
+  auto block = [&](int b) __attribute__((always_inline)) {
+    NoSink sink;
+    BlockKernel(model, poses, b, out->values_.data() + b * block_floats, sink);
+  };
+  RunBlocks(block, poses.blocks(), portable);
+  return true;
+}
+
+void CapsuleBatch::Resize(int count) {
+  count_ = count;
+  const int blocks = (count + kBatchLanes - 1) / kBatchLanes;
+  ends_.resize(static_cast<size_t>(blocks) * capsule_count() * 6 * kBatchLanes);
+}
+
+bool CapsuleBatch::Compute(const HandModel& model, const PoseBatch& poses,
+                           bool portable) {
+  if (!FitsKernel(model)) return false;
+  Resize(poses.size());
+  const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
+  auto block = [&](int b) __attribute__((always_inline)) {
+    CapsuleSink sink{capsules.data(), capsules.data() + capsules.size(),
+                     ends_.data() + static_cast<size_t>(b) * capsules.size() * 6 *
+                                        kBatchLanes};
+    alignas(32) float frames[kMaxNodes * 12 * kBatchLanes];
+    BlockKernel(model, poses, b, frames, sink);
+  };
+  RunBlocks(block, poses.blocks(), portable);
+  return true;
+}
+
+void CapsuleBatch::Compute(const TransformBatch& transforms) {
+  Resize(transforms.size());
+  const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
+  for (int i = 0; i < count_; ++i) {
+    for (int c = 0; c < capsule_count(); ++c) {
+      const Transform m = transforms.Get(i, capsules[c].node);
+      const Vec3 ends[2] = {m.Apply(capsules[c].a), m.Apply(capsules[c].b)};
+      float* p = &ends_[(static_cast<size_t>(i / kBatchLanes) * capsule_count() + c) *
+                        6 * kBatchLanes] + i % kBatchLanes;
+      for (int e = 0; e < 2; ++e) {
+        p[(e * 3 + 0) * kBatchLanes] = ends[e].x;
+        p[(e * 3 + 1) * kBatchLanes] = ends[e].y;
+        p[(e * 3 + 2) * kBatchLanes] = ends[e].z;
+      }
+    }
+  }
+}
+
+Vec3 CapsuleBatch::End(int pose, int capsule, int end) const {
+  const float* p = Block(pose / kBatchLanes, capsule) + end * 3 * kBatchLanes +
+                   pose % kBatchLanes;
+  return {p[0], p[kBatchLanes], p[2 * kBatchLanes]};
+}
+
+void CapsuleBatch::Separations(int a, int b, float* separation) const {
+  const std::pair<int, int> pair{a, b};
+  SeparationsOf(&pair, 1, separation);
+}
+
+void CapsuleBatch::PairSeparations(float* separation) const {
+  SeparationsOf(collisions_->pairs().data(), collisions_->pair_count(),
+                separation);
+}
+
+void CapsuleBatch::SeparationsOf(const std::pair<int, int>* pairs, int count,
+                                 float* separation) const {
+  const int blocks = stride() / kBatchLanes;
+  const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
+  auto pair = [&](int p) __attribute__((always_inline)) {
+    const auto [a, b] = pairs[p];
+    const float radii = capsules[a].radius + capsules[b].radius;
+    for (int k = 0; k < blocks; ++k) {
+      const float* pa = Block(k, a);
+      const float* pb = Block(k, b);
+      const V8 d = SegmentDistance(LoadEnd(pa), LoadEnd(pa + 3 * kBatchLanes),
+                                   LoadEnd(pb), LoadEnd(pb + 3 * kBatchLanes));
+      Store(separation + static_cast<size_t>(p) * stride() + k * kBatchLanes,
+            d - radii);
+    }
+  };
+  RunBlocks(pair, count, false);
+}
+
+void CapsuleBatch::Separations(const Test* tests, int count, float* out) const {
+  const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
+  const int groups = (count + kBatchLanes - 1) / kBatchLanes;
+  auto group = [&](int g) __attribute__((always_inline)) {
+    // Gather the ends of eight tests' capsules into lanes.
+    alignas(32) float ends[12][kBatchLanes];
+    alignas(32) float radii[kBatchLanes];
+    for (int l = 0; l < kBatchLanes; ++l) {
+      const Test& t = tests[std::min(g * kBatchLanes + l, count - 1)];
+      const float* pa = Block(t.pose / kBatchLanes, t.a) + t.pose % kBatchLanes;
+      const float* pb = Block(t.pose / kBatchLanes, t.b) + t.pose % kBatchLanes;
+      for (int k = 0; k < 6; ++k) {
+        ends[k][l] = pa[k * kBatchLanes];
+        ends[6 + k][l] = pb[k * kBatchLanes];
+      }
+      radii[l] = capsules[t.a].radius + capsules[t.b].radius;
+    }
+    const V8 d = SegmentDistance(LoadEnd(ends[0]), LoadEnd(ends[3]),
+                                 LoadEnd(ends[6]), LoadEnd(ends[9]));
+    alignas(32) float result[kBatchLanes];
+    Store(result, d - Load(radii));
+    const int n = std::min(kBatchLanes, count - g * kBatchLanes);
+    for (int l = 0; l < n; ++l) out[g * kBatchLanes + l] = result[l];
+  };
+  RunBlocks(group, groups, false);
+}
+
+void SegmentDistances(const Vec3* p1, const Vec3* q1, const Vec3* p2,
+                      const Vec3* q2, int count, float* out) {
+  for (int g = 0; g < count; g += kBatchLanes) {
+    alignas(32) float ends[12][kBatchLanes];
+    for (int l = 0; l < kBatchLanes; ++l) {
+      const int i = std::min(g + l, count - 1);
+      const Vec3 points[4] = {p1[i], q1[i], p2[i], q2[i]};
+      for (int k = 0; k < 4; ++k) {
+        ends[k * 3 + 0][l] = points[k].x;
+        ends[k * 3 + 1][l] = points[k].y;
+        ends[k * 3 + 2][l] = points[k].z;
+      }
+    }
+    alignas(32) float result[kBatchLanes];
+    Store(result, SegmentDistance(LoadEnd(ends[0]), LoadEnd(ends[3]),
+                                  LoadEnd(ends[6]), LoadEnd(ends[9])));
+    for (int l = 0; l < kBatchLanes && g + l < count; ++l) out[g + l] = result[l];
+  }
+}
+
+float CapsuleBatch::Separation(int pose, int a, int b) const {
+  const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
+  const float d2 = SegmentDistanceSquared(End(pose, a, 0), End(pose, a, 1),
+                                          End(pose, b, 0), End(pose, b, 1));
+  return std::sqrt(d2) - capsules[a].radius - capsules[b].radius;
+}
+
+}  // namespace dactyl

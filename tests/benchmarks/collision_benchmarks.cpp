@@ -1,0 +1,287 @@
+// SPDX-License-Identifier: MIT
+// Collision benchmarks: the whole 26 x 26 release suggestion for the
+// international alphabet, and the same pair tests done through FCL (the
+// Flexible Collision Library, Debian's libfcl-dev, used here only), in one
+// binary. Results and the command are in docs/benchmarks.md.
+//
+// "The same pair tests": one traced run of our sweeps records every
+// (pose, capsule pair) it tested; the FCL run computes those poses' FK and
+// asks FCL for the distance of exactly those pairs. Before timing, the two
+// must agree on every tested separation to 1e-5 m.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <fcl/narrowphase/distance.h>
+
+#include "dactyl/alphabet_collisions.h"
+#include "dactyl/alphabet_io.h"
+#include "dactyl/batch_kinematics.h"
+#include "dactyl/forward_kinematics.h"
+#include "dactyl/hand_model_io.h"
+#include "dactyl/transition_sweep.h"
+#include "random_poses.h"
+
+namespace dactyl {
+namespace {
+
+const std::string kSource = DACTYL_SOURCE_DIR;
+
+const HandModel& Hand() {
+  static const HandModel hand =
+      *LoadHandModel(kSource + "/assets/hand/hand.json").value;
+  return hand;
+}
+
+const Alphabet& International() {
+  static const Alphabet alphabet =
+      *LoadAlphabet(kSource + "/alphabets/international").value;
+  return alphabet;
+}
+
+const CollisionModel& Collisions() {
+  static const CollisionModel collisions(Hand());
+  return collisions;
+}
+
+// The suggestion's 1,378 paths: into each release, and for each ordered
+// pair the direct path and the path out of the release.
+struct Path {
+  const Phase* from;
+  const Phase* to;
+};
+std::vector<Path> SuggestionPaths() {
+  std::vector<Path> paths;
+  for (const Letter& a : International().letters) {
+    paths.push_back({&a.gesture.Hold(), &a.gesture.Release()});
+    for (const Letter& b : International().letters) {
+      paths.push_back({&a.gesture.Hold(), &b.gesture.phases.front()});
+      paths.push_back({&a.gesture.Release(), &b.gesture.phases.front()});
+    }
+  }
+  return paths;
+}
+
+// Every pair test of every path, from one traced run of our sweeps.
+struct TracedPath {
+  Path path;
+  std::vector<TransitionSweeper::PairTest> tests;
+  std::vector<float> separations;  // Ours, for the agreement check.
+};
+const std::vector<TracedPath>& Traces() {
+  static const std::vector<TracedPath> traces = [] {
+    std::vector<TracedPath> out;
+    TransitionSweeper sweeper(Hand(), Collisions());
+    sweeper.set_first_contact_only(true);  // As SuggestReleases does.
+    std::vector<SweptContact> contacts;
+    PoseBatch one;
+    one.Resize(1);
+    CapsuleBatch capsules(Collisions());
+    for (const Path& p : SuggestionPaths()) {
+      TracedPath t{p, {}, {}};
+      sweeper.set_trace(&t.tests);
+      sweeper.Sweep(*p.from, *p.to, kDefaultCollisionTolerance, &contacts);
+      for (const TransitionSweeper::PairTest& test : t.tests) {
+        one.SetLerp(0, *p.from, *p.to, test.s);
+        capsules.Compute(Hand(), one);
+        const auto [a, b] = Collisions().pairs()[test.pair];
+        t.separations.push_back(capsules.Separation(0, a, b));
+      }
+      out.push_back(std::move(t));
+    }
+    return out;
+  }();
+  return traces;
+}
+
+// FCL's view of our capsules: an fcl::Capsule (centred, along its z axis)
+// and its pose in the capsule's node frame.
+struct FclCapsule {
+  fcl::Capsuled shape{0, 0};
+  Transform local;  // Node frame <- capsule frame.
+};
+std::vector<FclCapsule> FclCapsules() {
+  std::vector<FclCapsule> out;
+  for (const CollisionCapsule& c : Collisions().capsules()) {
+    const Vec3 axis = c.b - c.a;
+    const float length = std::sqrt(Dot(axis, axis));
+    const Vec3 z = axis * (1 / length);
+    // Any x perpendicular to z.
+    Vec3 x = std::fabs(z.x) < 0.9f ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    x = x - z * Dot(x, z);
+    x = x * (1 / std::sqrt(Dot(x, x)));
+    const Vec3 y{z.y * x.z - z.z * x.y, z.z * x.x - z.x * x.z, z.x * x.y - z.y * x.x};
+    out.push_back({fcl::Capsuled(c.radius, length), {x, y, z, (c.a + c.b) * 0.5f}});
+  }
+  return out;
+}
+
+fcl::Transform3d ToFcl(const Transform& t) {
+  fcl::Transform3d out = fcl::Transform3d::Identity();
+  const Vec3 cols[3] = {t.x, t.y, t.z};
+  for (int c = 0; c < 3; ++c) {
+    out.linear()(0, c) = cols[c].x;
+    out.linear()(1, c) = cols[c].y;
+    out.linear()(2, c) = cols[c].z;
+  }
+  out.translation() = fcl::Vector3d(t.t.x, t.t.y, t.t.z);
+  return out;
+}
+
+// Replays the traced tests through FCL: FK once a pose (our FK), then
+// fcl::distance for each tested pair. Returns the separations.
+class FclReplay {
+ public:
+  FclReplay() : capsules_(FclCapsules()), nodes_(Hand().node_count()) {}
+
+  void Run(const TracedPath& t, std::vector<double>* out) {
+    out->clear();
+    // FK once a pose, as our sweep does (its tests come level by level,
+    // so one pose's tests are not all adjacent).
+    poses_.clear();
+    for (const TransitionSweeper::PairTest& test : t.tests) {
+      auto [it, fresh] = poses_.try_emplace(test.s);
+      if (fresh) {
+        Phase pose;
+        for (int d = 0; d < kDofCount; ++d) {
+          pose[d] = (*t.path.from)[d] + ((*t.path.to)[d] - (*t.path.from)[d]) * test.s;
+        }
+        it->second.resize(Hand().node_count());
+        ComputeForwardKinematics(Hand(), pose, it->second.data(), Hand().node_count());
+      }
+      const std::vector<Transform>& nodes = it->second;
+      const auto [a, b] = Collisions().pairs()[test.pair];
+      const fcl::Transform3d ta = ToFcl(nodes[Collisions().capsules()[a].node] * capsules_[a].local);
+      const fcl::Transform3d tb = ToFcl(nodes[Collisions().capsules()[b].node] * capsules_[b].local);
+      fcl::DistanceRequestd request;
+      request.gjk_solver_type = fcl::GST_INDEP;
+      fcl::DistanceResultd result;
+      out->push_back(fcl::distance(&capsules_[a].shape, ta, &capsules_[b].shape, tb,
+                                   request, result));
+    }
+  }
+
+ private:
+  std::vector<FclCapsule> capsules_;
+  std::vector<Transform> nodes_;
+  std::unordered_map<float, std::vector<Transform>> poses_;
+};
+
+long long TestCount() {
+  long long n = 0;
+  for (const TracedPath& t : Traces()) n += static_cast<long long>(t.tests.size());
+  return n;
+}
+
+// FCL gives 0 (or a negative depth) for overlapping capsules; above zero
+// both must give the same distance.
+bool Agree(double fcl, float ours) {
+  if (ours <= 0) return fcl <= 1e-5;
+  return std::fabs(fcl - ours) <= 1e-5;
+}
+
+void BM_SuggestReleases_Dactyl(benchmark::State& state) {
+  size_t stuck = 0;
+  for (auto _ : state) {
+    const std::vector<ReleaseSuggestion> s =
+        SuggestReleases(International(), Hand());
+    stuck = 0;
+    for (const ReleaseSuggestion& r : s) stuck += r.release_collides;
+    benchmark::DoNotOptimize(s.data());
+  }
+  state.counters["pair_tests"] = static_cast<double>(TestCount());
+  state.counters["stuck"] = static_cast<double>(stuck);
+  state.SetItemsProcessed(state.iterations() * TestCount());
+}
+BENCHMARK(BM_SuggestReleases_Dactyl)->Unit(benchmark::kMillisecond);
+
+void BM_SuggestReleases_FclPairTests(benchmark::State& state) {
+  FclReplay replay;
+  std::vector<double> distances;
+  for (const TracedPath& t : Traces()) {
+    replay.Run(t, &distances);
+    for (size_t i = 0; i < distances.size(); ++i) {
+      if (!Agree(distances[i], t.separations[i])) {
+        char message[300];
+        const auto [a, b] = Collisions().pairs()[t.tests[i].pair];
+        std::snprintf(message, sizeof message,
+                      "FCL and dactyl disagree: %.7f vs %.7f m (%s / %s at %g)", distances[i],
+                      t.separations[i], Collisions().capsules()[a].name.c_str(),
+                      Collisions().capsules()[b].name.c_str(), t.tests[i].s);
+        state.SkipWithError(message);
+        return;
+      }
+    }
+  }
+  for (auto _ : state) {
+    for (const TracedPath& t : Traces()) {
+      replay.Run(t, &distances);
+      benchmark::DoNotOptimize(distances.data());
+    }
+  }
+  state.counters["pair_tests"] = static_cast<double>(TestCount());
+  state.SetItemsProcessed(state.iterations() * TestCount());
+}
+BENCHMARK(BM_SuggestReleases_FclPairTests)->Unit(benchmark::kMillisecond);
+
+// One capsule pair test: SIMD across 64 poses against FCL's one at a time.
+void BM_PairTest_Dactyl(benchmark::State& state) {
+  const PoseBatch poses = testing::BatchAlong(International().letters[0].gesture.Hold(),
+                                              International().letters[1].gesture.Hold(), 64);
+  CapsuleBatch capsules(Collisions());
+  capsules.Compute(Hand(), poses);
+  std::vector<float> separations(static_cast<size_t>(Collisions().pair_count()) *
+                                 capsules.stride());
+  for (auto _ : state) {
+    capsules.PairSeparations(separations.data());
+    benchmark::DoNotOptimize(separations.data());
+  }
+  state.SetItemsProcessed(state.iterations() * Collisions().pair_count() * 64);
+}
+BENCHMARK(BM_PairTest_Dactyl);
+
+void BM_PairTest_Fcl(benchmark::State& state) {
+  const std::vector<FclCapsule> capsules = FclCapsules();
+  std::vector<Transform> nodes(Hand().node_count());
+  ComputeForwardKinematics(Hand(), International().letters[0].gesture.Hold(),
+                           nodes.data(), Hand().node_count());
+  std::vector<fcl::Transform3d> world;
+  for (size_t c = 0; c < capsules.size(); ++c) {
+    world.push_back(ToFcl(nodes[Collisions().capsules()[c].node] * capsules[c].local));
+  }
+  fcl::DistanceRequestd request;
+  request.gjk_solver_type = fcl::GST_INDEP;
+  for (auto _ : state) {
+    for (const auto& [a, b] : Collisions().pairs()) {
+      fcl::DistanceResultd result;
+      benchmark::DoNotOptimize(fcl::distance(&capsules[a].shape, world[a],
+                                             &capsules[b].shape, world[b],
+                                             request, result));
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * Collisions().pair_count());
+}
+BENCHMARK(BM_PairTest_Fcl);
+
+// Capsules (FK included) of 64 poses at once.
+void BM_Capsules_Batch(benchmark::State& state) {
+  const PoseBatch poses = testing::BatchAlong(International().letters[0].gesture.Hold(),
+                                              International().letters[1].gesture.Hold(), 64);
+  CapsuleBatch capsules(Collisions());
+  for (auto _ : state) {
+    capsules.Compute(Hand(), poses);
+    benchmark::DoNotOptimize(&capsules);
+  }
+  state.SetItemsProcessed(state.iterations() * 64);
+}
+BENCHMARK(BM_Capsules_Batch);
+
+}  // namespace
+}  // namespace dactyl
+
+BENCHMARK_MAIN();
