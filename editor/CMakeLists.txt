@@ -10,7 +10,10 @@ add_executable(dactyl-editor
   panels/gesture_panel.cpp
   panels/phase_panel.cpp
   panels/problems_panel.cpp
+  panels/release_panel.cpp
   panels/timeline_panel.cpp
+  panels/word_panel.cpp
+  panels/workspace_tabs.cpp
 )
 target_link_libraries(dactyl-editor PRIVATE dactyl_editor_core dactyl_app_window)
 target_compile_options(dactyl-editor PRIVATE -Wall -Wextra)

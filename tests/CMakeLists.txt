@@ -47,7 +47,8 @@ target_compile_definitions(dactyl_gl_tests PRIVATE
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dactyl_gl_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(dactyl_editor_tests editor/history_tests.cpp)
+add_executable(dactyl_editor_tests editor/history_tests.cpp
+  editor/release_review_tests.cpp)
 target_link_libraries(dactyl_editor_tests PRIVATE dactyl_editor_core GTest::gtest_main)
 target_compile_definitions(dactyl_editor_tests PRIVATE
   DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -57,7 +58,7 @@ gtest_discover_tests(dactyl_editor_tests DISCOVERY_TIMEOUT 60)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_executable(dactyl_e2e_tests
   e2e/player_tests.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/apps/play/player_state.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/apps/common/player_state.cpp
 )
 target_include_directories(dactyl_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/apps)
 target_link_libraries(dactyl_e2e_tests PRIVATE dactyl_core dactyl_gl GTest::gtest_main)
@@ -70,12 +71,17 @@ add_dependencies(dactyl_e2e_tests dactyl-play dactyl-editor)
 gtest_discover_tests(dactyl_e2e_tests DISCOVERY_TIMEOUT 60)
 
 find_program(XDOTOOL xdotool REQUIRED)
-add_test(NAME editor_edit_through_real_input
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
-          ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_edit_test.sh
-          $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture
-          ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd)
-set_tests_properties(editor_edit_through_real_input PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+# The editor through real input: SCRIPT EDITOR FIXTURE DTD under Xvfb.
+function(add_editor_input_test name script)
+  add_test(NAME ${name}
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+            ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${script}
+            $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture
+            ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+endfunction()
+add_editor_input_test(editor_edit_through_real_input editor_edit_test.sh)
+add_editor_input_test(editor_release_grid_through_real_input editor_release_test.sh)
 
 # Every gesture and release-table file in the repository validates against
 # the DTDs.

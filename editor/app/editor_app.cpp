@@ -48,6 +48,7 @@ bool EditorApp::Init(const std::string& data_dir, std::string* error) {
   }
   meshes_ = std::move(*meshes.value);
   renderer_ = std::make_unique<gl::HandRenderer>();
+  review_ = std::make_unique<ReleaseReview>(model_);
   nodes_.resize(model_.node_count());
   return renderer_->Init(model_, meshes_, error);
 }
@@ -96,8 +97,10 @@ void EditorApp::Open(const std::string& dir) {
   if (const Letter* first = doc_.FindLetter(state_.letter)) {
     state_.phase = std::max(0, first->gesture.HoldIndex());
   }
-  problems_ = loaded.problems;
+  file_problems_ = loaded.problems;
   Recheck();
+  UpdateCollisions();
+  word_.Refresh();
   if (loaded.value) {
     LoadRecent();
     recent_.erase(std::remove(recent_.begin(), recent_.end(), dir), recent_.end());
@@ -158,21 +161,40 @@ void EditorApp::Autosave(float dt) {
 }
 
 void EditorApp::Recheck() {
-  // Load problems of letters that are still broken stay; collisions are
-  // recomputed for the current gestures.
-  Problems kept;
-  for (const Problem& p : problems_) {
-    if (p.message.rfind("hold phase:", 0) != 0) kept.Add(p);
-  }
-  kept.Append(CheckHoldCollisions(doc_.alphabet(), model_, doc_.dir()));
-  problems_ = kept;
+  // Collisions are checked again a moment after the last edit (a slider
+  // drag edits every frame; the whole check takes about 15 ms).
+  collisions_stale_ = true;
+  since_change_ = 0;
   state_.Clamp(doc_);
+}
+
+void EditorApp::UpdateCollisions() {
+  review_->Update(doc_.alphabet());
+  problems_ = file_problems_;
+  problems_.Append(CheckPhaseCollisions(doc_.alphabet(), model_, doc_.dir()));
+  problems_.Append(review_->StuckTransitions(doc_.alphabet(), doc_.dir()));
+  collisions_stale_ = false;
+}
+
+bool EditorApp::LoadWordFile(const std::string& path, std::string* error) {
+  constexpr size_t kMaxWordFile = 64 * 1024;
+  std::string text;
+  Problems problems;
+  if (!ReadFile(path, &text, &problems, kMaxWordFile)) {
+    *error = problems.empty() ? path + ": cannot be read" : problems[0].ToString();
+    return false;
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  word_.SetText(text);
+  status_ = "Loaded " + path;
+  return true;
 }
 
 void EditorApp::Save() {
   const Problems p = doc_.Save();
   if (p.HasErrors()) {
     status_ = "Not saved: " + p[0].ToString();
+    file_problems_.Append(p);
     problems_.Append(p);
     return;
   }
@@ -224,9 +246,9 @@ std::string EditorApp::Title() const {
   return title;
 }
 
-void EditorApp::Frame(int width, int height, float dt) {
-  // Playback of the selected letter.
-  // Respelled only when the letter or the document changed.
+void EditorApp::AdvancePlayback(float dt) {
+  // The selected letter, respelled only when the letter or the document
+  // changed.
   if (state_.letter != timeline_letter_ || changes_ != timeline_changes_) {
     const int index = doc_.IndexOf(state_.letter);
     letter_timeline_ = index >= 0 ? SpellLetters({index}, doc_.alphabet()).timeline
@@ -234,13 +256,60 @@ void EditorApp::Frame(int width, int height, float dt) {
     timeline_letter_ = state_.letter;
     timeline_changes_ = changes_;
   }
-  if (state_.playing) {
+  if (state_.workspace == Workspace::kLetter && state_.playing) {
     state_.time += dt * state_.speed;
     if (state_.time > letter_timeline_.Duration()) {
       state_.time = state_.loop ? 0 : letter_timeline_.Duration();
       state_.playing = state_.loop;
     }
   }
+  // The word preview follows every edit at once.
+  if (changes_ != word_changes_) {
+    word_.Refresh();
+    word_changes_ = changes_;
+  }
+  if (state_.workspace == Workspace::kWord) {
+    word_.Advance(dt);
+    if (word_.finished() && state_.word_loop && !word_.paused()) {
+      word_end_wait_ += dt;
+      if (word_end_wait_ > 0.8f) {
+        word_.Restart();
+        word_end_wait_ = 0;
+      }
+    }
+  }
+  // The release-table cell's transition, looped with a short rest.
+  const TransitionKey key{state_.release_from, state_.release_to, state_.through_release,
+                          changes_};
+  if (!(key == transition_key_)) {
+    const int from = doc_.IndexOf(key.from), to = doc_.IndexOf(key.to);
+    SpellOptions options;
+    options.releases = key.through ? SpellOptions::Releases::kAlwaysPlay
+                                   : SpellOptions::Releases::kAlwaysSkip;
+    const bool ok = from >= 0 && to >= 0 && doc_.alphabet().letters[from].loaded &&
+                    doc_.alphabet().letters[to].loaded;
+    transition_timeline_ =
+        ok ? SpellLetters({from, to}, doc_.alphabet(), options).timeline : Timeline{};
+    // Played from the first letter's hold to the second's.
+    transition_start_ = ok ? transition_timeline_.letters[0].hold_start : 0;
+    transition_span_ = ok ? transition_timeline_.letters[1].hold_end - transition_start_ : 0;
+    if (!(key.from == transition_key_.from && key.to == transition_key_.to)) {
+      state_.transition_time = 0;
+    }
+    transition_key_ = key;
+  }
+  if (state_.workspace == Workspace::kRelease && state_.transition_playing) {
+    state_.transition_time += dt * state_.speed;
+    if (state_.transition_time > transition_span_ + 0.5f) {
+      state_.transition_time = 0;
+    }
+  }
+  since_change_ += dt;
+  if (collisions_stale_ && since_change_ > 0.3f) UpdateCollisions();
+}
+
+void EditorApp::Frame(int width, int height, float dt) {
+  AdvancePlayback(dt);
 
   if (ImGui::BeginMainMenuBar()) {
     if (ImGui::BeginMenu("File")) {
@@ -288,10 +357,10 @@ void EditorApp::Frame(int width, int height, float dt) {
   const float middle_h = (h - top) * 0.45f;
   DrawAlphabetPanel(*this, ImVec2(0, top), ImVec2(kLeftWidth, middle_h));
   DrawGesturePanel(*this, ImVec2(0, top + middle_h), ImVec2(kLeftWidth, h - top - middle_h));
-  DrawPhasePanel(*this, ImVec2(w - kRightWidth, top), ImVec2(kRightWidth, h - top));
+  DrawSidePanel(*this, ImVec2(w - kRightWidth, top), ImVec2(kRightWidth, h - top));
   const float center_w = w - kLeftWidth - kRightWidth;
-  DrawTimelinePanel(*this, ImVec2(kLeftWidth, h - kBottomHeight),
-                    ImVec2(center_w * 0.55f, kBottomHeight));
+  DrawBottomPanel(*this, ImVec2(kLeftWidth, h - kBottomHeight),
+                  ImVec2(center_w * 0.55f, kBottomHeight));
   DrawProblemsPanel(*this, ImVec2(kLeftWidth + center_w * 0.55f, h - kBottomHeight),
                     ImVec2(center_w * 0.45f, kBottomHeight));
   viewport_ = {kLeftWidth, top, center_w, h - top - kBottomHeight};
@@ -406,18 +475,43 @@ void EditorApp::DrawDialogs() {
 void EditorApp::DrawViewport(int fb_width, int fb_height) {
   Phase pose;
   const Letter* letter = doc_.FindLetter(state_.letter);
-  if (state_.playing || state_.time > 0) {
-    SampleTimeline(letter_timeline_, state_.time, &pose);
-  } else if (letter != nullptr && letter->loaded && !letter->gesture.phases.empty()) {
-    pose = letter->gesture.phases[state_.phase];
+  // The release workspace shows the letter until a cell is chosen.
+  const Workspace shown = state_.workspace == Workspace::kRelease &&
+                                  transition_timeline_.keys.empty()
+                              ? Workspace::kLetter
+                              : state_.workspace;
+  switch (shown) {
+    case Workspace::kWord:
+      word_.Sample(&pose);
+      break;
+    case Workspace::kRelease:
+      SampleTimeline(transition_timeline_,
+                     transition_start_ + std::min(state_.transition_time, transition_span_),
+                     &pose);
+      break;
+    case Workspace::kLetter:
+      if (state_.playing || state_.time > 0) {
+        SampleTimeline(letter_timeline_, state_.time, &pose);
+      } else if (letter != nullptr && letter->loaded && !letter->gesture.phases.empty()) {
+        pose = letter->gesture.phases[state_.phase];
+      }
+      break;
   }
   ComputeForwardKinematics(model_, pose, nodes_.data(), model_.node_count());
   renderer_->ClearTints();
-  if (state_.hovered_dof >= 0) {
+  if (state_.hovered_dof >= 0 && shown == Workspace::kLetter) {
     for (int i = 0; i < model_.node_count(); ++i) {
       for (const Channel& c : model_.nodes()[i].channels) {
         if (c.dof == state_.hovered_dof) renderer_->SetTint(i, {0.2f, 0.55f, 1.f, 0.6f});
       }
+    }
+  }
+  // Parts passing through each other are red, whatever is playing.
+  review_->collisions().Check(nodes_.data(), kDefaultCollisionTolerance, &contacts_);
+  for (const Contact& c : contacts_) {
+    for (int capsule : {c.capsule_a, c.capsule_b}) {
+      renderer_->SetTint(review_->collisions().capsules()[capsule].node,
+                         {0.95f, 0.12f, 0.08f, 0.75f});
     }
   }
   // The viewport in framebuffer pixels, GL's bottom-left origin.
@@ -430,7 +524,7 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
   gl::RenderOptions options;
   options.skeleton = options.joint_axes = state_.skeleton;
   renderer_->DrawInto(nodes_.data(), camera_, x, y, w, h, options);
-  const bool still = !state_.playing && state_.time <= 0;
+  const bool still = shown == Workspace::kLetter && !state_.playing && state_.time <= 0;
   if (state_.ghosts && still && letter != nullptr && letter->loaded) {
     renderer_->ClearTints();
     gl::RenderOptions ghost;

@@ -13,11 +13,13 @@
 #include "dactyl/editor/editor_state.h"
 #include "dactyl/editor/history.h"
 #include "dactyl/editor/recovery.h"
+#include "dactyl/editor/release_review.h"
 #include "dactyl/gl/camera.h"
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/hand_model.h"
 #include "dactyl/mesh.h"
 #include "dactyl/timeline.h"
+#include "player_state.h"
 
 namespace dactyl::editor {
 
@@ -63,6 +65,23 @@ class EditorApp {
   std::string Title() const;
   // The selected letter's gesture spelled alone, for playback.
   const Timeline& letter_timeline() const { return letter_timeline_; }
+  // The release-table cell's transition: its two letters spelled with the
+  // release skipped or played (EditorState::through_release).
+  const Timeline& transition_timeline() const { return transition_timeline_; }
+  // The stretch of it the viewport plays: from the first letter's hold to
+  // the second's, EditorState::transition_time running from 0 to this.
+  float transition_span() const { return transition_span_; }
+  // The collision suggestion for every pair, refreshed a moment after the
+  // last edit.
+  const ReleaseReview& review() const { return *review_; }
+  // The word preview: the same speller and release decisions as dactyl-play.
+  play::PlayerState& word() { return word_; }
+  // Reads a text file into the word preview; false with a message.
+  bool LoadWordFile(const std::string& path, std::string* error);
+  // The tab to show first ("release", "word"), from the command line; the
+  // panels take it once.
+  std::string TakeInitialTab() { return std::move(initial_tab_); }
+  void set_initial_tab(std::string tab) { initial_tab_ = std::move(tab); }
 
   // The viewport rectangle (pixels, top-left origin) the layout leaves.
   struct Rect { float x = 0, y = 0, w = 0, h = 0; };
@@ -70,6 +89,8 @@ class EditorApp {
 
  private:
   void Recheck();
+  void UpdateCollisions();
+  void AdvancePlayback(float dt);
   void HandleShortcuts();
   void HandleViewportMouse();
 
@@ -83,7 +104,26 @@ class EditorApp {
   std::unique_ptr<gl::HandRenderer> renderer_;
   gl::Camera camera_;
   std::vector<Transform> nodes_;
+  std::vector<Contact> contacts_;
   Timeline letter_timeline_;
+  Timeline transition_timeline_;
+  float transition_start_ = 0, transition_span_ = 0;
+  std::unique_ptr<ReleaseReview> review_;
+  play::PlayerState word_{doc_.alphabet()};
+  Problems file_problems_;        // From loading and saving.
+  bool collisions_stale_ = true;  // An edit since the last review.
+  float since_change_ = 0;
+  float word_end_wait_ = 0;       // Pause at the end of a looped word.
+  long word_changes_ = -1;
+  struct TransitionKey {
+    LetterId from = -1, to = -1;
+    bool through = false;
+    long changes = -1;
+    bool operator==(const TransitionKey& o) const {
+      return from == o.from && to == o.to && through == o.through && changes == o.changes;
+    }
+  } transition_key_;
+  std::string initial_tab_;
   std::string status_;
   Rect viewport_;
   void DrawDialogs();

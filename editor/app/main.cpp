@@ -47,6 +47,10 @@ Options:
   --view NAME         viewer (default), signer, side or top
   --ghosts            show the previous and next phase see-through
   --skeleton          draw bones and joint axes
+  --tab NAME          open a tab at start: release (the release table),
+                      word (the word preview), phase or timeline
+  --release-cell A,B  select the release-table cell A -> B (with --tab release)
+  --word TEXT         text for the word preview
   --print-phase       print the selected phase's values as the editor shows
                       them (for tests)
 
@@ -121,7 +125,8 @@ int Run(int argc, char** argv) {
   using namespace dactyl::cli;
   Args args;
   if (!ParseArgs(argc, argv, 1,
-                 {"--data", "--size", "--frames", "--screenshot", "--letter", "--view"},
+                 {"--data", "--size", "--frames", "--screenshot", "--letter", "--view",
+                  "--tab", "--release-cell", "--word"},
                  {"--ghosts", "--skeleton", "--print-phase"}, &args)) {
     return kExitUsage;
   }
@@ -186,6 +191,30 @@ int Run(int argc, char** argv) {
         std::printf("\n");
       }
     }
+    if (args.Has("--tab")) {
+      const std::string tab = args.Get("--tab");
+      if (tab != "release" && tab != "word" && tab != "phase" && tab != "timeline") {
+        std::fputs("dactyl-editor: --tab must be release, word, phase or timeline\n", stderr);
+        return kExitUsage;
+      }
+      app.set_initial_tab(tab);
+    }
+    if (args.Has("--release-cell")) {
+      const std::string cell = args.Get("--release-cell");
+      const size_t comma = cell.find(',');
+      const int from = comma == std::string::npos ? -1
+                           : app.doc().alphabet().FindLetter(cell.substr(0, comma));
+      const int to = comma == std::string::npos ? -1
+                         : app.doc().alphabet().FindLetter(cell.substr(comma + 1));
+      if (from < 0 || to < 0) {
+        std::fprintf(stderr, "dactyl-editor: --release-cell wants two letters of %s, as A,B\n",
+                     dir.c_str());
+        return kExitUsage;
+      }
+      app.state().release_from = app.doc().IdAt(from);
+      app.state().release_to = app.doc().IdAt(to);
+    }
+    if (args.Has("--word")) app.word().SetText(args.Get("--word"));
     app.state().ghosts = args.Has("--ghosts");
     app.state().skeleton = args.Has("--skeleton");
     Window win;

@@ -7,6 +7,7 @@ add_library(dactyl_editor_core STATIC
   src/editor_state.cpp
   src/history.cpp
   src/recovery.cpp
+  src/release_review.cpp
   src/user_paths.cpp
 )
 target_include_directories(dactyl_editor_core PUBLIC include)

@@ -12,9 +12,18 @@ class EditorApp;
 
 void DrawAlphabetPanel(EditorApp& app, ImVec2 pos, ImVec2 size);
 void DrawGesturePanel(EditorApp& app, ImVec2 pos, ImVec2 size);
-void DrawPhasePanel(EditorApp& app, ImVec2 pos, ImVec2 size);
-void DrawTimelinePanel(EditorApp& app, ImVec2 pos, ImVec2 size);
 void DrawProblemsPanel(EditorApp& app, ImVec2 pos, ImVec2 size);
+// The tabbed windows (workspace_tabs.cpp): right, the phase sliders or the
+// release table; bottom, the letter's timeline or the word preview. The
+// chosen tabs set what the viewport plays (EditorState::workspace).
+void DrawSidePanel(EditorApp& app, ImVec2 pos, ImVec2 size);
+void DrawBottomPanel(EditorApp& app, ImVec2 pos, ImVec2 size);
+
+// Tab contents, drawn into the current window.
+void DrawPhaseSliders(EditorApp& app);
+void DrawReleaseTable(EditorApp& app);
+void DrawLetterTimeline(EditorApp& app);
+void DrawWordPreview(EditorApp& app);
 
 // The flags every fixed panel uses.
 inline constexpr ImGuiWindowFlags kPanelFlags =

@@ -9,16 +9,12 @@
 
 namespace dactyl::editor {
 
-void DrawPhasePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
-  ImGui::SetNextWindowPos(pos);
-  ImGui::SetNextWindowSize(size);
-  ImGui::Begin("Phase", nullptr, kPanelFlags);
+void DrawPhaseSliders(EditorApp& app) {
   EditorState& state = app.state();
   state.hovered_dof = -1;
   const Letter* letter = app.doc().FindLetter(state.letter);
   if (letter == nullptr || letter->gesture.phases.empty()) {
     ImGui::TextDisabled("No phase selected");
-    ImGui::End();
     return;
   }
   const Phase phase = letter->gesture.phases[state.phase];
@@ -65,7 +61,6 @@ void DrawPhasePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
     ImGui::PopID();
   }
   ImGui::PopStyleVar(2);
-  ImGui::End();
 }
 
 }  // namespace dactyl::editor

@@ -14,7 +14,11 @@ void DrawProblemsPanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
   ImGui::Begin(title.c_str(), nullptr, kPanelFlags | ImGuiWindowFlags_HorizontalScrollbar);
   if (app.problems().empty()) ImGui::TextDisabled("No problems.");
   int i = 0;
-  for (const Problem& p : app.problems()) {
+  // Paths inside the alphabet's folder are shown from there.
+  const std::string prefix = app.doc().dir() + "/";
+  for (const Problem& problem : app.problems()) {
+    Problem p = problem;
+    if (p.path.rfind(prefix, 0) == 0) p.path = p.path.substr(prefix.size());
     ImGui::PushID(i++);
     const ImVec4 color = p.severity == Severity::kError ? ImVec4(0.75f, 0.1f, 0.1f, 1)
                                                         : ImVec4(0.6f, 0.45f, 0.05f, 1);

@@ -67,10 +67,7 @@ void DrawCurves(const Timeline& timeline, EditorState& state, ImVec2 size) {
 
 }  // namespace
 
-void DrawTimelinePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
-  ImGui::SetNextWindowPos(pos);
-  ImGui::SetNextWindowSize(size);
-  ImGui::Begin("Timeline", nullptr, kPanelFlags);
+void DrawLetterTimeline(EditorApp& app) {
   EditorState& state = app.state();
   const Timeline& timeline = app.letter_timeline();
   const Letter* letter = app.doc().FindLetter(state.letter);
@@ -117,7 +114,6 @@ void DrawTimelinePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
   }
   DrawCurves(timeline, state, ImVec2(ImGui::GetContentRegionAvail().x,
                                      ImGui::GetContentRegionAvail().y - 4));
-  ImGui::End();
 }
 
 }  // namespace dactyl::editor

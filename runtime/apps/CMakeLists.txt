@@ -12,17 +12,17 @@ target_link_libraries(dactyl PRIVATE dactyl_core dactyl_gl)
 target_compile_options(dactyl PRIVATE -Wall -Wextra)
 install(TARGETS dactyl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# The window both desktop programs open (GLFW, GL 3.3 core, Dear ImGui).
-add_library(dactyl_app_window STATIC common/app_window.cpp dactyl/args.cpp)
+# What both desktop programs share: the window (GLFW, GL 3.3 core, Dear
+# ImGui), the playback of a text and the letter strip that shows it.
+add_library(dactyl_app_window STATIC common/app_window.cpp dactyl/args.cpp
+  common/player_state.cpp common/text_strip.cpp)
 target_include_directories(dactyl_app_window PUBLIC common dactyl)
-target_link_libraries(dactyl_app_window PUBLIC dactyl_gl PkgConfig::GLFW
+target_link_libraries(dactyl_app_window PUBLIC dactyl_core dactyl_gl PkgConfig::GLFW
   PkgConfig::IMGUI PkgConfig::EPOXY dl)
 target_compile_options(dactyl_app_window PRIVATE -Wall -Wextra)
 
 add_executable(dactyl-play
   play/player_main.cpp
-  play/player_state.cpp
-  play/text_strip.cpp
   dactyl/text_input.cpp
 )
 target_link_libraries(dactyl-play PRIVATE dactyl_core dactyl_app_window)

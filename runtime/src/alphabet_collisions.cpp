@@ -16,24 +16,48 @@ std::string DescribeContact(const CollisionModel& collisions, const Contact& c) 
          collisions.capsules()[c.capsule_b].name + " " + depth;
 }
 
-Problems CheckHoldCollisions(const Alphabet& alphabet, const HandModel& model,
-                             const std::string& dir, float tolerance) {
+namespace {
+
+// "hold phase", "release phase", "phase 2".
+std::string PhaseName(const Gesture& g, int phase) {
+  if (phase == g.HoldIndex()) return "hold phase";
+  if (phase == g.ReleaseIndex()) return "release phase";
+  return "phase " + std::to_string(phase + 1);
+}
+
+Problems CheckPhases(const Alphabet& alphabet, const HandModel& model,
+                     const std::string& dir, float tolerance, bool holds_only) {
   Problems problems;
   const CollisionModel collisions(model);
   std::vector<Transform> nodes(model.node_count());
   std::vector<Contact> contacts;
   for (const Letter& letter : alphabet.letters) {
     if (!letter.loaded) continue;
-    ComputeForwardKinematics(model, letter.gesture.Hold(), nodes.data(),
-                             model.node_count());
-    collisions.Check(nodes.data(), tolerance, &contacts);
-    for (const Contact& c : contacts) {
-      problems.AddWarning(JoinPath(dir, letter.file), 0,
-                          "hold phase: parts pass through each other: " +
-                              DescribeContact(collisions, c));
+    const Gesture& g = letter.gesture;
+    for (int p = 0; p < static_cast<int>(g.phases.size()); ++p) {
+      if (holds_only && p != g.HoldIndex()) continue;
+      ComputeForwardKinematics(model, g.phases[p], nodes.data(), model.node_count());
+      collisions.Check(nodes.data(), tolerance, &contacts);
+      for (const Contact& c : contacts) {
+        problems.AddWarning(JoinPath(dir, letter.file), 0,
+                            PhaseName(g, p) + ": parts pass through each other: " +
+                                DescribeContact(collisions, c));
+      }
     }
   }
   return problems;
+}
+
+}  // namespace
+
+Problems CheckHoldCollisions(const Alphabet& alphabet, const HandModel& model,
+                             const std::string& dir, float tolerance) {
+  return CheckPhases(alphabet, model, dir, tolerance, true);
+}
+
+Problems CheckPhaseCollisions(const Alphabet& alphabet, const HandModel& model,
+                              const std::string& dir, float tolerance) {
+  return CheckPhases(alphabet, model, dir, tolerance, false);
 }
 
 std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,

@@ -7,27 +7,10 @@
 # answer and after kill -9 the recovery folder holds the work while the
 # user's file is untouched. Run by ctest as
 #   xvfb-run -a -s "-screen 0 1280x800x24" editor_edit_test.sh EDITOR FIXTURE DTD
-set -euo pipefail
-editor="$1"
-fixture="$2"
-dtd="$3"
-work="$(mktemp -d)"
-trap 'kill -9 "${pid:-0}" 2>/dev/null || true; rm -rf "$work"' EXIT
-cp -r "$fixture" "$work/alphabet"
-export XDG_CONFIG_HOME="$work/config" DACTYL_RECOVERY_DIR="$work/recovery"
+source "$(dirname "$0")/editor_common.sh"
 export DACTYL_AUTOSAVE_SECONDS=1
-fail() { echo "FAIL: $*"; exit 1; }
 hand_tx() { grep -m1 '<hand_tx>' "$1" | sed 's/[^0-9.-]//g'; }
-
-start() {
-  "$editor" "$work/alphabet" --size 1280x800 &
-  pid=$!
-  for _ in $(seq 100); do
-    xdotool search --name "Dactyl editor" >/dev/null 2>&1 && break
-    sleep 0.1
-  done
-  sleep 1
-}
+start() { start_editor; }
 # Drags the first slider of the phase panel (hand_tx, range -30..30 cm)
 # from its middle to x = $1.
 drag() {
@@ -55,10 +38,7 @@ sleep 0.7
 saved="$(hand_tx "$work/alphabet/A.xml")"
 [[ "$saved" != 0 ]] || fail "Ctrl+Y then Ctrl+S did not bring the value back"
 xmllint --noout --dtdvalid "$dtd" "$work/alphabet/A.xml" || fail "the saved file does not validate"
-xdotool key ctrl+q  # Nothing unsaved: quits at once.
-for _ in $(seq 30); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-kill -0 "$pid" 2>/dev/null && fail "Ctrl+Q did not quit a saved document"
-wait "$pid" || fail "the editor exited with an error"
+quit_editor  # Nothing unsaved: quits at once.
 
 # A second run opens the file again and shows the saved value.
 shown="$("$editor" "$work/alphabet" --letter A --frames 3 --print-phase | grep '^A phase')"

@@ -9,7 +9,7 @@
 
 #include "../runtime/test_util.h"
 #include "dactyl/gl/image.h"
-#include "play/player_state.h"
+#include "common/player_state.h"
 
 namespace dactyl {
 namespace {

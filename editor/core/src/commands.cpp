@@ -104,7 +104,26 @@ class SetReleaseSkipCommand : public Command {
   bool before_, after_;
 };
 
+class ReplaceReleaseTableCommand : public Command {
+ public:
+  ReplaceReleaseTableCommand(ReleaseTable before, ReleaseTable after, std::string label)
+      : before_(std::move(before)), after_(std::move(after)), label_(std::move(label)) {}
+  void Do(Document& doc) override { doc.SetReleaseTable(after_); }
+  void Undo(Document& doc) override { doc.SetReleaseTable(before_); }
+  std::string Label() const override { return label_; }
+
+ private:
+  ReleaseTable before_, after_;
+  std::string label_;
+};
+
 }  // namespace
+
+std::unique_ptr<Command> ReplaceReleaseTable(ReleaseTable before, ReleaseTable after,
+                                             std::string label) {
+  return std::make_unique<ReplaceReleaseTableCommand>(std::move(before), std::move(after),
+                                                      std::move(label));
+}
 
 std::unique_ptr<Command> SetDof(LetterId letter, int phase, int dof, float before,
                                 float after) {

@@ -6,6 +6,9 @@
 namespace dactyl::editor {
 
 void EditorState::Clamp(const Document& doc) {
+  if (doc.IndexOf(release_from) < 0 || doc.IndexOf(release_to) < 0) {
+    release_from = release_to = -1;
+  }
   if (doc.letter_count() == 0) {
     letter = -1;
     phase = 0;

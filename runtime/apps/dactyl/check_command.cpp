@@ -54,7 +54,7 @@ int RunCheck(int argc, char** argv) {
     const Result<HandModel> model = LoadHandModel(hand_path);
     problems.Append(model.problems);
     if (model.value && alphabet.value) {
-      problems.Append(CheckHoldCollisions(*alphabet.value, *model.value, dir));
+      problems.Append(CheckPhaseCollisions(*alphabet.value, *model.value, dir));
     }
   }
   for (const Problem& p : problems) {

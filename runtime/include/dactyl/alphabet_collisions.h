@@ -22,6 +22,12 @@ Problems CheckHoldCollisions(const Alphabet& alphabet, const HandModel& model,
                              const std::string& dir,
                              float tolerance = kDefaultCollisionTolerance);
 
+// The same for every phase of every gesture ("hold phase", "release
+// phase", "phase 2").
+Problems CheckPhaseCollisions(const Alphabet& alphabet, const HandModel& model,
+                              const std::string& dir,
+                              float tolerance = kDefaultCollisionTolerance);
+
 // What the collision check says about one ordered pair.
 struct ReleaseSuggestion {
   int from = -1, to = -1;       // Indices into Alphabet::letters.

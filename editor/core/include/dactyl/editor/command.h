@@ -41,6 +41,9 @@ std::unique_ptr<Command> DeleteLetter(const Document& doc, LetterId letter);
 // Renames a letter and its file.
 std::unique_ptr<Command> RenameLetter(const Document& doc, LetterId letter,
                                       std::string name, std::string file);
+// Replaces the whole release table (applying the collision suggestion).
+std::unique_ptr<Command> ReplaceReleaseTable(ReleaseTable before, ReleaseTable after,
+                                             std::string label);
 // Marks a release-table pair as skipped or released.
 std::unique_ptr<Command> SetReleaseSkip(std::string from, std::string to,
                                         bool before, bool after);

@@ -40,6 +40,7 @@ class Document {
   bool RemoveLetter(LetterId id);
   bool RenameLetter(LetterId id, const std::string& name, const std::string& file);
   void SetReleaseSkipped(const std::string& from, const std::string& to, bool skip);
+  void SetReleaseTable(const ReleaseTable& table) { alphabet_.release_table = table; }
 
   // Writes every file that changed; see SaveAlphabet.
   Problems Save() const;

@@ -5,8 +5,13 @@
 #define DACTYL_EDITOR_EDITOR_STATE_H_
 
 #include "dactyl/editor/document.h"
+#include "dactyl/editor/release_review.h"
 
 namespace dactyl::editor {
+
+// What the viewport shows: the selected letter, the word preview, or the
+// transition of the release-table cell.
+enum class Workspace { kLetter, kWord, kRelease };
 
 struct EditorState {
   LetterId letter = -1;   // Selected letter, or -1.
@@ -18,6 +23,18 @@ struct EditorState {
   int hovered_dof = -1;   // A slider under the mouse: its segment is tinted.
   bool skeleton = false;  // Bones and joint axes over the hand.
   bool ghosts = false;    // The previous and next phase, see-through.
+
+  Workspace workspace = Workspace::kLetter;
+  bool release_tab = false;  // The side panel shows the release table.
+  bool word_tab = false;     // The bottom panel shows the word preview.
+  // The release-table cell: letters from -> to, and how its transition
+  // plays in the viewport.
+  LetterId release_from = -1, release_to = -1;
+  bool through_release = false;  // Play the path through the release.
+  bool transition_playing = true;
+  float transition_time = 0;
+  ReleaseFilter release_filter = ReleaseFilter::kAll;
+  bool word_loop = true;
 
   // Keeps the selection valid after the document changed (a letter deleted
   // by undo, a phase removed): falls back to the first letter and the last

@@ -16,6 +16,11 @@ void PlayerState::Respell() {
   spelled_ = Spell(text_, alphabet_, options);
 }
 
+void PlayerState::Refresh() {
+  Respell();
+  time_ = std::min(time_, spelled_.timeline.Duration());
+}
+
 void PlayerState::SetText(std::string text) {
   text_ = std::move(text);
   time_ = 0;

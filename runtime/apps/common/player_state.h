@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
-// The player's state apart from any window: the text, its timeline, the
-// playhead, pause and speed. Appending text keeps the playhead, so typed
-// letters are spelled as they come.
-#ifndef DACTYL_APPS_PLAY_PLAYER_STATE_H_
-#define DACTYL_APPS_PLAY_PLAYER_STATE_H_
+// The playback of a text apart from any window (the player's, and the
+// editor's word preview): the text, its timeline, the playhead, pause and
+// speed. Appending text keeps the playhead, so typed letters are spelled as
+// they come.
+#ifndef DACTYL_APPS_COMMON_PLAYER_STATE_H_
+#define DACTYL_APPS_COMMON_PLAYER_STATE_H_
 
 #include <string>
 #include <string_view>
@@ -23,6 +24,9 @@ class PlayerState {
   // Removes the last code point.
   void Backspace();
   void Clear() { SetText(""); }
+  // Spells the text again after the alphabet changed (the editor's edits),
+  // keeping the playhead where it is.
+  void Refresh();
 
   // Moves the playhead by `seconds` of wall time unless paused.
   void Advance(float seconds);
@@ -56,4 +60,4 @@ class PlayerState {
 
 }  // namespace dactyl::play
 
-#endif  // DACTYL_APPS_PLAY_PLAYER_STATE_H_
+#endif  // DACTYL_APPS_COMMON_PLAYER_STATE_H_

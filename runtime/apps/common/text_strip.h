@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
-// The text being spelled, drawn across the top of the window with ImGui:
+// The text being spelled, drawn with ImGui (the player's strip across the
+// top of its window, and the editor's word preview):
 // the current letter highlighted, letters already spelled dimmed, skipped
 // characters struck through. Long texts scroll to keep the current letter
 // in view.
-#ifndef DACTYL_APPS_PLAY_TEXT_STRIP_H_
-#define DACTYL_APPS_PLAY_TEXT_STRIP_H_
+#ifndef DACTYL_APPS_COMMON_TEXT_STRIP_H_
+#define DACTYL_APPS_COMMON_TEXT_STRIP_H_
 
 #include <string>
 
@@ -19,4 +20,4 @@ void DrawTextStrip(const std::string& text, const SpellResult& spelled,
 
 }  // namespace dactyl::play
 
-#endif  // DACTYL_APPS_PLAY_TEXT_STRIP_H_
+#endif  // DACTYL_APPS_COMMON_TEXT_STRIP_H_

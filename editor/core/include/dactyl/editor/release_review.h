@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+// The release table against the collision check, for the editor's grid:
+// for every ordered pair of letters what the suggestion says, whether the
+// direct transition collides and by what, and the table's own entry; the
+// counts the panel shows; the transitions that collide even through the
+// release, as problems of their gestures. No ImGui.
+#ifndef DACTYL_EDITOR_RELEASE_REVIEW_H_
+#define DACTYL_EDITOR_RELEASE_REVIEW_H_
+
+#include <string>
+#include <vector>
+
+#include "dactyl/alphabet.h"
+#include "dactyl/alphabet_collisions.h"
+#include "dactyl/collision.h"
+#include "dactyl/hand_model.h"
+#include "dactyl/problem.h"
+
+namespace dactyl::editor {
+
+// Which cells the grid shows at full strength.
+enum class ReleaseFilter { kAll, kDisagrees, kCollides };
+
+class ReleaseReview {
+ public:
+  explicit ReleaseReview(const HandModel& model);
+
+  // Sweeps every ordered pair of the alphabet's loaded letters (about
+  // 15 ms for 26 letters).
+  void Update(const Alphabet& alphabet);
+
+  // Letter count the review was made for (rows = columns = letters).
+  int size() const { return size_; }
+  // The suggestion for letters[from] -> letters[to]; nullptr when either
+  // letter did not load.
+  const ReleaseSuggestion* At(int from, int to) const;
+
+  // Counts over the loaded pairs, against `table` (the document's current
+  // table: toggling a cell needs no new sweep).
+  struct Counts {
+    int pairs = 0;
+    int skipped = 0;            // In the table.
+    int suggested_skips = 0;
+    int disagreements = 0;
+    int direct_collides = 0;
+    int stuck = 0;              // Collide even through the release.
+    double SkippedPercent() const { return pairs > 0 ? 100.0 * skipped / pairs : 0; }
+    double SuggestedPercent() const {
+      return pairs > 0 ? 100.0 * suggested_skips / pairs : 0;
+    }
+  };
+  Counts Count(const Alphabet& alphabet) const;
+
+  bool Shows(const Alphabet& alphabet, int from, int to, ReleaseFilter filter) const;
+
+  // The table the suggestion makes: skip wherever the direct path is free.
+  ReleaseTable SuggestedTable(const Alphabet& alphabet) const;
+
+  // "A -> B collides even through the release: thumb_3 / index_2 4.1 mm"
+  // for every such pair, as warnings of the first letter's file.
+  Problems StuckTransitions(const Alphabet& alphabet, const std::string& dir) const;
+
+  // What a hover shows: the table's entry, the suggestion and the contacts.
+  std::string Describe(const Alphabet& alphabet, int from, int to) const;
+
+  const CollisionModel& collisions() const { return collisions_; }
+
+ private:
+  const HandModel* model_;
+  CollisionModel collisions_;
+  int size_ = 0;
+  std::vector<ReleaseSuggestion> cells_;  // size_ * size_, row = from.
+  std::vector<bool> valid_;
+};
+
+}  // namespace dactyl::editor
+
+#endif  // DACTYL_EDITOR_RELEASE_REVIEW_H_

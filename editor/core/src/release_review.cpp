@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: MIT
+#include "dactyl/editor/release_review.h"
+
+#include <cstdio>
+
+#include "dactyl/file_util.h"
+
+namespace dactyl::editor {
+namespace {
+
+// "40 %" of the way along a path whose time is a fraction (0..1), or 0..2
+// for the path through the release (alphabet_collisions.h).
+std::string Where(float time, bool through_release) {
+  char text[64];
+  if (!through_release) {
+    std::snprintf(text, sizeof text, "%.0f %% of the way", 100.0 * time);
+  } else if (time < 1) {
+    std::snprintf(text, sizeof text, "%.0f %% of the way into the release", 100.0 * time);
+  } else {
+    std::snprintf(text, sizeof text, "%.0f %% of the way out of the release",
+                  100.0 * (time - 1));
+  }
+  return text;
+}
+
+}  // namespace
+
+ReleaseReview::ReleaseReview(const HandModel& model)
+    : model_(&model), collisions_(model) {}
+
+void ReleaseReview::Update(const Alphabet& alphabet) {
+  size_ = static_cast<int>(alphabet.letters.size());
+  cells_.assign(static_cast<size_t>(size_) * size_, ReleaseSuggestion{});
+  valid_.assign(static_cast<size_t>(size_) * size_, false);
+  for (const ReleaseSuggestion& s : SuggestReleases(alphabet, *model_)) {
+    const size_t i = static_cast<size_t>(s.from) * size_ + s.to;
+    cells_[i] = s;
+    valid_[i] = true;
+  }
+}
+
+const ReleaseSuggestion* ReleaseReview::At(int from, int to) const {
+  if (from < 0 || to < 0 || from >= size_ || to >= size_) return nullptr;
+  const size_t i = static_cast<size_t>(from) * size_ + to;
+  return valid_[i] ? &cells_[i] : nullptr;
+}
+
+ReleaseReview::Counts ReleaseReview::Count(const Alphabet& alphabet) const {
+  Counts c;
+  for (int a = 0; a < size_; ++a) {
+    for (int b = 0; b < size_; ++b) {
+      const ReleaseSuggestion* s = At(a, b);
+      if (s == nullptr || a >= static_cast<int>(alphabet.letters.size()) ||
+          b >= static_cast<int>(alphabet.letters.size())) {
+        continue;
+      }
+      const bool skipped = alphabet.release_table.IsSkipped(alphabet.letters[a].name,
+                                                            alphabet.letters[b].name);
+      ++c.pairs;
+      c.skipped += skipped;
+      c.suggested_skips += s->skip();
+      c.disagreements += skipped != s->skip();
+      c.direct_collides += s->direct_collides;
+      c.stuck += s->release_collides;
+    }
+  }
+  return c;
+}
+
+bool ReleaseReview::Shows(const Alphabet& alphabet, int from, int to,
+                          ReleaseFilter filter) const {
+  const ReleaseSuggestion* s = At(from, to);
+  if (s == nullptr) return false;
+  switch (filter) {
+    case ReleaseFilter::kAll: return true;
+    case ReleaseFilter::kCollides: return s->direct_collides;
+    case ReleaseFilter::kDisagrees:
+      return alphabet.release_table.IsSkipped(alphabet.letters[from].name,
+                                              alphabet.letters[to].name) != s->skip();
+  }
+  return true;
+}
+
+ReleaseTable ReleaseReview::SuggestedTable(const Alphabet& alphabet) const {
+  ReleaseTable table;
+  for (int a = 0; a < size_; ++a) {
+    for (int b = 0; b < size_; ++b) {
+      const ReleaseSuggestion* s = At(a, b);
+      if (s != nullptr && s->skip()) {
+        table.SetSkipped(alphabet.letters[a].name, alphabet.letters[b].name, true);
+      }
+    }
+  }
+  return table;
+}
+
+Problems ReleaseReview::StuckTransitions(const Alphabet& alphabet,
+                                         const std::string& dir) const {
+  Problems problems;
+  for (int a = 0; a < size_; ++a) {
+    for (int b = 0; b < size_; ++b) {
+      const ReleaseSuggestion* s = At(a, b);
+      if (s == nullptr || !s->release_collides) continue;
+      problems.AddWarning(JoinPath(dir, alphabet.letters[a].file), 0,
+                          alphabet.letters[a].name + " -> " + alphabet.letters[b].name +
+                              " collides even through the release: " +
+                              DescribeContact(collisions_, s->release_worst.contact) +
+                              ", " + Where(s->release_worst.time, true));
+    }
+  }
+  return problems;
+}
+
+std::string ReleaseReview::Describe(const Alphabet& alphabet, int from, int to) const {
+  const ReleaseSuggestion* s = At(from, to);
+  if (s == nullptr) return "";
+  const std::string& a = alphabet.letters[from].name;
+  const std::string& b = alphabet.letters[to].name;
+  const bool skipped = alphabet.release_table.IsSkipped(a, b);
+  std::string text = a + " -> " + b + ": the table " +
+                     (skipped ? "skips the release" : "plays the release") + "\n";
+  text += std::string("Suggestion: ") + (s->skip() ? "skip it" : "play it") +
+          (skipped != s->skip() ? "  (disagrees)" : "") + "\n";
+  text += "Direct (release skipped): ";
+  text += s->direct_collides ? DescribeContact(collisions_, s->direct_worst.contact) + ", " +
+                                   Where(s->direct_worst.time, false)
+                             : "free";
+  text += "\nThrough the release: ";
+  text += s->release_collides ? DescribeContact(collisions_, s->release_worst.contact) +
+                                    ", " + Where(s->release_worst.time, true)
+                              : "free";
+  return text;
+}
+
+}  // namespace dactyl::editor

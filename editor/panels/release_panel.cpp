@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: MIT
+// The release table as a grid: from-letters as rows, to-letters as columns.
+// Each cell shows whether the release is skipped, whether the collision
+// suggestion agrees, and whether the direct transition collides; a click
+// toggles the cell (undoable, saved like any edit) and selects it, a right
+// click or the arrow keys only select; the viewport plays the selected
+// transition with or without the release, parts that collide in red.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "../app/editor_app.h"
+#include "panels.h"
+
+namespace dactyl::editor {
+namespace {
+
+constexpr ImU32 kSkipped = IM_COL32(112, 186, 170, 255);
+constexpr ImU32 kPlayed = IM_COL32(228, 229, 234, 255);
+constexpr ImU32 kCollides = IM_COL32(214, 38, 30, 255);
+constexpr ImU32 kStuck = IM_COL32(90, 10, 10, 255);
+constexpr ImU32 kDisagrees = IM_COL32(245, 146, 18, 255);
+constexpr ImU32 kSelected = IM_COL32(30, 96, 230, 255);
+
+ImU32 Faded(ImU32 color, bool shown) {
+  return shown ? color : (color & 0x00FFFFFF) | (60u << 24);
+}
+
+void Toggle(EditorApp& app, int from, int to) {
+  const Alphabet& a = app.doc().alphabet();
+  const std::string& f = a.letters[from].name;
+  const std::string& t = a.letters[to].name;
+  const bool skipped = a.release_table.IsSkipped(f, t);
+  app.Execute(SetReleaseSkip(f, t, skipped, !skipped));
+  app.history().Seal();
+}
+
+void Select(EditorState& state, const Document& doc, int from, int to) {
+  state.release_from = doc.IdAt(from);
+  state.release_to = doc.IdAt(to);
+  state.transition_playing = true;
+}
+
+// One swatch of the legend.
+void Legend(ImU32 fill, ImU32 mark, bool dot, const char* text) {
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float s = ImGui::GetTextLineHeight();
+  draw->AddRectFilled(p, ImVec2(p.x + s, p.y + s), fill);
+  if (dot) {
+    draw->AddCircleFilled(ImVec2(p.x + s / 2, p.y + s / 2), s * 0.22f, mark);
+  } else if (mark != 0) {
+    draw->AddRect(p, ImVec2(p.x + s, p.y + s), mark, 0, 0, 2);
+  }
+  ImGui::Dummy(ImVec2(s, s));
+  ImGui::SameLine();
+  ImGui::TextUnformatted(text);
+}
+
+}  // namespace
+
+void DrawReleaseTable(EditorApp& app) {
+  EditorState& state = app.state();
+  const Document& doc = app.doc();
+  const Alphabet& alphabet = doc.alphabet();
+  const ReleaseReview& review = app.review();
+  const int n = std::min(review.size(), doc.letter_count());
+  if (n == 0) {
+    ImGui::TextDisabled("No letters yet.");
+    return;
+  }
+  const ReleaseReview::Counts counts = review.Count(alphabet);
+  ImGui::Text("Release skipped in %d of %d pairs (%.1f %%)", counts.skipped, counts.pairs,
+              counts.SkippedPercent());
+  ImGui::TextDisabled("Suggestion: %.1f %% · %d cells disagree with it",
+                      counts.SuggestedPercent(), counts.disagreements);
+  ImGui::TextDisabled("%d transitions collide even through the release", counts.stuck);
+  int filter = static_cast<int>(state.release_filter);
+  ImGui::RadioButton("All", &filter, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("Disagrees", &filter, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("Collides", &filter, 2);
+  state.release_filter = static_cast<ReleaseFilter>(filter);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(counts.disagreements == 0);
+  if (ImGui::SmallButton("Apply suggestion")) {
+    app.Execute(ReplaceReleaseTable(alphabet.release_table, review.SuggestedTable(alphabet),
+                                    "Apply the release suggestion"));
+    app.history().Seal();
+  }
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip("Skip the release wherever the direct transition is free, play it elsewhere (one undo step)");
+  }
+
+  // The grid: row labels on the left, column labels on top.
+  const float label = ImGui::CalcTextSize("MM").x + 4;
+  const float avail = ImGui::GetContentRegionAvail().x - label;
+  const float cell = std::clamp(std::floor(avail / n), 9.f, 22.f);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 top_left = ImGui::GetCursorScreenPos();
+  const float line = ImGui::GetTextLineHeight();
+  const ImVec2 origin(top_left.x + label, top_left.y + line + 2);
+  const int from_sel = doc.IndexOf(state.release_from);
+  const int to_sel = doc.IndexOf(state.release_to);
+  for (int i = 0; i < n; ++i) {
+    const char* name = alphabet.letters[i].name.c_str();
+    const ImU32 color_row = i == from_sel ? kSelected : IM_COL32(50, 54, 62, 255);
+    const ImU32 color_col = i == to_sel ? kSelected : IM_COL32(50, 54, 62, 255);
+    const ImVec2 size = ImGui::CalcTextSize(name);
+    draw->AddText(ImVec2(origin.x + i * cell + (cell - size.x) / 2, top_left.y), color_col, name);
+    draw->AddText(ImVec2(top_left.x, origin.y + i * cell + (cell - line) / 2), color_row, name);
+  }
+  ImGui::SetCursorScreenPos(origin);
+  ImGui::InvisibleButton("grid", ImVec2(cell * n, cell * n),
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+  const bool grid_hovered = ImGui::IsItemHovered();
+  // The panel has the keyboard after a click in it (and no text field).
+  const bool grid_focused = ImGui::IsWindowFocused() && !ImGui::GetIO().WantTextInput;
+  int hover_from = -1, hover_to = -1;
+  if (grid_hovered) {
+    const ImVec2 m = ImGui::GetIO().MousePos;
+    hover_to = std::clamp(static_cast<int>((m.x - origin.x) / cell), 0, n - 1);
+    hover_from = std::clamp(static_cast<int>((m.y - origin.y) / cell), 0, n - 1);
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      Toggle(app, hover_from, hover_to);
+      Select(state, doc, hover_from, hover_to);
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+      Select(state, doc, hover_from, hover_to);
+    }
+  }
+  // Arrow keys move the selection and Space toggles it.
+  if (grid_focused && from_sel >= 0 && to_sel >= 0) {
+    int f = from_sel, t = to_sel;
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) t = std::max(t - 1, 0);
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) t = std::min(t + 1, n - 1);
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_UpArrow))) f = std::max(f - 1, 0);
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_DownArrow))) f = std::min(f + 1, n - 1);
+    if (f != from_sel || t != to_sel) Select(state, doc, f, t);
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space))) Toggle(app, f, t);
+  }
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) {
+      const ImVec2 p0(origin.x + b * cell, origin.y + a * cell);
+      const ImVec2 p1(p0.x + cell - 1, p0.y + cell - 1);
+      const ReleaseSuggestion* s = review.At(a, b);
+      if (s == nullptr) {
+        draw->AddRect(p0, p1, IM_COL32(200, 200, 205, 255));
+        continue;
+      }
+      const bool shown = review.Shows(alphabet, a, b, state.release_filter);
+      const bool skipped =
+          alphabet.release_table.IsSkipped(alphabet.letters[a].name, alphabet.letters[b].name);
+      draw->AddRectFilled(p0, p1, Faded(skipped ? kSkipped : kPlayed, shown));
+      if (s->direct_collides) {
+        const ImVec2 c((p0.x + p1.x) / 2, (p0.y + p1.y) / 2);
+        draw->AddCircleFilled(c, cell * 0.2f, Faded(kCollides, shown));
+        if (s->release_collides) draw->AddCircle(c, cell * 0.3f, Faded(kStuck, shown), 0, 1.5f);
+      }
+      if (skipped != s->skip()) draw->AddRect(p0, p1, Faded(kDisagrees, shown), 0, 0, 2);
+    }
+  }
+  if (from_sel >= 0 && to_sel >= 0 && from_sel < n && to_sel < n) {
+    const ImVec2 p0(origin.x + to_sel * cell - 1, origin.y + from_sel * cell - 1);
+    draw->AddRect(p0, ImVec2(p0.x + cell + 1, p0.y + cell + 1), kSelected, 0, 0, 2.5f);
+  }
+  if (hover_from >= 0) {
+    const ImVec2 p0(origin.x + hover_to * cell, origin.y + hover_from * cell);
+    draw->AddRect(p0, ImVec2(p0.x + cell - 1, p0.y + cell - 1), IM_COL32(20, 20, 24, 255));
+    ImGui::SetTooltip("%s\n(click: toggle · right click: play without toggling)",
+                      review.Describe(alphabet, hover_from, hover_to).c_str());
+  }
+
+  ImGui::Spacing();
+  Legend(kSkipped, 0, false, "skipped     ");
+  ImGui::SameLine();
+  Legend(kPlayed, 0, false, "played");
+  Legend(kPlayed, kDisagrees, false, "disagrees with the suggestion");
+  Legend(kPlayed, kCollides, true, "direct path collides (ringed: even via the release)");
+
+  ImGui::Separator();
+  if (from_sel < 0 || to_sel < 0) {
+    ImGui::TextDisabled("Click a cell to play its transition in the viewport.");
+    return;
+  }
+  ImGui::Text("%s → %s", alphabet.letters[from_sel].name.c_str(),
+              alphabet.letters[to_sel].name.c_str());
+  ImGui::SameLine();
+  int through = state.through_release ? 1 : 0;
+  ImGui::RadioButton("release skipped", &through, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("through the release", &through, 1);
+  state.through_release = through == 1;
+  if (ImGui::Button(state.transition_playing ? "Pause" : "Play")) {
+    state.transition_playing = !state.transition_playing;
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  ImGui::SliderFloat("##transition time", &state.transition_time, 0,
+                     std::max(app.transition_span(), 0.01f), "%.2f s");
+  if (ImGui::IsItemActive()) state.transition_playing = false;
+  ImGui::TextWrapped("%s", review.Describe(alphabet, from_sel, to_sel).c_str());
+}
+
+}  // namespace dactyl::editor

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// Word preview: a text box and transport (play, pause, restart, loop,
+// speed), the letter strip exactly as dactyl-play draws it, and a text file
+// to load. Spelled by the runtime's speller with the alphabet's release
+// table, as the player does; edits to a letter show at once.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "../app/editor_app.h"
+#include "panels.h"
+#include "text_strip.h"
+
+namespace dactyl::editor {
+
+void DrawWordPreview(EditorApp& app) {
+  play::PlayerState& word = app.word();
+  EditorState& state = app.state();
+  static char text[4096] = "";
+  static char path[1024] = "";
+  static std::string error;
+  // The box follows the text when it changed elsewhere (a loaded file).
+  if (word.text().size() < sizeof text && word.text() != text) {
+    std::snprintf(text, sizeof text, "%s", word.text().c_str());
+  }
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::InputTextWithHint("##word", "type a word or a sentence to spell", text,
+                               sizeof text)) {
+    word.SetText(text);
+  }
+  if (ImGui::Button(word.paused() ? "Play" : "Pause")) word.TogglePause();
+  ImGui::SameLine();
+  if (ImGui::Button("|<")) word.Restart();
+  ImGui::SameLine();
+  ImGui::Checkbox("Loop", &state.word_loop);
+  ImGui::SameLine();
+  float speed = word.speed();
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::SliderFloat("##speed", &speed, kMinSpeed, kMaxSpeed, "speed %.2fx",
+                         ImGuiSliderFlags_Logarithmic) &&
+      speed > 0) {
+    word.ScaleSpeed(speed / word.speed());
+  }
+  const Timeline& t = word.spelled().timeline;
+  const float duration = t.Duration();
+  const int letters = static_cast<int>(t.letters.size());
+  ImGui::Text("%.2f / %.2f s · %d letters", word.time(), duration, letters);
+  if (duration > 0 && letters > 0) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(%.1f letters/s)", letters / duration);
+  }
+
+  Phase pose;
+  const TimelineSample sample = word.Sample(&pose);
+  ImGui::PushStyleColor(ImGuiCol_ChildBg, IM_COL32(250, 250, 252, 255));
+  ImGui::BeginChild("strip",
+                    ImVec2(0, ImGui::GetTextLineHeight() + 8 +
+                                  2 * ImGui::GetStyle().WindowPadding.y),
+                    true,
+                    ImGuiWindowFlags_NoScrollbar);
+  play::DrawTextStrip(word.text(), word.spelled(), word.text().empty() ? -1 : sample.letter,
+                      ImGui::GetContentRegionAvail().x);
+  ImGui::EndChild();
+  ImGui::PopStyleColor();
+  if (!word.spelled().skipped.empty()) {
+    ImGui::TextDisabled("struck through: not in this alphabet");
+  }
+
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 90);
+  const bool enter = ImGui::InputTextWithHint("##file", "text file to spell", path, sizeof path,
+                                              ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  if ((ImGui::Button("Load file") || enter) && path[0] != '\0') {
+    error.clear();
+    if (app.LoadWordFile(path, &error)) text[0] = '\0';
+  }
+  if (!error.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", error.c_str());
+}
+
+}  // namespace dactyl::editor

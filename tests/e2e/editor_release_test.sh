@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The release-table grid through real input (xdotool under Xvfb): a click
+# on the cell B -> C toggles it and Ctrl+S writes it to release.xml (which
+# still validates); Ctrl+Z and Ctrl+S take it back; the arrow keys move to
+# B -> CH and Space toggles that one; no gesture file is rewritten. Run by
+# ctest as
+#   xvfb-run -a -s "-screen 0 1280x800x24" editor_release_test.sh EDITOR FIXTURE DTD
+source "$(dirname "$0")/editor_common.sh"
+table="$work/alphabet/release.xml"
+skips() { grep -c '<skip ' "$table" || true; }
+has() { grep -q "<skip from=\"$1\" to=\"$2\"/>" "$table"; }
+
+before_a="$(stat -c %Y.%i "$work/alphabet/A.xml")"
+count="$(skips)"
+has B C && fail "the fixture already skips B -> C"
+start_editor --tab release
+sleep 0.5
+# The fixture's 10 x 10 grid at 1280x800: 22 px cells, row A at y = 170,
+# column A at x = 926 (rows from, columns to).
+xdotool mousemove 970 192 click 1
+sleep 0.5
+xdotool key ctrl+s
+sleep 0.7
+has B C || fail "a click on B -> C and Ctrl+S did not skip the release in release.xml"
+[[ "$(skips)" == "$((count + 1))" ]] || fail "more than one cell changed"
+xmllint --noout --dtdvalid "$(dirname "$dtd")/release-table.dtd" "$table" \
+  || fail "the saved table does not validate"
+xdotool key ctrl+z
+sleep 0.3
+xdotool key ctrl+s
+sleep 0.7
+has B C && fail "Ctrl+Z and Ctrl+S did not take the toggle back"
+[[ "$(skips)" == "$count" ]] || fail "undo left $(skips) skips, not $count"
+# Keyboard: the selection is still B -> C; Right moves to B -> CH. (Each
+# key is held for a few frames: ImGui 1.86 misses a press and release that
+# fall within one frame.)
+xdotool keydown Right sleep 0.1 keyup Right
+sleep 0.2
+xdotool keydown space sleep 0.1 keyup space
+sleep 0.3
+xdotool key ctrl+s
+sleep 0.7
+has B CH || fail "Right then Space did not toggle B -> CH"
+[[ "$(stat -c %Y.%i "$work/alphabet/A.xml")" == "$before_a" ]] || fail "a gesture file was rewritten"
+quit_editor
+echo "release grid: click, undo, keyboard toggle and save all reached release.xml"
