@@ -20,6 +20,7 @@ add_library(dactyl_core STATIC
   src/problem.cpp
   src/release_table.cpp
   src/release_table_io.cpp
+  src/release_tuning.cpp
   src/sample.cpp
   src/speller.cpp
   src/text_segments.cpp

@@ -58,7 +58,7 @@
     <thumb_2x>4.2</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>0</index_1x>
-    <index_2x>0</index_2x>
+    <index_2x>0.1</index_2x>
     <middle_1z>0</middle_1z>
     <middle_1x>27</middle_1x>
     <middle_2x>31.5</middle_2x>

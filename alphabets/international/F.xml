@@ -57,8 +57,8 @@
     <thumb_1z>45</thumb_1z>
     <thumb_2x>5</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>33.8</index_1x>
-    <index_2x>24.8</index_2x>
+    <index_1x>31.4</index_1x>
+    <index_2x>25.3</index_2x>
     <middle_1z>-1.5</middle_1z>
     <middle_1x>0</middle_1x>
     <middle_2x>0</middle_2x>

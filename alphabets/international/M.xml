@@ -52,19 +52,19 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>18.4</thumb_1x>
-    <thumb_1y>0</thumb_1y>
-    <thumb_1z>41.3</thumb_1z>
+    <thumb_1x>18.5</thumb_1x>
+    <thumb_1y>-0.1</thumb_1y>
+    <thumb_1z>69.2</thumb_1z>
     <thumb_2x>15.2</thumb_2x>
-    <index_1z>0</index_1z>
+    <index_1z>-0.1</index_1z>
     <index_1x>38.2</index_1x>
     <index_2x>23.8</index_2x>
     <middle_1z>0</middle_1z>
     <middle_1x>40</middle_1x>
     <middle_2x>27.1</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>20.6</ring_1x>
-    <ring_2x>3.6</ring_2x>
+    <ring_1x>10.4</ring_1x>
+    <ring_2x>0.4</ring_2x>
     <pinky_1z>0</pinky_1z>
     <pinky_1x>34.9</pinky_1x>
     <pinky_2x>39.6</pinky_2x>

@@ -54,16 +54,16 @@
     <wrist_x>0</wrist_x>
     <thumb_1x>17.1</thumb_1x>
     <thumb_1y>-1.7</thumb_1y>
-    <thumb_1z>39.9</thumb_1z>
+    <thumb_1z>53.3</thumb_1z>
     <thumb_2x>17.8</thumb_2x>
-    <index_1z>0</index_1z>
+    <index_1z>0.1</index_1z>
     <index_1x>38.2</index_1x>
     <index_2x>35.8</index_2x>
     <middle_1z>0</middle_1z>
     <middle_1x>43.6</middle_1x>
-    <middle_2x>33.7</middle_2x>
+    <middle_2x>33.8</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>26.5</ring_1x>
+    <ring_1x>-2.2</ring_1x>
     <ring_2x>17.4</ring_2x>
     <pinky_1z>0</pinky_1z>
     <pinky_1x>36.3</pinky_1x>

@@ -56,7 +56,7 @@
     <thumb_1y>2</thumb_1y>
     <thumb_1z>45</thumb_1z>
     <thumb_2x>0</thumb_2x>
-    <index_1z>0</index_1z>
+    <index_1z>2.3</index_1z>
     <index_1x>0</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>0</middle_1z>

@@ -55,12 +55,12 @@
     <thumb_1x>-0.2</thumb_1x>
     <thumb_1y>4.5</thumb_1y>
     <thumb_1z>45</thumb_1z>
-    <thumb_2x>9.6</thumb_2x>
+    <thumb_2x>9.7</thumb_2x>
     <index_1z>-4.9</index_1z>
     <index_1x>8.9</index_1x>
     <index_2x>0.2</index_2x>
-    <middle_1z>2.8</middle_1z>
-    <middle_1x>-7.4</middle_1x>
+    <middle_1z>0.9</middle_1z>
+    <middle_1x>-7.5</middle_1x>
     <middle_2x>0</middle_2x>
     <ring_1z>0</ring_1z>
     <ring_1x>50.4</ring_1x>

@@ -52,19 +52,19 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>17.1</thumb_1x>
+    <thumb_1x>18.4</thumb_1x>
     <thumb_1y>1</thumb_1y>
-    <thumb_1z>40.1</thumb_1z>
+    <thumb_1z>59</thumb_1z>
     <thumb_2x>17.1</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>4.5</index_1x>
-    <index_2x>42.9</index_2x>
+    <index_2x>43</index_2x>
     <middle_1z>0</middle_1z>
     <middle_1x>45.9</middle_1x>
     <middle_2x>27.8</middle_2x>
     <ring_1z>0</ring_1z>
     <ring_1x>28.4</ring_1x>
-    <ring_2x>17.1</ring_2x>
+    <ring_2x>24.8</ring_2x>
     <pinky_1z>0</pinky_1z>
     <pinky_1x>37.2</pinky_1x>
     <pinky_2x>42.8</pinky_2x>

@@ -9,6 +9,8 @@
 #include <random>
 
 #include "dactyl/alphabet_collisions.h"
+#include "dactyl/alphabet_io.h"
+#include "dactyl/release_tuning.h"
 #include "dactyl/forward_kinematics.h"
 #include "dactyl/speller.h"
 #include "test_util.h"
@@ -259,6 +261,38 @@ TEST_F(CollisionTest, SuggestionOnTheFixtureAlphabet) {
   const ReleaseSuggestion lo = pair("L", "O");
   EXPECT_FALSE(lo.skip());
   EXPECT_FALSE(lo.release_collides);  // The release frees the way.
+}
+
+}  // namespace
+}  // namespace dactyl
+
+namespace dactyl {
+namespace {
+
+// A release that leaves the thumb where N's hold has it, under the fingers:
+// the tuner finds one from which every letter can be reached, moving only
+// the thumb and finger DOFs, inside their limits.
+TEST_F(CollisionTest, TuningAReleaseFreesTheWayToEveryLetter) {
+  Alphabet a = *LoadAlphabet(testing::SourcePath("alphabets/international")).value;
+  const int n = a.FindLetter("N");
+  Gesture& g = a.letters[n].gesture;
+  g.phases.back() = g.Hold();
+  const ReleaseTuning t = TuneRelease(a, model_, n, 1500);
+  EXPECT_GT(t.stuck_before, 5);
+  EXPECT_EQ(t.stuck_after, 0);
+  EXPECT_LT(t.depth_after, t.depth_before);
+  for (int d = 0; d < kDofCount; ++d) {
+    const DofInfo& info = GetDofInfo(d);
+    EXPECT_GE(t.release[d], info.min);
+    EXPECT_LE(t.release[d], info.max);
+    if (d < static_cast<int>(Dof::kThumb1x)) EXPECT_EQ(t.release[d], g.Hold()[d]) << info.name;
+  }
+  EXPECT_TRUE(Check(t.release).empty());
+  // And the suggestion agrees: nothing out of N collides through it now.
+  g.phases.back() = t.release;
+  for (const ReleaseSuggestion& s : SuggestReleases(a, model_)) {
+    if (s.from == n) EXPECT_FALSE(s.release_collides) << a.letters[s.to].name;
+  }
 }
 
 }  // namespace

@@ -40,10 +40,26 @@ TEST(InternationalAlphabetTest, EveryGestureDiffersFromEveryOther) {
   }
 }
 
-TEST(InternationalAlphabetTest, NoHoldPhaseHasPartsPassingThroughEachOther) {
+TEST(InternationalAlphabetTest, NoPhaseHasPartsPassingThroughEachOther) {
   const Alphabet a = *LoadAlphabet(kDir).value;
-  const Problems p = CheckHoldCollisions(a, testing::LoadBundledHand(), kDir);
+  const Problems p = CheckPhaseCollisions(a, testing::LoadBundledHand(), kDir);
   EXPECT_TRUE(p.empty()) << p.ToString();
+}
+
+// The table is the collision suggestion, and every transition it plays is
+// free: skipped releases because the direct path is, played ones because
+// the path through the release is.
+TEST(InternationalAlphabetTest, EveryPlayedTransitionIsFreeOfCollisions) {
+  const Alphabet a = *LoadAlphabet(kDir).value;
+  const std::vector<ReleaseSuggestion> s = SuggestReleases(a, testing::LoadBundledHand());
+  ASSERT_EQ(s.size(), 676u);
+  for (const ReleaseSuggestion& r : s) {
+    const std::string pair = a.letters[r.from].name + " -> " + a.letters[r.to].name;
+    const bool skipped = a.release_table.IsSkipped(a.letters[r.from].name, a.letters[r.to].name);
+    EXPECT_EQ(skipped, r.skip()) << pair << ": the table differs from the suggestion";
+    EXPECT_FALSE(skipped ? r.direct_collides : r.release_collides)
+        << pair << " collides " << (skipped ? "directly" : "even through the release");
+  }
 }
 
 TEST(InternationalAlphabetTest, JAndZTraceAPath) {

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // dactyl release suggest DIR: the release table the collision check
-// suggests, against the current one.
+// suggests, against the current one. dactyl release tune DIR LETTER...:
+// release phases that free the way to every other letter.
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 
 #include "command.h"
@@ -10,12 +12,15 @@
 #include "dactyl/data_paths.h"
 #include "dactyl/file_util.h"
 #include "dactyl/hand_model_io.h"
+#include "dactyl/gesture_io.h"
 #include "dactyl/release_table_io.h"
+#include "dactyl/release_tuning.h"
 
 namespace dactyl::cli {
 namespace {
 
 constexpr const char* kHelp = R"(Usage: dactyl release suggest DIR [--write] [--all] [--tolerance MM]
+       dactyl release tune DIR LETTER... [--write] [--iterations N]
 
 For every ordered pair of letters, sweeps the direct transition (the first
 letter's hold straight to the second's first phase) and the path through the
@@ -27,26 +32,76 @@ Prints the pairs where the suggestion and the current table disagree, the
 transitions that collide even through the release (problems of those
 gestures), and the skip percentages.
 
+tune searches, for each LETTER, a release phase from which the hand reaches
+every letter's first phase without parts passing through each other: it
+moves the thumb and finger DOFs of the release (never the hand's place or
+the wrist) inside their limits, keeps the release pose and the way into it
+free, and changes as little as it can. Run suggest again afterwards.
+
 Options:
-  --write          replace the alphabet's release table with the suggestion
+  --write          suggest: replace the alphabet's release table with the
+                   suggestion; tune: save the tuned gestures
   --all            list every pair, not only the disagreements
   --tolerance MM   penetration allowed before it counts (default 1 mm)
+  --iterations N   tune: candidate releases tried per letter (default 3000)
   --data DIR       folder holding alphabets/ and assets/
 )";
+
+// Tunes the release phases of the named letters; with --write saves them.
+int RunTune(const Args& args, const std::string& dir, const Alphabet& alphabet,
+            const HandModel& model, float tolerance) {
+  int iterations = 3000;
+  if (args.Has("--iterations")) {
+    iterations = std::atoi(args.Get("--iterations").c_str());
+    if (iterations < 1 || iterations > 1000000) {
+      std::fputs("dactyl: --iterations takes 1..1000000\n", stderr);
+      return kExitUsage;
+    }
+  }
+  int worse = 0;
+  for (size_t i = 2; i < args.positional.size(); ++i) {
+    const int letter = alphabet.FindLetter(args.positional[i]);
+    if (letter < 0 || !alphabet.letters[letter].loaded) {
+      std::fprintf(stderr, "dactyl: no loaded letter '%s' in %s\n",
+                   args.positional[i].c_str(), dir.c_str());
+      return kExitUsage;
+    }
+    const ReleaseTuning t = TuneRelease(alphabet, model, letter, iterations, 1, tolerance);
+    const Letter& l = alphabet.letters[letter];
+    std::printf("%s: %d -> %d letters reached only through a collision "
+                "(depth %.1f -> %.1f mm, %d releases tried)\n",
+                l.name.c_str(), t.stuck_before, t.stuck_after, t.depth_before * 1000,
+                t.depth_after * 1000, t.evaluations);
+    worse += t.stuck_after > 0;
+    if (args.Has("--write") && t.release != l.gesture.Release()) {
+      Gesture g = l.gesture;
+      g.phases.back() = t.release;
+      const Problems p = SaveGesture(JoinPath(dir, l.file), g);
+      if (p.HasErrors()) {
+        std::fputs(p.ToString().c_str(), stderr);
+        return kExitProblems;
+      }
+      std::printf("wrote %s\n", JoinPath(dir, l.file).c_str());
+    }
+  }
+  return worse > 0 ? kExitProblems : kExitOk;
+}
 
 }  // namespace
 
 int RunRelease(int argc, char** argv) {
   Args args;
-  if (!ParseArgs(argc, argv, 2, {"--data", "--tolerance"}, {"--write", "--all"},
-                 &args)) {
+  if (!ParseArgs(argc, argv, 2, {"--data", "--tolerance", "--iterations"},
+                 {"--write", "--all"}, &args)) {
     return kExitUsage;
   }
   if (args.help) {
     std::fputs(kHelp, stdout);
     return kExitOk;
   }
-  if (args.positional.size() != 2 || args.positional[0] != "suggest") {
+  const bool suggest = args.positional.size() == 2 && args.positional[0] == "suggest";
+  const bool tune = args.positional.size() >= 3 && args.positional[0] == "tune";
+  if (!suggest && !tune) {
     std::fputs(kHelp, stderr);
     return kExitUsage;
   }
@@ -73,6 +128,7 @@ int RunRelease(int argc, char** argv) {
     return kExitProblems;
   }
   const Alphabet& alphabet = *loaded.value;
+  if (tune) return RunTune(args, dir, alphabet, *model.value, tolerance);
   const CollisionModel collisions(*model.value);
   const auto started = std::chrono::steady_clock::now();
   const std::vector<ReleaseSuggestion> suggestions =
