@@ -55,7 +55,7 @@ __attribute__((always_inline)) inline void Turn(V8& ux, V8& uy, V8& uz, V8& vx,
 template <typename Sink>
 __attribute__((always_inline)) inline void BlockKernel(const HandModel& model,
                                                        const PoseBatch& poses,
-                                                       int block, float* frames,
+                                                       int block, float* __restrict frames,
                                                        Sink& sink) {
   const Channel* channels = model.channels().data();
   const ChannelFactor* factors = model.channel_factors().data();

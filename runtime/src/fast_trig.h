@@ -44,25 +44,23 @@ inline void SinCosLanes(V a, V* s, V* c) {
   *c = (V)(cos_abs ^ (((qi + 1) & 2) << 30));
 }
 
-// The same for |a| <= pi only, in fewer steps: the Taylor series of the
-// half angle (|h| <= pi/2, to h^11 and h^12: error below 1e-7) and the
-// double-angle formulas.
+// The same for |a| <= pi only, in fewer steps: near-minimax polynomials of
+// the half angle h (|h| <= pi/2; Chebyshev fits in h^2 made with mpmath's
+// chebyfit: sin to h^9, relative error 4.3e-9; cos to h^8, error 4.7e-8)
+// and the double-angle formulas.
 template <typename V>
 inline void SinCosWithinPi(V a, V* s, V* c) {
   const V h = a * 0.5f;
-  const V h2 = h * h;
+  const V u = h * h;
   const V sh =
-      h + h * h2 *
-              (-1.f / 6 +
-               h2 * (1.f / 120 +
-                     h2 * (-1.f / 5040 +
-                           h2 * (1.f / 362880 + h2 * (-1.f / 39916800)))));
+      h * (0.999999995699f +
+           u * (-0.166666579478f +
+                u * (0.00833305017067f +
+                     u * (-0.000198090174087f + u * 2.60510763533e-6f))));
   const V ch =
-      1 + h2 * (-0.5f +
-                h2 * (1.f / 24 +
-                      h2 * (-1.f / 720 +
-                            h2 * (1.f / 40320 +
-                                  h2 * (-1.f / 3628800 + h2 * (1.f / 479001600))))));
+      0.999999953028f +
+      u * (-0.499999047778f +
+           u * (0.0416635731602f + u * (-0.00138536295362f + u * 2.315241666e-5f)));
   *s = 2 * sh * ch;
   *c = (ch - sh) * (ch + sh);
 }
