@@ -12,6 +12,7 @@ add_library(dactyl_core STATIC
   src/file_util.cpp
   src/forward_kinematics.cpp
   src/gesture_io.cpp
+  src/gltf_export.cpp
   src/hand_model.cpp
   src/hand_model_io.cpp
   src/json_util.cpp

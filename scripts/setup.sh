@@ -5,9 +5,12 @@
 #                                Dactyl on the bundled alphabet
 #   bash scripts/setup.sh test   install what is missing, build, and run the
 #                                whole test suite through ctest
-# Packages come from Debian only (scripts/debian-packages.txt); nothing is
-# downloaded at configure time. BUILD_DIR (default: build) names the build
-# folder.
+# Packages come from Debian (scripts/debian-packages.txt); the test suite's
+# JavaScript checks of the glTF export (the Khronos validator, three.js,
+# playwright-core driving Debian's Chromium) come from the npm registry at
+# the versions in tests/js/package-lock.json, installed by `npm ci` for
+# `test` only. Nothing is downloaded at configure time. BUILD_DIR (default:
+# build) names the build folder.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -35,12 +38,32 @@ install_missing() {
   fi
 }
 
+install_js() {
+  if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+    echo "setup: the tests need Node.js 20 or newer with npm (node and npm on PATH)" >&2
+    exit 1
+  fi
+  local major
+  major="$(node -p 'process.versions.node.split(".")[0]')"
+  if ((major < 20)); then
+    echo "setup: Node.js $major is too old for the glTF tests (playwright-core needs 20 or newer)" >&2
+    exit 1
+  fi
+  local js="$root/tests/js"
+  if [[ ! -f "$js/node_modules/.package-lock.json" ||
+        "$js/package-lock.json" -nt "$js/node_modules/.package-lock.json" ]]; then
+    echo "setup: installing the JavaScript test tools (npm ci in tests/js)"
+    npm ci --prefix "$js" --no-audit --no-fund --loglevel=error
+  fi
+}
+
 build_all() {
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
   cmake --build "$build" -j"$(nproc)"
 }
 
 install_missing
+[[ "$mode" == test ]] && install_js
 build_all
 if [[ "$mode" == test ]]; then
   cd "$build"

@@ -17,6 +17,7 @@ add_executable(dactyl_runtime_tests
   runtime/international_alphabet_tests.cpp
   runtime/dof_tests.cpp
   runtime/forward_kinematics_tests.cpp
+  runtime/gltf_export_tests.cpp
   runtime/gesture_io_tests.cpp
   runtime/hand_model_io_tests.cpp
   runtime/data_paths_tests.cpp
@@ -107,6 +108,20 @@ set_tests_properties(cli_spell_fixture PROPERTIES
 add_test(NAME cli_spell_reports_skipped COMMAND dactyl spell ${FIXTURE} "A1")
 set_tests_properties(cli_spell_reports_skipped PROPERTIES
   PASS_REGULAR_EXPRESSION "skipped '1' at byte 1: not in the alphabet")
+# The glTF export against the Khronos validator and three.js in Chromium
+# (Node.js and tests/js/node_modules from scripts/setup.sh test).
+find_program(NODE node REQUIRED)
+find_program(CHROMIUM chromium REQUIRED)
+add_test(NAME gltf_export_passes_the_khronos_validator
+  COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl> -DNODE=${NODE}
+          -DJS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/js -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf_export_test.cmake)
+add_test(NAME gltf_export_loads_in_three_js
+  COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl> -DNODE=${NODE}
+          -DJS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/js -DWORK=${CMAKE_CURRENT_BINARY_DIR}/three
+          -DTHREE=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf_export_test.cmake)
+set_tests_properties(gltf_export_loads_in_three_js PROPERTIES TIMEOUT 180
+  ENVIRONMENT "CHROMIUM=${CHROMIUM}")
 add_test(NAME cli_help COMMAND dactyl --help)
 set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "check DIR.*spell DIR")
 add_test(NAME cli_bad_option COMMAND dactyl spell ${FIXTURE} A --sped 2)

@@ -3,6 +3,8 @@ add_executable(dactyl
   dactyl/args.cpp
   dactyl/main.cpp
   dactyl/check_command.cpp
+  dactyl/command_data.cpp
+  dactyl/export_command.cpp
   dactyl/release_command.cpp
   dactyl/render_command.cpp
   dactyl/spell_command.cpp

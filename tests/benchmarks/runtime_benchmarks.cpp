@@ -12,6 +12,8 @@
 #include "dactyl/alphabet_io.h"
 #include "dactyl/batch_kinematics.h"
 #include "dactyl/forward_kinematics.h"
+#include "dactyl/gltf_export.h"
+#include "dactyl/mesh_io.h"
 #include "dactyl/hand_model_io.h"
 #include "dactyl/sample.h"
 #include "dactyl/speller.h"
@@ -162,6 +164,35 @@ void BM_Spell10000Letters(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 10000);
 }
 BENCHMARK(BM_Spell10000Letters)->Unit(benchmark::kMillisecond);
+
+// dactyl export's work for a 1,000-letter text (the international alphabet,
+// words of 3 to 8 letters): spelling, sampling at 60 Hz, FK, the glTF JSON
+// and buffer, and writing the .glb.
+void BM_ExportGltf1000Letters(benchmark::State& state) {
+  static const Alphabet international =
+      *LoadAlphabet(kSource + "/alphabets/international").value;
+  static const std::vector<Mesh> meshes =
+      *LoadHandMeshes(Hand(), kSource + "/assets/hand/hand.json").value;
+  std::mt19937 rng(3);
+  std::string text;
+  for (int letters = 0; letters < 1000;) {
+    const int word = 3 + static_cast<int>(rng() % 6);
+    for (int i = 0; i < word && letters < 1000; ++i, ++letters) text += char('A' + rng() % 26);
+    text += ' ';
+  }
+  char pattern[] = "/tmp/dactyl-bench-XXXXXX";
+  const std::string dir = mkdtemp(pattern);
+  size_t bytes = 0;
+  for (auto _ : state) {
+    const Timeline timeline = Spell(text, international).timeline;
+    const GltfAsset asset = BuildGltf(Hand(), meshes, timeline, text);
+    WriteGltf(dir + "/export.glb", asset);
+    bytes = asset.json.size() + asset.bin.size();
+  }
+  state.counters["MB"] = static_cast<double>(bytes) / 1e6;
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+BENCHMARK(BM_ExportGltf1000Letters)->Unit(benchmark::kMillisecond);
 
 // An alphabet of 26 letters (A..Z, each a fixture gesture) written to a
 // temporary folder, loaded from disk each iteration.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "args.h"
 
+#include <cstdlib>
+
 #include <cstdio>
 
 namespace dactyl::cli {
@@ -72,6 +74,14 @@ bool ParseSize(const std::string& text, int min, int max, int* width,
   }
   *width = w;
   *height = h;
+  return true;
+}
+
+bool ParseNumber(const std::string& text, float lo, float hi, float* value) {
+  char* end = nullptr;
+  const float v = std::strtof(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(v >= lo && v <= hi)) return false;
+  *value = v;
   return true;
 }
 

@@ -34,6 +34,9 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitProblems = 1;  // The data has errors.
 inline constexpr int kExitUsage = 2;     // The command line is wrong.
 
+// Parses all of `text` as a number in [lo, hi] into `value`.
+bool ParseNumber(const std::string& text, float lo, float hi, float* value);
+
 }  // namespace dactyl::cli
 
 #endif  // DACTYL_APPS_DACTYL_ARGS_H_

@@ -11,6 +11,7 @@ int RunCheck(int argc, char** argv);
 int RunSpell(int argc, char** argv);
 int RunRender(int argc, char** argv);
 int RunRelease(int argc, char** argv);
+int RunExport(int argc, char** argv);
 
 }  // namespace dactyl::cli
 

@@ -22,6 +22,8 @@ Commands:
                         every letter's hold phase in a labelled grid
   release suggest DIR   sweep every letter pair for fingers passing through
                         each other; suggest (--write) the release table
+  release tune DIR L... tune release phases until every letter can follow
+  export DIR TEXT...    the spelled text as glTF 2.0 (--out FILE.glb or .gltf)
 
 DIR is an alphabet folder (holding alphabet.json) or the name of a bundled
 alphabet, such as "international".
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
   if (command == "spell") return RunSpell(argc, argv);
   if (command == "render") return RunRender(argc, argv);
   if (command == "release") return RunRelease(argc, argv);
+  if (command == "export") return RunExport(argc, argv);
   std::fprintf(stderr, "dactyl: unknown command '%s' (see dactyl --help)\n",
                command.c_str());
   return kExitUsage;

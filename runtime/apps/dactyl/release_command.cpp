@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "command.h"
+#include "command_data.h"
 #include "dactyl/alphabet_collisions.h"
 #include "dactyl/alphabet_io.h"
 #include "dactyl/data_paths.h"
@@ -117,22 +118,16 @@ int RunRelease(int argc, char** argv) {
   }
   const std::string data = FindDataDir(args.Get("--data"));
   const std::string dir = ResolveAlphabetDir(args.positional[1], data);
-  const Result<Alphabet> loaded = LoadAlphabet(dir);
-  for (const Problem& p : loaded.problems) {
-    if (p.severity == Severity::kError) std::fprintf(stderr, "%s\n", p.ToString().c_str());
-  }
-  if (!loaded.value) return kExitProblems;
-  const Result<HandModel> model = LoadHandModel(DefaultHandModelPath(data));
-  if (!model.ok()) {
-    std::fputs(model.problems.ToString().c_str(), stderr);
-    return kExitProblems;
-  }
-  const Alphabet& alphabet = *loaded.value;
-  if (tune) return RunTune(args, dir, alphabet, *model.value, tolerance);
-  const CollisionModel collisions(*model.value);
+  const std::optional<Alphabet> loaded = LoadAlphabetOrReport(dir);
+  if (!loaded) return kExitProblems;
+  const std::optional<HandModel> model = LoadHandOrReport(data);
+  if (!model) return kExitProblems;
+  const Alphabet& alphabet = *loaded;
+  if (tune) return RunTune(args, dir, alphabet, *model, tolerance);
+  const CollisionModel collisions(*model);
   const auto started = std::chrono::steady_clock::now();
   const std::vector<ReleaseSuggestion> suggestions =
-      SuggestReleases(alphabet, *model.value, tolerance);
+      SuggestReleases(alphabet, *model, tolerance);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 

@@ -58,14 +58,6 @@ struct Size {
   int width = 480, height = 480;
 };
 
-bool ParseNumber(const std::string& text, float lo, float hi, float* value) {
-  char* end = nullptr;
-  const float v = std::strtof(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(v >= lo && v <= hi)) return false;
-  *value = v;
-  return true;
-}
-
 // Draws poses of one hand into an offscreen image.
 class Renderer {
  public:

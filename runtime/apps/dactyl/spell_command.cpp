@@ -7,6 +7,7 @@
 #include "dactyl/alphabet_io.h"
 #include "dactyl/data_paths.h"
 #include "dactyl/speller.h"
+#include "command_data.h"
 #include "text_input.h"
 
 namespace dactyl::cli {
@@ -68,14 +69,9 @@ int RunSpell(int argc, char** argv) {
 
   const std::string data = FindDataDir(args.Get("--data"));
   const std::string dir = ResolveAlphabetDir(args.positional[0], data);
-  const Result<Alphabet> loaded = LoadAlphabet(dir);
-  for (const Problem& p : loaded.problems) {
-    if (p.severity == Severity::kError) {
-      std::fprintf(stderr, "%s\n", p.ToString().c_str());
-    }
-  }
-  if (!loaded.value) return kExitProblems;
-  const Alphabet& alphabet = *loaded.value;
+  const std::optional<Alphabet> loaded = LoadAlphabetOrReport(dir);
+  if (!loaded) return kExitProblems;
+  const Alphabet& alphabet = *loaded;
 
   const SpellResult spelled = Spell(text, alphabet, options);
   const Timeline& timeline = spelled.timeline;

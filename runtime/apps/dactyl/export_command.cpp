@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: MIT
+// dactyl export DIR TEXT --out FILE.glb|.gltf: the spelled text as a glTF
+// 2.0 asset (runtime/include/dactyl/gltf_export.h).
+#include <chrono>
+#include <cstdio>
+
+#include "command.h"
+#include "command_data.h"
+#include "dactyl/data_paths.h"
+#include "dactyl/gltf_export.h"
+#include "dactyl/speller.h"
+#include "text_input.h"
+
+namespace dactyl::cli {
+namespace {
+
+constexpr const char* kHelp = R"(Usage: dactyl export DIR [TEXT...] --out FILE [OPTIONS]
+
+Spells TEXT (or --text, or --file) with the alphabet in DIR and writes the
+hand and its animation as glTF 2.0: FILE.glb (one binary file) or FILE.gltf
+(JSON, with its buffer in FILE.bin beside it). The asset holds the hand's
+node hierarchy with the segment meshes and a skin material, and one
+animation "spelling" with the player's timing; the letters and their times
+are in the animation's extras.
+
+Options:
+  --out FILE      the .glb or .gltf to write (written whole or not at all)
+  --text TEXT     the text to spell
+  --file FILE     spell the UTF-8 text in FILE
+  --speed S       spelling speed factor, 0.1..10 (default 1)
+  --fps N         animation samples a second, 1..240 (default 60)
+  --left          a left hand (the right one mirrored)
+  --data DIR      folder holding alphabets/ and assets/
+)";
+
+}  // namespace
+
+int RunExport(int argc, char** argv) {
+  Args args;
+  if (!ParseArgs(argc, argv, 2, {"--data", "--out", "--text", "--file", "--speed", "--fps"},
+                 {"--left"}, &args)) {
+    return kExitUsage;
+  }
+  if (args.help) {
+    std::fputs(kHelp, stdout);
+    return kExitOk;
+  }
+  if (args.positional.empty() || !args.Has("--out")) {
+    std::fputs(kHelp, stderr);
+    return kExitUsage;
+  }
+  SpellOptions spell;
+  GltfOptions options;
+  options.left = args.Has("--left");
+  if ((args.Has("--speed") &&
+       !ParseNumber(args.Get("--speed"), kMinSpeed, kMaxSpeed, &spell.speed)) ||
+      (args.Has("--fps") && !ParseNumber(args.Get("--fps"), 1, 240, &options.fps))) {
+    std::fputs("dactyl: --speed takes 0.1..10 and --fps 1..240\n", stderr);
+    return kExitUsage;
+  }
+  const std::string out = args.Get("--out");
+  if (!(out.size() > 4 && (out.compare(out.size() - 4, 4, ".glb") == 0 ||
+                           (out.size() > 5 && out.compare(out.size() - 5, 5, ".gltf") == 0)))) {
+    std::fprintf(stderr, "dactyl: %s: the file name must end in .glb or .gltf\n", out.c_str());
+    return kExitUsage;
+  }
+  std::string text;
+  if (!GatherText(args, 1, &text)) return kExitProblems;
+  const std::string data = FindDataDir(args.Get("--data"));
+  const std::string dir = ResolveAlphabetDir(args.positional[0], data);
+  const std::optional<Alphabet> alphabet = LoadAlphabetOrReport(dir);
+  if (!alphabet) return kExitProblems;
+  const std::optional<HandModel> model = LoadHandOrReport(data);
+  if (!model) return kExitProblems;
+  const std::optional<std::vector<Mesh>> meshes = LoadMeshesOrReport(*model, data);
+  if (!meshes) return kExitProblems;
+  const auto started = std::chrono::steady_clock::now();
+  const SpellResult spelled = Spell(text, *alphabet, spell);
+  if (spelled.timeline.letters.empty()) {
+    std::fprintf(stderr, "dactyl: nothing in '%s' can be spelled with %s\n", text.c_str(),
+                 dir.c_str());
+    return kExitProblems;
+  }
+  const GltfAsset asset = BuildGltf(*model, *meshes, spelled.timeline, text, options);
+  const Problems written = WriteGltf(out, asset);
+  if (written.HasErrors()) {
+    std::fprintf(stderr, "%s\n", written.ToString().c_str());
+    return kExitProblems;
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::printf("wrote %s: %zu letters, %.3f s of animation, %d nodes, %d samples, "
+              "%zu KB, in %.2f s\n",
+              out.c_str(), spelled.timeline.letters.size(), asset.duration, asset.nodes,
+              asset.samples, (asset.json.size() + asset.bin.size()) / 1024, seconds);
+  for (const SkippedText& s : spelled.skipped) {
+    std::printf("skipped '%s' at byte %zu: not spelled\n",
+                s.reason == SkippedText::Reason::kInvalidUtf8
+                    ? "\\x??"
+                    : text.substr(s.offset, s.length).c_str(),
+                s.offset);
+  }
+  return kExitOk;
+}
+
+}  // namespace dactyl::cli

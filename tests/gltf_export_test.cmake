@@ -1,0 +1,36 @@
+# SPDX-License-Identifier: MIT
+# dactyl export end to end: "Hello, World" as .glb and as a left-handed
+# .gltf (+ .bin), each checked by the Khronos glTF validator (zero errors,
+# zero warnings); with THREE set, the .glb is also loaded by three.js in
+# headless Chromium, which must see the exported duration and 17 hand nodes
+# and render the hand. Run by ctest.
+set(out "${WORK}/gltf-export")
+file(REMOVE_RECURSE "${out}")
+file(MAKE_DIRECTORY "${out}")
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE stdout
+                  ERROR_VARIABLE stderr)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${ARGN} failed (${rc}):\n${stdout}${stderr}")
+  endif()
+  message(STATUS "${stdout}")
+  set(last_output "${stdout}" PARENT_SCOPE)
+endfunction()
+if(NOT EXISTS "${JS_DIR}/node_modules/gltf-validator")
+  message(FATAL_ERROR "${JS_DIR}/node_modules is missing: run bash scripts/setup.sh test "
+                      "(it installs the validator and three.js with npm ci)")
+endif()
+run(${DACTYL} export international "Hello, World" --out "${out}/hello.glb")
+string(REGEX MATCH "([0-9.]+) s of animation" found "${last_output}")
+set(duration "${CMAKE_MATCH_1}")
+run(${DACTYL} export international --text "Hello, World" --left --fps 30
+    --out "${out}/hello_left.gltf")
+if(NOT EXISTS "${out}/hello_left.bin")
+  message(FATAL_ERROR "the .gltf export wrote no hello_left.bin beside it")
+endif()
+run(${NODE} "${JS_DIR}/validate.mjs" "${out}/hello.glb")
+run(${NODE} "${JS_DIR}/validate.mjs" "${out}/hello_left.gltf")
+if(THREE)
+  run(${NODE} "${JS_DIR}/three_check.mjs" "${out}/hello.glb" "${duration}" 17
+      "${out}/three.png")
+endif()

@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: MIT
+// node three_check.mjs FILE.glb DURATION NODES [SCREENSHOT.png]
+// Loads FILE with three.js's GLTFLoader in headless Chromium (Debian's
+// /usr/bin/chromium, driven by playwright-core), checks that the animation
+// lasts DURATION seconds (to 1 ms) and that the scene has NODES named nodes
+// of the hand, plays the animation to each letter's hold (from the asset's
+// extras), renders it and, with SCREENSHOT, saves the page as a PNG with
+// the hand at the second letter's hold. Exits with 1 on any mismatch.
+import { createServer } from 'node:http';
+import { readFile } from 'node:fs/promises';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const [file, wantDuration, wantNodes, screenshot] = process.argv.slice(2);
+if (!file || !wantDuration || !wantNodes) {
+  console.error('usage: node three_check.mjs FILE.glb DURATION NODES [SCREENSHOT.png]');
+  process.exit(2);
+}
+const here = path.dirname(fileURLToPath(import.meta.url));
+const three = path.join(here, 'node_modules', 'three');
+
+const page = `<!doctype html><html><head><meta charset="utf-8">
+<style>body{margin:0;background:#dfe3ea;font:14px sans-serif}#label{position:absolute;left:12px;top:8px}</style>
+<script type="importmap">{"imports":{"three":"/three/build/three.module.js","three/addons/":"/three/examples/jsm/"}}</script>
+</head><body><div id="label"></div><script type="module">
+import * as THREE from 'three';
+import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+try {
+  const gltf = await new GLTFLoader().loadAsync('/asset.glb');
+  const clip = gltf.animations[0];
+  const names = new Set();
+  gltf.scene.traverse((o) => { if (o.name) names.add(o.name); });
+  const meshes = [];
+  gltf.scene.traverse((o) => { if (o.isMesh) meshes.push(o); });
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setSize(480, 480);
+  document.body.appendChild(renderer.domElement);
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0xdfe3ea);
+  scene.add(gltf.scene);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 1.6));
+  const sun = new THREE.DirectionalLight(0xffffff, 2.2);
+  sun.position.set(0.4, 0.8, 1);
+  scene.add(sun);
+  const mixer = new THREE.AnimationMixer(gltf.scene);
+  mixer.clipAction(clip).play();
+  const letters = (gltf.parser.json.animations[0].extras || {}).letters || [];
+  const hold = letters.length > 1 ? letters[1] : letters[0];
+  const t = hold ? (hold.hold_start + hold.hold_end) / 2 : 0;
+  mixer.setTime(t);
+  // Framed on the hand: a little above the palm, from in front.
+  gltf.scene.updateMatrixWorld(true);
+  const palm = gltf.scene.getObjectByName('palm');
+  const target = palm ? palm.getWorldPosition(new THREE.Vector3()) : new THREE.Vector3();
+  target.y += 0.06;
+  const camera = new THREE.PerspectiveCamera(30, 1, 0.01, 10);
+  camera.position.set(target.x, target.y, target.z + 0.55);
+  camera.lookAt(target);
+  renderer.render(scene, camera);
+  // The hand covers part of the picture: count pixels unlike the background.
+  const gl = renderer.getContext();
+  const px = new Uint8Array(480 * 480 * 4);
+  gl.readPixels(0, 0, 480, 480, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  let covered = 0;
+  for (let i = 0; i < px.length; i += 4) {
+    if (Math.abs(px[i] - 0xdf) + Math.abs(px[i + 1] - 0xe3) + Math.abs(px[i + 2] - 0xea) > 30) covered++;
+  }
+  document.getElementById('label').textContent =
+    'three.js ' + THREE.REVISION + ': "' + (hold ? hold.text : '') + '" at ' + t.toFixed(2) + ' s';
+  window.result = { duration: clip.duration, tracks: clip.tracks.length, names: [...names],
+                    meshes: meshes.length, letters: letters.length, covered: covered / (480 * 480),
+                    revision: THREE.REVISION };
+} catch (e) {
+  window.result = { error: String(e && e.stack || e) };
+}
+</script></body></html>`;
+
+const types = { '.js': 'text/javascript', '.html': 'text/html', '.glb': 'model/gltf-binary' };
+const server = createServer(async (req, res) => {
+  try {
+    const url = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+    let body, type;
+    if (url === '/') { body = page; type = types['.html']; }
+    else if (url === '/asset.glb') { body = await readFile(file); type = types['.glb']; }
+    else if (url.startsWith('/three/')) {
+      const p = path.join(three, path.normalize(url.slice('/three/'.length)));
+      if (!p.startsWith(three)) throw new Error('outside');
+      body = await readFile(p); type = types[path.extname(p)] || 'application/octet-stream';
+    } else { throw new Error('not found'); }
+    res.writeHead(200, { 'Content-Type': type });
+    res.end(body);
+  } catch {
+    res.writeHead(404);
+    res.end();
+  }
+});
+await new Promise((r) => server.listen(0, '127.0.0.1', r));
+const port = server.address().port;
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+});
+let failed = false;
+try {
+  const tab = await browser.newPage({ viewport: { width: 480, height: 480 } });
+  tab.on('pageerror', (e) => console.error('page error:', e.message));
+  await tab.goto(`http://127.0.0.1:${port}/`);
+  await tab.waitForFunction(() => window.result !== undefined, null, { timeout: 30000 });
+  const r = await tab.evaluate(() => window.result);
+  if (r.error) throw new Error(r.error);
+  const hand = r.names.filter((n) => /^(forearm|palm|thumb_\d|index_\d|middle_\d|ring_\d|pinky_\d)$/.test(n));
+  console.log(`three.js r${r.revision}: duration ${r.duration.toFixed(3)} s, ${r.tracks} tracks, ` +
+              `${hand.length} hand nodes, ${r.meshes} meshes, ${r.letters} letters, ` +
+              `hand covers ${(100 * r.covered).toFixed(1)} % of the picture`);
+  if (Math.abs(r.duration - Number(wantDuration)) > 1e-3) {
+    console.log(`FAIL: duration ${r.duration}, expected ${wantDuration}`); failed = true;
+  }
+  if (hand.length !== Number(wantNodes)) {
+    console.log(`FAIL: ${hand.length} hand nodes, expected ${wantNodes}`); failed = true;
+  }
+  if (!(r.covered > 0.02)) { console.log('FAIL: the rendered hand is missing'); failed = true; }
+  if (screenshot) await tab.screenshot({ path: screenshot });
+} catch (e) {
+  console.log('FAIL: ' + e.message);
+  failed = true;
+} finally {
+  await browser.close();
+  server.close();
+}
+process.exit(failed ? 1 : 0);
