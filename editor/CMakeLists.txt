@@ -6,6 +6,7 @@ add_subdirectory(core)
 add_executable(dactyl-editor
   app/editor_app.cpp
   app/main.cpp
+  app/word_export.cpp
   panels/alphabet_panel.cpp
   panels/gesture_panel.cpp
   panels/phase_panel.cpp

@@ -83,6 +83,7 @@ function(add_editor_input_test name script)
 endfunction()
 add_editor_input_test(editor_edit_through_real_input editor_edit_test.sh)
 add_editor_input_test(editor_release_grid_through_real_input editor_release_test.sh)
+add_editor_input_test(editor_word_export_through_real_input editor_export_test.sh)
 
 # Every gesture and release-table file in the repository validates against
 # the DTDs.

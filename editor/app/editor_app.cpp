@@ -6,6 +6,8 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <cstdlib>
 
 #include "../panels/panels.h"
@@ -329,6 +331,13 @@ void EditorApp::Frame(int width, int height, float dt) {
       ImGui::TextDisabled("(or drop a folder or gesture file on the window)");
       if (ImGui::MenuItem("New alphabet...")) asking_new_ = true;
       if (ImGui::MenuItem("Save", "Ctrl+S", false, dirty())) Save();
+      ImGui::Separator();
+      const bool word = !word_.spelled().timeline.letters.empty();
+      if (ImGui::MenuItem("Export word as glTF...", nullptr, false, word)) RequestWordExport(false);
+      if (ImGui::MenuItem("Export word as GIF...", nullptr, false, word && !gif_.running())) {
+        RequestWordExport(true);
+      }
+      if (!word) ImGui::TextDisabled("(type a word in the Word preview tab first)");
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {
@@ -393,7 +402,104 @@ Problems EditorApp::CreateAlphabet(const std::string& dir, bool copy) {
   return problems;
 }
 
+void EditorApp::RequestWordExport(bool gif) {
+  asking_export_ = true;
+  export_gif_ = gif;
+  export_error_.clear();
+}
+
+bool EditorApp::StartWordExport(const std::string& path) {
+  const bool gif = path.size() > 4 && path.compare(path.size() - 4, 4, ".gif") == 0;
+  const Timeline& timeline = word_.spelled().timeline;
+  const Problems p = gif ? gif_.Start(path, timeline, 360, 25, camera_, false)
+                         : ExportWordGltf(path, model_, meshes_, timeline, word_.text(), false);
+  if (p.HasErrors()) {
+    std::printf("export failed: %s\n", p[0].ToString().c_str());
+  } else if (!gif) {
+    std::printf("exported %s\n", path.c_str());
+  }
+  std::fflush(stdout);
+  return !p.HasErrors();
+}
+
+void EditorApp::DrawExportDialogs() {
+  static char path[1024] = "";
+  static bool left = false;
+  static int size = 1;  // 240, 360, 480 pixels.
+  if (asking_export_) {
+    // A file name from the word, in the home folder, as a start.
+    std::string name;
+    for (char c : word_.text()) {
+      if (std::isalnum(static_cast<unsigned char>(c))) name += static_cast<char>(std::tolower(c));
+      if (name.size() >= 24) break;
+    }
+    const char* home = std::getenv("HOME");
+    std::snprintf(path, sizeof path, "%s/%s.%s", home ? home : ".",
+                  name.empty() ? "word" : name.c_str(), export_gif_ ? "gif" : "glb");
+    ImGui::OpenPopup("Export word");
+    asking_export_ = false;
+  }
+  if (ImGui::BeginPopupModal("Export word", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("Export \"%.60s\" as %s", word_.text().c_str(),
+                export_gif_ ? "an animated GIF (the viewport's view)" : "glTF 2.0");
+    ImGui::SetNextItemWidth(420);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const bool enter = ImGui::InputText("file", path, sizeof path,
+                                        ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::TextDisabled(export_gif_ ? "(.gif)" : "(.glb: one binary file; .gltf: JSON + .bin)");
+    ImGui::Checkbox("Left hand (mirrored)", &left);
+    if (export_gif_) {
+      ImGui::RadioButton("240 px", &size, 0);
+      ImGui::SameLine();
+      ImGui::RadioButton("360 px", &size, 1);
+      ImGui::SameLine();
+      ImGui::RadioButton("480 px", &size, 2);
+    }
+    if (!export_error_.empty()) {
+      ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", export_error_.c_str());
+    }
+    if (ImGui::Button("Export") || enter) {
+      const Timeline& timeline = word_.spelled().timeline;
+      const Problems p =
+          export_gif_ ? gif_.Start(path, timeline, 240 + 120 * size, 25, camera_, left)
+                      : ExportWordGltf(path, model_, meshes_, timeline, word_.text(), left);
+      if (p.HasErrors()) {
+        export_error_ = p[0].ToString();
+        std::printf("export failed: %s\n", export_error_.c_str());
+      } else {
+        if (!export_gif_) {
+          status_ = std::string("Exported ") + path;
+          std::printf("exported %s\n", path);
+        }
+        ImGui::CloseCurrentPopup();
+      }
+      std::fflush(stdout);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  // The GIF renders a few frames per editor frame (DrawViewport); its
+  // progress is shown here, with a way out.
+  if (gif_.running()) {
+    ImGui::SetNextWindowPos(ImVec2(viewport_.x + 12, viewport_.y + 12));
+    ImGui::Begin("Exporting GIF", nullptr,
+                 ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoCollapse);
+    ImGui::Text("%s", gif_.path().c_str());
+    char label[64];
+    std::snprintf(label, sizeof label, "frame %d of %d", gif_.done(), gif_.total());
+    ImGui::ProgressBar(gif_.progress(), ImVec2(320, 0), label);
+    if (ImGui::Button("Cancel export")) {
+      gif_.Cancel();
+      status_ = "GIF export cancelled";
+    }
+    ImGui::End();
+  }
+}
+
 void EditorApp::DrawDialogs() {
+  DrawExportDialogs();
   if (asking_new_) {
     ImGui::OpenPopup("New alphabet");
     asking_new_ = false;
@@ -473,6 +579,20 @@ void EditorApp::DrawDialogs() {
 }
 
 void EditorApp::DrawViewport(int fb_width, int fb_height) {
+  if (gif_.running()) {
+    const std::string path = gif_.path();
+    const int total = gif_.total();
+    const Problems p = gif_.Step(model_, *renderer_, 3);
+    if (p.HasErrors()) {
+      status_ = "GIF not written: " + p[0].ToString();
+    } else if (!gif_.running()) {
+      status_ = "Exported " + path + " (" + std::to_string(total) + " frames)";
+    }
+    if (p.HasErrors() || !gif_.running()) {
+      std::printf("%s\n", status_.c_str());
+      std::fflush(stdout);
+    }
+  }
   Phase pose;
   const Letter* letter = doc_.FindLetter(state_.letter);
   // The release workspace shows the letter until a cell is chosen.

@@ -20,6 +20,7 @@
 #include "dactyl/mesh.h"
 #include "dactyl/timeline.h"
 #include "player_state.h"
+#include "word_export.h"
 
 namespace dactyl::editor {
 
@@ -78,6 +79,13 @@ class EditorApp {
   play::PlayerState& word() { return word_; }
   // Reads a text file into the word preview; false with a message.
   bool LoadWordFile(const std::string& path, std::string* error);
+  // Opens the export dialog for the word preview: glTF (`gif` false) or an
+  // animated GIF seen from the viewport's camera.
+  void RequestWordExport(bool gif);
+  // Exports the word preview to `path` without asking (.gif renders over
+  // the next frames); false, with the reason printed, when it cannot start.
+  bool StartWordExport(const std::string& path);
+  const GifExport& gif_export() const { return gif_; }
   // The tab to show first ("release", "word"), from the command line; the
   // panels take it once.
   std::string TakeInitialTab() { return std::move(initial_tab_); }
@@ -124,6 +132,11 @@ class EditorApp {
     }
   } transition_key_;
   std::string initial_tab_;
+  GifExport gif_;
+  bool asking_export_ = false;
+  bool export_gif_ = false;
+  std::string export_error_;
+  void DrawExportDialogs();
   std::string status_;
   Rect viewport_;
   void DrawDialogs();

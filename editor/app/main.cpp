@@ -51,6 +51,8 @@ Options:
                       word (the word preview), phase or timeline
   --release-cell A,B  select the release-table cell A -> B (with --tab release)
   --word TEXT         text for the word preview
+  --export FILE       export the word preview at start: FILE.gif (the
+                      viewport's view, with its progress shown), .glb or .gltf
   --print-phase       print the selected phase's values as the editor shows
                       them (for tests)
 
@@ -126,7 +128,7 @@ int Run(int argc, char** argv) {
   Args args;
   if (!ParseArgs(argc, argv, 1,
                  {"--data", "--size", "--frames", "--screenshot", "--letter", "--view",
-                  "--tab", "--release-cell", "--word"},
+                  "--tab", "--release-cell", "--word", "--export"},
                  {"--ghosts", "--skeleton", "--print-phase"}, &args)) {
     return kExitUsage;
   }
@@ -215,6 +217,9 @@ int Run(int argc, char** argv) {
       app.state().release_to = app.doc().IdAt(to);
     }
     if (args.Has("--word")) app.word().SetText(args.Get("--word"));
+    if (args.Has("--export") && !app.StartWordExport(args.Get("--export"))) {
+      return kExitProblems;
+    }
     app.state().ghosts = args.Has("--ghosts");
     app.state().skeleton = args.Has("--skeleton");
     Window win;

@@ -75,6 +75,13 @@ void DrawWordPreview(EditorApp& app) {
     if (app.LoadWordFile(path, &error)) text[0] = '\0';
   }
   if (!error.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", error.c_str());
+  ImGui::BeginDisabled(word.spelled().timeline.letters.empty());
+  if (ImGui::Button("Export glTF...")) app.RequestWordExport(false);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(app.gif_export().running());
+  if (ImGui::Button("Export GIF...")) app.RequestWordExport(true);
+  ImGui::EndDisabled();
+  ImGui::EndDisabled();
 }
 
 }  // namespace dactyl::editor

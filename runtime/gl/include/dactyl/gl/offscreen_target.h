@@ -27,9 +27,10 @@ class OffscreenTarget {
   void Read(Image* image) const;
   int width() const { return width_; }
   int height() const { return height_; }
+  // Frees the buffers (Create makes new ones).
+  void Release();
 
  private:
-  void Release();
   int width_ = 0, height_ = 0;
   unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
   unsigned resolve_fbo_ = 0, resolve_color_ = 0;

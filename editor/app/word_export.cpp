@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+#include "word_export.h"
+
+#include <epoxy/gl.h>
+
+#include <cmath>
+
+#include "dactyl/forward_kinematics.h"
+#include "dactyl/gltf_export.h"
+#include "dactyl/sample.h"
+
+namespace dactyl::editor {
+
+Problems ExportWordGltf(const std::string& path, const HandModel& model,
+                        const std::vector<Mesh>& meshes, const Timeline& timeline,
+                        const std::string& text, bool left) {
+  Problems problems;
+  if (timeline.letters.empty()) {
+    problems.AddError(path, 0, "nothing to export: the word preview spells no letter");
+    return problems;
+  }
+  GltfOptions options;
+  options.left = left;
+  return WriteGltf(path, BuildGltf(model, meshes, timeline, text, options));
+}
+
+Problems GifExport::Start(const std::string& path, const Timeline& timeline, int size,
+                          int fps, const gl::Camera& camera, bool left) {
+  Cancel();
+  Problems problems;
+  if (timeline.letters.empty()) {
+    problems.AddError(path, 0, "nothing to export: the word preview spells no letter");
+    return problems;
+  }
+  std::string error;
+  if (!target_.Create(size, size, 4, &error)) {
+    problems.AddError(path, 0, "cannot render the frames: " + error);
+    return problems;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  auto writer = std::make_unique<gl::GifWriter>();
+  problems = writer->Open(path, size, size, static_cast<int>(std::lround(100.0 / fps)));
+  if (problems.HasErrors()) return problems;
+  writer_ = std::move(writer);
+  timeline_ = timeline;
+  camera_ = camera;
+  path_ = path;
+  left_ = left;
+  fps_ = fps;
+  done_ = 0;
+  total_ = static_cast<int>(std::floor(timeline.Duration() * fps)) + 1;
+  return problems;
+}
+
+Problems GifExport::Step(const HandModel& model, gl::HandRenderer& renderer, int frames) {
+  Problems problems;
+  if (!writer_) return problems;
+  nodes_.resize(model.node_count());
+  gl::RenderOptions options;
+  options.mirror = left_;
+  Phase pose;
+  gl::Image image;
+  for (int i = 0; i < frames && done_ < total_; ++i, ++done_) {
+    SampleTimeline(timeline_, static_cast<float>(done_) / fps_, &pose);
+    ComputeForwardKinematics(model, pose, nodes_.data(), model.node_count());
+    target_.Bind();
+    renderer.Draw(nodes_.data(), camera_, target_.width(), target_.height(), options);
+    target_.Read(&image);
+    problems.Append(writer_->AddFrame(image));
+    if (problems.HasErrors()) break;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (problems.HasErrors()) {
+    Cancel();
+  } else if (done_ >= total_) {
+    problems.Append(writer_->Finish());
+    writer_.reset();
+    target_.Release();
+  }
+  return problems;
+}
+
+void GifExport::Cancel() {
+  writer_.reset();  // Its destructor discards the unfinished file.
+  target_.Release();
+  done_ = total_ = 0;
+}
+
+}  // namespace dactyl::editor
