@@ -48,5 +48,7 @@ add_executable(dactyl-hand-mesh-generator
 target_link_libraries(dactyl-hand-mesh-generator PRIVATE dactyl_core)
 target_compile_options(dactyl-hand-mesh-generator PRIVATE -Wall -Wextra)
 
-add_subdirectory(gl)
-add_subdirectory(apps)
+if(NOT DACTYL_FUZZ)
+  add_subdirectory(gl)
+  add_subdirectory(apps)
+endif()

@@ -14,6 +14,7 @@ add_executable(dactyl_runtime_tests
   runtime/alphabet_io_tests.cpp
   runtime/batch_kinematics_tests.cpp
   runtime/collision_tests.cpp
+  runtime/crash_safe_save_tests.cpp
   runtime/international_alphabet_tests.cpp
   runtime/dof_tests.cpp
   runtime/forward_kinematics_tests.cpp
@@ -109,6 +110,17 @@ set_tests_properties(cli_spell_fixture PROPERTIES
 add_test(NAME cli_spell_reports_skipped COMMAND dactyl spell ${FIXTURE} "A1")
 set_tests_properties(cli_spell_reports_skipped PROPERTIES
   PASS_REGULAR_EXPRESSION "skipped '1' at byte 1: not in the alphabet")
+add_test(NAME hostile_text_is_refused_clearly
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_text_test.sh $<TARGET_FILE:dactyl>)
+
+# Crash-safe saving: the saver killed at every write, fsync and rename.
+add_executable(dactyl_save_helper support/save_alphabet_helper.cpp)
+target_link_libraries(dactyl_save_helper PRIVATE dactyl_core)
+find_program(STRACE strace REQUIRED)
+add_test(NAME save_survives_a_kill_at_every_write
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/crash_save_test.sh
+          $<TARGET_FILE:dactyl_save_helper> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
+
 # The glTF export against the Khronos validator and three.js in Chromium
 # (Node.js and tests/js/node_modules from scripts/setup.sh test).
 find_program(NODE node REQUIRED)

@@ -115,6 +115,12 @@ Result<Gesture> ParseGesture(std::string_view xml, const std::string& path) {
                                    "> in <gesture>; expected <phase>");
       continue;
     }
+    if (number == kMaxPhasesPerGesture) {
+      result.problems.AddError(path, e->GetLineNum(),
+                               "too many phases: a gesture may have at most " +
+                                   std::to_string(kMaxPhasesPerGesture));
+      break;
+    }
     Phase phase;
     if (ParsePhase(*e, ++number, path, &phase, &result.problems)) {
       gesture.phases.push_back(phase);
@@ -133,7 +139,7 @@ Result<Gesture> ParseGesture(std::string_view xml, const std::string& path) {
 Result<Gesture> LoadGesture(const std::string& path) {
   std::string text;
   Result<Gesture> result;
-  if (!ReadFile(path, &text, &result.problems)) return result;
+  if (!ReadFile(path, &text, &result.problems, kMaxGestureFileBytes)) return result;
   return ParseGesture(text, path);
 }
 

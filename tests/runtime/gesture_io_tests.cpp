@@ -177,3 +177,57 @@ TEST(GestureIoTest, MissingFileNamesThePath) {
 
 }  // namespace
 }  // namespace dactyl
+
+namespace dactyl {
+namespace {
+
+// Hostile gesture files: each gives a clear message and bounded work.
+std::string PhaseXml() {
+  std::string p = "<phase>";
+  for (int d = 0; d < kDofCount; ++d) {
+    const std::string name(GetDofInfo(d).name);
+    p += "<" + name + ">0</" + name + ">";
+  }
+  return p + "</phase>\n";
+}
+
+TEST(HostileGestureTest, TooManyPhasesAreRefusedAtTheFirstOneTooMany) {
+  std::string xml = "<?xml version=\"1.0\"?>\n<gesture>\n";
+  for (int i = 0; i < kMaxPhasesPerGesture + 5; ++i) xml += PhaseXml();
+  xml += "</gesture>\n";
+  const Result<Gesture> r = ParseGesture(xml, "many.xml");
+  EXPECT_FALSE(r.value);
+  ASSERT_FALSE(r.problems.empty());
+  EXPECT_EQ(r.problems[0].ToString(),
+            "many.xml:" + std::to_string(kMaxPhasesPerGesture + 3) +
+                ": error: too many phases: a gesture may have at most 1000");
+}
+
+TEST(HostileGestureTest, AHugeFileIsRefusedBeforeItIsParsed) {
+  const testing::TempDir dir;
+  std::string xml = "<?xml version=\"1.0\"?>\n<gesture>\n";
+  while (xml.size() <= kMaxGestureFileBytes) xml += PhaseXml();
+  xml += "</gesture>\n";
+  testing::WriteAll(dir.File("huge.xml"), xml);
+  const Result<Gesture> r = LoadGesture(dir.File("huge.xml"));
+  EXPECT_FALSE(r.value);
+  ASSERT_FALSE(r.problems.empty());
+  EXPECT_EQ(r.problems[0].ToString(),
+            dir.File("huge.xml") + ": error: file too large (" + std::to_string(xml.size()) +
+                " bytes; the limit is " + std::to_string(kMaxGestureFileBytes) + ")");
+}
+
+TEST(HostileGestureTest, DeeplyNestedXmlIsAnErrorNotARecursion) {
+  std::string xml = "<?xml version=\"1.0\"?>\n<gesture>";
+  for (int i = 0; i < 100000; ++i) xml += "<phase>";
+  for (int i = 0; i < 100000; ++i) xml += "</phase>";
+  xml += "</gesture>\n";
+  const Result<Gesture> r = ParseGesture(xml, "deep.xml");
+  EXPECT_FALSE(r.value);
+  ASSERT_FALSE(r.problems.empty());
+  EXPECT_EQ(r.problems[0].ToString(),
+            "deep.xml:2: error: not well-formed XML: elements nested too deeply");
+}
+
+}  // namespace
+}  // namespace dactyl

@@ -29,6 +29,11 @@ bool GatherText(const Args& args, size_t first_positional, std::string* text) {
   for (size_t i = first_positional; i < args.positional.size(); ++i) {
     append(args.positional[i]);
   }
+  if (text->size() > kMaxTextBytes) {
+    std::fprintf(stderr, "dactyl: the text is too long to spell (%zu bytes; the limit is %zu)\n",
+                 text->size(), kMaxTextBytes);
+    return false;
+  }
   return true;
 }
 

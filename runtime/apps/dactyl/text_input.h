@@ -9,12 +9,16 @@
 
 namespace dactyl::cli {
 
-// The largest text file a command reads.
-inline constexpr size_t kMaxTextBytes = 256u << 20;
+// The longest text a command spells (from a file and the command line
+// together): 256 KB, about 250,000 letters or 20 hours of fingerspelling.
+// Its timeline takes about 100 MB; a longer text is refused with a message
+// rather than exhausting memory.
+inline constexpr size_t kMaxTextBytes = 256u << 10;
 
 // Appends, separated by spaces, the contents of --file, then --text, then
 // the positional arguments from `first_positional` on. False after printing
-// a message naming the file when it cannot be read.
+// a message naming the file when it cannot be read or the text is longer
+// than kMaxTextBytes.
 bool GatherText(const Args& args, size_t first_positional, std::string* text);
 
 }  // namespace dactyl::cli

@@ -8,6 +8,7 @@
 #ifndef DACTYL_GESTURE_H_
 #define DACTYL_GESTURE_H_
 
+#include <cstddef>
 #include <vector>
 
 #include "dactyl/phase.h"
@@ -15,6 +16,12 @@
 namespace dactyl {
 
 inline constexpr int kMinPhasesPerGesture = 2;
+// The most phases a gesture file may hold (a letter has a handful; J and Z
+// a dozen): more is refused, so a hostile file cannot take unbounded time
+// in timing, sweeps and rendering.
+inline constexpr int kMaxPhasesPerGesture = 1000;
+// The largest gesture file read: 1,000 phases take about 470 KB.
+inline constexpr size_t kMaxGestureFileBytes = 4u << 20;
 
 struct Gesture {
   std::vector<Phase> phases;

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The whole test suite built with clang's AddressSanitizer (with
+# LeakSanitizer) and UndefinedBehaviorSanitizer, in build-asan/: every
+# unit, end-to-end (the player and the editor under Xvfb, real input
+# included) and CLI test must pass with no memory error, no undefined
+# behaviour and no leak of Dactyl's own. LeakSanitizer logs every process's
+# leaks to build-asan/lsan/; a leak whose allocation passes through
+# Dactyl's code fails the run, while memory that Mesa's llvmpipe keeps
+# until exit (allocated from JIT code or inside the GL and X libraries,
+# with no Dactyl frame) is only counted.
+#   bash scripts/sanitize.sh
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${ASAN_BUILD_DIR:-$root/build-asan}"
+mkdir -p "$build"
+flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None -DDACTYL_BUILD_BENCHMARKS=OFF \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
+cmake --build "$build" -j"${JOBS:-$(nproc)}" > "$build/build.log" 2>&1 || { tail -40 "$build/build.log"; exit 1; }
+rm -rf "$build/lsan" && mkdir -p "$build/lsan"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
+export LSAN_OPTIONS="exitcode=0:log_path=$build/lsan/leaks"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# Function names and source lines in the reports (needed to tell whose a
+# leak is).
+symbolizer="$(command -v llvm-symbolizer || ls /usr/lib/llvm-*/bin/llvm-symbolizer 2>/dev/null | tail -1)"
+[[ -x "$symbolizer" ]] || { echo "sanitize: llvm-symbolizer not found (Debian: llvm)" >&2; exit 1; }
+export ASAN_SYMBOLIZER_PATH="$symbolizer"
+cd "$build"
+ctest --output-on-failure -j"${JOBS:-$(nproc)}"
+# Leak reports, one paragraph each: ours when a frame is in Dactyl's code
+# (the reports go to stderr, the two counts to stdout).
+shopt -s nullglob
+counts="$(awk -v root="$root" '
+  BEGIN { RS = ""; ours = 0; theirs = 0 }
+  /leak of/ {
+    if ($0 ~ /dactyl::/ || index($0, root "/runtime/") || index($0, root "/editor/") ||
+        index($0, root "/tests/")) {
+      ours++
+      print "sanitize: a leak of Dactyl'"'"'s own (" FILENAME "):\n" $0 "\n" > "/dev/stderr"
+    } else {
+      theirs++
+    }
+  }
+  END { print ours, theirs }' /dev/null "$build"/lsan/leaks.*)"
+read -r ours theirs <<<"$counts"
+echo "sanitize: no memory errors or undefined behaviour; leaks of Dactyl's own: $ours;" \
+     "left by the system's GL and X libraries (not ours): $theirs"
+((ours == 0))

@@ -1,0 +1,15 @@
+// SPDX-License-Identifier: MIT
+// libFuzzer target: the gesture XML loader. Any input must give a gesture
+// or problems, never a crash, a hang or unbounded memory.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "dactyl/gesture_io.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  dactyl::Result<dactyl::Gesture> r = dactyl::ParseGesture(text, "fuzz.xml");
+  if (r.value && !r.value->IsValid()) __builtin_trap();  // Loaded means usable.
+  return 0;
+}
