@@ -10,11 +10,15 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 head -c 100000000 /dev/zero | tr '\0' 'a' > "$work/big.txt"
+# 1 GB of address space, except for an AddressSanitizer build (its shadow
+# memory alone reserves terabytes of address space).
+limit=1000000
+[[ "$(nm "$dactyl" 2>/dev/null | grep -c __asan_init || true)" != 0 ]] && limit=unlimited
 for command in spell export; do
   extra=()
   [[ "$command" == export ]] && extra=(--out "$work/big.glb")
   set +e
-  out="$(ulimit -v 1000000; "$dactyl" "$command" international --file "$work/big.txt" "${extra[@]}" 2>&1)"
+  out="$(ulimit -v "$limit"; "$dactyl" "$command" international --file "$work/big.txt" "${extra[@]}" 2>&1)"
   rc=$?
   set -e
   [[ $rc == 1 ]] || fail "$command: exit status $rc, not 1 (a refusal): $out"

@@ -66,6 +66,10 @@ int RunExport(int argc, char** argv) {
   }
   std::string text;
   if (!GatherText(args, 1, &text)) return kExitProblems;
+  if (text.empty()) {
+    std::fputs("dactyl: no text to export: give TEXT, --text or --file\n", stderr);
+    return kExitUsage;
+  }
   const std::string data = FindDataDir(args.Get("--data"));
   const std::string dir = ResolveAlphabetDir(args.positional[0], data);
   const std::optional<Alphabet> alphabet = LoadAlphabetOrReport(dir);
