@@ -345,18 +345,9 @@ Vec3 CapsuleBatch::End(int pose, int capsule, int end) const {
   return {p[0], p[kBatchLanes], p[2 * kBatchLanes]};
 }
 
-void CapsuleBatch::Separations(int a, int b, float* separation) const {
-  const std::pair<int, int> pair{a, b};
-  SeparationsOf(&pair, 1, separation);
-}
-
 void CapsuleBatch::PairSeparations(float* separation) const {
-  SeparationsOf(collisions_->pairs().data(), collisions_->pair_count(),
-                separation);
-}
-
-void CapsuleBatch::SeparationsOf(const std::pair<int, int>* pairs, int count,
-                                 float* separation) const {
+  const std::pair<int, int>* pairs = collisions_->pairs().data();
+  const int count = collisions_->pair_count();
   const int blocks = stride() / kBatchLanes;
   const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
   auto pair = [&](int p) __attribute__((always_inline)) {

@@ -126,7 +126,6 @@ SweepEnd TransitionSweeper::Prepare(const Phase& pose) {
 void TransitionSweeper::Sweep(const SweepEnd& from, const SweepEnd& to,
                               float tolerance, std::vector<SweptContact>* out) {
   out->clear();
-  samples_ = {0, 1};
   const Phase& a = from.pose;
   const Phase& b = to.pose;
   // Speed bounds along this path.
@@ -160,7 +159,6 @@ void TransitionSweeper::Sweep(const SweepEnd& from, const SweepEnd& to,
     for (size_t i = 0; i < intervals_.size(); ++i) {
       const float mid = (intervals_[i].s0 + intervals_[i].s1) * 0.5f;
       poses_.SetLerp(static_cast<int>(i), a, b, mid);
-      samples_.push_back(mid);
     }
     capsules_.Compute(*model_, poses_);
     poses_evaluated_ += poses_.size();

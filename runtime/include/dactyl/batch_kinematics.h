@@ -82,9 +82,6 @@ class CapsuleBatch {
   void Compute(const TransformBatch& transforms);
 
   Vec3 End(int pose, int capsule, int end) const;
-  // separation[i] for every pose i (rounded up to whole blocks: the array
-  // must hold blocks * kBatchLanes floats) of capsules `a` and `b`.
-  void Separations(int a, int b, float* separation) const;
   // Separations of every pair of CollisionModel::pairs() at every pose:
   // pair p's at separation[p * stride() + i].
   void PairSeparations(float* separation) const;
@@ -109,8 +106,6 @@ class CapsuleBatch {
     return static_cast<int>(collisions_->capsules().size());
   }
   void Resize(int count);
-  void SeparationsOf(const std::pair<int, int>* pairs, int count,
-                     float* separation) const;
 
   const CollisionModel* collisions_;
   int count_ = 0;

@@ -67,8 +67,6 @@ class TransitionSweeper {
   // Poses whose capsules were computed, over all sweeps (for benchmarks
   // and tests of the refinement).
   long long poses_evaluated() const { return poses_evaluated_; }
-  // Every path fraction sampled by the last Sweep, unordered.
-  const std::vector<float>& last_samples() const { return samples_; }
   // When set, every pair test of later sweeps between their ends is
   // appended to `trace` (the benchmark repeats exactly these tests through
   // another library; the ends' tests are Prepare's).
@@ -111,7 +109,6 @@ class TransitionSweeper {
   std::vector<Interval> intervals_, next_intervals_;
   std::vector<Item> items_, next_items_;
   std::vector<int> child_;  // Next-level interval of each half, or -1.
-  std::vector<float> samples_;
   long long poses_evaluated_ = 0;
   std::vector<PairTest>* trace_ = nullptr;
   bool first_only_ = false;
