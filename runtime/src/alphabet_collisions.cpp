@@ -16,6 +16,29 @@ std::string DescribeContact(const CollisionModel& collisions, const Contact& c) 
          collisions.capsules()[c.capsule_b].name + " " + depth;
 }
 
+std::string DescribePathContact(const CollisionModel& collisions, const SweptContact& c,
+                                bool through_release) {
+  char where[64];
+  if (!through_release) {
+    std::snprintf(where, sizeof where, "%.0f %% of the way", 100.0 * c.time);
+  } else if (c.time < 1) {
+    std::snprintf(where, sizeof where, "%.0f %% of the way into the release",
+                  100.0 * c.time);
+  } else {
+    std::snprintf(where, sizeof where, "%.0f %% of the way out of the release",
+                  100.0 * (c.time - 1));
+  }
+  return DescribeContact(collisions, c.contact) + ", " + where;
+}
+
+std::string DescribeReleaseCollision(const Alphabet& alphabet,
+                                     const CollisionModel& collisions,
+                                     const ReleaseSuggestion& s) {
+  return alphabet.letters[s.from].name + " -> " + alphabet.letters[s.to].name +
+         " collides even through the release: " +
+         DescribePathContact(collisions, s.release_worst, true);
+}
+
 namespace {
 
 // "hold phase", "release phase", "phase 2".

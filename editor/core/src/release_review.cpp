@@ -1,29 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/editor/release_review.h"
 
-#include <cstdio>
-
 #include "dactyl/file_util.h"
 
 namespace dactyl::editor {
-namespace {
-
-// "40 %" of the way along a path whose time is a fraction (0..1), or 0..2
-// for the path through the release (alphabet_collisions.h).
-std::string Where(float time, bool through_release) {
-  char text[64];
-  if (!through_release) {
-    std::snprintf(text, sizeof text, "%.0f %% of the way", 100.0 * time);
-  } else if (time < 1) {
-    std::snprintf(text, sizeof text, "%.0f %% of the way into the release", 100.0 * time);
-  } else {
-    std::snprintf(text, sizeof text, "%.0f %% of the way out of the release",
-                  100.0 * (time - 1));
-  }
-  return text;
-}
-
-}  // namespace
 
 ReleaseReview::ReleaseReview(const HandModel& model)
     : model_(&model), collisions_(model) {}
@@ -102,10 +82,7 @@ Problems ReleaseReview::StuckTransitions(const Alphabet& alphabet,
       const ReleaseSuggestion* s = At(a, b);
       if (s == nullptr || !s->release_collides) continue;
       problems.AddWarning(JoinPath(dir, alphabet.letters[a].file), 0,
-                          alphabet.letters[a].name + " -> " + alphabet.letters[b].name +
-                              " collides even through the release: " +
-                              DescribeContact(collisions_, s->release_worst.contact) +
-                              ", " + Where(s->release_worst.time, true));
+                          DescribeReleaseCollision(alphabet, collisions_, *s));
     }
   }
   return problems;
@@ -122,12 +99,10 @@ std::string ReleaseReview::Describe(const Alphabet& alphabet, int from, int to) 
   text += std::string("Suggestion: ") + (s->skip() ? "skip it" : "play it") +
           (skipped != s->skip() ? "  (disagrees)" : "") + "\n";
   text += "Direct (release skipped): ";
-  text += s->direct_collides ? DescribeContact(collisions_, s->direct_worst.contact) + ", " +
-                                   Where(s->direct_worst.time, false)
+  text += s->direct_collides ? DescribePathContact(collisions_, s->direct_worst, false)
                              : "free";
   text += "\nThrough the release: ";
-  text += s->release_collides ? DescribeContact(collisions_, s->release_worst.contact) +
-                                    ", " + Where(s->release_worst.time, true)
+  text += s->release_collides ? DescribePathContact(collisions_, s->release_worst, true)
                               : "free";
   return text;
 }

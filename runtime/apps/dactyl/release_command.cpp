@@ -153,12 +153,8 @@ int RunRelease(int argc, char** argv) {
     }
     if (s.release_collides) {
       ++stuck;
-      const float at = s.release_worst.time;
-      std::printf("%s: warning: %s -> %s collides even through the release: %s, %s (%.0f %% of the way)\n",
-                  JoinPath(dir, alphabet.letters[s.from].file).c_str(), from.c_str(),
-                  to.c_str(), DescribeContact(collisions, s.release_worst.contact).c_str(),
-                  at < 1 ? "on the way into the release" : "on the way out of the release",
-                  100.0 * (at < 1 ? at : at - 1));
+      std::printf("%s: warning: %s\n", JoinPath(dir, alphabet.letters[s.from].file).c_str(),
+                  DescribeReleaseCollision(alphabet, collisions, s).c_str());
     }
   }
   const int pairs = static_cast<int>(suggestions.size());

@@ -52,6 +52,18 @@ std::vector<ReleaseSuggestion> SuggestReleases(
 // "thumb_3 / index_2 4.1 mm" for a contact.
 std::string DescribeContact(const CollisionModel& collisions, const Contact& c);
 
+// The same with where it is on its path (ReleaseSuggestion's times):
+// "thumb_3 / index_2 4.1 mm, 40 % of the way" for the direct path,
+// "..., 25 % of the way out of the release" for the path through it.
+std::string DescribePathContact(const CollisionModel& collisions, const SweptContact& c,
+                                bool through_release);
+
+// "A -> B collides even through the release: <DescribePathContact>", for a
+// suggestion whose release_collides is set.
+std::string DescribeReleaseCollision(const Alphabet& alphabet,
+                                     const CollisionModel& collisions,
+                                     const ReleaseSuggestion& s);
+
 }  // namespace dactyl
 
 #endif  // DACTYL_ALPHABET_COLLISIONS_H_
