@@ -25,24 +25,14 @@
 #include "dactyl/forward_kinematics.h"
 #include "dactyl/hand_model_io.h"
 #include "dactyl/transition_sweep.h"
+#include "bench_data.h"
 #include "random_poses.h"
 
 namespace dactyl {
 namespace {
 
-const std::string kSource = DACTYL_SOURCE_DIR;
-
-const HandModel& Hand() {
-  static const HandModel hand =
-      *LoadHandModel(kSource + "/assets/hand/hand.json").value;
-  return hand;
-}
-
-const Alphabet& International() {
-  static const Alphabet alphabet =
-      *LoadAlphabet(kSource + "/alphabets/international").value;
-  return alphabet;
-}
+const HandModel& Hand() { return testing::BenchHand(); }
+const Alphabet& International() { return testing::BenchInternational(); }
 
 const CollisionModel& Collisions() {
   static const CollisionModel collisions(Hand());

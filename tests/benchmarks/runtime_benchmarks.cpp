@@ -18,24 +18,15 @@
 #include "dactyl/sample.h"
 #include "dactyl/speller.h"
 #include "naive_forward_kinematics.h"
+#include "bench_data.h"
 #include "random_poses.h"
 
 namespace dactyl {
 namespace {
 
-const std::string kSource = DACTYL_SOURCE_DIR;
-
-const HandModel& Hand() {
-  static const HandModel hand =
-      *LoadHandModel(kSource + "/assets/hand/hand.json").value;
-  return hand;
-}
-
-const Alphabet& Fixture() {
-  static const Alphabet alphabet =
-      *LoadAlphabet(kSource + "/tests/data/fixture").value;
-  return alphabet;
-}
+using testing::SourceFile;
+const HandModel& Hand() { return testing::BenchHand(); }
+const Alphabet& Fixture() { return testing::BenchFixture(); }
 
 // A text of `letters` letters from the fixture, in words of 3 to 8.
 std::string Text(int letters) {
@@ -169,10 +160,9 @@ BENCHMARK(BM_Spell10000Letters)->Unit(benchmark::kMillisecond);
 // words of 3 to 8 letters): spelling, sampling at 60 Hz, FK, the glTF JSON
 // and buffer, and writing the .glb.
 void BM_ExportGltf1000Letters(benchmark::State& state) {
-  static const Alphabet international =
-      *LoadAlphabet(kSource + "/alphabets/international").value;
+  const Alphabet& international = testing::BenchInternational();
   static const std::vector<Mesh> meshes =
-      *LoadHandMeshes(Hand(), kSource + "/assets/hand/hand.json").value;
+      *LoadHandMeshes(Hand(), SourceFile("assets/hand/hand.json")).value;
   std::mt19937 rng(3);
   std::string text;
   for (int letters = 0; letters < 1000;) {
