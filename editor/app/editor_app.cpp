@@ -408,18 +408,24 @@ void EditorApp::RequestWordExport(bool gif) {
   export_error_.clear();
 }
 
-bool EditorApp::StartWordExport(const std::string& path) {
-  const bool gif = path.size() > 4 && path.compare(path.size() - 4, 4, ".gif") == 0;
+Problems EditorApp::ExportWord(const std::string& path, bool gif, int gif_size, bool left) {
   const Timeline& timeline = word_.spelled().timeline;
-  const Problems p = gif ? gif_.Start(path, timeline, 360, 25, camera_, false)
-                         : ExportWordGltf(path, model_, meshes_, timeline, word_.text(), false);
+  const Problems p = gif ? gif_.Start(path, timeline, gif_size, 25, camera_, left)
+                         : ExportWordGltf(path, model_, meshes_, timeline, word_.text(), left);
+  // A GIF reports when its last frame is written (DrawViewport).
   if (p.HasErrors()) {
     std::printf("export failed: %s\n", p[0].ToString().c_str());
   } else if (!gif) {
+    status_ = "Exported " + path;
     std::printf("exported %s\n", path.c_str());
   }
   std::fflush(stdout);
-  return !p.HasErrors();
+  return p;
+}
+
+bool EditorApp::StartWordExport(const std::string& path) {
+  const bool gif = path.size() > 4 && path.compare(path.size() - 4, 4, ".gif") == 0;
+  return !ExportWord(path, gif, 360, false).HasErrors();
 }
 
 void EditorApp::DrawExportDialogs() {
@@ -459,21 +465,12 @@ void EditorApp::DrawExportDialogs() {
       ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", export_error_.c_str());
     }
     if (ImGui::Button("Export") || enter) {
-      const Timeline& timeline = word_.spelled().timeline;
-      const Problems p =
-          export_gif_ ? gif_.Start(path, timeline, 240 + 120 * size, 25, camera_, left)
-                      : ExportWordGltf(path, model_, meshes_, timeline, word_.text(), left);
+      const Problems p = ExportWord(path, export_gif_, 240 + 120 * size, left);
       if (p.HasErrors()) {
         export_error_ = p[0].ToString();
-        std::printf("export failed: %s\n", export_error_.c_str());
       } else {
-        if (!export_gif_) {
-          status_ = std::string("Exported ") + path;
-          std::printf("exported %s\n", path);
-        }
         ImGui::CloseCurrentPopup();
       }
-      std::fflush(stdout);
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();

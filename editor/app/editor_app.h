@@ -137,6 +137,9 @@ class EditorApp {
   bool export_gif_ = false;
   std::string export_error_;
   void DrawExportDialogs();
+  // Starts a GIF (`gif_size` pixels square) or writes a glTF of the word
+  // preview; prints the outcome for scripts and tests.
+  Problems ExportWord(const std::string& path, bool gif, int gif_size, bool left);
   std::string status_;
   Rect viewport_;
   void DrawDialogs();
