@@ -6,10 +6,10 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>31</thumb_1x>
-    <thumb_1y>30</thumb_1y>
-    <thumb_1z>30.8</thumb_1z>
-    <thumb_2x>22</thumb_2x>
+    <thumb_1x>4.5</thumb_1x>
+    <thumb_1y>-25.9</thumb_1y>
+    <thumb_1z>31.7</thumb_1z>
+    <thumb_2x>74.9</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>32.4</index_1x>
     <index_2x>23</index_2x>
@@ -29,22 +29,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>48.2</thumb_1x>
-    <thumb_1y>29.9</thumb_1y>
-    <thumb_1z>21</thumb_1z>
-    <thumb_2x>2.2</thumb_2x>
+    <thumb_1x>4.5</thumb_1x>
+    <thumb_1y>-25.9</thumb_1y>
+    <thumb_1z>31.7</thumb_1z>
+    <thumb_2x>74.9</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>85</index_1x>
-    <index_2x>78</index_2x>
+    <index_1x>90</index_1x>
+    <index_2x>45</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>83.9</middle_1x>
-    <middle_2x>76.2</middle_2x>
+    <middle_1x>90</middle_1x>
+    <middle_2x>45</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>73.4</ring_1x>
-    <ring_2x>67</ring_2x>
+    <ring_1x>84.5</ring_1x>
+    <ring_2x>45</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>86.1</pinky_1x>
-    <pinky_2x>105.6</pinky_2x>
+    <pinky_1x>90</pinky_1x>
+    <pinky_2x>90.2</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -52,18 +52,18 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>18.5</thumb_1x>
-    <thumb_1y>-0.1</thumb_1y>
-    <thumb_1z>69.2</thumb_1z>
-    <thumb_2x>15.2</thumb_2x>
+    <thumb_1x>2.4</thumb_1x>
+    <thumb_1y>-18.5</thumb_1y>
+    <thumb_1z>69.9</thumb_1z>
+    <thumb_2x>65.6</thumb_2x>
     <index_1z>-0.1</index_1z>
     <index_1x>38.2</index_1x>
     <index_2x>23.8</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>40</middle_1x>
+    <middle_1x>35.8</middle_1x>
     <middle_2x>27.1</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>10.4</ring_1x>
+    <ring_1x>-1.7</ring_1x>
     <ring_2x>0.4</ring_2x>
     <pinky_1z>0</pinky_1z>
     <pinky_1x>34.9</pinky_1x>

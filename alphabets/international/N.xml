@@ -6,10 +6,10 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>28.5</thumb_1x>
-    <thumb_1y>36.4</thumb_1y>
-    <thumb_1z>29</thumb_1z>
-    <thumb_2x>30.1</thumb_2x>
+    <thumb_1x>-13.4</thumb_1x>
+    <thumb_1y>-30</thumb_1y>
+    <thumb_1z>33</thumb_1z>
+    <thumb_2x>75</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>25.5</index_1x>
     <index_2x>23.8</index_2x>
@@ -29,22 +29,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>43.6</thumb_1x>
-    <thumb_1y>34.5</thumb_1y>
-    <thumb_1z>16.6</thumb_1z>
-    <thumb_2x>17.7</thumb_2x>
+    <thumb_1x>-13.4</thumb_1x>
+    <thumb_1y>-30</thumb_1y>
+    <thumb_1z>33</thumb_1z>
+    <thumb_2x>75</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>84.9</index_1x>
-    <index_2x>79.5</index_2x>
+    <index_1x>83.2</index_1x>
+    <index_2x>45</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>85</middle_1x>
-    <middle_2x>76.5</middle_2x>
+    <middle_1x>87.9</middle_1x>
+    <middle_2x>45</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>72.2</ring_1x>
-    <ring_2x>69.5</ring_2x>
+    <ring_1x>88.2</ring_1x>
+    <ring_2x>90</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>89.1</pinky_1x>
-    <pinky_2x>102.2</pinky_2x>
+    <pinky_1x>90</pinky_1x>
+    <pinky_2x>90</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -52,15 +52,15 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>17.1</thumb_1x>
-    <thumb_1y>-1.7</thumb_1y>
-    <thumb_1z>53.3</thumb_1z>
-    <thumb_2x>17.8</thumb_2x>
+    <thumb_1x>-18</thumb_1x>
+    <thumb_1y>-30</thumb_1y>
+    <thumb_1z>70</thumb_1z>
+    <thumb_2x>73.7</thumb_2x>
     <index_1z>0.1</index_1z>
     <index_1x>38.2</index_1x>
     <index_2x>35.8</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>43.6</middle_1x>
+    <middle_1x>42.6</middle_1x>
     <middle_2x>33.8</middle_2x>
     <ring_1z>0</ring_1z>
     <ring_1x>-2.2</ring_1x>

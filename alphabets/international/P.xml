@@ -5,16 +5,16 @@
     <hand_ty>0</hand_ty>
     <hand_y>15</hand_y>
     <wrist_z>0</wrist_z>
-    <wrist_x>70</wrist_x>
-    <thumb_1x>0</thumb_1x>
-    <thumb_1y>8</thumb_1y>
-    <thumb_1z>45</thumb_1z>
+    <wrist_x>80</wrist_x>
+    <thumb_1x>30</thumb_1x>
+    <thumb_1y>40</thumb_1y>
+    <thumb_1z>30</thumb_1z>
     <thumb_2x>0</thumb_2x>
     <index_1z>4</index_1z>
-    <index_1x>0</index_1x>
+    <index_1x>30</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>-2.5</middle_1z>
-    <middle_1x>60</middle_1x>
+    <middle_1x>50</middle_1x>
     <middle_2x>0</middle_2x>
     <ring_1z>0</ring_1z>
     <ring_1x>90</ring_1x>
@@ -28,16 +28,16 @@
     <hand_ty>0</hand_ty>
     <hand_y>15</hand_y>
     <wrist_z>0</wrist_z>
-    <wrist_x>70</wrist_x>
+    <wrist_x>80</wrist_x>
     <thumb_1x>30</thumb_1x>
     <thumb_1y>40</thumb_1y>
     <thumb_1z>30</thumb_1z>
     <thumb_2x>0</thumb_2x>
     <index_1z>8</index_1z>
-    <index_1x>0</index_1x>
+    <index_1x>30</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>-5</middle_1z>
-    <middle_1x>60</middle_1x>
+    <middle_1x>75</middle_1x>
     <middle_2x>0</middle_2x>
     <ring_1z>0</ring_1z>
     <ring_1x>90</ring_1x>
@@ -51,19 +51,19 @@
     <hand_ty>0</hand_ty>
     <hand_y>15</hand_y>
     <wrist_z>0</wrist_z>
-    <wrist_x>70</wrist_x>
+    <wrist_x>80</wrist_x>
     <thumb_1x>0</thumb_1x>
     <thumb_1y>8</thumb_1y>
-    <thumb_1z>45</thumb_1z>
+    <thumb_1z>56.6</thumb_1z>
     <thumb_2x>0</thumb_2x>
     <index_1z>4</index_1z>
-    <index_1x>0</index_1x>
-    <index_2x>0</index_2x>
+    <index_1x>29.8</index_1x>
+    <index_2x>0.3</index_2x>
     <middle_1z>-2.5</middle_1z>
-    <middle_1x>27</middle_1x>
+    <middle_1x>40</middle_1x>
     <middle_2x>0</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>40.5</ring_1x>
+    <ring_1x>40.6</ring_1x>
     <ring_2x>42.8</ring_2x>
     <pinky_1z>0</pinky_1z>
     <pinky_1x>40.5</pinky_1x>

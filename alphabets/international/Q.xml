@@ -5,13 +5,13 @@
     <hand_ty>0</hand_ty>
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
-    <wrist_x>75</wrist_x>
+    <wrist_x>80</wrist_x>
     <thumb_1x>0</thumb_1x>
     <thumb_1y>2</thumb_1y>
     <thumb_1z>45</thumb_1z>
     <thumb_2x>0</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>0</index_1x>
+    <index_1x>80</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>0</middle_1z>
     <middle_1x>90</middle_1x>
@@ -28,13 +28,13 @@
     <hand_ty>0</hand_ty>
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
-    <wrist_x>75</wrist_x>
+    <wrist_x>80</wrist_x>
     <thumb_1x>0</thumb_1x>
     <thumb_1y>10</thumb_1y>
-    <thumb_1z>5</thumb_1z>
-    <thumb_2x>0</thumb_2x>
+    <thumb_1z>60</thumb_1z>
+    <thumb_2x>20</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>0</index_1x>
+    <index_1x>80</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>0</middle_1z>
     <middle_1x>90</middle_1x>
@@ -51,13 +51,13 @@
     <hand_ty>0</hand_ty>
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
-    <wrist_x>75</wrist_x>
+    <wrist_x>80</wrist_x>
     <thumb_1x>0</thumb_1x>
     <thumb_1y>2</thumb_1y>
-    <thumb_1z>45</thumb_1z>
+    <thumb_1z>60</thumb_1z>
     <thumb_2x>0</thumb_2x>
     <index_1z>2.3</index_1z>
-    <index_1x>0</index_1x>
+    <index_1x>34.3</index_1x>
     <index_2x>0</index_2x>
     <middle_1z>0</middle_1z>
     <middle_1x>40.5</middle_1x>

@@ -5,7 +5,6 @@
   <skip from="A" to="G"/>
   <skip from="A" to="K"/>
   <skip from="A" to="L"/>
-  <skip from="A" to="P"/>
   <skip from="A" to="Q"/>
   <skip from="A" to="T"/>
   <skip from="B" to="B"/>
@@ -17,7 +16,6 @@
   <skip from="B" to="M"/>
   <skip from="B" to="N"/>
   <skip from="B" to="O"/>
-  <skip from="B" to="P"/>
   <skip from="B" to="T"/>
   <skip from="B" to="W"/>
   <skip from="B" to="X"/>
@@ -71,8 +69,6 @@
   <skip from="F" to="M"/>
   <skip from="F" to="N"/>
   <skip from="F" to="O"/>
-  <skip from="F" to="P"/>
-  <skip from="F" to="Q"/>
   <skip from="F" to="R"/>
   <skip from="F" to="T"/>
   <skip from="F" to="U"/>
@@ -87,7 +83,6 @@
   <skip from="G" to="H"/>
   <skip from="G" to="K"/>
   <skip from="G" to="L"/>
-  <skip from="G" to="P"/>
   <skip from="G" to="Q"/>
   <skip from="G" to="T"/>
   <skip from="G" to="U"/>
@@ -142,7 +137,6 @@
   <skip from="L" to="J"/>
   <skip from="L" to="K"/>
   <skip from="L" to="L"/>
-  <skip from="L" to="P"/>
   <skip from="L" to="Q"/>
   <skip from="L" to="T"/>
   <skip from="L" to="U"/>
@@ -150,14 +144,12 @@
   <skip from="L" to="W"/>
   <skip from="L" to="Y"/>
   <skip from="L" to="Z"/>
-  <skip from="M" to="F"/>
+  <skip from="M" to="B"/>
   <skip from="M" to="M"/>
   <skip from="M" to="N"/>
-  <skip from="M" to="X"/>
-  <skip from="N" to="F"/>
+  <skip from="N" to="B"/>
   <skip from="N" to="M"/>
   <skip from="N" to="N"/>
-  <skip from="N" to="X"/>
   <skip from="O" to="B"/>
   <skip from="O" to="C"/>
   <skip from="O" to="D"/>
@@ -168,7 +160,6 @@
   <skip from="O" to="M"/>
   <skip from="O" to="N"/>
   <skip from="O" to="O"/>
-  <skip from="O" to="P"/>
   <skip from="O" to="R"/>
   <skip from="O" to="T"/>
   <skip from="O" to="U"/>
@@ -176,10 +167,8 @@
   <skip from="O" to="W"/>
   <skip from="O" to="X"/>
   <skip from="P" to="C"/>
-  <skip from="P" to="D"/>
   <skip from="P" to="F"/>
   <skip from="P" to="H"/>
-  <skip from="P" to="K"/>
   <skip from="P" to="P"/>
   <skip from="P" to="R"/>
   <skip from="P" to="S"/>
@@ -191,18 +180,21 @@
   <skip from="Q" to="A"/>
   <skip from="Q" to="C"/>
   <skip from="Q" to="D"/>
+  <skip from="Q" to="E"/>
   <skip from="Q" to="F"/>
   <skip from="Q" to="G"/>
   <skip from="Q" to="H"/>
   <skip from="Q" to="K"/>
   <skip from="Q" to="L"/>
-  <skip from="Q" to="P"/>
+  <skip from="Q" to="O"/>
   <skip from="Q" to="Q"/>
+  <skip from="Q" to="R"/>
   <skip from="Q" to="T"/>
   <skip from="Q" to="U"/>
   <skip from="Q" to="V"/>
   <skip from="Q" to="W"/>
   <skip from="Q" to="Y"/>
+  <skip from="Q" to="Z"/>
   <skip from="R" to="C"/>
   <skip from="R" to="H"/>
   <skip from="R" to="R"/>
@@ -252,7 +244,6 @@
   <skip from="W" to="F"/>
   <skip from="W" to="K"/>
   <skip from="W" to="O"/>
-  <skip from="W" to="P"/>
   <skip from="W" to="T"/>
   <skip from="W" to="W"/>
   <skip from="W" to="X"/>
@@ -268,8 +259,6 @@
   <skip from="Y" to="J"/>
   <skip from="Y" to="K"/>
   <skip from="Y" to="L"/>
-  <skip from="Y" to="P"/>
-  <skip from="Y" to="Q"/>
   <skip from="Y" to="R"/>
   <skip from="Y" to="T"/>
   <skip from="Y" to="U"/>
@@ -278,6 +267,7 @@
   <skip from="Y" to="Y"/>
   <skip from="Y" to="Z"/>
   <skip from="Z" to="H"/>
+  <skip from="Z" to="P"/>
   <skip from="Z" to="S"/>
   <skip from="Z" to="U"/>
   <skip from="Z" to="V"/>

@@ -52,20 +52,34 @@ Problems CheckPhases(const Alphabet& alphabet, const HandModel& model,
                      const std::string& dir, float tolerance, bool holds_only) {
   Problems problems;
   const CollisionModel collisions(model);
+  TransitionSweeper sweeper(model, collisions);
   std::vector<Transform> nodes(model.node_count());
   std::vector<Contact> contacts;
+  std::vector<SweptContact> swept;
   for (const Letter& letter : alphabet.letters) {
     if (!letter.loaded) continue;
     const Gesture& g = letter.gesture;
+    const std::string file = JoinPath(dir, letter.file);
+    bool previous_free = false;
     for (int p = 0; p < static_cast<int>(g.phases.size()); ++p) {
       if (holds_only && p != g.HoldIndex()) continue;
       ComputeForwardKinematics(model, g.phases[p], nodes.data(), model.node_count());
       collisions.Check(nodes.data(), tolerance, &contacts);
       for (const Contact& c : contacts) {
-        problems.AddWarning(JoinPath(dir, letter.file), 0,
-                            PhaseName(g, p) + ": parts pass through each other: " +
-                                DescribeContact(collisions, c));
+        problems.AddWarning(file, 0, PhaseName(g, p) + ": parts pass through each other: " +
+                                         DescribeContact(collisions, c));
       }
+      // The way from the previous phase, played on every spelling of the
+      // letter (reported only when both of its ends are free).
+      const bool ends_free = previous_free && contacts.empty();
+      previous_free = contacts.empty();
+      if (holds_only || !ends_free) continue;
+      sweeper.Sweep(g.phases[p - 1], g.phases[p], tolerance, &swept);
+      if (swept.empty()) continue;
+      problems.AddWarning(file, 0,
+                          PhaseName(g, p - 1) + " -> " + PhaseName(g, p) +
+                              ": parts pass through each other on the way: " +
+                              DescribePathContact(collisions, swept.front(), false));
     }
   }
   return problems;

@@ -132,6 +132,29 @@ TEST_F(CollisionTest, HoldCheckNamesTheLetterAndTheParts) {
             std::string::npos) << p.ToString();
 }
 
+TEST_F(CollisionTest, PhaseCheckSweepsThePathsInsideAGesture) {
+  // Both phases free, the way between them not: the index whirls past the
+  // middle finger spread into its way (as in the fast crossing above).
+  Alphabet a = testing::LoadFixture();
+  Phase from, to;
+  from[Dof::kMiddle1z] = 20;
+  from[Dof::kIndex1z] = -5;
+  from[Dof::kIndex1x] = -60;
+  to = from;
+  to[Dof::kIndex1x] = 280;
+  a.letters.resize(1);  // The fixture's other letters are not collision-free.
+  a.letters[0].gesture.phases = {from, to, to};
+  const Problems p = CheckPhaseCollisions(a, model_, "fx");
+  ASSERT_EQ(p.size(), 1u) << p.ToString();
+  EXPECT_NE(p[0].ToString().find("fx/A.xml: warning: phase 1 -> hold phase: parts pass through "
+                                 "each other on the way: "),
+            std::string::npos) << p.ToString();
+  EXPECT_TRUE(CheckHoldCollisions(a, model_, "fx").empty());
+  // Without the whirl the letter is clean.
+  a.letters[0].gesture.phases = {from, from, from};
+  EXPECT_TRUE(CheckPhaseCollisions(a, model_, "fx").empty());
+}
+
 }  // namespace
 }  // namespace dactyl
 
@@ -269,12 +292,12 @@ TEST_F(CollisionTest, SuggestionOnTheFixtureAlphabet) {
 namespace dactyl {
 namespace {
 
-// A release that leaves the thumb where N's hold has it, under the fingers:
+// A release that leaves the thumb where M's hold has it, under the fingers:
 // the tuner finds one from which every letter can be reached, moving only
 // the thumb and finger DOFs, inside their limits.
 TEST_F(CollisionTest, TuningAReleaseFreesTheWayToEveryLetter) {
   Alphabet a = *LoadAlphabet(testing::SourcePath("alphabets/international")).value;
-  const int n = a.FindLetter("N");
+  const int n = a.FindLetter("M");
   Gesture& g = a.letters[n].gesture;
   g.phases.back() = g.Hold();
   const ReleaseTuning t = TuneRelease(a, model_, n, 1500);
@@ -288,7 +311,7 @@ TEST_F(CollisionTest, TuningAReleaseFreesTheWayToEveryLetter) {
     if (d < static_cast<int>(Dof::kThumb1x)) EXPECT_EQ(t.release[d], g.Hold()[d]) << info.name;
   }
   EXPECT_TRUE(Check(t.release).empty());
-  // And the suggestion agrees: nothing out of N collides through it now.
+  // And the suggestion agrees: nothing out of M collides through it now.
   g.phases.back() = t.release;
   for (const ReleaseSuggestion& s : SuggestReleases(a, model_)) {
     if (s.from == n) EXPECT_FALSE(s.release_collides) << a.letters[s.to].name;

@@ -14,8 +14,9 @@ namespace {
 constexpr const char* kHelp = R"(Usage: dactyl check DIR [--data DIR] [--hand FILE] [--quiet]
 
 Loads the alphabet in DIR (its manifest, every gesture file and the release
-table) and the hand model, checks every hold phase for parts of the hand
-passing through each other, and lists every problem as FILE:LINE: message.
+table) and the hand model, checks every phase, and the way from each phase
+to the next inside a gesture, for parts of the hand passing through each
+other, and lists every problem as FILE:LINE: message.
 Prints a summary with the share of letter pairs whose release is skipped.
 
 Options:

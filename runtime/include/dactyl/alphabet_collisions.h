@@ -23,7 +23,9 @@ Problems CheckHoldCollisions(const Alphabet& alphabet, const HandModel& model,
                              float tolerance = kDefaultCollisionTolerance);
 
 // The same for every phase of every gesture ("hold phase", "release
-// phase", "phase 2").
+// phase", "phase 2"), and for the swept path from each phase to the next
+// inside a gesture ("phase 1 -> hold phase: ... on the way"), which every
+// spelling of the letter plays.
 Problems CheckPhaseCollisions(const Alphabet& alphabet, const HandModel& model,
                               const std::string& dir,
                               float tolerance = kDefaultCollisionTolerance);
