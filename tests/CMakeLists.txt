@@ -85,6 +85,12 @@ endfunction()
 add_editor_input_test(editor_edit_through_real_input editor_edit_test.sh)
 add_editor_input_test(editor_release_grid_through_real_input editor_release_test.sh)
 add_editor_input_test(editor_word_export_through_real_input editor_export_test.sh)
+add_test(NAME left_hand_switched_at_run_time
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+          ${CMAKE_CURRENT_SOURCE_DIR}/e2e/left_hand_test.sh $<TARGET_FILE:dactyl-play>
+          $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture
+          ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd)
+set_tests_properties(left_hand_switched_at_run_time PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Every gesture and release-table file in the repository validates against
 # the DTDs.

@@ -356,6 +356,7 @@ void EditorApp::Frame(int width, int height, float dt) {
       ImGui::Separator();
       ImGui::MenuItem("Skeleton and joint axes", nullptr, &state_.skeleton);
       ImGui::MenuItem("Ghosts of the previous and next phase", nullptr, &state_.ghosts);
+      ImGui::MenuItem("Left hand (mirrored)", "Ctrl+L", &state_.left_hand);
       ImGui::EndMenu();
     }
     if (!status_.empty()) ImGui::TextDisabled("   %s", status_.c_str());
@@ -425,7 +426,7 @@ Problems EditorApp::ExportWord(const std::string& path, bool gif, int gif_size, 
 
 bool EditorApp::StartWordExport(const std::string& path) {
   const bool gif = path.size() > 4 && path.compare(path.size() - 4, 4, ".gif") == 0;
-  return !ExportWord(path, gif, 360, false).HasErrors();
+  return !ExportWord(path, gif, 360, state_.left_hand).HasErrors();
 }
 
 void EditorApp::DrawExportDialogs() {
@@ -433,12 +434,19 @@ void EditorApp::DrawExportDialogs() {
   static bool left = false;
   static int size = 1;  // 240, 360, 480 pixels.
   if (asking_export_) {
-    // A file name from the word, in the home folder, as a start.
+    // A file name from the word (ASCII letters lowered, other letters such
+    // as ß or Č kept whole), in the home folder, as a start.
     std::string name;
     for (char c : word_.text()) {
-      if (std::isalnum(static_cast<unsigned char>(c))) name += static_cast<char>(std::tolower(c));
-      if (name.size() >= 24) break;
+      const unsigned char u = static_cast<unsigned char>(c);
+      if (name.size() >= 24 && (u & 0xC0) != 0x80) break;  // At a character's start.
+      if (u >= 0x80) {
+        name += c;
+      } else if (std::isalnum(u)) {
+        name += static_cast<char>(std::tolower(u));
+      }
     }
+    left = state_.left_hand;  // As the viewport shows it; the dialog may change it.
     const char* home = std::getenv("HOME");
     std::snprintf(path, sizeof path, "%s/%s.%s", home ? home : ".",
                   name.empty() ? "word" : name.c_str(), export_gif_ ? "gif" : "glb");
@@ -640,12 +648,14 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
   if (w <= 0 || h <= 0 || x + w > fb_width) return;
   gl::RenderOptions options;
   options.skeleton = options.joint_axes = state_.skeleton;
+  options.mirror = state_.left_hand;
   renderer_->DrawInto(nodes_.data(), camera_, x, y, w, h, options);
   const bool still = shown == Workspace::kLetter && !state_.playing && state_.time <= 0;
   if (state_.ghosts && still && letter != nullptr && letter->loaded) {
     renderer_->ClearTints();
     gl::RenderOptions ghost;
     ghost.opacity = 0.3f;
+    ghost.mirror = state_.left_hand;
     for (int p : {state_.phase - 1, state_.phase + 1}) {
       if (p < 0 || p >= static_cast<int>(letter->gesture.phases.size())) continue;
       ComputeForwardKinematics(model_, letter->gesture.phases[p], nodes_.data(),

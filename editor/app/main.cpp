@@ -47,6 +47,7 @@ Options:
   --view NAME         viewer (default), signer, side or top
   --ghosts            show the previous and next phase see-through
   --skeleton          draw bones and joint axes
+  --left              show a left hand (mirrored; Ctrl+L switches)
   --tab NAME          open a tab at start: release (the release table),
                       word (the word preview), phase or timeline
   --release-cell A,B  select the release-table cell A -> B (with --tab release)
@@ -58,7 +59,8 @@ Options:
 
 The window keeps its size from one session to the next.
 
-Keys: Ctrl+S save, Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo, Ctrl+Q quit; drag in the
+Keys: Ctrl+S save, Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo, Ctrl+L left or right
+hand, Ctrl+Q quit; drag in the
 viewport to turn the hand, right-drag to pan, wheel to zoom.
 )";
 
@@ -105,6 +107,7 @@ void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
   if (key == GLFW_KEY_Z && (mods & GLFW_MOD_SHIFT)) win->app->Redo();
   else if (key == GLFW_KEY_Z) win->app->Undo();
   if (key == GLFW_KEY_Y) win->app->Redo();
+  if (key == GLFW_KEY_L) win->app->state().left_hand = !win->app->state().left_hand;
   if (key == GLFW_KEY_Q) glfwSetWindowShouldClose(w, GLFW_TRUE);  // Asks first.
 }
 
@@ -129,7 +132,7 @@ int Run(int argc, char** argv) {
   if (!ParseArgs(argc, argv, 1,
                  {"--data", "--size", "--frames", "--screenshot", "--letter", "--view",
                   "--tab", "--release-cell", "--word", "--export"},
-                 {"--ghosts", "--skeleton", "--print-phase"}, &args)) {
+                 {"--ghosts", "--skeleton", "--left", "--print-phase"}, &args)) {
     return kExitUsage;
   }
   if (args.help) {
@@ -217,6 +220,7 @@ int Run(int argc, char** argv) {
       app.state().release_to = app.doc().IdAt(to);
     }
     if (args.Has("--word")) app.word().SetText(args.Get("--word"));
+    app.state().left_hand = args.Has("--left");
     if (args.Has("--export") && !app.StartWordExport(args.Get("--export"))) {
       return kExitProblems;
     }

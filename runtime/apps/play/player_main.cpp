@@ -44,7 +44,7 @@ Options:
   --file FILE         spell the UTF-8 text in FILE
   --speed S           speed factor (default 1; 0.1..10)
   --view NAME         viewer (default), signer, side or top
-  --left              a left hand (mirrored)
+  --left              start with a left hand (mirrored; F8 switches)
   --fullscreen        start in full screen
   --size WxH          window size (default 1280x800)
   --frames N          run N frames (at a fixed 1/60 s each), then exit
@@ -58,6 +58,7 @@ Keys and mouse:
   F2 F3 F4 F5         viewer's, signer's, side and top view
   F6                  pause or resume
   F7                  restart from the beginning
+  F8                  left or right hand (the left is the right mirrored)
   Page Up / Page Down faster / slower
   F11, Alt+Enter      full screen or windowed
   Esc                 leave full screen, or quit
@@ -66,7 +67,7 @@ Keys and mouse:
 
 constexpr const char* kHelpLine =
     "type to spell  ·  F1 help  ·  F2–F5 views  ·  F6 pause  ·  F7 restart  ·  "
-    "PgUp/PgDn speed  ·  F11 full screen  ·  drag to turn";
+    "F8 left/right hand  ·  PgUp/PgDn speed";
 
 struct App {
   play::PlayerState* state = nullptr;
@@ -74,6 +75,7 @@ struct App {
   gl::View view = gl::View::kViewer;  // The last preset chosen.
   GLFWwindow* window = nullptr;
   bool show_help = false;
+  bool left_hand = false;  // Mirrored.
   bool fullscreen = false;
   int windowed_x = 100, windowed_y = 100, windowed_w = 1280, windowed_h = 800;
   double last_x = 0, last_y = 0;
@@ -138,6 +140,7 @@ void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
     case GLFW_KEY_F5: SetView(app, gl::View::kTop); break;
     case GLFW_KEY_F6: if (action == GLFW_PRESS) app.state->TogglePause(); break;
     case GLFW_KEY_F7: app.state->Restart(); break;
+    case GLFW_KEY_F8: if (action == GLFW_PRESS) app.left_hand = !app.left_hand; break;
     case GLFW_KEY_PAGE_UP: app.state->ScaleSpeed(1.25f); break;
     case GLFW_KEY_PAGE_DOWN: app.state->ScaleSpeed(0.8f); break;
     case GLFW_KEY_F11: if (action == GLFW_PRESS) SetFullscreen(app, !app.fullscreen); break;
@@ -187,8 +190,8 @@ void DrawOverlay(App& app, int width, int height, float scale, ImFont* text_font
   ImGui::SetNextWindowSize(ImVec2(float(width), 0));
   ImGui::SetNextWindowBgAlpha(0.6f);
   ImGui::Begin("status", nullptr, flags);
-  ImGui::Text("%s  ·  speed %.2f×  ·  view: %s%s", kHelpLine, state.speed(),
-              std::string(gl::ViewName(app.view)).c_str(),
+  ImGui::Text("%s  ·  speed %.2f×  ·  view: %s  ·  %s hand%s", kHelpLine, state.speed(),
+              std::string(gl::ViewName(app.view)).c_str(), app.left_hand ? "left" : "right",
               state.paused() ? "  ·  PAUSED" : "");
   ImGui::End();
 
@@ -291,7 +294,7 @@ int Run(int argc, char** argv) {
   }
   if (args.Has("--fullscreen")) SetFullscreen(app, true);
   gl::RenderOptions options;
-  options.mirror = args.Has("--left");
+  app.left_hand = args.Has("--left");
   std::vector<Transform> nodes(model.value->node_count());
   Phase pose;
   double last = glfwGetTime();
@@ -326,6 +329,7 @@ int Run(int argc, char** argv) {
     ComputeForwardKinematics(*model.value, pose, nodes.data(),
                              static_cast<int>(nodes.size()));
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    options.mirror = app.left_hand;
     renderer->Draw(nodes.data(), app.camera, fb_w, fb_h, options);
 
     ImGui_ImplOpenGL3_NewFrame();

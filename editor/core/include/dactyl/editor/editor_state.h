@@ -23,6 +23,7 @@ struct EditorState {
   int hovered_dof = -1;   // A slider under the mouse: its segment is tinted.
   bool skeleton = false;  // Bones and joint axes over the hand.
   bool ghosts = false;    // The previous and next phase, see-through.
+  bool left_hand = false; // Mirrored: a left hand, in every view and export.
 
   Workspace workspace = Workspace::kLetter;
   bool release_tab = false;  // The side panel shows the release table.

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Left-handed signing switched at run time, through real input (xdotool
+# under Xvfb): F8 in the player turns the right hand into the mirrored left
+# one (the last frame equals a run started with --left, and differs from a
+# run without the key); Ctrl+L in the editor does the same for the viewport,
+# and the word export that follows writes a left hand.
+# Run by ctest as
+#   xvfb-run -a -s "-screen 0 1280x800x24" left_hand_test.sh PLAYER EDITOR FIXTURE DTD
+player="$1"
+shift
+source "$(dirname "$0")/editor_common.sh"
+hold() { xdotool keydown "$1" sleep 0.1 keyup "$1"; }
+
+# play NAME [OPTIONS...]: 600 fixed 1/60 s frames of HELLO, the last one
+# saved as NAME.png; with "key" first, F8 is pressed once the window is up.
+play() {
+  local name="$1" key=0
+  shift
+  [[ "${1:-}" == key ]] && { key=1; shift; }
+  "$player" --size 480x320 --frames 600 --screenshot "$work/$name.png" "$@" HELLO &
+  local p=$!
+  if ((key)); then
+    for _ in $(seq 100); do
+      xdotool search --name "^Dactyl$" >/dev/null 2>&1 && break
+      sleep 0.1
+    done
+    sleep 0.3
+    hold F8
+  fi
+  wait "$p" || fail "the player failed ($name)"
+}
+play switched key
+play left --left
+play right
+cmp -s "$work/switched.png" "$work/left.png" ||
+  fail "after F8 the player does not show the same left hand as --left"
+cmp -s "$work/switched.png" "$work/right.png" && fail "F8 changed nothing"
+
+export HOME="$work/home"
+mkdir -p "$HOME"
+log="$work/editor.log"
+start_editor --tab word --word "Hello" > "$log"
+hold ctrl+l
+sleep 0.3
+xdotool mousemove 305 767 click 1   # Export glTF... (the word panel)
+sleep 0.5
+hold Return
+sleep 0.7
+grep -q "^exported $HOME/hello.glb" "$log" || fail "no glTF export reported: $(cat "$log")"
+grep -aq '"hand":"left"' "$HOME/hello.glb" || fail "after Ctrl+L the export is not a left hand"
+quit_editor
+echo "left hand test: 2 passed, 0 failed"
