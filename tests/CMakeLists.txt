@@ -15,6 +15,8 @@ add_executable(dactyl_runtime_tests
   runtime/batch_kinematics_tests.cpp
   runtime/collision_tests.cpp
   runtime/crash_safe_save_tests.cpp
+  runtime/bundled_alphabets_tests.cpp
+  runtime/german_alphabet_tests.cpp
   runtime/international_alphabet_tests.cpp
   runtime/dof_tests.cpp
   runtime/forward_kinematics_tests.cpp
@@ -85,6 +87,12 @@ endfunction()
 add_editor_input_test(editor_edit_through_real_input editor_edit_test.sh)
 add_editor_input_test(editor_release_grid_through_real_input editor_release_test.sh)
 add_editor_input_test(editor_word_export_through_real_input editor_export_test.sh)
+add_test(NAME editor_author_letters_through_real_input
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+          ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_author_test.sh $<TARGET_FILE:dactyl-editor>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd
+          $<TARGET_FILE:dactyl>)
+set_tests_properties(editor_author_letters_through_real_input PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME left_hand_switched_at_run_time
   COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
           ${CMAKE_CURRENT_SOURCE_DIR}/e2e/left_hand_test.sh $<TARGET_FILE:dactyl-play>

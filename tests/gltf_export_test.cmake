@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # dactyl export end to end: "Hello, World" as .glb and as a left-handed
-# .gltf (+ .bin), each checked by the Khronos glTF validator (zero errors,
+# .gltf (+ .bin), German "Schöne Straße" as straße.glb, each checked by the Khronos glTF validator (zero errors,
 # zero warnings); with THREE set, the .glb is also loaded by three.js in
 # headless Chromium, which must see the exported duration and 17 hand nodes
 # and render the hand. Run by ctest.
@@ -28,8 +28,19 @@ run(${DACTYL} export international --text "Hello, World" --left --fps 30
 if(NOT EXISTS "${out}/hello_left.bin")
   message(FATAL_ERROR "the .gltf export wrote no hello_left.bin beside it")
 endif()
+# Letters beyond A-Z, in a file name beyond ASCII: the German "Sch" is one
+# letter (SCH), "ß" another, and the extras keep the text's own spelling.
+run(${DACTYL} export german "Schöne Straße" --out "${out}/straße.glb")
+file(STRINGS "${out}/straße.glb" glb ENCODING UTF-8 REGEX "\"letters\"")
+foreach(piece "\"text\":\"Sch\"" "\"text\":\"ö\"" "\"text\":\"ß\"" "\"text\":\"Schöne Straße\"")
+  string(FIND "${glb}" "${piece}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "straße.glb's extras lack ${piece}")
+  endif()
+endforeach()
 run(${NODE} "${JS_DIR}/validate.mjs" "${out}/hello.glb")
 run(${NODE} "${JS_DIR}/validate.mjs" "${out}/hello_left.gltf")
+run(${NODE} "${JS_DIR}/validate.mjs" "${out}/straße.glb")
 if(THREE)
   run(${NODE} "${JS_DIR}/three_check.mjs" "${out}/hello.glb" "${duration}" 17
       "${out}/three.png")

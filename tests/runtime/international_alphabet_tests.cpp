@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
-// The bundled international alphabet: loads cleanly, every letter differs,
-// no hold phase has parts passing through each other, J and Z move.
+// The bundled international alphabet: its 26 letters and files, J and Z
+// move, the thumb tells the closed-hand letters apart. What every bundled
+// alphabet must satisfy is in bundled_alphabets_tests.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "dactyl/alphabet_collisions.h"
 #include "dactyl/alphabet_io.h"
 #include "dactyl/speller.h"
 #include "test_util.h"
@@ -15,7 +15,7 @@ namespace {
 
 const std::string kDir = testing::SourcePath("alphabets/international");
 
-TEST(InternationalAlphabetTest, LoadsWithNoProblems) {
+TEST(InternationalAlphabetTest, HasTheLettersAToZInTheirFiles) {
   const Result<Alphabet> a = LoadAlphabet(kDir);
   ASSERT_TRUE(a.ok()) << a.problems.ToString();
   EXPECT_TRUE(a.problems.empty()) << a.problems.ToString();
@@ -25,40 +25,6 @@ TEST(InternationalAlphabetTest, LoadsWithNoProblems) {
     ASSERT_GE(i, 0) << c;
     EXPECT_EQ(a.value->letters[i].file, std::string(1, c) + ".xml");
     EXPECT_TRUE(a.value->letters[i].loaded);
-  }
-}
-
-TEST(InternationalAlphabetTest, EveryGestureDiffersFromEveryOther) {
-  const Alphabet a = *LoadAlphabet(kDir).value;
-  for (size_t i = 0; i < a.letters.size(); ++i) {
-    for (size_t k = i + 1; k < a.letters.size(); ++k) {
-      EXPECT_NE(a.letters[i].gesture, a.letters[k].gesture)
-          << a.letters[i].name << " " << a.letters[k].name;
-      EXPECT_NE(a.letters[i].gesture.Hold(), a.letters[k].gesture.Hold())
-          << a.letters[i].name << " " << a.letters[k].name;
-    }
-  }
-}
-
-TEST(InternationalAlphabetTest, NoPhaseHasPartsPassingThroughEachOther) {
-  const Alphabet a = *LoadAlphabet(kDir).value;
-  const Problems p = CheckPhaseCollisions(a, testing::LoadBundledHand(), kDir);
-  EXPECT_TRUE(p.empty()) << p.ToString();
-}
-
-// The table is the collision suggestion, and every transition it plays is
-// free: skipped releases because the direct path is, played ones because
-// the path through the release is.
-TEST(InternationalAlphabetTest, EveryPlayedTransitionIsFreeOfCollisions) {
-  const Alphabet a = *LoadAlphabet(kDir).value;
-  const std::vector<ReleaseSuggestion> s = SuggestReleases(a, testing::LoadBundledHand());
-  ASSERT_EQ(s.size(), 676u);
-  for (const ReleaseSuggestion& r : s) {
-    const std::string pair = a.letters[r.from].name + " -> " + a.letters[r.to].name;
-    const bool skipped = a.release_table.IsSkipped(a.letters[r.from].name, a.letters[r.to].name);
-    EXPECT_EQ(skipped, r.skip()) << pair << ": the table differs from the suggestion";
-    EXPECT_FALSE(skipped ? r.direct_collides : r.release_collides)
-        << pair << " collides " << (skipped ? "directly" : "even through the release");
   }
 }
 

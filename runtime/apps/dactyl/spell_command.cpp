@@ -2,6 +2,7 @@
 // dactyl spell DIR TEXT: print the timeline of a spelled text.
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "command.h"
 #include "dactyl/alphabet_io.h"
@@ -34,6 +35,14 @@ const char* ReasonText(SkippedText::Reason reason) {
     case SkippedText::Reason::kInvalidUtf8: return "invalid UTF-8";
   }
   return "";
+}
+
+// `utf8` followed by spaces up to `width` characters (printf's %-8s counts
+// bytes, so "ß" or "Č" would shift the columns after it).
+std::string Padded(const std::string& utf8, size_t width) {
+  size_t characters = 0;
+  for (char c : utf8) characters += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  return utf8 + std::string(width > characters ? width - characters : 0, ' ');
 }
 
 }  // namespace
@@ -82,8 +91,8 @@ int RunSpell(int argc, char** argv) {
     std::string notes;
     if (l.word_end) notes += "word end";
     if (l.doubled) notes += notes.empty() ? "doubled" : ", doubled";
-    std::printf("%4zu  %-8s %8.3f %8.3f %8.3f  %-8s %s\n", i + 1,
-                alphabet.letters[l.letter_id].name.c_str(), l.start,
+    std::printf("%4zu  %s %8.3f %8.3f %8.3f  %-8s %s\n", i + 1,
+                Padded(alphabet.letters[l.letter_id].name, 8).c_str(), l.start,
                 l.end - l.start, l.hold_end - l.hold_start,
                 l.release_played ? "played" : "skipped", notes.c_str());
   }
@@ -92,7 +101,7 @@ int RunSpell(int argc, char** argv) {
     for (const TimelineKey& k : timeline.keys) {
       const std::string& name =
           alphabet.letters[timeline.letters[k.letter].letter_id].name;
-      std::printf("%8.3f  %-8s %5d  %s\n", k.time, name.c_str(), k.phase + 1,
+      std::printf("%8.3f  %s %5d  %s\n", k.time, Padded(name, 8).c_str(), k.phase + 1,
                   k.stop ? "stop" : "");
     }
   }
