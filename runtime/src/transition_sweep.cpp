@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dactyl/sample.h"
 
@@ -58,6 +59,37 @@ std::vector<std::pair<int, float>> CapsuleReach(const HandModel& model,
   return reach;
 }
 
+// The knuckle of the planar finger `node` belongs to (a kKnuckle child of
+// `frame` reached through hinges only), or -1.
+int PlanarKnuckle(const HandModel& model, int node, int frame) {
+  int n = node;
+  while (n >= 0 && model.joint_shape(n) == HandModel::JointShape::kHinge) {
+    n = model.nodes()[n].parent;
+  }
+  if (n < 0 || model.joint_shape(n) != HandModel::JointShape::kKnuckle ||
+      model.nodes()[n].parent != frame) {
+    return -1;
+  }
+  return n;
+}
+
+// sin of the largest angle between two planes whose angles move linearly
+// from (a0, b0) to (a1, b1).
+float LargestSine(float a0, float b0, float a1, float b1) {
+  const float widest = std::max(std::fabs(b0 - a0), std::fabs(b1 - a1));
+  return widest >= 1.5707963f ? 1.f : std::sin(widest);
+}
+
+// The least |distance| of the point (x, y) from a plane through (ox, oy)
+// whose normal (cos phi, sin phi, 0) turns from phi0 to phi1 (less than half
+// a turn): at an end, unless it passes through the point.
+float LeastDistance(float x, float y, float ox, float oy, float phi0, float phi1) {
+  const float d0 = (x - ox) * std::cos(phi0) + (y - oy) * std::sin(phi0);
+  const float d1 = (x - ox) * std::cos(phi1) + (y - oy) * std::sin(phi1);
+  if ((d0 > 0) != (d1 > 0) || std::fabs(phi1 - phi0) >= 3.1415926f) return 0;
+  return std::min(std::fabs(d0), std::fabs(d1));
+}
+
 }  // namespace
 
 TransitionSweeper::TransitionSweeper(const HandModel& model,
@@ -65,13 +97,57 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
     : model_(&model), collisions_(&collisions), capsules_(collisions) {
   int frame = model.FindNode("palm");
   if (frame < 0) frame = 0;
+  std::vector<int> finger_of_knuckle(model.node_count(), -1);
   for (const CollisionCapsule& c : collisions.capsules()) {
     reach_.push_back(CapsuleReach(model, c, frame));
+    // On a planar finger when its axis lies in the node's x = 0 plane.
+    const int knuckle = c.a.x == 0 && c.b.x == 0 ? PlanarKnuckle(model, c.node, frame) : -1;
+    capsule_finger_.push_back(-1);
+    capsule_span_.push_back(0);
+    if (knuckle < 0) continue;
+    if (finger_of_knuckle[knuckle] < 0) {
+      const int k = model.channel_begin(knuckle);  // The spread: about z.
+      finger_of_knuckle[knuckle] = static_cast<int>(fingers_.size());
+      fingers_.push_back({model.channel_factors()[k].dof, model.channel_factors()[k].factor,
+                          model.nodes()[knuckle].offset.x, model.nodes()[knuckle].offset.y});
+    }
+    capsule_finger_.back() = finger_of_knuckle[knuckle];
+    float span = std::max(Length(c.a), Length(c.b));
+    for (int n = c.node; n != knuckle; n = model.nodes()[n].parent) {
+      span += Length(model.nodes()[n].offset);
+    }
+    capsule_span_.back() = span;
   }
+  spread0_.resize(fingers_.size());
+  spread1_.resize(fingers_.size());
   capsule_speed_.resize(collisions.capsules().size());
   pair_speed_.resize(collisions.pair_count());
   deepest_.resize(collisions.pair_count());
   deepest_at_.resize(collisions.pair_count());
+}
+
+float TransitionSweeper::PlaneBound(int pair, const Phase& a, const Phase& b) {
+  for (size_t f = 0; f < fingers_.size(); ++f) {
+    spread0_[f] = a[fingers_[f].dof] * fingers_[f].factor;
+    spread1_[f] = b[fingers_[f].dof] * fingers_[f].factor;
+  }
+  return PlaneBoundOfSweep(pair);
+}
+
+float TransitionSweeper::PlaneBoundOfSweep(int pair) const {
+  const auto [ca, cb] = collisions_->pairs()[pair];
+  const int fa = capsule_finger_[ca], fb = capsule_finger_[cb];
+  if (fa < 0 || fb < 0 || fa == fb) return -std::numeric_limits<float>::infinity();
+  const PlanarFinger& a = fingers_[fa];
+  const PlanarFinger& b = fingers_[fb];
+  const float sine = LargestSine(spread0_[fa], spread0_[fb], spread1_[fa], spread1_[fb]);
+  // A's points from B's plane, and B's from A's: the better of the two.
+  const float a_from_b = LeastDistance(a.x, a.y, b.x, b.y, spread0_[fb], spread1_[fb]) -
+                         capsule_span_[ca] * sine;
+  const float b_from_a = LeastDistance(b.x, b.y, a.x, a.y, spread0_[fa], spread1_[fa]) -
+                         capsule_span_[cb] * sine;
+  const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
+  return std::max(a_from_b, b_from_a) - capsules[ca].radius - capsules[cb].radius;
 }
 
 bool TransitionSweeper::NeedsRefinement(float g0, float g1, float h, int pair,
@@ -134,6 +210,10 @@ void TransitionSweeper::Sweep(const SweepEnd& from, const SweepEnd& to,
     for (const auto& [dof, k] : reach_[c]) v += std::fabs(b[dof] - a[dof]) * k;
     capsule_speed_[c] = v;
   }
+  for (size_t f = 0; f < fingers_.size(); ++f) {
+    spread0_[f] = a[fingers_[f].dof] * fingers_[f].factor;
+    spread1_[f] = b[fingers_[f].dof] * fingers_[f].factor;
+  }
   const std::vector<std::pair<int, int>>& pairs = collisions_->pairs();
   const int pair_count = static_cast<int>(pairs.size());
   std::fill(deepest_.begin(), deepest_.end(), 0.f);
@@ -149,7 +229,9 @@ void TransitionSweeper::Sweep(const SweepEnd& from, const SweepEnd& to,
       found_any = true;
       continue;
     }
-    if (NeedsRefinement(g0, g1, 1, p, tolerance)) items_.push_back({0, p, g0, g1});
+    if (NeedsRefinement(g0, g1, 1, p, tolerance) && PlaneBoundOfSweep(p) < -tolerance) {
+      items_.push_back({0, p, g0, g1});
+    }
   }
   if (found_any && first_only_) items_.clear();
 

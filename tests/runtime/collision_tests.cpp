@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -165,6 +166,49 @@ namespace {
 // poses, every pair that a dense sampling (4,000 poses a path) finds
 // deeper than tolerance + kMaxHiddenPenetration is reported, and what is
 // reported is real (a sampled pose of the path at that depth).
+// The finger-plane bound is a true lower bound: on random paths (random
+// spreads and flexions; half of them with two fingers spread toward each
+// other), every pair of capsules on two fingers is never closer at any of
+// 200 samples than PlaneBound says; and it does prove pairs free, else it
+// would save nothing.
+TEST_F(CollisionTest, ThePlaneBoundNeverExceedsTheSeparation) {
+  const CollisionModel collisions(model_);
+  TransitionSweeper sweeper(model_, collisions);
+  std::mt19937 rng(5);
+  PoseBatch one;
+  one.Resize(1);
+  CapsuleBatch capsules(collisions);
+  int bounded = 0, proven_apart = 0;
+  for (int path = 0; path < 300; ++path) {
+    Phase a, b;
+    for (int d = 0; d < kDofCount; ++d) {
+      const DofInfo& info = GetDofInfo(d);
+      a[d] = std::uniform_real_distribution<float>(info.min, info.max)(rng);
+      b[d] = std::uniform_real_distribution<float>(info.min, info.max)(rng);
+    }
+    if (path % 2 == 0) {  // Ring and little finger spread toward each other.
+      a[Dof::kRing1z] = GetDofInfo(static_cast<int>(Dof::kRing1z)).min;
+      b[Dof::kPinky1z] = GetDofInfo(static_cast<int>(Dof::kPinky1z)).max;
+    }
+    for (int pair = 0; pair < collisions.pair_count(); ++pair) {
+      const float bound = sweeper.PlaneBound(pair, a, b);
+      if (bound == -std::numeric_limits<float>::infinity()) continue;
+      ++bounded;
+      proven_apart += bound >= -kDefaultCollisionTolerance;
+      const auto [ca, cb] = collisions.pairs()[pair];
+      for (int i = 0; i <= 200; ++i) {
+        one.SetLerp(0, a, b, i / 200.f);
+        capsules.Compute(model_, one);
+        ASSERT_GE(capsules.Separation(0, ca, cb), bound - 1e-5f)
+            << "path " << path << " at " << i / 200.f << ": "
+            << collisions.capsules()[ca].name << " / " << collisions.capsules()[cb].name;
+      }
+    }
+  }
+  EXPECT_GT(bounded, 0);
+  EXPECT_GT(proven_apart, bounded / 20);
+}
+
 TEST_F(CollisionTest, TheSweepMissesNothingThatDenseSamplingFinds) {
   const CollisionModel collisions(model_);
   TransitionSweeper sweeper(model_, collisions);

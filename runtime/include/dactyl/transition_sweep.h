@@ -20,6 +20,17 @@
 // kMaxHiddenPenetration (2 mm with the default 1 mm tolerance) is never
 // missed, at any speed. The midpoints of one level are computed together,
 // eight poses a vector (batch_kinematics.h).
+//
+// Before any halving, a pair of fingers is also tried against a bound of
+// their own: a finger whose knuckle turns about the palm's normal and then
+// only flexes (every joint after it a hinge about the same axis) keeps all
+// its points in one plane through its knuckle, which turns only with the
+// knuckle's spread. A point of finger A at most U_A from A's knuckle lies at
+// least |D| - U_A |sin(phi_B - phi_A)| from finger B's plane (D: A's knuckle
+// from B's plane), and so from every point of B; both spreads move linearly
+// along the path, so the least of that bound over the path comes from its
+// ends. Where it keeps the capsules apart, the pair needs no sample at all
+// however far the fingers flex: the neighbours that curl together.
 #ifndef DACTYL_TRANSITION_SWEEP_H_
 #define DACTYL_TRANSITION_SWEEP_H_
 
@@ -67,6 +78,11 @@ class TransitionSweeper {
   // Poses whose capsules were computed, over all sweeps (for benchmarks
   // and tests of the refinement).
   long long poses_evaluated() const { return poses_evaluated_; }
+  // The least separation (axis distance minus radii, metres) that the
+  // planes of two fingers allow capsule pair `pair` anywhere on the path
+  // a -> b (see the top of the file); -infinity unless the pair's capsules
+  // lie on two different planar fingers.
+  float PlaneBound(int pair, const Phase& a, const Phase& b);
   // When set, every pair test of later sweeps between their ends is
   // appended to `trace` (the benchmark repeats exactly these tests through
   // another library; the ends' tests are Prepare's).
@@ -92,6 +108,20 @@ class TransitionSweeper {
   bool NeedsRefinement(float g0, float g1, float h, int pair,
                        float tolerance) const;
   void Record(int pair, float separation, float s, float tolerance);
+  // PlaneBound with the spreads of this sweep's ends (spread0_, spread1_).
+  float PlaneBoundOfSweep(int pair) const;
+
+  // A finger that stays in one plane: its knuckle's spread channel (DOF,
+  // radians per unit) and the knuckle's place in the palm.
+  struct PlanarFinger {
+    int dof;
+    float factor;
+    float x, y;
+  };
+  std::vector<PlanarFinger> fingers_;
+  std::vector<int> capsule_finger_;  // Index into fingers_, or -1.
+  std::vector<float> capsule_span_;  // How far its points reach from the knuckle.
+  std::vector<float> spread0_, spread1_;  // Per finger: its plane's angle at both ends.
 
   const HandModel* model_;
   const CollisionModel* collisions_;
