@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "dactyl/sample.h"
 
@@ -99,7 +100,6 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
   if (frame < 0) frame = 0;
   std::vector<int> finger_of_knuckle(model.node_count(), -1);
   for (const CollisionCapsule& c : collisions.capsules()) {
-    reach_.push_back(CapsuleReach(model, c, frame));
     // On a planar finger when its axis lies in the node's x = 0 plane.
     const int knuckle = c.a.x == 0 && c.b.x == 0 ? PlanarKnuckle(model, c.node, frame) : -1;
     capsule_finger_.push_back(-1);
@@ -118,9 +118,24 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
     }
     capsule_span_.back() = span;
   }
+  // Each pair's speeds are taken relative to the lowest node above both
+  // of its capsules: motion both share cannot bring them together.
+  std::map<std::pair<int, int>, int> reach_of;  // (capsule, frame) -> reach_.
+  auto reach_index = [&](int capsule, int from) {
+    auto [it, fresh] = reach_of.try_emplace({capsule, from}, static_cast<int>(reach_.size()));
+    if (fresh) reach_.push_back(CapsuleReach(model, collisions.capsules()[capsule], from));
+    return it->second;
+  };
+  for (const auto& [ca, cb] : collisions.pairs()) {
+    const int na = collisions.capsules()[ca].node, nb = collisions.capsules()[cb].node;
+    int common = na;
+    while (common >= 0 && !IsAncestorOrSelf(model, common, nb)) common = model.nodes()[common].parent;
+    if (common < 0) common = frame;
+    pair_reach_.push_back({reach_index(ca, common), reach_index(cb, common)});
+  }
+  reach_speed_.resize(reach_.size());
   spread0_.resize(fingers_.size());
   spread1_.resize(fingers_.size());
-  capsule_speed_.resize(collisions.capsules().size());
   pair_speed_.resize(collisions.pair_count());
   deepest_.resize(collisions.pair_count());
   deepest_at_.resize(collisions.pair_count());
@@ -205,10 +220,10 @@ void TransitionSweeper::Sweep(const SweepEnd& from, const SweepEnd& to,
   const Phase& a = from.pose;
   const Phase& b = to.pose;
   // Speed bounds along this path.
-  for (size_t c = 0; c < reach_.size(); ++c) {
+  for (size_t r = 0; r < reach_.size(); ++r) {
     float v = 0;
-    for (const auto& [dof, k] : reach_[c]) v += std::fabs(b[dof] - a[dof]) * k;
-    capsule_speed_[c] = v;
+    for (const auto& [dof, k] : reach_[r]) v += std::fabs(b[dof] - a[dof]) * k;
+    reach_speed_[r] = v;
   }
   for (size_t f = 0; f < fingers_.size(); ++f) {
     spread0_[f] = a[fingers_[f].dof] * fingers_[f].factor;
@@ -221,7 +236,7 @@ void TransitionSweeper::Sweep(const SweepEnd& from, const SweepEnd& to,
   items_.clear();
   bool found_any = false;
   for (int p = 0; p < pair_count; ++p) {
-    pair_speed_[p] = capsule_speed_[pairs[p].first] + capsule_speed_[pairs[p].second];
+    pair_speed_[p] = reach_speed_[pair_reach_[p].first] + reach_speed_[pair_reach_[p].second];
     const float g0 = from.separations[p], g1 = to.separations[p];
     Record(p, g0, 0, tolerance);
     Record(p, g1, 1, tolerance);

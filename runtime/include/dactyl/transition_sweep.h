@@ -4,8 +4,10 @@
 // The runtime moves between two keys along a straight line in DOF space
 // (pose = a + (b - a) * f; easing changes how fast f grows, never the
 // path), so whether a transition collides does not depend on its speed.
-// Along that line every capsule point moves, relative to the palm, at most
-// V = sum over the DOFs below it of |b - a| * (the distance from that
+// Along that line every capsule point moves, relative to the lowest node
+// above both capsules of a pair (the palm for two fingers, the finger for
+// two of its own segments, the forearm for the forearm and a finger), at
+// most V = sum over the DOFs between of |b - a| * (the distance from that
 // joint to the point): a bound from the model's lengths alone. Two capsules'
 // separation g (axis distance minus radii) therefore changes at most
 // V_a + V_b per unit of f, and between two samples g_0, g_1 a distance h
@@ -125,10 +127,12 @@ class TransitionSweeper {
 
   const HandModel* model_;
   const CollisionModel* collisions_;
-  // Per capsule: (DOF, metres its points can move per DOF unit).
+  // Per capsule and frame it is seen from: (DOF, metres its points can
+  // move per DOF unit).
   std::vector<std::vector<std::pair<int, float>>> reach_;
-  std::vector<float> capsule_speed_;  // This sweep's V per capsule.
-  std::vector<float> pair_speed_;     // V_a + V_b per pair.
+  std::vector<std::pair<int, int>> pair_reach_;  // Per pair: its two reach_ entries.
+  std::vector<float> reach_speed_;  // This sweep's V per reach_ entry.
+  std::vector<float> pair_speed_;   // V_a + V_b per pair.
   std::vector<float> deepest_;        // Per pair: separation (-depth).
   std::vector<float> deepest_at_;
   PoseBatch poses_;
