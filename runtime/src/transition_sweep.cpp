@@ -82,12 +82,13 @@ float LargestSine(float a0, float b0, float a1, float b1) {
 }
 
 // The least |distance| of the point (x, y) from a plane through (ox, oy)
-// whose normal (cos phi, sin phi, 0) turns from phi0 to phi1 (less than half
-// a turn): at an end, unless it passes through the point.
-float LeastDistance(float x, float y, float ox, float oy, float phi0, float phi1) {
-  const float d0 = (x - ox) * std::cos(phi0) + (y - oy) * std::sin(phi0);
-  const float d1 = (x - ox) * std::cos(phi1) + (y - oy) * std::sin(phi1);
-  if ((d0 > 0) != (d1 > 0) || std::fabs(phi1 - phi0) >= 3.1415926f) return 0;
+// whose normal (cos, sin, 0) turns between the angles of `s` (less than half
+// a turn apart): at an end, unless it passes through the point.
+template <typename Spread>
+float LeastDistance(float x, float y, float ox, float oy, const Spread& s) {
+  const float d0 = (x - ox) * s.cos[0] + (y - oy) * s.sin[0];
+  const float d1 = (x - ox) * s.cos[1] + (y - oy) * s.sin[1];
+  if ((d0 > 0) != (d1 > 0) || std::fabs(s.angle[1] - s.angle[0]) >= 3.1415926f) return 0;
   return std::min(std::fabs(d0), std::fabs(d1));
 }
 
@@ -134,18 +135,26 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
     pair_reach_.push_back({reach_index(ca, common), reach_index(cb, common)});
   }
   reach_speed_.resize(reach_.size());
-  spread0_.resize(fingers_.size());
-  spread1_.resize(fingers_.size());
+  spreads_.resize(fingers_.size());
   pair_speed_.resize(collisions.pair_count());
   deepest_.resize(collisions.pair_count());
   deepest_at_.resize(collisions.pair_count());
 }
 
-float TransitionSweeper::PlaneBound(int pair, const Phase& a, const Phase& b) {
+void TransitionSweeper::SetSpreads(const Phase& a, const Phase& b) {
   for (size_t f = 0; f < fingers_.size(); ++f) {
-    spread0_[f] = a[fingers_[f].dof] * fingers_[f].factor;
-    spread1_[f] = b[fingers_[f].dof] * fingers_[f].factor;
+    Spread& s = spreads_[f];
+    s.angle[0] = a[fingers_[f].dof] * fingers_[f].factor;
+    s.angle[1] = b[fingers_[f].dof] * fingers_[f].factor;
+    for (int e = 0; e < 2; ++e) {
+      s.cos[e] = std::cos(s.angle[e]);
+      s.sin[e] = std::sin(s.angle[e]);
+    }
   }
+}
+
+float TransitionSweeper::PlaneBound(int pair, const Phase& a, const Phase& b) {
+  SetSpreads(a, b);
   return PlaneBoundOfSweep(pair);
 }
 
@@ -155,12 +164,12 @@ float TransitionSweeper::PlaneBoundOfSweep(int pair) const {
   if (fa < 0 || fb < 0 || fa == fb) return -std::numeric_limits<float>::infinity();
   const PlanarFinger& a = fingers_[fa];
   const PlanarFinger& b = fingers_[fb];
-  const float sine = LargestSine(spread0_[fa], spread0_[fb], spread1_[fa], spread1_[fb]);
+  const Spread& sa = spreads_[fa];
+  const Spread& sb = spreads_[fb];
+  const float sine = LargestSine(sa.angle[0], sb.angle[0], sa.angle[1], sb.angle[1]);
   // A's points from B's plane, and B's from A's: the better of the two.
-  const float a_from_b = LeastDistance(a.x, a.y, b.x, b.y, spread0_[fb], spread1_[fb]) -
-                         capsule_span_[ca] * sine;
-  const float b_from_a = LeastDistance(b.x, b.y, a.x, a.y, spread0_[fa], spread1_[fa]) -
-                         capsule_span_[cb] * sine;
+  const float a_from_b = LeastDistance(a.x, a.y, b.x, b.y, sb) - capsule_span_[ca] * sine;
+  const float b_from_a = LeastDistance(b.x, b.y, a.x, a.y, sa) - capsule_span_[cb] * sine;
   const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
   return std::max(a_from_b, b_from_a) - capsules[ca].radius - capsules[cb].radius;
 }
@@ -225,10 +234,7 @@ void TransitionSweeper::Sweep(const SweepEnd& from, const SweepEnd& to,
     for (const auto& [dof, k] : reach_[r]) v += std::fabs(b[dof] - a[dof]) * k;
     reach_speed_[r] = v;
   }
-  for (size_t f = 0; f < fingers_.size(); ++f) {
-    spread0_[f] = a[fingers_[f].dof] * fingers_[f].factor;
-    spread1_[f] = b[fingers_[f].dof] * fingers_[f].factor;
-  }
+  SetSpreads(a, b);
   const std::vector<std::pair<int, int>>& pairs = collisions_->pairs();
   const int pair_count = static_cast<int>(pairs.size());
   std::fill(deepest_.begin(), deepest_.end(), 0.f);

@@ -110,8 +110,9 @@ class TransitionSweeper {
   bool NeedsRefinement(float g0, float g1, float h, int pair,
                        float tolerance) const;
   void Record(int pair, float separation, float s, float tolerance);
-  // PlaneBound with the spreads of this sweep's ends (spread0_, spread1_).
+  // PlaneBound with the spreads of this sweep's ends (spreads_).
   float PlaneBoundOfSweep(int pair) const;
+  void SetSpreads(const Phase& a, const Phase& b);
 
   // A finger that stays in one plane: its knuckle's spread channel (DOF,
   // radians per unit) and the knuckle's place in the palm.
@@ -123,7 +124,12 @@ class TransitionSweeper {
   std::vector<PlanarFinger> fingers_;
   std::vector<int> capsule_finger_;  // Index into fingers_, or -1.
   std::vector<float> capsule_span_;  // How far its points reach from the knuckle.
-  std::vector<float> spread0_, spread1_;  // Per finger: its plane's angle at both ends.
+  // Per finger: its plane's angle at both ends of this sweep, and their
+  // cosines and sines.
+  struct Spread {
+    float angle[2], cos[2], sin[2];
+  };
+  std::vector<Spread> spreads_;
 
   const HandModel* model_;
   const CollisionModel* collisions_;
