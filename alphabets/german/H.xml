@@ -4,7 +4,7 @@
     <hand_tx>0</hand_tx>
     <hand_ty>0</hand_ty>
     <hand_y>85</hand_y>
-    <wrist_z>0</wrist_z>
+    <wrist_z>-30</wrist_z>
     <wrist_x>75</wrist_x>
     <thumb_1x>-0.9</thumb_1x>
     <thumb_1y>-0.1</thumb_1y>
@@ -27,7 +27,7 @@
     <hand_tx>0</hand_tx>
     <hand_ty>0</hand_ty>
     <hand_y>85</hand_y>
-    <wrist_z>0</wrist_z>
+    <wrist_z>-30</wrist_z>
     <wrist_x>75</wrist_x>
     <thumb_1x>-4.3</thumb_1x>
     <thumb_1y>-0.4</thumb_1y>
@@ -50,7 +50,7 @@
     <hand_tx>0</hand_tx>
     <hand_ty>0</hand_ty>
     <hand_y>85</hand_y>
-    <wrist_z>0</wrist_z>
+    <wrist_z>-30</wrist_z>
     <wrist_x>75</wrist_x>
     <thumb_1x>-0.9</thumb_1x>
     <thumb_1y>-0.1</thumb_1y>

@@ -6,10 +6,10 @@
     <hand_y>-25</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>30</thumb_1x>
-    <thumb_1y>50</thumb_1y>
-    <thumb_1z>35</thumb_1z>
-    <thumb_2x>25</thumb_2x>
+    <thumb_1x>11</thumb_1x>
+    <thumb_1y>51.5</thumb_1y>
+    <thumb_1z>22</thumb_1z>
+    <thumb_2x>21.5</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>45</index_1x>
     <index_2x>55</index_2x>

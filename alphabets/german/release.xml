@@ -60,11 +60,9 @@
   <skip from="D" to="F"/>
   <skip from="D" to="M"/>
   <skip from="D" to="N"/>
-  <skip from="D" to="O"/>
   <skip from="D" to="SCH"/>
   <skip from="D" to="W"/>
   <skip from="D" to="X"/>
-  <skip from="D" to="Ö"/>
   <skip from="E" to="E"/>
   <skip from="F" to="B"/>
   <skip from="F" to="C"/>
@@ -110,6 +108,7 @@
   <skip from="H" to="H"/>
   <skip from="H" to="K"/>
   <skip from="H" to="L"/>
+  <skip from="H" to="O"/>
   <skip from="H" to="P"/>
   <skip from="H" to="Q"/>
   <skip from="H" to="R"/>
@@ -121,6 +120,7 @@
   <skip from="H" to="W"/>
   <skip from="H" to="Y"/>
   <skip from="H" to="Z"/>
+  <skip from="H" to="Ö"/>
   <skip from="H" to="Ü"/>
   <skip from="H" to="ß"/>
   <skip from="I" to="C"/>
@@ -136,6 +136,7 @@
   <skip from="K" to="F"/>
   <skip from="K" to="H"/>
   <skip from="K" to="K"/>
+  <skip from="K" to="O"/>
   <skip from="K" to="P"/>
   <skip from="K" to="R"/>
   <skip from="K" to="S"/>
@@ -144,6 +145,7 @@
   <skip from="K" to="V"/>
   <skip from="K" to="W"/>
   <skip from="K" to="Z"/>
+  <skip from="K" to="Ö"/>
   <skip from="K" to="Ü"/>
   <skip from="K" to="ß"/>
   <skip from="L" to="A"/>
@@ -183,12 +185,14 @@
   <skip from="O" to="M"/>
   <skip from="O" to="N"/>
   <skip from="O" to="O"/>
+  <skip from="O" to="P"/>
   <skip from="O" to="R"/>
   <skip from="O" to="SCH"/>
   <skip from="O" to="U"/>
   <skip from="O" to="V"/>
   <skip from="O" to="W"/>
   <skip from="O" to="X"/>
+  <skip from="O" to="Z"/>
   <skip from="O" to="Ö"/>
   <skip from="O" to="Ü"/>
   <skip from="P" to="C"/>
@@ -213,7 +217,6 @@
   <skip from="Q" to="H"/>
   <skip from="Q" to="K"/>
   <skip from="Q" to="L"/>
-  <skip from="Q" to="O"/>
   <skip from="Q" to="Q"/>
   <skip from="Q" to="R"/>
   <skip from="Q" to="SCH"/>
@@ -224,14 +227,15 @@
   <skip from="Q" to="Y"/>
   <skip from="Q" to="Z"/>
   <skip from="Q" to="Ä"/>
-  <skip from="Q" to="Ö"/>
   <skip from="Q" to="Ü"/>
   <skip from="R" to="C"/>
   <skip from="R" to="H"/>
+  <skip from="R" to="O"/>
   <skip from="R" to="R"/>
   <skip from="R" to="SCH"/>
   <skip from="R" to="V"/>
   <skip from="R" to="W"/>
+  <skip from="R" to="Ö"/>
   <skip from="S" to="S"/>
   <skip from="S" to="ß"/>
   <skip from="SCH" to="A"/>
@@ -288,6 +292,7 @@
   <skip from="U" to="H"/>
   <skip from="U" to="K"/>
   <skip from="U" to="L"/>
+  <skip from="U" to="O"/>
   <skip from="U" to="P"/>
   <skip from="U" to="Q"/>
   <skip from="U" to="R"/>
@@ -299,6 +304,7 @@
   <skip from="U" to="W"/>
   <skip from="U" to="Y"/>
   <skip from="U" to="Z"/>
+  <skip from="U" to="Ö"/>
   <skip from="U" to="Ü"/>
   <skip from="U" to="ß"/>
   <skip from="V" to="C"/>
@@ -307,6 +313,7 @@
   <skip from="V" to="H"/>
   <skip from="V" to="K"/>
   <skip from="V" to="L"/>
+  <skip from="V" to="O"/>
   <skip from="V" to="P"/>
   <skip from="V" to="Q"/>
   <skip from="V" to="R"/>
@@ -317,6 +324,7 @@
   <skip from="V" to="W"/>
   <skip from="V" to="Y"/>
   <skip from="V" to="Z"/>
+  <skip from="V" to="Ö"/>
   <skip from="V" to="Ü"/>
   <skip from="W" to="C"/>
   <skip from="W" to="D"/>
@@ -375,12 +383,14 @@
   <skip from="Ö" to="M"/>
   <skip from="Ö" to="N"/>
   <skip from="Ö" to="O"/>
+  <skip from="Ö" to="P"/>
   <skip from="Ö" to="R"/>
   <skip from="Ö" to="SCH"/>
   <skip from="Ö" to="U"/>
   <skip from="Ö" to="V"/>
   <skip from="Ö" to="W"/>
   <skip from="Ö" to="X"/>
+  <skip from="Ö" to="Z"/>
   <skip from="Ö" to="Ö"/>
   <skip from="Ö" to="Ü"/>
   <skip from="Ü" to="C"/>
@@ -389,6 +399,7 @@
   <skip from="Ü" to="H"/>
   <skip from="Ü" to="K"/>
   <skip from="Ü" to="L"/>
+  <skip from="Ü" to="O"/>
   <skip from="Ü" to="P"/>
   <skip from="Ü" to="Q"/>
   <skip from="Ü" to="R"/>
@@ -400,6 +411,7 @@
   <skip from="Ü" to="W"/>
   <skip from="Ü" to="Y"/>
   <skip from="Ü" to="Z"/>
+  <skip from="Ü" to="Ö"/>
   <skip from="Ü" to="Ü"/>
   <skip from="Ü" to="ß"/>
   <skip from="ß" to="S"/>

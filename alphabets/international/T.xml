@@ -6,22 +6,22 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>2</thumb_1x>
-    <thumb_1y>41.9</thumb_1y>
-    <thumb_1z>45.9</thumb_1z>
-    <thumb_2x>3.4</thumb_2x>
+    <thumb_1x>-19.5</thumb_1x>
+    <thumb_1y>-5</thumb_1y>
+    <thumb_1z>26</thumb_1z>
+    <thumb_2x>10</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>12.1</index_1x>
-    <index_2x>34</index_2x>
+    <index_1x>60</index_1x>
+    <index_2x>40</index_2x>
     <middle_1z>0</middle_1z>
-    <middle_1x>14.1</middle_1x>
-    <middle_2x>20.9</middle_2x>
+    <middle_1x>40</middle_1x>
+    <middle_2x>40</middle_2x>
     <ring_1z>0</ring_1z>
-    <ring_1x>30.9</ring_1x>
-    <ring_2x>25.4</ring_2x>
+    <ring_1x>45</ring_1x>
+    <ring_2x>40</ring_2x>
     <pinky_1z>0</pinky_1z>
-    <pinky_1x>27</pinky_1x>
-    <pinky_2x>34.6</pinky_2x>
+    <pinky_1x>45</pinky_1x>
+    <pinky_2x>40</pinky_2x>
   </phase>
   <phase>
     <hand_tx>0</hand_tx>
@@ -29,13 +29,13 @@
     <hand_y>0</hand_y>
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
-    <thumb_1x>14.2</thumb_1x>
-    <thumb_1y>46.8</thumb_1y>
-    <thumb_1z>33.5</thumb_1z>
-    <thumb_2x>-6.7</thumb_2x>
+    <thumb_1x>-19.5</thumb_1x>
+    <thumb_1y>-5</thumb_1y>
+    <thumb_1z>26</thumb_1z>
+    <thumb_2x>31.5</thumb_2x>
     <index_1z>0</index_1z>
-    <index_1x>70.9</index_1x>
-    <index_2x>109.3</index_2x>
+    <index_1x>80</index_1x>
+    <index_2x>45</index_2x>
     <middle_1z>0</middle_1z>
     <middle_1x>89.4</middle_1x>
     <middle_2x>109.4</middle_2x>

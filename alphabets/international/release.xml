@@ -52,8 +52,6 @@
   <skip from="D" to="F"/>
   <skip from="D" to="M"/>
   <skip from="D" to="N"/>
-  <skip from="D" to="O"/>
-  <skip from="D" to="T"/>
   <skip from="D" to="W"/>
   <skip from="D" to="X"/>
   <skip from="E" to="E"/>
@@ -70,7 +68,6 @@
   <skip from="F" to="N"/>
   <skip from="F" to="O"/>
   <skip from="F" to="R"/>
-  <skip from="F" to="T"/>
   <skip from="F" to="U"/>
   <skip from="F" to="V"/>
   <skip from="F" to="W"/>
@@ -95,6 +92,7 @@
   <skip from="H" to="H"/>
   <skip from="H" to="K"/>
   <skip from="H" to="L"/>
+  <skip from="H" to="O"/>
   <skip from="H" to="P"/>
   <skip from="H" to="Q"/>
   <skip from="H" to="R"/>
@@ -118,6 +116,7 @@
   <skip from="K" to="F"/>
   <skip from="K" to="H"/>
   <skip from="K" to="K"/>
+  <skip from="K" to="O"/>
   <skip from="K" to="P"/>
   <skip from="K" to="R"/>
   <skip from="K" to="S"/>
@@ -160,19 +159,19 @@
   <skip from="O" to="M"/>
   <skip from="O" to="N"/>
   <skip from="O" to="O"/>
+  <skip from="O" to="P"/>
   <skip from="O" to="R"/>
-  <skip from="O" to="T"/>
   <skip from="O" to="U"/>
   <skip from="O" to="V"/>
   <skip from="O" to="W"/>
   <skip from="O" to="X"/>
+  <skip from="O" to="Z"/>
   <skip from="P" to="C"/>
   <skip from="P" to="F"/>
   <skip from="P" to="H"/>
   <skip from="P" to="P"/>
   <skip from="P" to="R"/>
   <skip from="P" to="S"/>
-  <skip from="P" to="T"/>
   <skip from="P" to="U"/>
   <skip from="P" to="V"/>
   <skip from="P" to="W"/>
@@ -186,7 +185,6 @@
   <skip from="Q" to="H"/>
   <skip from="Q" to="K"/>
   <skip from="Q" to="L"/>
-  <skip from="Q" to="O"/>
   <skip from="Q" to="Q"/>
   <skip from="Q" to="R"/>
   <skip from="Q" to="T"/>
@@ -197,15 +195,14 @@
   <skip from="Q" to="Z"/>
   <skip from="R" to="C"/>
   <skip from="R" to="H"/>
+  <skip from="R" to="O"/>
   <skip from="R" to="R"/>
   <skip from="R" to="T"/>
   <skip from="R" to="V"/>
   <skip from="R" to="W"/>
   <skip from="S" to="S"/>
-  <skip from="T" to="C"/>
-  <skip from="T" to="D"/>
-  <skip from="T" to="I"/>
-  <skip from="T" to="J"/>
+  <skip from="T" to="A"/>
+  <skip from="T" to="Q"/>
   <skip from="T" to="T"/>
   <skip from="T" to="Y"/>
   <skip from="U" to="C"/>
@@ -214,6 +211,7 @@
   <skip from="U" to="H"/>
   <skip from="U" to="K"/>
   <skip from="U" to="L"/>
+  <skip from="U" to="O"/>
   <skip from="U" to="P"/>
   <skip from="U" to="Q"/>
   <skip from="U" to="R"/>
@@ -230,6 +228,7 @@
   <skip from="V" to="H"/>
   <skip from="V" to="K"/>
   <skip from="V" to="L"/>
+  <skip from="V" to="O"/>
   <skip from="V" to="P"/>
   <skip from="V" to="Q"/>
   <skip from="V" to="R"/>

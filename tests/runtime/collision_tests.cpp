@@ -336,12 +336,12 @@ TEST_F(CollisionTest, SuggestionOnTheFixtureAlphabet) {
 namespace dactyl {
 namespace {
 
-// A release that leaves the thumb where M's hold has it, under the fingers:
+// A release that leaves the thumb where X's hold has it, under the hooked index:
 // the tuner finds one from which every letter can be reached, moving only
 // the thumb and finger DOFs, inside their limits.
 TEST_F(CollisionTest, TuningAReleaseFreesTheWayToEveryLetter) {
   Alphabet a = *LoadAlphabet(testing::SourcePath("alphabets/international")).value;
-  const int n = a.FindLetter("M");
+  const int n = a.FindLetter("X");
   Gesture& g = a.letters[n].gesture;
   g.phases.back() = g.Hold();
   const ReleaseTuning t = TuneRelease(a, model_, n, 1500);
@@ -355,7 +355,7 @@ TEST_F(CollisionTest, TuningAReleaseFreesTheWayToEveryLetter) {
     if (d < static_cast<int>(Dof::kThumb1x)) EXPECT_EQ(t.release[d], g.Hold()[d]) << info.name;
   }
   EXPECT_TRUE(Check(t.release).empty());
-  // And the suggestion agrees: nothing out of M collides through it now.
+  // And the suggestion agrees: nothing out of X collides through it now.
   g.phases.back() = t.release;
   for (const ReleaseSuggestion& s : SuggestReleases(a, model_)) {
     if (s.from == n) EXPECT_FALSE(s.release_collides) << a.letters[s.to].name;
