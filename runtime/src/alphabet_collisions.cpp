@@ -104,46 +104,55 @@ std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,
   TransitionSweeper sweeper(model, collisions);
   sweeper.set_first_contact_only(true);  // Whether, not how deep.
   const int n = static_cast<int>(alphabet.letters.size());
-  // Each letter's hold, release and first phase, prepared once; and the
-  // way into each release, the same whatever follows it.
+  // Each letter's hold, release and first phase, prepared once.
   struct Ends {
     SweepEnd hold, release, first;
   };
   std::vector<Ends> ends(n);
-  std::vector<std::vector<SweptContact>> into_release(n);
   for (int a = 0; a < n; ++a) {
     const Letter& letter = alphabet.letters[a];
     if (!letter.loaded) continue;
     ends[a] = {sweeper.Prepare(letter.gesture.Hold()),
                sweeper.Prepare(letter.gesture.Release()),
                sweeper.Prepare(letter.gesture.phases.front())};
-    sweeper.Sweep(ends[a].hold, ends[a].release, tolerance, &into_release[a]);
   }
+  // The speller's paths, swept together: hold(from) -> first(to) when the
+  // release is skipped, hold(from) -> release(from) -> first(to) when it
+  // is played; the way into each release is the same whatever follows.
+  std::vector<TransitionSweeper::Path> paths;
+  std::vector<int> into_release(n, -1);
   std::vector<ReleaseSuggestion> out;
-  std::vector<SweptContact> contacts;
   for (int a = 0; a < n; ++a) {
     if (!alphabet.letters[a].loaded) continue;
+    into_release[a] = static_cast<int>(paths.size());
+    paths.push_back({&ends[a].hold, &ends[a].release});
     for (int b = 0; b < n; ++b) {
       if (!alphabet.letters[b].loaded) continue;
-      // The speller's paths: hold(from) -> first(to) when the release is
-      // skipped, hold(from) -> release(from) -> first(to) when it is played.
       ReleaseSuggestion s;
       s.from = a;
       s.to = b;
-      sweeper.Sweep(ends[a].hold, ends[b].first, tolerance, &contacts);
-      s.direct_collides = !contacts.empty();
-      if (!contacts.empty()) s.direct_worst = contacts.front();
-      sweeper.Sweep(ends[a].release, ends[b].first, tolerance, &contacts);
-      s.release_collides = !contacts.empty() || !into_release[a].empty();
-      if (!contacts.empty()) {
-        s.release_worst = contacts.front();
-        s.release_worst.time += 1;  // On the second stretch.
-      }
-      if (!into_release[a].empty() &&
-          into_release[a].front().contact.depth > s.release_worst.contact.depth) {
-        s.release_worst = into_release[a].front();
-      }
       out.push_back(s);
+      paths.push_back({&ends[a].hold, &ends[b].first});
+      paths.push_back({&ends[a].release, &ends[b].first});
+    }
+  }
+  std::vector<std::vector<SweptContact>> contacts;
+  sweeper.SweepMany(paths, tolerance, &contacts);
+  size_t path = 0;
+  for (ReleaseSuggestion& s : out) {
+    if (path == static_cast<size_t>(into_release[s.from])) ++path;  // A new from-letter.
+    const std::vector<SweptContact>& direct = contacts[path++];
+    const std::vector<SweptContact>& out_of_release = contacts[path++];
+    const std::vector<SweptContact>& into = contacts[into_release[s.from]];
+    s.direct_collides = !direct.empty();
+    if (!direct.empty()) s.direct_worst = direct.front();
+    s.release_collides = !out_of_release.empty() || !into.empty();
+    if (!out_of_release.empty()) {
+      s.release_worst = out_of_release.front();
+      s.release_worst.time += 1;  // On the second stretch.
+    }
+    if (!into.empty() && into.front().contact.depth > s.release_worst.contact.depth) {
+      s.release_worst = into.front();
     }
   }
   return out;

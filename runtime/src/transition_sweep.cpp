@@ -136,9 +136,7 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
   }
   reach_speed_.resize(reach_.size());
   spreads_.resize(fingers_.size());
-  pair_speed_.resize(collisions.pair_count());
-  deepest_.resize(collisions.pair_count());
-  deepest_at_.resize(collisions.pair_count());
+  pair_count_ = collisions.pair_count();
 }
 
 void TransitionSweeper::SetSpreads(const Phase& a, const Phase& b) {
@@ -174,37 +172,20 @@ float TransitionSweeper::PlaneBoundOfSweep(int pair) const {
   return std::max(a_from_b, b_from_a) - capsules[ca].radius - capsules[cb].radius;
 }
 
-bool TransitionSweeper::NeedsRefinement(float g0, float g1, float h, int pair,
-                                        float tolerance) const {
-  const float drift = h * pair_speed_[pair];
-  return (g0 + g1 - drift) * 0.5f < -tolerance &&
-         drift * 0.5f > kMaxHiddenPenetration;
+bool TransitionSweeper::NeedsRefinement(float g0, float g1, float h, float speed,
+                                        float tolerance) {
+  const float drift = h * speed;
+  return (g0 + g1 - drift) * 0.5f < -tolerance && drift * 0.5f > kMaxHiddenPenetration;
 }
 
-void TransitionSweeper::Record(int pair, float separation, float s,
+void TransitionSweeper::Record(int path, int pair, float separation, float s,
                                float tolerance) {
-  if (separation < -tolerance && separation < deepest_[pair]) {
-    deepest_[pair] = separation;
-    deepest_at_[pair] = s;
-  }
-}
-
-void TransitionSweeper::Split(const Item& item, float gm, float tolerance) {
-  const Interval& span = intervals_[item.interval];
-  const float mid = (span.s0 + span.s1) * 0.5f;
-  const float h = mid - span.s0;
-  const float ends[2][2] = {{item.g0, gm}, {gm, item.g1}};
-  for (int half = 0; half < 2; ++half) {
-    if (!NeedsRefinement(ends[half][0], ends[half][1], h, item.pair, tolerance)) {
-      continue;
-    }
-    int& child = child_[item.interval * 2 + half];
-    if (child < 0) {
-      child = static_cast<int>(next_intervals_.size());
-      next_intervals_.push_back(half == 0 ? Interval{span.s0, mid}
-                                          : Interval{mid, span.s1});
-    }
-    next_items_.push_back({child, item.pair, ends[half][0], ends[half][1]});
+  float& deepest = deepest_[static_cast<size_t>(path) * pair_count_ + pair];
+  if (separation < -tolerance && separation < deepest) {
+    if (deepest == 0) found_.push_back({path, pair});
+    deepest = separation;
+    deepest_at_[static_cast<size_t>(path) * pair_count_ + pair] = s;
+    path_found_[path] = 1;
   }
 }
 
@@ -225,83 +206,153 @@ SweepEnd TransitionSweeper::Prepare(const Phase& pose) {
 
 void TransitionSweeper::Sweep(const SweepEnd& from, const SweepEnd& to,
                               float tolerance, std::vector<SweptContact>* out) {
-  out->clear();
-  const Phase& a = from.pose;
-  const Phase& b = to.pose;
-  // Speed bounds along this path.
-  for (size_t r = 0; r < reach_.size(); ++r) {
-    float v = 0;
-    for (const auto& [dof, k] : reach_[r]) v += std::fabs(b[dof] - a[dof]) * k;
-    reach_speed_[r] = v;
-  }
-  SetSpreads(a, b);
-  const std::vector<std::pair<int, int>>& pairs = collisions_->pairs();
-  const int pair_count = static_cast<int>(pairs.size());
-  std::fill(deepest_.begin(), deepest_.end(), 0.f);
-  intervals_.assign(1, {0.f, 1.f});
-  items_.clear();
-  bool found_any = false;
-  for (int p = 0; p < pair_count; ++p) {
-    pair_speed_[p] = reach_speed_[pair_reach_[p].first] + reach_speed_[pair_reach_[p].second];
-    const float g0 = from.separations[p], g1 = to.separations[p];
-    Record(p, g0, 0, tolerance);
-    Record(p, g1, 1, tolerance);
-    if (deepest_[p] < 0) {  // Collides at an end already.
-      found_any = true;
-      continue;
-    }
-    if (NeedsRefinement(g0, g1, 1, p, tolerance) && PlaneBoundOfSweep(p) < -tolerance) {
-      items_.push_back({0, p, g0, g1});
-    }
-  }
-  if (found_any && first_only_) items_.clear();
+  one_path_.assign(1, {&from, &to});
+  SweepMany(one_path_, tolerance, &one_result_);
+  std::swap(*out, one_result_[0]);
+}
 
-  // Later levels: the midpoints of the intervals some pair still needs.
-  while (!items_.empty()) {
-    poses_.Resize(static_cast<int>(intervals_.size()));
-    for (size_t i = 0; i < intervals_.size(); ++i) {
-      const float mid = (intervals_[i].s0 + intervals_[i].s1) * 0.5f;
-      poses_.SetLerp(static_cast<int>(i), a, b, mid);
+void TransitionSweeper::StartPaths(const Path* paths, size_t n, float tolerance) {
+  deepest_.assign(n * pair_count_, 0.f);
+  deepest_at_.resize(n * pair_count_);
+  path_found_.assign(n, 0);
+  found_.clear();
+  intervals_.clear();
+  items_.clear();
+  for (size_t path = 0; path < n; ++path) {
+    const Phase& a = paths[path].from->pose;
+    const Phase& b = paths[path].to->pose;
+    // Speed bounds along this path.
+    for (size_t r = 0; r < reach_.size(); ++r) {
+      float v = 0;
+      for (const auto& [dof, k] : reach_[r]) v += std::fabs(b[dof] - a[dof]) * k;
+      reach_speed_[r] = v;
+    }
+    SetSpreads(a, b);
+    const int p_index = static_cast<int>(path);
+    const int interval = static_cast<int>(intervals_.size());
+    const size_t first_item = items_.size();
+    for (int p = 0; p < pair_count_; ++p) {
+      const float g0 = paths[path].from->separations[p], g1 = paths[path].to->separations[p];
+      Record(p_index, p, g0, 0, tolerance);
+      Record(p_index, p, g1, 1, tolerance);
+      if (deepest_[path * pair_count_ + p] < 0) continue;  // Collides at an end already.
+      const float speed = reach_speed_[pair_reach_[p].first] + reach_speed_[pair_reach_[p].second];
+      if (NeedsRefinement(g0, g1, 1, speed, tolerance) && PlaneBoundOfSweep(p) < -tolerance) {
+        items_.push_back({interval, p, g0, g1, speed});
+      }
+    }
+    if (first_only_ && path_found_[path]) items_.resize(first_item);
+    if (items_.size() > first_item) intervals_.push_back({p_index, 0.f, 1.f});
+  }
+  item_count_ = items_.size();
+}
+
+void TransitionSweeper::SweepMany(const std::vector<Path>& paths, float tolerance,
+                                  std::vector<std::vector<SweptContact>>* out) {
+  out->resize(paths.size());
+  // In chunks: full batches, and buffers small enough to stay allocated
+  // and in cache from one chunk to the next.
+  constexpr size_t kChunk = 16;
+  for (size_t begin = 0; begin < paths.size(); begin += kChunk) {
+    SweepChunk(paths.data() + begin, std::min(kChunk, paths.size() - begin), tolerance,
+               out->data() + begin);
+  }
+}
+
+void TransitionSweeper::SweepChunk(const Path* paths, size_t n, float tolerance,
+                                   std::vector<SweptContact>* out) {
+  const std::vector<std::pair<int, int>>& pairs = collisions_->pairs();
+  StartPaths(paths, n, tolerance);
+  // Level by level: the midpoints of every interval some pair of some path
+  // still needs, computed together.
+  while (item_count_ > 0) {
+    const int interval_count = static_cast<int>(intervals_.size());
+    poses_.Resize(interval_count);
+    for (int i = 0; i < interval_count; ++i) {
+      const Interval& span = intervals_[i];
+      poses_.SetLerp(i, paths[span.path].from->pose, paths[span.path].to->pose,
+                     (span.s0 + span.s1) * 0.5f);
     }
     capsules_.Compute(*model_, poses_);
-    poses_evaluated_ += poses_.size();
-    next_intervals_.clear();
-    next_items_.clear();
-    child_.assign(intervals_.size() * 2, -1);
-    tests_.clear();
-    for (const Item& item : items_) {
-      const auto [ca, cb] = pairs[item.pair];
-      tests_.push_back({item.interval, ca, cb});
+    poses_evaluated_ += interval_count;
+    const size_t item_count = item_count_;
+    if (tests_.size() < item_count) tests_.resize(item_count);
+    for (size_t i = 0; i < item_count; ++i) {
+      const auto [ca, cb] = pairs[items_[i].pair];
+      tests_[i] = {items_[i].interval, ca, cb};
     }
-    midpoint_separations_.resize(tests_.size());
-    capsules_.Separations(tests_.data(), static_cast<int>(tests_.size()),
+    if (midpoint_separations_.size() < item_count) midpoint_separations_.resize(item_count);
+    capsules_.Separations(tests_.data(), static_cast<int>(item_count),
                           midpoint_separations_.data());
-    for (size_t i = 0; i < items_.size(); ++i) {
+    // Record each midpoint; mark the halves that still need refinement and
+    // the child intervals they need.
+    if (halves_.size() < item_count * 2) halves_.resize(item_count * 2);
+    child_.assign(static_cast<size_t>(interval_count) * 2, 0);
+    for (size_t i = 0; i < item_count; ++i) {
       const Item& item = items_[i];
-      if (deepest_[item.pair] < 0) continue;  // Found colliding meanwhile.
-      const float gm = midpoint_separations_[i];
       const Interval& span = intervals_[item.interval];
-      Record(item.pair, gm, (span.s0 + span.s1) * 0.5f, tolerance);
-      if (trace_ != nullptr) trace_->push_back({(span.s0 + span.s1) * 0.5f, item.pair});
-      if (deepest_[item.pair] < 0) {
-        found_any = true;
-        continue;
-      }
-      Split(item, gm, tolerance);
+      const size_t slot = static_cast<size_t>(span.path) * pair_count_ + item.pair;
+      halves_[2 * i] = halves_[2 * i + 1] = 0;
+      if (deepest_[slot] < 0) continue;  // Found colliding meanwhile.
+      const float gm = midpoint_separations_[i];
+      const float mid = (span.s0 + span.s1) * 0.5f;
+      Record(span.path, item.pair, gm, mid, tolerance);
+      if (trace_ != nullptr) trace_->push_back({mid, item.pair});
+      if (deepest_[slot] < 0) continue;
+      const float h = mid - span.s0;
+      const char left = NeedsRefinement(item.g0, gm, h, item.speed, tolerance);
+      const char right = NeedsRefinement(gm, item.g1, h, item.speed, tolerance);
+      halves_[2 * i] = left;
+      halves_[2 * i + 1] = right;
+      child_[2 * item.interval] |= left;
+      child_[2 * item.interval + 1] |= right;
     }
-    if (found_any && first_only_) break;
+    // The next level's intervals (none for a path that found a contact,
+    // when the first is enough).
+    next_intervals_.clear();
+    for (int i = 0; i < interval_count; ++i) {
+      const Interval& span = intervals_[i];
+      const bool dropped = first_only_ && path_found_[span.path];
+      const float mid = (span.s0 + span.s1) * 0.5f;
+      for (int half = 0; half < 2; ++half) {
+        int& child = child_[2 * i + half];
+        if (child == 0 || dropped) {
+          child = -1;
+          continue;
+        }
+        child = static_cast<int>(next_intervals_.size());
+        next_intervals_.push_back(half == 0 ? Interval{span.path, span.s0, mid}
+                                            : Interval{span.path, mid, span.s1});
+      }
+    }
+    if (next_items_.size() < item_count * 2) next_items_.resize(item_count * 2);
+    size_t next = 0;
+    for (size_t i = 0; i < item_count; ++i) {
+      const Item& item = items_[i];
+      const float gm = midpoint_separations_[i];
+      const int left = child_[2 * item.interval], right = child_[2 * item.interval + 1];
+      next_items_[next] = {left, item.pair, item.g0, gm, item.speed};
+      next += halves_[2 * i] && left >= 0;
+      next_items_[next] = {right, item.pair, gm, item.g1, item.speed};
+      next += halves_[2 * i + 1] && right >= 0;
+    }
     std::swap(intervals_, next_intervals_);
     std::swap(items_, next_items_);
+    item_count_ = next;
   }
 
-  for (int p = 0; p < pair_count; ++p) {
-    if (deepest_[p] < 0) {
-      out->push_back({{pairs[p].first, pairs[p].second, -deepest_[p]}, deepest_at_[p]});
-    }
+  for (size_t path = 0; path < n; ++path) out[path].clear();
+  for (const auto& [path, pair] : found_) {
+    const size_t slot = static_cast<size_t>(path) * pair_count_ + pair;
+    out[path].push_back({{pairs[pair].first, pairs[pair].second, -deepest_[slot]},
+                         deepest_at_[slot]});
   }
-  std::sort(out->begin(), out->end(), [](const SweptContact& x, const SweptContact& y) {
-    return x.contact.depth > y.contact.depth;
-  });
+  for (size_t path = 0; path < n; ++path) {
+    std::vector<SweptContact>& contacts = out[path];
+    std::sort(contacts.begin(), contacts.end(), [](const SweptContact& x, const SweptContact& y) {
+      return x.contact.depth > y.contact.depth;
+    });
+  }
 }
 
 std::vector<SweptContact> SweepTimeline(const CollisionModel& collisions,

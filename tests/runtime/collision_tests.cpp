@@ -166,6 +166,44 @@ namespace {
 // poses, every pair that a dense sampling (4,000 poses a path) finds
 // deeper than tolerance + kMaxHiddenPenetration is reported, and what is
 // reported is real (a sampled pose of the path at that depth).
+// Many paths swept together give what each gives alone: the same
+// contacts, depths and places, with and without stopping at the first.
+TEST_F(CollisionTest, SweepingManyPathsAtOnceChangesNothing) {
+  const Alphabet a = testing::LoadFixture();
+  const CollisionModel collisions(model_);
+  for (bool first_only : {false, true}) {
+    TransitionSweeper alone(model_, collisions), together(model_, collisions);
+    alone.set_first_contact_only(first_only);
+    together.set_first_contact_only(first_only);
+    std::vector<SweepEnd> holds, firsts;
+    for (const Letter& l : a.letters) {
+      holds.push_back(together.Prepare(l.gesture.Hold()));
+      firsts.push_back(together.Prepare(l.gesture.phases.front()));
+    }
+    std::vector<TransitionSweeper::Path> paths;
+    for (size_t i = 0; i < holds.size(); ++i) {
+      for (size_t k = 0; k < firsts.size(); ++k) paths.push_back({&holds[i], &firsts[k]});
+    }
+    std::vector<std::vector<SweptContact>> many;
+    together.SweepMany(paths, kDefaultCollisionTolerance, &many);
+    ASSERT_EQ(many.size(), paths.size());
+    int colliding = 0;
+    std::vector<SweptContact> one;
+    for (size_t p = 0; p < paths.size(); ++p) {
+      alone.Sweep(*paths[p].from, *paths[p].to, kDefaultCollisionTolerance, &one);
+      colliding += !one.empty();
+      ASSERT_EQ(many[p].size(), one.size()) << "path " << p;
+      for (size_t c = 0; c < one.size(); ++c) {
+        EXPECT_EQ(many[p][c].contact.capsule_a, one[c].contact.capsule_a);
+        EXPECT_EQ(many[p][c].contact.capsule_b, one[c].contact.capsule_b);
+        EXPECT_EQ(many[p][c].contact.depth, one[c].contact.depth);
+        EXPECT_EQ(many[p][c].time, one[c].time);
+      }
+    }
+    EXPECT_GT(colliding, 10);  // The fixture's paths are not all free.
+  }
+}
+
 // The finger-plane bound is a true lower bound: on random paths (random
 // spreads and flexions; half of them with two fingers spread toward each
 // other), every pair of capsules on two fingers is never closer at any of

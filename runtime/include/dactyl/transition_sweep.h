@@ -72,6 +72,16 @@ class TransitionSweeper {
     Sweep(Prepare(a), Prepare(b), tolerance, out);
   }
 
+  // Many paths at once, their midpoints computed together (fuller
+  // batches, one pass a level): (*out)[i] is what Sweep would give for
+  // paths[i]. The ends must outlive the call.
+  struct Path {
+    const SweepEnd* from;
+    const SweepEnd* to;
+  };
+  void SweepMany(const std::vector<Path>& paths, float tolerance,
+                 std::vector<std::vector<SweptContact>>* out);
+
   // With `first_only`, a sweep stops at the first level of halving that
   // finds a contact and reports the contacts found there: enough to know
   // that a path collides, and by what, without the deepest of every pair.
@@ -86,6 +96,7 @@ class TransitionSweeper {
   // lie on two different planar fingers.
   float PlaneBound(int pair, const Phase& a, const Phase& b);
   // When set, every pair test of later sweeps between their ends is
+  // (of SweepMany: all paths' tests, level by level, interleaved)
   // appended to `trace` (the benchmark repeats exactly these tests through
   // another library; the ends' tests are Prepare's).
   struct PairTest {
@@ -95,22 +106,24 @@ class TransitionSweeper {
   void set_trace(std::vector<PairTest>* trace) { trace_ = trace; }
 
  private:
-  // A pair still to be proven free on the interval [s0, s1].
+  // A pair still to be proven free on one interval of one path.
   struct Item {
     int interval;  // Index into the level's intervals.
     int pair;      // Index into CollisionModel::pairs().
     float g0, g1;  // Its separation at both ends.
+    float speed;   // V_a + V_b on its path.
   };
   struct Interval {
+    int path;
     float s0, s1;
   };
-  // Pushes the halves of `item` split at `mid` (separation gm) that still
-  // need refinement into next_items_.
-  void Split(const Item& item, float gm, float tolerance);
-  bool NeedsRefinement(float g0, float g1, float h, int pair,
-                       float tolerance) const;
-  void Record(int pair, float separation, float s, float tolerance);
-  // PlaneBound with the spreads of this sweep's ends (spreads_).
+  // The paths' first level: every pair's ends, speed bound and plane bound.
+  void StartPaths(const Path* paths, size_t n, float tolerance);
+  // SweepMany of up to a few dozen paths; out[i] for paths[i].
+  void SweepChunk(const Path* paths, size_t n, float tolerance, std::vector<SweptContact>* out);
+  static bool NeedsRefinement(float g0, float g1, float h, float speed, float tolerance);
+  void Record(int path, int pair, float separation, float s, float tolerance);
+  // PlaneBound with the spreads of the path being started (spreads_).
   float PlaneBoundOfSweep(int pair) const;
   void SetSpreads(const Phase& a, const Phase& b);
 
@@ -124,7 +137,7 @@ class TransitionSweeper {
   std::vector<PlanarFinger> fingers_;
   std::vector<int> capsule_finger_;  // Index into fingers_, or -1.
   std::vector<float> capsule_span_;  // How far its points reach from the knuckle.
-  // Per finger: its plane's angle at both ends of this sweep, and their
+  // Per finger: its plane's angle at both ends of a path, and their
   // cosines and sines.
   struct Spread {
     float angle[2], cos[2], sin[2];
@@ -133,22 +146,29 @@ class TransitionSweeper {
 
   const HandModel* model_;
   const CollisionModel* collisions_;
+  int pair_count_ = 0;
   // Per capsule and frame it is seen from: (DOF, metres its points can
   // move per DOF unit).
   std::vector<std::vector<std::pair<int, float>>> reach_;
   std::vector<std::pair<int, int>> pair_reach_;  // Per pair: its two reach_ entries.
-  std::vector<float> reach_speed_;  // This sweep's V per reach_ entry.
-  std::vector<float> pair_speed_;   // V_a + V_b per pair.
-  std::vector<float> deepest_;        // Per pair: separation (-depth).
+  std::vector<float> reach_speed_;  // A path's V per reach_ entry.
+  // Per path and pair: the deepest sampled separation (-depth) and where.
+  std::vector<float> deepest_;
   std::vector<float> deepest_at_;
+  std::vector<char> path_found_;             // Per path: a contact was found.
+  std::vector<std::pair<int, int>> found_;  // (path, pair) of every contact.
   PoseBatch poses_;
   CapsuleBatch capsules_;
   std::vector<float> separations_;
   std::vector<CapsuleBatch::Test> tests_;
   std::vector<float> midpoint_separations_;
   std::vector<Interval> intervals_, next_intervals_;
-  std::vector<Item> items_, next_items_;
-  std::vector<int> child_;  // Next-level interval of each half, or -1.
+  std::vector<Item> items_, next_items_;  // The first item_count_ of items_ are live.
+  size_t item_count_ = 0;
+  std::vector<char> halves_;  // Per item and half: still needs refinement.
+  std::vector<int> child_;    // Next-level interval of each half, or -1.
+  std::vector<Path> one_path_;
+  std::vector<std::vector<SweptContact>> one_result_;
   long long poses_evaluated_ = 0;
   std::vector<PairTest>* trace_ = nullptr;
   bool first_only_ = false;
