@@ -91,7 +91,7 @@ add_test(NAME editor_author_letters_through_real_input
   COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
           ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_author_test.sh $<TARGET_FILE:dactyl-editor>
           ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd
-          $<TARGET_FILE:dactyl>)
+          $<TARGET_FILE:dactyl> ${PROJECT_SOURCE_DIR}/alphabets/german)
 set_tests_properties(editor_author_letters_through_real_input PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME left_hand_switched_at_run_time
   COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"

@@ -30,9 +30,9 @@
     <wrist_z>0</wrist_z>
     <wrist_x>0</wrist_x>
     <thumb_1x>-19.5</thumb_1x>
-    <thumb_1y>-5</thumb_1y>
-    <thumb_1z>26</thumb_1z>
-    <thumb_2x>31.5</thumb_2x>
+    <thumb_1y>-19</thumb_1y>
+    <thumb_1z>48.5</thumb_1z>
+    <thumb_2x>37</thumb_2x>
     <index_1z>0</index_1z>
     <index_1x>80</index_1x>
     <index_2x>45</index_2x>

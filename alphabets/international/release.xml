@@ -202,7 +202,6 @@
   <skip from="R" to="W"/>
   <skip from="S" to="S"/>
   <skip from="T" to="A"/>
-  <skip from="T" to="Q"/>
   <skip from="T" to="T"/>
   <skip from="T" to="Y"/>
   <skip from="U" to="C"/>

@@ -1,39 +1,73 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Authoring letters beyond A-Z through real input (xdotool under Xvfb): the
-# letter panel's Add button, a name typed into its dialog ("Ä", then "sch"),
-# Enter, Ctrl+S. The manifest lists the new letters, their files are named
-# after them and validate against the DTD, a name the alphabet already has
-# in another case ("ä") is refused, and the runtime spells the saved
-# alphabet with them: "Schäl" is SCH, Ä, L.
+# Authoring letters beyond A-Z through real input (xdotool under Xvfb):
+#  1. on the fixture: the letter panel's Add button, a name typed into its
+#     dialog ("Ä" with Shift, then "sch"), Enter, Ctrl+S. The manifest lists
+#     them, their files are named after them and validate against the DTD;
+#     "ä" is refused (the alphabet has Ä); the runtime spells the saved
+#     alphabet with them: "Schäl" is sch, Ä, L.
+#  2. on a copy of the German alphabet without Ö: Ö's gesture made as the
+#     German alphabet's is — Duplicate O (named "oe": typing non-ASCII is
+#     part 1's), duplicate its hold, type Down/up -5 cm into the new hold
+#     and the release, Ctrl+S — must give the bundled Ö's values.
+# xdotool types a character the keymap lacks by remapping a spare key for
+# an instant, which the window can miss; an Add that typed nothing is
+# tried again (at most three times), and said so.
 # Run by ctest as
-#   xvfb-run -a -s "-screen 0 1280x800x24" editor_author_test.sh EDITOR FIXTURE DTD DACTYL
+#   xvfb-run -a -s "-screen 0 1280x800x24" editor_author_test.sh EDITOR FIXTURE DTD DACTYL GERMAN
 dactyl="$4"
+german="$5"
 source "$(dirname "$0")/editor_common.sh"
-hold() { xdotool keydown "$1" sleep 0.1 keyup "$1"; }
-# add_letter [--shift] NAME: Add, type the name (with Shift held, as for an
-# upper-case letter on a German keyboard), Enter.
-add_letter() {
-  local shift=0
-  [[ "$1" == --shift ]] && { shift=1; shift; }
-  xdotool mousemove 25 83 click 1   # The letter panel's Add button.
-  sleep 0.5
-  ((shift)) && xdotool keydown Shift_L
+# press KEY...: each key held 0.1 s (Dear ImGui 1.86 misses shorter ones).
+press() {
+  for k in "$@"; do
+    xdotool keydown "$k" sleep 0.1 keyup "$k"
+    sleep 0.05
+  done
+}
+# name_dialog X Y [--shift] TEXT: click the button at X,Y, clear its name
+# field, type TEXT (with Shift held: upper case, as on a German keyboard),
+# Enter.
+name_dialog() {
+  local x="$1" y="$2" shifted=0
+  shift 2
+  [[ "$1" == --shift ]] && { shifted=1; shift; }
+  xdotool mousemove "$x" "$y" click 1
+  sleep 0.6
+  press ctrl+a BackSpace
+  ((shifted)) && xdotool keydown Shift_L
   xdotool type --delay 150 "$1"
-  ((shift)) && xdotool keyup Shift_L
+  ((shifted)) && xdotool keyup Shift_L
   sleep 0.3
-  hold Return
+  press Return
   sleep 0.5
 }
+# type_value X Y KEY...: Ctrl+click the slider at X,Y and type a value.
+type_value() {
+  xdotool mousemove "$1" "$2" keydown ctrl sleep 0.15 mousedown 1 sleep 0.15 mouseup 1 \
+          sleep 0.15 keyup ctrl
+  sleep 0.5
+  shift 2
+  press "$@" Return
+  sleep 0.3
+}
+save() { press ctrl+s; sleep 0.7; }
+
+# 1. Adding letters beyond A-Z to the fixture.
 start_editor
-add_letter --shift "ä"   # Ä
-add_letter "sch"
-add_letter "ä"    # Already there as Ä: the dialog refuses it...
-hold Escape       # ...and Escape leaves it.
-sleep 0.3
-xdotool key ctrl+s
-sleep 0.7
 manifest="$work/alphabet/alphabet.json"
+for attempt in 1 2 3; do
+  name_dialog 25 83 --shift "ä"      # Add: Ä
+  press Escape                       # (closes the dialog if nothing was typed)
+  save
+  grep -q '"letter": "Ä"' "$manifest" && break
+  echo "attempt $attempt: xdotool typed nothing; again"
+done
+name_dialog 25 83 "sch"              # Add: sch
+name_dialog 25 83 "ä"                # Add: ä, refused...
+press Escape                         # ...and left.
+sleep 0.3
+save
 grep -q '"letter": "Ä"' "$manifest" || fail "the manifest lacks Ä: $(cat "$manifest")"
 grep -q '"letter": "sch"' "$manifest" || fail "the manifest lacks sch"
 [[ "$(grep -c '"letter": "[äÄ]"' "$manifest")" == 1 ]] || fail "ä was added beside Ä"
@@ -45,4 +79,33 @@ quit_editor
 spelled="$("$dactyl" spell "$work/alphabet" "Schäl")"
 letters="$(echo "$spelled" | awk '$1 ~ /^[0-9]+$/ && $3 ~ /^[0-9.]+$/ {print $2}' | tr '\n' ' ')"
 [[ "$letters" == "sch Ä L " ]] || fail "Schäl spelled as '$letters', not 'sch Ä L': $spelled"
-echo "editor author test: 1 passed, 0 failed"
+
+# 2. Ö authored in the editor as the German alphabet's was.
+rm -rf "$work/alphabet"
+cp -r "$german" "$work/alphabet"
+rm "$work/alphabet/Ö.xml"
+grep -v '"letter": "Ö"' "$german/alphabet.json" | grep -v '"file": "Ö.xml"' |
+  tr '\n' '\r' | sed 's/{\r *}, *\r//; s/,\r *{\r *}\r/\r/' | tr '\r' '\n' > "$manifest"
+"$dactyl" check "$work/alphabet" --quiet > /dev/null || fail "the alphabet without Ö does not load"
+start_editor
+xdotool mousemove 198 220 click 1    # O
+sleep 0.3
+name_dialog 44 109 "oe"              # Duplicate O as "oe" (placed after O)
+xdotool mousemove 12 262 click 1     # oe
+sleep 0.3
+xdotool mousemove 60 430 click 1     # Phase 1 (hold)
+sleep 0.3
+xdotool mousemove 44 477 click 1     # Duplicate the phase: the copy is the new hold
+sleep 0.3
+type_value 990 125 minus 5           # Down/up -5 cm
+xdotool mousemove 60 470 click 1     # Phase 3 (release)
+sleep 0.3
+type_value 990 125 minus 5
+save
+made="$work/alphabet/oe.xml"
+[[ -f "$made" ]] || fail "no oe.xml was saved: $(ls "$work/alphabet")"
+values() { grep -o '<[a-z_0-9]*>[^<]*' "$1"; }
+diff <(values "$made") <(values "$german/Ö.xml") > "$work/diff" ||
+  fail "the Ö made in the editor differs from the bundled one: $(cat "$work/diff")"
+quit_editor
+echo "editor author test: 2 passed, 0 failed"
