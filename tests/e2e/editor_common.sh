@@ -7,7 +7,7 @@ editor="$1"
 fixture="$2"
 dtd="$3"
 work="$(mktemp -d)"
-trap 'kill -9 "${pid:-0}" 2>/dev/null || true; rm -rf "$work"' EXIT
+trap 'if [[ -n "${pid:-}" ]]; then kill -9 "$pid" 2>/dev/null || true; fi; rm -rf "$work"' EXIT
 cp -r "$fixture" "$work/alphabet"
 export XDG_CONFIG_HOME="$work/config" DACTYL_RECOVERY_DIR="$work/recovery"
 fail() { echo "FAIL: $*"; exit 1; }

@@ -12,20 +12,23 @@ shift
 source "$(dirname "$0")/editor_common.sh"
 hold() { xdotool keydown "$1" sleep 0.1 keyup "$1"; }
 
-# play NAME [OPTIONS...]: 600 fixed 1/60 s frames of HELLO, the last one
+# play NAME [OPTIONS...]: 900 fixed 1/60 s frames of HELLO, the last one
 # saved as NAME.png; with "key" first, F8 is pressed once the window is up.
 play() {
   local name="$1" key=0
   shift
   [[ "${1:-}" == key ]] && { key=1; shift; }
-  "$player" --size 480x320 --frames 600 --screenshot "$work/$name.png" "$@" HELLO &
+  "$player" --size 480x320 --frames 900 --screenshot "$work/$name.png" "$@" HELLO &
   local p=$!
   if ((key)); then
-    for _ in $(seq 100); do
+    for _ in $(seq 200); do
       xdotool search --name "^Dactyl$" >/dev/null 2>&1 && break
       sleep 0.1
     done
-    sleep 0.3
+    # The pointer over the window (no window manager: the keyboard goes
+    # where the pointer is), a moment for the player to be ready, F8.
+    xdotool mousemove 240 160
+    sleep 1
     hold F8
   fi
   wait "$p" || fail "the player failed ($name)"
