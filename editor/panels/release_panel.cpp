@@ -102,16 +102,34 @@ void DrawReleaseTable(EditorApp& app) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const ImVec2 top_left = ImGui::GetCursorScreenPos();
   const float line = ImGui::GetTextLineHeight();
-  const ImVec2 origin(top_left.x + label, top_left.y + line + 2);
+  // A column name too wide for its cell even at 2/3 size (SCH) goes on a
+  // second header line above, where it may overlap its neighbours' space.
+  constexpr float kSmallest = 0.66f;
+  bool raised_names = false;
+  for (int i = 0; i < n; ++i) {
+    raised_names |= ImGui::CalcTextSize(alphabet.letters[i].name.c_str()).x * kSmallest > cell;
+  }
+  const float header = raised_names ? 2 * line : line;
+  const ImVec2 origin(top_left.x + label, top_left.y + header + 2);
   const int from_sel = doc.IndexOf(state.release_from);
   const int to_sel = doc.IndexOf(state.release_to);
   for (int i = 0; i < n; ++i) {
     const char* name = alphabet.letters[i].name.c_str();
     const ImU32 color_row = i == from_sel ? kSelected : IM_COL32(50, 54, 62, 255);
     const ImU32 color_col = i == to_sel ? kSelected : IM_COL32(50, 54, 62, 255);
+    // A name wider than its place is drawn smaller (down to 2/3), or raised.
     const ImVec2 size = ImGui::CalcTextSize(name);
-    draw->AddText(ImVec2(origin.x + i * cell + (cell - size.x) / 2, top_left.y), color_col, name);
-    draw->AddText(ImVec2(top_left.x, origin.y + i * cell + (cell - line) / 2), color_row, name);
+    const bool raised = size.x * kSmallest > cell;
+    const float col_scale = raised ? 1.f : std::max(kSmallest, std::min(1.f, (cell - 1) / size.x));
+    const float row_scale = std::min(1.f, (label - 4) / size.x);
+    const float font = ImGui::GetFontSize();
+    draw->AddText(ImGui::GetFont(), font * col_scale,
+                  ImVec2(origin.x + i * cell + (cell - size.x * col_scale) / 2,
+                         top_left.y + (raised ? 0 : header - line * col_scale)),
+                  color_col, name);
+    draw->AddText(ImGui::GetFont(), font * row_scale,
+                  ImVec2(top_left.x, origin.y + i * cell + (cell - line * row_scale) / 2),
+                  color_row, name);
   }
   ImGui::SetCursorScreenPos(origin);
   ImGui::InvisibleButton("grid", ImVec2(cell * n, cell * n),
