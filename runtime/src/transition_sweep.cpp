@@ -20,6 +20,18 @@ bool IsAncestorOrSelf(const HandModel& model, int ancestor, int node) {
   return false;
 }
 
+// The lowest node that is `a` or above it and also `b` or above it; -1
+// when they share none.
+int LowestCommonAncestor(const HandModel& model, int a, int b) {
+  int common = a;
+  while (common >= 0 && !IsAncestorOrSelf(model, common, b)) common = model.nodes()[common].parent;
+  return common;
+}
+
+bool DeepestFirst(const SweptContact& x, const SweptContact& y) {
+  return x.contact.depth > y.contact.depth;
+}
+
 // (DOF, bound) for every channel of `node`: how fast a point `distance`
 // from the node's joint can move per unit of the DOF.
 void AddChannels(const HandModel& model, int node, float distance,
@@ -31,18 +43,15 @@ void AddChannels(const HandModel& model, int node, float distance,
   }
 }
 
-// The speed bounds of one capsule's points relative to `frame` (the palm):
-// the channels between its node and the lowest common ancestor move it
+// The speed bounds of one capsule's points relative to `frame`: the
+// channels between its node and the lowest common ancestor move it
 // about their joints, and those between `frame` and that ancestor move the
 // frame, which turns the capsule about their joints as seen from it.
 std::vector<std::pair<int, float>> CapsuleReach(const HandModel& model,
                                                 const CollisionCapsule& capsule,
                                                 int frame) {
   const std::vector<HandNode>& nodes = model.nodes();
-  int common = frame;
-  while (common >= 0 && !IsAncestorOrSelf(model, common, capsule.node)) {
-    common = nodes[common].parent;
-  }
+  const int common = LowestCommonAncestor(model, frame, capsule.node);
   std::vector<std::pair<int, float>> reach;
   float distance = std::max(Length(capsule.a), Length(capsule.b));
   for (int n = capsule.node; n != common && n >= 0; n = nodes[n].parent) {
@@ -128,9 +137,8 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
     return it->second;
   };
   for (const auto& [ca, cb] : collisions.pairs()) {
-    const int na = collisions.capsules()[ca].node, nb = collisions.capsules()[cb].node;
-    int common = na;
-    while (common >= 0 && !IsAncestorOrSelf(model, common, nb)) common = model.nodes()[common].parent;
+    int common = LowestCommonAncestor(model, collisions.capsules()[ca].node,
+                                      collisions.capsules()[cb].node);
     if (common < 0) common = frame;
     pair_reach_.push_back({reach_index(ca, common), reach_index(cb, common)});
   }
@@ -348,10 +356,7 @@ void TransitionSweeper::SweepChunk(const Path* paths, size_t n, float tolerance,
                          deepest_at_[slot]});
   }
   for (size_t path = 0; path < n; ++path) {
-    std::vector<SweptContact>& contacts = out[path];
-    std::sort(contacts.begin(), contacts.end(), [](const SweptContact& x, const SweptContact& y) {
-      return x.contact.depth > y.contact.depth;
-    });
+    std::sort(out[path].begin(), out[path].end(), DeepestFirst);
   }
 }
 
@@ -386,9 +391,7 @@ std::vector<SweptContact> SweepTimeline(const CollisionModel& collisions,
       }
     }
   }
-  std::sort(deepest.begin(), deepest.end(), [](const SweptContact& x, const SweptContact& y) {
-    return x.contact.depth > y.contact.depth;
-  });
+  std::sort(deepest.begin(), deepest.end(), DeepestFirst);
   return deepest;
 }
 

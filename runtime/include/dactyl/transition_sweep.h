@@ -96,9 +96,9 @@ class TransitionSweeper {
   // lie on two different planar fingers.
   float PlaneBound(int pair, const Phase& a, const Phase& b);
   // When set, every pair test of later sweeps between their ends is
-  // (of SweepMany: all paths' tests, level by level, interleaved)
   // appended to `trace` (the benchmark repeats exactly these tests through
-  // another library; the ends' tests are Prepare's).
+  // another library; the ends' tests are Prepare's). SweepMany appends
+  // all its paths' tests, level by level, interleaved.
   struct PairTest {
     float s;   // Path fraction.
     int pair;  // Index into CollisionModel::pairs().
