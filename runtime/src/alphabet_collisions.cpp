@@ -120,11 +120,13 @@ std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,
   // release is skipped, hold(from) -> release(from) -> first(to) when it
   // is played; the way into each release is the same whatever follows.
   std::vector<TransitionSweeper::Path> paths;
-  std::vector<int> into_release(n, -1);
+  std::vector<size_t> into_release(n);  // Each letter's path into its release.
   std::vector<ReleaseSuggestion> out;
+  std::vector<size_t> direct_path;      // Per suggestion; its path out of the
+                                        // release follows it.
   for (int a = 0; a < n; ++a) {
     if (!alphabet.letters[a].loaded) continue;
-    into_release[a] = static_cast<int>(paths.size());
+    into_release[a] = paths.size();
     paths.push_back({&ends[a].hold, &ends[a].release});
     for (int b = 0; b < n; ++b) {
       if (!alphabet.letters[b].loaded) continue;
@@ -132,17 +134,17 @@ std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,
       s.from = a;
       s.to = b;
       out.push_back(s);
+      direct_path.push_back(paths.size());
       paths.push_back({&ends[a].hold, &ends[b].first});
       paths.push_back({&ends[a].release, &ends[b].first});
     }
   }
   std::vector<std::vector<SweptContact>> contacts;
   sweeper.SweepMany(paths, tolerance, &contacts);
-  size_t path = 0;
-  for (ReleaseSuggestion& s : out) {
-    if (path == static_cast<size_t>(into_release[s.from])) ++path;  // A new from-letter.
-    const std::vector<SweptContact>& direct = contacts[path++];
-    const std::vector<SweptContact>& out_of_release = contacts[path++];
+  for (size_t i = 0; i < out.size(); ++i) {
+    ReleaseSuggestion& s = out[i];
+    const std::vector<SweptContact>& direct = contacts[direct_path[i]];
+    const std::vector<SweptContact>& out_of_release = contacts[direct_path[i] + 1];
     const std::vector<SweptContact>& into = contacts[into_release[s.from]];
     s.direct_collides = !direct.empty();
     if (!direct.empty()) s.direct_worst = direct.front();
