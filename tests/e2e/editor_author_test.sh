@@ -18,13 +18,6 @@
 dactyl="$4"
 german="$5"
 source "$(dirname "$0")/editor_common.sh"
-# press KEY...: each key held 0.1 s (Dear ImGui 1.86 misses shorter ones).
-press() {
-  for k in "$@"; do
-    xdotool keydown "$k" sleep 0.1 keyup "$k"
-    sleep 0.05
-  done
-}
 # name_dialog X Y [--shift] TEXT: click the button at X,Y, clear its name
 # field, type TEXT (with Shift held: upper case, as on a German keyboard),
 # Enter.

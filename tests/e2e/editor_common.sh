@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Sourced by the editor's real-input tests: arguments, a scratch copy of the
-# fixture alphabet with its own config and recovery folders, and starting
+# fixture alphabet with its own config and recovery folders, pressing keys
+# long enough for Dear ImGui 1.86, and starting
 # the editor and waiting for its window.
 set -euo pipefail
 editor="$1"
@@ -11,6 +12,13 @@ trap 'if [[ -n "${pid:-}" ]]; then kill -9 "$pid" 2>/dev/null || true; fi; rm -r
 cp -r "$fixture" "$work/alphabet"
 export XDG_CONFIG_HOME="$work/config" DACTYL_RECOVERY_DIR="$work/recovery"
 fail() { echo "FAIL: $*"; exit 1; }
+# press KEY...: each key held 0.1 s (Dear ImGui 1.86 misses shorter ones).
+press() {
+  for k in "$@"; do
+    xdotool keydown "$k" sleep 0.1 keyup "$k"
+    sleep 0.05
+  done
+}
 
 # start_editor [OPTIONS...]: opens the scratch alphabet at 1280x800.
 start_editor() {

@@ -11,13 +11,12 @@ source "$(dirname "$0")/editor_common.sh"
 export HOME="$work/home"
 mkdir -p "$HOME"
 log="$work/editor.log"
-hold() { xdotool keydown "$1" sleep 0.1 keyup "$1"; }
 
 start_editor --tab word --word "Hello" > "$log"
 # The word panel's buttons at 1280x800 (bottom row of the Word preview tab).
 xdotool mousemove 407 767 click 1   # Export GIF...
 sleep 0.5
-hold Return
+press Return
 for _ in $(seq 100); do
   grep -q "^Exported $HOME/hello.gif" "$log" && break
   sleep 0.2
@@ -28,7 +27,7 @@ ls "$HOME" | grep -qv '^hello.gif$' && fail "a temporary file was left beside he
 
 xdotool mousemove 305 767 click 1   # Export glTF...
 sleep 0.5
-hold Return
+press Return
 sleep 0.7
 grep -q "^exported $HOME/hello.glb" "$log" || fail "no glTF export reported: $(cat "$log")"
 [[ "$(head -c 4 "$HOME/hello.glb")" == glTF ]] || fail "hello.glb is not a binary glTF file"
@@ -38,11 +37,11 @@ xdotool mousemove 305 767 click 1
 sleep 0.5
 xdotool key ctrl+a
 xdotool type "$work/missing/x.glb"
-hold Return
+press Return
 sleep 0.5
 grep -q "^export failed: $work/missing/x.glb: error: " "$log" || fail "no clear refusal: $(cat "$log")"
 [[ -e "$work/missing" ]] && fail "the export created $work/missing"
 kill -0 "$pid" || fail "the editor died"
-hold Escape
+press Escape
 quit_editor
 echo "word export: GIF with progress, glTF, and a refused path all behaved"

@@ -35,9 +35,9 @@ has B C && fail "Ctrl+Z and Ctrl+S did not take the toggle back"
 # Keyboard: the selection is still B -> C; Right moves to B -> CH. (Each
 # key is held for a few frames: ImGui 1.86 misses a press and release that
 # fall within one frame.)
-xdotool keydown Right sleep 0.1 keyup Right
+press Right
 sleep 0.2
-xdotool keydown space sleep 0.1 keyup space
+press space
 sleep 0.3
 xdotool key ctrl+s
 sleep 0.7

@@ -10,7 +10,6 @@
 player="$1"
 shift
 source "$(dirname "$0")/editor_common.sh"
-hold() { xdotool keydown "$1" sleep 0.1 keyup "$1"; }
 
 # play NAME [OPTIONS...]: 900 fixed 1/60 s frames of HELLO, the last one
 # saved as NAME.png; with "key" first, F8 is pressed once the window is up.
@@ -29,7 +28,7 @@ play() {
     # where the pointer is), a moment for the player to be ready, F8.
     xdotool mousemove 240 160
     sleep 1
-    hold F8
+    press F8
   fi
   wait "$p" || fail "the player failed ($name)"
 }
@@ -44,11 +43,11 @@ export HOME="$work/home"
 mkdir -p "$HOME"
 log="$work/editor.log"
 start_editor --tab word --word "Hello" > "$log"
-hold ctrl+l
+press ctrl+l
 sleep 0.3
 xdotool mousemove 305 767 click 1   # Export glTF... (the word panel)
 sleep 0.5
-hold Return
+press Return
 sleep 0.7
 grep -q "^exported $HOME/hello.glb" "$log" || fail "no glTF export reported: $(cat "$log")"
 grep -aq '"hand":"left"' "$HOME/hello.glb" || fail "after Ctrl+L the export is not a left hand"

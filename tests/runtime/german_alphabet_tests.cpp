@@ -56,7 +56,6 @@ TEST(GermanAlphabetTest, SpellsLongestMatchFirstAndFoldsCase) {
 
 TEST(GermanAlphabetTest, UmlautsAndEszettAreTheirBaseLettersMovingDown) {
   const Alphabet a = *LoadAlphabet(kDir).value;
-  const HandModel hand = testing::LoadBundledHand();
   for (auto [letter, base] : {std::pair{"Ä", "A"}, {"Ö", "O"}, {"Ü", "U"}, {"ß", "S"}}) {
     const Gesture& g = a.letters[a.FindLetter(letter)].gesture;
     const Gesture& b = a.letters[a.FindLetter(base)].gesture;
