@@ -59,6 +59,13 @@ target_compile_definitions(dactyl_editor_tests PRIVATE
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dactyl_editor_tests DISCOVERY_TIMEOUT 60)
 
+# What the desktop programs share, without a window.
+add_executable(dactyl_app_tests apps/input_queue_tests.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/apps/common/input_queue.cpp)
+target_include_directories(dactyl_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/apps)
+target_link_libraries(dactyl_app_tests PRIVATE GTest::gtest_main)
+gtest_discover_tests(dactyl_app_tests DISCOVERY_TIMEOUT 60)
+
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_executable(dactyl_e2e_tests
   e2e/player_tests.cpp

@@ -242,7 +242,7 @@ int Run(int argc, char** argv) {
     std::vector<double> ui_cpu;     // Of which building the UI (no GL).
     for (int frame = 1;; ++frame) {
       const double cpu_start = ThreadCpuSeconds();
-      glfwPollEvents();
+      cli::PollEvents(window);
       if (app.close_allowed()) break;
       if (glfwWindowShouldClose(window)) {
         if (frames_limit > 0 || app.RequestClose()) break;

@@ -10,9 +10,11 @@
 #     German alphabet's is — Duplicate O (named "oe": typing non-ASCII is
 #     part 1's), duplicate its hold, type Down/up -5 cm into the new hold
 #     and the release, Ctrl+S — must give the bundled Ö's values.
-# xdotool types a character the keymap lacks by remapping a spare key for
-# an instant, which the window can miss; an Add that typed nothing is
-# tried again (at most three times), and said so.
+# The keymap gets a key for ä/Ä (a spare keycode, as on a German keyboard)
+# while the editor is running: xdotool would otherwise remap a key for an
+# instant per character, which a slow window (ASan) misses. (The change is
+# made after the editor connects: Xvfb resets its keymap whenever its last
+# client leaves.)
 # Run by ctest as
 #   xvfb-run -a -s "-screen 0 1280x800x24" editor_author_test.sh EDITOR FIXTURE DTD DACTYL GERMAN
 dactyl="$4"
@@ -44,18 +46,13 @@ type_value() {
   press "$@" Return
   sleep 0.3
 }
-save() { press ctrl+s; sleep 0.7; }
 
 # 1. Adding letters beyond A-Z to the fixture.
 start_editor
+xmodmap -e "keycode 248 = adiaeresis Adiaeresis" || fail "xmodmap could not add a key for ä"
+sleep 0.5
 manifest="$work/alphabet/alphabet.json"
-for attempt in 1 2 3; do
-  name_dialog 25 83 --shift "ä"      # Add: Ä
-  press Escape                       # (closes the dialog if nothing was typed)
-  save
-  grep -q '"letter": "Ä"' "$manifest" && break
-  echo "attempt $attempt: xdotool typed nothing; again"
-done
+name_dialog 25 83 --shift "ä"        # Add: Ä
 name_dialog 25 83 "sch"              # Add: sch
 name_dialog 25 83 "ä"                # Add: ä, refused...
 press Escape                         # ...and left.

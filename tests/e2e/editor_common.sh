@@ -1,8 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Sourced by the editor's real-input tests: arguments, a scratch copy of the
-# fixture alphabet with its own config and recovery folders, pressing keys
-# long enough for Dear ImGui 1.86, and starting
-# the editor and waiting for its window.
+# fixture alphabet with its own config and recovery folders, tapping keys,
+# and starting the editor and waiting for its window.
 set -euo pipefail
 editor="$1"
 fixture="$2"
@@ -12,12 +11,36 @@ trap 'if [[ -n "${pid:-}" ]]; then kill -9 "$pid" 2>/dev/null || true; fi; rm -r
 cp -r "$fixture" "$work/alphabet"
 export XDG_CONFIG_HOME="$work/config" DACTYL_RECOVERY_DIR="$work/recovery"
 fail() { echo "FAIL: $*"; exit 1; }
-# press KEY...: each key held 0.1 s (Dear ImGui 1.86 misses shorter ones).
+# press KEY...: each key tapped as xdotool types (down and up 12 ms apart,
+# shorter than a frame: the programs' key-tap latch must hold it for ImGui).
 press() {
   for k in "$@"; do
-    xdotool keydown "$k" sleep 0.1 keyup "$k"
+    xdotool key "$k"
     sleep 0.05
   done
+}
+
+# wait_for_line PATTERN FILE: until a line of FILE matches PATTERN (grep -E),
+# at most 20 s; false if none did.
+wait_for_line() {
+  for _ in $(seq 100); do
+    grep -qE "$1" "$2" && return 0
+    sleep 0.2
+  done
+  return 1
+}
+
+# save: Ctrl+S, then until the window's title no longer marks unsaved
+# changes (at most 10 s).
+save() {
+  xdotool key ctrl+s
+  local window
+  window="$(xdotool search --name "Dactyl editor" | head -1)"
+  for _ in $(seq 50); do
+    [[ "$(xdotool getwindowname "$window")" != *" *" ]] && break
+    sleep 0.2
+  done
+  sleep 0.2
 }
 
 # start_editor [OPTIONS...]: opens the scratch alphabet at 1280x800.

@@ -22,19 +22,16 @@ drag() {
 before_b="$(stat -c %Y.%i "$work/alphabet/B.xml")"
 start
 drag 1040
-xdotool key ctrl+s
-sleep 0.7
+save
 [[ "$(hand_tx "$work/alphabet/A.xml")" != 0 ]] || fail "Ctrl+S did not save the dragged value"
 xdotool key ctrl+z
 sleep 0.3
-xdotool key ctrl+s
-sleep 0.7
+save
 [[ "$(hand_tx "$work/alphabet/A.xml")" == 0 ]] || fail "Ctrl+Z then Ctrl+S did not restore the value"
 [[ "$(stat -c %Y.%i "$work/alphabet/B.xml")" == "$before_b" ]] || fail "an unchanged file was rewritten"
 xdotool key ctrl+y
 sleep 0.3
-xdotool key ctrl+s
-sleep 0.7
+save
 saved="$(hand_tx "$work/alphabet/A.xml")"
 [[ "$saved" != 0 ]] || fail "Ctrl+Y then Ctrl+S did not bring the value back"
 xmllint --noout --dtdvalid "$dtd" "$work/alphabet/A.xml" || fail "the saved file does not validate"

@@ -17,10 +17,7 @@ start_editor --tab word --word "Hello" > "$log"
 xdotool mousemove 407 767 click 1   # Export GIF...
 sleep 0.5
 press Return
-for _ in $(seq 100); do
-  grep -q "^Exported $HOME/hello.gif" "$log" && break
-  sleep 0.2
-done
+wait_for_line "^Exported $HOME/hello.gif" "$log" || true
 grep -q "^Exported $HOME/hello.gif (.* frames)" "$log" || fail "no GIF export reported: $(cat "$log")"
 [[ "$(head -c 6 "$HOME/hello.gif")" == GIF89a ]] || fail "hello.gif is not a GIF89a file"
 ls "$HOME" | grep -qv '^hello.gif$' && fail "a temporary file was left beside hello.gif"
@@ -28,17 +25,17 @@ ls "$HOME" | grep -qv '^hello.gif$' && fail "a temporary file was left beside he
 xdotool mousemove 305 767 click 1   # Export glTF...
 sleep 0.5
 press Return
-sleep 0.7
+wait_for_line "^exported $HOME/hello.glb" "$log" || true
 grep -q "^exported $HOME/hello.glb" "$log" || fail "no glTF export reported: $(cat "$log")"
 [[ "$(head -c 4 "$HOME/hello.glb")" == glTF ]] || fail "hello.glb is not a binary glTF file"
 
 # A folder that does not exist: refused, nothing written, the editor lives.
 xdotool mousemove 305 767 click 1
 sleep 0.5
-xdotool key ctrl+a
+press ctrl+a
 xdotool type "$work/missing/x.glb"
 press Return
-sleep 0.5
+wait_for_line "^export failed: " "$log" || true
 grep -q "^export failed: $work/missing/x.glb: error: " "$log" || fail "no clear refusal: $(cat "$log")"
 [[ -e "$work/missing" ]] && fail "the export created $work/missing"
 kill -0 "$pid" || fail "the editor died"

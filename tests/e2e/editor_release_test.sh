@@ -20,27 +20,22 @@ sleep 0.5
 # column A at x = 926 (rows from, columns to).
 xdotool mousemove 970 192 click 1
 sleep 0.5
-xdotool key ctrl+s
-sleep 0.7
+save
 has B C || fail "a click on B -> C and Ctrl+S did not skip the release in release.xml"
 [[ "$(skips)" == "$((count + 1))" ]] || fail "more than one cell changed"
 xmllint --noout --dtdvalid "$(dirname "$dtd")/release-table.dtd" "$table" \
   || fail "the saved table does not validate"
 xdotool key ctrl+z
 sleep 0.3
-xdotool key ctrl+s
-sleep 0.7
+save
 has B C && fail "Ctrl+Z and Ctrl+S did not take the toggle back"
 [[ "$(skips)" == "$count" ]] || fail "undo left $(skips) skips, not $count"
-# Keyboard: the selection is still B -> C; Right moves to B -> CH. (Each
-# key is held for a few frames: ImGui 1.86 misses a press and release that
-# fall within one frame.)
+# Keyboard: the selection is still B -> C; Right moves to B -> CH.
 press Right
 sleep 0.2
 press space
 sleep 0.3
-xdotool key ctrl+s
-sleep 0.7
+save
 has B CH || fail "Right then Space did not toggle B -> CH"
 [[ "$(stat -c %Y.%i "$work/alphabet/A.xml")" == "$before_a" ]] || fail "a gesture file was rewritten"
 quit_editor

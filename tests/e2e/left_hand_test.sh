@@ -48,7 +48,7 @@ sleep 0.3
 xdotool mousemove 305 767 click 1   # Export glTF... (the word panel)
 sleep 0.5
 press Return
-sleep 0.7
+wait_for_line "^exported $HOME/hello.glb" "$log" || true
 grep -q "^exported $HOME/hello.glb" "$log" || fail "no glTF export reported: $(cat "$log")"
 grep -aq '"hand":"left"' "$HOME/hello.glb" || fail "after Ctrl+L the export is not a left hand"
 quit_editor

@@ -13,6 +13,7 @@
 
 #include "dactyl/gl/offscreen_target.h"
 #include "dactyl/gl/text_raster.h"
+#include "input_queue.h"
 
 namespace dactyl::cli {
 namespace {
@@ -25,6 +26,17 @@ const ImWchar* GlyphRanges() {
                                    0};
   return ranges;
 }
+
+// The queue in front of ImGui's key and character callbacks (which pass
+// the events on to the program's own); one window a program.
+InputQueue input;
+GLFWkeyfun imgui_key = nullptr;
+GLFWcharfun imgui_char = nullptr;
+
+void QueueKey(GLFWwindow*, int key, int scancode, int action, int mods) {
+  input.Push(InputQueue::Key(key, scancode, action, mods));
+}
+void QueueChar(GLFWwindow*, unsigned codepoint) { input.Push(InputQueue::Char(codepoint)); }
 
 }  // namespace
 
@@ -69,8 +81,21 @@ float InitImGui(GLFWwindow* window, const std::string& data_dir, float font_px,
   ImGui::StyleColorsLight();
   ImGui::GetStyle().ScaleAllSizes(scale);
   ImGui_ImplGlfw_InitForOpenGL(window, true);
+  imgui_key = glfwSetKeyCallback(window, QueueKey);
+  imgui_char = glfwSetCharCallback(window, QueueChar);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   return scale;
+}
+
+void PollEvents(GLFWwindow* window) {
+  glfwPollEvents();
+  for (const InputQueue::Event& e : input.NextFrame()) {
+    if (e.is_char) {
+      imgui_char(window, e.codepoint);
+    } else {
+      imgui_key(window, e.key, e.scancode, e.action, e.mods);
+    }
+  }
 }
 
 void CloseGlWindow(GLFWwindow* window) {

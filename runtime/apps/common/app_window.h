@@ -2,6 +2,7 @@
 // The window both desktop programs (dactyl-play, dactyl-editor) open: GLFW
 // with an OpenGL 3.3 core context, Dear ImGui with a Unicode font, and the
 // scripted-run screenshot.
+// Keys reach ImGui in order, however short or slow the frame (input_queue.h).
 #ifndef DACTYL_APPS_COMMON_APP_WINDOW_H_
 #define DACTYL_APPS_COMMON_APP_WINDOW_H_
 
@@ -24,6 +25,11 @@ GLFWwindow* OpenGlWindow(const char* program, int width, int height,
 // scale.
 float InitImGui(GLFWwindow* window, const std::string& data_dir, float font_px,
                 float large_px = 0, ImFont** large = nullptr);
+
+// Polls the window system's events and hands this frame's keys and
+// characters to ImGui and the program's callbacks (input_queue.h; the
+// queue is installed by InitImGui).
+void PollEvents(GLFWwindow* window);
 
 // Shuts ImGui down, destroys the window and ends GLFW.
 void CloseGlWindow(GLFWwindow* window);

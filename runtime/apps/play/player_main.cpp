@@ -302,7 +302,7 @@ int Run(int argc, char** argv) {
   int exit_code = kExitOk;
   glfwGetCursorPos(app.window, &app.last_x, &app.last_y);
   while (!glfwWindowShouldClose(app.window)) {
-    glfwPollEvents();
+    cli::PollEvents(app.window);
     const double now = glfwGetTime();
     state.Advance(frames_limit > 0 ? 1.f / 60 : float(now - last));
     last = now;

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+// Keys and characters handed to Dear ImGui at most one change a key a
+// frame, in the order they came.
+//
+// Dear ImGui 1.86 sees each key as down or up once a frame and takes a
+// frame's characters before its keys. On a slow frame (a big alphabet, a
+// slow machine, a sanitizer build) a key pressed and released between two
+// frames is never seen (Enter, Backspace, Ctrl+A lost), and Ctrl+A then
+// typed text, or text then Backspace, are applied in the wrong order. The
+// queue sits between the window's events and ImGui's callbacks and hands
+// out, each frame, events up to the first one that would conflict with
+// those already handed out that frame (as Dear ImGui 1.87's input queue
+// does): a second change of the same key, an editing key (not a printable
+// one: Enter, arrows, modifiers, anything with Ctrl, Alt or Super) after
+// text, or text after an editing key. The rest waits for the next frames.
+#ifndef DACTYL_APPS_COMMON_INPUT_QUEUE_H_
+#define DACTYL_APPS_COMMON_INPUT_QUEUE_H_
+
+#include <cstddef>
+#include <deque>
+#include <vector>
+
+namespace dactyl::cli {
+
+class InputQueue {
+ public:
+  struct Event {
+    bool is_char;
+    int key, scancode, action, mods;  // GLFW's (action 0 up, 1 down, 2 repeat).
+    unsigned codepoint;               // When is_char.
+  };
+  static Event Key(int key, int scancode, int action, int mods) {
+    return {false, key, scancode, action, mods, 0};
+  }
+  static Event Char(unsigned codepoint) { return {true, 0, 0, 0, 0, codepoint}; }
+
+  void Push(const Event& e) { waiting_.push_back(e); }
+  // This frame's events, in order; the rest stay queued.
+  std::vector<Event> NextFrame();
+  size_t waiting() const { return waiting_.size(); }
+
+ private:
+  std::deque<Event> waiting_;
+};
+
+}  // namespace dactyl::cli
+
+#endif  // DACTYL_APPS_COMMON_INPUT_QUEUE_H_

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: MIT
+#include "common/input_queue.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace dactyl::cli {
+namespace {
+
+using Event = InputQueue::Event;
+constexpr int kUp = 0, kDown = 1, kRepeat = 2;
+constexpr int kCtrlMod = 0x0002, kShiftMod = 0x0001;
+constexpr int kEnter = 257, kBackspace = 259, kCtrl = 341, kShift = 340, kA = 65, kB = 66;
+
+// Presses and releases `key` with `mods`, as a tap faster than a frame.
+void Tap(InputQueue* q, int key, int mods = 0) {
+  q->Push(InputQueue::Key(key, 0, kDown, mods));
+  q->Push(InputQueue::Key(key, 0, kUp, mods));
+}
+void Type(InputQueue* q, const std::string& text) {
+  for (char c : text) {
+    const int key = c >= 'a' && c <= 'z' ? c - 'a' + kA : c;
+    q->Push(InputQueue::Key(key, 0, kDown, 0));
+    q->Push(InputQueue::Char(static_cast<unsigned>(c)));
+    q->Push(InputQueue::Key(key, 0, kUp, 0));
+  }
+}
+
+// What a frame hands out, written as "v" / "^" / "r" + key for down, up and
+// repeat, "'c" for a character.
+std::string Frame(InputQueue* q) {
+  std::string s;
+  for (const Event& e : q->NextFrame()) {
+    if (!s.empty()) s += ' ';
+    if (e.is_char) {
+      s += '\'';
+      s += static_cast<char>(e.codepoint);
+    } else {
+      s += e.action == kDown ? "v" : e.action == kUp ? "^" : "r";
+      s += std::to_string(e.key);
+    }
+  }
+  return s;
+}
+
+TEST(InputQueue, ATapFasterThanAFrameIsDownForOneFrameAndUpTheNext) {
+  InputQueue q;
+  Tap(&q, kEnter);
+  EXPECT_EQ(Frame(&q), "v257");
+  EXPECT_EQ(Frame(&q), "^257");
+  EXPECT_EQ(Frame(&q), "");
+}
+
+TEST(InputQueue, KeysHeldOverFramesPassAtOnce) {
+  InputQueue q;
+  q.Push(InputQueue::Key(kEnter, 0, kDown, 0));
+  EXPECT_EQ(Frame(&q), "v257");
+  q.Push(InputQueue::Key(kEnter, 0, kRepeat, 0));
+  q.Push(InputQueue::Key(kEnter, 0, kRepeat, 0));
+  q.Push(InputQueue::Key(kEnter, 0, kUp, 0));
+  EXPECT_EQ(Frame(&q), "r257 r257 ^257");
+}
+
+TEST(InputQueue, AChordTappedInOneFrameIsDownTogether) {
+  InputQueue q;
+  q.Push(InputQueue::Key(kCtrl, 0, kDown, 0));
+  Tap(&q, kA, kCtrlMod);
+  q.Push(InputQueue::Key(kCtrl, 0, kUp, kCtrlMod));
+  EXPECT_EQ(Frame(&q), "v341 v65");
+  EXPECT_EQ(Frame(&q), "^65 ^341");
+}
+
+TEST(InputQueue, TextTypedAfterSelectAllWaitsForTheSelection) {
+  // Ctrl+A, then "ab": ImGui takes a frame's text before its keys, so the
+  // text must come a frame later or the selection swallows it.
+  InputQueue q;
+  q.Push(InputQueue::Key(kCtrl, 0, kDown, 0));
+  Tap(&q, kA, kCtrlMod);
+  q.Push(InputQueue::Key(kCtrl, 0, kUp, kCtrlMod));
+  Type(&q, "ab");
+  EXPECT_EQ(Frame(&q), "v341 v65");
+  EXPECT_EQ(Frame(&q), "^65 ^341");
+  // A letter's key goes down and up in two frames; its text with either.
+  EXPECT_EQ(Frame(&q), "v65 'a");
+  EXPECT_EQ(Frame(&q), "^65 v66 'b");
+  EXPECT_EQ(Frame(&q), "^66");
+  EXPECT_EQ(q.waiting(), 0u);
+}
+
+TEST(InputQueue, BackspaceAfterTextWaitsForTheText) {
+  InputQueue q;
+  Type(&q, "ab");
+  Tap(&q, kBackspace);
+  Type(&q, "b");
+  EXPECT_EQ(Frame(&q), "v65 'a");
+  EXPECT_EQ(Frame(&q), "^65 v66 'b");
+  EXPECT_EQ(Frame(&q), "^66 v259");  // Not with the text: ImGui would erase first.
+  EXPECT_EQ(Frame(&q), "^259 v66");
+  EXPECT_EQ(Frame(&q), "'b ^66");
+}
+
+TEST(InputQueue, TheSameLetterTwiceTakesTwoFrames) {
+  InputQueue q;
+  Type(&q, "aa");
+  EXPECT_EQ(Frame(&q), "v65 'a");
+  EXPECT_EQ(Frame(&q), "^65");
+  EXPECT_EQ(Frame(&q), "v65 'a");
+  EXPECT_EQ(Frame(&q), "^65");
+}
+
+TEST(InputQueue, ShiftIsDownBeforeTheLetterItChanges) {
+  InputQueue q;
+  q.Push(InputQueue::Key(kShift, 0, kDown, 0));
+  q.Push(InputQueue::Key(kA, 0, kDown, kShiftMod));
+  q.Push(InputQueue::Char('A'));
+  q.Push(InputQueue::Key(kA, 0, kUp, kShiftMod));
+  q.Push(InputQueue::Key(kShift, 0, kUp, kShiftMod));
+  EXPECT_EQ(Frame(&q), "v340 v65");
+  EXPECT_EQ(Frame(&q), "'A ^65");
+  EXPECT_EQ(Frame(&q), "^340");
+}
+
+}  // namespace
+}  // namespace dactyl::cli
