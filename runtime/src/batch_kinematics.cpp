@@ -392,6 +392,20 @@ void CapsuleBatch::Separations(const Test* tests, int count, float* out) const {
   RunBlocks(group, groups, false);
 }
 
+void CapsuleBatch::BlockSeparations(const BlockTest* tests, int count, float* out) const {
+  const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
+  auto test = [&](int i) __attribute__((always_inline)) {
+    const BlockTest& t = tests[i];
+    const float* pa = Block(t.block, t.a);
+    const float* pb = Block(t.block, t.b);
+    const V8 d = SegmentDistance(LoadEnd(pa), LoadEnd(pa + 3 * kBatchLanes), LoadEnd(pb),
+                                 LoadEnd(pb + 3 * kBatchLanes));
+    Store(out + static_cast<size_t>(i) * kBatchLanes,
+          d - (capsules[t.a].radius + capsules[t.b].radius));
+  };
+  RunBlocks(test, count, false);
+}
+
 void SegmentDistances(const Vec3* p1, const Vec3* q1, const Vec3* p2,
                       const Vec3* q2, int count, float* out) {
   for (int g = 0; g < count; g += kBatchLanes) {

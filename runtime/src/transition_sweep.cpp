@@ -101,6 +101,33 @@ float LeastDistance(float x, float y, float ox, float oy, const Spread& s) {
   return std::min(std::fabs(d0), std::fabs(d1));
 }
 
+// Whether the bound leaves an interval h long, with separations g0 and g1
+// at its ends, to be halved: it could hide a contact deeper than
+// `tolerance`, and one deeper than the samples' by kMaxHiddenPenetration.
+bool NeedsRefinement(float g0, float g1, float h, float speed, float tolerance) {
+  const float drift = h * speed;
+  return (g0 + g1 - drift) * 0.5f < -tolerance && drift * 0.5f > kMaxHiddenPenetration;
+}
+
+// Of the eighths of a path whose separations at k/8 are g[k] (k = 0..8),
+// those (bit k for [k/8, (k+1)/8]) that the bound clears neither on their
+// own nor within their quarter, half or the whole path; the whole path is
+// known not to be cleared. Branch-free, the eighths side by side.
+unsigned RefinedEighths(const float* g, float speed, float tolerance) {
+  auto needs = [&](float g0, float g1, float h) {
+    return static_cast<unsigned>(NeedsRefinement(g0, g1, h, speed, tolerance));
+  };
+  unsigned halves = 0, quarters = 0, eighths = 0;
+  for (int k = 0; k < 2; ++k) halves |= needs(g[4 * k], g[4 * k + 4], 0.5f) << k;
+  for (int k = 0; k < 4; ++k) quarters |= needs(g[2 * k], g[2 * k + 2], 0.25f) << k;
+  for (int k = 0; k < 8; ++k) eighths |= needs(g[k], g[k + 1], 0.125f) << k;
+  // Each bit spread over the eighths it covers.
+  const unsigned halves8 = (halves & 1 ? 0x0fu : 0u) | (halves & 2 ? 0xf0u : 0u);
+  unsigned quarters8 = 0;
+  for (int k = 0; k < 4; ++k) quarters8 |= (quarters >> k & 1) * (3u << (2 * k));
+  return eighths & quarters8 & halves8;
+}
+
 }  // namespace
 
 TransitionSweeper::TransitionSweeper(const HandModel& model,
@@ -180,12 +207,6 @@ float TransitionSweeper::PlaneBoundOfSweep(int pair) const {
   return std::max(a_from_b, b_from_a) - capsules[ca].radius - capsules[cb].radius;
 }
 
-bool TransitionSweeper::NeedsRefinement(float g0, float g1, float h, float speed,
-                                        float tolerance) {
-  const float drift = h * speed;
-  return (g0 + g1 - drift) * 0.5f < -tolerance && drift * 0.5f > kMaxHiddenPenetration;
-}
-
 void TransitionSweeper::Record(int path, int pair, float separation, float s,
                                float tolerance) {
   float& deepest = deepest_[static_cast<size_t>(path) * pair_count_ + pair];
@@ -219,13 +240,25 @@ void TransitionSweeper::Sweep(const SweepEnd& from, const SweepEnd& to,
   std::swap(*out, one_result_[0]);
 }
 
+void TransitionSweeper::SetItem(Item* item, int interval, int pair, float g0, float g1,
+                                float speed) {
+  item->interval = interval;
+  item->pair = pair;
+  item->g0 = g0;
+  item->g1 = g1;
+  item->speed = speed;
+}
+
 void TransitionSweeper::StartPaths(const Path* paths, size_t n, float tolerance) {
   deepest_.assign(n * pair_count_, 0.f);
   deepest_at_.resize(n * pair_count_);
   path_found_.assign(n, 0);
   found_.clear();
   intervals_.clear();
-  items_.clear();
+  // Items written field by field into room made first: a pushed brace
+  // initializer goes through the stack, and reading it back whole stalls.
+  if (items_.size() < n * pair_count_) items_.resize(n * pair_count_);
+  size_t count = 0;
   for (size_t path = 0; path < n; ++path) {
     const Phase& a = paths[path].from->pose;
     const Phase& b = paths[path].to->pose;
@@ -238,21 +271,97 @@ void TransitionSweeper::StartPaths(const Path* paths, size_t n, float tolerance)
     SetSpreads(a, b);
     const int p_index = static_cast<int>(path);
     const int interval = static_cast<int>(intervals_.size());
-    const size_t first_item = items_.size();
+    const size_t first_item = count;
     for (int p = 0; p < pair_count_; ++p) {
       const float g0 = paths[path].from->separations[p], g1 = paths[path].to->separations[p];
-      Record(p_index, p, g0, 0, tolerance);
-      Record(p_index, p, g1, 1, tolerance);
-      if (deepest_[path * pair_count_ + p] < 0) continue;  // Collides at an end already.
+      if (g0 < -tolerance || g1 < -tolerance) {  // Collides at an end already.
+        Record(p_index, p, g0, 0, tolerance);
+        Record(p_index, p, g1, 1, tolerance);
+        continue;
+      }
       const float speed = reach_speed_[pair_reach_[p].first] + reach_speed_[pair_reach_[p].second];
       if (NeedsRefinement(g0, g1, 1, speed, tolerance) && PlaneBoundOfSweep(p) < -tolerance) {
-        items_.push_back({interval, p, g0, g1, speed});
+        SetItem(&items_[count++], interval, p, g0, g1, speed);
       }
     }
-    if (first_only_ && path_found_[path]) items_.resize(first_item);
-    if (items_.size() > first_item) intervals_.push_back({p_index, 0.f, 1.f});
+    if (first_only_ && path_found_[path]) count = first_item;
+    if (count > first_item) intervals_.push_back({p_index, 0.f, 1.f});
   }
-  item_count_ = items_.size();
+  item_count_ = count;
+}
+
+void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
+  constexpr int kLanes = kBatchLanes;  // Lane k holds f = (k + 1) / 8; the last is spare.
+  static_assert(kLanes == 8, "the eighths fill one vector");
+  const std::vector<std::pair<int, int>>& pairs = collisions_->pairs();
+  const int interval_count = static_cast<int>(intervals_.size());
+  poses_.Resize(interval_count * kLanes);
+  for (int i = 0; i < interval_count; ++i) {
+    const Path& path = paths[intervals_[i].path];
+    for (int k = 0; k < kLanes; ++k) {
+      poses_.SetLerp(i * kLanes + k, path.from->pose, path.to->pose,
+                     k < 7 ? (k + 1) / 8.f : 0.5f);
+    }
+  }
+  capsules_.Compute(*model_, poses_);
+  poses_evaluated_ += interval_count * 7;
+  const size_t item_count = item_count_;
+  block_tests_.resize(item_count);
+  for (size_t i = 0; i < item_count; ++i) {
+    const auto [ca, cb] = pairs[items_[i].pair];
+    block_tests_[i] = {items_[i].interval, ca, cb};
+  }
+  eighths_.resize(item_count * kLanes);
+  capsules_.BlockSeparations(block_tests_.data(), static_cast<int>(item_count),
+                             eighths_.data());
+  // Record the points; keep the eighths whose every enclosing interval
+  // (the whole path, its half, its quarter) the bound could not clear.
+  leaves_.assign(item_count, 0);
+  for (size_t i = 0; i < item_count; ++i) {
+    const Item& item = items_[i];
+    const int path = intervals_[item.interval].path;
+    float g[9];
+    g[0] = item.g0;
+    g[8] = item.g1;
+    float least = 0;
+    for (int k = 1; k < 8; ++k) {
+      g[k] = eighths_[i * kLanes + k - 1];
+      least = std::min(least, g[k]);
+    }
+    if (trace_ != nullptr) {
+      for (int k = 1; k < 8; ++k) trace_->push_back({k / 8.f, item.pair});
+    }
+    if (least < -tolerance) {  // A contact: no refinement for this pair.
+      for (int k = 1; k < 8; ++k) Record(path, item.pair, g[k], k / 8.f, tolerance);
+      continue;
+    }
+    leaves_[i] = RefinedEighths(g, item.speed, tolerance);
+  }
+  // The eighths as the next level's intervals and items (none for a path
+  // that found a contact, when the first is enough).
+  child_.assign(static_cast<size_t>(interval_count) * 8, -1);
+  next_intervals_.clear();
+  if (next_items_.size() < item_count * 8) next_items_.resize(item_count * 8);
+  size_t next = 0;
+  for (size_t i = 0; i < item_count; ++i) {
+    const Item& item = items_[i];
+    const Interval span = intervals_[item.interval];
+    if (leaves_[i] == 0 || (first_only_ && path_found_[span.path])) continue;
+    for (int k = 0; k < 8; ++k) {
+      if (!(leaves_[i] & (1 << k))) continue;
+      int& child = child_[static_cast<size_t>(item.interval) * 8 + k];
+      if (child < 0) {
+        child = static_cast<int>(next_intervals_.size());
+        next_intervals_.push_back({span.path, k / 8.f, (k + 1) / 8.f});
+      }
+      const float g0 = k == 0 ? item.g0 : eighths_[i * kLanes + k - 1];
+      const float g1 = k == 7 ? item.g1 : eighths_[i * kLanes + k];
+      SetItem(&next_items_[next++], child, item.pair, g0, g1, item.speed);
+    }
+  }
+  std::swap(intervals_, next_intervals_);
+  std::swap(items_, next_items_);
+  item_count_ = next;
 }
 
 void TransitionSweeper::SweepMany(const std::vector<Path>& paths, float tolerance,
@@ -271,6 +380,7 @@ void TransitionSweeper::SweepChunk(const Path* paths, size_t n, float tolerance,
                                    std::vector<SweptContact>* out) {
   const std::vector<std::pair<int, int>>& pairs = collisions_->pairs();
   StartPaths(paths, n, tolerance);
+  if (item_count_ > 0) SweepEighths(paths, tolerance);
   // Level by level: the midpoints of every interval some pair of some path
   // still needs, computed together.
   while (item_count_ > 0) {
@@ -339,9 +449,9 @@ void TransitionSweeper::SweepChunk(const Path* paths, size_t n, float tolerance,
       const Item& item = items_[i];
       const float gm = midpoint_separations_[i];
       const int left = child_[2 * item.interval], right = child_[2 * item.interval + 1];
-      next_items_[next] = {left, item.pair, item.g0, gm, item.speed};
+      SetItem(&next_items_[next], left, item.pair, item.g0, gm, item.speed);
       next += halves_[2 * i] && left >= 0;
-      next_items_[next] = {right, item.pair, gm, item.g1, item.speed};
+      SetItem(&next_items_[next], right, item.pair, gm, item.g1, item.speed);
       next += halves_[2 * i + 1] && right >= 0;
     }
     std::swap(intervals_, next_intervals_);

@@ -107,6 +107,27 @@ TEST_F(BatchKinematicsTest, SimdSeparationsMatchTheScalarDistanceOnEveryPair) {
 }
 
 // Segment distances with known answers, scalar and SIMD.
+TEST_F(BatchKinematicsTest, BlockSeparationsGiveEachPairAtTheEightPosesOfItsBlock) {
+  const CollisionModel collisions(model_);
+  const PoseBatch batch = BatchOf(RandomPoses(24, 16));  // Three blocks.
+  CapsuleBatch capsules(collisions);
+  ASSERT_TRUE(capsules.Compute(model_, batch));
+  std::vector<CapsuleBatch::BlockTest> tests;
+  for (int p = 0; p < collisions.pair_count(); p += 7) {
+    tests.push_back({p % 3, collisions.pairs()[p].first, collisions.pairs()[p].second});
+  }
+  std::vector<float> out(tests.size() * kBatchLanes);
+  capsules.BlockSeparations(tests.data(), static_cast<int>(tests.size()), out.data());
+  for (size_t t = 0; t < tests.size(); ++t) {
+    for (int lane = 0; lane < kBatchLanes; ++lane) {
+      const int pose = tests[t].block * kBatchLanes + lane;
+      ASSERT_NEAR(out[t * kBatchLanes + lane], capsules.Separation(pose, tests[t].a, tests[t].b),
+                  2e-6f)
+          << "test " << t << " lane " << lane;
+    }
+  }
+}
+
 TEST(SegmentDistanceTest, KnownCases) {
   struct Case {
     Vec3 p1, q1, p2, q2;

@@ -96,6 +96,12 @@ class CapsuleBatch {
     int pose, a, b;
   };
   void Separations(const Test* tests, int count, float* out) const;
+  // One pair at all eight poses of a block (poses 8 * block ... + 7), no
+  // gathering: out[i * 8 + lane] for tests[i].
+  struct BlockTest {
+    int block, a, b;
+  };
+  void BlockSeparations(const BlockTest* tests, int count, float* out) const;
 
  private:
   const float* Block(int block, int capsule) const {

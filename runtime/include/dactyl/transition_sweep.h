@@ -20,8 +20,13 @@
 // interval is so short that a penetration could exceed the samples' by at
 // most kMaxHiddenPenetration. So a contact deeper than tolerance +
 // kMaxHiddenPenetration (2 mm with the default 1 mm tolerance) is never
-// missed, at any speed. The midpoints of one level are computed together,
-// eight poses a vector (batch_kinematics.h).
+// missed, at any speed. The first three levels are done at once: a path's
+// seven points k/8 are one block of eight poses, so each pair still to be
+// proven is one vector test without gathering, and the halving's decisions
+// are then made from those values (an eighth is refined only where its
+// quarter, half and the whole path could not be cleared). Deeper levels'
+// midpoints are computed together, eight poses a vector
+// (batch_kinematics.h).
 //
 // Before any halving, a pair of fingers is also tried against a bound of
 // their own: a finger whose knuckle turns about the palm's normal and then
@@ -117,11 +122,16 @@ class TransitionSweeper {
     int path;
     float s0, s1;
   };
+  static void SetItem(Item* item, int interval, int pair, float g0, float g1, float speed);
   // The paths' first level: every pair's ends, speed bound and plane bound.
   void StartPaths(const Path* paths, size_t n, float tolerance);
+  // The first three levels of halving at once: each path's seven points
+  // k/8 computed together, each pair's separations there one vector (no
+  // gathering), then the halving's decisions made from them; leaves the
+  // eighths that still need refinement as the next level's items.
+  void SweepEighths(const Path* paths, float tolerance);
   // SweepMany of up to a few dozen paths; out[i] for paths[i].
   void SweepChunk(const Path* paths, size_t n, float tolerance, std::vector<SweptContact>* out);
-  static bool NeedsRefinement(float g0, float g1, float h, float speed, float tolerance);
   void Record(int path, int pair, float separation, float s, float tolerance);
   // PlaneBound with the spreads of the path being started (spreads_).
   float PlaneBoundOfSweep(int pair) const;
@@ -165,6 +175,9 @@ class TransitionSweeper {
   std::vector<Interval> intervals_, next_intervals_;
   std::vector<Item> items_, next_items_;  // The first item_count_ of items_ are live.
   size_t item_count_ = 0;
+  std::vector<CapsuleBatch::BlockTest> block_tests_;
+  std::vector<float> eighths_;         // Per item: its separations at k/8.
+  std::vector<unsigned char> leaves_;  // Per item: the eighths still to refine.
   std::vector<char> halves_;  // Per item and half: still needs refinement.
   std::vector<int> child_;    // Next-level interval of each half, or -1.
   std::vector<Path> one_path_;
