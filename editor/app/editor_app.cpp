@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <glm/common.hpp>
 
 #include "../panels/panels.h"
 #include "dactyl/alphabet_collisions.h"
@@ -248,7 +249,32 @@ std::string EditorApp::Title() const {
   return title;
 }
 
+void EditorApp::FrameLetter() {
+  framed_letter_ = state_.letter;
+  framed_left_ = state_.left_hand;
+  const int index = doc_.IndexOf(state_.letter);
+  if (index < 0) return;
+  const Letter& letter = doc_.alphabet().letters[index];
+  if (!letter.loaded || letter.gesture.phases.empty()) return;
+  std::vector<Transform> nodes(model_.node_count());
+  ComputeForwardKinematics(model_, letter.gesture.Hold(), nodes.data(), model_.node_count());
+  constexpr float kFar = 1e9f;
+  glm::vec3 lo(kFar), hi(-kFar);
+  for (const CollisionCapsule& c : review_->collisions().capsules()) {
+    if (model_.nodes()[c.node].parent < 0) continue;  // The forearm.
+    for (const Vec3& end : {nodes[c.node].Apply(c.a), nodes[c.node].Apply(c.b)}) {
+      lo = glm::min(lo, glm::vec3(end.x, end.y, end.z));
+      hi = glm::max(hi, glm::vec3(end.x, end.y, end.z));
+    }
+  }
+  if (lo.x > hi.x) return;  // No capsules.
+  glm::vec3 centre = (lo + hi) * 0.5f;
+  if (state_.left_hand) centre.x = -centre.x;  // Mirrored as it is drawn.
+  camera_.set_target(centre);
+}
+
 void EditorApp::AdvancePlayback(float dt) {
+  if (state_.letter != framed_letter_ || state_.left_hand != framed_left_) FrameLetter();
   // The selected letter, respelled only when the letter or the document
   // changed.
   if (state_.letter != timeline_letter_ || changes_ != timeline_changes_) {
@@ -351,8 +377,12 @@ void EditorApp::Frame(int width, int height, float dt) {
       for (gl::View v : {gl::View::kViewer, gl::View::kSigner, gl::View::kSide,
                          gl::View::kTop}) {
         const std::string name(gl::ViewName(v));
-        if (ImGui::MenuItem((name + " view").c_str())) camera_.SetView(v);
+        if (ImGui::MenuItem((name + " view").c_str())) {
+          camera_.SetView(v);
+          FrameLetter();
+        }
       }
+      if (ImGui::MenuItem("Frame the letter")) FrameLetter();
       ImGui::Separator();
       ImGui::MenuItem("Skeleton and joint axes", nullptr, &state_.skeleton);
       ImGui::MenuItem("Ghosts of the previous and next phase", nullptr, &state_.ghosts);

@@ -99,6 +99,11 @@ class EditorApp {
   void Recheck();
   void UpdateCollisions();
   void AdvancePlayback(float dt);
+  // Centres the camera on the selected letter's hold (its palm and
+  // fingers: the forearm runs out of the view), keeping its angle and
+  // distance. Done whenever another letter is selected or the hand is
+  // mirrored, and by View -> Frame the letter.
+  void FrameLetter();
   void HandleShortcuts();
   void HandleViewportMouse();
 
@@ -160,6 +165,8 @@ class EditorApp {
   long changes_ = 0;        // Counts every edit, undo and redo.
   long autosaved_at_ = -1;  // changes_ at the last autosave.
   LetterId timeline_letter_ = -1;  // What letter_timeline_ was spelled from.
+  LetterId framed_letter_ = -1;    // What the camera was last centred on,
+  bool framed_left_ = false;       // and for which hand.
   long timeline_changes_ = -1;
   std::vector<std::string> recent_;
 };

@@ -106,6 +106,44 @@ TEST(EditorSmokeTest, OpensTheBundledAlphabetAndDrawsItsPanels) {
   EXPECT_GT(dark, 200);  // The slider labels.
 }
 
+// The selected letter is centred in the viewport whichever way it points:
+// P's fingers down, H's sideways, A's up; right and left hands.
+TEST(EditorSmokeTest, TheSelectedLetterIsFramedInTheViewport) {
+  testing::TempDir dir;
+  for (const std::string letter : {"P", "H", "A"}) {
+    for (const std::string hand : {"", " --left"}) {
+      const std::string shot = dir.File(letter + (hand.empty() ? "" : "_left") + ".png");
+      const std::string command =
+          "DACTYL_RECOVERY_DIR='" + dir.path() + "' XDG_CONFIG_HOME='" + dir.path() +
+          "' xvfb-run -a -s '-screen 0 1280x800x24' '" + std::string(DACTYL_EDITOR) +
+          "' international --letter " + letter + hand + " --size 1280x800 --frames 10 " +
+          "--screenshot '" + shot + "' > /dev/null";
+      ASSERT_EQ(std::system(command.c_str()), 0);
+      const Result<gl::Image> image = gl::ReadPng(shot);
+      ASSERT_TRUE(image.ok()) << image.problems.ToString();
+      // The viewport at 1280x800: between the side panels, above the
+      // timeline. Skin is much redder than the grey-blue background.
+      constexpr int kLeft = 250, kRight = 880, kTop = 22, kBottom = 580;
+      int top = kBottom, left = kRight, right = kLeft;
+      for (int y = kTop; y < kBottom; ++y) {
+        for (int x = kLeft; x < kRight; ++x) {
+          const unsigned char* p = image.value->Pixel(x, y);
+          if (p[0] > 150 && p[0] - p[2] > 40) {
+            top = std::min(top, y);
+            left = std::min(left, x);
+            right = std::max(right, x);
+          }
+        }
+      }
+      const std::string what = letter + hand;
+      EXPECT_LT(top, (kTop + kBottom) / 2) << what << ": the hand sinks to the bottom";
+      EXPECT_GT(top, kTop + 10) << what << ": the hand runs out at the top";
+      EXPECT_GT(left, kLeft + 10) << what << ": cut at the left";
+      EXPECT_LT(right, kRight - 10) << what << ": cut at the right";
+    }
+  }
+}
+
 TEST(EditorSmokeTest, ABrokenAlphabetOpensWithoutCrashing) {
   testing::TempDir dir;
   const std::string command =
