@@ -106,7 +106,8 @@ float LeastDistance(float x, float y, float ox, float oy, const Spread& s) {
 // `tolerance`, and one deeper than the samples' by kMaxHiddenPenetration.
 bool NeedsRefinement(float g0, float g1, float h, float speed, float tolerance) {
   const float drift = h * speed;
-  return (g0 + g1 - drift) * 0.5f < -tolerance && drift * 0.5f > kMaxHiddenPenetration;
+  // Both tests always made (no branch to mispredict).
+  return (g0 + g1 < drift - 2 * tolerance) & (drift > 2 * kMaxHiddenPenetration);
 }
 
 // Of the eighths of a path whose separations at k/8 are g[k] (k = 0..8),
@@ -114,13 +115,20 @@ bool NeedsRefinement(float g0, float g1, float h, float speed, float tolerance) 
 // own nor within their quarter, half or the whole path; the whole path is
 // known not to be cleared. Branch-free, the eighths side by side.
 unsigned RefinedEighths(const float* g, float speed, float tolerance) {
-  auto needs = [&](float g0, float g1, float h) {
-    return static_cast<unsigned>(NeedsRefinement(g0, g1, h, speed, tolerance));
+  // NeedsRefinement for every interval of a level at once, without
+  // branches: g0 + g1 < h V - 2 tolerance, when h V / 2 can hide more than
+  // kMaxHiddenPenetration at all.
+  auto level = [&](float h, int step, int count) {
+    if (h * speed * 0.5f <= kMaxHiddenPenetration) return 0u;
+    const float threshold = h * speed - 2 * tolerance;
+    unsigned bits = 0;
+    for (int k = 0; k < count; ++k) {
+      bits |= static_cast<unsigned>(g[k * step] + g[(k + 1) * step] < threshold) << k;
+    }
+    return bits;
   };
-  unsigned halves = 0, quarters = 0, eighths = 0;
-  for (int k = 0; k < 2; ++k) halves |= needs(g[4 * k], g[4 * k + 4], 0.5f) << k;
-  for (int k = 0; k < 4; ++k) quarters |= needs(g[2 * k], g[2 * k + 2], 0.25f) << k;
-  for (int k = 0; k < 8; ++k) eighths |= needs(g[k], g[k + 1], 0.125f) << k;
+  const unsigned halves = level(0.5f, 4, 2), quarters = level(0.25f, 2, 4),
+                 eighths = level(0.125f, 1, 8);
   // Each bit spread over the eighths it covers.
   const unsigned halves8 = (halves & 1 ? 0x0fu : 0u) | (halves & 2 ? 0xf0u : 0u);
   unsigned quarters8 = 0;
