@@ -179,17 +179,36 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
   }
   reach_speed_.resize(reach_.size());
   spreads_.resize(fingers_.size());
+  gaps_.resize(fingers_.size() * fingers_.size());
+  for (const auto& [ca, cb] : collisions.pairs()) {
+    const int fa = capsule_finger_[ca], fb = capsule_finger_[cb];
+    const bool planar = fa >= 0 && fb >= 0 && fa != fb;
+    pair_planes_.push_back({planar ? fa : -1, fb, capsule_span_[ca], capsule_span_[cb],
+                            collisions.capsules()[ca].radius + collisions.capsules()[cb].radius});
+  }
   pair_count_ = collisions.pair_count();
 }
 
 void TransitionSweeper::SetSpreads(const Phase& a, const Phase& b) {
-  for (size_t f = 0; f < fingers_.size(); ++f) {
+  const size_t n = fingers_.size();
+  for (size_t f = 0; f < n; ++f) {
     Spread& s = spreads_[f];
     s.angle[0] = a[fingers_[f].dof] * fingers_[f].factor;
     s.angle[1] = b[fingers_[f].dof] * fingers_[f].factor;
     for (int e = 0; e < 2; ++e) {
       s.cos[e] = std::cos(s.angle[e]);
       s.sin[e] = std::sin(s.angle[e]);
+    }
+  }
+  // Once a path for every two fingers, not once a capsule pair.
+  for (size_t f = 0; f < n; ++f) {
+    for (size_t g = 0; g < n; ++g) {
+      if (f == g) continue;
+      const Spread& sf = spreads_[f];
+      const Spread& sg = spreads_[g];
+      gaps_[f * n + g] = {
+          LeastDistance(fingers_[f].x, fingers_[f].y, fingers_[g].x, fingers_[g].y, sg),
+          LargestSine(sf.angle[0], sg.angle[0], sf.angle[1], sg.angle[1])};
     }
   }
 }
@@ -200,19 +219,13 @@ float TransitionSweeper::PlaneBound(int pair, const Phase& a, const Phase& b) {
 }
 
 float TransitionSweeper::PlaneBoundOfSweep(int pair) const {
-  const auto [ca, cb] = collisions_->pairs()[pair];
-  const int fa = capsule_finger_[ca], fb = capsule_finger_[cb];
-  if (fa < 0 || fb < 0 || fa == fb) return -std::numeric_limits<float>::infinity();
-  const PlanarFinger& a = fingers_[fa];
-  const PlanarFinger& b = fingers_[fb];
-  const Spread& sa = spreads_[fa];
-  const Spread& sb = spreads_[fb];
-  const float sine = LargestSine(sa.angle[0], sb.angle[0], sa.angle[1], sb.angle[1]);
+  const PairPlanes& p = pair_planes_[pair];
+  if (p.a < 0) return -std::numeric_limits<float>::infinity();
+  const size_t n = fingers_.size();
+  const FingerGap& ab = gaps_[p.a * n + p.b];  // A's knuckle from B's plane.
+  const FingerGap& ba = gaps_[p.b * n + p.a];
   // A's points from B's plane, and B's from A's: the better of the two.
-  const float a_from_b = LeastDistance(a.x, a.y, b.x, b.y, sb) - capsule_span_[ca] * sine;
-  const float b_from_a = LeastDistance(b.x, b.y, a.x, a.y, sa) - capsule_span_[cb] * sine;
-  const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
-  return std::max(a_from_b, b_from_a) - capsules[ca].radius - capsules[cb].radius;
+  return std::max(ab.distance - p.span_a * ab.sine, ba.distance - p.span_b * ab.sine) - p.radii;
 }
 
 void TransitionSweeper::Record(int path, int pair, float separation, float s,

@@ -153,6 +153,19 @@ class TransitionSweeper {
     float angle[2], cos[2], sin[2];
   };
   std::vector<Spread> spreads_;
+  // Per two fingers A, B on the path: the least distance of A's knuckle
+  // from B's plane, and the sine of the planes' largest angle.
+  struct FingerGap {
+    float distance, sine;
+  };
+  std::vector<FingerGap> gaps_;  // [A * fingers + B].
+  // Per capsule pair: its fingers (a = -1 unless on two different planar
+  // fingers), their capsules' spans and the radii.
+  struct PairPlanes {
+    int a, b;
+    float span_a, span_b, radii;
+  };
+  std::vector<PairPlanes> pair_planes_;
 
   const HandModel* model_;
   const CollisionModel* collisions_;
