@@ -295,7 +295,7 @@ void TransitionSweeper::StartPaths(const Path* paths, size_t n, float tolerance)
     const size_t first_item = count;
     for (int p = 0; p < pair_count_; ++p) {
       const float g0 = paths[path].from->separations[p], g1 = paths[path].to->separations[p];
-      if (g0 < -tolerance || g1 < -tolerance) {  // Collides at an end already.
+      if (std::min(g0, g1) < -tolerance) {  // Collides at an end already.
         Record(p_index, p, g0, 0, tolerance);
         Record(p_index, p, g1, 1, tolerance);
         continue;
