@@ -368,8 +368,8 @@ void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
     const Item& item = items_[i];
     const Interval span = intervals_[item.interval];
     if (leaves_[i] == 0 || (first_only_ && path_found_[span.path])) continue;
-    for (int k = 0; k < 8; ++k) {
-      if (!(leaves_[i] & (1 << k))) continue;
+    for (unsigned bits = leaves_[i]; bits != 0; bits &= bits - 1) {  // Each set bit.
+      const int k = __builtin_ctz(bits);
       int& child = child_[static_cast<size_t>(item.interval) * 8 + k];
       if (child < 0) {
         child = static_cast<int>(next_intervals_.size());
