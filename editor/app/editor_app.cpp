@@ -97,6 +97,7 @@ void EditorApp::Open(const std::string& dir) {
   history_ = History();
   state_ = EditorState();
   state_.Clamp(doc_);
+  framed_letter_ = -1;  // Letter ids start again in every document.
   if (const Letter* first = doc_.FindLetter(state_.letter)) {
     state_.phase = std::max(0, first->gesture.HoldIndex());
   }
@@ -255,7 +256,7 @@ void EditorApp::FrameLetter() {
   const int index = doc_.IndexOf(state_.letter);
   if (index < 0) return;
   const Letter& letter = doc_.alphabet().letters[index];
-  if (!letter.loaded || letter.gesture.phases.empty()) return;
+  if (!letter.loaded || !letter.gesture.IsValid()) return;
   std::vector<Transform> nodes(model_.node_count());
   ComputeForwardKinematics(model_, letter.gesture.Hold(), nodes.data(), model_.node_count());
   constexpr float kFar = 1e9f;
