@@ -104,10 +104,15 @@ float LeastDistance(float x, float y, float ox, float oy, const Spread& s) {
 // Whether the bound leaves an interval h long, with separations g0 and g1
 // at its ends, to be halved: it could hide a contact deeper than
 // `tolerance`, and one deeper than the samples' by kMaxHiddenPenetration.
+// Its two halves: the bound dips below -tolerance somewhere in it, and the
+// interval is long enough to hide more than kMaxHiddenPenetration.
+bool BoundDips(float g0, float g1, float h, float speed, float tolerance) {
+  return g0 + g1 < h * speed - 2 * tolerance;
+}
+bool CanHide(float h, float speed) { return h * speed > 2 * kMaxHiddenPenetration; }
 bool NeedsRefinement(float g0, float g1, float h, float speed, float tolerance) {
-  const float drift = h * speed;
   // Both tests always made (no branch to mispredict).
-  return (g0 + g1 < drift - 2 * tolerance) & (drift > 2 * kMaxHiddenPenetration);
+  return BoundDips(g0, g1, h, speed, tolerance) & CanHide(h, speed);
 }
 
 // Of the eighths of a path whose separations at k/8 are g[k] (k = 0..8),
@@ -115,15 +120,15 @@ bool NeedsRefinement(float g0, float g1, float h, float speed, float tolerance) 
 // own nor within their quarter, half or the whole path; the whole path is
 // known not to be cleared. Branch-free, the eighths side by side.
 unsigned RefinedEighths(const float* g, float speed, float tolerance) {
-  // NeedsRefinement for every interval of a level at once, without
-  // branches: g0 + g1 < h V - 2 tolerance, when h V / 2 can hide more than
-  // kMaxHiddenPenetration at all.
+  // NeedsRefinement for every interval of a level (h long, `step` eighths
+  // apart), its length tested once.
   auto level = [&](float h, int step, int count) {
-    if (h * speed * 0.5f <= kMaxHiddenPenetration) return 0u;
-    const float threshold = h * speed - 2 * tolerance;
+    if (!CanHide(h, speed)) return 0u;
     unsigned bits = 0;
     for (int k = 0; k < count; ++k) {
-      bits |= static_cast<unsigned>(g[k * step] + g[(k + 1) * step] < threshold) << k;
+      bits |= static_cast<unsigned>(
+                  BoundDips(g[k * step], g[(k + 1) * step], h, speed, tolerance))
+              << k;
     }
     return bits;
   };
