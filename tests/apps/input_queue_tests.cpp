@@ -18,6 +18,12 @@ void Tap(InputQueue* q, int key, int mods = 0) {
   q->Push(InputQueue::Key(key, 0, kDown, mods));
   q->Push(InputQueue::Key(key, 0, kUp, mods));
 }
+// Ctrl+A faster than a frame: Ctrl down, A tapped with Ctrl, Ctrl up.
+void TapCtrlA(InputQueue* q) {
+  q->Push(InputQueue::Key(kCtrl, 0, kDown, 0));
+  Tap(q, kA, kCtrlMod);
+  q->Push(InputQueue::Key(kCtrl, 0, kUp, kCtrlMod));
+}
 void Type(InputQueue* q, const std::string& text) {
   for (char c : text) {
     const int key = c >= 'a' && c <= 'z' ? c - 'a' + kA : c;
@@ -64,9 +70,7 @@ TEST(InputQueue, KeysHeldOverFramesPassAtOnce) {
 
 TEST(InputQueue, AChordTappedInOneFrameIsDownTogether) {
   InputQueue q;
-  q.Push(InputQueue::Key(kCtrl, 0, kDown, 0));
-  Tap(&q, kA, kCtrlMod);
-  q.Push(InputQueue::Key(kCtrl, 0, kUp, kCtrlMod));
+  TapCtrlA(&q);
   EXPECT_EQ(Frame(&q), "v341 v65");
   EXPECT_EQ(Frame(&q), "^65 ^341");
 }
@@ -75,9 +79,7 @@ TEST(InputQueue, TextTypedAfterSelectAllWaitsForTheSelection) {
   // Ctrl+A, then "ab": ImGui takes a frame's text before its keys, so the
   // text must come a frame later or the selection swallows it.
   InputQueue q;
-  q.Push(InputQueue::Key(kCtrl, 0, kDown, 0));
-  Tap(&q, kA, kCtrlMod);
-  q.Push(InputQueue::Key(kCtrl, 0, kUp, kCtrlMod));
+  TapCtrlA(&q);
   Type(&q, "ab");
   EXPECT_EQ(Frame(&q), "v341 v65");
   EXPECT_EQ(Frame(&q), "^65 ^341");

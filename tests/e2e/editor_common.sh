@@ -12,7 +12,7 @@ cp -r "$fixture" "$work/alphabet"
 export XDG_CONFIG_HOME="$work/config" DACTYL_RECOVERY_DIR="$work/recovery"
 fail() { echo "FAIL: $*"; exit 1; }
 # press KEY...: each key tapped as xdotool types (down and up 12 ms apart,
-# shorter than a frame: the programs' key-tap latch must hold it for ImGui).
+# shorter than a frame: the programs' input queue must hold it for ImGui).
 press() {
   for k in "$@"; do
     xdotool key "$k"
