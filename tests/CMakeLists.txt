@@ -81,11 +81,25 @@ target_compile_definitions(dactyl_e2e_tests PRIVATE
 add_dependencies(dactyl_e2e_tests dactyl-play dactyl-editor)
 gtest_discover_tests(dactyl_e2e_tests DISCOVERY_TIMEOUT 60)
 
+# Without a display: a clear message with the reason, status 1.
+add_test(NAME player_without_display
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/no_display_test.sh $<TARGET_FILE:dactyl-play>
+          --alphabet ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture --frames 2 AB)
+add_test(NAME editor_without_display
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/no_display_test.sh $<TARGET_FILE:dactyl-editor>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture --frames 2)
+
 find_program(XDOTOOL xdotool REQUIRED)
+# The real-input tests start several X clients one after another (the
+# programs, xdotool, xmodmap). Xvfb resets itself whenever its last client
+# leaves: its keymap goes back to the default and, for a moment, it refuses
+# new connections ("cannot open a window: no display"). -noreset keeps one
+# server state for the whole script.
+set(XVFB_ARGS -a -s "-screen 0 1280x800x24 -noreset")
 # The editor through real input: SCRIPT EDITOR FIXTURE DTD under Xvfb.
 function(add_editor_input_test name script)
   add_test(NAME ${name}
-    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+    COMMAND ${XVFB_RUN} ${XVFB_ARGS}
             ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${script}
             $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture
             ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd)
@@ -95,13 +109,13 @@ add_editor_input_test(editor_edit_through_real_input editor_edit_test.sh)
 add_editor_input_test(editor_release_grid_through_real_input editor_release_test.sh)
 add_editor_input_test(editor_word_export_through_real_input editor_export_test.sh)
 add_test(NAME editor_author_letters_through_real_input
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+  COMMAND ${XVFB_RUN} ${XVFB_ARGS}
           ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_author_test.sh $<TARGET_FILE:dactyl-editor>
           ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd
           $<TARGET_FILE:dactyl> ${PROJECT_SOURCE_DIR}/alphabets/german)
 set_tests_properties(editor_author_letters_through_real_input PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME left_hand_switched_at_run_time
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+  COMMAND ${XVFB_RUN} ${XVFB_ARGS}
           ${CMAKE_CURRENT_SOURCE_DIR}/e2e/left_hand_test.sh $<TARGET_FILE:dactyl-play>
           $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture
           ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd)

@@ -13,10 +13,10 @@
 # The keymap gets a key for ä/Ä (a spare keycode, as on a German keyboard)
 # while the editor is running: xdotool would otherwise remap a key for an
 # instant per character, which a slow window (ASan) misses. (The change is
-# made after the editor connects: Xvfb resets its keymap whenever its last
-# client leaves.)
+# made after the editor connects, which also holds when Xvfb is run
+# without -noreset and resets its keymap whenever its last client leaves.)
 # Run by ctest as
-#   xvfb-run -a -s "-screen 0 1280x800x24" editor_author_test.sh EDITOR FIXTURE DTD DACTYL GERMAN
+#   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_author_test.sh EDITOR FIXTURE DTD DACTYL GERMAN
 dactyl="$4"
 german="$5"
 source "$(dirname "$0")/editor_common.sh"

@@ -6,7 +6,7 @@
 # second run shows the saved value; then unsaved work: Ctrl+Q waits for an
 # answer and after kill -9 the recovery folder holds the work while the
 # user's file is untouched. Run by ctest as
-#   xvfb-run -a -s "-screen 0 1280x800x24" editor_edit_test.sh EDITOR FIXTURE DTD
+#   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_edit_test.sh EDITOR FIXTURE DTD
 source "$(dirname "$0")/editor_common.sh"
 export DACTYL_AUTOSAVE_SECONDS=1
 hand_tx() { grep -m1 '<hand_tx>' "$1" | sed 's/[^0-9.-]//g'; }
@@ -38,7 +38,8 @@ xmllint --noout --dtdvalid "$dtd" "$work/alphabet/A.xml" || fail "the saved file
 quit_editor  # Nothing unsaved: quits at once.
 
 # A second run opens the file again and shows the saved value.
-shown="$("$editor" "$work/alphabet" --letter A --frames 3 --print-phase | grep '^A phase')"
+shown="$("$editor" "$work/alphabet" --letter A --frames 3 --print-phase | grep '^A phase')" ||
+  fail "the second run printed no phase of A"
 [[ "$shown" == *" hand_tx=$saved "* ]] || fail "the second run shows '$shown', not hand_tx=$saved"
 
 start

@@ -6,7 +6,7 @@
 # with a progress window; "Export glTF..." writes a .glb; a path in a
 # missing folder is refused with a message naming it and writes nothing.
 # Run by ctest as
-#   xvfb-run -a -s "-screen 0 1280x800x24" editor_export_test.sh EDITOR FIXTURE DTD
+#   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_export_test.sh EDITOR FIXTURE DTD
 source "$(dirname "$0")/editor_common.sh"
 export HOME="$work/home"
 mkdir -p "$HOME"

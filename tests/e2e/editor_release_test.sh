@@ -5,7 +5,7 @@
 # still validates); Ctrl+Z and Ctrl+S take it back; the arrow keys move to
 # B -> CH and Space toggles that one; no gesture file is rewritten. Run by
 # ctest as
-#   xvfb-run -a -s "-screen 0 1280x800x24" editor_release_test.sh EDITOR FIXTURE DTD
+#   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_release_test.sh EDITOR FIXTURE DTD
 source "$(dirname "$0")/editor_common.sh"
 table="$work/alphabet/release.xml"
 skips() { grep -c '<skip ' "$table" || true; }

@@ -6,7 +6,7 @@
 # run without the key); Ctrl+L in the editor does the same for the viewport,
 # and the word export that follows writes a left hand.
 # Run by ctest as
-#   xvfb-run -a -s "-screen 0 1280x800x24" left_hand_test.sh PLAYER EDITOR FIXTURE DTD
+#   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" left_hand_test.sh PLAYER EDITOR FIXTURE DTD
 player="$1"
 shift
 source "$(dirname "$0")/editor_common.sh"

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "dactyl/gl/offscreen_target.h"
 #include "dactyl/gl/text_raster.h"
@@ -38,12 +39,20 @@ void QueueKey(GLFWwindow*, int key, int scancode, int action, int mods) {
 }
 void QueueChar(GLFWwindow*, unsigned codepoint) { input.Push(InputQueue::Char(codepoint)); }
 
+// GLFW's last error while opening the window, for the message that says
+// why there is none.
+std::string glfw_error;
+void KeepGlfwError(int, const char* description) { glfw_error = description; }
+std::string Because() { return glfw_error.empty() ? "" : " (" + glfw_error + ")"; }
+
 }  // namespace
 
 GLFWwindow* OpenGlWindow(const char* program, int width, int height,
                          const char* title) {
+  glfwSetErrorCallback(KeepGlfwError);
   if (!glfwInit()) {
-    std::fprintf(stderr, "%s: cannot open a window (no display?)\n", program);
+    std::fprintf(stderr, "%s: cannot open a window: no display%s\n", program,
+                 Because().c_str());
     return nullptr;
   }
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -52,7 +61,8 @@ GLFWwindow* OpenGlWindow(const char* program, int width, int height,
   glfwWindowHint(GLFW_SAMPLES, 8);
   GLFWwindow* window = glfwCreateWindow(width, height, title, nullptr, nullptr);
   if (window == nullptr) {
-    std::fprintf(stderr, "%s: cannot create an OpenGL 3.3 window\n", program);
+    std::fprintf(stderr, "%s: cannot create an OpenGL 3.3 window%s\n", program,
+                 Because().c_str());
     glfwTerminate();
     return nullptr;
   }
