@@ -104,17 +104,22 @@ std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,
   TransitionSweeper sweeper(model, collisions);
   sweeper.set_first_contact_only(true);  // Whether, not how deep.
   const int n = static_cast<int>(alphabet.letters.size());
-  // Each letter's hold, release and first phase, prepared once.
+  // Each letter's hold, release and first phase, prepared once, together.
+  std::vector<Phase> poses;
+  for (const Letter& letter : alphabet.letters) {
+    if (!letter.loaded) continue;
+    poses.insert(poses.end(), {letter.gesture.Hold(), letter.gesture.Release(),
+                               letter.gesture.phases.front()});
+  }
+  const std::vector<SweepEnd> prepared = sweeper.Prepare(poses);
   struct Ends {
-    SweepEnd hold, release, first;
+    const SweepEnd *hold, *release, *first;
   };
   std::vector<Ends> ends(n);
-  for (int a = 0; a < n; ++a) {
-    const Letter& letter = alphabet.letters[a];
-    if (!letter.loaded) continue;
-    ends[a] = {sweeper.Prepare(letter.gesture.Hold()),
-               sweeper.Prepare(letter.gesture.Release()),
-               sweeper.Prepare(letter.gesture.phases.front())};
+  for (int a = 0, k = 0; a < n; ++a) {
+    if (!alphabet.letters[a].loaded) continue;
+    ends[a] = {&prepared[k], &prepared[k + 1], &prepared[k + 2]};
+    k += 3;
   }
   // The speller's paths, swept together: hold(from) -> first(to) when the
   // release is skipped, hold(from) -> release(from) -> first(to) when it
@@ -127,7 +132,7 @@ std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,
   for (int a = 0; a < n; ++a) {
     if (!alphabet.letters[a].loaded) continue;
     into_release[a] = paths.size();
-    paths.push_back({&ends[a].hold, &ends[a].release});
+    paths.push_back({ends[a].hold, ends[a].release});
     for (int b = 0; b < n; ++b) {
       if (!alphabet.letters[b].loaded) continue;
       ReleaseSuggestion s;
@@ -135,8 +140,8 @@ std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,
       s.to = b;
       out.push_back(s);
       direct_path.push_back(paths.size());
-      paths.push_back({&ends[a].hold, &ends[b].first});
-      paths.push_back({&ends[a].release, &ends[b].first});
+      paths.push_back({ends[a].hold, ends[b].first});
+      paths.push_back({ends[a].release, ends[b].first});
     }
   }
   std::vector<std::vector<SweptContact>> contacts;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "dactyl/forward_kinematics.h"
 #include "fast_trig.h"
@@ -213,31 +214,44 @@ inline V8 SegmentDistance(V3 p1, V3 q1, V3 p2, V3 q2) {
   // a e - b^2 and b f - c e through cross products (see collision.cpp).
   const V3 n = Cross(d1, d2);
   const V8 denom = Dot(n, n);
-  V8 s = denom > a * e * 1e-10f ? Clamp01(Dot(Cross(n, d2), r) / denom) : V8{};
-  const V8 t = Clamp01((b * s + f) / e);
-  s = Clamp01((b * t - c) / a);
+  // The three divisions side by side, before the chain that needs them
+  // (it is the kernel's latency).
+  const V8 one = V8{} + 1, inv_denom = one / denom, inv_e = one / e, inv_a = one / a;
+  V8 s = denom > a * e * 1e-10f ? Clamp01(Dot(Cross(n, d2), r) * inv_denom) : V8{};
+  const V8 t = Clamp01((b * s + f) * inv_e);
+  s = Clamp01((b * t - c) * inv_a);
   const V3 diff = (p1 + d1 * s) - (p2 + d2 * t);
   V8 d2sum = Dot(diff, diff);
   for (int l = 0; l < kBatchLanes; ++l) d2sum[l] = std::sqrt(d2sum[l]);
   return d2sum;
 }
 
+// fn(0), fn(1), ... fn(count - 1); a fn that returns bool stops the loop
+// by returning true. Returns how many ran.
+template <typename Fn>
+__attribute__((always_inline)) inline int Loop(Fn& fn, int count) {
+  for (int b = 0; b < count; ++b) {
+    if constexpr (std::is_void_v<decltype(fn(b))>) {
+      fn(b);
+    } else if (fn(b)) {
+      return b + 1;
+    }
+  }
+  return count;
+}
 // The two instruction sets' copies of each loop (see forward_kinematics.cpp).
 template <typename Fn>
-void PortableLoop(Fn& fn, int blocks) {
-  for (int b = 0; b < blocks; ++b) fn(b);
+int PortableLoop(Fn& fn, int count) {
+  return Loop(fn, count);
 }
 template <typename Fn>
-__attribute__((target("arch=x86-64-v3"))) void Avx2Loop(Fn& fn, int blocks) {
-  for (int b = 0; b < blocks; ++b) fn(b);
+__attribute__((target("arch=x86-64-v3"))) int Avx2Loop(Fn& fn, int count) {
+  return Loop(fn, count);
 }
 template <typename Fn>
-void RunBlocks(Fn& fn, int blocks, bool portable) {
-  if (!portable && ForwardKinematicsUsesAvx2()) {
-    Avx2Loop(fn, blocks);
-  } else {
-    PortableLoop(fn, blocks);
-  }
+int RunBlocks(Fn& fn, int count, bool portable) {
+  if (!portable && ForwardKinematicsUsesAvx2()) return Avx2Loop(fn, count);
+  return PortableLoop(fn, count);
 }
 
 bool FitsKernel(const HandModel& model) {
@@ -392,18 +406,22 @@ void CapsuleBatch::Separations(const Test* tests, int count, float* out) const {
   RunBlocks(group, groups, false);
 }
 
-void CapsuleBatch::BlockSeparations(const BlockTest* tests, int count, float* out) const {
+int CapsuleBatch::BlockSeparations(const BlockTest* tests, int count, float* out,
+                                   float stop_below) const {
   const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
   auto test = [&](int i) __attribute__((always_inline)) {
     const BlockTest& t = tests[i];
     const float* pa = Block(t.block, t.a);
     const float* pb = Block(t.block, t.b);
     const V8 d = SegmentDistance(LoadEnd(pa), LoadEnd(pa + 3 * kBatchLanes), LoadEnd(pb),
-                                 LoadEnd(pb + 3 * kBatchLanes));
-    Store(out + static_cast<size_t>(i) * kBatchLanes,
-          d - (capsules[t.a].radius + capsules[t.b].radius));
+                                 LoadEnd(pb + 3 * kBatchLanes)) -
+                 (capsules[t.a].radius + capsules[t.b].radius);
+    Store(out + static_cast<size_t>(i) * kBatchLanes, d);
+    bool below = false;
+    for (int l = 0; l < kBatchLanes; ++l) below |= d[l] < stop_below;
+    return below;
   };
-  RunBlocks(test, count, false);
+  return RunBlocks(test, count, false);
 }
 
 void SegmentDistances(const Vec3* p1, const Vec3* q1, const Vec3* p2,

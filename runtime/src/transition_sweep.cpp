@@ -184,11 +184,16 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
   }
   reach_speed_.resize(reach_.size());
   spreads_.resize(fingers_.size());
-  gaps_.resize(fingers_.size() * fingers_.size());
+  // The last gap stands for "no planes": its bound is -infinity.
+  const int no_planes = static_cast<int>(fingers_.size() * fingers_.size());
+  gaps_.resize(no_planes + 1);
+  gaps_[no_planes] = {-std::numeric_limits<float>::infinity(), 0.f};
   for (const auto& [ca, cb] : collisions.pairs()) {
     const int fa = capsule_finger_[ca], fb = capsule_finger_[cb];
+    const int n = static_cast<int>(fingers_.size());
     const bool planar = fa >= 0 && fb >= 0 && fa != fb;
-    pair_planes_.push_back({planar ? fa : -1, fb, capsule_span_[ca], capsule_span_[cb],
+    pair_planes_.push_back({planar ? fa * n + fb : no_planes, planar ? fb * n + fa : no_planes,
+                            capsule_span_[ca], capsule_span_[cb],
                             collisions.capsules()[ca].radius + collisions.capsules()[cb].radius});
   }
   pair_count_ = collisions.pair_count();
@@ -220,15 +225,12 @@ void TransitionSweeper::SetSpreads(const Phase& a, const Phase& b) {
 
 float TransitionSweeper::PlaneBound(int pair, const Phase& a, const Phase& b) {
   SetSpreads(a, b);
-  return PlaneBoundOfSweep(pair);
+  return PlaneBound(pair_planes_[pair], gaps_.data());
 }
 
-float TransitionSweeper::PlaneBoundOfSweep(int pair) const {
-  const PairPlanes& p = pair_planes_[pair];
-  if (p.a < 0) return -std::numeric_limits<float>::infinity();
-  const size_t n = fingers_.size();
-  const FingerGap& ab = gaps_[p.a * n + p.b];  // A's knuckle from B's plane.
-  const FingerGap& ba = gaps_[p.b * n + p.a];
+float TransitionSweeper::PlaneBound(const PairPlanes& p, const FingerGap* gaps) {
+  const FingerGap& ab = gaps[p.ab];  // A's knuckle from B's plane.
+  const FingerGap& ba = gaps[p.ba];
   // A's points from B's plane, and B's from A's: the better of the two.
   return std::max(ab.distance - p.span_a * ab.sine, ba.distance - p.span_b * ab.sine) - p.radii;
 }
@@ -245,18 +247,28 @@ void TransitionSweeper::Record(int path, int pair, float separation, float s,
 }
 
 SweepEnd TransitionSweeper::Prepare(const Phase& pose) {
-  SweepEnd end{pose, {}};
-  poses_.Resize(1);
-  poses_.Set(0, pose);
+  return std::move(Prepare(std::vector<Phase>{pose}).front());
+}
+
+std::vector<SweepEnd> TransitionSweeper::Prepare(const std::vector<Phase>& poses) {
+  const int count = static_cast<int>(poses.size());
+  poses_.Resize(count);
+  for (int i = 0; i < count; ++i) poses_.Set(i, poses[i]);
   capsules_.Compute(*model_, poses_);
-  ++poses_evaluated_;
-  separations_.resize(static_cast<size_t>(collisions_->pair_count()) *
-                      capsules_.stride());
+  poses_evaluated_ += count;
+  const size_t stride = capsules_.stride();
+  separations_.resize(pair_count_ * stride);
   capsules_.PairSeparations(separations_.data());
-  for (int p = 0; p < collisions_->pair_count(); ++p) {
-    end.separations.push_back(separations_[static_cast<size_t>(p) * capsules_.stride()]);
+  std::vector<SweepEnd> ends(count);
+  for (int i = 0; i < count; ++i) {
+    ends[i].pose = poses[i];
+    ends[i].separations.resize(pair_count_);
+    for (int p = 0; p < pair_count_; ++p) {
+      ends[i].separations[p] = separations_[p * stride + i];
+      ends[i].least = std::min(ends[i].least, ends[i].separations[p]);
+    }
   }
-  return end;
+  return ends;
 }
 
 void TransitionSweeper::Sweep(const SweepEnd& from, const SweepEnd& to,
@@ -296,24 +308,56 @@ void TransitionSweeper::StartPaths(const Path* paths, size_t n, float tolerance)
     }
     SetSpreads(a, b);
     const int p_index = static_cast<int>(path);
-    const int interval = static_cast<int>(intervals_.size());
-    const size_t first_item = count;
-    for (int p = 0; p < pair_count_; ++p) {
-      const float g0 = paths[path].from->separations[p], g1 = paths[path].to->separations[p];
-      if (std::min(g0, g1) < -tolerance) {  // Collides at an end already.
-        Record(p_index, p, g0, 0, tolerance);
-        Record(p_index, p, g1, 1, tolerance);
-        continue;
-      }
-      const float speed = reach_speed_[pair_reach_[p].first] + reach_speed_[pair_reach_[p].second];
-      if (NeedsRefinement(g0, g1, 1, speed, tolerance) && PlaneBoundOfSweep(p) < -tolerance) {
-        SetItem(&items_[count++], interval, p, g0, g1, speed);
+    const SweepEnd& from = *paths[path].from;
+    const SweepEnd& to = *paths[path].to;
+    if (std::min(from.least, to.least) < -tolerance) {  // Collides at an end already.
+      for (int p = 0; p < pair_count_; ++p) {
+        Record(p_index, p, from.separations[p], 0, tolerance);
+        Record(p_index, p, to.separations[p], 1, tolerance);
       }
     }
+    const size_t first_item = count;
+    size_t probe = 0;
+    count = KeepPairs(from.separations.data(), to.separations.data(), tolerance,
+                      static_cast<int>(intervals_.size()), items_.data() + first_item, &probe) +
+            first_item;
+    probe += first_item;
     if (first_only_ && path_found_[path]) count = first_item;
+    if (first_only_ && count > first_item) std::swap(items_[first_item], items_[probe]);
     if (count > first_item) intervals_.push_back({p_index, 0.f, 1.f});
   }
   item_count_ = count;
+}
+
+size_t TransitionSweeper::KeepPairs(const float* __restrict g0s, const float* __restrict g1s,
+                                     float tolerance, int interval, Item* __restrict items,
+                                     size_t* probe) const {
+  const std::pair<int, int>* __restrict reach = pair_reach_.data();
+  const float* __restrict speeds = reach_speed_.data();
+  const PairPlanes* __restrict planes = pair_planes_.data();
+  const FingerGap* __restrict gaps = gaps_.data();
+  size_t count = 0, best = 0;
+  float probe_score = std::numeric_limits<float>::infinity();
+  for (int p = 0; p < pair_count_; ++p) {
+    const float g0 = g0s[p], g1 = g1s[p];
+    const float speed = speeds[reach[p].first] + speeds[reach[p].second];
+    // Without branches (whether a pair is kept is close to a coin toss):
+    // the item is written, and counted when kept. Pairs that collide at an
+    // end are not kept.
+    const bool keep = NeedsRefinement(g0, g1, 1, speed, tolerance) &
+                      (PlaneBound(planes[p], gaps) < -tolerance) &
+                      (std::min(g0, g1) >= -tolerance);
+    SetItem(&items[count], interval, p, g0, g1, speed);
+    // The pair likeliest to collide, close at the ends and fast: the least
+    // score.
+    const float score = g0 + g1 - 0.5f * speed;
+    const bool better = keep & (score < probe_score);
+    probe_score = better ? score : probe_score;
+    best = better ? count : best;
+    count += keep;
+  }
+  *probe = best;
+  return count;
 }
 
 void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
@@ -338,12 +382,24 @@ void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
     block_tests_[i] = {items_[i].interval, ca, cb};
   }
   eighths_.resize(item_count * kLanes);
-  capsules_.BlockSeparations(block_tests_.data(), static_cast<int>(item_count),
-                             eighths_.data());
+  // Path by path (an interval each, its items together); when the first
+  // contact is enough, a path's tests stop at the first pair that finds
+  // one (StartPaths put the likeliest first).
+  tested_.resize(item_count);
+  const float stop_below = first_only_ ? -tolerance : -std::numeric_limits<float>::infinity();
+  for (size_t begin = 0, end = 0; begin < item_count; begin = end) {
+    while (end < item_count && items_[end].interval == items_[begin].interval) ++end;
+    const int done = capsules_.BlockSeparations(block_tests_.data() + begin,
+                                                static_cast<int>(end - begin),
+                                                eighths_.data() + begin * kLanes, stop_below);
+    std::fill(tested_.begin() + begin, tested_.begin() + begin + done, 1);
+    std::fill(tested_.begin() + begin + done, tested_.begin() + end, 0);
+  }
   // Record the points; keep the eighths whose every enclosing interval
   // (the whole path, its half, its quarter) the bound could not clear.
   leaves_.assign(item_count, 0);
   for (size_t i = 0; i < item_count; ++i) {
+    if (!tested_[i]) continue;
     const Item& item = items_[i];
     const int path = intervals_[item.interval].path;
     float g[9];

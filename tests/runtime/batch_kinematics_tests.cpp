@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -117,14 +118,33 @@ TEST_F(BatchKinematicsTest, BlockSeparationsGiveEachPairAtTheEightPosesOfItsBloc
     tests.push_back({p % 3, collisions.pairs()[p].first, collisions.pairs()[p].second});
   }
   std::vector<float> out(tests.size() * kBatchLanes);
-  capsules.BlockSeparations(tests.data(), static_cast<int>(tests.size()), out.data());
+  const int count = static_cast<int>(tests.size());
+  EXPECT_EQ(capsules.BlockSeparations(tests.data(), count, out.data()), count);
+  std::vector<float> least(tests.size(), 1e9f);  // Per test, over its lanes.
   for (size_t t = 0; t < tests.size(); ++t) {
     for (int lane = 0; lane < kBatchLanes; ++lane) {
       const int pose = tests[t].block * kBatchLanes + lane;
       ASSERT_NEAR(out[t * kBatchLanes + lane], capsules.Separation(pose, tests[t].a, tests[t].b),
                   2e-6f)
           << "test " << t << " lane " << lane;
+      least[t] = std::min(least[t], out[t * kBatchLanes + lane]);
     }
+  }
+  // With a threshold, the tests stop after the first one with a lane
+  // below it: the median test's least separation stops at the first test
+  // that low, and nothing after it is written.
+  std::vector<float> sorted = least;
+  std::sort(sorted.begin(), sorted.end());
+  const float threshold = sorted[sorted.size() / 2] + 1e-6f;
+  const int first_below = static_cast<int>(
+      std::find_if(least.begin(), least.end(), [&](float g) { return g < threshold; }) -
+      least.begin());
+  ASSERT_LT(first_below + 1, count);
+  std::vector<float> stopped(out.size(), 123.f);
+  EXPECT_EQ(capsules.BlockSeparations(tests.data(), count, stopped.data(), threshold),
+            first_below + 1);
+  for (size_t i = 0; i < out.size(); ++i) {
+    EXPECT_EQ(stopped[i], i < (first_below + 1) * kBatchLanes ? out[i] : 123.f) << i;
   }
 }
 

@@ -204,6 +204,48 @@ TEST_F(CollisionTest, SweepingManyPathsAtOnceChangesNothing) {
   }
 }
 
+// Stopping at the first contact answers whether a path collides exactly
+// as the whole sweep does, on the bundled alphabet's suggestion paths
+// (holds and releases to first phases); what it reports is one of the
+// whole sweep's contacts, no deeper than that pair's deepest, and it
+// makes fewer pair tests.
+TEST_F(CollisionTest, StoppingAtTheFirstContactFindsTheSameCollidingPaths) {
+  const Result<Alphabet> loaded = LoadAlphabet(testing::SourcePath("alphabets/international"));
+  ASSERT_TRUE(loaded.ok()) << loaded.problems.ToString();
+  const Alphabet& a = *loaded.value;
+  const CollisionModel collisions(model_);
+  TransitionSweeper whole(model_, collisions), first(model_, collisions);
+  first.set_first_contact_only(true);
+  std::vector<TransitionSweeper::PairTest> whole_tests, first_tests;
+  whole.set_trace(&whole_tests);
+  first.set_trace(&first_tests);
+  std::vector<SweptContact> all, one;
+  int colliding = 0;
+  for (const Letter& from : a.letters) {
+    for (const Phase* start : {&from.gesture.Hold(), &from.gesture.Release()}) {
+      for (const Letter& to : a.letters) {
+        whole.Sweep(*start, to.gesture.phases.front(), kDefaultCollisionTolerance, &all);
+        first.Sweep(*start, to.gesture.phases.front(), kDefaultCollisionTolerance, &one);
+        ASSERT_EQ(all.empty(), one.empty()) << from.name << " -> " << to.name;
+        colliding += !all.empty();
+        for (const SweptContact& c : one) {
+          auto same = [&](const SweptContact& d) {
+            return d.contact.capsule_a == c.contact.capsule_a &&
+                   d.contact.capsule_b == c.contact.capsule_b;
+          };
+          auto it = std::find_if(all.begin(), all.end(), same);
+          ASSERT_NE(it, all.end()) << from.name << " -> " << to.name;
+          EXPECT_LE(c.contact.depth, it->contact.depth + 1e-6f);
+        }
+      }
+    }
+  }
+  EXPECT_GT(colliding, 300);
+  // 69 % of the whole sweep's tests; 92 % when only the deeper levels stop.
+  EXPECT_LT(first_tests.size(), whole_tests.size() * 3 / 4)
+      << first_tests.size() << " of " << whole_tests.size();
+}
+
 // The finger-plane bound is a true lower bound: on random paths (random
 // spreads and flexions; half of them with two fingers spread toward each
 // other), every pair of capsules on two fingers is never closer at any of

@@ -11,6 +11,7 @@
 #ifndef DACTYL_BATCH_KINEMATICS_H_
 #define DACTYL_BATCH_KINEMATICS_H_
 
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -97,11 +98,14 @@ class CapsuleBatch {
   };
   void Separations(const Test* tests, int count, float* out) const;
   // One pair at all eight poses of a block (poses 8 * block ... + 7), no
-  // gathering: out[i * 8 + lane] for tests[i].
+  // gathering: out[i * 8 + lane] for tests[i], in order, stopping after
+  // the first test with a separation below `stop_below`. Returns how many
+  // tests were made.
   struct BlockTest {
     int block, a, b;
   };
-  void BlockSeparations(const BlockTest* tests, int count, float* out) const;
+  int BlockSeparations(const BlockTest* tests, int count, float* out,
+                       float stop_below = -std::numeric_limits<float>::infinity()) const;
 
  private:
   const float* Block(int block, int capsule) const {

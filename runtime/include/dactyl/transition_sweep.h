@@ -41,6 +41,7 @@
 #ifndef DACTYL_TRANSITION_SWEEP_H_
 #define DACTYL_TRANSITION_SWEEP_H_
 
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -58,6 +59,7 @@ inline constexpr float kMaxHiddenPenetration = 0.001f;  // 1 mm
 struct SweepEnd {
   Phase pose;
   std::vector<float> separations;  // By CollisionModel::pairs() index.
+  float least = std::numeric_limits<float>::infinity();  // Of the separations.
 };
 
 class TransitionSweeper {
@@ -66,6 +68,8 @@ class TransitionSweeper {
   TransitionSweeper(const HandModel& model, const CollisionModel& collisions);
 
   SweepEnd Prepare(const Phase& pose);
+  // Many ends at once (eight poses a vector): (*result)[i] for poses[i].
+  std::vector<SweepEnd> Prepare(const std::vector<Phase>& poses);
 
   // The deepest sampled contact of each capsule pair that penetrates by
   // more than `tolerance` on the path from `a` to `b`, deepest first, into
@@ -87,9 +91,11 @@ class TransitionSweeper {
   void SweepMany(const std::vector<Path>& paths, float tolerance,
                  std::vector<std::vector<SweptContact>>* out);
 
-  // With `first_only`, a sweep stops at the first level of halving that
-  // finds a contact and reports the contacts found there: enough to know
-  // that a path collides, and by what, without the deepest of every pair.
+  // With `first_only`, a sweep stops at the first contact it finds and
+  // reports it: enough to know that a path collides, and by what, without
+  // the deepest of every pair. (The eighths test a path's pairs one by one,
+  // the likeliest to collide first, and stop at the first that does; a
+  // deeper level reports the contacts of all its midpoints.)
   void set_first_contact_only(bool first_only) { first_only_ = first_only; }
 
   // Poses whose capsules were computed, over all sweeps (for benchmarks
@@ -133,8 +139,6 @@ class TransitionSweeper {
   // SweepMany of up to a few dozen paths; out[i] for paths[i].
   void SweepChunk(const Path* paths, size_t n, float tolerance, std::vector<SweptContact>* out);
   void Record(int path, int pair, float separation, float s, float tolerance);
-  // PlaneBound with the spreads of the path being started (spreads_).
-  float PlaneBoundOfSweep(int pair) const;
   void SetSpreads(const Phase& a, const Phase& b);
 
   // A finger that stays in one plane: its knuckle's spread channel (DOF,
@@ -158,14 +162,23 @@ class TransitionSweeper {
   struct FingerGap {
     float distance, sine;
   };
-  std::vector<FingerGap> gaps_;  // [A * fingers + B].
-  // Per capsule pair: its fingers (a = -1 unless on two different planar
-  // fingers), their capsules' spans and the radii.
+  std::vector<FingerGap> gaps_;  // [A * fingers + B], then "no planes".
+  // Per capsule pair: its fingers' gaps_ (A's knuckle from B's plane and
+  // B's from A's; the last gap unless on two different planar fingers),
+  // their capsules' spans and the radii.
   struct PairPlanes {
-    int a, b;
+    int ab, ba;
     float span_a, span_b, radii;
   };
   std::vector<PairPlanes> pair_planes_;
+  // PlaneBound of one pair with the finger gaps of the path being started.
+  static float PlaneBound(const PairPlanes& p, const FingerGap* gaps);
+  // StartPaths of one path whose ends have the separations g0s, g1s and
+  // whose speeds and gaps are set: writes the pairs that need sampling as
+  // items of `interval` and returns how many; *probe is the one likeliest
+  // to collide.
+  size_t KeepPairs(const float* g0s, const float* g1s, float tolerance, int interval,
+                   Item* items, size_t* probe) const;
 
   const HandModel* model_;
   const CollisionModel* collisions_;
@@ -190,6 +203,7 @@ class TransitionSweeper {
   size_t item_count_ = 0;
   std::vector<CapsuleBatch::BlockTest> block_tests_;
   std::vector<float> eighths_;         // Per item: its separations at k/8.
+  std::vector<char> tested_;           // Per item: its eighths were computed.
   std::vector<unsigned char> leaves_;  // Per item: the eighths still to refine.
   std::vector<char> halves_;  // Per item and half: still needs refinement.
   std::vector<int> child_;    // Next-level interval of each half, or -1.
