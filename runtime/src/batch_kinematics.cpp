@@ -200,30 +200,42 @@ inline V8 Clamp01(V8 v) {
   return v > one ? one : v;
 }
 
+// The squared lengths of two segments (at least kTinySquared) and their
+// reciprocals: for the capsules of a rigid hand, constants of the model.
+constexpr float kTinySquared = 1e-12f;
+struct Lengths {
+  V8 a, e, inv_a, inv_e;
+};
+
 // Distance between segments p1-q1 and p2-q2, lane by lane, without
 // branches: the closest point on the first for its clamped parameter, the
 // second's clamped closest point to it, then the first's again (Ericson,
 // Real-Time Collision Detection 5.1.9, with the clamping cases as selects).
-inline V8 SegmentDistance(V3 p1, V3 q1, V3 p2, V3 q2) {
+inline V8 SegmentDistance(V3 p1, V3 q1, V3 p2, V3 q2, const Lengths& l) {
   const V3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
-  const V8 tiny = V8{} + 1e-12f;
-  V8 a = Dot(d1, d1), e = Dot(d2, d2);
-  a = a < tiny ? tiny : a;
-  e = e < tiny ? tiny : e;
   const V8 b = Dot(d1, d2), c = Dot(d1, r), f = Dot(d2, r);
   // a e - b^2 and b f - c e through cross products (see collision.cpp).
   const V3 n = Cross(d1, d2);
   const V8 denom = Dot(n, n);
-  // The three divisions side by side, before the chain that needs them
-  // (it is the kernel's latency).
-  const V8 one = V8{} + 1, inv_denom = one / denom, inv_e = one / e, inv_a = one / a;
-  V8 s = denom > a * e * 1e-10f ? Clamp01(Dot(Cross(n, d2), r) * inv_denom) : V8{};
-  const V8 t = Clamp01((b * s + f) * inv_e);
-  s = Clamp01((b * t - c) * inv_a);
-  const V3 diff = (p1 + d1 * s) - (p2 + d2 * t);
+  V8 s = denom > l.a * l.e * 1e-10f ? Clamp01(Dot(Cross(n, d2), r) / denom) : V8{};
+  const V8 t = Clamp01((b * s + f) * l.inv_e);
+  s = Clamp01((b * t - c) * l.inv_a);
+  const V3 diff = r + d1 * s - d2 * t;
   V8 d2sum = Dot(diff, diff);
-  for (int l = 0; l < kBatchLanes; ++l) d2sum[l] = std::sqrt(d2sum[l]);
+  for (int k = 0; k < kBatchLanes; ++k) d2sum[k] = std::sqrt(d2sum[k]);
   return d2sum;
+}
+inline V8 SegmentDistance(V3 p1, V3 q1, V3 p2, V3 q2) {
+  const V8 tiny = V8{} + kTinySquared, one = V8{} + 1;
+  V8 a = Dot(q1 - p1, q1 - p1), e = Dot(q2 - p2, q2 - p2);
+  a = a < tiny ? tiny : a;
+  e = e < tiny ? tiny : e;
+  return SegmentDistance(p1, q1, p2, q2, {a, e, one / a, one / e});
+}
+
+// Broadcast to every lane.
+inline Lengths SameLengths(float a, float e, float inv_a, float inv_e) {
+  return {V8{} + a, V8{} + e, V8{} + inv_a, V8{} + inv_e};
 }
 
 // fn(0), fn(1), ... fn(count - 1); a fn that returns bool stops the loop
@@ -313,6 +325,14 @@ bool ComputeForwardKinematicsBatch(const HandModel& model,
   return true;
 }
 
+CapsuleBatch::CapsuleBatch(const CollisionModel& collisions) : collisions_(&collisions) {
+  for (const CollisionCapsule& c : collisions.capsules()) {
+    const float length2 = std::max(Dot(c.b - c.a, c.b - c.a), kTinySquared);
+    length2_.push_back(length2);
+    inv_length2_.push_back(1 / length2);
+  }
+}
+
 void CapsuleBatch::Resize(int count) {
   count_ = count;
   const int blocks = (count + kBatchLanes - 1) / kBatchLanes;
@@ -367,11 +387,13 @@ void CapsuleBatch::PairSeparations(float* separation) const {
   auto pair = [&](int p) __attribute__((always_inline)) {
     const auto [a, b] = pairs[p];
     const float radii = capsules[a].radius + capsules[b].radius;
+    const Lengths lengths =
+        SameLengths(length2_[a], length2_[b], inv_length2_[a], inv_length2_[b]);
     for (int k = 0; k < blocks; ++k) {
       const float* pa = Block(k, a);
       const float* pb = Block(k, b);
       const V8 d = SegmentDistance(LoadEnd(pa), LoadEnd(pa + 3 * kBatchLanes),
-                                   LoadEnd(pb), LoadEnd(pb + 3 * kBatchLanes));
+                                   LoadEnd(pb), LoadEnd(pb + 3 * kBatchLanes), lengths);
       Store(separation + static_cast<size_t>(p) * stride() + k * kBatchLanes,
             d - radii);
     }
@@ -386,6 +408,7 @@ void CapsuleBatch::Separations(const Test* tests, int count, float* out) const {
     // Gather the ends of eight tests' capsules into lanes.
     alignas(32) float ends[12][kBatchLanes];
     alignas(32) float radii[kBatchLanes];
+    alignas(32) float lengths[4][kBatchLanes];
     for (int l = 0; l < kBatchLanes; ++l) {
       const Test& t = tests[std::min(g * kBatchLanes + l, count - 1)];
       const float* pa = Block(t.pose / kBatchLanes, t.a) + t.pose % kBatchLanes;
@@ -395,9 +418,14 @@ void CapsuleBatch::Separations(const Test* tests, int count, float* out) const {
         ends[6 + k][l] = pb[k * kBatchLanes];
       }
       radii[l] = capsules[t.a].radius + capsules[t.b].radius;
+      lengths[0][l] = length2_[t.a];
+      lengths[1][l] = length2_[t.b];
+      lengths[2][l] = inv_length2_[t.a];
+      lengths[3][l] = inv_length2_[t.b];
     }
-    const V8 d = SegmentDistance(LoadEnd(ends[0]), LoadEnd(ends[3]),
-                                 LoadEnd(ends[6]), LoadEnd(ends[9]));
+    const V8 d = SegmentDistance(
+        LoadEnd(ends[0]), LoadEnd(ends[3]), LoadEnd(ends[6]), LoadEnd(ends[9]),
+        {Load(lengths[0]), Load(lengths[1]), Load(lengths[2]), Load(lengths[3])});
     alignas(32) float result[kBatchLanes];
     Store(result, d - Load(radii));
     const int n = std::min(kBatchLanes, count - g * kBatchLanes);
@@ -409,19 +437,41 @@ void CapsuleBatch::Separations(const Test* tests, int count, float* out) const {
 int CapsuleBatch::BlockSeparations(const BlockTest* tests, int count, float* out,
                                    float stop_below) const {
   const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
-  auto test = [&](int i) __attribute__((always_inline)) {
-    const BlockTest& t = tests[i];
+  auto separation = [&](const BlockTest& t) __attribute__((always_inline)) {
     const float* pa = Block(t.block, t.a);
     const float* pb = Block(t.block, t.b);
-    const V8 d = SegmentDistance(LoadEnd(pa), LoadEnd(pa + 3 * kBatchLanes), LoadEnd(pb),
-                                 LoadEnd(pb + 3 * kBatchLanes)) -
-                 (capsules[t.a].radius + capsules[t.b].radius);
-    Store(out + static_cast<size_t>(i) * kBatchLanes, d);
-    bool below = false;
-    for (int l = 0; l < kBatchLanes; ++l) below |= d[l] < stop_below;
-    return below;
+    return SegmentDistance(LoadEnd(pa), LoadEnd(pa + 3 * kBatchLanes), LoadEnd(pb),
+                           LoadEnd(pb + 3 * kBatchLanes), SameLengths(length2_[t.a], length2_[t.b], inv_length2_[t.a], inv_length2_[t.b])) -
+           (capsules[t.a].radius + capsules[t.b].radius);
   };
-  return RunBlocks(test, count, false);
+  auto below = [&](V8 d) __attribute__((always_inline)) {
+    bool any = false;
+    for (int l = 0; l < kBatchLanes; ++l) any |= d[l] < stop_below;
+    return any;
+  };
+  // Two tests side by side: the kernel is one long chain of dependent
+  // steps, and two chains keep the machine busier than one.
+  int made = count;
+  auto two = [&](int k) __attribute__((always_inline)) {
+    const int i = 2 * k;
+    const bool second = i + 1 < count;
+    const V8 d0 = separation(tests[i]);
+    const V8 d1 = separation(tests[second ? i + 1 : i]);
+    Store(out + static_cast<size_t>(i) * kBatchLanes, d0);
+    if (below(d0)) {
+      made = i + 1;
+      return true;
+    }
+    if (!second) return false;
+    Store(out + static_cast<size_t>(i + 1) * kBatchLanes, d1);
+    if (below(d1)) {
+      made = i + 2;
+      return true;
+    }
+    return false;
+  };
+  RunBlocks(two, (count + 1) / 2, false);
+  return made;
 }
 
 void SegmentDistances(const Vec3* p1, const Vec3* q1, const Vec3* p2,

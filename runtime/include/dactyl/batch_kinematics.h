@@ -71,8 +71,7 @@ bool ComputeForwardKinematicsBatch(const HandModel& model,
 // radii (negative when they overlap).
 class CapsuleBatch {
  public:
-  explicit CapsuleBatch(const CollisionModel& collisions)
-      : collisions_(&collisions) {}
+  explicit CapsuleBatch(const CollisionModel& collisions);
 
   int size() const { return count_; }
   // Capsules of every pose of `poses`, FK included, in one pass per block
@@ -120,6 +119,9 @@ class CapsuleBatch {
   const CollisionModel* collisions_;
   int count_ = 0;
   std::vector<float> ends_;  // [block][capsule][ax ay az bx by bz][lane].
+  // Per capsule: its squared length (a rigid capsule keeps it) and the
+  // reciprocal.
+  std::vector<float> length2_, inv_length2_;
 };
 
 // out[i] = the distance between segments p1[i]-q1[i] and p2[i]-q2[i], eight
