@@ -233,6 +233,16 @@ inline V8 SegmentDistance(V3 p1, V3 q1, V3 p2, V3 q2) {
   return SegmentDistance(p1, q1, p2, q2, {a, e, one / a, one / e});
 }
 
+// The least of the eight lanes (three halvings).
+inline float LeastLane(V8 v) {
+  using internal::I8;
+  auto min = [](V8 a, V8 b) { return a < b ? a : b; };
+  v = min(v, __builtin_shuffle(v, I8{4, 5, 6, 7, 0, 1, 2, 3}));
+  v = min(v, __builtin_shuffle(v, I8{2, 3, 0, 1, 6, 7, 4, 5}));
+  v = min(v, __builtin_shuffle(v, I8{1, 0, 3, 2, 5, 4, 7, 6}));
+  return v[0];
+}
+
 // Broadcast to every lane.
 inline Lengths SameLengths(float a, float e, float inv_a, float inv_e) {
   return {V8{} + a, V8{} + e, V8{} + inv_a, V8{} + inv_e};
@@ -435,7 +445,7 @@ void CapsuleBatch::Separations(const Test* tests, int count, float* out) const {
 }
 
 int CapsuleBatch::BlockSeparations(const BlockTest* tests, int count, float* out,
-                                   float stop_below) const {
+                                   float* least, float stop_below) const {
   const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
   auto separation = [&](const BlockTest& t) __attribute__((always_inline)) {
     const float* pa = Block(t.block, t.a);
@@ -444,10 +454,13 @@ int CapsuleBatch::BlockSeparations(const BlockTest* tests, int count, float* out
                            LoadEnd(pb + 3 * kBatchLanes), SameLengths(length2_[t.a], length2_[t.b], inv_length2_[t.a], inv_length2_[t.b])) -
            (capsules[t.a].radius + capsules[t.b].radius);
   };
-  auto below = [&](V8 d) __attribute__((always_inline)) {
-    bool any = false;
-    for (int l = 0; l < kBatchLanes; ++l) any |= d[l] < stop_below;
-    return any;
+  // Stores test i's separations and their least; true when that is below
+  // stop_below.
+  auto keep = [&](int i, V8 d) __attribute__((always_inline)) {
+    Store(out + static_cast<size_t>(i) * kBatchLanes, d);
+    const float m = LeastLane(d);
+    if (least != nullptr) least[i] = m;
+    return m < stop_below;
   };
   // Two tests side by side: the kernel is one long chain of dependent
   // steps, and two chains keep the machine busier than one.
@@ -457,14 +470,11 @@ int CapsuleBatch::BlockSeparations(const BlockTest* tests, int count, float* out
     const bool second = i + 1 < count;
     const V8 d0 = separation(tests[i]);
     const V8 d1 = separation(tests[second ? i + 1 : i]);
-    Store(out + static_cast<size_t>(i) * kBatchLanes, d0);
-    if (below(d0)) {
+    if (keep(i, d0)) {
       made = i + 1;
       return true;
     }
-    if (!second) return false;
-    Store(out + static_cast<size_t>(i + 1) * kBatchLanes, d1);
-    if (below(d1)) {
+    if (second && keep(i + 1, d1)) {
       made = i + 2;
       return true;
     }

@@ -6,6 +6,8 @@
 #include <limits>
 #include <map>
 
+#include <xmmintrin.h>
+
 #include "dactyl/sample.h"
 
 namespace dactyl {
@@ -118,27 +120,31 @@ bool NeedsRefinement(float g0, float g1, float h, float speed, float tolerance) 
 // Of the eighths of a path whose separations at k/8 are g[k] (k = 0..8),
 // those (bit k for [k/8, (k+1)/8]) that the bound clears neither on their
 // own nor within their quarter, half or the whole path; the whole path is
-// known not to be cleared. Branch-free, the eighths side by side.
+// known not to be cleared. BoundDips for every interval of the three
+// levels side by side (four a vector), CanHide for the shortest (longer
+// ones can hide more).
 unsigned RefinedEighths(const float* g, float speed, float tolerance) {
-  // NeedsRefinement for every interval of a level (h long, `step` eighths
-  // apart), its length tested once.
-  auto level = [&](float h, int step, int count) {
-    if (!CanHide(h, speed)) return 0u;
-    unsigned bits = 0;
-    for (int k = 0; k < count; ++k) {
-      bits |= static_cast<unsigned>(
-                  BoundDips(g[k * step], g[(k + 1) * step], h, speed, tolerance))
-              << k;
-    }
-    return bits;
+  if (!CanHide(0.125f, speed)) return 0;
+  auto below = [&](__m128 sums, float h) {
+    return static_cast<unsigned>(
+        _mm_movemask_ps(_mm_cmplt_ps(sums, _mm_set1_ps(h * speed - 2 * tolerance))));
   };
-  const unsigned halves = level(0.5f, 4, 2), quarters = level(0.25f, 2, 4),
-                 eighths = level(0.125f, 1, 8);
+  const __m128 g0 = _mm_loadu_ps(g), g4 = _mm_loadu_ps(g + 4);
+  const __m128 g1 = _mm_loadu_ps(g + 1), g5 = _mm_loadu_ps(g + 5), g2 = _mm_loadu_ps(g + 2);
+  const unsigned eighths = below(_mm_add_ps(g0, g1), 0.125f) |
+                           below(_mm_add_ps(g4, g5), 0.125f) << 4;
+  // g[0, 2, 4, 6] + g[2, 4, 6, 8].
+  const __m128 even = _mm_shuffle_ps(g0, g4, _MM_SHUFFLE(2, 0, 2, 0));
+  const __m128 next = _mm_shuffle_ps(g2, g5, _MM_SHUFFLE(3, 1, 2, 0));
+  const unsigned quarters = below(_mm_add_ps(even, next), 0.25f);
+  const unsigned halves = BoundDips(g[0], g[4], 0.5f, speed, tolerance) |
+                          BoundDips(g[4], g[8], 0.5f, speed, tolerance) << 1;
   // Each bit spread over the eighths it covers.
-  const unsigned halves8 = (halves & 1 ? 0x0fu : 0u) | (halves & 2 ? 0xf0u : 0u);
-  unsigned quarters8 = 0;
-  for (int k = 0; k < 4; ++k) quarters8 |= (quarters >> k & 1) * (3u << (2 * k));
-  return eighths & quarters8 & halves8;
+  static constexpr unsigned char kQuarters8[16] = {
+      0x00, 0x03, 0x0c, 0x0f, 0x30, 0x33, 0x3c, 0x3f,
+      0xc0, 0xc3, 0xcc, 0xcf, 0xf0, 0xf3, 0xfc, 0xff};
+  static constexpr unsigned char kHalves8[4] = {0x00, 0x0f, 0xf0, 0xff};
+  return eighths & kQuarters8[quarters] & kHalves8[halves];
 }
 
 }  // namespace
@@ -386,12 +392,13 @@ void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
   // contact is enough, a path's tests stop at the first pair that finds
   // one (StartPaths put the likeliest first).
   tested_.resize(item_count);
+  least_.resize(item_count);
   const float stop_below = first_only_ ? -tolerance : -std::numeric_limits<float>::infinity();
   for (size_t begin = 0, end = 0; begin < item_count; begin = end) {
     while (end < item_count && items_[end].interval == items_[begin].interval) ++end;
-    const int done = capsules_.BlockSeparations(block_tests_.data() + begin,
-                                                static_cast<int>(end - begin),
-                                                eighths_.data() + begin * kLanes, stop_below);
+    const int done = capsules_.BlockSeparations(
+        block_tests_.data() + begin, static_cast<int>(end - begin),
+        eighths_.data() + begin * kLanes, least_.data() + begin, stop_below);
     std::fill(tested_.begin() + begin, tested_.begin() + begin + done, 1);
     std::fill(tested_.begin() + begin + done, tested_.begin() + end, 0);
   }
@@ -405,15 +412,11 @@ void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
     float g[9];
     g[0] = item.g0;
     g[8] = item.g1;
-    float least = 0;
-    for (int k = 1; k < 8; ++k) {
-      g[k] = eighths_[i * kLanes + k - 1];
-      least = std::min(least, g[k]);
-    }
+    for (int k = 1; k < 8; ++k) g[k] = eighths_[i * kLanes + k - 1];
     if (trace_ != nullptr) {
       for (int k = 1; k < 8; ++k) trace_->push_back({k / 8.f, item.pair});
     }
-    if (least < -tolerance) {  // A contact: no refinement for this pair.
+    if (least_[i] < -tolerance) {  // A contact: no refinement for this pair.
       for (int k = 1; k < 8; ++k) Record(path, item.pair, g[k], k / 8.f, tolerance);
       continue;
     }

@@ -119,7 +119,9 @@ TEST_F(BatchKinematicsTest, BlockSeparationsGiveEachPairAtTheEightPosesOfItsBloc
   }
   std::vector<float> out(tests.size() * kBatchLanes);
   const int count = static_cast<int>(tests.size());
-  EXPECT_EQ(capsules.BlockSeparations(tests.data(), count, out.data()), count);
+  std::vector<float> lanes_least(tests.size());
+  EXPECT_EQ(capsules.BlockSeparations(tests.data(), count, out.data(), lanes_least.data()),
+            count);
   std::vector<float> least(tests.size(), 1e9f);  // Per test, over its lanes.
   for (size_t t = 0; t < tests.size(); ++t) {
     for (int lane = 0; lane < kBatchLanes; ++lane) {
@@ -129,6 +131,7 @@ TEST_F(BatchKinematicsTest, BlockSeparationsGiveEachPairAtTheEightPosesOfItsBloc
           << "test " << t << " lane " << lane;
       least[t] = std::min(least[t], out[t * kBatchLanes + lane]);
     }
+    EXPECT_EQ(lanes_least[t], least[t]) << "test " << t;
   }
   // With a threshold, the tests stop after the first one with a lane
   // below it: the median test's least separation stops at the first test
@@ -141,7 +144,7 @@ TEST_F(BatchKinematicsTest, BlockSeparationsGiveEachPairAtTheEightPosesOfItsBloc
       least.begin());
   ASSERT_LT(first_below + 1, count);
   std::vector<float> stopped(out.size(), 123.f);
-  EXPECT_EQ(capsules.BlockSeparations(tests.data(), count, stopped.data(), threshold),
+  EXPECT_EQ(capsules.BlockSeparations(tests.data(), count, stopped.data(), nullptr, threshold),
             first_below + 1);
   for (size_t i = 0; i < out.size(); ++i) {
     EXPECT_EQ(stopped[i], i < (first_below + 1) * kBatchLanes ? out[i] : 123.f) << i;

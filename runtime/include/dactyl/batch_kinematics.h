@@ -97,13 +97,13 @@ class CapsuleBatch {
   };
   void Separations(const Test* tests, int count, float* out) const;
   // One pair at all eight poses of a block (poses 8 * block ... + 7), no
-  // gathering: out[i * 8 + lane] for tests[i], in order, stopping after
-  // the first test with a separation below `stop_below`. Returns how many
-  // tests were made.
+  // gathering: out[i * 8 + lane] for tests[i], and (unless null) least[i]
+  // the least of them, in order, stopping after the first test with a
+  // separation below `stop_below`. Returns how many tests were made.
   struct BlockTest {
     int block, a, b;
   };
-  int BlockSeparations(const BlockTest* tests, int count, float* out,
+  int BlockSeparations(const BlockTest* tests, int count, float* out, float* least = nullptr,
                        float stop_below = -std::numeric_limits<float>::infinity()) const;
 
  private:

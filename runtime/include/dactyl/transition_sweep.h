@@ -204,6 +204,7 @@ class TransitionSweeper {
   std::vector<CapsuleBatch::BlockTest> block_tests_;
   std::vector<float> eighths_;         // Per item: its separations at k/8.
   std::vector<char> tested_;           // Per item: its eighths were computed.
+  std::vector<float> least_;           // Per item: the least of them.
   std::vector<unsigned char> leaves_;  // Per item: the eighths still to refine.
   std::vector<char> halves_;  // Per item and half: still needs refinement.
   std::vector<int> child_;    // Next-level interval of each half, or -1.
