@@ -117,28 +117,34 @@ bool NeedsRefinement(float g0, float g1, float h, float speed, float tolerance) 
   return BoundDips(g0, g1, h, speed, tolerance) & CanHide(h, speed);
 }
 
-// Of the eighths of a path whose separations at k/8 are g[k] (k = 0..8),
-// those (bit k for [k/8, (k+1)/8]) that the bound clears neither on their
-// own nor within their quarter, half or the whole path; the whole path is
-// known not to be cleared. BoundDips for every interval of the three
-// levels side by side (four a vector), CanHide for the shortest (longer
-// ones can hide more).
-unsigned RefinedEighths(const float* g, float speed, float tolerance) {
+// Of the eighths of a path whose separations at k/8 are g0 (k = 0),
+// inner[k - 1] (k = 1..7) and g8 (k = 8), those (bit k for [k/8, (k+1)/8])
+// that the bound clears neither on their own nor within their quarter,
+// half or the whole path; the whole path is known not to be cleared.
+// BoundDips for every interval of the three levels side by side (four a
+// vector, built from `inner` in registers: read back from scalar stores
+// they would stall), CanHide for the shortest (longer ones can hide more).
+unsigned RefinedEighths(const float* inner, float g0, float g8, float speed, float tolerance) {
   if (!CanHide(0.125f, speed)) return 0;
   auto below = [&](__m128 sums, float h) {
     return static_cast<unsigned>(
         _mm_movemask_ps(_mm_cmplt_ps(sums, _mm_set1_ps(h * speed - 2 * tolerance))));
   };
-  const __m128 g0 = _mm_loadu_ps(g), g4 = _mm_loadu_ps(g + 4);
-  const __m128 g1 = _mm_loadu_ps(g + 1), g5 = _mm_loadu_ps(g + 5), g2 = _mm_loadu_ps(g + 2);
-  const unsigned eighths = below(_mm_add_ps(g0, g1), 0.125f) |
-                           below(_mm_add_ps(g4, g5), 0.125f) << 4;
+  const __m128 g1_4 = _mm_loadu_ps(inner), g4_7 = _mm_loadu_ps(inner + 3);
+  const __m128 g5_7 = _mm_loadu_ps(inner + 4);  // Its last lane is not ours.
+  const __m128 g0_3 =
+      _mm_move_ss(_mm_shuffle_ps(g1_4, g1_4, _MM_SHUFFLE(2, 1, 0, 0)), _mm_set_ss(g0));
+  const __m128 g7_8 = _mm_shuffle_ps(g5_7, _mm_set_ss(g8), _MM_SHUFFLE(0, 0, 2, 2));
+  const __m128 g5_8 = _mm_shuffle_ps(g5_7, g7_8, _MM_SHUFFLE(2, 0, 1, 0));
+  const unsigned eighths = below(_mm_add_ps(g0_3, g1_4), 0.125f) |
+                           below(_mm_add_ps(g4_7, g5_8), 0.125f) << 4;
   // g[0, 2, 4, 6] + g[2, 4, 6, 8].
-  const __m128 even = _mm_shuffle_ps(g0, g4, _MM_SHUFFLE(2, 0, 2, 0));
-  const __m128 next = _mm_shuffle_ps(g2, g5, _MM_SHUFFLE(3, 1, 2, 0));
+  const __m128 even = _mm_shuffle_ps(g0_3, g4_7, _MM_SHUFFLE(2, 0, 2, 0));
+  const __m128 next = _mm_shuffle_ps(g1_4, g5_8, _MM_SHUFFLE(3, 1, 3, 1));
   const unsigned quarters = below(_mm_add_ps(even, next), 0.25f);
-  const unsigned halves = BoundDips(g[0], g[4], 0.5f, speed, tolerance) |
-                          BoundDips(g[4], g[8], 0.5f, speed, tolerance) << 1;
+  const float g4 = inner[3];
+  const unsigned halves = BoundDips(g0, g4, 0.5f, speed, tolerance) |
+                          BoundDips(g4, g8, 0.5f, speed, tolerance) << 1;
   // Each bit spread over the eighths it covers.
   static constexpr unsigned char kQuarters8[16] = {
       0x00, 0x03, 0x0c, 0x0f, 0x30, 0x33, 0x3c, 0x3f,
@@ -409,18 +415,15 @@ void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
     if (!tested_[i]) continue;
     const Item& item = items_[i];
     const int path = intervals_[item.interval].path;
-    float g[9];
-    g[0] = item.g0;
-    g[8] = item.g1;
-    for (int k = 1; k < 8; ++k) g[k] = eighths_[i * kLanes + k - 1];
+    const float* inner = &eighths_[i * kLanes];  // At 1/8 ... 7/8.
     if (trace_ != nullptr) {
       for (int k = 1; k < 8; ++k) trace_->push_back({k / 8.f, item.pair});
     }
     if (least_[i] < -tolerance) {  // A contact: no refinement for this pair.
-      for (int k = 1; k < 8; ++k) Record(path, item.pair, g[k], k / 8.f, tolerance);
+      for (int k = 1; k < 8; ++k) Record(path, item.pair, inner[k - 1], k / 8.f, tolerance);
       continue;
     }
-    leaves_[i] = RefinedEighths(g, item.speed, tolerance);
+    leaves_[i] = RefinedEighths(inner, item.g0, item.g1, item.speed, tolerance);
   }
   // The eighths as the next level's intervals and items (none for a path
   // that found a contact, when the first is enough).
