@@ -415,31 +415,42 @@ void CapsuleBatch::Separations(const Test* tests, int count, float* out) const {
   const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
   const int groups = (count + kBatchLanes - 1) / kBatchLanes;
   auto group = [&](int g) __attribute__((always_inline)) {
-    // Gather the ends of eight tests' capsules into lanes.
-    alignas(32) float ends[12][kBatchLanes];
-    alignas(32) float radii[kBatchLanes];
-    alignas(32) float lengths[4][kBatchLanes];
+    // The ends of eight tests' capsules gathered into lanes, in registers
+    // (through a local array, the vector loads would stall on the scalar
+    // stores before them).
+    const float* pa[kBatchLanes];
+    const float* pb[kBatchLanes];
+    int ca[kBatchLanes], cb[kBatchLanes];
     for (int l = 0; l < kBatchLanes; ++l) {
       const Test& t = tests[std::min(g * kBatchLanes + l, count - 1)];
-      const float* pa = Block(t.pose / kBatchLanes, t.a) + t.pose % kBatchLanes;
-      const float* pb = Block(t.pose / kBatchLanes, t.b) + t.pose % kBatchLanes;
-      for (int k = 0; k < 6; ++k) {
-        ends[k][l] = pa[k * kBatchLanes];
-        ends[6 + k][l] = pb[k * kBatchLanes];
-      }
-      radii[l] = capsules[t.a].radius + capsules[t.b].radius;
-      lengths[0][l] = length2_[t.a];
-      lengths[1][l] = length2_[t.b];
-      lengths[2][l] = inv_length2_[t.a];
-      lengths[3][l] = inv_length2_[t.b];
+      pa[l] = Block(t.pose / kBatchLanes, t.a) + t.pose % kBatchLanes;
+      pb[l] = Block(t.pose / kBatchLanes, t.b) + t.pose % kBatchLanes;
+      ca[l] = t.a;
+      cb[l] = t.b;
     }
-    const V8 d = SegmentDistance(
-        LoadEnd(ends[0]), LoadEnd(ends[3]), LoadEnd(ends[6]), LoadEnd(ends[9]),
-        {Load(lengths[0]), Load(lengths[1]), Load(lengths[2]), Load(lengths[3])});
-    alignas(32) float result[kBatchLanes];
-    Store(result, d - Load(radii));
+    auto lanes = [&](auto value) __attribute__((always_inline)) {
+      return V8{value(0), value(1), value(2), value(3),
+                value(4), value(5), value(6), value(7)};
+    };
+    auto end = [&](const float* const* p, int k) __attribute__((always_inline)) {
+      return V3{lanes([&](int l) { return p[l][k * kBatchLanes]; }),
+                lanes([&](int l) { return p[l][(k + 1) * kBatchLanes]; }),
+                lanes([&](int l) { return p[l][(k + 2) * kBatchLanes]; })};
+    };
+    const Lengths lengths{lanes([&](int l) { return length2_[ca[l]]; }),
+                          lanes([&](int l) { return length2_[cb[l]]; }),
+                          lanes([&](int l) { return inv_length2_[ca[l]]; }),
+                          lanes([&](int l) { return inv_length2_[cb[l]]; })};
+    const V8 radii =
+        lanes([&](int l) { return capsules[ca[l]].radius + capsules[cb[l]].radius; });
+    const V8 d = SegmentDistance(end(pa, 0), end(pa, 3), end(pb, 0), end(pb, 3), lengths) -
+                 radii;
     const int n = std::min(kBatchLanes, count - g * kBatchLanes);
-    for (int l = 0; l < n; ++l) out[g * kBatchLanes + l] = result[l];
+    if (n == kBatchLanes) {
+      Store(out + g * kBatchLanes, d);
+    } else {
+      for (int l = 0; l < n; ++l) out[g * kBatchLanes + l] = d[l];
+    }
   };
   RunBlocks(group, groups, false);
 }
