@@ -5,9 +5,11 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <tuple>
 
 #include <xmmintrin.h>
 
+#include "dactyl/forward_kinematics.h"
 #include "dactyl/sample.h"
 
 namespace dactyl {
@@ -103,6 +105,16 @@ float LeastDistance(float x, float y, float ox, float oy, const Spread& s) {
   return std::min(std::fabs(d0), std::fabs(d1));
 }
 
+// The least separation two capsules on two planar fingers A and B can have
+// (see the top of transition_sweep.h): A's points from B's plane, and B's
+// from A's, the better of the two. distance_ab: A's knuckle from B's plane;
+// sine: of the planes' largest angle; spans: how far each capsule reaches
+// from its knuckle.
+inline float PlanesApart(float distance_ab, float distance_ba, float sine, float span_a,
+                         float span_b, float radii) {
+  return std::max(distance_ab - span_a * sine, distance_ba - span_b * sine) - radii;
+}
+
 // Whether the bound leaves an interval h long, with separations g0 and g1
 // at its ends, to be halved: it could hide a contact deeper than
 // `tolerance`, and one deeper than the samples' by kMaxHiddenPenetration.
@@ -155,6 +167,45 @@ unsigned RefinedEighths(const float* inner, float g0, float g8, float speed, flo
 
 }  // namespace
 
+namespace {
+
+// The first level of a path for pairs 0 .. count - 1: each pair's speed
+// bound V_a + V_b, its score (close at the ends and fast: the likeliest to
+// collide has the least) and whether it needs samples (neither the speed
+// bound nor the planes clear it, and it is free at both ends). The arrays
+// are TransitionSweeper's, each its own parameter: GCC vectorizes the loop
+// only when it knows that none aliases another.
+__attribute__((always_inline)) inline void FirstLevelLoop(
+    int count, float* __restrict speed, float* __restrict score, int* __restrict kept,
+    const float* __restrict g0s, const float* __restrict g1s, const int* __restrict reach_a,
+    const int* __restrict reach_b, const float* __restrict reach_speed,
+    const int* __restrict gap_ab, const int* __restrict gap_ba,
+    const float* __restrict gap_distance, const float* __restrict gap_sine,
+    const float* __restrict span_a, const float* __restrict span_b,
+    const float* __restrict radii, float tolerance) {
+  for (int p = 0; p < count; ++p) {
+    const float g0 = g0s[p], g1 = g1s[p];
+    const float v = reach_speed[reach_a[p]] + reach_speed[reach_b[p]];
+    const float plane = PlanesApart(gap_distance[gap_ab[p]], gap_distance[gap_ba[p]],
+                                    gap_sine[gap_ab[p]], span_a[p], span_b[p], radii[p]);
+    speed[p] = v;
+    score[p] = g0 + g1 - 0.5f * v;
+    kept[p] = NeedsRefinement(g0, g1, 1, v, tolerance) & (plane < -tolerance) &
+              (std::min(g0, g1) >= -tolerance);
+  }
+}
+// Its two instruction sets' copies (see forward_kinematics.cpp).
+template <typename... Args>
+void FirstLevelPortable(Args... args) {
+  FirstLevelLoop(args...);
+}
+template <typename... Args>
+__attribute__((target("arch=x86-64-v3"))) void FirstLevelAvx2(Args... args) {
+  FirstLevelLoop(args...);
+}
+
+}  // namespace
+
 TransitionSweeper::TransitionSweeper(const HandModel& model,
                                      const CollisionModel& collisions)
     : model_(&model), collisions_(&collisions), capsules_(collisions) {
@@ -188,27 +239,31 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
     if (fresh) reach_.push_back(CapsuleReach(model, collisions.capsules()[capsule], from));
     return it->second;
   };
+  const int n = static_cast<int>(fingers_.size());
+  const int no_planes = n * n;  // The last gap: its bound is -infinity.
+  gap_distance_.assign(no_planes + 1, 0.f);
+  gap_sine_.assign(no_planes + 1, 0.f);
+  gap_distance_[no_planes] = -std::numeric_limits<float>::infinity();
   for (const auto& [ca, cb] : collisions.pairs()) {
     int common = LowestCommonAncestor(model, collisions.capsules()[ca].node,
                                       collisions.capsules()[cb].node);
     if (common < 0) common = frame;
-    pair_reach_.push_back({reach_index(ca, common), reach_index(cb, common)});
+    pair_.reach_a.push_back(reach_index(ca, common));
+    pair_.reach_b.push_back(reach_index(cb, common));
+    const int fa = capsule_finger_[ca], fb = capsule_finger_[cb];
+    const bool planar = fa >= 0 && fb >= 0 && fa != fb;
+    pair_.gap_ab.push_back(planar ? fa * n + fb : no_planes);
+    pair_.gap_ba.push_back(planar ? fb * n + fa : no_planes);
+    pair_.span_a.push_back(capsule_span_[ca]);
+    pair_.span_b.push_back(capsule_span_[cb]);
+    pair_.radii.push_back(collisions.capsules()[ca].radius + collisions.capsules()[cb].radius);
   }
   reach_speed_.resize(reach_.size());
   spreads_.resize(fingers_.size());
-  // The last gap stands for "no planes": its bound is -infinity.
-  const int no_planes = static_cast<int>(fingers_.size() * fingers_.size());
-  gaps_.resize(no_planes + 1);
-  gaps_[no_planes] = {-std::numeric_limits<float>::infinity(), 0.f};
-  for (const auto& [ca, cb] : collisions.pairs()) {
-    const int fa = capsule_finger_[ca], fb = capsule_finger_[cb];
-    const int n = static_cast<int>(fingers_.size());
-    const bool planar = fa >= 0 && fb >= 0 && fa != fb;
-    pair_planes_.push_back({planar ? fa * n + fb : no_planes, planar ? fb * n + fa : no_planes,
-                            capsule_span_[ca], capsule_span_[cb],
-                            collisions.capsules()[ca].radius + collisions.capsules()[cb].radius});
-  }
   pair_count_ = collisions.pair_count();
+  pair_speed_.resize(pair_count_);
+  pair_score_.resize(pair_count_);
+  pair_kept_.resize(pair_count_);
 }
 
 void TransitionSweeper::SetSpreads(const Phase& a, const Phase& b) {
@@ -228,23 +283,18 @@ void TransitionSweeper::SetSpreads(const Phase& a, const Phase& b) {
       if (f == g) continue;
       const Spread& sf = spreads_[f];
       const Spread& sg = spreads_[g];
-      gaps_[f * n + g] = {
-          LeastDistance(fingers_[f].x, fingers_[f].y, fingers_[g].x, fingers_[g].y, sg),
-          LargestSine(sf.angle[0], sg.angle[0], sf.angle[1], sg.angle[1])};
+      gap_distance_[f * n + g] =
+          LeastDistance(fingers_[f].x, fingers_[f].y, fingers_[g].x, fingers_[g].y, sg);
+      gap_sine_[f * n + g] = LargestSine(sf.angle[0], sg.angle[0], sf.angle[1], sg.angle[1]);
     }
   }
 }
 
 float TransitionSweeper::PlaneBound(int pair, const Phase& a, const Phase& b) {
   SetSpreads(a, b);
-  return PlaneBound(pair_planes_[pair], gaps_.data());
-}
-
-float TransitionSweeper::PlaneBound(const PairPlanes& p, const FingerGap* gaps) {
-  const FingerGap& ab = gaps[p.ab];  // A's knuckle from B's plane.
-  const FingerGap& ba = gaps[p.ba];
-  // A's points from B's plane, and B's from A's: the better of the two.
-  return std::max(ab.distance - p.span_a * ab.sine, ba.distance - p.span_b * ab.sine) - p.radii;
+  const int ab = pair_.gap_ab[pair], ba = pair_.gap_ba[pair];
+  return PlanesApart(gap_distance_[ab], gap_distance_[ba], gap_sine_[ab], pair_.span_a[pair],
+                     pair_.span_b[pair], pair_.radii[pair]);
 }
 
 void TransitionSweeper::Record(int path, int pair, float separation, float s,
@@ -343,30 +393,29 @@ void TransitionSweeper::StartPaths(const Path* paths, size_t n, float tolerance)
 
 size_t TransitionSweeper::KeepPairs(const float* __restrict g0s, const float* __restrict g1s,
                                      float tolerance, int interval, Item* __restrict items,
-                                     size_t* probe) const {
-  const std::pair<int, int>* __restrict reach = pair_reach_.data();
-  const float* __restrict speeds = reach_speed_.data();
-  const PairPlanes* __restrict planes = pair_planes_.data();
-  const FingerGap* __restrict gaps = gaps_.data();
+                                     size_t* probe) {
+  float* speed = pair_speed_.data();
+  float* score = pair_score_.data();
+  int* kept = pair_kept_.data();
+  const auto arguments = std::make_tuple(
+      pair_count_, speed, score, kept, g0s, g1s, pair_.reach_a.data(), pair_.reach_b.data(),
+      reach_speed_.data(), pair_.gap_ab.data(), pair_.gap_ba.data(), gap_distance_.data(),
+      gap_sine_.data(), pair_.span_a.data(), pair_.span_b.data(), pair_.radii.data(), tolerance);
+  if (ForwardKinematicsUsesAvx2()) {
+    std::apply([](auto... a) { FirstLevelAvx2(a...); }, arguments);
+  } else {
+    std::apply([](auto... a) { FirstLevelPortable(a...); }, arguments);
+  }
+  // Without branches (whether a pair is kept is close to a coin toss):
+  // every item is written, and counted when kept.
   size_t count = 0, best = 0;
   float probe_score = std::numeric_limits<float>::infinity();
   for (int p = 0; p < pair_count_; ++p) {
-    const float g0 = g0s[p], g1 = g1s[p];
-    const float speed = speeds[reach[p].first] + speeds[reach[p].second];
-    // Without branches (whether a pair is kept is close to a coin toss):
-    // the item is written, and counted when kept. Pairs that collide at an
-    // end are not kept.
-    const bool keep = NeedsRefinement(g0, g1, 1, speed, tolerance) &
-                      (PlaneBound(planes[p], gaps) < -tolerance) &
-                      (std::min(g0, g1) >= -tolerance);
-    SetItem(&items[count], interval, p, g0, g1, speed);
-    // The pair likeliest to collide, close at the ends and fast: the least
-    // score.
-    const float score = g0 + g1 - 0.5f * speed;
-    const bool better = keep & (score < probe_score);
-    probe_score = better ? score : probe_score;
+    SetItem(&items[count], interval, p, g0s[p], g1s[p], speed[p]);
+    const bool better = kept[p] & (score[p] < probe_score);
+    probe_score = better ? score[p] : probe_score;
     best = better ? count : best;
-    count += keep;
+    count += kept[p];
   }
   *probe = best;
   return count;

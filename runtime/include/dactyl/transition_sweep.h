@@ -158,27 +158,28 @@ class TransitionSweeper {
   };
   std::vector<Spread> spreads_;
   // Per two fingers A, B on the path: the least distance of A's knuckle
-  // from B's plane, and the sine of the planes' largest angle.
-  struct FingerGap {
-    float distance, sine;
+  // from B's plane, and the sine of the planes' largest angle; [A *
+  // fingers + B], then one for "no planes" whose bound is -infinity.
+  std::vector<float> gap_distance_, gap_sine_;
+  // Per capsule pair, array by array (the first level runs as vectors
+  // across pairs): its two reach_ entries; its fingers' gaps (A's knuckle
+  // from B's plane and B's from A's; "no planes" unless on two different
+  // planar fingers), their capsules' spans and the radii.
+  struct PairConstants {
+    std::vector<int> reach_a, reach_b, gap_ab, gap_ba;
+    std::vector<float> span_a, span_b, radii;
   };
-  std::vector<FingerGap> gaps_;  // [A * fingers + B], then "no planes".
-  // Per capsule pair: its fingers' gaps_ (A's knuckle from B's plane and
-  // B's from A's; the last gap unless on two different planar fingers),
-  // their capsules' spans and the radii.
-  struct PairPlanes {
-    int ab, ba;
-    float span_a, span_b, radii;
-  };
-  std::vector<PairPlanes> pair_planes_;
-  // PlaneBound of one pair with the finger gaps of the path being started.
-  static float PlaneBound(const PairPlanes& p, const FingerGap* gaps);
+  PairConstants pair_;
+  // The first level of the path being started, per pair: its speed bound,
+  // how likely it is to collide (least first) and whether it needs samples.
+  std::vector<float> pair_speed_, pair_score_;
+  std::vector<int> pair_kept_;  // (Not char: a char store may alias anything.)
   // StartPaths of one path whose ends have the separations g0s, g1s and
   // whose speeds and gaps are set: writes the pairs that need sampling as
   // items of `interval` and returns how many; *probe is the one likeliest
   // to collide.
   size_t KeepPairs(const float* g0s, const float* g1s, float tolerance, int interval,
-                   Item* items, size_t* probe) const;
+                   Item* items, size_t* probe);
 
   const HandModel* model_;
   const CollisionModel* collisions_;
@@ -186,7 +187,6 @@ class TransitionSweeper {
   // Per capsule and frame it is seen from: (DOF, metres its points can
   // move per DOF unit).
   std::vector<std::vector<std::pair<int, float>>> reach_;
-  std::vector<std::pair<int, int>> pair_reach_;  // Per pair: its two reach_ entries.
   std::vector<float> reach_speed_;  // A path's V per reach_ entry.
   // Per path and pair: the deepest sampled separation (-depth) and where.
   std::vector<float> deepest_;
