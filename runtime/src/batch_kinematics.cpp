@@ -285,7 +285,12 @@ bool FitsKernel(const HandModel& model) {
 
 void PoseBatch::Resize(int count) {
   count_ = count;
-  values_.assign(static_cast<size_t>(blocks()) * kDofCount * kBatchLanes, 0.f);
+  // Only the last block is cleared: its padding lanes become rest poses,
+  // and every other pose is set before use.
+  values_.resize(static_cast<size_t>(blocks()) * kDofCount * kBatchLanes);
+  if (count > 0) {
+    std::fill(values_.end() - kDofCount * kBatchLanes, values_.end(), 0.f);
+  }
 }
 
 void PoseBatch::Set(int i, const Phase& phase) {
@@ -300,6 +305,14 @@ void PoseBatch::SetLerp(int i, const Phase& a, const Phase& b, float s) {
   for (int d = 0; d < kDofCount; ++d) {
     block[d * kBatchLanes + i % kBatchLanes] =
         a.values[d] + (b.values[d] - a.values[d]) * s;
+  }
+}
+
+void PoseBatch::SetLerpBlock(int block, const Phase& a, const Phase& b, const float* s) {
+  float* out = &values_[static_cast<size_t>(block) * kDofCount * kBatchLanes];
+  const V8 fractions = Load(s);
+  for (int d = 0; d < kDofCount; ++d) {
+    Store(out + d * kBatchLanes, a.values[d] + (b.values[d] - a.values[d]) * fractions);
   }
 }
 

@@ -427,12 +427,11 @@ void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
   const std::vector<std::pair<int, int>>& pairs = collisions_->pairs();
   const int interval_count = static_cast<int>(intervals_.size());
   poses_.Resize(interval_count * kLanes);
+  alignas(32) static constexpr float kEighths[kLanes] = {1 / 8.f, 2 / 8.f, 3 / 8.f, 4 / 8.f,
+                                                         5 / 8.f, 6 / 8.f, 7 / 8.f, 4 / 8.f};
   for (int i = 0; i < interval_count; ++i) {
     const Path& path = paths[intervals_[i].path];
-    for (int k = 0; k < kLanes; ++k) {
-      poses_.SetLerp(i * kLanes + k, path.from->pose, path.to->pose,
-                     k < 7 ? (k + 1) / 8.f : 0.5f);
-    }
+    poses_.SetLerpBlock(i, path.from->pose, path.to->pose, kEighths);
   }
   capsules_.Compute(*model_, poses_);
   poses_evaluated_ += interval_count * 7;

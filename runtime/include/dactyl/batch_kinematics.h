@@ -27,7 +27,8 @@ inline constexpr int kBatchLanes = 8;
 // Many phases: DOF d of pose i at dof(i / kBatchLanes, d)[i % kBatchLanes].
 class PoseBatch {
  public:
-  // `count` rest poses.
+  // Room for `count` poses; those not set later are to be taken as
+  // unspecified (the padding lanes after them are rest poses).
   void Resize(int count);
   int size() const { return count_; }
   int blocks() const { return (count_ + kBatchLanes - 1) / kBatchLanes; }
@@ -35,6 +36,8 @@ class PoseBatch {
   void Set(int i, const Phase& phase);
   // pose i = a + (b - a) * s, the runtime's interpolation between two keys.
   void SetLerp(int i, const Phase& a, const Phase& b, float s);
+  // SetLerp of the eight poses of a block at once, lane k at s[k].
+  void SetLerpBlock(int block, const Phase& a, const Phase& b, const float* s);
   Phase Get(int i) const;
   const float* dof(int block, int d) const {
     return &values_[(static_cast<size_t>(block) * kDofCount + d) * kBatchLanes];
