@@ -235,11 +235,10 @@ inline V8 SegmentDistance(V3 p1, V3 q1, V3 p2, V3 q2) {
 
 // The least of the eight lanes (three halvings).
 inline float LeastLane(V8 v) {
-  using internal::I8;
   auto min = [](V8 a, V8 b) { return a < b ? a : b; };
-  v = min(v, __builtin_shuffle(v, I8{4, 5, 6, 7, 0, 1, 2, 3}));
-  v = min(v, __builtin_shuffle(v, I8{2, 3, 0, 1, 6, 7, 4, 5}));
-  v = min(v, __builtin_shuffle(v, I8{1, 0, 3, 2, 5, 4, 7, 6}));
+  v = min(v, __builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3));
+  v = min(v, __builtin_shufflevector(v, v, 2, 3, 0, 1, 6, 7, 4, 5));
+  v = min(v, __builtin_shufflevector(v, v, 1, 0, 3, 2, 5, 4, 7, 6));
   return v[0];
 }
 

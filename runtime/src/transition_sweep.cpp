@@ -133,9 +133,9 @@ bool NeedsRefinement(float g0, float g1, float h, float speed, float tolerance) 
 // inner[k - 1] (k = 1..7) and g8 (k = 8), those (bit k for [k/8, (k+1)/8])
 // that the bound clears neither on their own nor within their quarter,
 // half or the whole path; the whole path is known not to be cleared.
-// BoundDips for every interval of the three levels side by side (four a
-// vector, built from `inner` in registers: read back from scalar stores
-// they would stall), CanHide for the shortest (longer ones can hide more).
+// BoundDips for the eighths and quarters four a vector (built from `inner`
+// in registers: read back from scalar stores they would stall), for the
+// halves one by one; CanHide for the shortest (longer ones can hide more).
 unsigned RefinedEighths(const float* inner, float g0, float g8, float speed, float tolerance) {
   if (!CanHide(0.125f, speed)) return 0;
   auto below = [&](__m128 sums, float h) {
@@ -324,6 +324,7 @@ std::vector<SweepEnd> TransitionSweeper::Prepare(const std::vector<Phase>& poses
   std::vector<SweepEnd> ends(count);
   for (int i = 0; i < count; ++i) {
     ends[i].pose = poses[i];
+    ends[i].least = std::numeric_limits<float>::infinity();
     ends[i].separations.resize(pair_count_);
     for (int p = 0; p < pair_count_; ++p) {
       ends[i].separations[p] = separations_[p * stride + i];
@@ -429,6 +430,9 @@ void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
   poses_.Resize(interval_count * kLanes);
   alignas(32) static constexpr float kEighths[kLanes] = {1 / 8.f, 2 / 8.f, 3 / 8.f, 4 / 8.f,
                                                          5 / 8.f, 6 / 8.f, 7 / 8.f, 4 / 8.f};
+  // The least of a block test's eight lanes (the early stop) must be that
+  // of the seven recorded.
+  static_assert(kEighths[7] == kEighths[3], "the spare lane repeats the midpoint");
   for (int i = 0; i < interval_count; ++i) {
     const Path& path = paths[intervals_[i].path];
     poses_.SetLerpBlock(i, path.from->pose, path.to->pose, kEighths);

@@ -107,7 +107,9 @@ TEST_F(BatchKinematicsTest, SimdSeparationsMatchTheScalarDistanceOnEveryPair) {
   }
 }
 
-// Segment distances with known answers, scalar and SIMD.
+// Block tests give each pair's separations at the eight poses of its block
+// and their least; with a threshold they stop right after the first test
+// below it, whatever the count (odd or even) and wherever that test is.
 TEST_F(BatchKinematicsTest, BlockSeparationsGiveEachPairAtTheEightPosesOfItsBlock) {
   const CollisionModel collisions(model_);
   const PoseBatch batch = BatchOf(RandomPoses(24, 16));  // Three blocks.
@@ -133,24 +135,34 @@ TEST_F(BatchKinematicsTest, BlockSeparationsGiveEachPairAtTheEightPosesOfItsBloc
     }
     EXPECT_EQ(lanes_least[t], least[t]) << "test " << t;
   }
-  // With a threshold, the tests stop after the first one with a lane
-  // below it: the median test's least separation stops at the first test
-  // that low, and nothing after it is written.
-  std::vector<float> sorted = least;
-  std::sort(sorted.begin(), sorted.end());
-  const float threshold = sorted[sorted.size() / 2] + 1e-6f;
-  const int first_below = static_cast<int>(
-      std::find_if(least.begin(), least.end(), [&](float g) { return g < threshold; }) -
-      least.begin());
-  ASSERT_LT(first_below + 1, count);
-  std::vector<float> stopped(out.size(), 123.f);
-  EXPECT_EQ(capsules.BlockSeparations(tests.data(), count, stopped.data(), nullptr, threshold),
-            first_below + 1);
-  for (size_t i = 0; i < out.size(); ++i) {
-    EXPECT_EQ(stopped[i], i < (first_below + 1) * kBatchLanes ? out[i] : 123.f) << i;
+  // With a threshold between the least and the second least of all, the
+  // tests stop right after the one with the least, and nothing after it is
+  // written: that test put at every place of every count from 1 up.
+  const int m = static_cast<int>(std::min_element(least.begin(), least.end()) - least.begin());
+  std::vector<float> others = least;
+  others.erase(others.begin() + m);
+  const float second = *std::min_element(others.begin(), others.end());
+  ASSERT_LT(least[m], second);
+  const float threshold = (least[m] + second) / 2;
+  for (int n = 1; n <= count; ++n) {
+    for (int at = 0; at < n; ++at) {
+      std::vector<CapsuleBatch::BlockTest> order = tests;
+      order.erase(order.begin() + m);
+      order.insert(order.begin() + at, tests[m]);
+      std::vector<float> whole(out.size()), stopped(out.size(), 123.f);
+      capsules.BlockSeparations(order.data(), n, whole.data());
+      ASSERT_EQ(capsules.BlockSeparations(order.data(), n, stopped.data(), nullptr, threshold),
+                at + 1)
+          << n << " tests, the least at " << at;
+      for (size_t i = 0; i < static_cast<size_t>(n) * kBatchLanes; ++i) {
+        ASSERT_EQ(stopped[i], i < static_cast<size_t>(at + 1) * kBatchLanes ? whole[i] : 123.f)
+            << n << " tests, the least at " << at << ", value " << i;
+      }
+    }
   }
 }
 
+// Segment distances with known answers, scalar and SIMD.
 TEST(SegmentDistanceTest, KnownCases) {
   struct Case {
     Vec3 p1, q1, p2, q2;

@@ -7,7 +7,8 @@
 // Poses, transforms and capsule ends are stored in blocks of kBatchLanes
 // poses, component by component (structure of arrays); the accessors hide
 // the layout. Lanes past size() in the last block are padding: their poses
-// are the rest pose and their results are never read.
+// are the rest pose and their results are not to be read (a block test's
+// least lane includes them).
 #ifndef DACTYL_BATCH_KINEMATICS_H_
 #define DACTYL_BATCH_KINEMATICS_H_
 

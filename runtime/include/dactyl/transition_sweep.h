@@ -59,7 +59,9 @@ inline constexpr float kMaxHiddenPenetration = 0.001f;  // 1 mm
 struct SweepEnd {
   Phase pose;
   std::vector<float> separations;  // By CollisionModel::pairs() index.
-  float least = std::numeric_limits<float>::infinity();  // Of the separations.
+  // The least of the separations (Prepare sets it; a SweepEnd made
+  // otherwise has every pair checked for contact at the end).
+  float least = -std::numeric_limits<float>::infinity();
 };
 
 class TransitionSweeper {
@@ -93,9 +95,10 @@ class TransitionSweeper {
 
   // With `first_only`, a sweep stops at the first contact it finds and
   // reports it: enough to know that a path collides, and by what, without
-  // the deepest of every pair. (The eighths test a path's pairs one by one,
-  // the likeliest to collide first, and stop at the first that does; a
-  // deeper level reports the contacts of all its midpoints.)
+  // the deepest of every pair. (Pairs in contact at an end are all
+  // reported; the eighths test a path's pairs one by one, the likeliest to
+  // collide first, and stop at the first that does; a deeper level reports
+  // the contacts of all its midpoints.)
   void set_first_contact_only(bool first_only) { first_only_ = first_only; }
 
   // Poses whose capsules were computed, over all sweeps (for benchmarks
