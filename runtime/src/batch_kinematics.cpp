@@ -242,9 +242,10 @@ inline float LeastLane(V8 v) {
   return v[0];
 }
 
-// Broadcast to every lane.
-inline Lengths SameLengths(float a, float e, float inv_a, float inv_e) {
-  return {V8{} + a, V8{} + e, V8{} + inv_a, V8{} + inv_e};
+// Capsules a and b's squared lengths and reciprocals, in every lane.
+inline Lengths PairLengths(const std::vector<float>& length2,
+                           const std::vector<float>& inv_length2, int a, int b) {
+  return {V8{} + length2[a], V8{} + length2[b], V8{} + inv_length2[a], V8{} + inv_length2[b]};
 }
 
 // fn(0), fn(1), ... fn(count - 1); a fn that returns bool stops the loop
@@ -409,8 +410,7 @@ void CapsuleBatch::PairSeparations(float* separation) const {
   auto pair = [&](int p) __attribute__((always_inline)) {
     const auto [a, b] = pairs[p];
     const float radii = capsules[a].radius + capsules[b].radius;
-    const Lengths lengths =
-        SameLengths(length2_[a], length2_[b], inv_length2_[a], inv_length2_[b]);
+    const Lengths lengths = PairLengths(length2_, inv_length2_, a, b);
     for (int k = 0; k < blocks; ++k) {
       const float* pa = Block(k, a);
       const float* pb = Block(k, b);
@@ -470,41 +470,22 @@ void CapsuleBatch::Separations(const Test* tests, int count, float* out) const {
 int CapsuleBatch::BlockSeparations(const BlockTest* tests, int count, float* out,
                                    float* least, float stop_below) const {
   const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
-  auto separation = [&](const BlockTest& t) __attribute__((always_inline)) {
+  // Test i: its separations and their least stored; true when that is
+  // below stop_below.
+  auto test = [&](int i) __attribute__((always_inline)) {
+    const BlockTest& t = tests[i];
     const float* pa = Block(t.block, t.a);
     const float* pb = Block(t.block, t.b);
-    return SegmentDistance(LoadEnd(pa), LoadEnd(pa + 3 * kBatchLanes), LoadEnd(pb),
-                           LoadEnd(pb + 3 * kBatchLanes), SameLengths(length2_[t.a], length2_[t.b], inv_length2_[t.a], inv_length2_[t.b])) -
-           (capsules[t.a].radius + capsules[t.b].radius);
-  };
-  // Stores test i's separations and their least; true when that is below
-  // stop_below.
-  auto keep = [&](int i, V8 d) __attribute__((always_inline)) {
+    const V8 d = SegmentDistance(LoadEnd(pa), LoadEnd(pa + 3 * kBatchLanes), LoadEnd(pb),
+                                 LoadEnd(pb + 3 * kBatchLanes),
+                                 PairLengths(length2_, inv_length2_, t.a, t.b)) -
+                 (capsules[t.a].radius + capsules[t.b].radius);
     Store(out + static_cast<size_t>(i) * kBatchLanes, d);
     const float m = LeastLane(d);
     if (least != nullptr) least[i] = m;
     return m < stop_below;
   };
-  // Two tests side by side: the kernel is one long chain of dependent
-  // steps, and two chains keep the machine busier than one.
-  int made = count;
-  auto two = [&](int k) __attribute__((always_inline)) {
-    const int i = 2 * k;
-    const bool second = i + 1 < count;
-    const V8 d0 = separation(tests[i]);
-    const V8 d1 = separation(tests[second ? i + 1 : i]);
-    if (keep(i, d0)) {
-      made = i + 1;
-      return true;
-    }
-    if (second && keep(i + 1, d1)) {
-      made = i + 2;
-      return true;
-    }
-    return false;
-  };
-  RunBlocks(two, (count + 1) / 2, false);
-  return made;
+  return RunBlocks(test, count, false);
 }
 
 void SegmentDistances(const Vec3* p1, const Vec3* q1, const Vec3* p2,

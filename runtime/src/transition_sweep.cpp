@@ -165,10 +165,6 @@ unsigned RefinedEighths(const float* inner, float g0, float g8, float speed, flo
   return eighths & kQuarters8[quarters] & kHalves8[halves];
 }
 
-}  // namespace
-
-namespace {
-
 // The first level of a path for pairs 0 .. count - 1: each pair's speed
 // bound V_a + V_b, its score (close at the ends and fast: the likeliest to
 // collide has the least) and whether it needs samples (neither the speed
