@@ -260,6 +260,7 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
   pair_speed_.resize(pair_count_);
   pair_score_.resize(pair_count_);
   pair_kept_.resize(pair_count_);
+  pair_index_.resize(pair_count_);
 }
 
 void TransitionSweeper::SetSpreads(const Phase& a, const Phase& b) {
@@ -403,16 +404,22 @@ size_t TransitionSweeper::KeepPairs(const float* __restrict g0s, const float* __
   } else {
     std::apply([](auto... a) { FirstLevelPortable(a...); }, arguments);
   }
-  // Without branches (whether a pair is kept is close to a coin toss):
-  // every item is written, and counted when kept.
-  size_t count = 0, best = 0;
-  float probe_score = std::numeric_limits<float>::infinity();
+  // The kept pairs' indices without branches (whether a pair is kept is
+  // close to a coin toss): every index is written, and counted when kept.
+  int* index = pair_index_.data();
+  size_t count = 0;
   for (int p = 0; p < pair_count_; ++p) {
-    SetItem(&items[count], interval, p, g0s[p], g1s[p], speed[p]);
-    const bool better = kept[p] & (score[p] < probe_score);
-    probe_score = better ? score[p] : probe_score;
-    best = better ? count : best;
+    index[count] = p;
     count += kept[p];
+  }
+  size_t best = 0;
+  float probe_score = std::numeric_limits<float>::infinity();
+  for (size_t i = 0; i < count; ++i) {
+    const int p = index[i];
+    SetItem(&items[i], interval, p, g0s[p], g1s[p], speed[p]);
+    const bool better = score[p] < probe_score;
+    probe_score = better ? score[p] : probe_score;
+    best = better ? i : best;
   }
   *probe = best;
   return count;
@@ -436,63 +443,58 @@ void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
   capsules_.Compute(*model_, poses_);
   poses_evaluated_ += interval_count * 7;
   const size_t item_count = item_count_;
-  block_tests_.resize(item_count);
-  for (size_t i = 0; i < item_count; ++i) {
-    const auto [ca, cb] = pairs[items_[i].pair];
-    block_tests_[i] = {items_[i].interval, ca, cb};
-  }
-  eighths_.resize(item_count * kLanes);
-  // Path by path (an interval each, its items together); when the first
-  // contact is enough, a path's tests stop at the first pair that finds
-  // one (StartPaths put the likeliest first).
-  tested_.resize(item_count);
-  least_.resize(item_count);
+  // Path by path (an interval each, its items together): the block tests,
+  // then each point recorded and the eighths that every enclosing interval
+  // (the whole path, its half, its quarter) left uncleared made the next
+  // level's intervals and items. When the first contact is enough, a
+  // path's tests stop at the first pair that finds one (StartPaths put the
+  // likeliest first), and what the path had already handed on is taken
+  // back.
   const float stop_below = first_only_ ? -tolerance : -std::numeric_limits<float>::infinity();
-  for (size_t begin = 0, end = 0; begin < item_count; begin = end) {
-    while (end < item_count && items_[end].interval == items_[begin].interval) ++end;
-    const int done = capsules_.BlockSeparations(
-        block_tests_.data() + begin, static_cast<int>(end - begin),
-        eighths_.data() + begin * kLanes, least_.data() + begin, stop_below);
-    std::fill(tested_.begin() + begin, tested_.begin() + begin + done, 1);
-    std::fill(tested_.begin() + begin + done, tested_.begin() + end, 0);
-  }
-  // Record the points; keep the eighths whose every enclosing interval
-  // (the whole path, its half, its quarter) the bound could not clear.
-  leaves_.assign(item_count, 0);
-  for (size_t i = 0; i < item_count; ++i) {
-    if (!tested_[i]) continue;
-    const Item& item = items_[i];
-    const int path = intervals_[item.interval].path;
-    const float* inner = &eighths_[i * kLanes];  // At 1/8 ... 7/8.
-    if (trace_ != nullptr) {
-      for (int k = 1; k < 8; ++k) trace_->push_back({k / 8.f, item.pair});
-    }
-    if (least_[i] < -tolerance) {  // A contact: no refinement for this pair.
-      for (int k = 1; k < 8; ++k) Record(path, item.pair, inner[k - 1], k / 8.f, tolerance);
-      continue;
-    }
-    leaves_[i] = RefinedEighths(inner, item.g0, item.g1, item.speed, tolerance);
-  }
-  // The eighths as the next level's intervals and items (none for a path
-  // that found a contact, when the first is enough).
-  child_.assign(static_cast<size_t>(interval_count) * 8, -1);
+  block_tests_.resize(pair_count_);
+  eighths_.resize(static_cast<size_t>(pair_count_) * kLanes);
+  least_.resize(pair_count_);
   next_intervals_.clear();
   if (next_items_.size() < item_count * 8) next_items_.resize(item_count * 8);
   size_t next = 0;
-  for (size_t i = 0; i < item_count; ++i) {
-    const Item& item = items_[i];
-    const Interval span = intervals_[item.interval];
-    if (leaves_[i] == 0 || (first_only_ && path_found_[span.path])) continue;
-    for (unsigned bits = leaves_[i]; bits != 0; bits &= bits - 1) {  // Each set bit.
-      const int k = __builtin_ctz(bits);
-      int& child = child_[static_cast<size_t>(item.interval) * 8 + k];
-      if (child < 0) {
-        child = static_cast<int>(next_intervals_.size());
-        next_intervals_.push_back({span.path, k / 8.f, (k + 1) / 8.f});
+  for (size_t begin = 0, end = 0; begin < item_count; begin = end) {
+    const int interval = items_[begin].interval;
+    while (end < item_count && items_[end].interval == interval) ++end;
+    const int count = static_cast<int>(end - begin);
+    for (int j = 0; j < count; ++j) {
+      const auto [ca, cb] = pairs[items_[begin + j].pair];
+      block_tests_[j] = {interval, ca, cb};
+    }
+    const int done = capsules_.BlockSeparations(block_tests_.data(), count, eighths_.data(),
+                                                least_.data(), stop_below);
+    const Interval span = intervals_[interval];
+    const size_t next_before = next, intervals_before = next_intervals_.size();
+    int child[8] = {-1, -1, -1, -1, -1, -1, -1, -1};  // Next-level interval of each eighth.
+    for (int j = 0; j < done; ++j) {
+      const Item& item = items_[begin + j];
+      const float* inner = &eighths_[static_cast<size_t>(j) * kLanes];  // At 1/8 ... 7/8.
+      if (trace_ != nullptr) {
+        for (int k = 1; k < 8; ++k) trace_->push_back({k / 8.f, item.pair});
       }
-      const float g0 = k == 0 ? item.g0 : eighths_[i * kLanes + k - 1];
-      const float g1 = k == 7 ? item.g1 : eighths_[i * kLanes + k];
-      SetItem(&next_items_[next++], child, item.pair, g0, g1, item.speed);
+      if (least_[j] < -tolerance) {  // A contact: no refinement for this pair.
+        for (int k = 1; k < 8; ++k) Record(span.path, item.pair, inner[k - 1], k / 8.f, tolerance);
+        continue;
+      }
+      const unsigned leaves = RefinedEighths(inner, item.g0, item.g1, item.speed, tolerance);
+      for (unsigned bits = leaves; bits != 0; bits &= bits - 1) {  // Each set bit.
+        const int k = __builtin_ctz(bits);
+        if (child[k] < 0) {
+          child[k] = static_cast<int>(next_intervals_.size());
+          next_intervals_.push_back({span.path, k / 8.f, (k + 1) / 8.f});
+        }
+        const float g0 = k == 0 ? item.g0 : inner[k - 1];
+        const float g1 = k == 7 ? item.g1 : inner[k];
+        SetItem(&next_items_[next++], child[k], item.pair, g0, g1, item.speed);
+      }
+    }
+    if (first_only_ && path_found_[span.path]) {  // Nothing more to prove.
+      next = next_before;
+      next_intervals_.resize(intervals_before);
     }
   }
   std::swap(intervals_, next_intervals_);

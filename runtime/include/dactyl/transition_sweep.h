@@ -177,6 +177,7 @@ class TransitionSweeper {
   // how likely it is to collide (least first) and whether it needs samples.
   std::vector<float> pair_speed_, pair_score_;
   std::vector<int> pair_kept_;  // (Not char: a char store may alias anything.)
+  std::vector<int> pair_index_;  // The kept pairs, in order.
   // StartPaths of one path whose ends have the separations g0s, g1s and
   // whose speeds and gaps are set: writes the pairs that need sampling as
   // items of `interval` and returns how many; *probe is the one likeliest
@@ -204,11 +205,11 @@ class TransitionSweeper {
   std::vector<Interval> intervals_, next_intervals_;
   std::vector<Item> items_, next_items_;  // The first item_count_ of items_ are live.
   size_t item_count_ = 0;
+  // The eighths of one path: per item, its block test, its separations at
+  // k/8 and the least of them.
   std::vector<CapsuleBatch::BlockTest> block_tests_;
-  std::vector<float> eighths_;         // Per item: its separations at k/8.
-  std::vector<char> tested_;           // Per item: its eighths were computed.
-  std::vector<float> least_;           // Per item: the least of them.
-  std::vector<unsigned char> leaves_;  // Per item: the eighths still to refine.
+  std::vector<float> eighths_;
+  std::vector<float> least_;
   std::vector<char> halves_;  // Per item and half: still needs refinement.
   std::vector<int> child_;    // Next-level interval of each half, or -1.
   std::vector<Path> one_path_;
