@@ -540,57 +540,55 @@ void TransitionSweeper::SweepChunk(const Path* paths, size_t n, float tolerance,
     if (midpoint_separations_.size() < item_count) midpoint_separations_.resize(item_count);
     capsules_.Separations(tests_.data(), static_cast<int>(item_count),
                           midpoint_separations_.data());
-    // Record each midpoint; mark the halves that still need refinement and
-    // the child intervals they need.
-    if (halves_.size() < item_count * 2) halves_.resize(item_count * 2);
-    child_.assign(static_cast<size_t>(interval_count) * 2, 0);
+    // Record each midpoint and hand on the halves that still need
+    // refinement, their intervals made when first needed. A level's items
+    // come path by path (each level hands them on in order), so when the
+    // first contact is enough, what a path that finds one had handed on is
+    // taken back, and it hands on nothing more.
+    child_.assign(static_cast<size_t>(interval_count) * 2, -1);
+    next_intervals_.clear();
+    if (next_items_.size() < item_count * 2) next_items_.resize(item_count * 2);
+    size_t next = 0;
+    int path = -1;
+    size_t path_next = 0, path_intervals = 0;  // Where the path's hand-on began.
     for (size_t i = 0; i < item_count; ++i) {
       const Item& item = items_[i];
       const Interval& span = intervals_[item.interval];
-      const size_t slot = static_cast<size_t>(span.path) * pair_count_ + item.pair;
-      halves_[2 * i] = halves_[2 * i + 1] = 0;
+      if (span.path != path) {
+        path = span.path;
+        path_next = next;
+        path_intervals = next_intervals_.size();
+      }
+      const size_t slot = static_cast<size_t>(path) * pair_count_ + item.pair;
       if (deepest_[slot] < 0) continue;  // Found colliding meanwhile.
+      const bool found_before = path_found_[path];
       const float gm = midpoint_separations_[i];
       const float mid = (span.s0 + span.s1) * 0.5f;
-      Record(span.path, item.pair, gm, mid, tolerance);
+      Record(path, item.pair, gm, mid, tolerance);
       if (trace_ != nullptr) trace_->push_back({mid, item.pair});
+      if (first_only_ && path_found_[path]) {
+        if (!found_before) {
+          next = path_next;
+          next_intervals_.resize(path_intervals);
+        }
+        continue;
+      }
       if (deepest_[slot] < 0) continue;
       const float h = mid - span.s0;
-      const char left = NeedsRefinement(item.g0, gm, h, item.speed, tolerance);
-      const char right = NeedsRefinement(gm, item.g1, h, item.speed, tolerance);
-      halves_[2 * i] = left;
-      halves_[2 * i + 1] = right;
-      child_[2 * item.interval] |= left;
-      child_[2 * item.interval + 1] |= right;
-    }
-    // The next level's intervals (none for a path that found a contact,
-    // when the first is enough).
-    next_intervals_.clear();
-    for (int i = 0; i < interval_count; ++i) {
-      const Interval& span = intervals_[i];
-      const bool dropped = first_only_ && path_found_[span.path];
-      const float mid = (span.s0 + span.s1) * 0.5f;
-      for (int half = 0; half < 2; ++half) {
-        int& child = child_[2 * i + half];
-        if (child == 0 || dropped) {
-          child = -1;
-          continue;
+      auto hand_on = [&](int half, float s0, float s1, float g0, float g1) {
+        int& child = child_[2 * item.interval + half];
+        if (child < 0) {
+          child = static_cast<int>(next_intervals_.size());
+          next_intervals_.push_back({path, s0, s1});
         }
-        child = static_cast<int>(next_intervals_.size());
-        next_intervals_.push_back(half == 0 ? Interval{span.path, span.s0, mid}
-                                            : Interval{span.path, mid, span.s1});
+        SetItem(&next_items_[next++], child, item.pair, g0, g1, item.speed);
+      };
+      if (NeedsRefinement(item.g0, gm, h, item.speed, tolerance)) {
+        hand_on(0, span.s0, mid, item.g0, gm);
       }
-    }
-    if (next_items_.size() < item_count * 2) next_items_.resize(item_count * 2);
-    size_t next = 0;
-    for (size_t i = 0; i < item_count; ++i) {
-      const Item& item = items_[i];
-      const float gm = midpoint_separations_[i];
-      const int left = child_[2 * item.interval], right = child_[2 * item.interval + 1];
-      SetItem(&next_items_[next], left, item.pair, item.g0, gm, item.speed);
-      next += halves_[2 * i] && left >= 0;
-      SetItem(&next_items_[next], right, item.pair, gm, item.g1, item.speed);
-      next += halves_[2 * i + 1] && right >= 0;
+      if (NeedsRefinement(gm, item.g1, h, item.speed, tolerance)) {
+        hand_on(1, mid, span.s1, gm, item.g1);
+      }
     }
     std::swap(intervals_, next_intervals_);
     std::swap(items_, next_items_);

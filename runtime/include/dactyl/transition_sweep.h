@@ -210,7 +210,6 @@ class TransitionSweeper {
   std::vector<CapsuleBatch::BlockTest> block_tests_;
   std::vector<float> eighths_;
   std::vector<float> least_;
-  std::vector<char> halves_;  // Per item and half: still needs refinement.
   std::vector<int> child_;    // Next-level interval of each half, or -1.
   std::vector<Path> one_path_;
   std::vector<std::vector<SweptContact>> one_result_;
