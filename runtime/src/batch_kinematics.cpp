@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <type_traits>
 
 #include "dactyl/forward_kinematics.h"
@@ -50,14 +51,16 @@ __attribute__((always_inline)) inline void Turn(V8& ux, V8& uy, V8& uz, V8& vx,
 }
 
 // FK of one block of poses into `frames` (node by node, 12 components of
-// eight lanes a node); `sink(node, frame)` is called with every node's
-// frame once it is stored, in parent-before-child order. The same steps as
-// the one-pose kernel (forward_kinematics.cpp), on eight lanes.
+// eight lanes a node; only the nodes whose bit is set in `stored`: the
+// others' frames are not read back); `sink(node, x, y, z, t)` is called
+// with every node's frame (its columns and translation), in parent-before-
+// child order. The same steps as the one-pose kernel
+// (forward_kinematics.cpp), on eight lanes.
 template <typename Sink>
 __attribute__((always_inline)) inline void BlockKernel(const HandModel& model,
                                                        const PoseBatch& poses,
                                                        int block, float* __restrict frames,
-                                                       Sink& sink) {
+                                                       uint64_t stored, Sink& sink) {
   const Channel* channels = model.channels().data();
   const ChannelFactor* factors = model.channel_factors().data();
   const int channel_count = model.channel_count();
@@ -151,15 +154,28 @@ __attribute__((always_inline)) inline void BlockKernel(const HandModel& model,
         }
       }
     }
-    float* out = frames + i * 12 * kBatchLanes;
-    Store(out + 0 * kBatchLanes, xx), Store(out + 1 * kBatchLanes, xy);
-    Store(out + 2 * kBatchLanes, xz), Store(out + 3 * kBatchLanes, yx);
-    Store(out + 4 * kBatchLanes, yy), Store(out + 5 * kBatchLanes, yz);
-    Store(out + 6 * kBatchLanes, zx), Store(out + 7 * kBatchLanes, zy);
-    Store(out + 8 * kBatchLanes, zz), Store(out + 9 * kBatchLanes, tx);
-    Store(out + 10 * kBatchLanes, ty), Store(out + 11 * kBatchLanes, tz);
-    sink(i, static_cast<const float*>(out));
+    if (stored >> i & 1) {
+      float* out = frames + i * 12 * kBatchLanes;
+      Store(out + 0 * kBatchLanes, xx), Store(out + 1 * kBatchLanes, xy);
+      Store(out + 2 * kBatchLanes, xz), Store(out + 3 * kBatchLanes, yx);
+      Store(out + 4 * kBatchLanes, yy), Store(out + 5 * kBatchLanes, yz);
+      Store(out + 6 * kBatchLanes, zx), Store(out + 7 * kBatchLanes, zy);
+      Store(out + 8 * kBatchLanes, zz), Store(out + 9 * kBatchLanes, tx);
+      Store(out + 10 * kBatchLanes, ty), Store(out + 11 * kBatchLanes, tz);
+    }
+    sink(i, V3{xx, xy, xz}, V3{yx, yy, yz}, V3{zx, zy, zz}, V3{tx, ty, tz});
   }
+}
+
+// The nodes whose frames a later node starts from (a child that does not
+// follow its parent directly: the registers then hold another node's).
+uint64_t ReloadedFrames(const HandModel& model) {
+  uint64_t reloaded = 0;
+  for (int i = 0; i < model.node_count(); ++i) {
+    const int parent = model.nodes()[i].parent;
+    if (parent >= 0 && parent != i - 1) reloaded |= uint64_t{1} << parent;
+  }
+  return reloaded;
 }
 
 inline V3 LoadEnd(const float* p) {
@@ -168,7 +184,7 @@ inline V3 LoadEnd(const float* p) {
 
 // For FK alone: the frames are the result.
 struct NoSink {
-  __attribute__((always_inline)) void operator()(int, const float*) {}
+  __attribute__((always_inline)) void operator()(int, V3, V3, V3, V3) {}
 };
 
 // Writes the ends of the capsules of each node (capsules are stored node by
@@ -177,10 +193,8 @@ struct CapsuleSink {
   const CollisionCapsule* capsule;
   const CollisionCapsule* capsule_end;
   float* out;
-  __attribute__((always_inline)) void operator()(int node, const float* frame) {
+  __attribute__((always_inline)) void operator()(int node, V3 x, V3 y, V3 z, V3 t) {
     for (; capsule != capsule_end && capsule->node == node; ++capsule) {
-      const V3 x = LoadEnd(frame), y = LoadEnd(frame + 3 * kBatchLanes),
-               z = LoadEnd(frame + 6 * kBatchLanes), t = LoadEnd(frame + 9 * kBatchLanes);
       const V3 a = x * capsule->a.x + y * capsule->a.y + z * capsule->a.z + t;
       const V3 b = x * capsule->b.x + y * capsule->b.y + z * capsule->b.z + t;
       Store(out + 0 * kBatchLanes, a.x);
@@ -342,7 +356,7 @@ bool ComputeForwardKinematicsBatch(const HandModel& model,
   out->values_.resize(poses.blocks() * block_floats);
   auto block = [&](int b) __attribute__((always_inline)) {
     NoSink sink;
-    BlockKernel(model, poses, b, out->values_.data() + b * block_floats, sink);
+    BlockKernel(model, poses, b, out->values_.data() + b * block_floats, ~uint64_t{0}, sink);
   };
   RunBlocks(block, poses.blocks(), portable);
   return true;
@@ -367,12 +381,13 @@ bool CapsuleBatch::Compute(const HandModel& model, const PoseBatch& poses,
   if (!FitsKernel(model)) return false;
   Resize(poses.size());
   const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
+  const uint64_t reloaded = ReloadedFrames(model);
   auto block = [&](int b) __attribute__((always_inline)) {
     CapsuleSink sink{capsules.data(), capsules.data() + capsules.size(),
                      ends_.data() + static_cast<size_t>(b) * capsules.size() * 6 *
                                         kBatchLanes};
     alignas(32) float frames[kMaxNodes * 12 * kBatchLanes];
-    BlockKernel(model, poses, b, frames, sink);
+    BlockKernel(model, poses, b, frames, reloaded, sink);
   };
   RunBlocks(block, poses.blocks(), portable);
   return true;
