@@ -455,7 +455,6 @@ void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
   eighths_.resize(static_cast<size_t>(pair_count_) * kLanes);
   least_.resize(pair_count_);
   next_intervals_.clear();
-  if (next_items_.size() < item_count * 8) next_items_.resize(item_count * 8);
   size_t next = 0;
   for (size_t begin = 0, end = 0; begin < item_count; begin = end) {
     const int interval = items_[begin].interval;
@@ -469,6 +468,10 @@ void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
                                                 least_.data(), stop_below);
     const Interval span = intervals_[interval];
     const size_t next_before = next, intervals_before = next_intervals_.size();
+    // Room for every eighth of every pair tested (most of it unused: a
+    // whole level's worth would be zero-filled for nothing).
+    const size_t room = next + static_cast<size_t>(done) * 8;
+    if (next_items_.size() < room) next_items_.resize(std::max(room, 2 * next_items_.size()));
     int child[8] = {-1, -1, -1, -1, -1, -1, -1, -1};  // Next-level interval of each eighth.
     for (int j = 0; j < done; ++j) {
       const Item& item = items_[begin + j];
