@@ -11,6 +11,7 @@
 
 #include "dactyl/forward_kinematics.h"
 #include "dactyl/sample.h"
+#include "fast_trig.h"
 
 namespace dactyl {
 namespace {
@@ -88,10 +89,17 @@ int PlanarKnuckle(const HandModel& model, int node, int frame) {
 }
 
 // sin of the largest angle between two planes whose angles move linearly
-// from (a0, b0) to (a1, b1).
-float LargestSine(float a0, float b0, float a1, float b1) {
-  const float widest = std::max(std::fabs(b0 - a0), std::fabs(b1 - a1));
-  return widest >= 1.5707963f ? 1.f : std::sin(widest);
+// between the ends of `a` and `b`. Below a right angle |sin| grows with the
+// angle, so it is the larger |sin(b - a)| of the two ends, from the ends'
+// sines and cosines; rounded up by 1e-6 for their error (about 1e-7).
+template <typename Spread>
+float LargestSine(const Spread& a, const Spread& b) {
+  const float widest =
+      std::max(std::fabs(b.angle[0] - a.angle[0]), std::fabs(b.angle[1] - a.angle[1]));
+  if (widest >= 1.5707963f) return 1.f;
+  const float s0 = b.sin[0] * a.cos[0] - b.cos[0] * a.sin[0];
+  const float s1 = b.sin[1] * a.cos[1] - b.cos[1] * a.sin[1];
+  return std::min(1.f, std::max(std::fabs(s0), std::fabs(s1)) + 1e-6f);
 }
 
 // The least |distance| of the point (x, y) from a plane through (ox, oy)
@@ -256,6 +264,7 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
   }
   reach_speed_.resize(reach_.size());
   spreads_.resize(fingers_.size());
+  spread_trig_.assign(3 * ((2 * fingers_.size() + 3) / 4 * 4), 0.f);
   pair_count_ = collisions.pair_count();
   pair_speed_.resize(pair_count_);
   pair_score_.resize(pair_count_);
@@ -265,13 +274,21 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
 
 void TransitionSweeper::SetSpreads(const Phase& a, const Phase& b) {
   const size_t n = fingers_.size();
+  // Both ends' angles, their sines and cosines four at a time.
+  float* angle = spread_trig_.data();
+  float* sine = angle + spread_trig_.size() / 3;
+  float* cosine = sine + spread_trig_.size() / 3;
+  for (size_t f = 0; f < n; ++f) {
+    angle[2 * f] = a[fingers_[f].dof] * fingers_[f].factor;
+    angle[2 * f + 1] = b[fingers_[f].dof] * fingers_[f].factor;
+  }
+  internal::SinCos(angle, sine, cosine, static_cast<int>(2 * n));
   for (size_t f = 0; f < n; ++f) {
     Spread& s = spreads_[f];
-    s.angle[0] = a[fingers_[f].dof] * fingers_[f].factor;
-    s.angle[1] = b[fingers_[f].dof] * fingers_[f].factor;
     for (int e = 0; e < 2; ++e) {
-      s.cos[e] = std::cos(s.angle[e]);
-      s.sin[e] = std::sin(s.angle[e]);
+      s.angle[e] = angle[2 * f + e];
+      s.sin[e] = sine[2 * f + e];
+      s.cos[e] = cosine[2 * f + e];
     }
   }
   // Once a path for every two fingers, not once a capsule pair.
@@ -282,7 +299,7 @@ void TransitionSweeper::SetSpreads(const Phase& a, const Phase& b) {
       const Spread& sg = spreads_[g];
       gap_distance_[f * n + g] =
           LeastDistance(fingers_[f].x, fingers_[f].y, fingers_[g].x, fingers_[g].y, sg);
-      gap_sine_[f * n + g] = LargestSine(sf.angle[0], sg.angle[0], sf.angle[1], sg.angle[1]);
+      gap_sine_[f * n + g] = LargestSine(sf, sg);
     }
   }
 }

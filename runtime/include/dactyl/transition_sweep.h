@@ -160,6 +160,9 @@ class TransitionSweeper {
     float angle[2], cos[2], sin[2];
   };
   std::vector<Spread> spreads_;
+  // The ends' angles, then their sines, then their cosines (each finger's
+  // two ends; each third rounded up to four).
+  std::vector<float> spread_trig_;
   // Per two fingers A, B on the path: the least distance of A's knuckle
   // from B's plane, and the sine of the planes' largest angle; [A *
   // fingers + B], then one for "no planes" whose bound is -infinity.
