@@ -133,8 +133,9 @@ bool BoundDips(float g0, float g1, float h, float speed, float tolerance) {
 }
 bool CanHide(float h, float speed) { return h * speed > 2 * kMaxHiddenPenetration; }
 bool NeedsRefinement(float g0, float g1, float h, float speed, float tolerance) {
-  // Both tests always made (no branch to mispredict).
-  return BoundDips(g0, g1, h, speed, tolerance) & CanHide(h, speed);
+  // Both tests always made (no branch to mispredict): & of their bits.
+  return static_cast<int>(BoundDips(g0, g1, h, speed, tolerance)) &
+         static_cast<int>(CanHide(h, speed));
 }
 
 // Of the eighths of a path whose separations at k/8 are g0 (k = 0),
