@@ -195,8 +195,9 @@ __attribute__((always_inline)) inline void FirstLevelLoop(
                                     gap_sine[gap_ab[p]], span_a[p], span_b[p], radii[p]);
     speed[p] = v;
     score[p] = g0 + g1 - 0.5f * v;
-    kept[p] = NeedsRefinement(g0, g1, 1, v, tolerance) & (plane < -tolerance) &
-              (std::min(g0, g1) >= -tolerance);
+    kept[p] = static_cast<int>(NeedsRefinement(g0, g1, 1, v, tolerance)) &
+              static_cast<int>(plane < -tolerance) &
+              static_cast<int>(std::min(g0, g1) >= -tolerance);
   }
 }
 // Its two instruction sets' copies (see forward_kinematics.cpp).
