@@ -389,7 +389,7 @@ bool CapsuleBatch::Compute(const HandModel& model, const PoseBatch& poses,
     alignas(32) float frames[kMaxNodes * 12 * kBatchLanes];
     BlockKernel(model, poses, b, frames, reloaded, sink);
   };
-  RunBlocks(block, poses.blocks(), portable);
+  RunBlocks(block, poses.blocks(), portable || portable_);
   return true;
 }
 
@@ -435,7 +435,7 @@ void CapsuleBatch::PairSeparations(float* separation) const {
             d - radii);
     }
   };
-  RunBlocks(pair, count, false);
+  RunBlocks(pair, count, portable_);
 }
 
 void CapsuleBatch::Separations(const Test* tests, int count, float* out) const {
@@ -479,7 +479,7 @@ void CapsuleBatch::Separations(const Test* tests, int count, float* out) const {
       for (int l = 0; l < n; ++l) out[g * kBatchLanes + l] = d[l];
     }
   };
-  RunBlocks(group, groups, false);
+  RunBlocks(group, groups, portable_);
 }
 
 int CapsuleBatch::BlockSeparations(const BlockTest* tests, int count, float* out,
@@ -500,7 +500,7 @@ int CapsuleBatch::BlockSeparations(const BlockTest* tests, int count, float* out
     if (least != nullptr) least[i] = m;
     return m < stop_below;
   };
-  return RunBlocks(test, count, false);
+  return RunBlocks(test, count, portable_);
 }
 
 void SegmentDistances(const Vec3* p1, const Vec3* q1, const Vec3* p2,

@@ -418,7 +418,7 @@ size_t TransitionSweeper::KeepPairs(const float* __restrict g0s, const float* __
       pair_count_, speed, score, kept, g0s, g1s, pair_.reach_a.data(), pair_.reach_b.data(),
       reach_speed_.data(), pair_.gap_ab.data(), pair_.gap_ba.data(), gap_distance_.data(),
       gap_sine_.data(), pair_.span_a.data(), pair_.span_b.data(), pair_.radii.data(), tolerance);
-  if (ForwardKinematicsUsesAvx2()) {
+  if (!portable_ && ForwardKinematicsUsesAvx2()) {
     std::apply([](auto... a) { FirstLevelAvx2(a...); }, arguments);
   } else {
     std::apply([](auto... a) { FirstLevelPortable(a...); }, arguments);

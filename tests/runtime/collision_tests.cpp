@@ -204,15 +204,38 @@ TEST_F(CollisionTest, SweepingManyPathsAtOnceChangesNothing) {
   }
 }
 
+// fn(name, from, to) for each path of the suggestion of the bundled
+// international alphabet: every hold and release to every first phase.
+template <typename Fn>
+void ForEachSuggestionPath(Fn fn) {
+  const Result<Alphabet> loaded = LoadAlphabet(testing::SourcePath("alphabets/international"));
+  ASSERT_TRUE(loaded.ok()) << loaded.problems.ToString();
+  for (const Letter& from : loaded.value->letters) {
+    for (const Phase* start : {&from.gesture.Hold(), &from.gesture.Release()}) {
+      for (const Letter& to : loaded.value->letters) {
+        fn(from.name + " -> " + to.name, *start, to.gesture.phases.front());
+      }
+    }
+  }
+}
+
+// The contact of `contacts` between the same two capsules as `c`, or null.
+const SweptContact* SamePair(const std::vector<SweptContact>& contacts, const SweptContact& c) {
+  for (const SweptContact& d : contacts) {
+    if (d.contact.capsule_a == c.contact.capsule_a &&
+        d.contact.capsule_b == c.contact.capsule_b) {
+      return &d;
+    }
+  }
+  return nullptr;
+}
+
 // Stopping at the first contact answers whether a path collides exactly
 // as the whole sweep does, on the bundled alphabet's suggestion paths
 // (holds and releases to first phases); what it reports is one of the
 // whole sweep's contacts, no deeper than that pair's deepest, and it
 // makes fewer pair tests.
 TEST_F(CollisionTest, StoppingAtTheFirstContactFindsTheSameCollidingPaths) {
-  const Result<Alphabet> loaded = LoadAlphabet(testing::SourcePath("alphabets/international"));
-  ASSERT_TRUE(loaded.ok()) << loaded.problems.ToString();
-  const Alphabet& a = *loaded.value;
   const CollisionModel collisions(model_);
   TransitionSweeper whole(model_, collisions), first(model_, collisions);
   first.set_first_contact_only(true);
@@ -221,29 +244,52 @@ TEST_F(CollisionTest, StoppingAtTheFirstContactFindsTheSameCollidingPaths) {
   first.set_trace(&first_tests);
   std::vector<SweptContact> all, one;
   int colliding = 0;
-  for (const Letter& from : a.letters) {
-    for (const Phase* start : {&from.gesture.Hold(), &from.gesture.Release()}) {
-      for (const Letter& to : a.letters) {
-        whole.Sweep(*start, to.gesture.phases.front(), kDefaultCollisionTolerance, &all);
-        first.Sweep(*start, to.gesture.phases.front(), kDefaultCollisionTolerance, &one);
-        ASSERT_EQ(all.empty(), one.empty()) << from.name << " -> " << to.name;
-        colliding += !all.empty();
-        for (const SweptContact& c : one) {
-          auto same = [&](const SweptContact& d) {
-            return d.contact.capsule_a == c.contact.capsule_a &&
-                   d.contact.capsule_b == c.contact.capsule_b;
-          };
-          auto it = std::find_if(all.begin(), all.end(), same);
-          ASSERT_NE(it, all.end()) << from.name << " -> " << to.name;
-          EXPECT_LE(c.contact.depth, it->contact.depth + 1e-6f);
-        }
-      }
+  ForEachSuggestionPath([&](const std::string& name, const Phase& from, const Phase& to) {
+    whole.Sweep(from, to, kDefaultCollisionTolerance, &all);
+    first.Sweep(from, to, kDefaultCollisionTolerance, &one);
+    ASSERT_EQ(all.empty(), one.empty()) << name;
+    colliding += !all.empty();
+    for (const SweptContact& c : one) {
+      const SweptContact* deepest = SamePair(all, c);
+      ASSERT_NE(deepest, nullptr) << name;
+      EXPECT_LE(c.contact.depth, deepest->contact.depth + 1e-6f);
     }
-  }
+  });
   EXPECT_GT(colliding, 300);
   // 69 % of the whole sweep's tests; 92 % when only the deeper levels stop.
   EXPECT_LT(first_tests.size(), whole_tests.size() * 3 / 4)
       << first_tests.size() << " of " << whole_tests.size();
+}
+
+// The baseline x86-64 kernels (FK, pair tests, the first level), which
+// CPUs without AVX2 run, sweep as the AVX2 ones do: on every path of the
+// international alphabet's suggestion, the same pairs collide, as deep to
+// within rounding, after the same samples but for a few at the bounds' edge
+// (none here: 634,738 tests each). It fails when the portable first level
+// drops every seventh pair.
+TEST_F(CollisionTest, ThePortableKernelsSweepAsTheDefaultOnes) {
+  const CollisionModel collisions(model_);
+  TransitionSweeper fast(model_, collisions), portable(model_, collisions);
+  portable.set_portable(true);
+  std::vector<TransitionSweeper::PairTest> fast_tests, portable_tests;
+  fast.set_trace(&fast_tests);
+  portable.set_trace(&portable_tests);
+  std::vector<SweptContact> want, got;
+  int contacts = 0;
+  ForEachSuggestionPath([&](const std::string& name, const Phase& from, const Phase& to) {
+    fast.Sweep(from, to, kDefaultCollisionTolerance, &want);
+    portable.Sweep(from, to, kDefaultCollisionTolerance, &got);
+    ASSERT_EQ(got.size(), want.size()) << name;
+    for (const SweptContact& c : want) {
+      const SweptContact* same = SamePair(got, c);
+      ASSERT_NE(same, nullptr) << name;
+      EXPECT_NEAR(same->contact.depth, c.contact.depth, 1e-5f);
+    }
+    contacts += static_cast<int>(want.size());
+  });
+  EXPECT_GT(contacts, 300);
+  const double tests = static_cast<double>(fast_tests.size());
+  EXPECT_NEAR(static_cast<double>(portable_tests.size()), tests, tests * 1e-3);
 }
 
 // The finger-plane bound is a true lower bound: on random paths (random

@@ -110,6 +110,10 @@ class CapsuleBatch {
   int BlockSeparations(const BlockTest* tests, int count, float* out, float* least = nullptr,
                        float stop_below = -std::numeric_limits<float>::infinity()) const;
 
+  // Every method above with the baseline x86-64 kernels even on AVX2
+  // machines (tests of those kernels).
+  void set_portable(bool portable) { portable_ = portable; }
+
  private:
   const float* Block(int block, int capsule) const {
     return &ends_[(static_cast<size_t>(block) * capsule_count() + capsule) * 6 *
@@ -122,6 +126,7 @@ class CapsuleBatch {
 
   const CollisionModel* collisions_;
   int count_ = 0;
+  bool portable_ = false;
   std::vector<float> ends_;  // [block][capsule][ax ay az bx by bz][lane].
   // Per capsule: its squared length (a rigid capsule keeps it) and the
   // reciprocal.

@@ -100,6 +100,12 @@ class TransitionSweeper {
   // collide first, and stop at the first that does; a deeper level reports
   // the contacts of all its midpoints.)
   void set_first_contact_only(bool first_only) { first_only_ = first_only; }
+  // The baseline x86-64 kernels even on AVX2 machines (tests of those
+  // kernels).
+  void set_portable(bool portable) {
+    portable_ = portable;
+    capsules_.set_portable(portable);
+  }
 
   // Poses whose capsules were computed, over all sweeps (for benchmarks
   // and tests of the refinement).
@@ -219,6 +225,7 @@ class TransitionSweeper {
   long long poses_evaluated_ = 0;
   std::vector<PairTest>* trace_ = nullptr;
   bool first_only_ = false;
+  bool portable_ = false;
 };
 
 // The deepest contact of each pair met while the hand moves from time
