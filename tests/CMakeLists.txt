@@ -29,10 +29,13 @@ add_executable(dactyl_runtime_tests
   runtime/release_table_tests.cpp
   runtime/sample_tests.cpp
   runtime/speller_tests.cpp
+  runtime/sweep_refinement_tests.cpp
   runtime/timing_tests.cpp
 )
 target_link_libraries(dactyl_runtime_tests PRIVATE dactyl_core
   dactyl_test_support GTest::gtest_main)
+# The sweep's refinement decisions are tested against a scalar reference.
+target_include_directories(dactyl_runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 target_compile_definitions(dactyl_runtime_tests PRIVATE
   DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

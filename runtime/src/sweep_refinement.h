@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+// The swept check's refinement decisions (transition_sweep.h): whether the
+// bound between two samples still leaves an interval to halve, and which
+// eighths of a path the first three levels leave to refine.
+#ifndef DACTYL_SRC_SWEEP_REFINEMENT_H_
+#define DACTYL_SRC_SWEEP_REFINEMENT_H_
+
+#include <xmmintrin.h>
+
+#include "dactyl/transition_sweep.h"
+
+namespace dactyl::internal {
+
+// Whether the bound leaves an interval h long, with separations g0 and g1
+// at its ends, to be halved: it could hide a contact deeper than
+// `tolerance`, and one deeper than the samples' by kMaxHiddenPenetration.
+// Its two halves: the bound dips below -tolerance somewhere in it, and the
+// interval is long enough to hide more than kMaxHiddenPenetration.
+inline bool BoundDips(float g0, float g1, float h, float speed, float tolerance) {
+  return g0 + g1 < h * speed - 2 * tolerance;
+}
+inline bool CanHide(float h, float speed) { return h * speed > 2 * kMaxHiddenPenetration; }
+inline bool NeedsRefinement(float g0, float g1, float h, float speed, float tolerance) {
+  // Both tests always made (no branch to mispredict): & of their bits.
+  return static_cast<int>(BoundDips(g0, g1, h, speed, tolerance)) &
+         static_cast<int>(CanHide(h, speed));
+}
+
+// Of the eighths of a path whose separations at k/8 are g0 (k = 0),
+// inner[k - 1] (k = 1..7) and g8 (k = 8), those (bit k for [k/8, (k+1)/8])
+// that the bound clears neither on their own nor within their quarter,
+// half or the whole path; the whole path is known not to be cleared.
+// BoundDips for the eighths and quarters four a vector (built from `inner`
+// in registers: read back from scalar stores they would stall), for the
+// halves one by one; CanHide for the shortest (longer ones can hide more).
+inline unsigned RefinedEighths(const float* inner, float g0, float g8, float speed,
+                               float tolerance) {
+  if (!CanHide(0.125f, speed)) return 0;
+  auto below = [&](__m128 sums, float h) {
+    return static_cast<unsigned>(
+        _mm_movemask_ps(_mm_cmplt_ps(sums, _mm_set1_ps(h * speed - 2 * tolerance))));
+  };
+  const __m128 g1_4 = _mm_loadu_ps(inner), g4_7 = _mm_loadu_ps(inner + 3);
+  const __m128 g5_7 = _mm_loadu_ps(inner + 4);  // Its last lane is not ours.
+  const __m128 g0_3 =
+      _mm_move_ss(_mm_shuffle_ps(g1_4, g1_4, _MM_SHUFFLE(2, 1, 0, 0)), _mm_set_ss(g0));
+  const __m128 g7_8 = _mm_shuffle_ps(g5_7, _mm_set_ss(g8), _MM_SHUFFLE(0, 0, 2, 2));
+  const __m128 g5_8 = _mm_shuffle_ps(g5_7, g7_8, _MM_SHUFFLE(2, 0, 1, 0));
+  const unsigned eighths = below(_mm_add_ps(g0_3, g1_4), 0.125f) |
+                           below(_mm_add_ps(g4_7, g5_8), 0.125f) << 4;
+  // g[0, 2, 4, 6] + g[2, 4, 6, 8].
+  const __m128 even = _mm_shuffle_ps(g0_3, g4_7, _MM_SHUFFLE(2, 0, 2, 0));
+  const __m128 next = _mm_shuffle_ps(g1_4, g5_8, _MM_SHUFFLE(3, 1, 3, 1));
+  const unsigned quarters = below(_mm_add_ps(even, next), 0.25f);
+  const float g4 = inner[3];
+  const unsigned halves = BoundDips(g0, g4, 0.5f, speed, tolerance) |
+                          BoundDips(g4, g8, 0.5f, speed, tolerance) << 1;
+  // Each bit spread over the eighths it covers.
+  static constexpr unsigned char kQuarters8[16] = {
+      0x00, 0x03, 0x0c, 0x0f, 0x30, 0x33, 0x3c, 0x3f,
+      0xc0, 0xc3, 0xcc, 0xcf, 0xf0, 0xf3, 0xfc, 0xff};
+  static constexpr unsigned char kHalves8[4] = {0x00, 0x0f, 0xf0, 0xff};
+  return eighths & kQuarters8[quarters] & kHalves8[halves];
+}
+
+}  // namespace dactyl::internal
+
+#endif  // DACTYL_SRC_SWEEP_REFINEMENT_H_
