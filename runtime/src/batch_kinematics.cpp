@@ -51,10 +51,11 @@ __attribute__((always_inline)) inline void Turn(V8& ux, V8& uy, V8& uz, V8& vx,
 }
 
 // FK of one block of poses into `frames` (node by node, 12 components of
-// eight lanes a node; only the nodes whose bit is set in `stored`: the
-// others' frames are not read back); `sink(node, x, y, z, t)` is called
-// with every node's frame (its columns and translation), in parent-before-
-// child order. The same steps as the one-pose kernel
+// eight lanes a node), but only the nodes whose bit is set in `stored`:
+// it must hold every node that a child not right after it starts from
+// (ReloadedFrames), since the kernel reads those back. `sink(node, x, y,
+// z, t)` is called with every node's frame (its columns and translation),
+// in parent-before-child order. The same steps as the one-pose kernel
 // (forward_kinematics.cpp), on eight lanes.
 template <typename Sink>
 __attribute__((always_inline)) inline void BlockKernel(const HandModel& model,

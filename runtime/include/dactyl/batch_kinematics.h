@@ -79,7 +79,8 @@ class CapsuleBatch {
 
   int size() const { return count_; }
   // Capsules of every pose of `poses`, FK included, in one pass per block
-  // (the node transforms stay in registers and are not stored).
+  // (the node transforms are not kept: they stay in registers, and only
+  // those a later node starts from go through a local buffer).
   bool Compute(const HandModel& model, const PoseBatch& poses,
                bool portable = false);
   // Capsules from transforms computed before.
