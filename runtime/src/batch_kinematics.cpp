@@ -14,25 +14,43 @@ namespace {
 
 using internal::V8;
 
+// Every helper that takes or returns eight-lane vectors is always inlined:
+// the kernels are compiled for two instruction sets (RunBlocks), and GCC
+// passes 32-byte vectors differently with and without AVX, so an AVX2
+// kernel calling a baseline copy of a helper (as an unoptimized build
+// does) hands it garbage.
+//
 // A 3-vector of eight lanes: one component of eight poses per register.
 struct V3 {
   V8 x, y, z;
 };
-inline V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline V3 operator*(V3 a, V8 s) { return {a.x * s, a.y * s, a.z * s}; }
-inline V3 operator*(V3 a, float s) { return {a.x * s, a.y * s, a.z * s}; }
-inline V8 Dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline V3 Cross(V3 a, V3 b) {
+__attribute__((always_inline)) inline V3 operator+(V3 a, V3 b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+__attribute__((always_inline)) inline V3 operator-(V3 a, V3 b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+__attribute__((always_inline)) inline V3 operator*(V3 a, V8 s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
+__attribute__((always_inline)) inline V3 operator*(V3 a, float s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
+__attribute__((always_inline)) inline V8 Dot(V3 a, V3 b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+__attribute__((always_inline)) inline V3 Cross(V3 a, V3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
-inline V8 Load(const float* p) {
+__attribute__((always_inline)) inline V8 Load(const float* p) {
   V8 v;
   __builtin_memcpy(&v, p, sizeof v);
   return v;
 }
-inline void Store(float* p, V8 v) { __builtin_memcpy(p, &v, sizeof v); }
+__attribute__((always_inline)) inline void Store(float* p, V8 v) {
+  __builtin_memcpy(p, &v, sizeof v);
+}
 
 // A node's frame for eight poses, as twelve separate registers: the
 // rotation's columns x, y, z and the translation t, component by component.
@@ -179,7 +197,7 @@ uint64_t ReloadedFrames(const HandModel& model) {
   return reloaded;
 }
 
-inline V3 LoadEnd(const float* p) {
+__attribute__((always_inline)) inline V3 LoadEnd(const float* p) {
   return {Load(p), Load(p + kBatchLanes), Load(p + 2 * kBatchLanes)};
 }
 
@@ -209,7 +227,7 @@ struct CapsuleSink {
   }
 };
 
-inline V8 Clamp01(V8 v) {
+__attribute__((always_inline)) inline V8 Clamp01(V8 v) {
   const V8 zero{}, one = zero + 1;
   v = v < zero ? zero : v;
   return v > one ? one : v;
@@ -226,7 +244,8 @@ struct Lengths {
 // branches: the closest point on the first for its clamped parameter, the
 // second's clamped closest point to it, then the first's again (Ericson,
 // Real-Time Collision Detection 5.1.9, with the clamping cases as selects).
-inline V8 SegmentDistance(V3 p1, V3 q1, V3 p2, V3 q2, const Lengths& l) {
+__attribute__((always_inline)) inline V8 SegmentDistance(V3 p1, V3 q1, V3 p2, V3 q2,
+                                                         const Lengths& l) {
   const V3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
   const V8 b = Dot(d1, d2), c = Dot(d1, r), f = Dot(d2, r);
   // a e - b^2 and b f - c e through cross products (see collision.cpp).
@@ -240,7 +259,7 @@ inline V8 SegmentDistance(V3 p1, V3 q1, V3 p2, V3 q2, const Lengths& l) {
   for (int k = 0; k < kBatchLanes; ++k) d2sum[k] = std::sqrt(d2sum[k]);
   return d2sum;
 }
-inline V8 SegmentDistance(V3 p1, V3 q1, V3 p2, V3 q2) {
+__attribute__((always_inline)) inline V8 SegmentDistance(V3 p1, V3 q1, V3 p2, V3 q2) {
   const V8 tiny = V8{} + kTinySquared, one = V8{} + 1;
   V8 a = Dot(q1 - p1, q1 - p1), e = Dot(q2 - p2, q2 - p2);
   a = a < tiny ? tiny : a;
@@ -249,8 +268,8 @@ inline V8 SegmentDistance(V3 p1, V3 q1, V3 p2, V3 q2) {
 }
 
 // The least of the eight lanes (three halvings).
-inline float LeastLane(V8 v) {
-  auto min = [](V8 a, V8 b) { return a < b ? a : b; };
+__attribute__((always_inline)) inline float LeastLane(V8 v) {
+  auto min = [](V8 a, V8 b) __attribute__((always_inline)) { return a < b ? a : b; };
   v = min(v, __builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3));
   v = min(v, __builtin_shufflevector(v, v, 2, 3, 0, 1, 6, 7, 4, 5));
   v = min(v, __builtin_shufflevector(v, v, 1, 0, 3, 2, 5, 4, 7, 6));
@@ -258,7 +277,7 @@ inline float LeastLane(V8 v) {
 }
 
 // Capsules a and b's squared lengths and reciprocals, in every lane.
-inline Lengths PairLengths(const std::vector<float>& length2,
+__attribute__((always_inline)) inline Lengths PairLengths(const std::vector<float>& length2,
                            const std::vector<float>& inv_length2, int a, int b) {
   return {V8{} + length2[a], V8{} + length2[b], V8{} + inv_length2[a], V8{} + inv_length2[b]};
 }

@@ -17,7 +17,7 @@ typedef int I8 __attribute__((vector_size(32)));
 // the int vector I of its width. Signs and the sine/cosine swap of each
 // quadrant are applied with integer bit operations.
 template <typename V, typename I>
-inline void SinCosLanes(V a, V* s, V* c) {
+__attribute__((always_inline)) inline void SinCosLanes(V a, V* s, V* c) {
   const I kSign = I{} + static_cast<int>(0x80000000u);
   const V two_over_pi = a * 0.636619772367581343f;
   // Round to the nearest quadrant: truncate after adding 0.5 with a's sign.
@@ -49,7 +49,7 @@ inline void SinCosLanes(V a, V* s, V* c) {
 // chebyfit: sin to h^9, relative error 4.3e-9; cos to h^8, error 4.7e-8)
 // and the double-angle formulas.
 template <typename V>
-inline void SinCosWithinPi(V a, V* s, V* c) {
+__attribute__((always_inline)) inline void SinCosWithinPi(V a, V* s, V* c) {
   const V h = a * 0.5f;
   const V u = h * h;
   const V sh =
@@ -65,8 +65,12 @@ inline void SinCosWithinPi(V a, V* s, V* c) {
   *c = (ch - sh) * (ch + sh);
 }
 
-inline void SinCos4(V4 a, V4* s, V4* c) { SinCosLanes<V4, I4>(a, s, c); }
-inline void SinCos8(V8 a, V8* s, V8* c) { SinCosLanes<V8, I8>(a, s, c); }
+__attribute__((always_inline)) inline void SinCos4(V4 a, V4* s, V4* c) {
+  SinCosLanes<V4, I4>(a, s, c);
+}
+__attribute__((always_inline)) inline void SinCos8(V8 a, V8* s, V8* c) {
+  SinCosLanes<V8, I8>(a, s, c);
+}
 
 // s[i] = sin(a[i]), c[i] = cos(a[i]) for i < n, rounded up to a multiple of
 // 4: the arrays must hold that many floats.
