@@ -278,7 +278,8 @@ __attribute__((always_inline)) inline float LeastLane(V8 v) {
 
 // Capsules a and b's squared lengths and reciprocals, in every lane.
 __attribute__((always_inline)) inline Lengths PairLengths(const std::vector<float>& length2,
-                           const std::vector<float>& inv_length2, int a, int b) {
+                                                          const std::vector<float>& inv_length2,
+                                                          int a, int b) {
   return {V8{} + length2[a], V8{} + length2[b], V8{} + inv_length2[a], V8{} + inv_length2[b]};
 }
 

@@ -217,7 +217,11 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
   }
   reach_speed_.resize(reach_.size());
   spreads_.resize(fingers_.size());
-  spread_trig_.assign(3 * ((2 * fingers_.size() + 3) / 4 * 4), 0.f);
+  // Both ends of each finger, rounded up to four for SinCos.
+  const size_t ends = (2 * fingers_.size() + 3) / 4 * 4;
+  spread_angle_.assign(ends, 0.f);
+  spread_sin_.assign(ends, 0.f);
+  spread_cos_.assign(ends, 0.f);
   pair_count_ = collisions.pair_count();
   pair_speed_.resize(pair_count_);
   pair_score_.resize(pair_count_);
@@ -228,9 +232,9 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
 void TransitionSweeper::SetSpreads(const Phase& a, const Phase& b) {
   const size_t n = fingers_.size();
   // Both ends' angles, their sines and cosines four at a time.
-  float* angle = spread_trig_.data();
-  float* sine = angle + spread_trig_.size() / 3;
-  float* cosine = sine + spread_trig_.size() / 3;
+  float* angle = spread_angle_.data();
+  float* sine = spread_sin_.data();
+  float* cosine = spread_cos_.data();
   for (size_t f = 0; f < n; ++f) {
     angle[2 * f] = a[fingers_[f].dof] * fingers_[f].factor;
     angle[2 * f + 1] = b[fingers_[f].dof] * fingers_[f].factor;
@@ -315,6 +319,15 @@ void TransitionSweeper::SetItem(Item* item, int interval, int pair, float g0, fl
   item->g0 = g0;
   item->g1 = g1;
   item->speed = speed;
+}
+
+void TransitionSweeper::HandOn(int* child, const Interval& span, int pair, float g0, float g1,
+                               float speed, size_t* next) {
+  if (*child < 0) {
+    *child = static_cast<int>(next_intervals_.size());
+    next_intervals_.push_back(span);
+  }
+  SetItem(&next_items_[(*next)++], *child, pair, g0, g1, speed);
 }
 
 void TransitionSweeper::StartPaths(const Path* paths, size_t n, float tolerance) {
@@ -456,13 +469,8 @@ void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
       const unsigned leaves = RefinedEighths(inner, item.g0, item.g1, item.speed, tolerance);
       for (unsigned bits = leaves; bits != 0; bits &= bits - 1) {  // Each set bit.
         const int k = __builtin_ctz(bits);
-        if (child[k] < 0) {
-          child[k] = static_cast<int>(next_intervals_.size());
-          next_intervals_.push_back({span.path, k / 8.f, (k + 1) / 8.f});
-        }
-        const float g0 = k == 0 ? item.g0 : inner[k - 1];
-        const float g1 = k == 7 ? item.g1 : inner[k];
-        SetItem(&next_items_[next++], child[k], item.pair, g0, g1, item.speed);
+        HandOn(&child[k], {span.path, k / 8.f, (k + 1) / 8.f}, item.pair,
+               k == 0 ? item.g0 : inner[k - 1], k == 7 ? item.g1 : inner[k], item.speed, &next);
       }
     }
     if (first_only_ && path_found_[span.path]) {  // Nothing more to prove.
@@ -548,19 +556,13 @@ void TransitionSweeper::SweepChunk(const Path* paths, size_t n, float tolerance,
       }
       if (deepest_[slot] < 0) continue;
       const float h = mid - span.s0;
-      auto hand_on = [&](int half, float s0, float s1, float g0, float g1) {
-        int& child = child_[2 * item.interval + half];
-        if (child < 0) {
-          child = static_cast<int>(next_intervals_.size());
-          next_intervals_.push_back({path, s0, s1});
-        }
-        SetItem(&next_items_[next++], child, item.pair, g0, g1, item.speed);
-      };
       if (NeedsRefinement(item.g0, gm, h, item.speed, tolerance)) {
-        hand_on(0, span.s0, mid, item.g0, gm);
+        HandOn(&child_[2 * item.interval], {path, span.s0, mid}, item.pair, item.g0, gm,
+               item.speed, &next);
       }
       if (NeedsRefinement(gm, item.g1, h, item.speed, tolerance)) {
-        hand_on(1, mid, span.s1, gm, item.g1);
+        HandOn(&child_[2 * item.interval + 1], {path, mid, span.s1}, item.pair, gm, item.g1,
+               item.speed, &next);
       }
     }
     std::swap(intervals_, next_intervals_);

@@ -138,6 +138,11 @@ class TransitionSweeper {
     float s0, s1;
   };
   static void SetItem(Item* item, int interval, int pair, float g0, float g1, float speed);
+  // Hands an item of `pair` on to the next level as next_items_[(*next)++],
+  // in the interval *child, which is first made from `span` when it is -1
+  // (the eighths and the deeper levels alike).
+  void HandOn(int* child, const Interval& span, int pair, float g0, float g1, float speed,
+              size_t* next);
   // The paths' first level: every pair's ends, speed bound and plane bound.
   void StartPaths(const Path* paths, size_t n, float tolerance);
   // The first three levels of halving at once: each path's seven points
@@ -166,9 +171,9 @@ class TransitionSweeper {
     float angle[2], cos[2], sin[2];
   };
   std::vector<Spread> spreads_;
-  // The ends' angles, then their sines, then their cosines (each finger's
-  // two ends; each third rounded up to four).
-  std::vector<float> spread_trig_;
+  // Each finger's angle at both ends of the path, and their sines and
+  // cosines, side by side for SinCos.
+  std::vector<float> spread_angle_, spread_sin_, spread_cos_;
   // Per two fingers A, B on the path: the least distance of A's knuckle
   // from B's plane, and the sine of the planes' largest angle; [A *
   // fingers + B], then one for "no planes" whose bound is -infinity.
