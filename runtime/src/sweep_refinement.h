@@ -7,6 +7,9 @@
 
 #include <xmmintrin.h>
 
+#include <algorithm>
+#include <limits>
+
 #include "dactyl/transition_sweep.h"
 
 namespace dactyl::internal {
@@ -24,6 +27,31 @@ inline bool NeedsRefinement(float g0, float g1, float h, float speed, float tole
   // Both tests always made (no branch to mispredict): & of their bits.
   return static_cast<int>(BoundDips(g0, g1, h, speed, tolerance)) &
          static_cast<int>(CanHide(h, speed));
+}
+
+// How far the separation can dip below the straight line between its
+// samples on an interval h long, from its curvature (transition_sweep.h):
+// K h^2 / 8 with K = speed^2 / delta + accel, delta a lower bound on the
+// axis distance there (the speed bound's, plus the radii); infinite when
+// that bound allows the axes to meet.
+inline float CurvatureDip(float g0, float g1, float h, float speed, float accel,
+                          float radii) {
+  const float delta = 0.5f * (g0 + g1 - h * speed) + radii;
+  if (!(delta > 0)) return std::numeric_limits<float>::infinity();
+  return (speed * speed / delta + accel) * (h * h * 0.125f);
+}
+
+// NeedsRefinement with the curvature bound as well: the least separation
+// is at least the better of the two bounds, and an interval can hide
+// below its samples at most the lesser of the two dips.
+inline bool NeedsRefinement(float g0, float g1, float h, float speed, float accel,
+                            float radii, float tolerance) {
+  const float dip = CurvatureDip(g0, g1, h, speed, accel, radii);
+  const float lipschitz = 0.5f * (g0 + g1 - h * speed);
+  const float least = std::max(lipschitz, std::min(g0, g1) - dip);
+  const float hidden = std::min(0.5f * h * speed, dip);
+  return static_cast<int>(least < -tolerance) &
+         static_cast<int>(hidden > kMaxHiddenPenetration);
 }
 
 // Of the eighths of a path whose separations at k/8 are g0 (k = 0),

@@ -39,14 +39,16 @@ bool DeepestFirst(const SweptContact& x, const SweptContact& y) {
   return x.contact.depth > y.contact.depth;
 }
 
-// (DOF, bound) for every channel of `node`: how fast a point `distance`
-// from the node's joint can move per unit of the DOF.
+// The bounds of every channel of `node`: how fast a point `distance`
+// from the node's joint can move per unit of the DOF, and how fast the
+// channel turns.
 void AddChannels(const HandModel& model, int node, float distance,
-                 std::vector<std::pair<int, float>>* out) {
+                 std::vector<TransitionSweeper::Reach>* out) {
   for (int k = model.channel_begin(node); k < model.channel_begin(node + 1); ++k) {
     const ChannelFactor& f = model.channel_factors()[k];
     const bool rotates = model.channels()[k].kind == Channel::Kind::kRotate;
-    out->push_back({f.dof, std::fabs(f.factor) * (rotates ? distance : 1.f)});
+    const float turn = rotates ? std::fabs(f.factor) : 0.f;
+    out->push_back({f.dof, rotates ? turn * distance : std::fabs(f.factor), turn});
   }
 }
 
@@ -54,12 +56,12 @@ void AddChannels(const HandModel& model, int node, float distance,
 // channels between its node and the lowest common ancestor move it
 // about their joints, and those between `frame` and that ancestor move the
 // frame, which turns the capsule about their joints as seen from it.
-std::vector<std::pair<int, float>> CapsuleReach(const HandModel& model,
-                                                const CollisionCapsule& capsule,
-                                                int frame) {
+std::vector<TransitionSweeper::Reach> CapsuleReach(const HandModel& model,
+                                                   const CollisionCapsule& capsule,
+                                                   int frame) {
   const std::vector<HandNode>& nodes = model.nodes();
   const int common = LowestCommonAncestor(model, frame, capsule.node);
-  std::vector<std::pair<int, float>> reach;
+  std::vector<TransitionSweeper::Reach> reach;
   float distance = std::max(Length(capsule.a), Length(capsule.b));
   for (int n = capsule.node; n != common && n >= 0; n = nodes[n].parent) {
     AddChannels(model, n, distance, &reach);
@@ -216,6 +218,7 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
     pair_.radii.push_back(collisions.capsules()[ca].radius + collisions.capsules()[cb].radius);
   }
   reach_speed_.resize(reach_.size());
+  reach_accel_.resize(reach_.size());
   spreads_.resize(fingers_.size());
   // Both ends of each finger, rounded up to four for SinCos.
   const size_t ends = (2 * fingers_.size() + 3) / 4 * 4;
@@ -227,6 +230,26 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
   pair_score_.resize(pair_count_);
   pair_kept_.resize(pair_count_);
   pair_index_.resize(pair_count_);
+}
+
+void TransitionSweeper::SetReach(const Phase& a, const Phase& b) {
+  for (size_t r = 0; r < reach_.size(); ++r) {
+    float v = 0, w = 0;
+    for (const Reach& c : reach_[r]) {
+      const float move = std::fabs(b[c.dof] - a[c.dof]);
+      v += move * c.speed;
+      w += move * c.turn;
+    }
+    reach_speed_[r] = v;
+    reach_accel_[r] = 3 * w * v;
+  }
+}
+
+TransitionSweeper::PairMotion TransitionSweeper::Motion(int pair, const Phase& a,
+                                                         const Phase& b) {
+  SetReach(a, b);
+  const int ra = pair_.reach_a[pair], rb = pair_.reach_b[pair];
+  return {reach_speed_[ra] + reach_speed_[rb], reach_accel_[ra] + reach_accel_[rb]};
 }
 
 void TransitionSweeper::SetSpreads(const Phase& a, const Phase& b) {
@@ -313,21 +336,22 @@ void TransitionSweeper::Sweep(const SweepEnd& from, const SweepEnd& to,
 }
 
 void TransitionSweeper::SetItem(Item* item, int interval, int pair, float g0, float g1,
-                                float speed) {
+                                float speed, float accel) {
   item->interval = interval;
   item->pair = pair;
   item->g0 = g0;
   item->g1 = g1;
   item->speed = speed;
+  item->accel = accel;
 }
 
-void TransitionSweeper::HandOn(int* child, const Interval& span, int pair, float g0, float g1,
-                               float speed, size_t* next) {
+void TransitionSweeper::HandOn(int* child, const Interval& span, const Item& item, float g0,
+                               float g1, size_t* next) {
   if (*child < 0) {
     *child = static_cast<int>(next_intervals_.size());
     next_intervals_.push_back(span);
   }
-  SetItem(&next_items_[(*next)++], *child, pair, g0, g1, speed);
+  SetItem(&next_items_[(*next)++], *child, item.pair, g0, g1, item.speed, item.accel);
 }
 
 void TransitionSweeper::StartPaths(const Path* paths, size_t n, float tolerance) {
@@ -343,12 +367,7 @@ void TransitionSweeper::StartPaths(const Path* paths, size_t n, float tolerance)
   for (size_t path = 0; path < n; ++path) {
     const Phase& a = paths[path].from->pose;
     const Phase& b = paths[path].to->pose;
-    // Speed bounds along this path.
-    for (size_t r = 0; r < reach_.size(); ++r) {
-      float v = 0;
-      for (const auto& [dof, k] : reach_[r]) v += std::fabs(b[dof] - a[dof]) * k;
-      reach_speed_[r] = v;
-    }
+    SetReach(a, b);
     SetSpreads(a, b);
     const int p_index = static_cast<int>(path);
     const SweepEnd& from = *paths[path].from;
@@ -399,7 +418,8 @@ size_t TransitionSweeper::KeepPairs(const float* __restrict g0s, const float* __
   float probe_score = std::numeric_limits<float>::infinity();
   for (size_t i = 0; i < count; ++i) {
     const int p = index[i];
-    SetItem(&items[i], interval, p, g0s[p], g1s[p], speed[p]);
+    const float accel = reach_accel_[pair_.reach_a[p]] + reach_accel_[pair_.reach_b[p]];
+    SetItem(&items[i], interval, p, g0s[p], g1s[p], speed[p], accel);
     const bool better = score[p] < probe_score;
     probe_score = better ? score[p] : probe_score;
     best = better ? i : best;
@@ -469,8 +489,8 @@ void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
       const unsigned leaves = RefinedEighths(inner, item.g0, item.g1, item.speed, tolerance);
       for (unsigned bits = leaves; bits != 0; bits &= bits - 1) {  // Each set bit.
         const int k = __builtin_ctz(bits);
-        HandOn(&child[k], {span.path, k / 8.f, (k + 1) / 8.f}, item.pair,
-               k == 0 ? item.g0 : inner[k - 1], k == 7 ? item.g1 : inner[k], item.speed, &next);
+        HandOn(&child[k], {span.path, k / 8.f, (k + 1) / 8.f}, item,
+               k == 0 ? item.g0 : inner[k - 1], k == 7 ? item.g1 : inner[k], &next);
       }
     }
     if (first_only_ && path_found_[span.path]) {  // Nothing more to prove.
@@ -556,13 +576,12 @@ void TransitionSweeper::SweepChunk(const Path* paths, size_t n, float tolerance,
       }
       if (deepest_[slot] < 0) continue;
       const float h = mid - span.s0;
-      if (NeedsRefinement(item.g0, gm, h, item.speed, tolerance)) {
-        HandOn(&child_[2 * item.interval], {path, span.s0, mid}, item.pair, item.g0, gm,
-               item.speed, &next);
+      const float radii = pair_.radii[item.pair];
+      if (NeedsRefinement(item.g0, gm, h, item.speed, item.accel, radii, tolerance)) {
+        HandOn(&child_[2 * item.interval], {path, span.s0, mid}, item, item.g0, gm, &next);
       }
-      if (NeedsRefinement(gm, item.g1, h, item.speed, tolerance)) {
-        HandOn(&child_[2 * item.interval + 1], {path, mid, span.s1}, item.pair, gm, item.g1,
-               item.speed, &next);
+      if (NeedsRefinement(gm, item.g1, h, item.speed, item.accel, radii, tolerance)) {
+        HandOn(&child_[2 * item.interval + 1], {path, mid, span.s1}, item, gm, item.g1, &next);
       }
     }
     std::swap(intervals_, next_intervals_);

@@ -14,6 +14,8 @@
 #include "dactyl/release_tuning.h"
 #include "dactyl/forward_kinematics.h"
 #include "dactyl/speller.h"
+#include "random_poses.h"
+#include "sweep_refinement.h"
 #include "test_util.h"
 
 namespace dactyl {
@@ -333,6 +335,64 @@ TEST_F(CollisionTest, ThePlaneBoundNeverExceedsTheSeparation) {
   }
   EXPECT_GT(bounded, 0);
   EXPECT_GT(proven_apart, bounded / 20);
+}
+
+// The curvature bound (transition_sweep.h): on an interval h long, a
+// pair's separation stays above the lesser of its ends' less
+// internal::CurvatureDip, checked at 33 points of short intervals of
+// random paths, every pair at once.
+TEST_F(CollisionTest, TheCurvatureBoundNeverExceedsTheSeparation) {
+  const CollisionModel collisions(model_);
+  TransitionSweeper sweeper(model_, collisions);
+  CapsuleBatch capsules(collisions);
+  std::mt19937 rng(8);
+  constexpr int kPoints = 33;
+  int bounded = 0, tighter = 0;  // Finite dips; dips below the speed bound's.
+  float closest = 0;  // The largest dip met, as a share of its bound.
+  for (int path = 0; path < 300; ++path) {
+    std::vector<Phase> ends = testing::RandomPoses(2, 1000 + path);
+    Phase& a = ends[0];
+    Phase& b = ends[1];
+    if (path >= 200) {  // Whirls (as below): the index sweeps past the middle finger.
+      a = b = Phase{};
+      a[Dof::kMiddle1z] = b[Dof::kMiddle1z] = 20;
+      a[Dof::kIndex1z] = b[Dof::kIndex1z] = -5;
+      a[Dof::kIndex1x] = std::uniform_real_distribution<float>(-180, 0)(rng);
+      b[Dof::kIndex1x] = a[Dof::kIndex1x] + 340;
+    }
+    const float h = 1.f / static_cast<float>(8 << (path % 4));  // 1/8 .. 1/64.
+    const float f0 = std::uniform_real_distribution<float>(0, 1 - h)(rng);
+    Phase p0, p1;
+    for (int d = 0; d < kDofCount; ++d) {
+      p0[d] = a[d] + (b[d] - a[d]) * f0;
+      p1[d] = a[d] + (b[d] - a[d]) * (f0 + h);
+    }
+    capsules.Compute(model_, testing::BatchAlong(p0, p1, kPoints));
+    for (int pair = 0; pair < collisions.pair_count(); ++pair) {
+      const auto [ca, cb] = collisions.pairs()[pair];
+      const TransitionSweeper::PairMotion m = sweeper.Motion(pair, a, b);
+      const float g0 = capsules.Separation(0, ca, cb);
+      const float g1 = capsules.Separation(kPoints - 1, ca, cb);
+      const float radii = collisions.capsules()[ca].radius + collisions.capsules()[cb].radius;
+      const float dip = internal::CurvatureDip(g0, g1, h, m.speed, m.accel, radii);
+      if (!std::isfinite(dip)) continue;
+      ++bounded;
+      tighter += dip < 0.5f * h * m.speed;
+      const float bound = std::min(g0, g1) - dip;
+      for (int i = 1; i < kPoints - 1; ++i) {
+        const float g = capsules.Separation(i, ca, cb);
+        ASSERT_GE(g, bound - 1e-5f)
+            << "path " << path << " at " << f0 + h * i / (kPoints - 1) << ": "
+            << collisions.capsules()[ca].name << " / " << collisions.capsules()[cb].name;
+        if (dip > 1e-4f) closest = std::max(closest, (std::min(g0, g1) - g) / dip);
+      }
+    }
+  }
+  // Meaningful only if the bound often applies and beats the speed bound.
+  EXPECT_GT(bounded, 300 * collisions.pair_count() / 2);
+  EXPECT_GT(tighter, bounded / 4);
+  std::printf("%d finite curvature bounds, %d tighter than the speed bound; the deepest dip met is %.2f of its bound\n",
+              bounded, tighter, closest);
 }
 
 TEST_F(CollisionTest, TheSweepMissesNothingThatDenseSamplingFinds) {

@@ -28,6 +28,23 @@
 // midpoints are computed together, eight poses a vector
 // (batch_kinematics.h).
 //
+// From the fourth level on, a second bound joins the speed bound: the
+// curvature of the separation. For two fixed material points of the
+// capsules' axes, r their difference and phi = |r|, phi'' = (|r'|^2 -
+// phi'^2) / phi + r . r'' / phi <= V^2 / delta + A, where V = V_a + V_b,
+// delta is a lower bound on the axis distance over the interval (the speed
+// bound's, plus the radii) and A bounds |r''|. Each point is moved by a
+// chain of rotations whose angles move linearly, so (summing over the
+// chain: the turning axes, the point's motion about each joint, the
+// joints' own motion) its acceleration is at most 3 W V, W the sum of the
+// chain's |angle moves|: A = 3 (W_a V_a + W_b V_b). The axis distance is
+// the least of such phi, each below its chord by at most K u (h - u) / 2
+// (K = V^2 / delta + A, u from an end), so on an interval h long the
+// separation stays above min(g_0, g_1) - K h^2 / 8. For touching fingers
+// that dips about a third as far as the speed bound's h V / 2 at h = 1/16,
+// and less the shorter the interval, so contacts are proven free, or
+// bounded to kMaxHiddenPenetration, up to two levels sooner.
+//
 // Before any halving, a pair of fingers is also tried against a bound of
 // their own: a finger whose knuckle turns about the palm's normal and then
 // only flexes (every joint after it a hinge about the same axis) keeps all
@@ -115,6 +132,14 @@ class TransitionSweeper {
   // a -> b (see the top of the file); -infinity unless the pair's capsules
   // lie on two different planar fingers.
   float PlaneBound(int pair, const Phase& a, const Phase& b);
+  // The bounds on the motion of capsule pair `pair`'s points relative to
+  // each other on the path a -> b (see the top of the file), per unit of
+  // the path fraction f: speed V_a + V_b (metres) and acceleration
+  // 3 (W_a V_a + W_b V_b) (metres).
+  struct PairMotion {
+    float speed, accel;
+  };
+  PairMotion Motion(int pair, const Phase& a, const Phase& b);
   // When set, every pair test of later sweeps between their ends is
   // appended to `trace` (the benchmark repeats exactly these tests through
   // another library; the ends' tests are Prepare's). SweepMany appends
@@ -125,6 +150,13 @@ class TransitionSweeper {
   };
   void set_trace(std::vector<PairTest>* trace) { trace_ = trace; }
 
+  // One channel's bounds for a capsule's points: metres and radians they
+  // can move and turn per unit of the DOF.
+  struct Reach {
+    int dof;
+    float speed, turn;
+  };
+
  private:
   // A pair still to be proven free on one interval of one path.
   struct Item {
@@ -132,16 +164,18 @@ class TransitionSweeper {
     int pair;      // Index into CollisionModel::pairs().
     float g0, g1;  // Its separation at both ends.
     float speed;   // V_a + V_b on its path.
+    float accel;   // The bound on its points' relative acceleration.
   };
   struct Interval {
     int path;
     float s0, s1;
   };
-  static void SetItem(Item* item, int interval, int pair, float g0, float g1, float speed);
+  static void SetItem(Item* item, int interval, int pair, float g0, float g1, float speed,
+                      float accel);
   // Hands an item of `pair` on to the next level as next_items_[(*next)++],
   // in the interval *child, which is first made from `span` when it is -1
   // (the eighths and the deeper levels alike).
-  void HandOn(int* child, const Interval& span, int pair, float g0, float g1, float speed,
+  void HandOn(int* child, const Interval& span, const Item& item, float g0, float g1,
               size_t* next);
   // The paths' first level: every pair's ends, speed bound and plane bound.
   void StartPaths(const Path* paths, size_t n, float tolerance);
@@ -154,6 +188,8 @@ class TransitionSweeper {
   void SweepChunk(const Path* paths, size_t n, float tolerance, std::vector<SweptContact>* out);
   void Record(int path, int pair, float separation, float s, float tolerance);
   void SetSpreads(const Phase& a, const Phase& b);
+  // reach_speed_ and reach_accel_ for the path a -> b.
+  void SetReach(const Phase& a, const Phase& b);
 
   // A finger that stays in one plane: its knuckle's spread channel (DOF,
   // radians per unit) and the knuckle's place in the palm.
@@ -204,8 +240,11 @@ class TransitionSweeper {
   int pair_count_ = 0;
   // Per capsule and frame it is seen from: (DOF, metres its points can
   // move per DOF unit).
-  std::vector<std::vector<std::pair<int, float>>> reach_;
+  std::vector<std::vector<Reach>> reach_;
   std::vector<float> reach_speed_;  // A path's V per reach_ entry.
+  // And the bound on its points' acceleration, 3 W V (W: how far its
+  // channels turn).
+  std::vector<float> reach_accel_;
   // Per path and pair: the deepest sampled separation (-depth) and where.
   std::vector<float> deepest_;
   std::vector<float> deepest_at_;
