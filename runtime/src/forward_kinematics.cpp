@@ -38,14 +38,25 @@ inline V4 RotateBy(const Columns& m, const Vec3& d) {
 }
 
 // value[k] = phase[dof of k] * factor of k. Kept scalar: vectorizing this
-// gather costs three times the instructions.
-__attribute__((optimize("no-tree-vectorize"))) void ChannelValues(
-    const ChannelFactor* factors, int count, const Phase& phase, float* value) {
+// gather costs three times the instructions (GCC's attribute; clang takes
+// the loop pragma and would warn of the attribute).
+#if defined(__clang__)
+#define DACTYL_SCALAR_LOOP _Pragma("clang loop vectorize(disable)")
+#define DACTYL_NO_TREE_VECTORIZE
+#else
+#define DACTYL_SCALAR_LOOP
+#define DACTYL_NO_TREE_VECTORIZE __attribute__((optimize("no-tree-vectorize")))
+#endif
+DACTYL_NO_TREE_VECTORIZE void ChannelValues(const ChannelFactor* factors, int count,
+                                            const Phase& phase, float* value) {
+  DACTYL_SCALAR_LOOP
   for (int k = 0; k < count; ++k) {
     value[k] = phase.values[factors[k].dof] * factors[k].factor;
   }
   for (int k = count; k % 4 != 0; ++k) value[k] = 0;
 }
+#undef DACTYL_SCALAR_LOOP
+#undef DACTYL_NO_TREE_VECTORIZE
 
 }  // namespace
 
