@@ -259,12 +259,24 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
       for (const json& c : n["channels"]) {
         Channel channel;
         const int channel_line = lines.Of("dof", channel_occurrence++);
-        if (ParseChannel(c, context, path, channel_line ? channel_line : line,
-                         float(dip_factor), &channel, &problems)) {
-          node.channels.push_back(channel);
-        } else {
+        if (!ParseChannel(c, context, path, channel_line ? channel_line : line,
+                          float(dip_factor), &channel, &problems)) {
           channels_ok = false;
+          continue;
         }
+        // The collision sweep's speed bounds take every joint's distance
+        // from the points it turns from the model's lengths: a joint may
+        // not slide. Only the root moves the whole hand, before it turns.
+        const bool turned = !node.channels.empty() &&
+                            node.channels.back().kind == Channel::Kind::kRotate;
+        if (channel.kind == Channel::Kind::kTranslate && (!nodes.empty() || turned)) {
+          problems.AddError(path, channel_line ? channel_line : line,
+                            context + "channel of " + std::string(GetDofInfo(channel.dof).name) +
+                                ": only the first node may translate, before it rotates");
+          channels_ok = false;
+          continue;
+        }
+        node.channels.push_back(channel);
       }
     }
     if (!channels_ok) continue;
