@@ -199,9 +199,22 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
     return it->second;
   };
   const int n = static_cast<int>(fingers_.size());
-  const int no_planes = n * n;  // The last gap: its bound is -infinity.
-  gap_distance_.assign(no_planes + 1, 0.f);
-  gap_sine_.assign(no_planes + 1, 0.f);
+  const int no_planes = n * n;  // Its bound is -infinity.
+  // The capsules fixed in the palm, whose axes' distance from a finger's
+  // plane bounds their separation from all of that finger.
+  std::vector<int> palm_index(collisions.capsules().size(), -1);
+  for (size_t c = 0; c < collisions.capsules().size(); ++c) {
+    const CollisionCapsule& capsule = collisions.capsules()[c];
+    if (capsule.node != frame || n == 0) continue;
+    palm_index[c] = static_cast<int>(palm_capsules_.size());
+    palm_capsules_.push_back({capsule.a.x, capsule.a.y, capsule.b.x, capsule.b.y});
+  }
+  // Gaps: two fingers', "no planes", then each palm capsule's from each
+  // finger's plane.
+  palm_gaps_ = no_planes + 1;
+  const size_t gaps = palm_gaps_ + palm_capsules_.size() * n;
+  gap_distance_.assign(gaps, 0.f);
+  gap_sine_.assign(gaps, 0.f);  // 0 for the palm's: its capsules span nothing.
   gap_distance_[no_planes] = -std::numeric_limits<float>::infinity();
   for (const auto& [ca, cb] : collisions.pairs()) {
     int common = LowestCommonAncestor(model, collisions.capsules()[ca].node,
@@ -211,8 +224,13 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
     pair_.reach_b.push_back(reach_index(cb, common));
     const int fa = capsule_finger_[ca], fb = capsule_finger_[cb];
     const bool planar = fa >= 0 && fb >= 0 && fa != fb;
-    pair_.gap_ab.push_back(planar ? fa * n + fb : no_planes);
-    pair_.gap_ba.push_back(planar ? fb * n + fa : no_planes);
+    const int pa = palm_index[ca], pb = palm_index[cb];
+    int gap_ab = planar ? fa * n + fb : no_planes;
+    int gap_ba = planar ? fb * n + fa : no_planes;
+    if (pa >= 0 && fb >= 0) gap_ab = palm_gaps_ + pa * n + fb;  // Its span is 0.
+    if (pb >= 0 && fa >= 0) gap_ba = palm_gaps_ + pb * n + fa;
+    pair_.gap_ab.push_back(gap_ab);
+    pair_.gap_ba.push_back(gap_ba);
     pair_.span_a.push_back(capsule_span_[ca]);
     pair_.span_b.push_back(capsule_span_[cb]);
     pair_.radii.push_back(collisions.capsules()[ca].radius + collisions.capsules()[cb].radius);
@@ -280,6 +298,28 @@ void TransitionSweeper::SetSpreads(const Phase& a, const Phase& b) {
       gap_distance_[f * n + g] =
           LeastDistance(fingers_[f].x, fingers_[f].y, fingers_[g].x, fingers_[g].y, sg);
       gap_sine_[f * n + g] = LargestSine(sf, sg);
+    }
+  }
+  // A palm capsule's axis from a finger's plane: the least of its ends'
+  // distances at the path's ends (see LeastDistance), or 0 unless all four
+  // lie on one side (the axis crosses the plane, or the plane an end).
+  float* palm_gap = gap_distance_.data() + palm_gaps_;
+  for (size_t p = 0; p < palm_capsules_.size(); ++p) {
+    const PalmCapsule& c = palm_capsules_[p];
+    for (size_t f = 0; f < n; ++f) {
+      const float dx_a = c.ax - fingers_[f].x, dy_a = c.ay - fingers_[f].y;
+      const float dx_b = c.bx - fingers_[f].x, dy_b = c.by - fingers_[f].y;
+      float d[4];
+      for (int e = 0; e < 2; ++e) {
+        d[e] = dx_a * cosine[2 * f + e] + dy_a * sine[2 * f + e];
+        d[2 + e] = dx_b * cosine[2 * f + e] + dy_b * sine[2 * f + e];
+      }
+      const int above = (d[0] > 0) + (d[1] > 0) + (d[2] > 0) + (d[3] > 0);
+      const float least = std::min(std::min(std::fabs(d[0]), std::fabs(d[1])),
+                                   std::min(std::fabs(d[2]), std::fabs(d[3])));
+      const bool one_side = (above == 0 || above == 4) &&
+                            std::fabs(angle[2 * f + 1] - angle[2 * f]) < 3.1415926f;
+      palm_gap[p * n + f] = one_side ? least : 0.f;
     }
   }
 }

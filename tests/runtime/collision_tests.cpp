@@ -267,7 +267,7 @@ TEST_F(CollisionTest, StoppingAtTheFirstContactFindsTheSameCollidingPaths) {
 // CPUs without AVX2 run, sweep as the AVX2 ones do: on every path of the
 // international alphabet's suggestion, the same pairs collide, as deep to
 // within rounding, after the same samples but for a few at the bounds' edge
-// (none here: 597,531 tests each). It fails when the portable first level
+// (none here: 530,206 tests each). It fails when the portable first level
 // drops every seventh pair.
 TEST_F(CollisionTest, ThePortableKernelsSweepAsTheDefaultOnes) {
   const CollisionModel collisions(model_);
@@ -296,15 +296,16 @@ TEST_F(CollisionTest, ThePortableKernelsSweepAsTheDefaultOnes) {
 
 // The finger-plane bound is a true lower bound: on random paths (random
 // spreads and flexions; half of them with two fingers spread toward each
-// other), every pair of capsules on two fingers is never closer at any of
-// 200 samples than PlaneBound says; and it does prove pairs free, else it
-// would save nothing.
+// other, a quarter with the fingers curled over the palm and spread past
+// their limits), every pair of capsules on two fingers, or of a palm
+// capsule and a finger, is never closer at any of 201 samples than
+// PlaneBound says; and it does prove pairs free, else it would save
+// nothing. (It fails when a palm capsule whose axis crosses a finger's
+// plane keeps the distance of its nearer end.)
 TEST_F(CollisionTest, ThePlaneBoundNeverExceedsTheSeparation) {
   const CollisionModel collisions(model_);
   TransitionSweeper sweeper(model_, collisions);
   std::mt19937 rng(5);
-  PoseBatch one;
-  one.Resize(1);
   CapsuleBatch capsules(collisions);
   int bounded = 0, proven_apart = 0;
   for (int path = 0; path < 300; ++path) {
@@ -317,7 +318,21 @@ TEST_F(CollisionTest, ThePlaneBoundNeverExceedsTheSeparation) {
     if (path % 2 == 0) {  // Ring and little finger spread toward each other.
       a[Dof::kRing1z] = GetDofInfo(static_cast<int>(Dof::kRing1z)).min;
       b[Dof::kPinky1z] = GetDofInfo(static_cast<int>(Dof::kPinky1z)).max;
+    } else if (path % 4 == 1) {
+      // Fingers curled over the palm and spread far past their limits:
+      // their planes cross the palm's other capsules.
+      std::uniform_real_distribution<float> spread(-70, 70), flex(40, 110);
+      for (Dof d : {Dof::kIndex1z, Dof::kMiddle1z, Dof::kRing1z, Dof::kPinky1z}) {
+        a[d] = spread(rng);
+        b[d] = spread(rng);
+      }
+      for (Dof d : {Dof::kIndex1x, Dof::kIndex2x, Dof::kMiddle1x, Dof::kMiddle2x, Dof::kRing1x,
+                    Dof::kRing2x, Dof::kPinky1x, Dof::kPinky2x}) {
+        a[d] = flex(rng);
+        b[d] = flex(rng);
+      }
     }
+    capsules.Compute(model_, testing::BatchAlong(a, b, 201));
     for (int pair = 0; pair < collisions.pair_count(); ++pair) {
       const float bound = sweeper.PlaneBound(pair, a, b);
       if (bound == -std::numeric_limits<float>::infinity()) continue;
@@ -325,9 +340,7 @@ TEST_F(CollisionTest, ThePlaneBoundNeverExceedsTheSeparation) {
       proven_apart += bound >= -kDefaultCollisionTolerance;
       const auto [ca, cb] = collisions.pairs()[pair];
       for (int i = 0; i <= 200; ++i) {
-        one.SetLerp(0, a, b, i / 200.f);
-        capsules.Compute(model_, one);
-        ASSERT_GE(capsules.Separation(0, ca, cb), bound - 1e-5f)
+        ASSERT_GE(capsules.Separation(i, ca, cb), bound - 1e-5f)
             << "path " << path << " at " << i / 200.f << ": "
             << collisions.capsules()[ca].name << " / " << collisions.capsules()[cb].name;
       }

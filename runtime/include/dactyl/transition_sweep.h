@@ -54,7 +54,10 @@
 // from B's plane), and so from every point of B; both spreads move linearly
 // along the path, so the least of that bound over the path comes from its
 // ends. Where it keeps the capsules apart, the pair needs no sample at all
-// however far the fingers flex: the neighbours that curl together.
+// however far the fingers flex: the neighbours that curl together. The
+// capsules fixed in the palm get the same bound against each finger: their
+// axis's least distance from the finger's plane, from its two ends at the
+// path's two ends (0 unless all four lie on one side).
 #ifndef DACTYL_TRANSITION_SWEEP_H_
 #define DACTYL_TRANSITION_SWEEP_H_
 
@@ -128,9 +131,10 @@ class TransitionSweeper {
   // and tests of the refinement).
   long long poses_evaluated() const { return poses_evaluated_; }
   // The least separation (axis distance minus radii, metres) that the
-  // planes of two fingers allow capsule pair `pair` anywhere on the path
-  // a -> b (see the top of the file); -infinity unless the pair's capsules
-  // lie on two different planar fingers.
+  // planes of two fingers, or a finger's plane and a palm capsule, allow
+  // capsule pair `pair` anywhere on the path a -> b (see the top of the
+  // file); -infinity unless the pair's capsules lie on two different planar
+  // fingers, or one in the palm and one on a planar finger.
   float PlaneBound(int pair, const Phase& a, const Phase& b);
   // The bounds on the motion of capsule pair `pair`'s points relative to
   // each other on the path a -> b (see the top of the file), per unit of
@@ -214,6 +218,14 @@ class TransitionSweeper {
   // from B's plane, and the sine of the planes' largest angle; [A *
   // fingers + B], then one for "no planes" whose bound is -infinity.
   std::vector<float> gap_distance_, gap_sine_;
+  // The capsules fixed in the palm (the frame of the finger planes): their
+  // axes' ends in its x-y plane; their gaps from the fingers' planes start
+  // at palm_gaps_, [palm_gaps_ + capsule * fingers + finger].
+  struct PalmCapsule {
+    float ax, ay, bx, by;
+  };
+  std::vector<PalmCapsule> palm_capsules_;
+  size_t palm_gaps_ = 0;
   // Per capsule pair, array by array (the first level runs as vectors
   // across pairs): its two reach_ entries; its fingers' gaps (A's knuckle
   // from B's plane and B's from A's; "no planes" unless on two different
