@@ -352,8 +352,9 @@ TEST_F(CollisionTest, ThePlaneBoundNeverExceedsTheSeparation) {
 
 // The curvature bound (transition_sweep.h): on an interval h long, a
 // pair's separation stays above the lesser of its ends' less
-// internal::CurvatureDip, checked at 33 points of short intervals of
-// random paths, every pair at once.
+// internal::CurvatureDip, checked at 33 points of an interval of each of
+// 500 paths (random ones, whirls, one DOF over its whole range), every
+// pair at once. It fails without the acceleration term A.
 TEST_F(CollisionTest, TheCurvatureBoundNeverExceedsTheSeparation) {
   const CollisionModel collisions(model_);
   TransitionSweeper sweeper(model_, collisions);
@@ -361,19 +362,29 @@ TEST_F(CollisionTest, TheCurvatureBoundNeverExceedsTheSeparation) {
   std::mt19937 rng(8);
   constexpr int kPoints = 33;
   int bounded = 0, tighter = 0;  // Finite dips; dips below the speed bound's.
+  int needs_accel = 0;  // Intervals whose dip exceeds the bound without A.
   float closest = 0;  // The largest dip met, as a share of its bound.
-  for (int path = 0; path < 300; ++path) {
+  for (int path = 0; path < 500; ++path) {
     std::vector<Phase> ends = testing::RandomPoses(2, 1000 + path);
     Phase& a = ends[0];
     Phase& b = ends[1];
-    if (path >= 200) {  // Whirls (as below): the index sweeps past the middle finger.
+    float h = 1.f / static_cast<float>(8 << (path % 4));  // 1/8 .. 1/64.
+    if (path >= 200 && path < 300) {  // Whirls (as below): the index sweeps past the middle finger.
       a = b = Phase{};
       a[Dof::kMiddle1z] = b[Dof::kMiddle1z] = 20;
       a[Dof::kIndex1z] = b[Dof::kIndex1z] = -5;
       a[Dof::kIndex1x] = std::uniform_real_distribution<float>(-180, 0)(rng);
       b[Dof::kIndex1x] = a[Dof::kIndex1x] + 340;
+    } else if (path >= 300) {
+      // One DOF over its whole range, the rest still, on intervals 1 .. 1/8
+      // long: a joint swinging a segment past another is where the
+      // acceleration term A is needed.
+      const int d = path % kDofCount;
+      b = a;
+      a[d] = GetDofInfo(d).min;
+      b[d] = GetDofInfo(d).max;
+      h = 1.f / static_cast<float>(1 << (path % 4));
     }
-    const float h = 1.f / static_cast<float>(8 << (path % 4));  // 1/8 .. 1/64.
     const float f0 = std::uniform_real_distribution<float>(0, 1 - h)(rng);
     Phase p0, p1;
     for (int d = 0; d < kDofCount; ++d) {
@@ -392,20 +403,27 @@ TEST_F(CollisionTest, TheCurvatureBoundNeverExceedsTheSeparation) {
       ++bounded;
       tighter += dip < 0.5f * h * m.speed;
       const float bound = std::min(g0, g1) - dip;
+      const float without_accel =
+          std::min(g0, g1) - internal::CurvatureDip(g0, g1, h, m.speed, 0, radii);
+      bool below_without_accel = false;
       for (int i = 1; i < kPoints - 1; ++i) {
         const float g = capsules.Separation(i, ca, cb);
         ASSERT_GE(g, bound - 1e-5f)
             << "path " << path << " at " << f0 + h * i / (kPoints - 1) << ": "
             << collisions.capsules()[ca].name << " / " << collisions.capsules()[cb].name;
         if (dip > 1e-4f) closest = std::max(closest, (std::min(g0, g1) - g) / dip);
+        below_without_accel |= g < without_accel - 1e-5f;
       }
+      needs_accel += below_without_accel;
     }
   }
-  // Meaningful only if the bound often applies and beats the speed bound.
-  EXPECT_GT(bounded, 300 * collisions.pair_count() / 2);
+  // Meaningful only if the bound often applies and beats the speed bound,
+  // and its acceleration term is needed.
+  EXPECT_GT(bounded, 500 * collisions.pair_count() / 2);
   EXPECT_GT(tighter, bounded / 4);
-  std::printf("%d finite curvature bounds, %d tighter than the speed bound; the deepest dip met is %.2f of its bound\n",
-              bounded, tighter, closest);
+  EXPECT_GT(needs_accel, 5);
+  std::printf("%d finite curvature bounds, %d tighter than the speed bound, %d below it without A; the deepest dip met is %.2f of its bound\n",
+              bounded, tighter, needs_accel, closest);
 }
 
 TEST_F(CollisionTest, TheSweepMissesNothingThatDenseSamplingFinds) {
