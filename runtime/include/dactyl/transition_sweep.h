@@ -127,8 +127,9 @@ class TransitionSweeper {
     capsules_.set_portable(portable);
   }
 
-  // Poses whose capsules were computed, over all sweeps (for benchmarks
-  // and tests of the refinement).
+  // Distinct poses whose capsules were computed, over all sweeps (for
+  // benchmarks and tests of the refinement; the eighths' spare lane, a
+  // repeat of a path's midpoint, is not counted).
   long long poses_evaluated() const { return poses_evaluated_; }
   // The least separation (axis distance minus radii, metres) that the
   // planes of two fingers, or a finger's plane and a palm capsule, allow
