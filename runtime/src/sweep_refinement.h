@@ -41,15 +41,21 @@ inline float CurvatureDip(float g0, float g1, float h, float speed, float accel,
   return (speed * speed / delta + accel) * (h * h * 0.125f);
 }
 
-// NeedsRefinement with the curvature bound as well: the least separation
-// is at least the better of the two bounds, and an interval can hide
-// below its samples at most the lesser of the two dips.
+// The least separation the speed and curvature bounds together allow on
+// an interval h long (the better of the two), and in *hidden how far below
+// the lesser sample that can be (the lesser of the two dips).
+inline float LeastSeparation(float g0, float g1, float h, float speed, float accel,
+                             float radii, float* hidden) {
+  const float dip = CurvatureDip(g0, g1, h, speed, accel, radii);
+  *hidden = std::min(0.5f * h * speed, dip);
+  return std::max(0.5f * (g0 + g1 - h * speed), std::min(g0, g1) - dip);
+}
+
+// NeedsRefinement with the curvature bound as well.
 inline bool NeedsRefinement(float g0, float g1, float h, float speed, float accel,
                             float radii, float tolerance) {
-  const float dip = CurvatureDip(g0, g1, h, speed, accel, radii);
-  const float lipschitz = 0.5f * (g0 + g1 - h * speed);
-  const float least = std::max(lipschitz, std::min(g0, g1) - dip);
-  const float hidden = std::min(0.5f * h * speed, dip);
+  float hidden;
+  const float least = LeastSeparation(g0, g1, h, speed, accel, radii, &hidden);
   return static_cast<int>(least < -tolerance) &
          static_cast<int>(hidden > kMaxHiddenPenetration);
 }
