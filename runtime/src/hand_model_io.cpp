@@ -175,10 +175,17 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
   }
   std::vector<HandNode> nodes;
   std::map<std::string, int> index_of;
-  int channel_occurrence = 0;
+  int dof_lines = 0;  // "dof" keys before the node being read.
   int count = 0;
   for (const json& n : j["nodes"]) {
+    const bool first = count == 0;  // In the file, whether or not it loads.
     const int line = lines.Of("name", count++);
+    // This node's channels' "dof" lines, counted before anything can skip
+    // the node (else a later node's channels would be given these lines).
+    int channel_occurrence = dof_lines;
+    if (n.is_object() && n.contains("channels") && n["channels"].is_array()) {
+      for (const json& c : n["channels"]) dof_lines += c.is_object() && c.contains("dof");
+    }
     if (!n.is_object() || !n.contains("name") || !n["name"].is_string()) {
       problems.AddError(path, line, "a node needs a \"name\"");
       continue;
@@ -211,7 +218,7 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
         continue;
       }
       node.parent = it->second;
-    } else if (!nodes.empty()) {
+    } else if (!first) {
       problems.AddError(path, line,
                         context + "only the first node may have no parent");
       continue;
@@ -258,7 +265,8 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
       }
       for (const json& c : n["channels"]) {
         Channel channel;
-        const int channel_line = lines.Of("dof", channel_occurrence++);
+        const bool has_dof = c.is_object() && c.contains("dof");
+        const int channel_line = has_dof ? lines.Of("dof", channel_occurrence++) : 0;
         if (!ParseChannel(c, context, path, channel_line ? channel_line : line,
                           float(dip_factor), &channel, &problems)) {
           channels_ok = false;
@@ -269,7 +277,7 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
         // not slide. Only the root moves the whole hand, before it turns.
         const bool turned = !node.channels.empty() &&
                             node.channels.back().kind == Channel::Kind::kRotate;
-        if (channel.kind == Channel::Kind::kTranslate && (!nodes.empty() || turned)) {
+        if (channel.kind == Channel::Kind::kTranslate && (!first || turned)) {
           problems.AddError(path, channel_line ? channel_line : line,
                             context + "channel of " + std::string(GetDofInfo(channel.dof).name) +
                                 ": only the first node may translate, before it rotates");

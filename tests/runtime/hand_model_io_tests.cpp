@@ -66,5 +66,32 @@ TEST(HandModelIoTest, UnusedDofIsAWarning) {
             "tiny.json: warning: DOF hand_ty drives no channel");
 }
 
+// A node rejected early (here for its offset) still owns its channels'
+// lines: the next node's channel error names its own line. And the node
+// after a rejected first node is not taken for the root.
+TEST(HandModelIoTest, ErrorsAfterARejectedNodeNameTheirOwnLines) {
+  const std::string json = R"({"format": "dactyl-hand-model", "version": 1,
+    "units": "mm", "nodes": [
+    {"name": "forearm", "channels": [{"dof": "hand_tx", "translate": "x"}]},
+    {"name": "palm", "parent": "forearm", "offset": [0, 240],
+     "channels": [{"dof": "wrist_x", "rotate": "x"}]},
+    {"name": "index_1", "parent": "forearm",
+     "channels": [{"dof": "index_1q", "rotate": "x"}]}]})";
+  const Result<HandModel> r = ParseHandModel(json, "hand.json");
+  ASSERT_FALSE(r.ok());
+  ASSERT_EQ(r.problems.ErrorCount(), 2) << r.problems.ToString();
+  EXPECT_EQ(r.problems[1].ToString(),
+            "hand.json:7: error: node 'index_1': unknown DOF 'index_1q'");
+
+  const std::string no_root = R"({"format": "dactyl-hand-model", "version": 1,
+    "units": "mm", "nodes": [
+    {"name": "forearm", "offset": "far"},
+    {"name": "palm", "channels": [{"dof": "hand_ty", "translate": "y"}]}]})";
+  const Result<HandModel> s = ParseHandModel(no_root, "hand.json");
+  ASSERT_EQ(s.problems.ErrorCount(), 2) << s.problems.ToString();
+  EXPECT_EQ(s.problems[1].ToString(),
+            "hand.json:4: error: node 'palm': only the first node may have no parent");
+}
+
 }  // namespace
 }  // namespace dactyl
