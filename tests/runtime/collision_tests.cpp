@@ -301,7 +301,8 @@ TEST_F(CollisionTest, ThePortableKernelsSweepAsTheDefaultOnes) {
 // capsule and a finger, is never closer at any of 201 samples than
 // PlaneBound says; and it does prove pairs free, else it would save
 // nothing. (It fails when a palm capsule whose axis crosses a finger's
-// plane keeps the distance of its nearer end.)
+// plane keeps the distance of its nearer end, or when a plane that turns
+// more than half a turn is taken for one that stays on a side.)
 TEST_F(CollisionTest, ThePlaneBoundNeverExceedsTheSeparation) {
   const CollisionModel collisions(model_);
   TransitionSweeper sweeper(model_, collisions);
@@ -321,7 +322,7 @@ TEST_F(CollisionTest, ThePlaneBoundNeverExceedsTheSeparation) {
     } else if (path % 4 == 1) {
       // Fingers curled over the palm and spread far past their limits:
       // their planes cross the palm's other capsules.
-      std::uniform_real_distribution<float> spread(-70, 70), flex(40, 110);
+      std::uniform_real_distribution<float> spread(-100, 100), flex(40, 110);
       for (Dof d : {Dof::kIndex1z, Dof::kMiddle1z, Dof::kRing1z, Dof::kPinky1z}) {
         a[d] = spread(rng);
         b[d] = spread(rng);
@@ -330,6 +331,21 @@ TEST_F(CollisionTest, ThePlaneBoundNeverExceedsTheSeparation) {
                     Dof::kRing2x, Dof::kPinky1x, Dof::kPinky2x}) {
         a[d] = flex(rng);
         b[d] = flex(rng);
+      }
+      if (path % 8 == 5) {
+        // One finger's plane turns more than half a turn, crossing the palm
+        // twice: the ends alone would show it on one side. Curled past its
+        // limits, it passes through the palm's capsules on the way.
+        const Dof spreads[] = {Dof::kIndex1z, Dof::kMiddle1z, Dof::kRing1z, Dof::kPinky1z};
+        const int finger = path / 8 % 4;
+        const Dof d = spreads[finger];
+        const float way = path / 32 % 2 == 0 ? 1.f : -1.f;
+        a[d] = -20 * way;
+        b[d] = 200 * way;
+        const Dof mcp = static_cast<Dof>(static_cast<int>(d) + 1);
+        const Dof pip = static_cast<Dof>(static_cast<int>(d) + 2);
+        a[mcp] = b[mcp] = 140;
+        a[pip] = b[pip] = 80;
       }
     }
     capsules.Compute(model_, testing::BatchAlong(a, b, 201));
@@ -354,7 +370,8 @@ TEST_F(CollisionTest, ThePlaneBoundNeverExceedsTheSeparation) {
 // pair's separation stays above the lesser of its ends' less
 // internal::CurvatureDip, checked at 33 points of an interval of each of
 // 500 paths (random ones, whirls, one DOF over its whole range), every
-// pair at once. It fails without the acceleration term A.
+// pair at once. It fails without the acceleration term A (14 of the
+// pairs' intervals dip below the bound without it).
 TEST_F(CollisionTest, TheCurvatureBoundNeverExceedsTheSeparation) {
   const CollisionModel collisions(model_);
   TransitionSweeper sweeper(model_, collisions);

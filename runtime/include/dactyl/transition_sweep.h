@@ -57,7 +57,8 @@
 // however far the fingers flex: the neighbours that curl together. The
 // capsules fixed in the palm get the same bound against each finger: their
 // axis's least distance from the finger's plane, from its two ends at the
-// path's two ends (0 unless all four lie on one side).
+// path's two ends (0 unless all four lie on one side and the plane turns
+// less than half a turn).
 #ifndef DACTYL_TRANSITION_SWEEP_H_
 #define DACTYL_TRANSITION_SWEEP_H_
 
