@@ -39,17 +39,31 @@ bool DeepestFirst(const SweptContact& x, const SweptContact& y) {
   return x.contact.depth > y.contact.depth;
 }
 
-// The bounds of every channel of `node`: how fast a point `distance`
-// from the node's joint can move per unit of the DOF, and how fast the
-// channel turns.
-void AddChannels(const HandModel& model, int node, float distance,
+// The bounds of every channel of `node`: how fast a point at most
+// `distance` from the node's joint can move per unit of the DOF, and how
+// fast the channel turns. The node's last channel turns about an axis of
+// its final frame, which its own turn leaves in place, so its points move
+// only by their distance from that axis: at most off_axis[axis].
+void AddChannels(const HandModel& model, int node, float distance, const float off_axis[3],
                  std::vector<TransitionSweeper::Reach>* out) {
-  for (int k = model.channel_begin(node); k < model.channel_begin(node + 1); ++k) {
+  const int end = model.channel_begin(node + 1);
+  for (int k = model.channel_begin(node); k < end; ++k) {
     const ChannelFactor& f = model.channel_factors()[k];
-    const bool rotates = model.channels()[k].kind == Channel::Kind::kRotate;
+    const Channel& channel = model.channels()[k];
+    const bool rotates = channel.kind == Channel::Kind::kRotate;
     const float turn = rotates ? std::fabs(f.factor) : 0.f;
-    out->push_back({f.dof, rotates ? turn * distance : std::fabs(f.factor), turn});
+    const float lever =
+        k == end - 1 ? std::min(distance, off_axis[channel.axis]) : distance;
+    out->push_back({f.dof, rotates ? turn * lever : std::fabs(f.factor), turn,
+                    rotates ? turn * distance : std::fabs(f.factor)});
   }
+}
+
+// A vector's distance from each axis through the origin.
+void OffAxis(Vec3 v, float out[3]) {
+  out[0] = std::sqrt(v.y * v.y + v.z * v.z);
+  out[1] = std::sqrt(v.x * v.x + v.z * v.z);
+  out[2] = std::sqrt(v.x * v.x + v.y * v.y);
 }
 
 // The speed bounds of one capsule's points relative to `frame`: the
@@ -63,8 +77,17 @@ std::vector<TransitionSweeper::Reach> CapsuleReach(const HandModel& model,
   const int common = LowestCommonAncestor(model, frame, capsule.node);
   std::vector<TransitionSweeper::Reach> reach;
   float distance = std::max(Length(capsule.a), Length(capsule.b));
+  // How far the points can be from each axis of a node's final frame
+  // through its joint: the capsule's ends' on its own node; on an ancestor,
+  // the child's joint's plus the child's distance bound.
+  float off_axis[3], off_a[3], off_b[3];
+  OffAxis(capsule.a, off_a);
+  OffAxis(capsule.b, off_b);
+  for (int e = 0; e < 3; ++e) off_axis[e] = std::max(off_a[e], off_b[e]);
   for (int n = capsule.node; n != common && n >= 0; n = nodes[n].parent) {
-    AddChannels(model, n, distance, &reach);
+    AddChannels(model, n, distance, off_axis, &reach);
+    OffAxis(nodes[n].offset, off_axis);
+    for (float& d : off_axis) d += distance;
     distance += Length(nodes[n].offset);
   }
   // `distance` now bounds the capsule's points from the common joint.
@@ -73,7 +96,8 @@ std::vector<TransitionSweeper::Reach> CapsuleReach(const HandModel& model,
     for (int m = n; m != common && m >= 0; m = nodes[m].parent) {
       joint += Length(nodes[m].offset);
     }
-    AddChannels(model, n, distance + joint, &reach);
+    const float whole[3] = {distance + joint, distance + joint, distance + joint};
+    AddChannels(model, n, distance + joint, whole, &reach);
   }
   return reach;
 }
@@ -252,14 +276,15 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
 
 void TransitionSweeper::SetReach(const Phase& a, const Phase& b) {
   for (size_t r = 0; r < reach_.size(); ++r) {
-    float v = 0, w = 0;
+    float v = 0, w = 0, whole = 0;
     for (const Reach& c : reach_[r]) {
       const float move = std::fabs(b[c.dof] - a[c.dof]);
       v += move * c.speed;
       w += move * c.turn;
+      whole += move * c.whole;
     }
     reach_speed_[r] = v;
-    reach_accel_[r] = 3 * w * v;
+    reach_accel_[r] = w * (2 * whole + v);
   }
 }
 

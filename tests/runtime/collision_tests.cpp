@@ -366,6 +366,48 @@ TEST_F(CollisionTest, ThePlaneBoundNeverExceedsTheSeparation) {
   EXPECT_GT(proven_apart, bounded / 20);
 }
 
+// The speed bound (transition_sweep.h): between two samples a distance h
+// apart, no pair's separation changes by more than h (V_a + V_b), checked
+// between 201 samples of 300 paths, every pair at once: random ones, and
+// ones that turn the bent thumb at its CMC joint, one channel over its
+// range (the last, about the thumb's own axis, moves points only by their
+// distance from that axis).
+TEST_F(CollisionTest, TheSpeedBoundNeverExceedsTheSeparationsChange) {
+  const CollisionModel collisions(model_);
+  TransitionSweeper sweeper(model_, collisions);
+  CapsuleBatch capsules(collisions);
+  std::mt19937 rng(9);
+  float closest = 0;  // The largest change met, as a share of its bound.
+  for (int path = 0; path < 300; ++path) {
+    std::vector<Phase> ends = testing::RandomPoses(2, 2000 + path);
+    Phase& a = ends[0];
+    Phase& b = ends[1];
+    if (path % 2 == 1) {  // One of the thumb's CMC channels over its range, the thumb bent.
+      const Dof cmc[] = {Dof::kThumb1y, Dof::kThumb1z, Dof::kThumb1x};
+      const int d = static_cast<int>(cmc[path / 2 % 3]);
+      b = a;
+      a[d] = GetDofInfo(d).min;
+      b[d] = GetDofInfo(d).max;
+      a[Dof::kThumb2x] = b[Dof::kThumb2x] = std::uniform_real_distribution<float>(
+          0, GetDofInfo(static_cast<int>(Dof::kThumb2x)).max)(rng);
+    }
+    capsules.Compute(model_, testing::BatchAlong(a, b, 201));
+    for (int pair = 0; pair < collisions.pair_count(); ++pair) {
+      const auto [ca, cb] = collisions.pairs()[pair];
+      const float step = sweeper.Motion(pair, a, b).speed / 200;
+      for (int i = 0; i < 200; ++i) {
+        const float change =
+            std::fabs(capsules.Separation(i + 1, ca, cb) - capsules.Separation(i, ca, cb));
+        ASSERT_LE(change, step + 1e-5f)
+            << "path " << path << " at " << i / 200.f << ": "
+            << collisions.capsules()[ca].name << " / " << collisions.capsules()[cb].name;
+        if (step > 1e-4f) closest = std::max(closest, change / step);
+      }
+    }
+  }
+  std::printf("the largest change met is %.2f of its bound\n", closest);
+}
+
 // The curvature bound (transition_sweep.h): on an interval h long, a
 // pair's separation stays above the lesser of its ends' less
 // internal::CurvatureDip, checked at 33 points of an interval of each of

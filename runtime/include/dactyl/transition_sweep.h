@@ -8,7 +8,11 @@
 // above both capsules of a pair (the palm for two fingers, the finger for
 // two of its own segments, the forearm for the forearm and a finger), at
 // most V = sum over the DOFs between of |b - a| * (the distance from that
-// joint to the point): a bound from the model's lengths alone. Two capsules'
+// joint to the point): a bound from the model's lengths alone. A node's
+// last channel turns about an axis of the node's final frame, which that
+// turn leaves in place, so for it the point's distance from that axis is
+// enough (the thumb's turn about its own length moves its points only by
+// how far they are bent off it). Two capsules'
 // separation g (axis distance minus radii) therefore changes at most
 // V_a + V_b per unit of f, and between two samples g_0, g_1 a distance h
 // apart it stays above (g_0 + g_1 - h (V_a + V_b)) / 2.
@@ -35,9 +39,11 @@
 // delta is a lower bound on the axis distance over the interval (the speed
 // bound's, plus the radii) and A bounds |r''|. Each point is moved by a
 // chain of rotations whose angles move linearly, so (summing over the
-// chain: the turning axes, the point's motion about each joint, the
-// joints' own motion) its acceleration is at most 3 W V, W the sum of the
-// chain's |angle moves|: A = 3 (W_a V_a + W_b V_b). The axis distance is
+// chain: the turning axes and the joints' own motion, each at most W
+// times the point's whole distance from the joint, and the point's motion
+// about each joint, at most V) its acceleration is at most W (2 Vw + V),
+// W the sum of the chain's |angle moves| and Vw the speed bound with
+// whole distances: A = W_a (2 Vw_a + V_a) + W_b (2 Vw_b + V_b). The axis distance is
 // the least of such phi, each below its chord by at most K u (h - u) / 2
 // (K = V^2 / delta + A, u from an end), so on an interval h long the
 // separation stays above min(g_0, g_1) - K h^2 / 8. For touching fingers
@@ -141,7 +147,7 @@ class TransitionSweeper {
   // The bounds on the motion of capsule pair `pair`'s points relative to
   // each other on the path a -> b (see the top of the file), per unit of
   // the path fraction f: speed V_a + V_b (metres) and acceleration
-  // 3 (W_a V_a + W_b V_b) (metres).
+  // W_a (2 Vw_a + V_a) + W_b (2 Vw_b + V_b) (metres).
   struct PairMotion {
     float speed, accel;
   };
@@ -161,6 +167,7 @@ class TransitionSweeper {
   struct Reach {
     int dof;
     float speed, turn;
+    float whole;  // As speed, by the points' whole distance from the joint.
   };
 
  private:
@@ -256,8 +263,8 @@ class TransitionSweeper {
   // move per DOF unit).
   std::vector<std::vector<Reach>> reach_;
   std::vector<float> reach_speed_;  // A path's V per reach_ entry.
-  // And the bound on its points' acceleration, 3 W V (W: how far its
-  // channels turn).
+  // And the bound on its points' acceleration, W (2 Vw + V) (W: how far
+  // its channels turn; Vw: V with the points' whole distances).
   std::vector<float> reach_accel_;
   // Per path and pair: the deepest sampled separation (-depth) and where.
   std::vector<float> deepest_;
