@@ -267,7 +267,7 @@ TEST_F(CollisionTest, StoppingAtTheFirstContactFindsTheSameCollidingPaths) {
 // CPUs without AVX2 run, sweep as the AVX2 ones do: on every path of the
 // international alphabet's suggestion, the same pairs collide, as deep to
 // within rounding, after the same samples but for a few at the bounds' edge
-// (none here: 530,206 tests each). It fails when the portable first level
+// (none here: 500,790 tests each). It fails when the portable first level
 // drops every seventh pair.
 TEST_F(CollisionTest, ThePortableKernelsSweepAsTheDefaultOnes) {
   const CollisionModel collisions(model_);
