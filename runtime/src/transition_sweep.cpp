@@ -325,26 +325,20 @@ void TransitionSweeper::SetSpreads(const Phase& a, const Phase& b) {
       gap_sine_[f * n + g] = LargestSine(sf, sg);
     }
   }
-  // A palm capsule's axis from a finger's plane: the least of its ends'
-  // distances at the path's ends (see LeastDistance), or 0 unless all four
-  // lie on one side (the axis crosses the plane, or the plane an end).
+  // A palm capsule's axis from a finger's plane: the nearer of its ends'
+  // least distances (LeastDistance: 0 when the plane crosses an end), or 0
+  // when the ends lie on two sides (the axis crosses the plane).
   float* palm_gap = gap_distance_.data() + palm_gaps_;
   for (size_t p = 0; p < palm_capsules_.size(); ++p) {
     const PalmCapsule& c = palm_capsules_[p];
     for (size_t f = 0; f < n; ++f) {
-      const float dx_a = c.ax - fingers_[f].x, dy_a = c.ay - fingers_[f].y;
-      const float dx_b = c.bx - fingers_[f].x, dy_b = c.by - fingers_[f].y;
-      float d[4];
-      for (int e = 0; e < 2; ++e) {
-        d[e] = dx_a * cosine[2 * f + e] + dy_a * sine[2 * f + e];
-        d[2 + e] = dx_b * cosine[2 * f + e] + dy_b * sine[2 * f + e];
-      }
-      const int above = (d[0] > 0) + (d[1] > 0) + (d[2] > 0) + (d[3] > 0);
-      const float least = std::min(std::min(std::fabs(d[0]), std::fabs(d[1])),
-                                   std::min(std::fabs(d[2]), std::fabs(d[3])));
-      const bool one_side = (above == 0 || above == 4) &&
-                            std::fabs(angle[2 * f + 1] - angle[2 * f]) < 3.1415926f;
-      palm_gap[p * n + f] = one_side ? least : 0.f;
+      const PlanarFinger& finger = fingers_[f];
+      const Spread& s = spreads_[f];
+      const float side_a = (c.ax - finger.x) * s.cos[0] + (c.ay - finger.y) * s.sin[0];
+      const float side_b = (c.bx - finger.x) * s.cos[0] + (c.by - finger.y) * s.sin[0];
+      const float least = std::min(LeastDistance(c.ax, c.ay, finger.x, finger.y, s),
+                                   LeastDistance(c.bx, c.by, finger.x, finger.y, s));
+      palm_gap[p * n + f] = (side_a > 0) == (side_b > 0) ? least : 0.f;
     }
   }
 }
