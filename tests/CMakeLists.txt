@@ -54,7 +54,7 @@ target_compile_definitions(dactyl_gl_tests PRIVATE
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dactyl_gl_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(dactyl_editor_tests editor/history_tests.cpp
+add_executable(dactyl_editor_tests editor/alphabet_files_tests.cpp editor/history_tests.cpp
   editor/release_review_tests.cpp)
 target_link_libraries(dactyl_editor_tests PRIVATE dactyl_editor_core GTest::gtest_main)
 target_compile_definitions(dactyl_editor_tests PRIVATE
@@ -111,6 +111,7 @@ endfunction()
 add_editor_input_test(editor_edit_through_real_input editor_edit_test.sh)
 add_editor_input_test(editor_release_grid_through_real_input editor_release_test.sh)
 add_editor_input_test(editor_word_export_through_real_input editor_export_test.sh)
+add_editor_input_test(editor_save_beside_another_program editor_disk_test.sh)
 add_test(NAME editor_author_letters_through_real_input
   COMMAND ${XVFB_RUN} ${XVFB_ARGS}
           ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_author_test.sh $<TARGET_FILE:dactyl-editor>
@@ -132,6 +133,8 @@ add_test(NAME dtd_validation
 
 # The CLI, end to end.
 set(FIXTURE ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
+add_test(NAME cli_release_write_keeps_tables
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/release_write_test.sh $<TARGET_FILE:dactyl> ${FIXTURE})
 add_test(NAME cli_check_fixture COMMAND dactyl check ${FIXTURE})
 set_tests_properties(cli_check_fixture PROPERTIES
   PASS_REGULAR_EXPRESSION "10 of 10 letters loaded.*0 errors")

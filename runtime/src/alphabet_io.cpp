@@ -25,24 +25,37 @@ using internal::JsonLines;
 constexpr const char* kFormat = "dactyl-alphabet";
 constexpr int kVersion = 1;
 
-// The timing settings by manifest key.
+// The timing settings by manifest key, with the range each must lie in:
+// wide enough for any real signing, narrow enough that every duration the
+// speller makes stays finite and playable (docs/file-formats.md).
 struct TimingField {
   const char* key;
   float TimingSettings::*member;
-  bool may_be_zero;
+  double lo, hi;
+  const char* unit;
 };
 constexpr TimingField kTimingFields[] = {
-    {"rotation_speed", &TimingSettings::rotation_speed, false},
-    {"translation_speed", &TimingSettings::translation_speed, false},
-    {"min_transition", &TimingSettings::min_transition, true},
-    {"hold", &TimingSettings::hold, true},
-    {"word_end_hold_factor", &TimingSettings::word_end_hold_factor, false},
-    {"word_pause", &TimingSettings::word_pause, true},
-    {"clause_pause", &TimingSettings::clause_pause, true},
-    {"sentence_pause", &TimingSettings::sentence_pause, true},
-    {"double_letter_slide", &TimingSettings::double_letter_slide, true},
+    {"rotation_speed", &TimingSettings::rotation_speed, 1, 1e5, "deg/s"},
+    {"translation_speed", &TimingSettings::translation_speed, 0.1, 1e5, "cm/s"},
+    {"min_transition", &TimingSettings::min_transition, 0, 10, "s"},
+    {"hold", &TimingSettings::hold, 0, 10, "s"},
+    {"word_end_hold_factor", &TimingSettings::word_end_hold_factor, 0.1, 10, "x hold"},
+    {"word_pause", &TimingSettings::word_pause, 0, 10, "s"},
+    {"clause_pause", &TimingSettings::clause_pause, 0, 10, "s"},
+    {"sentence_pause", &TimingSettings::sentence_pause, 0, 10, "s"},
+    {"double_letter_slide", &TimingSettings::double_letter_slide, 0, 20, "cm"},
 };
-constexpr double kMaxTimingValue = 1e5;
+// A DOF's own speed, in its unit (deg/s or cm/s) per second.
+constexpr double kMinDofSpeed = 0.1, kMaxDofSpeed = 1e5;
+
+std::string RangeText(double lo, double hi, const char* unit) {
+  auto number = [](double v) {
+    return v == static_cast<double>(static_cast<long long>(v))
+               ? std::to_string(static_cast<long long>(v))
+               : internal::FormatFloat(float(v));
+  };
+  return "a number from " + number(lo) + " to " + number(hi) + " (" + unit + ")";
+}
 
 void ParseTiming(const json& j, const std::string& path, const JsonLines& lines,
                  TimingSettings* timing, Problems* problems) {
@@ -64,11 +77,13 @@ void ParseTiming(const json& j, const std::string& path, const JsonLines& lines,
         if (!dof) {
           problems->AddError(path, lines.Of(dof_name),
                              "dof_speeds: unknown DOF '" + dof_name + "'");
-        } else if (!internal::GetNumber(speed, &v) || v <= 0 ||
-                   v > kMaxTimingValue) {
+        } else if (!internal::GetNumber(speed, &v) || v < kMinDofSpeed ||
+                   v > kMaxDofSpeed) {
           problems->AddError(path, lines.Of(dof_name),
-                             "dof_speeds: '" + dof_name +
-                                 "' must be a positive number");
+                             "dof_speeds: '" + dof_name + "' must be " +
+                                 RangeText(kMinDofSpeed, kMaxDofSpeed,
+                                           GetDofInfo(*dof).unit == DofUnit::kCentimetres
+                                               ? "cm/s" : "deg/s"));
         } else {
           timing->dof_speeds[*dof] = static_cast<float>(v);
         }
@@ -86,16 +101,41 @@ void ParseTiming(const json& j, const std::string& path, const JsonLines& lines,
     }
     double v = 0;
     const bool number = internal::GetNumber(value, &v);
-    if (!number || v < 0 || (v == 0 && !field->may_be_zero) ||
-        v > kMaxTimingValue) {
+    if (!number || v < field->lo || v > field->hi) {
       problems->AddError(path, key_line,
-                         "timing: '" + key + "' must be a " +
-                             (field->may_be_zero ? "non-negative" : "positive") +
-                             " number");
+                         "timing: '" + key + "' must be " +
+                             RangeText(field->lo, field->hi, field->unit));
       continue;
     }
     timing->*(field->member) = static_cast<float>(v);
   }
+}
+
+// `file` with ASCII letters lowered: file names that Windows and macOS
+// would take for one.
+std::string FoldFileName(std::string_view file) {
+  std::string folded(file);
+  for (char& c : folded) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return folded;
+}
+
+bool SameFileName(std::string_view a, std::string_view b) {
+  return FoldFileName(a) == FoldFileName(b);
+}
+
+// The role `file` already plays in `alphabet` besides letters[self]'s
+// gesture ("the manifest", "the release table", "letter B's file"), or "".
+std::string RoleOf(const Alphabet& alphabet, std::string_view file, int self) {
+  if (SameFileName(file, kManifestFileName)) return "the manifest's file";
+  if (SameFileName(file, alphabet.release_table_file)) return "the release table's file";
+  for (size_t i = 0; i < alphabet.letters.size(); ++i) {
+    if (static_cast<int>(i) != self && SameFileName(file, alphabet.letters[i].file)) {
+      return "letter " + alphabet.letters[i].name + "'s file";
+    }
+  }
+  return "";
 }
 
 void ParseLetters(const json& j, const std::string& path,
@@ -129,12 +169,31 @@ void ParseLetters(const json& j, const std::string& path,
       }
       letter.file = entry["file"].get<std::string>();
     }
+    if (HasControlCharacter(letter.name)) {
+      problems->AddError(path, line,
+                         "letter " + std::to_string(index) +
+                             ": the name holds a control character");
+      continue;
+    }
     if (!IsSafeFileName(letter.file)) {
       problems->AddError(path, line,
                          "letter '" + letter.name + "': file name '" +
                              letter.file +
                              "' must be a plain name inside the alphabet folder");
       continue;
+    }
+    if (SameFileName(letter.file, kManifestFileName) ||
+        SameFileName(letter.file, alphabet->release_table_file)) {
+      problems->AddError(path, line,
+                         "letter '" + letter.name + "': file '" + letter.file + "' is " +
+                             RoleOf(*alphabet, letter.file, -1) +
+                             "; give the letter another file");
+      continue;
+    }
+    if (IsReservedOnWindows(letter.file)) {
+      problems->AddWarning(path, line,
+                           "letter '" + letter.name + "': file name '" + letter.file +
+                               "' cannot be used on Windows");
     }
     const std::string folded = FoldForMatching(letter.name);
     if (seen_names.count(folded)) {
@@ -144,15 +203,16 @@ void ParseLetters(const json& j, const std::string& path,
                              "; letters match case-insensitively)");
       continue;
     }
-    if (seen_files.count(letter.file)) {
+    const std::string folded_file = FoldFileName(letter.file);
+    if (seen_files.count(folded_file)) {
       problems->AddError(path, line,
                          "letter '" + letter.name + "': file '" + letter.file +
                              "' is already used (line " +
-                             std::to_string(seen_files[letter.file]) + ")");
+                             std::to_string(seen_files[folded_file]) + ")");
       continue;
     }
     seen_names[folded] = line;
-    seen_files[letter.file] = line;
+    seen_files[folded_file] = line;
     alphabet->letters.push_back(std::move(letter));
   }
 }
@@ -175,6 +235,31 @@ bool IsDirectory(const std::string& path) {
 }
 
 }  // namespace
+
+bool HasControlCharacter(std::string_view text) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7F) return true;
+    // U+0080..U+009F are C2 80..C2 9F in UTF-8.
+    if (c == 0xC2 && i + 1 < text.size()) {
+      const unsigned char next = static_cast<unsigned char>(text[i + 1]);
+      if (next >= 0x80 && next <= 0x9F) return true;
+    }
+  }
+  return false;
+}
+
+bool IsReservedOnWindows(std::string_view file) {
+  if (file.empty()) return false;
+  if (file.back() == '.' || file.back() == ' ') return true;
+  if (file.find_first_of("<>:\"|?*") != std::string_view::npos) return true;
+  std::string stem = FoldFileName(file.substr(0, file.find('.')));
+  while (!stem.empty() && stem.back() == ' ') stem.pop_back();
+  static const std::set<std::string> kDevices = {"con", "prn", "aux", "nul"};
+  if (kDevices.count(stem)) return true;
+  return stem.size() == 4 && (stem.compare(0, 3, "com") == 0 || stem.compare(0, 3, "lpt") == 0) &&
+         stem[3] >= '1' && stem[3] <= '9';
+}
 
 bool IsSafeFileName(std::string_view file) {
   return !file.empty() && file != "." && file != ".." &&
@@ -238,6 +323,12 @@ static Result<Alphabet> ParseManifestUnguarded(std::string_view text_view,
                       "release table file '" + alphabet.release_table_file +
                           "' must be a plain name inside the alphabet folder");
     alphabet.release_table_file = "release.xml";
+  }
+  if (SameFileName(alphabet.release_table_file, kManifestFileName)) {
+    problems.AddError(path, lines.Of("release_table"),
+                      "release table file '" + alphabet.release_table_file +
+                          "' is the manifest's own file; name another file");
+    alphabet.release_table_read_only = true;
   }
   if (manifest.contains("timing")) {
     ParseTiming(manifest["timing"], path, lines, &alphabet.timing, &problems);
@@ -303,25 +394,33 @@ std::string FormatManifest(const Alphabet& alphabet) {
   return j.dump(2) + "\n";
 }
 
-Result<Alphabet> LoadAlphabet(const std::string& dir) {
+Result<Alphabet> LoadAlphabet(const std::string& dir, FileStamps* stamps) {
   Result<Alphabet> result;
   const std::string manifest_path = JoinPath(dir, kManifestFileName);
   if (!IsDirectory(dir)) {
     result.problems.AddError(dir, 0, "no such alphabet folder");
     return result;
   }
+  if (stamps != nullptr) stamps->clear();
+  auto stamp = [&](const std::string& file, const FileStamp& s) {
+    if (stamps != nullptr) (*stamps)[file] = s;
+  };
   std::string text;
-  if (!ReadFile(manifest_path, &text, &result.problems)) {
+  if (!ReadFile(manifest_path, &text, &result.problems, kMaxManifestBytes)) {
     return result;
   }
+  stamp(kManifestFileName, StampOf(text));
   result = ParseManifest(text, manifest_path);
   if (!result.value) return result;
   Alphabet& alphabet = *result.value;
 
   for (Letter& letter : alphabet.letters) {
-    Result<Gesture> gesture =
-        LoadGesture(JoinPath(dir, letter.file));
-    result.problems.Append(gesture.problems);
+    const std::string path = JoinPath(dir, letter.file);
+    std::string xml;
+    if (!ReadFile(path, &xml, &result.problems, kMaxGestureFileBytes)) continue;
+    stamp(letter.file, StampOf(xml));
+    Result<Gesture> gesture = ParseGesture(xml, path);
+    result.problems.AppendAtMost(gesture.problems, kMaxProblemsPerFile);
     if (gesture.value) {
       letter.gesture = std::move(*gesture.value);
       letter.loaded = true;
@@ -331,14 +430,34 @@ Result<Alphabet> LoadAlphabet(const std::string& dir) {
   const std::string table_path =
       JoinPath(dir, alphabet.release_table_file);
   std::string table_text;
-  Problems read_problems;
-  if (!ReadFile(table_path, &table_text, &read_problems)) {
-    result.problems.AddWarning(table_path, 0,
-                               "no release table: every release is played");
+  bool missing = false;
+  Problems table_problems;
+  if (alphabet.release_table_read_only) {
+    // Its name is another file's (reported by ParseManifest).
+  } else if (!ReadFile(table_path, &table_text, &table_problems, kMaxReleaseTableBytes,
+                       &missing)) {
+    if (missing) {
+      stamp(alphabet.release_table_file, FileStamp{});
+      result.problems.AddWarning(table_path, 0,
+                                 "no release table: every release is played");
+    } else {
+      for (const Problem& p : table_problems) {
+        result.problems.AddError(p.path, p.line,
+                                 "release table: " + p.message +
+                                     "; every release is played and nothing will write "
+                                     "over the file");
+      }
+      table_problems = {};
+      alphabet.release_table_read_only = true;
+    }
   } else {
+    stamp(alphabet.release_table_file, StampOf(table_text));
     std::vector<internal::ReleaseEntry> entries;
-    internal::ParseReleaseEntries(table_text, table_path, &entries,
-                                  &result.problems);
+    if (!internal::ParseReleaseEntries(table_text, table_path, &entries,
+                                       &table_problems)) {
+      // Not even its XML reads: writing would lose whatever it holds.
+      alphabet.release_table_read_only = true;
+    }
     // Letters match case-insensitively here as everywhere; the table keeps
     // the manifest's spelling of each name.
     std::map<std::string, std::string> canonical;
@@ -352,8 +471,8 @@ Result<Alphabet> LoadAlphabet(const std::string& dir) {
         const std::string& name = k == 0 ? e.from : e.to;
         const auto it = canonical.find(FoldForMatching(name));
         if (it == canonical.end()) {
-          result.problems.AddWarning(table_path, e.line,
-                                     "unknown letter '" + name + "'");
+          table_problems.AddWarning(table_path, e.line,
+                                    "unknown letter '" + name.substr(0, 64) + "'");
           known = false;
         } else {
           names[k] = it->second;
@@ -364,6 +483,7 @@ Result<Alphabet> LoadAlphabet(const std::string& dir) {
       }
     }
   }
+  result.problems.AppendAtMost(table_problems, kMaxProblemsPerFile);
   result.problems.Append(ValidateAlphabet(alphabet, dir));
   return result;
 }
@@ -389,9 +509,69 @@ Problems ValidateAlphabet(const Alphabet& alphabet, const std::string& dir) {
   return problems;
 }
 
+Problems CheckFileRoles(const Alphabet& alphabet, const std::string& dir) {
+  Problems problems;
+  const std::string manifest_path = JoinPath(dir, kManifestFileName);
+  if (!IsSafeFileName(alphabet.release_table_file)) {
+    problems.AddError(manifest_path, 0, "unsafe release table file name '" +
+                                            alphabet.release_table_file + "'");
+  } else if (SameFileName(alphabet.release_table_file, kManifestFileName)) {
+    problems.AddError(manifest_path, 0, "the release table's file '" +
+                                            alphabet.release_table_file +
+                                            "' is the manifest's own file");
+  }
+  for (size_t i = 0; i < alphabet.letters.size(); ++i) {
+    const Letter& letter = alphabet.letters[i];
+    const std::string problem = LetterProblem(alphabet, letter.name, letter.file,
+                                              static_cast<int>(i));
+    if (!problem.empty()) problems.AddError(manifest_path, 0, problem);
+  }
+  return problems;
+}
+
+std::string LetterProblem(const Alphabet& alphabet, std::string_view name,
+                          std::string_view file, int self) {
+  const std::string shown(name.substr(0, 64));
+  if (name.empty()) return "a letter needs a name (one or more characters)";
+  if (HasControlCharacter(name)) return "a letter name cannot hold a control character";
+  if (!IsSafeFileName(file)) {
+    return "letter '" + shown + "': file name '" + std::string(file) +
+           "' must be a plain name inside the alphabet folder (no / or \\)";
+  }
+  const std::string folded = FoldForMatching(name);
+  for (size_t i = 0; i < alphabet.letters.size(); ++i) {
+    if (static_cast<int>(i) != self &&
+        FoldForMatching(alphabet.letters[i].name) == folded) {
+      return "the alphabet already has " + alphabet.letters[i].name +
+             " (letters match case-insensitively)";
+    }
+  }
+  const std::string role = RoleOf(alphabet, file, self);
+  if (!role.empty()) {
+    return "letter '" + shown + "': file '" + std::string(file) + "' is " + role;
+  }
+  return "";
+}
+
+Problems SaveAlphabetReleaseTable(const std::string& dir, const Alphabet& alphabet,
+                                  bool* written) {
+  if (written != nullptr) *written = false;
+  Problems problems = CheckFileRoles(alphabet, dir);
+  if (problems.HasErrors()) return problems;
+  const std::string path = JoinPath(dir, alphabet.release_table_file);
+  if (alphabet.release_table_read_only) {
+    problems.AddError(path, 0,
+                      "not written: the release table could not be read when the "
+                      "alphabet was loaded");
+    return problems;
+  }
+  return SaveReleaseTable(path, alphabet.release_table, written);
+}
+
 Problems SaveAlphabet(const std::string& dir, const Alphabet& alphabet,
                       SaveReport* report) {
-  Problems problems;
+  Problems problems = CheckFileRoles(alphabet, dir);
+  if (problems.HasErrors()) return problems;
   if (!IsDirectory(dir) && mkdir(dir.c_str(), 0755) != 0) {
     problems.AddError(dir, 0,
                       std::string("cannot create folder: ") + std::strerror(errno));
@@ -409,23 +589,12 @@ Problems SaveAlphabet(const std::string& dir, const Alphabet& alphabet,
   count(p, written);
   for (const Letter& letter : alphabet.letters) {
     if (!letter.loaded) continue;  // Never overwrite a file we could not read.
-    if (!IsSafeFileName(letter.file)) {
-      problems.AddError(dir, 0, "letter '" + letter.name + "': unsafe file name '" +
-                                    letter.file + "'");
-      continue;
-    }
     p = SaveGesture(JoinPath(dir, letter.file), letter.gesture,
                     &written);
     count(p, written);
   }
-  if (!IsSafeFileName(alphabet.release_table_file)) {
-    problems.AddError(dir, 0, "unsafe release table file name '" +
-                                  alphabet.release_table_file + "'");
-  } else {
-    p = SaveReleaseTable(JoinPath(dir, alphabet.release_table_file),
-                         alphabet.release_table, &written);
-    count(p, written);
-  }
+  p = SaveAlphabetReleaseTable(dir, alphabet, &written);
+  count(p, written);
   if (report != nullptr) *report = local;
   return problems;
 }

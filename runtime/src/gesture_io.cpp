@@ -4,6 +4,7 @@
 #include <tinyxml2.h>
 
 #include <array>
+#include <cstring>
 
 #include "dactyl/file_util.h"
 #include "number_format.h"
@@ -61,13 +62,19 @@ bool ParsePhase(const XMLElement& element, int number, const std::string& path,
       problems->AddError(path, line, context + "<" + name + "> is empty");
       continue;
     }
-    if (!internal::ParseFloat(text, &value)) {
+    const DofInfo& info = GetDofInfo(*dof);
+    bool out_of_range = false;
+    if (!internal::ParseFloat(text, &value, &out_of_range)) {
+      const std::string shown =
+          std::string(text).substr(0, 40) + (std::strlen(text) > 40 ? "..." : "");
       problems->AddError(path, line,
-                         context + "<" + name + ">: not a number: '" +
-                             std::string(text).substr(0, 40) + "'");
+                         out_of_range
+                             ? context + "value '" + shown + "' out of range for " + name +
+                                   " (" + internal::FormatFloat(info.min) + ".." +
+                                   internal::FormatFloat(info.max) + ")"
+                             : context + "<" + name + ">: not a number: '" + shown + "'");
       continue;
     }
-    const DofInfo& info = GetDofInfo(*dof);
     if (value < info.min || value > info.max) {
       problems->AddError(
           path, line,

@@ -20,6 +20,17 @@ bool ParseJsonObject(const std::string& text, const std::string& path,
     problems->AddError(path, LineOfOffset(text, e.byte > 0 ? e.byte - 1 : 0),
                        "not valid JSON: " + what);
     return false;
+  } catch (const nlohmann::json::out_of_range& e) {
+    // "number overflow parsing '1e400'": no position, so find the number.
+    const std::string what = e.what();
+    const size_t open = what.find('\'');
+    const size_t close = open == std::string::npos ? open : what.find('\'', open + 1);
+    std::string number;
+    if (close != std::string::npos) number = what.substr(open + 1, close - open - 1);
+    const size_t at = number.empty() ? std::string::npos : text.find(number);
+    problems->AddError(path, at == std::string::npos ? 0 : LineOfOffset(text, at),
+                       "number out of range: '" + number.substr(0, 40) + "'");
+    return false;
   }
   if (!out->is_object()) {
     problems->AddError(path, 1, "expected a JSON object");
@@ -28,22 +39,41 @@ bool ParseJsonObject(const std::string& text, const std::string& path,
   return true;
 }
 
-int JsonLines::Of(std::string_view key, int occurrence) const {
-  const std::string needle = "\"" + std::string(key) + "\"";
-  int found = 0;
-  for (size_t at = text_.find(needle); at != std::string::npos;
-       at = text_.find(needle, at + needle.size())) {
+JsonLines::JsonLines(const std::string& text) {
+  int line = 1;
+  const size_t n = text.size();
+  for (size_t i = 0; i < n; ++i) {
+    if (text[i] == '\n') ++line;
+    if (text[i] != '"') continue;
+    // A string: find its closing quote, stepping over escapes.
+    const size_t start = i + 1;
+    const int start_line = line;
+    size_t end = start;
+    while (end < n && text[end] != '"') {
+      if (text[end] == '\n') ++line;
+      end += text[end] == '\\' ? 2 : 1;
+    }
+    if (end >= n) break;
+    i = end;
     // Only a key is followed by a colon.
-    size_t next = at + needle.size();
-    while (next < text_.size() &&
-           (text_[next] == ' ' || text_[next] == '\t' || text_[next] == '\n' ||
-            text_[next] == '\r')) {
+    size_t next = end + 1;
+    while (next < n && (text[next] == ' ' || text[next] == '\t' || text[next] == '\n' ||
+                        text[next] == '\r')) {
       ++next;
     }
-    if (next >= text_.size() || text_[next] != ':') continue;
-    if (found++ == occurrence) return LineOfOffset(text_, at);
+    if (next < n && text[next] == ':') {
+      lines_[text.substr(start, end - start)].push_back(start_line);
+    }
   }
-  return 0;
+}
+
+int JsonLines::Of(std::string_view key, int occurrence) const {
+  const auto it = lines_.find(std::string(key));
+  if (it == lines_.end() || occurrence < 0 ||
+      occurrence >= static_cast<int>(it->second.size())) {
+    return 0;
+  }
+  return it->second[occurrence];
 }
 
 bool GetNumber(const nlohmann::json& j, double* value) {

@@ -8,6 +8,8 @@
 
 #include <string>
 #include <string_view>
+#include <unordered_map>
+#include <vector>
 
 #include "dactyl/problem.h"
 
@@ -18,15 +20,17 @@ namespace dactyl::internal {
 bool ParseJsonObject(const std::string& text, const std::string& path,
                      nlohmann::json* out, Problems* problems);
 
-// Finds where keys are written in a JSON text.
+// Finds where keys are written in a JSON text: one pass over the text when
+// made, so that asking for each of many keys stays linear.
 class JsonLines {
  public:
-  explicit JsonLines(const std::string& text) : text_(text) {}
+  explicit JsonLines(const std::string& text);
   // Line of the `occurrence`-th (0-based) appearance of "key" as a key, or 0.
+  // Keys are matched as written (escapes are not decoded).
   int Of(std::string_view key, int occurrence = 0) const;
 
  private:
-  const std::string& text_;
+  std::unordered_map<std::string, std::vector<int>> lines_;
 };
 
 // Runs `parse` (returning Result<T>) and turns a stray nlohmann exception

@@ -14,7 +14,8 @@ std::string FormatFloat(float value) {
   return std::string(buffer, result.ptr);
 }
 
-bool ParseFloat(std::string_view text, float* value) {
+bool ParseFloat(std::string_view text, float* value, bool* out_of_range) {
+  if (out_of_range != nullptr) *out_of_range = false;
   auto is_space = [](char c) {
     return c == ' ' || c == '\t' || c == '\n' || c == '\r';
   };
@@ -31,9 +32,12 @@ bool ParseFloat(std::string_view text, float* value) {
   float parsed = 0;
   const auto result =
       std::from_chars(text.data(), text.data() + text.size(), parsed);
-  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) {
+  if (result.ptr != text.data() + text.size()) return false;
+  if (result.ec == std::errc::result_out_of_range) {
+    if (out_of_range != nullptr) *out_of_range = true;
     return false;
   }
+  if (result.ec != std::errc()) return false;
   if (!std::isfinite(parsed)) return false;
   *value = parsed;
   return true;

@@ -25,6 +25,23 @@ void Problems::Append(const Problems& other) {
   items_.insert(items_.end(), other.items_.begin(), other.items_.end());
 }
 
+void Problems::AppendAtMost(const Problems& other, size_t max) {
+  if (other.size() <= max) {
+    Append(other);
+    return;
+  }
+  items_.insert(items_.end(), other.items_.begin(), other.items_.begin() + max);
+  bool errors = false;
+  for (size_t i = max; i < other.size(); ++i) {
+    errors = errors || other.items_[i].severity == Severity::kError;
+  }
+  const size_t rest = other.size() - max;
+  Problem summary{errors ? Severity::kError : Severity::kWarning, other.items_[max].path, 0,
+                  "... and " + std::to_string(rest) + " more problem" +
+                      (rest == 1 ? "" : "s") + " in this file, not shown"};
+  items_.push_back(std::move(summary));
+}
+
 bool Problems::HasErrors() const { return ErrorCount() > 0; }
 
 int Problems::ErrorCount() const {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "dactyl/gesture_io.h"
 #include "test_util.h"
@@ -178,6 +179,110 @@ TEST(AlphabetIoTest, SafeFileNames) {
   EXPECT_FALSE(IsSafeFileName(".."));
   EXPECT_FALSE(IsSafeFileName(""));
   EXPECT_FALSE(IsSafeFileName("/etc/passwd"));
+}
+
+// A copy of the fixture in a temporary folder.
+struct FixtureCopy {
+  testing::TempDir dir;
+  FixtureCopy() {
+    std::system(("cp -r '" + testing::FixtureDir() + "/.' '" + dir.path() + "'").c_str());
+  }
+};
+
+TEST(AlphabetIoTest, AFifoNeverHangsTheLoader) {
+  FixtureCopy copy;
+  ASSERT_EQ(unlink(copy.dir.File("B.xml").c_str()), 0);
+  ASSERT_EQ(mkfifo(copy.dir.File("B.xml").c_str(), 0644), 0);
+  ASSERT_EQ(unlink(copy.dir.File("release.xml").c_str()), 0);
+  ASSERT_EQ(mkfifo(copy.dir.File("release.xml").c_str(), 0644), 0);
+  alarm(20);  // A reader waiting for a writer would wait forever: fail instead.
+  const Result<Alphabet> r = LoadAlphabet(copy.dir.path());
+  alarm(0);
+  ASSERT_TRUE(r.value.has_value());
+  const std::string text = r.problems.ToString();
+  EXPECT_NE(text.find("B.xml: error: not a regular file"), std::string::npos) << text;
+  EXPECT_NE(text.find("release.xml: error: release table: not a regular file"),
+            std::string::npos)
+      << text;
+  EXPECT_TRUE(r.value->release_table_read_only);
+}
+
+TEST(AlphabetIoTest, AMissingTableIsAWarningAndAnUnreadableOneAnError) {
+  FixtureCopy copy;
+  ASSERT_EQ(unlink(copy.dir.File("release.xml").c_str()), 0);
+  Result<Alphabet> r = LoadAlphabet(copy.dir.path());
+  EXPECT_TRUE(r.ok()) << r.problems.ToString();
+  EXPECT_FALSE(r.value->release_table_read_only);
+  ASSERT_EQ(mkdir(copy.dir.File("release.xml").c_str(), 0755), 0);
+  r = LoadAlphabet(copy.dir.path());
+  EXPECT_TRUE(r.problems.HasErrors());
+  EXPECT_TRUE(r.value->release_table_read_only);
+}
+
+TEST(AlphabetIoTest, ATableWritesNothingOverTheManifest) {
+  FixtureCopy copy;
+  const std::string manifest = testing::ReadAll(copy.dir.File("alphabet.json"));
+  std::string changed = manifest;
+  changed.replace(changed.find("\"release.xml\""), 13, "\"alphabet.json\"");
+  testing::WriteAll(copy.dir.File("alphabet.json"), changed);
+  const Result<Alphabet> r = LoadAlphabet(copy.dir.path());
+  ASSERT_TRUE(r.value.has_value());
+  EXPECT_TRUE(r.value->release_table_read_only);
+  EXPECT_TRUE(SaveAlphabetReleaseTable(copy.dir.path(), *r.value).HasErrors());
+  EXPECT_TRUE(SaveAlphabet(copy.dir.path(), *r.value).HasErrors());
+  EXPECT_EQ(testing::ReadAll(copy.dir.File("alphabet.json")), changed);
+}
+
+TEST(AlphabetIoTest, ManyTableProblemsAreSummedUpAfterAHundred) {
+  FixtureCopy copy;
+  std::string table = "<release-table>\n";
+  for (int i = 0; i < 250; ++i) {
+    table += "  <skip from=\"X" + std::to_string(i) + "\" to=\"A\"/>\n";
+  }
+  table += "</release-table>\n";
+  testing::WriteAll(copy.dir.File("release.xml"), table);
+  const Result<Alphabet> r = LoadAlphabet(copy.dir.path());
+  ASSERT_EQ(r.problems.size(), kMaxProblemsPerFile + 1) << r.problems.ToString();
+  EXPECT_EQ(r.problems[kMaxProblemsPerFile].ToString(),
+            copy.dir.File("release.xml") +
+                ": warning: ... and 150 more problems in this file, not shown");
+}
+
+TEST(AlphabetIoTest, AManifestLargerThanAMegabyteIsRefused) {
+  FixtureCopy copy;
+  std::string manifest = testing::ReadAll(copy.dir.File("alphabet.json"));
+  manifest.insert(manifest.rfind('}'), ",\"pad\": \"" + std::string(kMaxManifestBytes, 'x') + "\"");
+  testing::WriteAll(copy.dir.File("alphabet.json"), manifest);
+  const Result<Alphabet> r = LoadAlphabet(copy.dir.path());
+  EXPECT_FALSE(r.value.has_value());
+  EXPECT_NE(r.problems.ToString().find("file too large"), std::string::npos);
+}
+
+TEST(AlphabetIoTest, TheLinesOfTenThousandLettersAreRight) {
+  std::string json = "{\"format\": \"dactyl-alphabet\", \"version\": 1, \"name\": \"x\",\n"
+                     "\"letters\": [\n";
+  for (int i = 0; i < 10000; ++i) {
+    json += std::string(i ? "," : "") + "{\"letter\": \"L" + std::to_string(i) + "\"}\n";
+  }
+  json += ",{\"letter\": \"L1\"}]}\n";
+  const Result<Alphabet> r = ParseManifest(json, "m.json");
+  ASSERT_EQ(r.problems.size(), 1u);
+  EXPECT_EQ(r.problems[0].ToString(),
+            "m.json:10003: error: letter 'L1' is listed twice (also line 4; letters match "
+            "case-insensitively)");
+}
+
+TEST(AlphabetIoTest, NamesWindowsCannotHoldAndControlCharacters) {
+  for (const char* bad : {"CON", "con.xml", "NUL.xml", "com1.xml", "LPT9", "A.", "A ", "a:b"}) {
+    EXPECT_TRUE(IsReservedOnWindows(bad)) << bad;
+  }
+  for (const char* good : {"A.xml", "CONX.xml", "Č.xml", "com0.xml", "console.xml"}) {
+    EXPECT_FALSE(IsReservedOnWindows(good)) << good;
+  }
+  EXPECT_TRUE(HasControlCharacter("a\nb"));
+  EXPECT_TRUE(HasControlCharacter("\x1b[2K"));
+  EXPECT_TRUE(HasControlCharacter("a\xc2\x85"));  // U+0085, next line.
+  EXPECT_FALSE(HasControlCharacter("Šß"));
 }
 
 }  // namespace

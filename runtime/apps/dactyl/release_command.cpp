@@ -131,7 +131,8 @@ int RunRelease(int argc, char** argv) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
-  ReleaseTable suggested;
+  // Pairs of letters that did not load keep their entries.
+  ReleaseTable suggested = alphabet.release_table;
   int current_skips = 0, suggested_skips = 0, disagreements = 0, stuck = 0;
   for (const ReleaseSuggestion& s : suggestions) {
     const std::string& from = alphabet.letters[s.from].name;
@@ -168,8 +169,9 @@ int RunRelease(int argc, char** argv) {
               disagreements, disagreements == 1 ? "" : "s", stuck, stuck == 1 ? "" : "s",
               seconds);
   if (args.Has("--write")) {
-    const Problems p =
-        SaveReleaseTable(JoinPath(dir, alphabet.release_table_file), suggested);
+    Alphabet written = alphabet;
+    written.release_table = suggested;
+    const Problems p = SaveAlphabetReleaseTable(dir, written);
     if (p.HasErrors()) {
       std::fputs(p.ToString().c_str(), stderr);
       return kExitProblems;

@@ -33,6 +33,9 @@ struct Alphabet {
   std::string release_table_file = "release.xml";
   std::vector<Letter> letters;    // In manifest order.
   ReleaseTable release_table;
+  // True when the release table's file exists but could not be read (or its
+  // name is another file's): nothing may write over it.
+  bool release_table_read_only = false;
 
   // Index of the letter named exactly `name`, or -1.
   int FindLetter(std::string_view name) const;

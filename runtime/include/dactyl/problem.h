@@ -37,6 +37,9 @@ class Problems {
   void AddWarning(std::string path, int line, std::string message);
   void Add(Problem problem) { items_.push_back(std::move(problem)); }
   void Append(const Problems& other);
+  // Appends the first `max` of `other`, and then, when more are left, one
+  // problem saying how many were not shown (an error when any of them is).
+  void AppendAtMost(const Problems& other, size_t max);
 
   bool HasErrors() const;
   int ErrorCount() const;
