@@ -15,6 +15,7 @@
 #include "dactyl/alphabet_collisions.h"
 #include "dactyl/alphabet_io.h"
 #include "dactyl/data_paths.h"
+#include "dactyl/editor/text_diff.h"
 #include "dactyl/editor/user_paths.h"
 #include "dactyl/file_util.h"
 #include "dactyl/forward_kinematics.h"
@@ -90,10 +91,12 @@ void EditorApp::Open(const std::string& dir) {
   if (const char* root = std::getenv("DACTYL_RECOVERY_DIR"); root && *root) {
     recovery_ = Recovery(root);
   }
-  Result<Alphabet> loaded = LoadAlphabet(dir);
+  FileStamps stamps;
+  Result<Alphabet> loaded = LoadAlphabet(dir, &stamps);
   Alphabet alphabet = loaded.value ? std::move(*loaded.value) : Alphabet{};
   doc_ = Document(alphabet, dir);
-  saved_ = alphabet;
+  files_ = AlphabetFiles(doc_, std::move(stamps));
+  disk_changes_.clear();
   history_ = History();
   state_ = EditorState();
   state_.Clamp(doc_);
@@ -195,17 +198,107 @@ bool EditorApp::LoadWordFile(const std::string& path, std::string* error) {
 }
 
 void EditorApp::Save() {
-  const Problems p = doc_.Save();
-  if (p.HasErrors()) {
-    status_ = "Not saved: " + p[0].ToString();
-    file_problems_.Append(p);
-    problems_.Append(p);
+  const AlphabetFiles::Outcome out = files_.Save(doc_, false);
+  if (!out.conflicts.empty()) {
+    disk_changes_ = files_.ChangedOnDisk(doc_);
+    disk_at_save_ = asking_disk_ = true;
+    status_ = "Not saved yet: " + out.conflicts[0] + " changed on disk";
+    return;
+  }
+  std::string written;
+  for (const std::string& f : out.written) written += (written.empty() ? "" : ", ") + f;
+  if (out.problems.HasErrors()) {
+    status_ = "Not all saved: " + out.problems[0].ToString() +
+              (written.empty() ? "" : " (written: " + written + ")");
+    file_problems_.Append(out.problems);
+    problems_.Append(out.problems);
+    std::printf("%s\n", status_.c_str());
+    std::fflush(stdout);
     return;
   }
   history_.MarkSaved();
-  saved_ = doc_.alphabet();
   recovery_.Remove(doc_.dir());
-  status_ = "Saved " + doc_.dir();
+  status_ = written.empty() ? "Nothing changed to save" : "Saved " + written;
+  // Files the author did not change stay as another program left them;
+  // say so, and offer to reload them.
+  disk_changes_ = files_.ChangedOnDisk(doc_);
+  asking_disk_ = !disk_changes_.empty();
+  disk_at_save_ = false;
+}
+
+void EditorApp::CheckDisk() {
+  if (asking_disk_) return;
+  disk_changes_ = files_.ChangedOnDisk(doc_);
+  asking_disk_ = !disk_changes_.empty();
+  disk_at_save_ = false;
+}
+
+void EditorApp::DrawDiskDialog() {
+  if (asking_disk_ && !ImGui::IsPopupOpen("Changed on disk")) {
+    ImGui::OpenPopup("Changed on disk");
+    disk_diff_.clear();
+  }
+  if (!ImGui::BeginPopupModal("Changed on disk", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    return;
+  }
+  ImGui::Text("Another program changed %s since the editor read %s:",
+              disk_changes_.size() == 1 ? "this file" : "these files",
+              disk_changes_.size() == 1 ? "it" : "them");
+  std::vector<std::string> files;
+  for (const AlphabetFiles::External& e : disk_changes_) {
+    files.push_back(e.file);
+    ImGui::BulletText("%s%s", e.file.c_str(),
+                      e.edited_here ? "   (you changed it too)" : "");
+  }
+  if (disk_at_save_) {
+    ImGui::TextDisabled("Nothing has been saved yet.");
+  } else {
+    ImGui::TextDisabled("Files you did not change are never written over by a save.");
+  }
+  auto close = [&](bool save_now) {
+    asking_disk_ = false;
+    const bool was_save = disk_at_save_;
+    disk_at_save_ = false;
+    ImGui::CloseCurrentPopup();
+    if (save_now && was_save) Save();
+  };
+  if (ImGui::Button("Reload from disk")) {
+    FileStamps stamps;
+    Result<Alphabet> disk = LoadAlphabet(doc_.dir(), &stamps);
+    if (disk.value) {
+      std::vector<std::unique_ptr<Command>> reload =
+          files_.Reload(doc_, files, *disk.value, stamps);
+      if (!reload.empty()) {
+        Execute(Composite(std::move(reload), "Reload from disk"));
+        history_.Seal();
+      }
+      status_ = "Reloaded from disk (Ctrl+Z takes your version back)";
+    }
+    close(true);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(disk_at_save_ ? "Keep mine and save" : "Keep mine")) {
+    files_.KeepMine(doc_, files);
+    close(true);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Show differences")) {
+    disk_diff_.clear();
+    for (const std::string& f : files) {
+      disk_diff_ += "=== " + f + " (- yours, + on disk)\n" +
+                    LineDiff(files_.OursText(doc_, f), files_.DiskText(doc_, f));
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    close(false);
+  }
+  if (!disk_diff_.empty()) {
+    ImGui::BeginChild("diff", ImVec2(640, 300), true, ImGuiWindowFlags_HorizontalScrollbar);
+    ImGui::TextUnformatted(disk_diff_.c_str());
+    ImGui::EndChild();
+  }
+  ImGui::EndPopup();
 }
 
 void EditorApp::Execute(std::unique_ptr<Command> command) {
@@ -237,10 +330,7 @@ bool EditorApp::RequestClose() {
 
 bool EditorApp::LetterDirty(LetterId id) const {
   const Letter* letter = doc_.FindLetter(id);
-  if (letter == nullptr) return false;
-  const int saved = saved_.FindLetter(letter->name);
-  return saved < 0 || saved_.letters[saved].gesture != letter->gesture ||
-         saved_.letters[saved].file != letter->file;
+  return letter != nullptr && files_.LetterEdited(*letter);
 }
 
 std::string EditorApp::Title() const {
@@ -536,6 +626,7 @@ void EditorApp::DrawExportDialogs() {
 
 void EditorApp::DrawDialogs() {
   DrawExportDialogs();
+  DrawDiskDialog();
   if (asking_new_) {
     ImGui::OpenPopup("New alphabet");
     asking_new_ = false;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dactyl/editor/alphabet_files.h"
 #include "dactyl/editor/editor_state.h"
 #include "dactyl/editor/history.h"
 #include "dactyl/editor/recovery.h"
@@ -38,7 +39,12 @@ class EditorApp {
   Problems CreateAlphabet(const std::string& dir, bool copy);
   // Recently opened folders, newest first.
   const std::vector<std::string>& recent() const { return recent_; }
+  // Writes the files the author changed; asks first when any of them
+  // changed on disk since it was read.
   void Save();
+  // Looks for files changed on disk by another program (the window
+  // regained focus) and asks whether to reload them.
+  void CheckDisk();
 
   // One frame: the panels (ImGui) and the hand in the space between them.
   void Frame(int width, int height, float dt);
@@ -108,7 +114,7 @@ class EditorApp {
   void HandleViewportMouse();
 
   Document doc_;
-  Alphabet saved_;  // The alphabet as last loaded or saved.
+  AlphabetFiles files_;  // What the files held as last loaded or saved.
   History history_;
   EditorState state_;
   Problems problems_;
@@ -148,6 +154,13 @@ class EditorApp {
   std::string status_;
   Rect viewport_;
   void DrawDialogs();
+  void DrawDiskDialog();
+  // Files changed on disk, asked about in the "Changed on disk" dialog;
+  // `disk_at_save_`: the dialog came from a save, which goes on after it.
+  std::vector<AlphabetFiles::External> disk_changes_;
+  bool asking_disk_ = false;
+  bool disk_at_save_ = false;
+  std::string disk_diff_;
   void Autosave(float dt);
   void RestoreRecovery();
   void LoadRecent();

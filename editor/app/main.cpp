@@ -111,6 +111,11 @@ void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
   if (key == GLFW_KEY_Q) glfwSetWindowShouldClose(w, GLFW_TRUE);  // Asks first.
 }
 
+// Back in the window: files another program changed meanwhile are noticed.
+void OnFocus(GLFWwindow* w, int focused) {
+  if (focused) static_cast<Window*>(glfwGetWindowUserPointer(w))->app->CheckDisk();
+}
+
 // A dropped alphabet folder (or a gesture file inside one) is opened.
 void OnDrop(GLFWwindow* w, int count, const char** paths) {
   if (count < 1) return;
@@ -232,6 +237,7 @@ int Run(int argc, char** argv) {
     glfwSetKeyCallback(window, OnKey);
     glfwSetScrollCallback(window, OnScroll);
     glfwSetDropCallback(window, OnDrop);
+    glfwSetWindowFocusCallback(window, OnFocus);
 
     cli::InitImGui(window, data, 16);
     ImGuiIO& io = ImGui::GetIO();

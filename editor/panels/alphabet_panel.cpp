@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The letters of the alphabet, unsaved ones marked.
+#include <cctype>
 #include <cstdio>
 #include <string>
 
@@ -15,15 +16,9 @@ namespace {
 // `self`), or "".
 std::string NameProblem(const Document& doc, const std::string& name, LetterId self) {
   if (name.empty()) return "Type the letter (one or more characters).";
-  if (!IsSafeFileName(name + ".xml")) return "A letter name cannot hold / or \\.";
-  const std::string folded = FoldForMatching(name);
-  for (int i = 0; i < doc.letter_count(); ++i) {
-    if (doc.IdAt(i) != self &&
-        FoldForMatching(doc.alphabet().letters[i].name) == folded) {
-      return "The alphabet already has " + doc.alphabet().letters[i].name + ".";
-    }
-  }
-  return "";
+  std::string problem = LetterProblem(doc.alphabet(), name, name + ".xml", doc.IndexOf(self));
+  if (!problem.empty()) problem[0] = static_cast<char>(std::toupper(problem[0]));
+  return problem;
 }
 
 // A popup asking for a letter name; true when confirmed with a valid one.

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include <utility>
+#include <vector>
 
 #include "dactyl/editor/command.h"
 
@@ -77,17 +78,67 @@ class DeleteLetterCommand : public Command {
 class RenameLetterCommand : public Command {
  public:
   RenameLetterCommand(LetterId id, std::string old_name, std::string old_file,
-                      std::string name, std::string file)
+                      std::string name, std::string file, ReleaseTable old_table,
+                      ReleaseTable table)
       : id_(id), old_name_(std::move(old_name)), old_file_(std::move(old_file)),
-        name_(std::move(name)), file_(std::move(file)) {}
-  void Do(Document& doc) override { doc.RenameLetter(id_, name_, file_); }
-  void Undo(Document& doc) override { doc.RenameLetter(id_, old_name_, old_file_); }
+        name_(std::move(name)), file_(std::move(file)), old_table_(std::move(old_table)),
+        table_(std::move(table)) {}
+  void Do(Document& doc) override {
+    doc.RenameLetter(id_, name_, file_);
+    doc.SetReleaseTable(table_);
+  }
+  void Undo(Document& doc) override {
+    doc.RenameLetter(id_, old_name_, old_file_);
+    doc.SetReleaseTable(old_table_);
+  }
   std::string Label() const override { return "Rename " + old_name_ + " to " + name_; }
 
  private:
   LetterId id_;
   std::string old_name_, old_file_, name_, file_;
+  ReleaseTable old_table_, table_;
 };
+
+class ReplaceSettingsCommand : public Command {
+ public:
+  ReplaceSettingsCommand(Alphabet before, Alphabet after, std::string label)
+      : before_(std::move(before)), after_(std::move(after)), label_(std::move(label)) {}
+  void Do(Document& doc) override { doc.SetSettings(after_); }
+  void Undo(Document& doc) override { doc.SetSettings(before_); }
+  std::string Label() const override { return label_; }
+
+ private:
+  Alphabet before_, after_;  // Settings only, no letters.
+  std::string label_;
+};
+
+class CompositeCommand : public Command {
+ public:
+  CompositeCommand(std::vector<std::unique_ptr<Command>> commands, std::string label)
+      : commands_(std::move(commands)), label_(std::move(label)) {}
+  void Do(Document& doc) override {
+    for (auto& c : commands_) c->Do(doc);
+  }
+  void Undo(Document& doc) override {
+    for (auto it = commands_.rbegin(); it != commands_.rend(); ++it) (*it)->Undo(doc);
+  }
+  std::string Label() const override { return label_; }
+
+ private:
+  std::vector<std::unique_ptr<Command>> commands_;
+  std::string label_;
+};
+
+// `alphabet`'s settings without its letters.
+Alphabet SettingsOf(const Alphabet& alphabet) {
+  Alphabet settings;
+  settings.name = alphabet.name;
+  settings.language = alphabet.language;
+  settings.handedness = alphabet.handedness;
+  settings.timing = alphabet.timing;
+  settings.release_table_file = alphabet.release_table_file;
+  return settings;
+}
 
 class SetReleaseSkipCommand : public Command {
  public:
@@ -149,9 +200,26 @@ std::unique_ptr<Command> DeleteLetter(const Document& doc, LetterId letter) {
 std::unique_ptr<Command> RenameLetter(const Document& doc, LetterId letter,
                                       std::string name, std::string file) {
   const Letter* l = doc.FindLetter(letter);
+  const std::string old_name = l != nullptr ? l->name : "";
+  const ReleaseTable& old_table = doc.alphabet().release_table;
+  ReleaseTable table;
+  for (const auto& [from, to] : old_table.skipped_pairs()) {
+    table.SetSkipped(from == old_name ? name : from, to == old_name ? name : to, true);
+  }
   return std::make_unique<RenameLetterCommand>(
-      letter, l != nullptr ? l->name : "", l != nullptr ? l->file : "",
-      std::move(name), std::move(file));
+      letter, old_name, l != nullptr ? l->file : "", std::move(name), std::move(file),
+      old_table, std::move(table));
+}
+
+std::unique_ptr<Command> ReplaceSettings(const Document& doc, const Alphabet& after,
+                                         std::string label) {
+  return std::make_unique<ReplaceSettingsCommand>(SettingsOf(doc.alphabet()),
+                                                  SettingsOf(after), std::move(label));
+}
+
+std::unique_ptr<Command> Composite(std::vector<std::unique_ptr<Command>> commands,
+                                   std::string label) {
+  return std::make_unique<CompositeCommand>(std::move(commands), std::move(label));
 }
 
 std::unique_ptr<Command> SetReleaseSkip(std::string from, std::string to, bool before,

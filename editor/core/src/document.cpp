@@ -77,10 +77,22 @@ void Document::SetReleaseSkipped(const std::string& from, const std::string& to,
   alphabet_.release_table.SetSkipped(from, to, skip);
 }
 
+void Document::SetSettings(const Alphabet& settings) {
+  alphabet_.name = settings.name;
+  alphabet_.language = settings.language;
+  alphabet_.handedness = settings.handedness;
+  alphabet_.timing = settings.timing;
+  alphabet_.release_table_file = settings.release_table_file;
+}
+
 Problems Document::Save() const { return SaveAlphabet(dir_, alphabet_); }
 
 bool Document::operator==(const Document& o) const {
   if (ids_ != o.ids_ || alphabet_.release_table != o.alphabet_.release_table ||
+      alphabet_.name != o.alphabet_.name || alphabet_.language != o.alphabet_.language ||
+      alphabet_.handedness != o.alphabet_.handedness ||
+      alphabet_.timing != o.alphabet_.timing ||
+      alphabet_.release_table_file != o.alphabet_.release_table_file ||
       alphabet_.letters.size() != o.alphabet_.letters.size()) {
     return false;
   }

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "dactyl/editor/document.h"
 
@@ -38,9 +39,18 @@ std::unique_ptr<Command> ReplaceGesture(LetterId letter, Gesture before,
 std::unique_ptr<Command> AddLetter(int index, Letter letter);
 // Deletes a letter, remembering it and its place.
 std::unique_ptr<Command> DeleteLetter(const Document& doc, LetterId letter);
-// Renames a letter and its file.
+// Renames a letter and its file; the release table's pairs of the letter
+// go with it, in the same step.
 std::unique_ptr<Command> RenameLetter(const Document& doc, LetterId letter,
                                       std::string name, std::string file);
+// Sets the alphabet's name, language, handedness, timing and release-table
+// file to those of `after` (its letters are ignored).
+std::unique_ptr<Command> ReplaceSettings(const Document& doc, const Alphabet& after,
+                                         std::string label);
+// Several commands as one undo step, done in order and undone in reverse.
+std::unique_ptr<Command> Composite(std::vector<std::unique_ptr<Command>> commands,
+                                   std::string label);
+
 // Replaces the whole release table (applying the collision suggestion).
 std::unique_ptr<Command> ReplaceReleaseTable(ReleaseTable before, ReleaseTable after,
                                              std::string label);

@@ -41,6 +41,9 @@ class Document {
   bool RenameLetter(LetterId id, const std::string& name, const std::string& file);
   void SetReleaseSkipped(const std::string& from, const std::string& to, bool skip);
   void SetReleaseTable(const ReleaseTable& table) { alphabet_.release_table = table; }
+  // Takes the name, language, handedness, timing and release-table file of
+  // `settings` (its letters are ignored).
+  void SetSettings(const Alphabet& settings);
 
   // Writes every file that changed; see SaveAlphabet.
   Problems Save() const;
