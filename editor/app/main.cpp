@@ -14,6 +14,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
+#include <new>
 #include <algorithm>
 #include <optional>
 #include <string>
@@ -322,4 +324,14 @@ int Run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return Run(argc, argv); }
+int main(int argc, char** argv) {
+  // Out of memory (or any other escape) ends with a message, not an abort.
+  try {
+    return Run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("dactyl-editor: out of memory\n", stderr);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dactyl-editor: %s\n", e.what());
+  }
+  return dactyl::cli::kExitProblems;
+}

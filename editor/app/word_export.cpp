@@ -4,6 +4,7 @@
 #include <epoxy/gl.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "dactyl/forward_kinematics.h"
 #include "dactyl/gltf_export.h"
@@ -32,6 +33,18 @@ Problems GifExport::Start(const std::string& path, const Timeline& timeline, int
     problems.AddError(path, 0, "nothing to export: the word preview spells no letter");
     return problems;
   }
+  // Checked before anything is opened: a word lasting 1e10 s must not
+  // become a 1-frame GIF, nor a frame count that overflows.
+  const double frames = std::floor(double(timeline.Duration()) * fps) + 1;
+  if (!std::isfinite(frames) || frames > kMaxGifFrames) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "the word lasts %.0f s: more than the %d frames a GIF export may hold at "
+                  "%d fps",
+                  double(timeline.Duration()), kMaxGifFrames, fps);
+    problems.AddError(path, 0, text);
+    return problems;
+  }
   std::string error;
   if (!target_.Create(size, size, 4, &error)) {
     problems.AddError(path, 0, "cannot render the frames: " + error);
@@ -48,7 +61,7 @@ Problems GifExport::Start(const std::string& path, const Timeline& timeline, int
   left_ = left;
   fps_ = fps;
   done_ = 0;
-  total_ = static_cast<int>(std::floor(timeline.Duration() * fps)) + 1;
+  total_ = static_cast<int>(frames);
   return problems;
 }
 

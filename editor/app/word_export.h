@@ -26,6 +26,9 @@ Problems ExportWordGltf(const std::string& path, const HandModel& model,
                         const std::vector<Mesh>& meshes, const Timeline& timeline,
                         const std::string& text, bool left);
 
+// The most frames a GIF export writes (at 25 fps, 66 minutes).
+inline constexpr int kMaxGifFrames = 100000;
+
 class GifExport {
  public:
   // Starts writing `path`: `timeline` at `fps`, `size` pixels square, seen
