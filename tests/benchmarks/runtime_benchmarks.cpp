@@ -70,6 +70,23 @@ void BM_SampleFk_Naive(benchmark::State& state) {
 }
 BENCHMARK(BM_SampleFk_Naive);
 
+// Parsing a manifest of N letters: linear since JsonLines finds every key's
+// lines in one pass (it rescanned the text for each letter).
+void BM_ParseManifest(benchmark::State& state) {
+  std::string json = "{\"format\": \"dactyl-alphabet\", \"version\": 1, \"name\": \"x\",\n"
+                     "\"letters\": [\n";
+  for (int i = 0; i < state.range(0); ++i) {
+    json += std::string(i ? "," : "") + "{\"letter\": \"L" + std::to_string(i) + "\"}\n";
+  }
+  json += "]}\n";
+  for (auto _ : state) {
+    const dactyl::Result<dactyl::Alphabet> r = dactyl::ParseManifest(json, "m.json");
+    benchmark::DoNotOptimize(r.value->letters.size());
+  }
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_ParseManifest)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
 // dactyl: the cursor sampler and the FK job into a caller-owned buffer.
 // Argument 1 forces the baseline x86-64 kernel.
 void BM_SampleFk_Dactyl(benchmark::State& state) {
