@@ -63,8 +63,9 @@ target_compile_definitions(dactyl_editor_tests PRIVATE
 gtest_discover_tests(dactyl_editor_tests DISCOVERY_TIMEOUT 60)
 
 # What the desktop programs share, without a window.
-add_executable(dactyl_app_tests apps/input_queue_tests.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/apps/common/input_queue.cpp)
+add_executable(dactyl_app_tests apps/args_tests.cpp apps/input_queue_tests.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/apps/common/input_queue.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/apps/dactyl/args.cpp)
 target_include_directories(dactyl_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/apps)
 target_link_libraries(dactyl_app_tests PRIVATE GTest::gtest_main)
 gtest_discover_tests(dactyl_app_tests DISCOVERY_TIMEOUT 60)
@@ -180,6 +181,34 @@ set_tests_properties(cli_bad_option PROPERTIES WILL_FAIL TRUE)
 
 add_test(NAME cli_render COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl>
   -DWORK=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.cmake)
+# Flags take plain decimal numbers, whole where they count (no hex, inf,
+# nan, spaces, fractions or overflow), with a message naming the flag; none
+# of these gets as far as writing anything.
+function(add_cli_refusal name pattern)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${pattern}")
+endfunction()
+set(NOWHERE ${PROJECT_BINARY_DIR}/no-such-folder)
+add_cli_refusal(cli_render_fps_is_not_hex
+  "dactyl: --fps takes a whole number from 1 to 120, not '0x10'"
+  dactyl render international A --out ${NOWHERE}/a.png --fps 0x10)
+add_cli_refusal(cli_render_fps_is_whole "dactyl: --fps takes a whole number from 1 to 120, not '12.5'"
+  dactyl render international A --gif ${NOWHERE}/a.gif --fps 12.5)
+add_cli_refusal(cli_render_speed_is_not_hex
+  "dactyl: --speed takes a number from 0.1 to 10, not '0x1p0'"
+  dactyl render international A --out ${NOWHERE}/a.png --speed 0x1p0)
+add_cli_refusal(cli_render_size_does_not_overflow "dactyl: --size must be WIDTHxHEIGHT"
+  dactyl render international A --out ${NOWHERE}/a.png --size 4294967312x16)
+add_cli_refusal(cli_spell_speed_has_no_spaces "dactyl: --speed takes a number from 0.1 to 10, not ' 2'"
+  dactyl spell ${FIXTURE} A --speed " 2")
+add_cli_refusal(cli_export_fps_is_whole "dactyl: --fps takes a whole number from 1 to 240, not '1e2'"
+  dactyl export international A --out ${NOWHERE}/a.glb --fps 1e2)
+add_cli_refusal(cli_play_frames_is_whole
+  "dactyl-play: --frames takes a whole number from 1 to 1000000, not '1e9'"
+  dactyl-play --alphabet ${FIXTURE} --frames 1e9 A)
+add_cli_refusal(cli_play_speed_is_not_hex
+  "dactyl-play: --speed takes a number from 0.1 to 10, not '0x1p0'"
+  dactyl-play --alphabet ${FIXTURE} --speed 0x1p0 A)
 add_test(NAME cli_check_international COMMAND dactyl check international)
 set_tests_properties(cli_check_international PROPERTIES
   PASS_REGULAR_EXPRESSION "26 of 26 letters loaded.*release skipped in [0-9]+ of 676 pairs.*0 errors, 0 warnings")

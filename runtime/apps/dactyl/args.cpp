@@ -1,18 +1,65 @@
 // SPDX-License-Identifier: MIT
 #include "args.h"
 
-#include <cstdlib>
-
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <system_error>
 
 namespace dactyl::cli {
+namespace {
+
+bool IsDigit(char c) { return c >= '0' && c <= '9'; }
+
+// The length of the run of digits at `text[at]`.
+size_t Digits(const std::string& text, size_t at) {
+  size_t n = 0;
+  while (at + n < text.size() && IsDigit(text[at + n])) ++n;
+  return n;
+}
+
+// True when all of `text` is [+-]digits, with `decimal` also
+// [+-](digits[.digits] | .digits)[(e|E)[+-]digits]: what a person types,
+// never hexadecimal, "inf", "nan" or spaces, which strtof also takes.
+bool IsPlainNumber(const std::string& text, bool decimal) {
+  size_t at = text.empty() || (text[0] != '+' && text[0] != '-') ? 0 : 1;
+  const size_t whole = Digits(text, at);
+  at += whole;
+  size_t fraction = 0;
+  if (decimal && at < text.size() && text[at] == '.') {
+    fraction = Digits(text, ++at);
+    at += fraction;
+  }
+  if (whole + fraction == 0) return false;
+  if (decimal && at < text.size() && (text[at] == 'e' || text[at] == 'E')) {
+    ++at;
+    if (at < text.size() && (text[at] == '+' || text[at] == '-')) ++at;
+    const size_t exponent = Digits(text, at);
+    if (exponent == 0) return false;
+    at += exponent;
+  }
+  return at == text.size();
+}
+
+// `text` without a leading '+', which std::from_chars does not take.
+const char* FromCharsStart(const std::string& text) {
+  return text.c_str() + (!text.empty() && text[0] == '+');
+}
+
+// The shortest way to write a bound: "0.1", "120", "1000000".
+std::string Bound(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.7g", v);
+  return s;
+}
+
+}  // namespace
 
 std::string Args::Get(const std::string& option,
                       const std::string& fallback) const {
   const auto it = options.find(option);
   return it == options.end() ? fallback : it->second;
 }
-
 bool ParseArgs(int argc, char** argv, int first,
                const std::vector<std::string>& with_value,
                const std::vector<std::string>& flags, Args* args) {
@@ -64,12 +111,34 @@ bool ParseArgs(int argc, char** argv, int first,
   return true;
 }
 
+bool ParseNumber(const std::string& text, float lo, float hi, float* value) {
+  if (!IsPlainNumber(text, true)) return false;
+  float v = 0;
+  const char* end = text.c_str() + text.size();
+  const std::from_chars_result r = std::from_chars(FromCharsStart(text), end, v);
+  if (r.ec != std::errc() || r.ptr != end || !std::isfinite(v) || !(v >= lo && v <= hi)) {
+    return false;
+  }
+  *value = v;
+  return true;
+}
+
+bool ParseInteger(const std::string& text, int lo, int hi, int* value) {
+  if (!IsPlainNumber(text, false)) return false;
+  long long v = 0;
+  const char* end = text.c_str() + text.size();
+  const std::from_chars_result r = std::from_chars(FromCharsStart(text), end, v);
+  if (r.ec != std::errc() || r.ptr != end || v < lo || v > hi) return false;
+  *value = static_cast<int>(v);
+  return true;
+}
+
 bool ParseSize(const std::string& text, int min, int max, int* width,
                int* height) {
+  const size_t x = text.find_first_of("xX");
   int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 ||
-      (x != 'x' && x != 'X') || w < min || h < min || w > max || h > max) {
+  if (x == std::string::npos || !ParseInteger(text.substr(0, x), min, max, &w) ||
+      !ParseInteger(text.substr(x + 1), min, max, &h)) {
     return false;
   }
   *width = w;
@@ -77,12 +146,21 @@ bool ParseSize(const std::string& text, int min, int max, int* width,
   return true;
 }
 
-bool ParseNumber(const std::string& text, float lo, float hi, float* value) {
-  char* end = nullptr;
-  const float v = std::strtof(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(v >= lo && v <= hi)) return false;
-  *value = v;
-  return true;
+bool NumberOption(const Args& args, const std::string& option, float lo, float hi,
+                  float* value, const char* program) {
+  if (!args.Has(option) || ParseNumber(args.Get(option), lo, hi, value)) return true;
+  std::fprintf(stderr, "%s: %s takes a number from %s to %s, not '%s'\n", program,
+               option.c_str(), Bound(lo).c_str(), Bound(hi).c_str(),
+               args.Get(option).c_str());
+  return false;
+}
+
+bool IntegerOption(const Args& args, const std::string& option, int lo, int hi,
+                   int* value, const char* program) {
+  if (!args.Has(option) || ParseInteger(args.Get(option), lo, hi, value)) return true;
+  std::fprintf(stderr, "%s: %s takes a whole number from %d to %d, not '%s'\n", program,
+               option.c_str(), lo, hi, args.Get(option).c_str());
+  return false;
 }
 
 }  // namespace dactyl::cli

@@ -26,16 +26,34 @@ bool ParseArgs(int argc, char** argv, int first,
                const std::vector<std::string>& with_value,
                const std::vector<std::string>& flags, Args* args);
 
-// Parses "WIDTHxHEIGHT" with both in [min, max]; false otherwise.
-bool ParseSize(const std::string& text, int min, int max, int* width, int* height);
-
 // Exit codes.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitProblems = 1;  // The data has errors.
 inline constexpr int kExitUsage = 2;     // The command line is wrong.
 
-// Parses all of `text` as a number in [lo, hi] into `value`.
+// The number parsers take what a person types and nothing else: a sign,
+// decimal digits and (for ParseNumber) a fraction and an exponent, as "2",
+// "-0.5", "1e3". Hexadecimal ("0x10", "0x1p0"), "inf", "nan", spaces and
+// trailing characters, which strtof and sscanf accept, are refused. Each
+// returns false and leaves `value` alone when `text` is refused or outside
+// [lo, hi].
+
+// All of `text` as a decimal number in [lo, hi].
 bool ParseNumber(const std::string& text, float lo, float hi, float* value);
+// All of `text` as a whole decimal number in [lo, hi]: "25", never "25.0",
+// "1e9" (refused, not cut to 1) or a number past the int range.
+bool ParseInteger(const std::string& text, int lo, int hi, int* value);
+// "WIDTHxHEIGHT" (or "WIDTHXHEIGHT") with both whole numbers in [min, max].
+bool ParseSize(const std::string& text, int min, int max, int* width, int* height);
+
+// The value of `option` when it is given, parsed by ParseNumber or
+// ParseInteger. True when the option is absent (`value` untouched) or
+// parses; otherwise prints "PROGRAM: --speed takes a number from 0.1 to 10,
+// not 'x'" (or "takes a whole number") and returns false.
+bool NumberOption(const Args& args, const std::string& option, float lo, float hi,
+                  float* value, const char* program = "dactyl");
+bool IntegerOption(const Args& args, const std::string& option, int lo, int hi,
+                   int* value, const char* program = "dactyl");
 
 }  // namespace dactyl::cli
 

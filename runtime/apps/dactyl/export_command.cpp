@@ -52,12 +52,12 @@ int RunExport(int argc, char** argv) {
   SpellOptions spell;
   GltfOptions options;
   options.left = args.Has("--left");
-  if ((args.Has("--speed") &&
-       !ParseNumber(args.Get("--speed"), kMinSpeed, kMaxSpeed, &spell.speed)) ||
-      (args.Has("--fps") && !ParseNumber(args.Get("--fps"), 1, 240, &options.fps))) {
-    std::fputs("dactyl: --speed takes 0.1..10 and --fps 1..240\n", stderr);
+  int fps = static_cast<int>(options.fps);
+  if (!NumberOption(args, "--speed", kMinSpeed, kMaxSpeed, &spell.speed) ||
+      !IntegerOption(args, "--fps", 1, 240, &fps)) {
     return kExitUsage;
   }
+  options.fps = static_cast<float>(fps);
   const std::string out = args.Get("--out");
   if (!(out.size() > 4 && (out.compare(out.size() - 4, 4, ".glb") == 0 ||
                            (out.size() > 5 && out.compare(out.size() - 5, 5, ".gltf") == 0)))) {

@@ -203,15 +203,13 @@ int RunRender(int argc, char** argv) {
                  args.Get("--size").c_str());
     return kExitUsage;
   }
-  float fps = 25, speed = 1, time = -1, yaw = 0, pitch = 0;
-  if ((args.Has("--fps") && !ParseNumber(args.Get("--fps"), 1, 120, &fps)) ||
-      (args.Has("--speed") &&
-       !ParseNumber(args.Get("--speed"), kMinSpeed, kMaxSpeed, &speed)) ||
-      (args.Has("--time") && !ParseNumber(args.Get("--time"), 0, 1e6f, &time)) ||
-      (args.Has("--yaw") && !ParseNumber(args.Get("--yaw"), -360, 360, &yaw)) ||
-      (args.Has("--pitch") && !ParseNumber(args.Get("--pitch"), -89, 89, &pitch))) {
-    std::fputs("dactyl: --fps (1..120), --speed (0.1..10), --time (>= 0), "
-               "--yaw (-360..360) and --pitch (-89..89) take numbers\n", stderr);
+  int fps = 25;
+  float speed = 1, time = -1, yaw = 0, pitch = 0;
+  if (!IntegerOption(args, "--fps", 1, 120, &fps) ||
+      !NumberOption(args, "--speed", kMinSpeed, kMaxSpeed, &speed) ||
+      !NumberOption(args, "--time", 0, 1e6f, &time) ||
+      !NumberOption(args, "--yaw", -360, 360, &yaw) ||
+      !NumberOption(args, "--pitch", -89, 89, &pitch)) {
     return kExitUsage;
   }
   gl::Camera camera;

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 // dactyl spell DIR TEXT: print the timeline of a spelled text.
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "command.h"
@@ -62,16 +61,8 @@ int RunSpell(int argc, char** argv) {
     return kExitUsage;
   }
   SpellOptions options;
-  if (args.Has("--speed")) {
-    char* end = nullptr;
-    const std::string s = args.Get("--speed");
-    options.speed = std::strtof(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || !(options.speed >= kMinSpeed) ||
-        !(options.speed <= kMaxSpeed)) {
-      std::fprintf(stderr, "dactyl: --speed must be a number in 0.1..10, not '%s'\n",
-                   s.c_str());
-      return kExitUsage;
-    }
+  if (!NumberOption(args, "--speed", kMinSpeed, kMaxSpeed, &options.speed)) {
+    return kExitUsage;
   }
   std::string text;
   if (!GatherText(args, 1, &text)) return kExitProblems;

@@ -221,21 +221,10 @@ int Run(int argc, char** argv) {
   std::string text;
   if (!GatherText(args, 0, &text)) return kExitProblems;
   float speed = 1;
-  if (args.Has("--speed")) {
-    char* end = nullptr;
-    speed = std::strtof(args.Get("--speed").c_str(), &end);
-    if (*end != '\0' || !(speed >= kMinSpeed && speed <= kMaxSpeed)) {
-      std::fputs("dactyl-play: --speed must be a number in 0.1..10\n", stderr);
-      return kExitUsage;
-    }
-  }
   int frames_limit = -1;
-  if (args.Has("--frames")) {
-    frames_limit = std::atoi(args.Get("--frames").c_str());
-    if (frames_limit < 1) {
-      std::fputs("dactyl-play: --frames must be a positive number\n", stderr);
-      return kExitUsage;
-    }
+  if (!NumberOption(args, "--speed", kMinSpeed, kMaxSpeed, &speed, "dactyl-play") ||
+      !IntegerOption(args, "--frames", 1, 1000000, &frames_limit, "dactyl-play")) {
+    return kExitUsage;
   }
   int width = 1280, height = 800;
   if (args.Has("--size") && !ParseSize(args.Get("--size"), 160, 8192, &width, &height)) {
