@@ -51,7 +51,10 @@ std::string FindDataDir(const std::string& explicit_dir) {
 
 std::string ResolveAlphabetDir(const std::string& arg,
                                const std::string& data_dir) {
-  if (Exists(JoinPath(arg, kManifestFileName))) return arg;
+  // An existing folder (or file) is what the user means, even without a
+  // manifest: swapping it for the bundled alphabet of the same name would
+  // let --write replace the bundled files.
+  if (Exists(arg)) return arg;
   if (!data_dir.empty() && IsSafeFileName(arg)) {
     const std::string bundled =
         JoinPath(JoinPath(data_dir, "alphabets"), arg);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "test_util.h"
 
@@ -43,6 +44,27 @@ TEST(DataPathsTest, AlphabetByPathOrByBundledName) {
   // A name never climbs out of the data folder.
   EXPECT_EQ(ResolveAlphabetDir("../alphabets/demo", data.path()),
             "../alphabets/demo");
+}
+
+TEST(DataPathsTest, AnExistingFolderIsNeverSwappedForTheBundledAlphabet) {
+  testing::TempDir data, work;
+  ASSERT_EQ(mkdir(data.File("alphabets").c_str(), 0755), 0);
+  ASSERT_EQ(mkdir(data.File("alphabets/demo").c_str(), 0755), 0);
+  testing::WriteAll(data.File("alphabets/demo/alphabet.json"), "{}");
+  // Beside the program's working folder: a demo/ without a manifest and a
+  // file named like the alphabet.
+  ASSERT_EQ(mkdir(work.File("demo").c_str(), 0755), 0);
+  testing::WriteAll(work.File("notes"), "");
+  char cwd[4096];
+  ASSERT_NE(getcwd(cwd, sizeof cwd), nullptr);
+  ASSERT_EQ(chdir(work.path().c_str()), 0);
+  // The folder itself, for the loader to report its missing manifest (and
+  // so for --write never to reach the bundled alphabet).
+  EXPECT_EQ(ResolveAlphabetDir("demo", data.path()), "demo");
+  EXPECT_EQ(ResolveAlphabetDir("notes", data.path()), "notes");
+  ASSERT_EQ(chdir(cwd), 0);
+  // Elsewhere the same name is the bundled alphabet.
+  EXPECT_EQ(ResolveAlphabetDir("demo", data.path()), data.File("alphabets/demo"));
 }
 
 }  // namespace

@@ -13,9 +13,11 @@ namespace dactyl {
 // of them holds the data.
 std::string FindDataDir(const std::string& explicit_dir = "");
 
-// An alphabet folder: `arg` itself when it holds alphabet.json, else
-// <data_dir>/alphabets/<arg> when that does; `arg` unchanged otherwise (the
-// loader then reports it missing).
+// An alphabet folder: `arg` itself when it exists (a folder without
+// alphabet.json too: the loader then reports the missing manifest); only a
+// plain name that is no existing path means the bundled
+// <data_dir>/alphabets/<arg>, when that holds alphabet.json; `arg`
+// unchanged otherwise (the loader then reports it missing).
 std::string ResolveAlphabetDir(const std::string& arg,
                                const std::string& data_dir);
 
