@@ -29,6 +29,18 @@ list(LENGTH frames count)
 if(count LESS 5)
   message(FATAL_ERROR "only ${count} frames for HI at 10 fps")
 endif()
+# Frame f shows time f / fps: the hand moves between them.
+set(distinct "")
+foreach(f ${frames})
+  file(SHA256 "${f}" sum)
+  list(APPEND distinct "${sum}")
+endforeach()
+list(REMOVE_DUPLICATES distinct)
+list(LENGTH distinct distinct_count)
+if(distinct_count LESS 3)
+  message(FATAL_ERROR "only ${distinct_count} different frames of ${count}: "
+                      "frames are not sampled at f / fps")
+endif()
 # A bad option fails with a message, and writes nothing.
 execute_process(COMMAND ${DACTYL} render international --out "${out}/x.png" --size 3x3
                 RESULT_VARIABLE rc ERROR_VARIABLE err)

@@ -299,7 +299,7 @@ int RunRender(int argc, char** argv) {
     const std::string folder = args.Get("--frames");
     TimelineSampler sampler(timeline);
     for (int f = 0; f < frame_count; ++f) {
-      sampler.Sample(f / fps, &pose);
+      sampler.Sample(f / static_cast<float>(fps), &pose);
       char name[32];
       std::snprintf(name, sizeof name, "/frame_%05d.png", f);
       if (!Report(gl::WritePng(folder + name, renderer.Render(pose, camera, options)))) {
@@ -312,12 +312,12 @@ int RunRender(int argc, char** argv) {
   if (args.Has("--gif")) {
     gl::GifWriter gif;
     if (!Report(gif.Open(args.Get("--gif"), render_size.width, render_size.height,
-                         static_cast<int>(std::lround(100 / fps))))) {
+                         static_cast<int>(std::lround(100.f / fps))))) {
       return kExitProblems;
     }
     TimelineSampler sampler(timeline);
     for (int f = 0; f < frame_count; ++f) {
-      sampler.Sample(f / fps, &pose);
+      sampler.Sample(f / static_cast<float>(fps), &pose);
       if (!Report(gif.AddFrame(renderer.Render(pose, camera, options)))) {
         return kExitProblems;
       }
