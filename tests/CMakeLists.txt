@@ -181,6 +181,9 @@ set_tests_properties(cli_bad_option PROPERTIES WILL_FAIL TRUE)
 
 add_test(NAME cli_render COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl>
   -DWORK=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.cmake)
+add_test(NAME cli_render_export_never_overwrite_an_alphabet COMMAND ${CMAKE_COMMAND}
+  -DDACTYL=$<TARGET_FILE:dactyl> -DFIXTURE=${FIXTURE} -DWORK=${PROJECT_BINARY_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/output_files_cli_test.cmake)
 add_test(NAME cli_existing_folder_is_not_the_bundled_alphabet COMMAND ${CMAKE_COMMAND}
   -DDACTYL=$<TARGET_FILE:dactyl> -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/alphabet_name_cli_test.cmake)

@@ -289,20 +289,23 @@ GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
   return asset;
 }
 
+std::string GltfBufferPath(const std::string& path) {
+  // The buffer goes beside it, under the same name.
+  return path.substr(0, path.find_last_of('.')) + ".bin";
+}
+
 Problems WriteGltf(const std::string& path, const GltfAsset& asset) {
   Problems problems;
   const size_t dot = path.find_last_of('.');
   const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
   if (ext == ".gltf") {
-    // The buffer goes beside it, under the same name.
-    const size_t slash = path.find_last_of('/');
-    const std::string stem = path.substr(0, dot);
-    const std::string bin_name =
-        (slash == std::string::npos ? stem : stem.substr(slash + 1)) + ".bin";
+    const std::string bin_path = GltfBufferPath(path);
+    const size_t slash = bin_path.find_last_of('/');
     json gltf = json::parse(asset.json);
-    gltf["buffers"][0]["uri"] = bin_name;
+    gltf["buffers"][0]["uri"] =
+        slash == std::string::npos ? bin_path : bin_path.substr(slash + 1);
     problems.Append(WriteFileAtomic(
-        stem + ".bin", std::string(asset.bin.begin(), asset.bin.end())));
+        bin_path, std::string(asset.bin.begin(), asset.bin.end())));
     if (problems.HasErrors()) return problems;
     problems.Append(WriteFileAtomic(path, gltf.dump(1)));
     return problems;

@@ -9,6 +9,7 @@
 #include "dactyl/data_paths.h"
 #include "dactyl/gltf_export.h"
 #include "dactyl/speller.h"
+#include "output_files.h"
 #include "text_input.h"
 
 namespace dactyl::cli {
@@ -59,11 +60,7 @@ int RunExport(int argc, char** argv) {
   }
   options.fps = static_cast<float>(fps);
   const std::string out = args.Get("--out");
-  if (!(out.size() > 4 && (out.compare(out.size() - 4, 4, ".glb") == 0 ||
-                           (out.size() > 5 && out.compare(out.size() - 5, 5, ".gltf") == 0)))) {
-    std::fprintf(stderr, "dactyl: %s: the file name must end in .glb or .gltf\n", out.c_str());
-    return kExitUsage;
-  }
+  if (!CheckExtension(out, {".glb", ".gltf"})) return kExitUsage;
   std::string text;
   if (!GatherText(args, 1, &text)) return kExitProblems;
   if (text.empty()) {
@@ -74,6 +71,12 @@ int RunExport(int argc, char** argv) {
   const std::string dir = ResolveAlphabetDir(args.positional[0], data);
   const std::optional<Alphabet> alphabet = LoadAlphabetOrReport(dir);
   if (!alphabet) return kExitProblems;
+  const AlphabetFiles own_files(dir, *alphabet);
+  const bool gltf = out.size() > 5 && out.compare(out.size() - 5, 5, ".gltf") == 0;
+  if (!own_files.CheckNotOverwritten("--out", out) ||
+      (gltf && !own_files.CheckNotOverwritten("--out", GltfBufferPath(out)))) {
+    return kExitProblems;
+  }
   const std::optional<HandModel> model = LoadHandOrReport(data);
   if (!model) return kExitProblems;
   const std::optional<std::vector<Mesh>> meshes = LoadMeshesOrReport(*model, data);

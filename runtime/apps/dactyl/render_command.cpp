@@ -24,6 +24,7 @@
 #include "dactyl/mesh_io.h"
 #include "dactyl/sample.h"
 #include "dactyl/speller.h"
+#include "output_files.h"
 #include "text_input.h"
 
 namespace dactyl::cli {
@@ -105,6 +106,13 @@ class Renderer {
   const HandModel* model_ = nullptr;
   std::vector<Transform> nodes_;
 };
+
+// The file of frame `f` of a --frames sequence.
+std::string FramePath(const std::string& folder, int f) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame_%05d.png", f);
+  return folder + name;
+}
 
 // Prints "rendering 12/250" on one terminal line for long renders.
 void Progress(const char* what, int done, int total) {
@@ -212,6 +220,11 @@ int RunRender(int argc, char** argv) {
       !NumberOption(args, "--pitch", -89, 89, &pitch)) {
     return kExitUsage;
   }
+  if ((args.Has("--out") && !CheckExtension(args.Get("--out"), {".png"})) ||
+      (args.Has("--contact-sheet") && !CheckExtension(args.Get("--contact-sheet"), {".png"})) ||
+      (args.Has("--gif") && !CheckExtension(args.Get("--gif"), {".gif"}))) {
+    return kExitUsage;
+  }
   gl::Camera camera;
   if (args.Has("--view")) {
     const std::optional<gl::View> view = gl::ParseView(args.Get("--view"));
@@ -235,6 +248,28 @@ int RunRender(int argc, char** argv) {
   const Result<Alphabet> alphabet = LoadAlphabet(dir);
   Report(alphabet.problems);
   if (!alphabet.value) return kExitProblems;
+  const AlphabetFiles own_files(dir, *alphabet.value);
+  for (const char* flag : {"--out", "--contact-sheet", "--gif"}) {
+    if (args.Has(flag) && !own_files.CheckNotOverwritten(flag, args.Get(flag))) {
+      return kExitProblems;
+    }
+  }
+  SpellOptions spell_options;
+  spell_options.speed = speed;
+  const SpellResult spelled = Spell(text, *alphabet.value, spell_options);
+  for (const SkippedText& s : spelled.skipped) {
+    std::fprintf(stderr, "skipped '%s' at byte %zu\n",
+                 text.substr(s.offset, s.length).c_str(), s.offset);
+  }
+  const Timeline& timeline = spelled.timeline;
+  const int frame_count =
+      std::max(1, static_cast<int>(std::ceil(timeline.Duration() * fps)) + 1);
+  const std::string folder = args.Get("--frames");
+  if (args.Has("--frames")) {
+    for (int f = 0; f < frame_count; ++f) {
+      if (!own_files.CheckNotOverwritten("--frames", FramePath(folder, f))) return kExitProblems;
+    }
+  }
   const std::string hand_path = DefaultHandModelPath(data);
   Result<HandModel> model = LoadHandModel(hand_path);
   if (!Report(model.problems)) return kExitProblems;
@@ -273,14 +308,6 @@ int RunRender(int argc, char** argv) {
                 image.width, image.height, alphabet.value->letters.size());
   }
 
-  SpellOptions spell_options;
-  spell_options.speed = speed;
-  const SpellResult spelled = Spell(text, *alphabet.value, spell_options);
-  for (const SkippedText& s : spelled.skipped) {
-    std::fprintf(stderr, "skipped '%s' at byte %zu\n",
-                 text.substr(s.offset, s.length).c_str(), s.offset);
-  }
-  const Timeline& timeline = spelled.timeline;
   Phase pose;
   if (args.Has("--out")) {
     if (time < 0 && !timeline.letters.empty()) {
@@ -293,16 +320,11 @@ int RunRender(int argc, char** argv) {
     }
     std::printf("wrote %s\n", args.Get("--out").c_str());
   }
-  const int frame_count =
-      std::max(1, static_cast<int>(std::ceil(timeline.Duration() * fps)) + 1);
   if (args.Has("--frames")) {
-    const std::string folder = args.Get("--frames");
     TimelineSampler sampler(timeline);
     for (int f = 0; f < frame_count; ++f) {
       sampler.Sample(f / static_cast<float>(fps), &pose);
-      char name[32];
-      std::snprintf(name, sizeof name, "/frame_%05d.png", f);
-      if (!Report(gl::WritePng(folder + name, renderer.Render(pose, camera, options)))) {
+      if (!Report(gl::WritePng(FramePath(folder, f), renderer.Render(pose, camera, options)))) {
         return kExitProblems;
       }
       Progress("rendering frame", f + 1, frame_count);

@@ -49,6 +49,10 @@ GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
 // (never a half-written file). Problems name the path.
 Problems WriteGltf(const std::string& path, const GltfAsset& asset);
 
+// The .bin file WriteGltf writes beside the .gltf `path`: "hello.gltf" ->
+// "hello.bin".
+std::string GltfBufferPath(const std::string& path);
+
 }  // namespace dactyl
 
 #endif  // DACTYL_GLTF_EXPORT_H_
