@@ -41,6 +41,15 @@ bool CheckExtension(const std::string& path, const std::vector<std::string>& ext
   return false;
 }
 
+bool CheckFolder(const std::string& flag, const std::string& path) {
+  struct stat st;
+  const bool exists = stat(path.c_str(), &st) == 0;
+  if (exists && S_ISDIR(st.st_mode)) return true;
+  std::fprintf(stderr, "dactyl: %s: %s: %s\n", flag.c_str(),
+               exists ? "not a folder" : "no such folder", path.c_str());
+  return false;
+}
+
 AlphabetFiles::AlphabetFiles(const std::string& dir, const Alphabet& alphabet) : dir_(dir) {
   auto add = [&](const std::string& name, const std::string& role) {
     const std::string path = JoinPath(dir, name);

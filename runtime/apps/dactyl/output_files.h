@@ -21,6 +21,10 @@ namespace dactyl::cli {
 // "dactyl: PATH: the file name must end in .glb or .gltf" and returns false.
 bool CheckExtension(const std::string& path, const std::vector<std::string>& extensions);
 
+// True when `path` is a folder. Otherwise prints "dactyl: FLAG: no such
+// folder: PATH" (or "not a folder") and returns false.
+bool CheckFolder(const std::string& flag, const std::string& path);
+
 // The files of one alphabet folder: its manifest, every letter's gesture
 // file and the release table the manifest names.
 class AlphabetFiles {

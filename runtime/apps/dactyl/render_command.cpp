@@ -225,6 +225,9 @@ int RunRender(int argc, char** argv) {
       (args.Has("--gif") && !CheckExtension(args.Get("--gif"), {".gif"}))) {
     return kExitUsage;
   }
+  if (args.Has("--frames") && !CheckFolder("--frames", args.Get("--frames"))) {
+    return kExitProblems;
+  }
   gl::Camera camera;
   if (args.Has("--view")) {
     const std::optional<gl::View> view = gl::ParseView(args.Get("--view"));
