@@ -2,6 +2,7 @@
 add_executable(dactyl
   dactyl/args.cpp
   dactyl/main.cpp
+  dactyl/output_caps.cpp
   dactyl/output_files.cpp
   dactyl/check_command.cpp
   dactyl/command_data.cpp

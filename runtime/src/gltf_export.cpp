@@ -289,6 +289,13 @@ GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
   return asset;
 }
 
+uint64_t GlbLength(uint64_t json_bytes, uint64_t bin_bytes) {
+  constexpr uint64_t kMax = UINT32_MAX;
+  if (json_bytes > kMax || bin_bytes > kMax) return 0;  // No overflow below.
+  const uint64_t total = 12 + 8 + (json_bytes + 3) / 4 * 4 + 8 + bin_bytes;
+  return total <= kMax ? total : 0;
+}
+
 std::string GltfBufferPath(const std::string& path) {
   // The buffer goes beside it, under the same name.
   return path.substr(0, path.find_last_of('.')) + ".bin";
@@ -314,17 +321,23 @@ Problems WriteGltf(const std::string& path, const GltfAsset& asset) {
     problems.AddError(path, 0, "the file name must end in .glb or .gltf");
     return problems;
   }
+  const uint64_t total = GlbLength(asset.json.size(), asset.bin.size());
+  if (total == 0) {
+    problems.AddError(path, 0,
+                      "the asset is too large for a .glb (" +
+                          std::to_string(asset.json.size() + asset.bin.size()) +
+                          " bytes; the format's limit is 4294967295)");
+    return problems;
+  }
   std::string json_chunk = asset.json;
   while (json_chunk.size() % 4 != 0) json_chunk.push_back(' ');
   std::string out;
   auto put32 = [&](uint32_t v) {
     for (int b = 0; b < 4; ++b) out.push_back(static_cast<char>((v >> (8 * b)) & 0xFF));
   };
-  const uint32_t total = 12 + 8 + static_cast<uint32_t>(json_chunk.size()) + 8 +
-                         static_cast<uint32_t>(asset.bin.size());
   put32(0x46546C67);  // "glTF"
   put32(2);
-  put32(total);
+  put32(static_cast<uint32_t>(total));
   put32(static_cast<uint32_t>(json_chunk.size()));
   put32(0x4E4F534A);  // "JSON"
   out += json_chunk;

@@ -156,5 +156,15 @@ TEST_F(GltfExportTest, WritesGlbAndGltfWholeOrNotAtAll) {
   EXPECT_NE(unwritable[0].ToString().find(dir + "/no/such/folder/hi.glb"), std::string::npos);
 }
 
+TEST(GlbLengthTest, TheLengthFieldsNeverWrapAround) {
+  EXPECT_EQ(GlbLength(0, 0), 28u);
+  EXPECT_EQ(GlbLength(5, 8), 12u + 8 + 8 + 8 + 8);
+  EXPECT_EQ(GlbLength(0xFFFFFFFFull - 28, 0), 0u) << "the padded JSON goes past 4 GiB";
+  EXPECT_EQ(GlbLength(0xFFFFFFFFull - 31, 0), 0xFFFFFFFFull - 3);
+  // 4 GiB + 16 bytes of buffer wrapped around to a 44-byte file.
+  EXPECT_EQ(GlbLength(0, (1ull << 32) + 16), 0u);
+  EXPECT_EQ(GlbLength(1ull << 31, 1ull << 31), 0u);
+}
+
 }  // namespace
 }  // namespace dactyl

@@ -9,6 +9,7 @@
 #include "dactyl/data_paths.h"
 #include "dactyl/gltf_export.h"
 #include "dactyl/speller.h"
+#include "output_caps.h"
 #include "output_files.h"
 #include "text_input.h"
 
@@ -32,6 +33,10 @@ Options:
   --fps N         animation samples a second, 1..240 (default 60)
   --left          a left hand (the right one mirrored)
   --data DIR      folder holding alphabets/ and assets/
+
+The animation holds at most 100,000 samples (27 minutes of spelling at
+60 fps), checked before it is built; FILE never replaces a file of the
+alphabet read.
 )";
 
 }  // namespace
@@ -86,6 +91,9 @@ int RunExport(int argc, char** argv) {
   if (spelled.timeline.letters.empty()) {
     std::fprintf(stderr, "dactyl: nothing in '%s' can be spelled with %s\n", text.c_str(),
                  dir.c_str());
+    return kExitProblems;
+  }
+  if (!CheckFrameCount("--out", spelled.timeline.Duration(), fps, "samples")) {
     return kExitProblems;
   }
   const GltfAsset asset = BuildGltf(*model, *meshes, spelled.timeline, text, options);

@@ -24,6 +24,7 @@
 #include "dactyl/mesh_io.h"
 #include "dactyl/sample.h"
 #include "dactyl/speller.h"
+#include "output_caps.h"
 #include "output_files.h"
 #include "text_input.h"
 
@@ -53,6 +54,12 @@ Options:
   --skeleton              draw bones, joints and joint axes over the hand
   --left                  a left hand (mirrored)
   --data DIR              folder holding alphabets/ and assets/
+
+Limits, checked before anything is rendered: --frames and --gif write at
+most 100,000 frames (66 minutes of spelling at 25 fps; hours of rendering
+and gigabytes of files); a contact sheet holds at most 64 Mpixels (26
+letters in cells of up to about 1500 pixels). Outputs end in .png (--out,
+--contact-sheet) or .gif and never replace a file of the alphabet read.
 )";
 
 struct Size {
@@ -143,16 +150,28 @@ bool TracesAPath(const Gesture& g) {
   return false;
 }
 
+// The grid of a contact sheet of `letters` cells of `cell` pixels: a title
+// row, then the cells with `gap` pixels around each.
+struct SheetLayout {
+  SheetLayout(int letters, int cell)
+      : columns(std::max(1, static_cast<int>(std::ceil(std::sqrt(letters * 1.6))))),
+        rows((letters + columns - 1) / columns),
+        header(cell / 5),
+        width(int64_t{columns} * (cell + gap) + gap),
+        height(header + int64_t{rows} * (cell + gap) + gap) {}
+  static constexpr int gap = 4;
+  int columns, rows, header;
+  int64_t width, height;  // Checked against kMaxSheetPixels before use.
+};
+
 gl::Image ContactSheet(const Alphabet& alphabet, Renderer& renderer,
                        const gl::Camera& camera, const gl::RenderOptions& options,
                        int cell, const gl::TextRasterizer& font,
                        const std::string& title) {
   const int n = static_cast<int>(alphabet.letters.size());
-  const int columns = std::max(1, static_cast<int>(std::ceil(std::sqrt(n * 1.6))));
-  const int rows = (n + columns - 1) / columns;
-  const int header = cell / 5;
-  const int gap = 4;
-  gl::Image sheet(columns * (cell + gap) + gap, header + rows * (cell + gap) + gap,
+  const SheetLayout layout(n, cell);
+  const int columns = layout.columns, header = layout.header, gap = layout.gap;
+  gl::Image sheet(static_cast<int>(layout.width), static_cast<int>(layout.height),
                   0xf4f4f2ff);
   font.Draw(title, gap + 6, header / 5, header * 0.45f, 0x202428ff, &sheet);
   for (int i = 0; i < n; ++i) {
@@ -265,8 +284,22 @@ int RunRender(int argc, char** argv) {
                  text.substr(s.offset, s.length).c_str(), s.offset);
   }
   const Timeline& timeline = spelled.timeline;
-  const int frame_count =
-      std::max(1, static_cast<int>(std::ceil(timeline.Duration() * fps)) + 1);
+  int frame_count = 0;
+  if (args.Has("--frames") || args.Has("--gif")) {
+    const char* flag = args.Has("--frames") ? "--frames" : "--gif";
+    if (!CheckFrameCount(flag, timeline.Duration(), fps, "frames")) return kExitProblems;
+    frame_count = static_cast<int>(FrameCount(timeline.Duration(), fps));
+  }
+  const bool sheet = args.Has("--contact-sheet");
+  Size render_size = size;
+  if (sheet && !args.Has("--size")) render_size = {240, 240};
+  if (sheet) {
+    const int letters = static_cast<int>(alphabet.value->letters.size());
+    const SheetLayout layout(letters, render_size.width);
+    if (!CheckSheetPixels(layout.width, layout.height, letters, render_size.width)) {
+      return kExitProblems;
+    }
+  }
   const std::string folder = args.Get("--frames");
   if (args.Has("--frames")) {
     for (int f = 0; f < frame_count; ++f) {
@@ -281,9 +314,6 @@ int RunRender(int argc, char** argv) {
 
   Renderer renderer;
   std::string error;
-  const bool sheet = args.Has("--contact-sheet");
-  Size render_size = size;
-  if (sheet && !args.Has("--size")) render_size = {240, 240};
   if (!renderer.Init(*model.value, *meshes.value, render_size, &error)) {
     std::fprintf(stderr, "dactyl: cannot render: %s\n", error.c_str());
     return kExitProblems;

@@ -49,6 +49,12 @@ GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
 // (never a half-written file). Problems name the path.
 Problems WriteGltf(const std::string& path, const GltfAsset& asset);
 
+// The length of a .glb file with a JSON chunk of `json_bytes` (padded to 4
+// bytes) and a binary chunk of `bin_bytes`, headers included, or 0 when it
+// does not fit the format's 32-bit length fields (a .glb holds at most
+// 4,294,967,295 bytes).
+uint64_t GlbLength(uint64_t json_bytes, uint64_t bin_bytes);
+
 // The .bin file WriteGltf writes beside the .gltf `path`: "hello.gltf" ->
 // "hello.bin".
 std::string GltfBufferPath(const std::string& path);
