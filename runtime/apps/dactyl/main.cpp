@@ -4,7 +4,7 @@
 #include <string>
 
 #include "command.h"
-
+#include "main_guard.h"
 
 namespace {
 
@@ -31,9 +31,7 @@ alphabet, such as "international".
 Run "dactyl COMMAND --help" for a command's options.
 )";
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Run(int argc, char** argv) {
   using namespace dactyl::cli;
   if (argc < 2) {
     std::fputs(kUsage, stderr);
@@ -57,3 +55,7 @@ int main(int argc, char** argv) {
                command.c_str());
   return kExitUsage;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { return dactyl::cli::RunGuarded("dactyl", Run, argc, argv); }

@@ -17,6 +17,7 @@
 
 #include "../common/app_window.h"
 #include "../dactyl/args.h"
+#include "../dactyl/main_guard.h"
 #include "../dactyl/text_input.h"
 #include "dactyl/alphabet_io.h"
 #include "dactyl/data_paths.h"
@@ -344,4 +345,6 @@ int Run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return Run(argc, argv); }
+int main(int argc, char** argv) {
+  return dactyl::cli::RunGuarded("dactyl-play", Run, argc, argv);
+}
