@@ -223,6 +223,8 @@ set_tests_properties(cli_output_caps_are_checked_before_rendering PROPERTIES TIM
 add_test(NAME cli_out_of_memory_is_one_line
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out_of_memory_test.sh $<TARGET_FILE:dactyl>)
 set_tests_properties(cli_out_of_memory_is_one_line PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME cli_render_interrupted_leaves_no_temporary_gif
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_interrupt_test.sh $<TARGET_FILE:dactyl>)
 add_test(NAME cli_check_international COMMAND dactyl check international)
 set_tests_properties(cli_check_international PROPERTIES
   PASS_REGULAR_EXPRESSION "26 of 26 letters loaded.*release skipped in [0-9]+ of 676 pairs.*0 errors, 0 warnings")

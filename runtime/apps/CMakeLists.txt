@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 add_executable(dactyl
   dactyl/args.cpp
+  dactyl/interrupt.cpp
   dactyl/main.cpp
   dactyl/output_caps.cpp
   dactyl/output_files.cpp

@@ -24,6 +24,7 @@
 #include "dactyl/mesh_io.h"
 #include "dactyl/sample.h"
 #include "dactyl/speller.h"
+#include "interrupt.h"
 #include "output_caps.h"
 #include "output_files.h"
 #include "text_input.h"
@@ -60,6 +61,8 @@ most 100,000 frames (66 minutes of spelling at 25 fps; hours of rendering
 and gigabytes of files); a contact sheet holds at most 64 Mpixels (26
 letters in cells of up to about 1500 pixels). Outputs end in .png (--out,
 --contact-sheet) or .gif and never replace a file of the alphabet read.
+Ctrl+C or SIGTERM stops a render between frames and removes the unfinished
+GIF (status 130 or 143; frames already written to --frames stay).
 )";
 
 struct Size {
@@ -174,7 +177,7 @@ gl::Image ContactSheet(const Alphabet& alphabet, Renderer& renderer,
   gl::Image sheet(static_cast<int>(layout.width), static_cast<int>(layout.height),
                   0xf4f4f2ff);
   font.Draw(title, gap + 6, header / 5, header * 0.45f, 0x202428ff, &sheet);
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < n && !Interrupted(); ++i) {
     const Letter& letter = alphabet.letters[i];
     const int x = gap + (i % columns) * (cell + gap);
     const int y = header + gap + (i / columns) * (cell + gap);
@@ -318,6 +321,7 @@ int RunRender(int argc, char** argv) {
     std::fprintf(stderr, "dactyl: cannot render: %s\n", error.c_str());
     return kExitProblems;
   }
+  CatchInterrupts();
 
   if (sheet) {
     gl::TextRasterizer font;
@@ -336,6 +340,7 @@ int RunRender(int argc, char** argv) {
     sheet_camera.set_distance(camera.distance() * 0.8f);
     const gl::Image image = ContactSheet(*alphabet.value, renderer, sheet_camera, options,
                                          render_size.width, font, title);
+    if (Interrupted()) return ReportInterrupted(args.Get("--contact-sheet") + " not written");
     if (!Report(gl::WritePng(args.Get("--contact-sheet"), image))) return kExitProblems;
     std::printf("wrote %s (%dx%d, %zu letters)\n", args.Get("--contact-sheet").c_str(),
                 image.width, image.height, alphabet.value->letters.size());
@@ -343,6 +348,7 @@ int RunRender(int argc, char** argv) {
 
   Phase pose;
   if (args.Has("--out")) {
+    if (Interrupted()) return ReportInterrupted(args.Get("--out") + " not written");
     if (time < 0 && !timeline.letters.empty()) {
       const TimelineLetter& first = timeline.letters.front();
       time = (first.hold_start + first.hold_end) / 2;
@@ -356,6 +362,10 @@ int RunRender(int argc, char** argv) {
   if (args.Has("--frames")) {
     TimelineSampler sampler(timeline);
     for (int f = 0; f < frame_count; ++f) {
+      if (Interrupted()) {
+        return ReportInterrupted("stopped after " + std::to_string(f) + " of " +
+                                 std::to_string(frame_count) + " frames in " + folder);
+      }
       sampler.Sample(f / static_cast<float>(fps), &pose);
       if (!Report(gl::WritePng(FramePath(folder, f), renderer.Render(pose, camera, options)))) {
         return kExitProblems;
@@ -371,7 +381,10 @@ int RunRender(int argc, char** argv) {
       return kExitProblems;
     }
     TimelineSampler sampler(timeline);
-    for (int f = 0; f < frame_count; ++f) {
+    for (int f = 0; f <= frame_count; ++f) {
+      // The GifWriter removes its temporary file when it is not finished.
+      if (Interrupted()) return ReportInterrupted(args.Get("--gif") + " not written");
+      if (f == frame_count) break;
       sampler.Sample(f / static_cast<float>(fps), &pose);
       if (!Report(gif.AddFrame(renderer.Render(pose, camera, options)))) {
         return kExitProblems;
