@@ -17,8 +17,7 @@ bool CheckFrameCount(const std::string& flag, double duration, int fps, const ch
   } else {
     std::fprintf(stderr,
                  "dactyl: %s: the text takes %.1f s: %.0f %s at %d fps; the limit is %d "
-                 "(an output past it takes hours and gigabytes): spell a shorter text, "
-                 "or lower --fps\n",
+                 "(more takes hours and gigabytes): spell a shorter text, or lower --fps\n",
                  flag.c_str(), duration, count, unit, fps, kMaxFrames);
   }
   return false;

@@ -16,9 +16,9 @@ namespace dactyl::cli {
 
 // The most frames of render --frames or --gif, and the most samples of an
 // export's animation: 100,000, 66 minutes of spelling at 25 fps and 27 at
-// 60. At the default 480x480 that is a few hours of rendering and
-// about 1 GB of GIF or PNG files; an export's samples take 28 bytes a hand
-// node (about 50 MB), far below the 4 GiB a .glb can hold.
+// 60. At the default 480x480 that is under an hour of rendering and about
+// 1 GB of GIF; an export's samples take 28 bytes a hand node (about 50 MB),
+// far below the 4 GiB a .glb can hold.
 inline constexpr int kMaxFrames = 100000;
 
 // The most pixels of a contact sheet: 64 Mpixels, 256 MB in memory (26

@@ -50,7 +50,7 @@ bool CheckFolder(const std::string& flag, const std::string& path) {
   return false;
 }
 
-AlphabetFiles::AlphabetFiles(const std::string& dir, const Alphabet& alphabet) : dir_(dir) {
+AlphabetFiles::AlphabetFiles(const std::string& dir, const Alphabet& alphabet) {
   auto add = [&](const std::string& name, const std::string& role) {
     const std::string path = JoinPath(dir, name);
     File file;
@@ -89,8 +89,8 @@ bool AlphabetFiles::CheckNotOverwritten(const std::string& flag,
                                         const std::string& path) const {
   const std::string role = RoleOf(path);
   if (role.empty()) return true;
-  std::fprintf(stderr, "dactyl: %s: refusing to overwrite %s: it is %s of %s\n",
-               flag.c_str(), path.c_str(), role.c_str(), dir_.c_str());
+  std::fprintf(stderr, "dactyl: %s: refusing to overwrite %s: it is %s of the alphabet\n",
+               flag.c_str(), path.c_str(), role.c_str());
   return false;
 }
 

@@ -39,7 +39,7 @@ class AlphabetFiles {
   std::string RoleOf(const std::string& path) const;
 
   // False after printing "dactyl: FLAG: refusing to overwrite PATH: it is
-  // ROLE of DIR" when `path` is one of the alphabet's files.
+  // ROLE of the alphabet" when `path` is one of the alphabet's files.
   bool CheckNotOverwritten(const std::string& flag, const std::string& path) const;
 
  private:
@@ -50,7 +50,6 @@ class AlphabetFiles {
     ino_t inode = 0;
     std::string real_name;  // For a file that does not exist.
   };
-  std::string dir_;
   std::vector<File> files_;
 };
 
