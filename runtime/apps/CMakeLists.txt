@@ -1,7 +1,10 @@
 # SPDX-License-Identifier: MIT
 add_executable(dactyl
   dactyl/args.cpp
+  dactyl/interrupt.cpp
   dactyl/main.cpp
+  dactyl/output_caps.cpp
+  dactyl/output_files.cpp
   dactyl/check_command.cpp
   dactyl/command_data.cpp
   dactyl/export_command.cpp

@@ -289,20 +289,30 @@ GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
   return asset;
 }
 
+uint64_t GlbLength(uint64_t json_bytes, uint64_t bin_bytes) {
+  constexpr uint64_t kMax = UINT32_MAX;
+  if (json_bytes > kMax || bin_bytes > kMax) return 0;  // No overflow below.
+  const uint64_t total = 12 + 8 + (json_bytes + 3) / 4 * 4 + 8 + bin_bytes;
+  return total <= kMax ? total : 0;
+}
+
+std::string GltfBufferPath(const std::string& path) {
+  // The buffer goes beside it, under the same name.
+  return path.substr(0, path.find_last_of('.')) + ".bin";
+}
+
 Problems WriteGltf(const std::string& path, const GltfAsset& asset) {
   Problems problems;
   const size_t dot = path.find_last_of('.');
   const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
   if (ext == ".gltf") {
-    // The buffer goes beside it, under the same name.
-    const size_t slash = path.find_last_of('/');
-    const std::string stem = path.substr(0, dot);
-    const std::string bin_name =
-        (slash == std::string::npos ? stem : stem.substr(slash + 1)) + ".bin";
+    const std::string bin_path = GltfBufferPath(path);
+    const size_t slash = bin_path.find_last_of('/');
     json gltf = json::parse(asset.json);
-    gltf["buffers"][0]["uri"] = bin_name;
+    gltf["buffers"][0]["uri"] =
+        slash == std::string::npos ? bin_path : bin_path.substr(slash + 1);
     problems.Append(WriteFileAtomic(
-        stem + ".bin", std::string(asset.bin.begin(), asset.bin.end())));
+        bin_path, std::string(asset.bin.begin(), asset.bin.end())));
     if (problems.HasErrors()) return problems;
     problems.Append(WriteFileAtomic(path, gltf.dump(1)));
     return problems;
@@ -311,17 +321,23 @@ Problems WriteGltf(const std::string& path, const GltfAsset& asset) {
     problems.AddError(path, 0, "the file name must end in .glb or .gltf");
     return problems;
   }
+  const uint64_t total = GlbLength(asset.json.size(), asset.bin.size());
+  if (total == 0) {
+    problems.AddError(path, 0,
+                      "the asset is too large for a .glb (" +
+                          std::to_string(asset.json.size() + asset.bin.size()) +
+                          " bytes; the format's limit is 4294967295)");
+    return problems;
+  }
   std::string json_chunk = asset.json;
   while (json_chunk.size() % 4 != 0) json_chunk.push_back(' ');
   std::string out;
   auto put32 = [&](uint32_t v) {
     for (int b = 0; b < 4; ++b) out.push_back(static_cast<char>((v >> (8 * b)) & 0xFF));
   };
-  const uint32_t total = 12 + 8 + static_cast<uint32_t>(json_chunk.size()) + 8 +
-                         static_cast<uint32_t>(asset.bin.size());
   put32(0x46546C67);  // "glTF"
   put32(2);
-  put32(total);
+  put32(static_cast<uint32_t>(total));
   put32(static_cast<uint32_t>(json_chunk.size()));
   put32(0x4E4F534A);  // "JSON"
   out += json_chunk;

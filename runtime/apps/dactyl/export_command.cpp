@@ -9,6 +9,8 @@
 #include "dactyl/data_paths.h"
 #include "dactyl/gltf_export.h"
 #include "dactyl/speller.h"
+#include "output_caps.h"
+#include "output_files.h"
 #include "text_input.h"
 
 namespace dactyl::cli {
@@ -31,6 +33,10 @@ Options:
   --fps N         animation samples a second, 1..240 (default 60)
   --left          a left hand (the right one mirrored)
   --data DIR      folder holding alphabets/ and assets/
+
+The animation holds at most 100,000 samples (27 minutes of spelling at
+60 fps), checked before it is built; FILE never replaces a file of the
+alphabet read.
 )";
 
 }  // namespace
@@ -52,18 +58,14 @@ int RunExport(int argc, char** argv) {
   SpellOptions spell;
   GltfOptions options;
   options.left = args.Has("--left");
-  if ((args.Has("--speed") &&
-       !ParseNumber(args.Get("--speed"), kMinSpeed, kMaxSpeed, &spell.speed)) ||
-      (args.Has("--fps") && !ParseNumber(args.Get("--fps"), 1, 240, &options.fps))) {
-    std::fputs("dactyl: --speed takes 0.1..10 and --fps 1..240\n", stderr);
+  int fps = static_cast<int>(options.fps);
+  if (!NumberOption(args, "--speed", kMinSpeed, kMaxSpeed, &spell.speed) ||
+      !IntegerOption(args, "--fps", 1, 240, &fps)) {
     return kExitUsage;
   }
+  options.fps = static_cast<float>(fps);
   const std::string out = args.Get("--out");
-  if (!(out.size() > 4 && (out.compare(out.size() - 4, 4, ".glb") == 0 ||
-                           (out.size() > 5 && out.compare(out.size() - 5, 5, ".gltf") == 0)))) {
-    std::fprintf(stderr, "dactyl: %s: the file name must end in .glb or .gltf\n", out.c_str());
-    return kExitUsage;
-  }
+  if (!CheckExtension(out, {".glb", ".gltf"})) return kExitUsage;
   std::string text;
   if (!GatherText(args, 1, &text)) return kExitProblems;
   if (text.empty()) {
@@ -74,6 +76,12 @@ int RunExport(int argc, char** argv) {
   const std::string dir = ResolveAlphabetDir(args.positional[0], data);
   const std::optional<Alphabet> alphabet = LoadAlphabetOrReport(dir);
   if (!alphabet) return kExitProblems;
+  const AlphabetFiles own_files(dir, *alphabet);
+  const bool gltf = out.size() > 5 && out.compare(out.size() - 5, 5, ".gltf") == 0;
+  if (!own_files.CheckNotOverwritten("--out", out) ||
+      (gltf && !own_files.CheckNotOverwritten("--out", GltfBufferPath(out)))) {
+    return kExitProblems;
+  }
   const std::optional<HandModel> model = LoadHandOrReport(data);
   if (!model) return kExitProblems;
   const std::optional<std::vector<Mesh>> meshes = LoadMeshesOrReport(*model, data);
@@ -83,6 +91,9 @@ int RunExport(int argc, char** argv) {
   if (spelled.timeline.letters.empty()) {
     std::fprintf(stderr, "dactyl: nothing in '%s' can be spelled with %s\n", text.c_str(),
                  dir.c_str());
+    return kExitProblems;
+  }
+  if (!CheckFrameCount("--out", spelled.timeline.Duration(), fps, "samples")) {
     return kExitProblems;
   }
   const GltfAsset asset = BuildGltf(*model, *meshes, spelled.timeline, text, options);

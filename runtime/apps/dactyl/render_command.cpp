@@ -24,6 +24,9 @@
 #include "dactyl/mesh_io.h"
 #include "dactyl/sample.h"
 #include "dactyl/speller.h"
+#include "interrupt.h"
+#include "output_caps.h"
+#include "output_files.h"
 #include "text_input.h"
 
 namespace dactyl::cli {
@@ -52,6 +55,14 @@ Options:
   --skeleton              draw bones, joints and joint axes over the hand
   --left                  a left hand (mirrored)
   --data DIR              folder holding alphabets/ and assets/
+
+Limits, checked before anything is rendered: --frames and --gif write at
+most 100,000 frames (66 minutes of spelling at 25 fps; hours of rendering
+and gigabytes of files); a contact sheet holds at most 64 Mpixels (26
+letters in cells of up to about 1500 pixels). Outputs end in .png (--out,
+--contact-sheet) or .gif and never replace a file of the alphabet read.
+Ctrl+C or SIGTERM stops a render between frames and removes the unfinished
+GIF (status 130 or 143; frames already written to --frames stay).
 )";
 
 struct Size {
@@ -106,6 +117,13 @@ class Renderer {
   std::vector<Transform> nodes_;
 };
 
+// The file of frame `f` of a --frames sequence.
+std::string FramePath(const std::string& folder, int f) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame_%05d.png", f);
+  return folder + name;
+}
+
 // Prints "rendering 12/250" on one terminal line for long renders.
 void Progress(const char* what, int done, int total) {
   if (total < 20) return;
@@ -135,19 +153,31 @@ bool TracesAPath(const Gesture& g) {
   return false;
 }
 
+// The grid of a contact sheet of `letters` cells of `cell` pixels: a title
+// row, then the cells with `gap` pixels around each.
+struct SheetLayout {
+  SheetLayout(int letters, int cell)
+      : columns(std::max(1, static_cast<int>(std::ceil(std::sqrt(letters * 1.6))))),
+        rows((letters + columns - 1) / columns),
+        header(cell / 5),
+        width(int64_t{columns} * (cell + gap) + gap),
+        height(header + int64_t{rows} * (cell + gap) + gap) {}
+  static constexpr int gap = 4;
+  int columns, rows, header;
+  int64_t width, height;  // Checked against kMaxSheetPixels before use.
+};
+
 gl::Image ContactSheet(const Alphabet& alphabet, Renderer& renderer,
                        const gl::Camera& camera, const gl::RenderOptions& options,
                        int cell, const gl::TextRasterizer& font,
                        const std::string& title) {
   const int n = static_cast<int>(alphabet.letters.size());
-  const int columns = std::max(1, static_cast<int>(std::ceil(std::sqrt(n * 1.6))));
-  const int rows = (n + columns - 1) / columns;
-  const int header = cell / 5;
-  const int gap = 4;
-  gl::Image sheet(columns * (cell + gap) + gap, header + rows * (cell + gap) + gap,
+  const SheetLayout layout(n, cell);
+  const int columns = layout.columns, header = layout.header, gap = layout.gap;
+  gl::Image sheet(static_cast<int>(layout.width), static_cast<int>(layout.height),
                   0xf4f4f2ff);
   font.Draw(title, gap + 6, header / 5, header * 0.45f, 0x202428ff, &sheet);
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < n && !Interrupted(); ++i) {
     const Letter& letter = alphabet.letters[i];
     const int x = gap + (i % columns) * (cell + gap);
     const int y = header + gap + (i / columns) * (cell + gap);
@@ -203,16 +233,22 @@ int RunRender(int argc, char** argv) {
                  args.Get("--size").c_str());
     return kExitUsage;
   }
-  float fps = 25, speed = 1, time = -1, yaw = 0, pitch = 0;
-  if ((args.Has("--fps") && !ParseNumber(args.Get("--fps"), 1, 120, &fps)) ||
-      (args.Has("--speed") &&
-       !ParseNumber(args.Get("--speed"), kMinSpeed, kMaxSpeed, &speed)) ||
-      (args.Has("--time") && !ParseNumber(args.Get("--time"), 0, 1e6f, &time)) ||
-      (args.Has("--yaw") && !ParseNumber(args.Get("--yaw"), -360, 360, &yaw)) ||
-      (args.Has("--pitch") && !ParseNumber(args.Get("--pitch"), -89, 89, &pitch))) {
-    std::fputs("dactyl: --fps (1..120), --speed (0.1..10), --time (>= 0), "
-               "--yaw (-360..360) and --pitch (-89..89) take numbers\n", stderr);
+  int fps = 25;
+  float speed = 1, time = -1, yaw = 0, pitch = 0;
+  if (!IntegerOption(args, "--fps", 1, 120, &fps) ||
+      !NumberOption(args, "--speed", kMinSpeed, kMaxSpeed, &speed) ||
+      !NumberOption(args, "--time", 0, 1e6f, &time) ||
+      !NumberOption(args, "--yaw", -360, 360, &yaw) ||
+      !NumberOption(args, "--pitch", -89, 89, &pitch)) {
     return kExitUsage;
+  }
+  if ((args.Has("--out") && !CheckExtension(args.Get("--out"), {".png"})) ||
+      (args.Has("--contact-sheet") && !CheckExtension(args.Get("--contact-sheet"), {".png"})) ||
+      (args.Has("--gif") && !CheckExtension(args.Get("--gif"), {".gif"}))) {
+    return kExitUsage;
+  }
+  if (args.Has("--frames") && !CheckFolder("--frames", args.Get("--frames"))) {
+    return kExitProblems;
   }
   gl::Camera camera;
   if (args.Has("--view")) {
@@ -237,6 +273,42 @@ int RunRender(int argc, char** argv) {
   const Result<Alphabet> alphabet = LoadAlphabet(dir);
   Report(alphabet.problems);
   if (!alphabet.value) return kExitProblems;
+  const AlphabetFiles own_files(dir, *alphabet.value);
+  for (const char* flag : {"--out", "--contact-sheet", "--gif"}) {
+    if (args.Has(flag) && !own_files.CheckNotOverwritten(flag, args.Get(flag))) {
+      return kExitProblems;
+    }
+  }
+  SpellOptions spell_options;
+  spell_options.speed = speed;
+  const SpellResult spelled = Spell(text, *alphabet.value, spell_options);
+  for (const SkippedText& s : spelled.skipped) {
+    std::fprintf(stderr, "skipped '%s' at byte %zu\n",
+                 text.substr(s.offset, s.length).c_str(), s.offset);
+  }
+  const Timeline& timeline = spelled.timeline;
+  int frame_count = 0;
+  if (args.Has("--frames") || args.Has("--gif")) {
+    const char* flag = args.Has("--frames") ? "--frames" : "--gif";
+    if (!CheckFrameCount(flag, timeline.Duration(), fps, "frames")) return kExitProblems;
+    frame_count = static_cast<int>(FrameCount(timeline.Duration(), fps));
+  }
+  const bool sheet = args.Has("--contact-sheet");
+  Size render_size = size;
+  if (sheet && !args.Has("--size")) render_size = {240, 240};
+  if (sheet) {
+    const int letters = static_cast<int>(alphabet.value->letters.size());
+    const SheetLayout layout(letters, render_size.width);
+    if (!CheckSheetPixels(layout.width, layout.height, letters, render_size.width)) {
+      return kExitProblems;
+    }
+  }
+  const std::string folder = args.Get("--frames");
+  if (args.Has("--frames")) {
+    for (int f = 0; f < frame_count; ++f) {
+      if (!own_files.CheckNotOverwritten("--frames", FramePath(folder, f))) return kExitProblems;
+    }
+  }
   const std::string hand_path = DefaultHandModelPath(data);
   Result<HandModel> model = LoadHandModel(hand_path);
   if (!Report(model.problems)) return kExitProblems;
@@ -245,13 +317,11 @@ int RunRender(int argc, char** argv) {
 
   Renderer renderer;
   std::string error;
-  const bool sheet = args.Has("--contact-sheet");
-  Size render_size = size;
-  if (sheet && !args.Has("--size")) render_size = {240, 240};
   if (!renderer.Init(*model.value, *meshes.value, render_size, &error)) {
     std::fprintf(stderr, "dactyl: cannot render: %s\n", error.c_str());
     return kExitProblems;
   }
+  CatchInterrupts();
 
   if (sheet) {
     gl::TextRasterizer font;
@@ -270,21 +340,15 @@ int RunRender(int argc, char** argv) {
     sheet_camera.set_distance(camera.distance() * 0.8f);
     const gl::Image image = ContactSheet(*alphabet.value, renderer, sheet_camera, options,
                                          render_size.width, font, title);
+    if (Interrupted()) return ReportInterrupted(args.Get("--contact-sheet") + " not written");
     if (!Report(gl::WritePng(args.Get("--contact-sheet"), image))) return kExitProblems;
     std::printf("wrote %s (%dx%d, %zu letters)\n", args.Get("--contact-sheet").c_str(),
                 image.width, image.height, alphabet.value->letters.size());
   }
 
-  SpellOptions spell_options;
-  spell_options.speed = speed;
-  const SpellResult spelled = Spell(text, *alphabet.value, spell_options);
-  for (const SkippedText& s : spelled.skipped) {
-    std::fprintf(stderr, "skipped '%s' at byte %zu\n",
-                 text.substr(s.offset, s.length).c_str(), s.offset);
-  }
-  const Timeline& timeline = spelled.timeline;
   Phase pose;
   if (args.Has("--out")) {
+    if (Interrupted()) return ReportInterrupted(args.Get("--out") + " not written");
     if (time < 0 && !timeline.letters.empty()) {
       const TimelineLetter& first = timeline.letters.front();
       time = (first.hold_start + first.hold_end) / 2;
@@ -295,16 +359,15 @@ int RunRender(int argc, char** argv) {
     }
     std::printf("wrote %s\n", args.Get("--out").c_str());
   }
-  const int frame_count =
-      std::max(1, static_cast<int>(std::ceil(timeline.Duration() * fps)) + 1);
   if (args.Has("--frames")) {
-    const std::string folder = args.Get("--frames");
     TimelineSampler sampler(timeline);
     for (int f = 0; f < frame_count; ++f) {
-      sampler.Sample(f / fps, &pose);
-      char name[32];
-      std::snprintf(name, sizeof name, "/frame_%05d.png", f);
-      if (!Report(gl::WritePng(folder + name, renderer.Render(pose, camera, options)))) {
+      if (Interrupted()) {
+        return ReportInterrupted("stopped after " + std::to_string(f) + " of " +
+                                 std::to_string(frame_count) + " frames in " + folder);
+      }
+      sampler.Sample(f / static_cast<float>(fps), &pose);
+      if (!Report(gl::WritePng(FramePath(folder, f), renderer.Render(pose, camera, options)))) {
         return kExitProblems;
       }
       Progress("rendering frame", f + 1, frame_count);
@@ -314,12 +377,15 @@ int RunRender(int argc, char** argv) {
   if (args.Has("--gif")) {
     gl::GifWriter gif;
     if (!Report(gif.Open(args.Get("--gif"), render_size.width, render_size.height,
-                         static_cast<int>(std::lround(100 / fps))))) {
+                         static_cast<int>(std::lround(100.f / fps))))) {
       return kExitProblems;
     }
     TimelineSampler sampler(timeline);
-    for (int f = 0; f < frame_count; ++f) {
-      sampler.Sample(f / fps, &pose);
+    for (int f = 0; f <= frame_count; ++f) {
+      // The GifWriter removes its temporary file when it is not finished.
+      if (Interrupted()) return ReportInterrupted(args.Get("--gif") + " not written");
+      if (f == frame_count) break;
+      sampler.Sample(f / static_cast<float>(fps), &pose);
       if (!Report(gif.AddFrame(renderer.Render(pose, camera, options)))) {
         return kExitProblems;
       }
