@@ -14,8 +14,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <exception>
-#include <new>
 #include <algorithm>
 #include <optional>
 #include <string>
@@ -23,6 +21,7 @@
 
 #include "../../runtime/apps/common/app_window.h"
 #include "../../runtime/apps/dactyl/args.h"
+#include "../../runtime/apps/dactyl/main_guard.h"
 #include "dactyl/data_paths.h"
 #include "dactyl/editor/user_paths.h"
 #include "dactyl/file_util.h"
@@ -324,14 +323,7 @@ int Run(int argc, char** argv) {
 
 }  // namespace
 
+// Out of memory (or any other escape) ends with a message, not an abort.
 int main(int argc, char** argv) {
-  // Out of memory (or any other escape) ends with a message, not an abort.
-  try {
-    return Run(argc, argv);
-  } catch (const std::bad_alloc&) {
-    std::fputs("dactyl-editor: out of memory\n", stderr);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "dactyl-editor: %s\n", e.what());
-  }
-  return dactyl::cli::kExitProblems;
+  return dactyl::cli::RunGuarded("dactyl-editor", Run, argc, argv);
 }

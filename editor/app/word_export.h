@@ -18,6 +18,7 @@
 #include "dactyl/mesh.h"
 #include "dactyl/problem.h"
 #include "dactyl/timeline.h"
+#include "../../runtime/apps/dactyl/output_caps.h"
 
 namespace dactyl::editor {
 
@@ -26,8 +27,8 @@ Problems ExportWordGltf(const std::string& path, const HandModel& model,
                         const std::vector<Mesh>& meshes, const Timeline& timeline,
                         const std::string& text, bool left);
 
-// The most frames a GIF export writes (at 25 fps, 66 minutes).
-inline constexpr int kMaxGifFrames = 100000;
+// The most frames a GIF export writes: the command line's cap.
+inline constexpr int kMaxGifFrames = cli::kMaxFrames;
 
 class GifExport {
  public:
