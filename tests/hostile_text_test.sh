@@ -29,4 +29,12 @@ done
 printf 'AB\xff\xfeC' > "$work/bad.txt"
 out="$("$dactyl" spell international --file "$work/bad.txt")"
 grep -q "skipped .* at byte 2: invalid UTF-8" <<<"$out" || fail "invalid UTF-8 not reported: $out"
+# A letter with 100,000 combining marks is shown cut, with its length; a
+# control character as \xNN, so that it forges no line.
+{ printf 'A'; for _ in $(seq 1000); do printf '\xcc\x81%.0s' $(seq 100); done; printf '\x1b[2K'; } > "$work/marks.txt"
+out="$("$dactyl" spell international --file "$work/marks.txt")"
+line="$(grep "^skipped" <<<"$out" | head -1)"
+((${#line} < 200)) || fail "a 100,000-mark letter was echoed whole (${#line} characters)"
+grep -q "(200001 bytes)" <<<"$line" || fail "the cut letter does not say its length: ${line:0:200}"
+grep -q $'\x1b' <<<"$out" && fail "a control character was printed raw"
 echo "hostile text: refused with a clear message, bounded memory; invalid UTF-8 reported"

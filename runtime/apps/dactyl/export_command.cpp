@@ -110,9 +110,9 @@ int RunExport(int argc, char** argv) {
               asset.samples, (asset.json.size() + asset.bin.size()) / 1024, seconds);
   for (const SkippedText& s : spelled.skipped) {
     std::printf("skipped '%s' at byte %zu: not spelled\n",
-                s.reason == SkippedText::Reason::kInvalidUtf8
-                    ? "\\x??"
-                    : text.substr(s.offset, s.length).c_str(),
+                ShownSkippedText(text, s.offset, s.length,
+                                 s.reason == SkippedText::Reason::kInvalidUtf8)
+                    .c_str(),
                 s.offset);
   }
   return kExitOk;

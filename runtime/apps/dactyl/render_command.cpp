@@ -284,7 +284,10 @@ int RunRender(int argc, char** argv) {
   const SpellResult spelled = Spell(text, *alphabet.value, spell_options);
   for (const SkippedText& s : spelled.skipped) {
     std::fprintf(stderr, "skipped '%s' at byte %zu\n",
-                 text.substr(s.offset, s.length).c_str(), s.offset);
+                 ShownSkippedText(text, s.offset, s.length,
+                                  s.reason == SkippedText::Reason::kInvalidUtf8)
+                     .c_str(),
+                 s.offset);
   }
   const Timeline& timeline = spelled.timeline;
   int frame_count = 0;

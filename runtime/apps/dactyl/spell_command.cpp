@@ -98,9 +98,9 @@ int RunSpell(int argc, char** argv) {
   }
   for (const SkippedText& s : spelled.skipped) {
     std::printf("skipped '%s' at byte %zu: %s\n",
-                s.reason == SkippedText::Reason::kInvalidUtf8
-                    ? "\\x??"
-                    : text.substr(s.offset, s.length).c_str(),
+                ShownSkippedText(text, s.offset, s.length,
+                                 s.reason == SkippedText::Reason::kInvalidUtf8)
+                    .c_str(),
                 s.offset, ReasonText(s.reason));
   }
   const size_t n = timeline.letters.size();

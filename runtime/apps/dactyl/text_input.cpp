@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "text_input.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <string_view>
 
 #include "dactyl/file_util.h"
 #include "dactyl/problem.h"
@@ -35,6 +37,30 @@ bool GatherText(const Args& args, size_t first_positional, std::string* text) {
     return false;
   }
   return true;
+}
+
+std::string ShownSkippedText(const std::string& text, size_t offset, size_t length,
+                             bool invalid_utf8) {
+  if (invalid_utf8) return "\\x??";
+  constexpr size_t kShown = 32;
+  const std::string_view stretch = std::string_view(text).substr(offset, length);
+  size_t end = std::min(stretch.size(), kShown);
+  while (end < stretch.size() && (static_cast<unsigned char>(stretch[end]) & 0xC0) == 0x80) {
+    --end;  // Back to a character's first byte.
+  }
+  std::string shown;
+  for (size_t i = 0; i < end; ++i) {
+    const unsigned char c = static_cast<unsigned char>(stretch[i]);
+    if (c < 0x20 || c == 0x7F) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      shown += hex;
+    } else {
+      shown += stretch[i];
+    }
+  }
+  if (end < stretch.size()) shown += "... (" + std::to_string(stretch.size()) + " bytes)";
+  return shown;
 }
 
 }  // namespace dactyl::cli

@@ -21,6 +21,13 @@ inline constexpr size_t kMaxTextBytes = 256u << 10;
 // than kMaxTextBytes.
 bool GatherText(const Args& args, size_t first_positional, std::string* text);
 
+// How a skipped stretch of `text` is printed ("skipped 'X' at byte N"): a
+// stretch that is not UTF-8 as \x??, control characters as \xNN (they
+// would forge output lines), and a stretch longer than 32 bytes (a letter
+// with 100,000 combining marks) cut at a character's start with its length.
+std::string ShownSkippedText(const std::string& text, size_t offset, size_t length,
+                             bool invalid_utf8);
+
 }  // namespace dactyl::cli
 
 #endif  // DACTYL_APPS_DACTYL_TEXT_INPUT_H_
