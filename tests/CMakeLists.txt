@@ -165,6 +165,12 @@ find_program(STRACE strace REQUIRED)
 add_test(NAME save_survives_a_kill_at_every_write
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/crash_save_test.sh
           $<TARGET_FILE:dactyl_save_helper> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
+# The same for the editor's save of several files (editor/core AlphabetFiles).
+add_executable(dactyl_editor_save_helper support/editor_save_helper.cpp)
+target_link_libraries(dactyl_editor_save_helper PRIVATE dactyl_editor_core)
+add_test(NAME editor_save_survives_a_kill_at_every_write
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/crash_save_test.sh
+          $<TARGET_FILE:dactyl_editor_save_helper> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
 
 # The glTF export against the Khronos validator and three.js in Chromium
 # (Node.js and tests/js/node_modules from scripts/setup.sh test).
