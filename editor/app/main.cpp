@@ -93,6 +93,13 @@ double ThreadCpuSeconds() {
   return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+// Wall-clock time, seconds.
+double WallSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
 struct Window {
   editor::EditorApp* app = nullptr;
   double last_x = 0, last_y = 0;
@@ -166,6 +173,7 @@ int Run(int argc, char** argv) {
       std::fprintf(stderr, "dactyl-editor: %s\n", error.c_str());
       return kExitProblems;
     }
+    const double open_start = WallSeconds();
     app.Open(dir);
     if (args.Has("--letter")) {
       const int i = app.doc().alphabet().FindLetter(args.Get("--letter"));
@@ -240,8 +248,13 @@ int Run(int argc, char** argv) {
     glfwGetCursorPos(window, &win.last_x, &win.last_y);
     std::vector<double> frame_cpu;  // Seconds a frame, swap excluded.
     std::vector<double> ui_cpu;     // Of which building the UI (no GL).
+    std::vector<double> frame_wall;  // Seconds from a frame's start to the next's.
+    double frame_start = 0, first_frame = 0;
     for (int frame = 1;; ++frame) {
       const double cpu_start = ThreadCpuSeconds();
+      const double wall_start = WallSeconds();
+      if (frame > 1) frame_wall.push_back(wall_start - frame_start);
+      frame_start = wall_start;
       cli::PollEvents(window);
       if (app.close_allowed()) break;
       if (glfwWindowShouldClose(window)) {
@@ -286,6 +299,7 @@ int Run(int argc, char** argv) {
       app.DrawViewport(fb_w, fb_h);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       frame_cpu.push_back(ThreadCpuSeconds() - cpu_start);
+      if (frame == 1) first_frame = WallSeconds() - open_start;
       if (frames_limit > 0 && frame >= frames_limit) {
         if (!cli::SaveScreenshot(args.Get("--screenshot"), fb_w, fb_h)) {
           exit_code = kExitProblems;
@@ -303,6 +317,13 @@ int Run(int argc, char** argv) {
                   frame_cpu[frame_cpu.size() / 2] * 1000,
                   frame_cpu[frame_cpu.size() * 9 / 10] * 1000, frame_cpu.size(),
                   ui_cpu[ui_cpu.size() / 2] * 1000);
+      std::sort(frame_wall.begin(), frame_wall.end());
+      std::printf("frame CPU time max %.2f ms; frame wall time (swap included): median "
+                  "%.2f ms, max %.2f ms; the first frame ended %.2f s after the alphabet "
+                  "began to open\n",
+                  frame_cpu.back() * 1000,
+                  frame_wall.empty() ? 0 : frame_wall[frame_wall.size() / 2] * 1000,
+                  frame_wall.empty() ? 0 : frame_wall.back() * 1000, first_frame);
     }
     if (frames_limit < 0) {
       int w = 0, h = 0;
