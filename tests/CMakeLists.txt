@@ -13,6 +13,7 @@ target_link_libraries(dactyl_test_support PUBLIC dactyl_core glm::glm)
 add_executable(dactyl_runtime_tests
   runtime/alphabet_io_tests.cpp
   runtime/batch_kinematics_tests.cpp
+  runtime/collision_progress_tests.cpp
   runtime/collision_tests.cpp
   runtime/crash_safe_save_tests.cpp
   runtime/bundled_alphabets_tests.cpp

@@ -49,14 +49,18 @@ std::string PhaseName(const Gesture& g, int phase) {
 }
 
 Problems CheckPhases(const Alphabet& alphabet, const HandModel& model,
-                     const std::string& dir, float tolerance, bool holds_only) {
+                     const std::string& dir, float tolerance, bool holds_only,
+                     const ProgressHook& progress) {
   Problems problems;
   const CollisionModel collisions(model);
   TransitionSweeper sweeper(model, collisions);
   std::vector<Transform> nodes(model.node_count());
   std::vector<Contact> contacts;
   std::vector<SweptContact> swept;
-  for (const Letter& letter : alphabet.letters) {
+  const int64_t total = static_cast<int64_t>(alphabet.letters.size());
+  for (int64_t done = 0; done < total; ++done) {
+    if (!ReportProgress(progress, done, total)) return problems;
+    const Letter& letter = alphabet.letters[done];
     if (!letter.loaded) continue;
     const Gesture& g = letter.gesture;
     const std::string file = JoinPath(dir, letter.file);
@@ -82,6 +86,7 @@ Problems CheckPhases(const Alphabet& alphabet, const HandModel& model,
                               DescribePathContact(collisions, swept.front(), false));
     }
   }
+  ReportProgress(progress, total, total);
   return problems;
 }
 
@@ -89,17 +94,19 @@ Problems CheckPhases(const Alphabet& alphabet, const HandModel& model,
 
 Problems CheckHoldCollisions(const Alphabet& alphabet, const HandModel& model,
                              const std::string& dir, float tolerance) {
-  return CheckPhases(alphabet, model, dir, tolerance, true);
+  return CheckPhases(alphabet, model, dir, tolerance, true, {});
 }
 
 Problems CheckPhaseCollisions(const Alphabet& alphabet, const HandModel& model,
-                              const std::string& dir, float tolerance) {
-  return CheckPhases(alphabet, model, dir, tolerance, false);
+                              const std::string& dir, float tolerance,
+                              const ProgressHook& progress) {
+  return CheckPhases(alphabet, model, dir, tolerance, false, progress);
 }
 
 std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,
                                                const HandModel& model,
-                                               float tolerance) {
+                                               float tolerance,
+                                               const ProgressHook& progress) {
   const CollisionModel collisions(model);
   TransitionSweeper sweeper(model, collisions);
   sweeper.set_first_contact_only(true);  // Whether, not how deep.
@@ -145,7 +152,7 @@ std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,
     }
   }
   std::vector<std::vector<SweptContact>> contacts;
-  sweeper.SweepMany(paths, tolerance, &contacts);
+  if (!sweeper.SweepMany(paths, tolerance, &contacts, progress)) return {};
   for (size_t i = 0; i < out.size(); ++i) {
     ReleaseSuggestion& s = out[i];
     const std::vector<SweptContact>& direct = contacts[direct_path[i]];

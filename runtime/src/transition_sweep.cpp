@@ -562,16 +562,21 @@ void TransitionSweeper::SweepEighths(const Path* paths, float tolerance) {
   item_count_ = next;
 }
 
-void TransitionSweeper::SweepMany(const std::vector<Path>& paths, float tolerance,
-                                  std::vector<std::vector<SweptContact>>* out) {
+bool TransitionSweeper::SweepMany(const std::vector<Path>& paths, float tolerance,
+                                  std::vector<std::vector<SweptContact>>* out,
+                                  const ProgressHook& progress) {
   out->resize(paths.size());
+  const int64_t total = static_cast<int64_t>(paths.size());
+  if (!ReportProgress(progress, 0, total)) return false;
   // In chunks: full batches, and buffers small enough to stay allocated
   // and in cache from one chunk to the next.
   constexpr size_t kChunk = 16;
   for (size_t begin = 0; begin < paths.size(); begin += kChunk) {
-    SweepChunk(paths.data() + begin, std::min(kChunk, paths.size() - begin), tolerance,
-               out->data() + begin);
+    const size_t n = std::min(kChunk, paths.size() - begin);
+    SweepChunk(paths.data() + begin, n, tolerance, out->data() + begin);
+    if (!ReportProgress(progress, static_cast<int64_t>(begin + n), total)) return false;
   }
+  return true;
 }
 
 void TransitionSweeper::SweepChunk(const Path* paths, size_t n, float tolerance,

@@ -8,11 +8,13 @@
 #include <dirent.h>
 #include <sys/stat.h>
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "dactyl/alphabet_collisions.h"
 #include "dactyl/alphabet_io.h"
 #include "dactyl/hand_model_io.h"
 
@@ -72,6 +74,32 @@ inline HandModel LoadBundledHand() {
   Result<HandModel> h = LoadHandModel(SourcePath("assets/hand/hand.json"));
   EXPECT_TRUE(h.ok()) << h.problems.ToString();
   return *h.value;
+}
+
+// A test with the bundled hand model and the fixture alphabet loaded.
+class HandAndFixtureTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    model_ = LoadBundledHand();
+    fixture_ = LoadFixture();
+  }
+  HandModel model_;
+  Alphabet fixture_;
+};
+
+// Every field of a suggestion, floats exactly ("%a"): equal texts, equal
+// suggestions.
+inline std::string SuggestionText(const ReleaseSuggestion& s) {
+  auto contact = [](const SweptContact& c) {
+    char text[96];
+    std::snprintf(text, sizeof text, "%d/%d %a@%a", c.contact.capsule_a,
+                  c.contact.capsule_b, c.contact.depth, c.time);
+    return std::string(text);
+  };
+  char text[64];
+  std::snprintf(text, sizeof text, "%d->%d %d %d ", s.from, s.to, s.direct_collides,
+                s.release_collides);
+  return text + contact(s.direct_worst) + " " + contact(s.release_worst);
 }
 
 }  // namespace dactyl::testing

@@ -13,6 +13,7 @@
 #include "dactyl/collision.h"
 #include "dactyl/hand_model.h"
 #include "dactyl/problem.h"
+#include "dactyl/progress.h"
 
 namespace dactyl {
 
@@ -25,10 +26,13 @@ Problems CheckHoldCollisions(const Alphabet& alphabet, const HandModel& model,
 // The same for every phase of every gesture ("hold phase", "release
 // phase", "phase 2"), and for the swept path from each phase to the next
 // inside a gesture ("phase 1 -> hold phase: ... on the way"), which every
-// spelling of the letter plays.
+// spelling of the letter plays. `progress` counts the letters checked (of
+// all, loaded or not); when it stops the check, the warnings found so far
+// come back.
 Problems CheckPhaseCollisions(const Alphabet& alphabet, const HandModel& model,
                               const std::string& dir,
-                              float tolerance = kDefaultCollisionTolerance);
+                              float tolerance = kDefaultCollisionTolerance,
+                              const ProgressHook& progress = {});
 
 // What the collision check says about one ordered pair.
 struct ReleaseSuggestion {
@@ -46,10 +50,12 @@ struct ReleaseSuggestion {
   bool skip() const { return !direct_collides; }
 };
 
-// Every ordered pair of loaded letters, in letter order.
+// Every ordered pair of loaded letters, in letter order. `progress` counts
+// the paths swept (2 n^2 + n for n loaded letters); when it stops the
+// sweep, nothing comes back.
 std::vector<ReleaseSuggestion> SuggestReleases(
     const Alphabet& alphabet, const HandModel& model,
-    float tolerance = kDefaultCollisionTolerance);
+    float tolerance = kDefaultCollisionTolerance, const ProgressHook& progress = {});
 
 // "thumb_3 / index_2 4.1 mm" for a contact.
 std::string DescribeContact(const CollisionModel& collisions, const Contact& c);

@@ -76,6 +76,7 @@
 #include "dactyl/collision.h"
 #include "dactyl/hand_model.h"
 #include "dactyl/phase.h"
+#include "dactyl/progress.h"
 #include "dactyl/timeline.h"
 
 namespace dactyl {
@@ -112,13 +113,16 @@ class TransitionSweeper {
 
   // Many paths at once, their midpoints computed together (fuller
   // batches, one pass a level): (*out)[i] is what Sweep would give for
-  // paths[i]. The ends must outlive the call.
+  // paths[i]. The ends must outlive the call. `progress` hears of the
+  // paths swept (once before the first and then after every 16);
+  // false when it stopped the sweep, which leaves `out` incomplete.
   struct Path {
     const SweepEnd* from;
     const SweepEnd* to;
   };
-  void SweepMany(const std::vector<Path>& paths, float tolerance,
-                 std::vector<std::vector<SweptContact>>* out);
+  bool SweepMany(const std::vector<Path>& paths, float tolerance,
+                 std::vector<std::vector<SweptContact>>* out,
+                 const ProgressHook& progress = {});
 
   // With `first_only`, a sweep stops at the first contact it finds and
   // reports it: enough to know that a path collides, and by what, without
