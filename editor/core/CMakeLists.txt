@@ -8,8 +8,10 @@ add_library(dactyl_editor_core STATIC
   src/history.cpp
   src/recovery.cpp
   src/release_review.cpp
+  src/review_worker.cpp
   src/user_paths.cpp
 )
 target_include_directories(dactyl_editor_core PUBLIC include)
-target_link_libraries(dactyl_editor_core PUBLIC dactyl_core)
+find_package(Threads REQUIRED)
+target_link_libraries(dactyl_editor_core PUBLIC dactyl_core Threads::Threads)
 target_compile_options(dactyl_editor_core PRIVATE -Wall -Wextra)

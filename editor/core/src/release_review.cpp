@@ -8,15 +8,24 @@ namespace dactyl::editor {
 ReleaseReview::ReleaseReview(const HandModel& model)
     : model_(&model), collisions_(model) {}
 
-void ReleaseReview::Update(const Alphabet& alphabet) {
+bool ReleaseReview::Update(const Alphabet& alphabet, const ProgressHook& progress) {
+  bool stopped = false;
+  const std::vector<ReleaseSuggestion> suggestions =
+      SuggestReleases(alphabet, *model_, kDefaultCollisionTolerance,
+                      [&](int64_t done, int64_t total) {
+                        stopped = !ReportProgress(progress, done, total);
+                        return !stopped;
+                      });
+  if (stopped) return false;
   size_ = static_cast<int>(alphabet.letters.size());
   cells_.assign(static_cast<size_t>(size_) * size_, ReleaseSuggestion{});
   valid_.assign(static_cast<size_t>(size_) * size_, false);
-  for (const ReleaseSuggestion& s : SuggestReleases(alphabet, *model_)) {
+  for (const ReleaseSuggestion& s : suggestions) {
     const size_t i = static_cast<size_t>(s.from) * size_ + s.to;
     cells_[i] = s;
     valid_[i] = true;
   }
+  return true;
 }
 
 const ReleaseSuggestion* ReleaseReview::At(int from, int to) const {

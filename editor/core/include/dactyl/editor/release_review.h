@@ -15,6 +15,7 @@
 #include "dactyl/collision.h"
 #include "dactyl/hand_model.h"
 #include "dactyl/problem.h"
+#include "dactyl/progress.h"
 
 namespace dactyl::editor {
 
@@ -26,8 +27,10 @@ class ReleaseReview {
   explicit ReleaseReview(const HandModel& model);
 
   // Sweeps every ordered pair of the alphabet's loaded letters (about
-  // 15 ms for 26 letters).
-  void Update(const Alphabet& alphabet);
+  // 15 ms for 26 letters, 12 s for 1,000: ReviewWorker runs it on another
+  // thread). `progress` counts the paths swept (SuggestReleases); when it
+  // stops the sweep the review stays as it was and Update returns false.
+  bool Update(const Alphabet& alphabet, const ProgressHook& progress = {});
 
   // Letter count the review was made for (rows = columns = letters).
   int size() const { return size_; }
