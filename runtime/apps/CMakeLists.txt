@@ -5,6 +5,7 @@ add_executable(dactyl
   dactyl/check_command.cpp
   dactyl/command_data.cpp
   dactyl/export_command.cpp
+  dactyl/progress_line.cpp
   dactyl/release_command.cpp
   dactyl/render_command.cpp
   dactyl/spell_command.cpp

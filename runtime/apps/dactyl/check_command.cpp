@@ -7,6 +7,7 @@
 #include "dactyl/alphabet_io.h"
 #include "dactyl/data_paths.h"
 #include "dactyl/hand_model_io.h"
+#include "progress_line.h"
 
 namespace dactyl::cli {
 namespace {
@@ -55,7 +56,9 @@ int RunCheck(int argc, char** argv) {
     const Result<HandModel> model = LoadHandModel(hand_path);
     problems.Append(model.problems);
     if (model.value && alphabet.value) {
-      problems.Append(CheckPhaseCollisions(*alphabet.value, *model.value, dir));
+      ProgressLine progress("checking letters");
+      problems.Append(CheckPhaseCollisions(*alphabet.value, *model.value, dir,
+                                           kDefaultCollisionTolerance, progress.Hook()));
     }
   }
   for (const Problem& p : problems) {

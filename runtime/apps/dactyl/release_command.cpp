@@ -16,6 +16,7 @@
 #include "dactyl/gesture_io.h"
 #include "dactyl/release_table_io.h"
 #include "dactyl/release_tuning.h"
+#include "progress_line.h"
 
 namespace dactyl::cli {
 namespace {
@@ -126,8 +127,9 @@ int RunRelease(int argc, char** argv) {
   if (tune) return RunTune(args, dir, alphabet, *model, tolerance);
   const CollisionModel collisions(*model);
   const auto started = std::chrono::steady_clock::now();
+  ProgressLine progress("sweeping paths");
   const std::vector<ReleaseSuggestion> suggestions =
-      SuggestReleases(alphabet, *model, tolerance);
+      SuggestReleases(alphabet, *model, tolerance, progress.Hook());
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 

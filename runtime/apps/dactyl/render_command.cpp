@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 // dactyl render DIR: headless images of the hand (EGL, no X server): one
 // frame, a PNG sequence, an animated GIF or an alphabet's contact sheet.
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +22,7 @@
 #include "dactyl/mesh_io.h"
 #include "dactyl/sample.h"
 #include "dactyl/speller.h"
+#include "progress_line.h"
 #include "text_input.h"
 
 namespace dactyl::cli {
@@ -106,17 +105,6 @@ class Renderer {
   std::vector<Transform> nodes_;
 };
 
-// Prints "rendering 12/250" on one terminal line for long renders.
-void Progress(const char* what, int done, int total) {
-  if (total < 20) return;
-  if (isatty(2)) {
-    std::fprintf(stderr, "\r%s %d/%d", what, done, total);
-    if (done == total) std::fputc('\n', stderr);
-  } else if (done == total || done % (total / 10) == 0) {
-    std::fprintf(stderr, "%s %d/%d\n", what, done, total);
-  }
-}
-
 bool Report(const Problems& problems) {
   for (const Problem& p : problems) std::fprintf(stderr, "%s\n", p.ToString().c_str());
   return !problems.HasErrors();
@@ -147,6 +135,7 @@ gl::Image ContactSheet(const Alphabet& alphabet, Renderer& renderer,
   gl::Image sheet(columns * (cell + gap) + gap, header + rows * (cell + gap) + gap,
                   0xf4f4f2ff);
   font.Draw(title, gap + 6, header / 5, header * 0.45f, 0x202428ff, &sheet);
+  ProgressLine progress("rendering letter");
   for (int i = 0; i < n; ++i) {
     const Letter& letter = alphabet.letters[i];
     const int x = gap + (i % columns) * (cell + gap);
@@ -170,7 +159,7 @@ gl::Image ContactSheet(const Alphabet& alphabet, Renderer& renderer,
                 cell * 0.08f, 0x3a4a7aff, &image);
     }
     gl::Blit(image, x, y, &sheet);
-    Progress("rendering letter", i + 1, n);
+    progress.Update(i + 1, n);
   }
   return sheet;
 }
@@ -300,6 +289,7 @@ int RunRender(int argc, char** argv) {
   if (args.Has("--frames")) {
     const std::string folder = args.Get("--frames");
     TimelineSampler sampler(timeline);
+    ProgressLine progress("rendering frame");
     for (int f = 0; f < frame_count; ++f) {
       sampler.Sample(f / fps, &pose);
       char name[32];
@@ -307,7 +297,7 @@ int RunRender(int argc, char** argv) {
       if (!Report(gl::WritePng(folder + name, renderer.Render(pose, camera, options)))) {
         return kExitProblems;
       }
-      Progress("rendering frame", f + 1, frame_count);
+      progress.Update(f + 1, frame_count);
     }
     std::printf("wrote %d frames to %s\n", frame_count, folder.c_str());
   }
@@ -318,12 +308,13 @@ int RunRender(int argc, char** argv) {
       return kExitProblems;
     }
     TimelineSampler sampler(timeline);
+    ProgressLine progress("rendering frame");
     for (int f = 0; f < frame_count; ++f) {
       sampler.Sample(f / fps, &pose);
       if (!Report(gif.AddFrame(renderer.Render(pose, camera, options)))) {
         return kExitProblems;
       }
-      Progress("rendering frame", f + 1, frame_count);
+      progress.Update(f + 1, frame_count);
     }
     if (!Report(gif.Finish())) return kExitProblems;
     std::printf("wrote %s (%d frames, %.2f s)\n", args.Get("--gif").c_str(),
