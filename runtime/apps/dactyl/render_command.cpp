@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 // dactyl render DIR: headless images of the hand (EGL, no X server): one
 // frame, a PNG sequence, an animated GIF or an alphabet's contact sheet.
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +25,7 @@
 #include "interrupt.h"
 #include "output_caps.h"
 #include "output_files.h"
+#include "progress_line.h"
 #include "text_input.h"
 
 namespace dactyl::cli {
@@ -124,17 +123,6 @@ std::string FramePath(const std::string& folder, int f) {
   return folder + name;
 }
 
-// Prints "rendering 12/250" on one terminal line for long renders.
-void Progress(const char* what, int done, int total) {
-  if (total < 20) return;
-  if (isatty(2)) {
-    std::fprintf(stderr, "\r%s %d/%d", what, done, total);
-    if (done == total) std::fputc('\n', stderr);
-  } else if (done == total || done % (total / 10) == 0) {
-    std::fprintf(stderr, "%s %d/%d\n", what, done, total);
-  }
-}
-
 bool Report(const Problems& problems) {
   for (const Problem& p : problems) std::fprintf(stderr, "%s\n", p.ToString().c_str());
   return !problems.HasErrors();
@@ -177,6 +165,7 @@ gl::Image ContactSheet(const Alphabet& alphabet, Renderer& renderer,
   gl::Image sheet(static_cast<int>(layout.width), static_cast<int>(layout.height),
                   0xf4f4f2ff);
   font.Draw(title, gap + 6, header / 5, header * 0.45f, 0x202428ff, &sheet);
+  ProgressLine progress("rendering letter");
   for (int i = 0; i < n && !Interrupted(); ++i) {
     const Letter& letter = alphabet.letters[i];
     const int x = gap + (i % columns) * (cell + gap);
@@ -200,7 +189,7 @@ gl::Image ContactSheet(const Alphabet& alphabet, Renderer& renderer,
                 cell * 0.08f, 0x3a4a7aff, &image);
     }
     gl::Blit(image, x, y, &sheet);
-    Progress("rendering letter", i + 1, n);
+    progress.Update(i + 1, n);
   }
   return sheet;
 }
@@ -364,6 +353,7 @@ int RunRender(int argc, char** argv) {
   }
   if (args.Has("--frames")) {
     TimelineSampler sampler(timeline);
+    ProgressLine progress("rendering frame");
     for (int f = 0; f < frame_count; ++f) {
       if (Interrupted()) {
         return ReportInterrupted("stopped after " + std::to_string(f) + " of " +
@@ -373,7 +363,7 @@ int RunRender(int argc, char** argv) {
       if (!Report(gl::WritePng(FramePath(folder, f), renderer.Render(pose, camera, options)))) {
         return kExitProblems;
       }
-      Progress("rendering frame", f + 1, frame_count);
+      progress.Update(f + 1, frame_count);
     }
     std::printf("wrote %d frames to %s\n", frame_count, folder.c_str());
   }
@@ -384,6 +374,7 @@ int RunRender(int argc, char** argv) {
       return kExitProblems;
     }
     TimelineSampler sampler(timeline);
+    ProgressLine progress("rendering frame");
     for (int f = 0; f <= frame_count; ++f) {
       // The GifWriter removes its temporary file when it is not finished.
       if (Interrupted()) return ReportInterrupted(args.Get("--gif") + " not written");
@@ -392,7 +383,7 @@ int RunRender(int argc, char** argv) {
       if (!Report(gif.AddFrame(renderer.Render(pose, camera, options)))) {
         return kExitProblems;
       }
-      Progress("rendering frame", f + 1, frame_count);
+      progress.Update(f + 1, frame_count);
     }
     if (!Report(gif.Finish())) return kExitProblems;
     std::printf("wrote %s (%d frames, %.2f s)\n", args.Get("--gif").c_str(),
