@@ -31,19 +31,25 @@ expect() {
   grep -qE -- "$pattern" <<<"$out" || fail "dactyl $*: no message matching '$pattern': $out"
 }
 
-# A letter held 1e10 s: the manifest's longest hold (1e5 s) at the end of a
-# word that multiplies it by the largest factor (1e5).
+# A letter held 1e10 s (hold 1e5 s times a word-end factor of 1e5) can no
+# longer be written: the manifest bounds both (10 s, 10x).
 cp -r "$fixture" "$work/slow"
 sed -i 's/"hold": 0.14,/"hold": 100000,/; s/"word_end_hold_factor": 1.75,/"word_end_hold_factor": 100000,/' \
   "$work/slow/alphabet.json"
 grep -q '"word_end_hold_factor": 100000,' "$work/slow/alphabet.json" || fail "fixture not slowed"
+expect 1 "alphabet.json:[0-9]+: error: timing: 'hold' must be a number from 0 to 10" \
+  check "$work/slow"
+# The longest holds it allows, over 60 one-letter words: about 6,000 s.
+sed -i 's/"hold": 100000,/"hold": 10,/; s/"word_end_hold_factor": 100000,/"word_end_hold_factor": 10,/' \
+  "$work/slow/alphabet.json"
+words="$(printf 'A %.0s' $(seq 60))"
 mkdir "$work/frames"
-expect 1 "^dactyl: --gif: the text takes 10000000[0-9.]* s: 250000000[0-9]* frames at 25 fps; the limit is 100000" \
-  render "$work/slow" --text A --gif "$work/slow.gif" --size 16x16
+expect 1 "^dactyl: --gif: the text takes [0-9.]+ s: [0-9]+ frames at 25 fps; the limit is 100000" \
+  render "$work/slow" --text "$words" --gif "$work/slow.gif" --size 16x16
 expect 1 "^dactyl: --frames: the text takes .* frames at 120 fps; the limit is 100000" \
-  render "$work/slow" --text A --frames "$work/frames" --fps 120 --size 16x16
+  render "$work/slow" --text "$words" --frames "$work/frames" --fps 120 --size 16x16
 expect 1 "^dactyl: --out: the text takes .* samples at 60 fps; the limit is 100000" \
-  export "$work/slow" --text A --out "$work/slow.glb"
+  export "$work/slow" --text "$words" --out "$work/slow.glb"
 
 # 200 KB of ordinary text.
 yes 'the quick brown fox jumps over the lazy dog' | head -c 200000 > "$work/big.txt" || true  # yes ends on SIGPIPE
