@@ -57,9 +57,9 @@ Options:
   --data DIR              folder holding alphabets/ and assets/
 
 Limits, checked before anything is rendered: --frames and --gif write at
-most 100,000 frames (66 minutes of spelling at 25 fps; hours of rendering
-and gigabytes of files); a contact sheet holds at most 64 Mpixels (26
-letters in cells of up to about 1500 pixels). Outputs end in .png (--out,
+most 100,000 frames (66 minutes of spelling at 25 fps; at 480x480 about
+40 minutes of rendering and 1 GB of GIF); a contact sheet holds at most
+64 Mpixels (26 letters in cells of up to about 1500 pixels). Outputs end in .png (--out,
 --contact-sheet) or .gif and never replace a file of the alphabet read.
 Ctrl+C or SIGTERM stops a render between frames and removes the unfinished
 GIF (status 130 or 143; frames already written to --frames stay).
@@ -295,8 +295,8 @@ int RunRender(int argc, char** argv) {
   }
   const bool sheet = args.Has("--contact-sheet");
   Size render_size = size;
-  if (sheet && !args.Has("--size")) render_size = {240, 240};
   if (sheet) {
+    if (!args.Has("--size")) render_size = {240, 240};
     const int letters = static_cast<int>(alphabet.value->letters.size());
     const SheetLayout layout(letters, render_size.width);
     if (!CheckSheetPixels(layout.width, layout.height, letters, render_size.width)) {
