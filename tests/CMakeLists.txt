@@ -138,6 +138,14 @@ add_test(NAME dtd_validation
 
 # The CLI, end to end.
 set(FIXTURE ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
+add_test(NAME cli_release_iterations_is_whole
+  COMMAND dactyl release tune ${FIXTURE} A --iterations 1e3)
+set_tests_properties(cli_release_iterations_is_whole PROPERTIES
+  PASS_REGULAR_EXPRESSION "dactyl: --iterations takes a whole number from 1 to 1000000, not '1e3'")
+add_test(NAME cli_release_tolerance_is_not_hex
+  COMMAND dactyl release suggest ${FIXTURE} --tolerance 0x1)
+set_tests_properties(cli_release_tolerance_is_not_hex PROPERTIES
+  PASS_REGULAR_EXPRESSION "dactyl: --tolerance takes a number from 0 to 20, not '0x1'")
 add_test(NAME cli_release_write_keeps_tables
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/release_write_test.sh $<TARGET_FILE:dactyl> ${FIXTURE})
 add_test(NAME cli_check_fixture COMMAND dactyl check ${FIXTURE})

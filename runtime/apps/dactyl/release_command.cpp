@@ -3,7 +3,6 @@
 // suggests, against the current one. dactyl release tune DIR LETTER...:
 // release phases that free the way to every other letter.
 #include <chrono>
-#include <cstdlib>
 #include <cstdio>
 
 #include "command.h"
@@ -53,13 +52,7 @@ Options:
 int RunTune(const Args& args, const std::string& dir, const Alphabet& alphabet,
             const HandModel& model, float tolerance) {
   int iterations = 3000;
-  if (args.Has("--iterations")) {
-    iterations = std::atoi(args.Get("--iterations").c_str());
-    if (iterations < 1 || iterations > 1000000) {
-      std::fputs("dactyl: --iterations takes 1..1000000\n", stderr);
-      return kExitUsage;
-    }
-  }
+  if (!IntegerOption(args, "--iterations", 1, 1000000, &iterations)) return kExitUsage;
   int worse = 0;
   for (size_t i = 2; i < args.positional.size(); ++i) {
     const int letter = alphabet.FindLetter(args.positional[i]);
@@ -107,16 +100,9 @@ int RunRelease(int argc, char** argv) {
     std::fputs(kHelp, stderr);
     return kExitUsage;
   }
-  float tolerance = kDefaultCollisionTolerance;
-  if (args.Has("--tolerance")) {
-    char* end = nullptr;
-    const float mm = std::strtof(args.Get("--tolerance").c_str(), &end);
-    if (*end != '\0' || !(mm >= 0 && mm <= 20)) {
-      std::fputs("dactyl: --tolerance takes millimetres, 0..20\n", stderr);
-      return kExitUsage;
-    }
-    tolerance = mm / 1000;
-  }
+  float tolerance_mm = kDefaultCollisionTolerance * 1000;
+  if (!NumberOption(args, "--tolerance", 0, 20, &tolerance_mm)) return kExitUsage;
+  const float tolerance = tolerance_mm / 1000;
   const std::string data = FindDataDir(args.Get("--data"));
   const std::string dir = ResolveAlphabetDir(args.positional[1], data);
   const std::optional<Alphabet> loaded = LoadAlphabetOrReport(dir);
