@@ -55,8 +55,8 @@ target_compile_definitions(dactyl_gl_tests PRIVATE
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dactyl_gl_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(dactyl_editor_tests editor/history_tests.cpp
-  editor/release_review_tests.cpp editor/review_worker_tests.cpp)
+add_executable(dactyl_editor_tests editor/collision_check_tests.cpp
+  editor/history_tests.cpp editor/release_review_tests.cpp editor/review_worker_tests.cpp)
 target_link_libraries(dactyl_editor_tests PRIVATE dactyl_editor_core GTest::gtest_main)
 target_compile_definitions(dactyl_editor_tests PRIVATE
   DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -2,6 +2,7 @@
 # dactyl_editor_core: the editor's document, commands and undo history.
 # Never includes imgui.h; tested without a window.
 add_library(dactyl_editor_core STATIC
+  src/collision_check.cpp
   src/commands.cpp
   src/document.cpp
   src/editor_state.cpp

@@ -12,61 +12,21 @@
 #include <string>
 #include <thread>
 
-#include "../runtime/test_util.h"
-#include "dactyl/alphabet_collisions.h"
+#include "review_test_util.h"
 
 namespace dactyl::editor {
 namespace {
-
-// `count` letters cycling through the international alphabet's, named
-// A0, B0, ... Z0, A1, ... (the editor's 1,000-letter benchmark is made the
-// same way).
-Alphabet Generated(int count) {
-  const Alphabet international =
-      *LoadAlphabet(testing::SourcePath("alphabets/international")).value;
-  Alphabet a = international;
-  a.letters.clear();
-  const int n = static_cast<int>(international.letters.size());
-  for (int i = 0; i < count; ++i) {
-    Letter letter = international.letters[i % n];
-    letter.name += std::to_string(i / n);
-    letter.file = letter.name + ".xml";
-    a.letters.push_back(letter);
-  }
-  return a;
-}
 
 // Until the run is sweeping (it has counted its paths and swept some).
 void WaitUntilUnderWay(const ReviewWorker& worker) {
   while (worker.work().done == 0) std::this_thread::yield();
 }
 
-// The review and problems the editor's old synchronous check gave.
-void ExpectSameAsTheSynchronousCheck(const ReviewResult& result, const Alphabet& alphabet,
-                                     const HandModel& model, const std::string& dir) {
-  ReleaseReview expected(model);
-  ASSERT_TRUE(expected.Update(alphabet));
-  ASSERT_EQ(result.review.size(), expected.size());
-  for (int a = 0; a < expected.size(); ++a) {
-    for (int b = 0; b < expected.size(); ++b) {
-      const ReleaseSuggestion* got = result.review.At(a, b);
-      const ReleaseSuggestion* want = expected.At(a, b);
-      ASSERT_EQ(got == nullptr, want == nullptr) << a << " -> " << b;
-      if (want != nullptr) {
-        EXPECT_EQ(testing::SuggestionText(*got), testing::SuggestionText(*want));
-      }
-    }
-  }
-  Problems problems = CheckPhaseCollisions(alphabet, model, dir);
-  problems.Append(expected.StuckTransitions(alphabet, dir));
-  EXPECT_EQ(result.problems.ToString(), problems.ToString());
-}
-
 using ReviewWorkerTest = testing::HandAndFixtureTest;
 
 TEST_F(ReviewWorkerTest, TheNextStartStopsARunAndOnlyTheLatestResultArrives) {
   ReviewWorker worker(model_);
-  worker.Start(Generated(300), "big", 1);
+  worker.Start(testing::Generated(300), "big", 1);
   WaitUntilUnderWay(worker);
   EXPECT_TRUE(worker.busy());
   EXPECT_FALSE(worker.Poll());  // 180,300 paths: far from done.
@@ -77,7 +37,8 @@ TEST_F(ReviewWorkerTest, TheNextStartStopsARunAndOnlyTheLatestResultArrives) {
   EXPECT_EQ(result->generation, 2);
   EXPECT_FALSE(worker.busy());
   EXPECT_FALSE(worker.Poll());  // Delivered once; the first run never.
-  ExpectSameAsTheSynchronousCheck(*result, fixture_, model_, "fx");
+  testing::ExpectSameAsTheSynchronousCheck(result->review, result->problems, fixture_, model_,
+                                           "fx");
   EXPECT_EQ(result->review.Count(fixture_).stuck, 74);
 }
 
@@ -117,7 +78,7 @@ TEST_F(ReviewWorkerTest, ProgressClimbsToOneAndCountsEveryPathAndLetter) {
 
 TEST_F(ReviewWorkerTest, CancelStopsALargeRunWithinAFewDozenPaths) {
   ReviewWorker worker(model_);
-  worker.Start(Generated(300), "big", 1);
+  worker.Start(testing::Generated(300), "big", 1);
   WaitUntilUnderWay(worker);
   const ReviewWorker::Work asked = worker.Cancel();
   const ReviewWorker::Work stopped = worker.work();
@@ -139,26 +100,11 @@ TEST_F(ReviewWorkerTest, DestroyingTheWorkerMidRunJoinsItsThread) {
   ReviewWorker::Work before;
   {
     ReviewWorker worker(model_);
-    worker.Start(Generated(300), "big", 1);
+    worker.Start(testing::Generated(300), "big", 1);
     WaitUntilUnderWay(worker);
     before = worker.work();
   }  // Joins; ThreadSanitizer and a hang would tell otherwise.
   EXPECT_LT(before.done, before.total);
-}
-
-TEST_F(ReviewWorkerTest, OnlyTheLettersDecideWhetherTheCheckMustRunAgain) {
-  Alphabet other = fixture_;
-  other.release_table.SetSkipped("A", "B", !other.release_table.IsSkipped("A", "B"));
-  other.name = "renamed alphabet";
-  EXPECT_TRUE(SameCollisionInput(fixture_, other));
-  other.letters[2].gesture.phases[0][Dof::kWristX] += 1;
-  EXPECT_FALSE(SameCollisionInput(fixture_, other));
-  other = fixture_;
-  other.letters[0].name = "Q";
-  EXPECT_FALSE(SameCollisionInput(fixture_, other));
-  other = fixture_;
-  other.letters.pop_back();
-  EXPECT_FALSE(SameCollisionInput(fixture_, other));
 }
 
 }  // namespace

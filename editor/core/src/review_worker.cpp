@@ -1,6 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/editor/review_worker.h"
 
+#if defined(__linux__)
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 #include <algorithm>
 #include <exception>
 #include <utility>
@@ -8,14 +14,20 @@
 #include "dactyl/alphabet_collisions.h"
 
 namespace dactyl::editor {
+namespace {
 
-bool SameCollisionInput(const Alphabet& a, const Alphabet& b) {
-  return std::equal(a.letters.begin(), a.letters.end(), b.letters.begin(), b.letters.end(),
-                    [](const Letter& x, const Letter& y) {
-                      return x.name == y.name && x.file == y.file && x.loaded == y.loaded &&
-                             x.gesture == y.gesture;
-                    });
+// The check gives way to the UI thread and the GL driver's threads (Mesa's
+// llvmpipe rasterizes on as many threads as there are cores): on Linux each
+// thread has a nice value of its own. 10, not 19: against a busy core's
+// other work (a build) the check still gets about a tenth of it, not 1.5 %.
+// Elsewhere it runs at the UI's priority.
+void GiveWayToTheUi() {
+#if defined(__linux__)
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+#endif
 }
+
+}  // namespace
 
 ReviewWorker::ReviewWorker(const HandModel& model) : model_(&model) {}
 
@@ -71,6 +83,7 @@ ReviewWorker::Work ReviewWorker::work() const {
 }
 
 void ReviewWorker::Run(const Alphabet& alphabet, const std::string& dir, long generation) {
+  GiveWayToTheUi();
   // The units: every path of the sweep, then every letter of the phase
   // check (a letter's few paths take about as long as one pair's).
   const int64_t letters = static_cast<int64_t>(alphabet.letters.size());

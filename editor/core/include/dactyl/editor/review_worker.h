@@ -26,11 +26,6 @@
 
 namespace dactyl::editor {
 
-// True when the collision check of `a` says what the check of `b` says:
-// the same letters (names, files, whether they loaded, gestures) in the
-// same order. The release table and the timing play no part in it.
-bool SameCollisionInput(const Alphabet& a, const Alphabet& b);
-
 // A finished check of one alphabet.
 struct ReviewResult {
   long generation = 0;  // As given to Start().
