@@ -12,7 +12,6 @@
 #include <glm/common.hpp>
 
 #include "../panels/panels.h"
-#include "dactyl/alphabet_collisions.h"
 #include "dactyl/alphabet_io.h"
 #include "dactyl/data_paths.h"
 #include "dactyl/editor/user_paths.h"
@@ -51,7 +50,7 @@ bool EditorApp::Init(const std::string& data_dir, std::string* error) {
   }
   meshes_ = std::move(*meshes.value);
   renderer_ = std::make_unique<gl::HandRenderer>();
-  review_ = std::make_unique<ReleaseReview>(model_);
+  collisions_ = std::make_unique<CollisionCheck>(model_);
   nodes_.resize(model_.node_count());
   return renderer_->Init(model_, meshes_, error);
 }
@@ -102,8 +101,11 @@ void EditorApp::Open(const std::string& dir) {
     state_.phase = std::max(0, first->gesture.HoldIndex());
   }
   file_problems_ = loaded.problems;
+  // No check of the old alphabet outlives it, nor is its review shown
+  // against the new one.
+  collisions_->Open(doc_.alphabet(), doc_.dir());
+  RebuildProblems();
   Recheck();
-  UpdateCollisions();
   word_.Refresh();
   if (loaded.value) {
     LoadRecent();
@@ -165,19 +167,23 @@ void EditorApp::Autosave(float dt) {
 }
 
 void EditorApp::Recheck() {
-  // Collisions are checked again a moment after the last edit (a slider
-  // drag edits every frame; the whole check takes about 15 ms).
-  collisions_stale_ = true;
+  // Collisions are checked again, on the worker's thread, a moment after
+  // the last edit of a letter (a slider drag edits every frame; the whole
+  // check takes 15 ms for 26 letters, 12 s for 1,000). An edit of the
+  // release table alone changes nothing the check says.
+  collisions_->Edited(doc_.alphabet());
   since_change_ = 0;
   state_.Clamp(doc_);
 }
 
-void EditorApp::UpdateCollisions() {
-  review_->Update(doc_.alphabet());
+void EditorApp::FinishCollisionCheck() {
+  collisions_->Finish(doc_.alphabet());
+  RebuildProblems();
+}
+
+void EditorApp::RebuildProblems() {
   problems_ = file_problems_;
-  problems_.Append(CheckPhaseCollisions(doc_.alphabet(), model_, doc_.dir()));
-  problems_.Append(review_->StuckTransitions(doc_.alphabet(), doc_.dir()));
-  collisions_stale_ = false;
+  problems_.Append(collisions_->problems());
 }
 
 bool EditorApp::LoadWordFile(const std::string& path, std::string* error) {
@@ -261,7 +267,7 @@ void EditorApp::FrameLetter() {
   ComputeForwardKinematics(model_, letter.gesture.Hold(), nodes.data(), model_.node_count());
   constexpr float kFar = 1e9f;
   glm::vec3 lo(kFar), hi(-kFar);
-  for (const CollisionCapsule& c : review_->collisions().capsules()) {
+  for (const CollisionCapsule& c : review().collisions().capsules()) {
     if (model_.nodes()[c.node].parent < 0) continue;  // The forearm.
     for (const Vec3& end : {nodes[c.node].Apply(c.a), nodes[c.node].Apply(c.b)}) {
       lo = glm::min(lo, glm::vec3(end.x, end.y, end.z));
@@ -334,7 +340,8 @@ void EditorApp::AdvancePlayback(float dt) {
     }
   }
   since_change_ += dt;
-  if (collisions_stale_ && since_change_ > 0.3f) UpdateCollisions();
+  if (collisions_->Poll()) RebuildProblems();
+  if (collisions_->due() && since_change_ > 0.3f) collisions_->Start(doc_.alphabet());
 }
 
 void EditorApp::Frame(int width, int height, float dt) {
@@ -663,10 +670,10 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
     }
   }
   // Parts passing through each other are red, whatever is playing.
-  review_->collisions().Check(nodes_.data(), kDefaultCollisionTolerance, &contacts_);
+  review().collisions().Check(nodes_.data(), kDefaultCollisionTolerance, &contacts_);
   for (const Contact& c : contacts_) {
     for (int capsule : {c.capsule_a, c.capsule_b}) {
-      renderer_->SetTint(review_->collisions().capsules()[capsule].node,
+      renderer_->SetTint(review().collisions().capsules()[capsule].node,
                          {0.95f, 0.12f, 0.08f, 0.75f});
     }
   }

@@ -13,6 +13,7 @@
 #include "dactyl/editor/editor_state.h"
 #include "dactyl/editor/history.h"
 #include "dactyl/editor/recovery.h"
+#include "dactyl/editor/collision_check.h"
 #include "dactyl/editor/release_review.h"
 #include "dactyl/gl/camera.h"
 #include "dactyl/gl/hand_renderer.h"
@@ -72,9 +73,14 @@ class EditorApp {
   // The stretch of it the viewport plays: from the first letter's hold to
   // the second's, EditorState::transition_time running from 0 to this.
   float transition_span() const { return transition_span_; }
-  // The collision suggestion for every pair, refreshed a moment after the
-  // last edit.
-  const ReleaseReview& review() const { return *review_; }
+  // The collision suggestion for every pair: the last finished check, of
+  // the document's letters as they are unless collisions().checking() (it
+  // runs on a thread of its own, a moment after the last edit of a letter).
+  const ReleaseReview& review() const { return collisions_->review(); }
+  const CollisionCheck& collisions() const { return *collisions_; }
+  // Waits for the collision check of the document as it is (starting it if
+  // it is due) and takes its result: a scripted run's last frame shows it.
+  void FinishCollisionCheck();
   // The word preview: the same speller and release decisions as dactyl-play.
   play::PlayerState& word() { return word_; }
   // Reads a text file into the word preview; false with a message.
@@ -97,7 +103,8 @@ class EditorApp {
 
  private:
   void Recheck();
-  void UpdateCollisions();
+  // The problems of the files and of the collision check.
+  void RebuildProblems();
   void AdvancePlayback(float dt);
   // Centres the camera on the selected letter's hold (its palm and
   // fingers: the forearm runs out of the view), keeping its angle and
@@ -121,10 +128,8 @@ class EditorApp {
   Timeline letter_timeline_;
   Timeline transition_timeline_;
   float transition_start_ = 0, transition_span_ = 0;
-  std::unique_ptr<ReleaseReview> review_;
   play::PlayerState word_{doc_.alphabet()};
   Problems file_problems_;        // From loading and saving.
-  bool collisions_stale_ = true;  // An edit since the last review.
   float since_change_ = 0;
   float word_end_wait_ = 0;       // Pause at the end of a looped word.
   long word_changes_ = -1;
@@ -169,6 +174,9 @@ class EditorApp {
   bool framed_left_ = false;       // and for which hand.
   long timeline_changes_ = -1;
   std::vector<std::string> recent_;
+  // Last: its thread reads model_, so it is joined before anything else
+  // goes.
+  std::unique_ptr<CollisionCheck> collisions_;
 };
 
 }  // namespace dactyl::editor

@@ -250,10 +250,21 @@ int Run(int argc, char** argv) {
     std::vector<double> ui_cpu;     // Of which building the UI (no GL).
     std::vector<double> frame_wall;  // Seconds from a frame's start to the next's.
     double frame_start = 0, first_frame = 0;
+    double review_wait = 0;  // Before the last frame of a scripted run.
     for (int frame = 1;; ++frame) {
+      if (frame == frames_limit) {
+        // A scripted run's last frame (its screenshot) shows the finished
+        // collision check, however long it takes.
+        const double wait_start = WallSeconds();
+        app.FinishCollisionCheck();
+        review_wait = WallSeconds() - wait_start;
+      }
       const double cpu_start = ThreadCpuSeconds();
       const double wall_start = WallSeconds();
-      if (frame > 1) frame_wall.push_back(wall_start - frame_start);
+      if (frame > 1) {
+        frame_wall.push_back(wall_start - frame_start -
+                             (frame == frames_limit ? review_wait : 0));
+      }
       frame_start = wall_start;
       cli::PollEvents(window);
       if (app.close_allowed()) break;
@@ -320,10 +331,12 @@ int Run(int argc, char** argv) {
       std::sort(frame_wall.begin(), frame_wall.end());
       std::printf("frame CPU time max %.2f ms; frame wall time (swap included): median "
                   "%.2f ms, max %.2f ms; the first frame ended %.2f s after the alphabet "
-                  "began to open\n",
+                  "began to open; waited %.2f s for the collision check before the last "
+                  "frame\n",
                   frame_cpu.back() * 1000,
                   frame_wall.empty() ? 0 : frame_wall[frame_wall.size() / 2] * 1000,
-                  frame_wall.empty() ? 0 : frame_wall.back() * 1000, first_frame);
+                  frame_wall.empty() ? 0 : frame_wall.back() * 1000, first_frame,
+                  review_wait);
     }
     if (frames_limit < 0) {
       int w = 0, h = 0;

@@ -25,6 +25,10 @@ void DrawReleaseTable(EditorApp& app);
 void DrawLetterTimeline(EditorApp& app);
 void DrawWordPreview(EditorApp& app);
 
+// "Checking collisions… 43 %" while the collision check runs or is due
+// (problems_panel.cpp); nothing otherwise.
+void DrawCollisionProgress(const EditorApp& app);
+
 // The flags every fixed panel uses.
 inline constexpr ImGuiWindowFlags kPanelFlags =
     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 // What `dactyl check` finds (file:line); clicking one selects its letter.
+// While the collision check runs on its thread, the list is the last
+// check's and says how far the new one is.
 #include <string>
 
 #include "../app/editor_app.h"
@@ -7,12 +9,18 @@
 
 namespace dactyl::editor {
 
+void DrawCollisionProgress(const EditorApp& app) {
+  if (!app.collisions().checking()) return;
+  ImGui::TextDisabled("Checking collisions… %.0f %%", 100 * app.collisions().progress());
+}
+
 void DrawProblemsPanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
   ImGui::SetNextWindowPos(pos);
   ImGui::SetNextWindowSize(size);
   const std::string title = "Problems (" + std::to_string(app.problems().size()) + ")###Problems";
   ImGui::Begin(title.c_str(), nullptr, kPanelFlags | ImGuiWindowFlags_HorizontalScrollbar);
-  if (app.problems().empty()) ImGui::TextDisabled("No problems.");
+  DrawCollisionProgress(app);
+  if (app.problems().empty() && !app.collisions().checking()) ImGui::TextDisabled("No problems.");
   int i = 0;
   // Paths inside the alphabet's folder are shown from there.
   const std::string prefix = app.doc().dir() + "/";

@@ -66,8 +66,9 @@ void DrawReleaseTable(EditorApp& app) {
   const Alphabet& alphabet = doc.alphabet();
   const ReleaseReview& review = app.review();
   const int n = std::min(review.size(), doc.letter_count());
+  DrawCollisionProgress(app);
   if (n == 0) {
-    ImGui::TextDisabled("No letters yet.");
+    if (!app.collisions().checking()) ImGui::TextDisabled("No letters yet.");
     return;
   }
   const ReleaseReview::Counts counts = review.Count(alphabet);
