@@ -160,8 +160,17 @@ void DrawReleaseTable(EditorApp& app) {
     if (f != from_sel || t != to_sel) Select(state, doc, f, t);
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space))) Toggle(app, f, t);
   }
-  for (int a = 0; a < n; ++a) {
-    for (int b = 0; b < n; ++b) {
+  // Only the cells in the window's view: a 1,000-letter grid is a million
+  // cells, seconds of a frame's time.
+  const ImVec2 clip_min = draw->GetClipRectMin(), clip_max = draw->GetClipRectMax();
+  auto in_view = [&](float from, float to) {
+    return std::make_pair(std::clamp(static_cast<int>(std::floor(from / cell)), 0, n),
+                          std::clamp(static_cast<int>(std::ceil(to / cell)), 0, n));
+  };
+  const auto [first_row, end_row] = in_view(clip_min.y - origin.y, clip_max.y - origin.y);
+  const auto [first_col, end_col] = in_view(clip_min.x - origin.x, clip_max.x - origin.x);
+  for (int a = first_row; a < end_row; ++a) {
+    for (int b = first_col; b < end_col; ++b) {
       const ImVec2 p0(origin.x + b * cell, origin.y + a * cell);
       const ImVec2 p1(p0.x + cell - 1, p0.y + cell - 1);
       const ReleaseSuggestion* s = review.At(a, b);
