@@ -118,6 +118,9 @@ std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,
     poses.insert(poses.end(), {letter.gesture.Hold(), letter.gesture.Release(),
                                letter.gesture.phases.front()});
   }
+  const size_t loaded = poses.size() / 3;
+  const int64_t total = static_cast<int64_t>(loaded * (2 * loaded + 1));  // The paths.
+  if (!ReportProgress(progress, 0, total)) return {};
   const std::vector<SweepEnd> prepared = sweeper.Prepare(poses);
   struct Ends {
     const SweepEnd *hold, *release, *first;
@@ -136,8 +139,14 @@ std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,
   std::vector<ReleaseSuggestion> out;
   std::vector<size_t> direct_path;      // Per suggestion; its path out of the
                                         // release follows it.
+  paths.reserve(static_cast<size_t>(total));
+  out.reserve(loaded * loaded);
+  direct_path.reserve(loaded * loaded);
   for (int a = 0; a < n; ++a) {
     if (!alphabet.letters[a].loaded) continue;
+    // A thousand letters take a third of a second to lay out: a stop is
+    // heard on the way.
+    if (!ReportProgress(progress, 0, total)) return {};
     into_release[a] = paths.size();
     paths.push_back({ends[a].hold, ends[a].release});
     for (int b = 0; b < n; ++b) {
