@@ -91,7 +91,7 @@ TEST_F(CollisionCheckTest, AnEditUndoneBeforeTheRunFinishedKeepsTheRun) {
 
 TEST_F(CollisionCheckTest, OpeningAnotherAlphabetDropsTheOldCheck) {
   check_->Open(testing::Generated(300), "big");
-  check_->Open(fixture_, "fx");  // Stops and joins the 300-letter run.
+  check_->Open(fixture_, "fx");  // Stops the 300-letter run and waits for it.
   check_->Finish(fixture_);
   ExpectTheCheckOf(fixture_);
 }

@@ -31,7 +31,7 @@ class CollisionCheck {
   // `model` must outlive the check.
   explicit CollisionCheck(const HandModel& model);
 
-  // A new document: the old one's run is stopped and joined, its review
+  // A new document: the old one's run is stopped and waited for, its review
   // and problems dropped, and `alphabet` checked at once; its problems
   // name files in `dir`.
   void Open(const Alphabet& alphabet, const std::string& dir);
@@ -72,7 +72,7 @@ class CollisionCheck {
   Alphabet started_;  // The alphabet of the last Start().
   bool due_ = false;
   long runs_ = 0;
-  ReviewWorker worker_;  // Last: joined before the rest goes.
+  ReviewWorker worker_;  // Last: its thread is joined before the rest goes.
 };
 
 }  // namespace dactyl::editor

@@ -4,17 +4,22 @@
 // transitions stuck even through the release) sweeps every ordered pair of
 // letters: 15 ms for 26 letters, 12 s for 1,000, far too long for a frame.
 //
-// Start() takes a copy of the alphabet and checks it on a std::thread; the
-// UI thread calls Poll() every frame and gets the finished result once.
-// The next Start() (or Cancel(), or the destructor) stops a run still going
-// at the sweep's next progress call, joins its thread and throws its
-// result away: only the latest run's result is ever delivered. While a run
-// goes on, the UI reads nothing of it but progress(). No ImGui.
+// The worker's one std::thread waits for a job. Start() hands it a copy of
+// the alphabet and returns at once; the UI thread calls Poll() every frame
+// and gets the finished result once. The next Start() (or Cancel(), or the
+// destructor) tells a run still going to stop, which it does at the
+// sweep's next progress call, and its result is thrown away: only the
+// latest run's result is ever delivered. Start() never waits for the old
+// run (laying out and freeing a thousand letters' paths takes tenths of a
+// second); Cancel() and the destructor do. The UI reads nothing of a run
+// but its progress, under a mutex that the run takes for a moment every 16
+// paths. No ImGui.
 #ifndef DACTYL_EDITOR_REVIEW_WORKER_H_
 #define DACTYL_EDITOR_REVIEW_WORKER_H_
 
-#include <atomic>
+#include <condition_variable>
 #include <cstdint>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
@@ -36,20 +41,19 @@ struct ReviewResult {
 
 class ReviewWorker {
  public:
-  // `model` must outlive the worker.
+  // `model` must outlive the worker. Starts the worker's thread.
   explicit ReviewWorker(const HandModel& model);
-  // Stops a run still going and joins its thread.
+  // Stops a run still going and joins the thread.
   ~ReviewWorker();
   ReviewWorker(const ReviewWorker&) = delete;
   ReviewWorker& operator=(const ReviewWorker&) = delete;
 
   // Checks `alphabet` (the worker's own copy), its problems named with
   // paths in `dir`; the result carries `generation`. A run still going is
-  // stopped and its thread joined first (it stops within a few dozen
-  // paths of the sweep), a result not yet polled is dropped.
+  // told to stop and a result not yet polled is dropped; returns at once.
   void Start(Alphabet alphabet, std::string dir, long generation);
-  // Stops a run still going and joins its thread; nothing is delivered.
-  // Returns the work the run had done when it was told to stop.
+  // Stops a run still going and waits until the thread has let go of it;
+  // nothing is delivered. Returns the run's work when it was told to stop.
   struct Work {
     int64_t done = 0;   // Units: one a path swept, one a letter checked.
     int64_t total = 0;  // 0 until the run has counted its paths.
@@ -65,29 +69,43 @@ class ReviewWorker {
   // True from Start() until Poll() has delivered or Cancel() dropped the
   // run. UI thread.
   bool busy() const { return busy_; }
-  // How far the latest run is, 0 to 1 (1 once it has finished). Any thread.
+  // How far the latest run is, 0 to 1 (1 once it has finished).
   float progress() const;
-  // The latest run's work so far (where it stopped, after Cancel()).
+  // The latest run's work so far; after Cancel(), where it stopped (within
+  // 16 paths of where it was told to).
   Work work() const;
 
  private:
-  // The thread's body: checks `alphabet` and posts the result.
-  void Run(const Alphabet& alphabet, const std::string& dir, long generation);
-  // Cancel(), for Start() and the destructor too.
-  Work Stop();
+  struct Job {
+    Alphabet alphabet;
+    std::string dir;
+    long generation = 0;
+    uint64_t id = 0;
+  };
+  // The thread's body: one job after another until told to quit.
+  void Loop();
+  // Checks one job; nothing when it was told to stop.
+  std::optional<ReviewResult> Run(const Job& job);
+  // The run `id` has done `done` of `total`: false when it is to stop.
+  bool Report(uint64_t id, int64_t done, int64_t total);
 
   const HandModel* model_;
-  std::thread thread_;
-  std::atomic<bool> stop_{false};
-  // The latest run's work: total first, then done, so that done <= total
-  // for any reader that loads done first.
-  std::atomic<int64_t> done_{0};
-  std::atomic<int64_t> total_{0};
-  // Set (release) by the thread once result_ is written; the UI reads
-  // result_ only after seeing it (acquire) and joining.
-  std::atomic<bool> finished_{false};
+  bool busy_ = false;  // UI thread only.
+
+  // All below under mutex_.
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;  // The thread: a job, or quit.
+  std::condition_variable idle_;  // Cancel(), Wait(): the thread is between jobs.
+  uint64_t latest_ = 0;           // The latest Start()'s or Cancel()'s id.
+  std::optional<Job> job_;        // Waiting for the thread.
+  bool running_ = false;          // The thread is on a job.
+  bool quit_ = false;
+  uint64_t work_id_ = 0;  // The run work_ is of: the latest Start()'s.
+  Work work_;
+  bool finished_ = false;  // That run has finished (its result posted).
   std::optional<ReviewResult> result_;
-  bool busy_ = false;
+
+  std::thread thread_;  // Last: started once the rest exists.
 };
 
 }  // namespace dactyl::editor
