@@ -169,7 +169,7 @@ void EditorApp::Autosave(float dt) {
 void EditorApp::Recheck() {
   // Collisions are checked again, on the worker's thread, a moment after
   // the last edit of a letter (a slider drag edits every frame; the whole
-  // check takes 15 ms for 26 letters, 12 s for 1,000). An edit of the
+  // check takes 15 ms for 26 letters, 8–13 s for 1,000). An edit of the
   // release table alone changes nothing the check says.
   collisions_->Edited(doc_.alphabet());
   since_change_ = 0;

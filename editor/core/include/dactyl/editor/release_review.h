@@ -27,7 +27,7 @@ class ReleaseReview {
   explicit ReleaseReview(const HandModel& model);
 
   // Sweeps every ordered pair of the alphabet's loaded letters (about
-  // 15 ms for 26 letters, 12 s for 1,000: ReviewWorker runs it on another
+  // 15 ms for 26 letters, 8–13 s for 1,000: ReviewWorker runs it on another
   // thread). `progress` counts the paths swept (SuggestReleases); when it
   // stops the sweep the review stays as it was and Update returns false.
   bool Update(const Alphabet& alphabet, const ProgressHook& progress = {});

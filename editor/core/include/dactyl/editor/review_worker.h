@@ -2,7 +2,7 @@
 // The editor's collision check on a thread of its own. The whole check of
 // an alphabet (ReleaseReview::Update, CheckPhaseCollisions and the
 // transitions stuck even through the release) sweeps every ordered pair of
-// letters: 15 ms for 26 letters, 12 s for 1,000, far too long for a frame.
+// letters: 15 ms for 26 letters, 8–13 s for 1,000, far too long for a frame.
 //
 // The worker's one std::thread waits for a job. Start() hands it a copy of
 // the alphabet and returns at once; the UI thread calls Poll() every frame
