@@ -3,6 +3,7 @@
 # Never includes imgui.h; tested without a window.
 add_library(dactyl_editor_core STATIC
   src/alphabet_files.cpp
+  src/collision_check.cpp
   src/text_diff.cpp
   src/commands.cpp
   src/document.cpp
