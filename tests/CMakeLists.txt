@@ -138,6 +138,10 @@ add_test(NAME dtd_validation
 
 # The CLI, end to end.
 set(FIXTURE ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
+add_test(NAME cli_editor_frames_is_whole
+  COMMAND dactyl-editor ${FIXTURE} --frames 1e3)
+set_tests_properties(cli_editor_frames_is_whole PROPERTIES
+  PASS_REGULAR_EXPRESSION "dactyl-editor: --frames takes a whole number from 1 to 1000000, not '1e3'")
 add_test(NAME cli_release_iterations_is_whole
   COMMAND dactyl release tune ${FIXTURE} A --iterations 1e3)
 set_tests_properties(cli_release_iterations_is_whole PROPERTIES

@@ -158,9 +158,8 @@ int Run(int argc, char** argv) {
     std::fputs("dactyl-editor: --size must be WIDTHxHEIGHT (at least 640x480)\n", stderr);
     return kExitUsage;
   }
-  const int frames_limit = args.Has("--frames") ? std::atoi(args.Get("--frames").c_str()) : -1;
-  if (args.Has("--frames") && frames_limit < 1) {
-    std::fputs("dactyl-editor: --frames must be a positive number\n", stderr);
+  int frames_limit = -1;
+  if (!IntegerOption(args, "--frames", 1, 1000000, &frames_limit, "dactyl-editor")) {
     return kExitUsage;
   }
   const std::string data = FindDataDir(args.Get("--data"));

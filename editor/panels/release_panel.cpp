@@ -65,7 +65,9 @@ void DrawReleaseTable(EditorApp& app) {
   const Document& doc = app.doc();
   const Alphabet& alphabet = doc.alphabet();
   const ReleaseReview& review = app.review();
-  const int n = std::min(review.size(), doc.letter_count());
+  // A review made before letters were added, deleted or renamed would
+  // put its cells under other letters: the grid waits for the new check.
+  const int n = review.MadeFor(alphabet) ? review.size() : 0;
   DrawCollisionProgress(app);
   if (n == 0) {
     if (!app.collisions().checking()) ImGui::TextDisabled("No letters yet.");

@@ -42,6 +42,23 @@ TEST_F(ReleaseReviewTest, CellsAndCountsFollowTheSuggestionAndTheTable) {
   EXPECT_EQ(review.At(0, 10), nullptr);
 }
 
+TEST_F(ReleaseReviewTest, AReviewNamesOnlyTheLettersItWasMadeFor) {
+  ReleaseReview review(model_);
+  review.Update(alphabet_);
+  EXPECT_TRUE(review.MadeFor(alphabet_));
+  Alphabet deleted = alphabet_;
+  deleted.letters.erase(deleted.letters.begin());
+  deleted.letters.push_back(alphabet_.letters[0]);  // Same count, shifted rows.
+  EXPECT_FALSE(review.MadeFor(deleted));
+  Alphabet renamed = alphabet_;
+  renamed.letters[3].name = "Q2";
+  EXPECT_FALSE(review.MadeFor(renamed));
+  Alphabet retimed = alphabet_;
+  retimed.timing.hold = 1;
+  retimed.release_table.SetSkipped("A", "C", true);
+  EXPECT_TRUE(review.MadeFor(retimed));
+}
+
 TEST_F(ReleaseReviewTest, FiltersShowDisagreementsAndCollisions) {
   ReleaseReview review(model_);
   review.Update(alphabet_);

@@ -18,12 +18,22 @@ bool ReleaseReview::Update(const Alphabet& alphabet, const ProgressHook& progres
                       });
   if (stopped) return false;
   size_ = static_cast<int>(alphabet.letters.size());
+  names_.clear();
+  for (const Letter& letter : alphabet.letters) names_.push_back(letter.name);
   cells_.assign(static_cast<size_t>(size_) * size_, ReleaseSuggestion{});
   valid_.assign(static_cast<size_t>(size_) * size_, false);
   for (const ReleaseSuggestion& s : suggestions) {
     const size_t i = static_cast<size_t>(s.from) * size_ + s.to;
     cells_[i] = s;
     valid_[i] = true;
+  }
+  return true;
+}
+
+bool ReleaseReview::MadeFor(const Alphabet& alphabet) const {
+  if (alphabet.letters.size() != names_.size()) return false;
+  for (size_t i = 0; i < names_.size(); ++i) {
+    if (alphabet.letters[i].name != names_[i]) return false;
   }
   return true;
 }

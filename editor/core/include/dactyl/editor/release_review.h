@@ -34,6 +34,10 @@ class ReleaseReview {
 
   // Letter count the review was made for (rows = columns = letters).
   int size() const { return size_; }
+  // True when the review was made for `alphabet`'s letters, in its order:
+  // rows and columns then name its letters (after a letter is added,
+  // deleted, moved or renamed they do not, until the next check).
+  bool MadeFor(const Alphabet& alphabet) const;
   // The suggestion for letters[from] -> letters[to]; nullptr when either
   // letter did not load.
   const ReleaseSuggestion* At(int from, int to) const;
@@ -72,6 +76,7 @@ class ReleaseReview {
   const HandModel* model_;
   CollisionModel collisions_;
   int size_ = 0;
+  std::vector<std::string> names_;  // The letters it was made for.
   std::vector<ReleaseSuggestion> cells_;  // size_ * size_, row = from.
   std::vector<bool> valid_;
 };
