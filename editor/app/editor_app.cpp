@@ -206,8 +206,7 @@ bool EditorApp::LoadWordFile(const std::string& path, std::string* error) {
 void EditorApp::Save() {
   const AlphabetFiles::Outcome out = files_.Save(doc_, false);
   if (!out.conflicts.empty()) {
-    disk_changes_ = files_.ChangedOnDisk(doc_);
-    disk_at_save_ = asking_disk_ = true;
+    AskAboutDisk(true);
     status_ = "Not saved yet: " + out.conflicts[0] + " changed on disk";
     return;
   }
@@ -227,16 +226,25 @@ void EditorApp::Save() {
   status_ = written.empty() ? "Nothing changed to save" : "Saved " + written;
   // Files the author did not change stay as another program left them;
   // say so, and offer to reload them.
-  disk_changes_ = files_.ChangedOnDisk(doc_);
-  asking_disk_ = !disk_changes_.empty();
-  disk_at_save_ = false;
+  AskAboutDisk(false);
 }
 
 void EditorApp::CheckDisk() {
-  if (asking_disk_) return;
+  if (!asking_disk_) AskAboutDisk(false);
+}
+
+void EditorApp::AskAboutDisk(bool at_save) {
   disk_changes_ = files_.ChangedOnDisk(doc_);
   asking_disk_ = !disk_changes_.empty();
-  disk_at_save_ = false;
+  disk_at_save_ = at_save && asking_disk_;
+  if (!asking_disk_) return;
+  // Also for scripts and tests, as exports are.
+  std::string files;
+  for (const AlphabetFiles::External& e : disk_changes_) {
+    files += (files.empty() ? "" : ", ") + e.file + (e.edited_here ? " (changed here too)" : "");
+  }
+  std::printf("changed on disk: %s\n", files.c_str());
+  std::fflush(stdout);
 }
 
 void EditorApp::DrawDiskDialog() {

@@ -160,6 +160,9 @@ class EditorApp {
   Rect viewport_;
   void DrawDialogs();
   void DrawDiskDialog();
+  // Looks for files changed on disk and, when there are any, asks about
+  // them (`at_save`: the save waits for the answer).
+  void AskAboutDisk(bool at_save);
   // Files changed on disk, asked about in the "Changed on disk" dialog;
   // `disk_at_save_`: the dialog came from a save, which goes on after it.
   std::vector<AlphabetFiles::External> disk_changes_;
