@@ -34,7 +34,9 @@ void DrawPhaseSliders(EditorApp& app) {
     const std::string format =
         "%.1f " + std::string(UnitSymbol(info.unit));
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-    if (ImGui::SliderFloat("##v", &value, info.min, info.max, format.c_str())) {
+    // AlwaysClamp: a value typed with Ctrl+click stays inside the limits.
+    if (ImGui::SliderFloat("##v", &value, info.min, info.max, format.c_str(),
+                           ImGuiSliderFlags_AlwaysClamp)) {
       app.Execute(SetDof(state.letter, state.phase, d, phase[d], value));
     }
     if (ImGui::IsItemDeactivatedAfterEdit()) app.history().Seal();

@@ -4,6 +4,9 @@
 #include <tinyxml2.h>
 
 #include <array>
+#include <cfloat>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 #include "dactyl/file_util.h"
@@ -15,11 +18,14 @@ namespace {
 
 using tinyxml2::XMLElement;
 
-// Reads the 21 DOF elements of one <phase>; `number` is 1-based.
+// Reads the 21 DOF elements of one <phase>; `number` is 1-based. A value
+// outside its DOF's limits is an error, read as the nearest limit and
+// counted in `clamped`; true when no other error was found.
 bool ParsePhase(const XMLElement& element, int number, const std::string& path,
-                Phase* phase, Problems* problems) {
+                Phase* phase, Problems* problems, int* clamped) {
   const std::string context = "phase " + std::to_string(number) + ": ";
   const int errors_before = problems->ErrorCount();
+  const int clamped_before = *clamped;
   std::array<bool, kDofCount> seen{};
   int last = -1;
   for (const tinyxml2::XMLAttribute* a = element.FirstAttribute(); a;
@@ -64,25 +70,29 @@ bool ParsePhase(const XMLElement& element, int number, const std::string& path,
     }
     const DofInfo& info = GetDofInfo(*dof);
     bool out_of_range = false;
+    const std::string shown =
+        std::string(text).substr(0, 40) + (std::strlen(text) > 40 ? "..." : "");
     if (!internal::ParseFloat(text, &value, &out_of_range)) {
-      const std::string shown =
-          std::string(text).substr(0, 40) + (std::strlen(text) > 40 ? "..." : "");
-      problems->AddError(path, line,
-                         out_of_range
-                             ? context + "value '" + shown + "' out of range for " + name +
-                                   " (" + internal::FormatFloat(info.min) + ".." +
-                                   internal::FormatFloat(info.max) + ")"
-                             : context + "<" + name + ">: not a number: '" + shown + "'");
-      continue;
+      if (!out_of_range) {
+        problems->AddError(path, line,
+                           context + "<" + name + ">: not a number: '" + shown + "'");
+        continue;
+      }
+      // A well-formed number too large (or too small) for a float.
+      const double d = std::strtod(text, nullptr);
+      value = d > FLT_MAX ? HUGE_VALF : d < -FLT_MAX ? -HUGE_VALF : static_cast<float>(d);
     }
-    if (value < info.min || value > info.max) {
-      problems->AddError(
-          path, line,
-          context + "value " + internal::FormatFloat(value) +
-              " out of range for " + name + " (" +
-              internal::FormatFloat(info.min) + ".." +
-              internal::FormatFloat(info.max) + ")");
-      continue;
+    if (!(value >= info.min && value <= info.max)) {
+      const float limit = value < info.min ? info.min : info.max;
+      problems->AddError(path, line,
+                         context + "value " +
+                             (out_of_range ? "'" + shown + "'" : internal::FormatFloat(value)) +
+                             " out of range for " + name + " (" +
+                             internal::FormatFloat(info.min) + ".." +
+                             internal::FormatFloat(info.max) + "); read as " +
+                             internal::FormatFloat(limit));
+      value = limit;
+      ++*clamped;
     }
     (*phase)[*dof] = value;
   }
@@ -93,7 +103,7 @@ bool ParsePhase(const XMLElement& element, int number, const std::string& path,
                              std::string(GetDofInfo(i).name) + ">");
     }
   }
-  return problems->ErrorCount() == errors_before;
+  return problems->ErrorCount() - errors_before == *clamped - clamped_before;
 }
 
 }  // namespace
@@ -114,6 +124,7 @@ Result<Gesture> ParseGesture(std::string_view xml, const std::string& path) {
   internal::CheckNoStrayText(*root, path, "", &result.problems);
   Gesture gesture;
   int number = 0;
+  int clamped = 0;  // Values read as their limit: errors that still give a gesture.
   for (const XMLElement* e = root->FirstChildElement(); e != nullptr;
        e = e->NextSiblingElement()) {
     if (std::string_view(e->Name()) != "phase") {
@@ -129,7 +140,7 @@ Result<Gesture> ParseGesture(std::string_view xml, const std::string& path) {
       break;
     }
     Phase phase;
-    if (ParsePhase(*e, ++number, path, &phase, &result.problems)) {
+    if (ParsePhase(*e, ++number, path, &phase, &result.problems, &clamped)) {
       gesture.phases.push_back(phase);
     }
   }
@@ -139,7 +150,7 @@ Result<Gesture> ParseGesture(std::string_view xml, const std::string& path) {
         "a gesture needs at least 2 phases (a hold and a release), found " +
             std::to_string(number));
   }
-  if (!result.problems.HasErrors()) result.value = std::move(gesture);
+  if (result.problems.ErrorCount() == clamped) result.value = std::move(gesture);
   return result;
 }
 

@@ -16,6 +16,17 @@ Document FixtureDocument() {
   return Document(testing::LoadFixture(), testing::FixtureDir());
 }
 
+TEST(HistoryTest, AValuePastItsLimitIsTakenAsTheLimit) {
+  Document doc = FixtureDocument();
+  History history;
+  const LetterId a = doc.IdAt(0);
+  const int pip = static_cast<int>(Dof::kIndex2x);
+  history.Execute(doc, SetDof(a, 0, pip, doc.FindLetter(a)->gesture.phases[0][pip], 500));
+  EXPECT_EQ(doc.FindLetter(a)->gesture.phases[0][pip], GetDofInfo(pip).max);
+  history.Execute(doc, SetDof(a, 1, pip, 0, -1e30f));
+  EXPECT_EQ(doc.FindLetter(a)->gesture.phases[1][pip], GetDofInfo(pip).min);
+}
+
 TEST(HistoryTest, ASliderDragIsOneStep) {
   Document doc = FixtureDocument();
   History history;

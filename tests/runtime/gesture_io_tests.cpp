@@ -163,7 +163,7 @@ TEST(GestureIoTest, CollectsEveryProblemOfAFile) {
   ASSERT_EQ(g.problems.ErrorCount(), 3) << g.problems.ToString();
   EXPECT_EQ(g.problems[0].message, "phase 1: <wrist_z>: not a number: 'x'");
   EXPECT_EQ(g.problems[1].message,
-            "phase 1: value 999 out of range for index_1x (-30..100)");
+            "phase 1: value 999 out of range for index_1x (-30..100); read as 100");
   EXPECT_EQ(g.problems[2].message,
             "a gesture needs at least 2 phases (a hold and a release), found 1");
 }
@@ -227,6 +227,33 @@ TEST(HostileGestureTest, DeeplyNestedXmlIsAnErrorNotARecursion) {
   ASSERT_FALSE(r.problems.empty());
   EXPECT_EQ(r.problems[0].ToString(),
             "deep.xml:2: error: not well-formed XML: elements nested too deeply");
+}
+
+TEST(GestureIoTest, AValuePastItsLimitIsAnErrorButTheLetterStillLoads) {
+  std::string xml = "<gesture>";
+  for (int phase = 0; phase < 2; ++phase) {
+    xml += "<phase>";
+    for (int d = 0; d < kDofCount; ++d) {
+      const std::string n(GetDofInfo(d).name);
+      const char* v = phase == 0 && d == static_cast<int>(Dof::kIndex2x) ? "500"
+                      : phase == 1 && d == static_cast<int>(Dof::kIndex1x) ? "-1e300"
+                                                                           : "0";
+      xml += "<" + n + ">" + v + "</" + n + ">";
+    }
+    xml += "</phase>";
+  }
+  xml += "</gesture>";
+  const Result<Gesture> r = ParseGesture(xml, "B.xml");
+  EXPECT_EQ(r.problems.ErrorCount(), 2) << r.problems.ToString();
+  ASSERT_TRUE(r.value.has_value());
+  const DofInfo& pip = GetDofInfo(static_cast<int>(Dof::kIndex2x));
+  EXPECT_EQ(r.value->phases[0][static_cast<int>(Dof::kIndex2x)], pip.max);
+  EXPECT_EQ(r.value->phases[1][static_cast<int>(Dof::kIndex1x)],
+            GetDofInfo(static_cast<int>(Dof::kIndex1x)).min);
+  // Any other error still gives no gesture.
+  std::string broken = xml;
+  broken.replace(broken.find("<wrist_x>0</wrist_x>"), 20, "");
+  EXPECT_FALSE(ParseGesture(broken, "B.xml").value.has_value());
 }
 
 }  // namespace

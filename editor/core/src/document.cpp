@@ -42,7 +42,10 @@ bool Document::SetPhaseValue(LetterId id, int phase, int dof, float value) {
       dof >= kDofCount) {
     return false;
   }
-  letter->gesture.phases[phase][dof] = value;
+  // A typed value past the DOF's limits is taken as the limit: no value
+  // that the files refuse ever reaches them.
+  const DofInfo& info = GetDofInfo(dof);
+  letter->gesture.phases[phase][dof] = std::clamp(value, info.min, info.max);
   return true;
 }
 

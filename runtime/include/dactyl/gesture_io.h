@@ -22,7 +22,11 @@ namespace dactyl {
 
 // Parses gesture XML; `path` only names the file in problems. Values outside
 // a DOF's limits, missing, repeated, unknown or misplaced elements and text
-// that is not a finite number are errors.
+// that is not a finite number are errors. When the only errors are values
+// outside their limits, the gesture is still returned with each of them
+// read as its nearest limit ("...; read as 100"), so that one bad number
+// never loses a letter: the editor opens it to be repaired, while
+// `dactyl check` still reports the error.
 Result<Gesture> ParseGesture(std::string_view xml, const std::string& path);
 Result<Gesture> LoadGesture(const std::string& path);
 

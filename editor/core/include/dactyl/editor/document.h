@@ -34,6 +34,7 @@ class Document {
   // Edits, for commands only (see history.h). Each returns false when the
   // target does not exist (the document is left unchanged).
   bool SetGesture(LetterId id, const Gesture& gesture);
+  // `value` is clamped to the DOF's limits.
   bool SetPhaseValue(LetterId id, int phase, int dof, float value);
   // Inserts `letter` at `index` (clamped) under `id`; a new id when -1.
   LetterId InsertLetter(int index, Letter letter, LetterId id = -1);
