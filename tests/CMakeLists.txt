@@ -116,6 +116,7 @@ add_editor_input_test(editor_word_export_through_real_input editor_export_test.s
 add_editor_input_test(editor_save_beside_another_program editor_disk_test.sh)
 add_editor_input_test(editor_two_editors_on_one_folder editor_two_editors_test.sh)
 add_editor_input_test(editor_typed_value_past_its_limit editor_limits_test.sh)
+add_editor_input_test(editor_files_menu_folders editor_files_menu_test.sh)
 add_test(NAME editor_gif_export_checks_its_length
   COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_export_bounds_test.sh
           $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)

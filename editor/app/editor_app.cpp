@@ -86,12 +86,20 @@ void EditorApp::SaveRecent() const {
   if (MakeDirs(UserConfigDir())) WriteFileIfChanged(RecentFile(), text, nullptr);
 }
 
-void EditorApp::Open(const std::string& dir) {
+bool EditorApp::Open(std::string dir) {  // A copy: `dir` may be an entry of recent_.
   if (const char* root = std::getenv("DACTYL_RECOVERY_DIR"); root && *root) {
     recovery_ = Recovery(root);
   }
   FileStamps stamps;
   Result<Alphabet> loaded = LoadAlphabet(dir, &stamps);
+  if (!loaded.value && !doc_.dir().empty()) {
+    // A folder that is missing or holds no readable manifest leaves the
+    // open alphabet as it is.
+    status_ = "Not opened: " + (loaded.problems.empty() ? dir : loaded.problems[0].ToString());
+    std::printf("%s\n", status_.c_str());
+    std::fflush(stdout);
+    return false;
+  }
   Alphabet alphabet = loaded.value ? std::move(*loaded.value) : Alphabet{};
   doc_ = Document(alphabet, dir);
   files_ = AlphabetFiles(doc_, std::move(stamps));
@@ -121,6 +129,7 @@ void EditorApp::Open(const std::string& dir) {
   recovered_ = recovery_.Read(dir);
   asking_to_restore_ = recovered_.has_value();
   autosaved_at_ = -1;
+  return true;
 }
 
 void EditorApp::RestoreRecovery() {
@@ -448,8 +457,14 @@ void EditorApp::Frame(int width, int height, float dt) {
   if (ImGui::BeginMainMenuBar()) {
     if (ImGui::BeginMenu("File")) {
       if (ImGui::BeginMenu("Open recent", !recent_.empty())) {
-        for (const std::string& r : recent_) {
-          if (ImGui::MenuItem(r.c_str())) RequestOpen(r);
+        // Opening changes recent_: the chosen entry is copied, and the loop
+        // ends there.
+        for (size_t i = 0; i < recent_.size(); ++i) {
+          if (ImGui::MenuItem(recent_[i].c_str())) {
+            const std::string chosen = recent_[i];
+            RequestOpen(chosen);
+            break;
+          }
         }
         ImGui::EndMenu();
       }

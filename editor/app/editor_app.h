@@ -32,7 +32,9 @@ class EditorApp {
   bool Init(const std::string& data_dir, std::string* error);
   // Opens an alphabet folder; problems are listed, good letters editable.
   // Offers to restore a recovery left by a crash.
-  void Open(const std::string& dir);
+  // A folder without a readable manifest is refused (false, the reason in
+  // the status line) while an alphabet is open, which stays as it was.
+  bool Open(std::string dir);
   // Opens `dir` after asking to save unsaved changes.
   void RequestOpen(const std::string& dir);
   // Writes a new alphabet into the empty folder `dir` (a copy of the
