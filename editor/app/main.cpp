@@ -112,9 +112,13 @@ void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
   auto* win = static_cast<Window*>(glfwGetWindowUserPointer(w));
   if (!(mods & GLFW_MOD_CONTROL)) return;
   if (key == GLFW_KEY_S) win->app->Save();
-  if (key == GLFW_KEY_Z && (mods & GLFW_MOD_SHIFT)) win->app->Redo();
-  else if (key == GLFW_KEY_Z) win->app->Undo();
-  if (key == GLFW_KEY_Y) win->app->Redo();
+  // In a text field Ctrl+Z and Ctrl+Y are the field's own undo and redo.
+  const bool typing = ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantTextInput;
+  if (!typing) {
+    if (key == GLFW_KEY_Z && (mods & GLFW_MOD_SHIFT)) win->app->Redo();
+    else if (key == GLFW_KEY_Z) win->app->Undo();
+    if (key == GLFW_KEY_Y) win->app->Redo();
+  }
   if (key == GLFW_KEY_L) win->app->state().left_hand = !win->app->state().left_hand;
   if (key == GLFW_KEY_Q) glfwSetWindowShouldClose(w, GLFW_TRUE);  // Asks first.
 }
