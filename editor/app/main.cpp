@@ -253,6 +253,9 @@ int Run(int argc, char** argv) {
 
     cli::InitImGui(window, data, 16);
     ImGuiIO& io = ImGui::GetIO();
+    // Software GL draws a frame in 50-150 ms: a double click needs time to
+    // show in two of them.
+    io.MouseDoubleClickTime = 0.5f;
 
     double last = glfwGetTime();
     glfwGetCursorPos(window, &win.last_x, &win.last_y);

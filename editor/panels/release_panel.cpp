@@ -2,8 +2,8 @@
 // The release table as a grid: from-letters as rows, to-letters as columns.
 // Each cell shows whether the release is skipped, whether the collision
 // suggestion agrees, and whether the direct transition collides; a click
-// toggles the cell (undoable, saved like any edit) and selects it, a right
-// click or the arrow keys only select; the viewport plays the selected
+// (or a right click, or the arrow keys) selects a cell, a double click or
+// Space toggles it (undoable, saved like any edit); the viewport plays the selected
 // transition with or without the release, parts that collide in red.
 #include <algorithm>
 #include <cmath>
@@ -145,10 +145,12 @@ void DrawReleaseTable(EditorApp& app) {
     const ImVec2 m = ImGui::GetIO().MousePos;
     hover_to = std::clamp(static_cast<int>((m.x - origin.x) / cell), 0, n - 1);
     hover_from = std::clamp(static_cast<int>((m.y - origin.y) / cell), 0, n - 1);
-    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    // A click only looks (selects and plays); a double click toggles.
+    if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
       Toggle(app, hover_from, hover_to);
       Select(state, doc, hover_from, hover_to);
-    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+    } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) ||
+               ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
       Select(state, doc, hover_from, hover_to);
     }
   }
@@ -199,7 +201,7 @@ void DrawReleaseTable(EditorApp& app) {
   if (hover_from >= 0) {
     const ImVec2 p0(origin.x + hover_to * cell, origin.y + hover_from * cell);
     draw->AddRect(p0, ImVec2(p0.x + cell - 1, p0.y + cell - 1), IM_COL32(20, 20, 24, 255));
-    ImGui::SetTooltip("%s\n(click: toggle · right click: play without toggling)",
+    ImGui::SetTooltip("%s\n(click: play · double click or Space: toggle)",
                       review.Describe(alphabet, hover_from, hover_to).c_str());
   }
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # The release-table grid through real input (xdotool under Xvfb): a click
-# on the cell B -> C toggles it and Ctrl+S writes it to release.xml (which
-# still validates); Ctrl+Z and Ctrl+S take it back; the arrow keys move to
+# on the cell B -> C only selects it (the table stays as it was: a click
+# used to toggle it); a double click toggles it and Ctrl+S writes it to
+# release.xml (which still validates); Ctrl+Z and Ctrl+S take it back; the arrow keys move to
 # B -> CH and Space toggles that one; no gesture file is rewritten. Run by
 # ctest as
 #   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_release_test.sh EDITOR FIXTURE DTD
@@ -18,10 +19,16 @@ start_editor --tab release
 sleep 0.5
 # The fixture's 10 x 10 grid at 1280x800: 22 px cells, row A at y = 170,
 # column A at x = 926 (rows from, columns to).
-xdotool mousemove 970 192 click 1
+# Clicks held across a frame; the double click's two presses 0.27 s apart (it takes 0.5).
+xdotool mousemove 970 192 sleep 0.2 mousedown 1 sleep 0.1 mouseup 1
+sleep 0.8
+save
+has B C && fail "a single click on B -> C toggled it"
+[[ "$(skips)" == "$count" ]] || fail "a single click changed the table"
+xdotool mousedown 1 sleep 0.12 mouseup 1 sleep 0.15 mousedown 1 sleep 0.12 mouseup 1
 sleep 0.5
 save
-has B C || fail "a click on B -> C and Ctrl+S did not skip the release in release.xml"
+has B C || fail "a double click on B -> C and Ctrl+S did not skip the release in release.xml"
 [[ "$(skips)" == "$((count + 1))" ]] || fail "more than one cell changed"
 xmllint --noout --dtdvalid "$(dirname "$dtd")/release-table.dtd" "$table" \
   || fail "the saved table does not validate"
@@ -39,4 +46,4 @@ save
 has B CH || fail "Right then Space did not toggle B -> CH"
 [[ "$(stat -c %Y.%i "$work/alphabet/A.xml")" == "$before_a" ]] || fail "a gesture file was rewritten"
 quit_editor
-echo "release grid: click, undo, keyboard toggle and save all reached release.xml"
+echo "release grid: click to look, double click, undo, keyboard toggle and save all reached release.xml"
