@@ -308,9 +308,7 @@ int Run(int argc, char** argv) {
       win.last_x = x;
       win.last_y = y;
 
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
+      cli::NewImGuiFrame();
       const double ui_start = ThreadCpuSeconds();
       app.Frame(win_w, win_h, dt);
       ImGui::Render();

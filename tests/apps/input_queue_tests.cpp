@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 namespace dactyl::cli {
 namespace {
@@ -39,7 +40,10 @@ std::string Frame(InputQueue* q) {
   std::string s;
   for (const Event& e : q->NextFrame()) {
     if (!s.empty()) s += ' ';
-    if (e.is_char) {
+    if (e.is_button) {
+      s += e.action == kDown ? "click" : "release";
+      s += std::to_string(e.key);
+    } else if (e.is_char) {
       s += '\'';
       s += static_cast<char>(e.codepoint);
     } else {
@@ -121,6 +125,52 @@ TEST(InputQueue, ShiftIsDownBeforeTheLetterItChanges) {
   EXPECT_EQ(Frame(&q), "v340 v65");
   EXPECT_EQ(Frame(&q), "'A ^65");
   EXPECT_EQ(Frame(&q), "^340");
+}
+
+// A click of button `b` faster than a frame, at (10, 20).
+void Click(InputQueue* q, int b = 0) {
+  q->Push(InputQueue::Button(b, kDown, 0, 10, 20));
+  q->Push(InputQueue::Button(b, kUp, 0, 10, 20));
+}
+
+TEST(InputQueue, AClickWaitsForTheTextTypedBeforeIt) {
+  // "newalpha" then a click on Create: the click came first ("newalph").
+  InputQueue q;
+  Type(&q, "aa");
+  Click(&q);
+  Type(&q, "b");
+  EXPECT_EQ(Frame(&q), "v65 'a");
+  EXPECT_EQ(Frame(&q), "^65");
+  EXPECT_EQ(Frame(&q), "v65 'a");
+  EXPECT_EQ(Frame(&q), "^65");
+  EXPECT_EQ(Frame(&q), "click0");
+  EXPECT_EQ(Frame(&q), "release0");  // A click shorter than a frame: down, then up.
+  EXPECT_EQ(Frame(&q), "v66 'b");   // Text after the click goes where it clicked.
+  EXPECT_EQ(Frame(&q), "^66");
+}
+
+TEST(InputQueue, TwoButtonsMayChangeTogetherButNotOneTwice) {
+  InputQueue q;
+  q.Push(InputQueue::Button(0, kDown, 0, 1, 2));
+  q.Push(InputQueue::Button(1, kDown, 0, 1, 2));
+  q.Push(InputQueue::Button(0, kUp, 0, 3, 4));
+  const std::vector<Event> first = q.NextFrame();
+  ASSERT_EQ(first.size(), 2u);
+  const std::vector<Event> second = q.NextFrame();
+  ASSERT_EQ(second.size(), 1u);
+  EXPECT_EQ(second[0].x, 3);
+  EXPECT_EQ(second[0].y, 4);
+}
+
+TEST(InputQueue, ACtrlClickHasCtrlDownFirst) {
+  InputQueue q;
+  q.Push(InputQueue::Key(kCtrl, 0, kDown, 0));
+  Click(&q);
+  q.Push(InputQueue::Key(kCtrl, 0, kUp, kCtrlMod));
+  EXPECT_EQ(Frame(&q), "v341");
+  EXPECT_EQ(Frame(&q), "click0");
+  EXPECT_EQ(Frame(&q), "release0");
+  EXPECT_EQ(Frame(&q), "^341");
 }
 
 }  // namespace

@@ -49,4 +49,19 @@ wait_for_line "^Not opened: $work/missing: error: no such alphabet folder" "$wor
   fail "a missing folder gave no message: $(cat "$work/out.txt")"
 [[ "$(title)" == "Dactyl editor — Test fixture" ]] || fail "the open alphabet was replaced: $(title)"
 [[ ! -e "$work/missing" ]] || fail "a missing folder was created"
+# File -> New alphabet: the folder typed and Create clicked at once, as a
+# fast typist does. Repeated letters take a frame each, so the click comes
+# while the text is still on its way; it must wait for it (it used to
+# overtake it and create "newalphaaa" for "newalphaaaaaa").
+press Escape
+sleep 0.3
+xdotool mousemove 23 11 sleep 0.2 mousedown 1 sleep 0.15 mouseup 1 sleep 0.5 \
+        mousemove 65 104 sleep 0.3 mousedown 1 sleep 0.15 mouseup 1 sleep 0.8 \
+        mousemove 600 372 sleep 0.2 mousedown 1 sleep 0.15 mouseup 1 sleep 0.3
+xdotool type "$work/newalphaaaaaa"
+xdotool mousemove 517 450 click 1
+for _ in $(seq 100); do [[ -e "$work/newalphaaaaaa/alphabet.json" ]] && break; sleep 0.2; done
+[[ -e "$work/newalphaaaaaa/alphabet.json" ]] ||
+  fail "New alphabet did not create newalphaaaaaa: $(ls "$work")"
+[[ "$(ls -d "$work"/newalpha* | wc -l)" == 1 ]] || fail "a click overtook the typed name: $(ls "$work")"
 echo "editor files menu test: 1 passed, 0 failed"

@@ -38,6 +38,19 @@ void QueueKey(GLFWwindow*, int key, int scancode, int action, int mods) {
   input.Push(InputQueue::Key(key, scancode, action, mods));
 }
 void QueueChar(GLFWwindow*, unsigned codepoint) { input.Push(InputQueue::Char(codepoint)); }
+void QueueButton(GLFWwindow* window, int button, int action, int mods) {
+  double x = 0, y = 0;
+  glfwGetCursorPos(window, &x, &y);
+  input.Push(InputQueue::Button(button, action, mods, x, y));
+}
+
+// The mouse as the queue has handed it out: ImGui reads it from here, not
+// from the window system's state of the moment.
+struct QueuedMouse {
+  bool down[3] = {false, false, false};
+  bool moved = false;  // A button changed this frame, at (x, y).
+  double x = 0, y = 0;
+} mouse;
 
 // GLFW's last error while opening the window, for the message that says
 // why there is none.
@@ -93,19 +106,36 @@ float InitImGui(GLFWwindow* window, const std::string& data_dir, float font_px,
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   imgui_key = glfwSetKeyCallback(window, QueueKey);
   imgui_char = glfwSetCharCallback(window, QueueChar);
+  glfwSetMouseButtonCallback(window, QueueButton);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   return scale;
 }
 
 void PollEvents(GLFWwindow* window) {
   glfwPollEvents();
+  mouse.moved = false;
   for (const InputQueue::Event& e : input.NextFrame()) {
-    if (e.is_char) {
+    if (e.is_button) {
+      if (e.key >= 0 && e.key < 3) mouse.down[e.key] = e.action != 0;
+      mouse.moved = true;
+      mouse.x = e.x;
+      mouse.y = e.y;
+    } else if (e.is_char) {
       imgui_char(window, e.codepoint);
     } else {
       imgui_key(window, e.key, e.scancode, e.action, e.mods);
     }
   }
+}
+
+void NewImGuiFrame() {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  // After the backend, which reads the buttons and the pointer live.
+  ImGuiIO& io = ImGui::GetIO();
+  for (int b = 0; b < 3; ++b) io.MouseDown[b] = mouse.down[b];
+  if (mouse.moved) io.MousePos = ImVec2(float(mouse.x), float(mouse.y));
+  ImGui::NewFrame();
 }
 
 void CloseGlWindow(GLFWwindow* window) {

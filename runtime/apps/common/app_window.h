@@ -2,7 +2,8 @@
 // The window both desktop programs (dactyl-play, dactyl-editor) open: GLFW
 // with an OpenGL 3.3 core context, Dear ImGui with a Unicode font, and the
 // scripted-run screenshot.
-// Keys reach ImGui in order, however short or slow the frame (input_queue.h).
+// Keys, characters and mouse buttons reach ImGui in order, however short
+// or slow the frame (input_queue.h).
 #ifndef DACTYL_APPS_COMMON_APP_WINDOW_H_
 #define DACTYL_APPS_COMMON_APP_WINDOW_H_
 
@@ -30,6 +31,10 @@ float InitImGui(GLFWwindow* window, const std::string& data_dir, float font_px,
 // characters to ImGui and the program's callbacks (input_queue.h; the
 // queue is installed by InitImGui).
 void PollEvents(GLFWwindow* window);
+// Starts ImGui's frame (both backends, then ImGui) with the mouse buttons
+// as the queue handed them out this frame, and the pointer where it was
+// when a button changed.
+void NewImGuiFrame();
 
 // Shuts ImGui down, destroys the window and ends GLFW.
 void CloseGlWindow(GLFWwindow* window);

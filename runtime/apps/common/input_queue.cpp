@@ -19,10 +19,19 @@ bool IsEditingKey(const InputQueue::Event& e) {
 std::vector<InputQueue::Event> InputQueue::NextFrame() {
   std::vector<Event> out;
   std::vector<int> changed;  // Keys that went down or up this frame.
+  std::vector<int> buttons;  // Mouse buttons that did.
   bool text = false, editing = false;
   while (!waiting_.empty()) {
     const Event& e = waiting_.front();
-    if (e.is_char) {
+    if (e.is_button) {
+      if (out.size() != buttons.size() ||  // Keys or text came first.
+          std::find(buttons.begin(), buttons.end(), e.key) != buttons.end()) {
+        break;
+      }
+      buttons.push_back(e.key);
+    } else if (!buttons.empty()) {
+      break;
+    } else if (e.is_char) {
       if (editing) break;
       text = true;
     } else if (e.action != kRepeat) {

@@ -13,6 +13,10 @@
 // does): a second change of the same key, an editing key (not a printable
 // one: Enter, arrows, modifiers, anything with Ctrl, Alt or Super) after
 // text, or text after an editing key. The rest waits for the next frames.
+// Mouse buttons wait their turn too (a click never overtakes the text
+// typed before it, and a click shorter than a frame is down for one frame
+// and up the next): a button change never shares a frame with keys or
+// text, nor with another change of the same button.
 #ifndef DACTYL_APPS_COMMON_INPUT_QUEUE_H_
 #define DACTYL_APPS_COMMON_INPUT_QUEUE_H_
 
@@ -28,11 +32,16 @@ class InputQueue {
     bool is_char;
     int key, scancode, action, mods;  // GLFW's (action 0 up, 1 down, 2 repeat).
     unsigned codepoint;               // When is_char.
+    bool is_button = false;           // A mouse button: `key` is its number,
+    double x = 0, y = 0;              // and this where the pointer was.
   };
   static Event Key(int key, int scancode, int action, int mods) {
     return {false, key, scancode, action, mods, 0};
   }
   static Event Char(unsigned codepoint) { return {true, 0, 0, 0, 0, codepoint}; }
+  static Event Button(int button, int action, int mods, double x, double y) {
+    return {false, button, 0, action, mods, 0, true, x, y};
+  }
 
   void Push(const Event& e) { waiting_.push_back(e); }
   // This frame's events, in order; the rest stay queued.

@@ -322,9 +322,7 @@ int Run(int argc, char** argv) {
     options.mirror = app.left_hand;
     renderer->Draw(nodes.data(), app.camera, fb_w, fb_h, options);
 
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
+    cli::NewImGuiFrame();
     DrawOverlay(app, win_w, win_h, scale, text_font);
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
