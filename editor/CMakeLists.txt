@@ -9,6 +9,7 @@ add_executable(dactyl-editor
   app/word_export.cpp
   panels/alphabet_panel.cpp
   panels/gesture_panel.cpp
+  panels/input_string.cpp
   panels/phase_panel.cpp
   panels/problems_panel.cpp
   panels/release_panel.cpp

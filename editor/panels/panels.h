@@ -6,6 +6,8 @@
 
 #include <imgui.h>
 
+#include <string>
+
 namespace dactyl::editor {
 
 class EditorApp;
@@ -28,6 +30,11 @@ void DrawWordPreview(EditorApp& app);
 // "Checking collisions… 43 %" while the collision check runs or is due
 // (problems_panel.cpp); nothing otherwise.
 void DrawCollisionProgress(const EditorApp& app);
+
+// A text field editing `text`, however long (input_string.cpp); true when
+// it changed it (or, with ImGuiInputTextFlags_EnterReturnsTrue, on Enter).
+bool InputString(const char* id, const char* hint, std::string* text,
+                 ImGuiInputTextFlags flags = 0);
 
 // The flags every fixed panel uses.
 inline constexpr ImGuiWindowFlags kPanelFlags =

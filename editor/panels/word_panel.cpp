@@ -16,18 +16,12 @@ namespace dactyl::editor {
 void DrawWordPreview(EditorApp& app) {
   play::PlayerState& word = app.word();
   EditorState& state = app.state();
-  static char text[4096] = "";
   static char path[1024] = "";
   static std::string error;
-  // The box follows the text when it changed elsewhere (a loaded file).
-  if (word.text().size() < sizeof text && word.text() != text) {
-    std::snprintf(text, sizeof text, "%s", word.text().c_str());
-  }
+  // The whole text, however long (a loaded file may hold 64 KB).
+  std::string text = word.text();
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::InputTextWithHint("##word", "type a word or a sentence to spell", text,
-                               sizeof text)) {
-    word.SetText(text);
-  }
+  if (InputString("##word", "type a word or a sentence to spell", &text)) word.SetText(text);
   if (ImGui::Button(word.paused() ? "Play" : "Pause")) word.TogglePause();
   ImGui::SameLine();
   if (ImGui::Button("|<")) word.Restart();
