@@ -313,7 +313,7 @@ void EditorApp::DrawDiskDialog() {
     }
   }
   ImGui::SameLine();
-  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+  if (ImGui::Button("Cancel") || CancelKey()) {
     close(false);
   }
   if (!disk_diff_.empty()) {
@@ -632,7 +632,7 @@ void EditorApp::DrawExportDialogs() {
       }
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel") || CancelKey()) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
   // The GIF renders a few frames per editor frame (DrawViewport); its
@@ -665,17 +665,21 @@ void EditorApp::DrawDialogs() {
     static char folder[1024] = "";
     static int copy = 1;
     static std::string error;
-    ImGui::InputTextWithHint("folder", "path of a new, empty folder", folder, sizeof folder);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    // Enter in the field creates, as the Create button does.
+    const bool enter = ImGui::InputTextWithHint("folder", "path of a new, empty folder", folder,
+                                                sizeof folder,
+                                                ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::RadioButton("Copy of the current alphabet", &copy, 1);
     ImGui::RadioButton("Blank", &copy, 0);
     if (!error.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", error.c_str());
-    if (ImGui::Button("Create") && folder[0] != '\0') {
+    if ((ImGui::Button("Create") || enter) && folder[0] != '\0') {
       const Problems p = CreateAlphabet(folder, copy == 1);
       error = p.HasErrors() ? p[0].ToString() : "";
       if (error.empty()) ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) {
+    if (ImGui::Button("Cancel") || CancelKey()) {
       error.clear();
       ImGui::CloseCurrentPopup();
     }
@@ -709,7 +713,7 @@ void EditorApp::DrawDialogs() {
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel") || CancelKey()) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   };
   ask_to_save("Unsaved changes", "Save the changes to %s before closing?",

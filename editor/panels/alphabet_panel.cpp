@@ -38,7 +38,7 @@ bool NamePopup(const char* id, const Document& doc, LetterId self, char* buffer,
     }
     ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel") || CancelKey()) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
   return done;
@@ -96,7 +96,7 @@ void LetterActions(EditorApp& app) {
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel") || CancelKey()) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
   ImGui::EndDisabled();

@@ -14,8 +14,8 @@ struct ImFont;
 
 namespace dactyl::cli {
 
-// Initializes GLFW and opens a width x height window with a GL 3.3 core
-// context (8x MSAA) made current; null, after a message naming `program`,
+// Initializes GLFW and opens a width x height window (at most the primary
+// screen's work area) with a GL 3.3 core context (8x MSAA) made current; null, after a message naming `program`,
 // when there is no display or no such context.
 GLFWwindow* OpenGlWindow(const char* program, int width, int height,
                          const char* title);
