@@ -607,6 +607,10 @@ void EditorApp::DrawExportDialogs() {
   if (ImGui::BeginPopupModal("Export word", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("Export \"%.60s\" as %s", word_.text().c_str(),
                 export_gif_ ? "an animated GIF (the viewport's view)" : "glTF 2.0");
+    // The speed is the word preview's: say so, and how long it lasts.
+    ImGui::Text("at the word preview's speed, %.2fx: %.1f s", word_.speed(),
+                word_.spelled().timeline.Duration());
+    ImGui::TextDisabled("(change the speed in the Word preview tab)");
     ImGui::SetNextItemWidth(420);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     const bool enter = ImGui::InputText("file", path, sizeof path,
