@@ -171,6 +171,11 @@ set_tests_properties(cli_check_broken_lists_problems PROPERTIES
 add_test(NAME cli_spell_fixture COMMAND dactyl spell ${FIXTURE} "Hello!")
 set_tests_properties(cli_spell_fixture PROPERTIES
   PASS_REGULAR_EXPRESSION "4  L .* doubled.*5 letters in [0-9.]+ s")
+# The fixture's table skips the releases A -> B, B -> A and B -> E: ABABE
+# skips four, the last letter's is played; no character is left out.
+add_test(NAME cli_spell_counts_skipped_releases COMMAND dactyl spell ${FIXTURE} "ABABE")
+set_tests_properties(cli_spell_counts_skipped_releases PROPERTIES
+  PASS_REGULAR_EXPRESSION "5 letters in [0-9.]+ s \\([0-9.]+ letters/s\\), 1 release played, 4 skipped; 0 characters not spelled")
 add_test(NAME cli_spell_reports_skipped COMMAND dactyl spell ${FIXTURE} "A1")
 set_tests_properties(cli_spell_reports_skipped PROPERTIES
   PASS_REGULAR_EXPRESSION "skipped '1' at byte 1: not in the alphabet")

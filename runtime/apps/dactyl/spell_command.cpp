@@ -107,11 +107,15 @@ int RunSpell(int argc, char** argv) {
   const float duration = timeline.Duration();
   int releases = 0;
   for (const TimelineLetter& l : timeline.letters) releases += l.release_played;
-  std::printf("%zu letter%s in %.3f s (%.2f letters/s), %d release%s played, "
-              "%zu skipped\n",
-              n, n == 1 ? "" : "s", duration,
-              duration > 0 ? n / duration : 0.0, releases,
-              releases == 1 ? "" : "s", spelled.skipped.size());
+  // Releases played and skipped count letters; characters the alphabet
+  // lacks are counted apart (they were once printed as skipped releases).
+  const size_t skipped_releases = n - static_cast<size_t>(releases);
+  const size_t not_spelled = spelled.skipped.size();
+  std::printf("%zu letter%s in %.3f s (%.2f letters/s), %d release%s played, %zu skipped; "
+              "%zu character%s not spelled\n",
+              n, n == 1 ? "" : "s", duration, duration > 0 ? n / duration : 0.0, releases,
+              releases == 1 ? "" : "s", skipped_releases, not_spelled,
+              not_spelled == 1 ? "" : "s");
   return kExitOk;
 }
 
