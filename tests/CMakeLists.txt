@@ -148,6 +148,17 @@ add_test(NAME cli_editor_frames_is_whole
   COMMAND dactyl-editor ${FIXTURE} --frames 1e3)
 set_tests_properties(cli_editor_frames_is_whole PROPERTIES
   PASS_REGULAR_EXPRESSION "dactyl-editor: --frames takes a whole number from 1 to 1000000, not '1e3'")
+# One skip share for check and release suggest: the broken alphabet's B
+# does not load, so A and L make 4 pairs, of which A -> L is skipped (check
+# counted 9 pairs, suggest 4).
+add_test(NAME cli_check_skip_share_of_loaded_letters COMMAND dactyl check
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_alphabet)
+set_tests_properties(cli_check_skip_share_of_loaded_letters PROPERTIES
+  PASS_REGULAR_EXPRESSION "release skipped in 1 of 4 pairs \\(25.0 %\\)")
+add_test(NAME cli_suggest_skip_share_of_loaded_letters COMMAND dactyl release suggest
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_alphabet)
+set_tests_properties(cli_suggest_skip_share_of_loaded_letters PROPERTIES
+  PASS_REGULAR_EXPRESSION "current table: release skipped in 1 of 4 pairs \\(25.0 %\\)")
 add_test(NAME cli_release_iterations_is_whole
   COMMAND dactyl release tune ${FIXTURE} A --iterations 1e3)
 set_tests_properties(cli_release_iterations_is_whole PROPERTIES

@@ -69,15 +69,11 @@ int RunCheck(int argc, char** argv) {
     int loaded = 0;
     for (const Letter& letter : a.letters) loaded += letter.loaded;
     const int n = static_cast<int>(a.letters.size());
-    const int pairs = n * n;
-    int skipped = 0;
-    for (const auto& [from, to] : a.release_table.skipped_pairs()) {
-      skipped += a.FindLetter(from) >= 0 && a.FindLetter(to) >= 0;
-    }
+    const ReleaseSkipShare share = CountSkippedReleases(a);
     std::printf("%s: %s, %d of %d letters loaded\n", dir.c_str(),
                 a.name.c_str(), loaded, n);
-    std::printf("release skipped in %d of %d pairs (%.1f %%)\n", skipped,
-                pairs, pairs > 0 ? 100.0 * skipped / pairs : 0.0);
+    std::printf("release skipped in %d of %d pairs (%.1f %%)\n", share.skipped,
+                share.pairs, share.Percent());
     std::printf("hand model: %s\n", hand_path.c_str());
   }
   if (!args.Has("--quiet")) {

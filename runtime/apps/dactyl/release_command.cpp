@@ -121,12 +121,11 @@ int RunRelease(int argc, char** argv) {
 
   // Pairs of letters that did not load keep their entries.
   ReleaseTable suggested = alphabet.release_table;
-  int current_skips = 0, suggested_skips = 0, disagreements = 0, stuck = 0;
+  int suggested_skips = 0, disagreements = 0, stuck = 0;
   for (const ReleaseSuggestion& s : suggestions) {
     const std::string& from = alphabet.letters[s.from].name;
     const std::string& to = alphabet.letters[s.to].name;
     const bool current = alphabet.release_table.IsSkipped(from, to);
-    current_skips += current;
     suggested_skips += s.skip();
     suggested.SetSkipped(from, to, s.skip());
     const bool disagrees = current != s.skip();
@@ -148,8 +147,9 @@ int RunRelease(int argc, char** argv) {
   }
   const int pairs = static_cast<int>(suggestions.size());
   auto percent = [&](int k) { return pairs > 0 ? 100.0 * k / pairs : 0.0; };
+  const ReleaseSkipShare current = CountSkippedReleases(alphabet);  // As check counts.
   std::printf("current table: release skipped in %d of %d pairs (%.1f %%)\n",
-              current_skips, pairs, percent(current_skips));
+              current.skipped, current.pairs, current.Percent());
   std::printf("suggestion: release skipped in %d of %d pairs (%.1f %%)\n",
               suggested_skips, pairs, percent(suggested_skips));
   std::printf("%d disagreement%s; %d transition%s collide even through the release; "

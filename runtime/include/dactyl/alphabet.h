@@ -43,6 +43,16 @@ struct Alphabet {
 
 std::string_view HandednessName(Handedness h);  // "right" / "left"
 
+// How many ordered pairs of loaded letters (the pairs that can be spelled
+// and swept) the release table skips: the one count `dactyl check`,
+// `dactyl release suggest` and the editor's release grid report.
+struct ReleaseSkipShare {
+  int pairs = 0;
+  int skipped = 0;
+  double Percent() const { return pairs > 0 ? 100.0 * skipped / pairs : 0.0; }
+};
+ReleaseSkipShare CountSkippedReleases(const Alphabet& alphabet);
+
 }  // namespace dactyl
 
 #endif  // DACTYL_ALPHABET_H_
