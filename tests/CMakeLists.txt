@@ -120,6 +120,9 @@ add_editor_input_test(editor_files_menu_folders editor_files_menu_test.sh)
 add_editor_input_test(editor_undo_keys_in_a_text_field editor_text_field_test.sh)
 add_editor_input_test(editor_word_longer_than_4kb editor_long_word_test.sh)
 add_editor_input_test(editor_window_and_dialog_keys editor_dialog_keys_test.sh)
+add_test(NAME gif_frame_count_is_one_rule
+  COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/gif_frame_count_test.sh
+          $<TARGET_FILE:dactyl> $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
 add_test(NAME editor_gif_export_checks_its_length
   COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_export_bounds_test.sh
           $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)

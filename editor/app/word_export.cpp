@@ -35,7 +35,7 @@ Problems GifExport::Start(const std::string& path, const Timeline& timeline, int
   }
   // Checked before anything is opened: a word lasting 1e10 s must not
   // become a 1-frame GIF, nor a frame count that overflows.
-  const double frames = std::floor(double(timeline.Duration()) * fps) + 1;
+  const double frames = cli::FrameCount(timeline.Duration(), fps);  // The CLI's rule.
   if (!std::isfinite(frames) || frames > kMaxGifFrames) {
     char text[160];
     std::snprintf(text, sizeof text,

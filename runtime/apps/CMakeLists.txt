@@ -21,6 +21,7 @@ install(TARGETS dactyl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # What both desktop programs share: the window (GLFW, GL 3.3 core, Dear
 # ImGui), the playback of a text and the letter strip that shows it.
 add_library(dactyl_app_window STATIC common/app_window.cpp common/input_queue.cpp dactyl/args.cpp
+  dactyl/output_caps.cpp
   common/player_state.cpp common/text_strip.cpp)
 target_include_directories(dactyl_app_window PUBLIC common dactyl)
 target_link_libraries(dactyl_app_window PUBLIC dactyl_core dactyl_gl PkgConfig::GLFW

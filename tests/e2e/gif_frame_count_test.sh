@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# One frame-count rule for every export: the editor's GIF of a word has as
+# many frames as `dactyl render --gif` of the same word at the same fps
+# (the editor took floor(duration x fps) + 1, the CLI ceil(...) + 1). Run by
+# ctest under xvfb-run as gif_frame_count_test.sh DACTYL EDITOR FIXTURE.
+set -euo pipefail
+dactyl="$1"
+editor="$2"
+fixture="$3"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+export XDG_CONFIG_HOME="$work/config" DACTYL_RECOVERY_DIR="$work/recovery"
+fail() { echo "FAIL: $*"; exit 1; }
+for word in Hello Bach Echo; do
+  cli="$("$dactyl" render "$fixture" --text "$word" --gif "$work/cli.gif" --fps 25 --size 16x16)"
+  cli_frames="$(sed -n 's/.*(\([0-9]*\) frames.*/\1/p' <<<"$cli")"
+  ed="$("$editor" "$fixture" --size 1280x800 --word "$word" --export "$work/ed.gif" --frames 400)"
+  ed_frames="$(sed -n 's/^Exported .* (\([0-9]*\) frames)$/\1/p' <<<"$ed" | head -1)"
+  [[ -n "$cli_frames" && "$cli_frames" == "$ed_frames" ]] ||
+    fail "$word: the CLI wrote $cli_frames frames, the editor ${ed_frames:-none}: $ed"
+done
+echo "GIF frame count: 1 passed, 0 failed"
