@@ -14,6 +14,7 @@
 #include "../panels/panels.h"
 #include "dactyl/alphabet_io.h"
 #include "dactyl/data_paths.h"
+#include "dactyl/editor/problem_list.h"
 #include "dactyl/editor/text_diff.h"
 #include "dactyl/editor/user_paths.h"
 #include "dactyl/file_util.h"
@@ -111,7 +112,8 @@ bool EditorApp::Open(std::string dir) {  // A copy: `dir` may be an entry of rec
   if (const Letter* first = doc_.FindLetter(state_.letter)) {
     state_.phase = std::max(0, first->gesture.HoldIndex());
   }
-  file_problems_ = loaded.problems;
+  // The checks of the whole alphabet are made again on every rebuild.
+  file_problems_ = WithoutWholeAlphabetChecks(loaded.problems, doc_.alphabet(), dir);
   // No check of the old alphabet outlives it, nor is its review shown
   // against the new one.
   collisions_->Open(doc_.alphabet(), doc_.dir());
@@ -194,7 +196,7 @@ void EditorApp::FinishCollisionCheck() {
 }
 
 void EditorApp::RebuildProblems() {
-  problems_ = file_problems_;
+  problems_ = CurrentProblems(file_problems_, doc_.alphabet(), doc_.dir());
   problems_.Append(collisions_->problems());
 }
 

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+#include "dactyl/editor/problem_list.h"
+
+#include <set>
+
+#include "dactyl/alphabet_io.h"
+
+namespace dactyl::editor {
+
+Problems WithoutWholeAlphabetChecks(const Problems& file_problems, const Alphabet& loaded,
+                                    const std::string& dir) {
+  std::set<std::string> stale;
+  for (const Problem& p : ValidateAlphabet(loaded, dir)) stale.insert(p.ToString());
+  Problems problems;
+  for (const Problem& p : file_problems) {
+    if (!stale.count(p.ToString())) problems.Add(p);
+  }
+  return problems;
+}
+
+Problems CurrentProblems(const Problems& file_problems, const Alphabet& current,
+                         const std::string& dir) {
+  Problems problems = file_problems;
+  problems.Append(ValidateAlphabet(current, dir));
+  return problems;
+}
+
+}  // namespace dactyl::editor
