@@ -412,7 +412,9 @@ void EditorApp::AdvancePlayback(float dt) {
     word_.Refresh();
     word_changes_ = changes_;
   }
-  if (state_.workspace == Workspace::kWord) {
+  // The word plays while its tab is open, whatever the viewport shows (its
+  // strip and clock are in that tab).
+  if (state_.word_tab) {
     word_.Advance(dt);
     if (word_.finished() && state_.word_loop && !word_.paused()) {
       word_end_wait_ += dt;
@@ -442,7 +444,7 @@ void EditorApp::AdvancePlayback(float dt) {
     }
     transition_key_ = key;
   }
-  if (state_.workspace == Workspace::kRelease && state_.transition_playing) {
+  if (state_.release_tab && state_.transition_playing) {
     state_.transition_time += dt * state_.speed;
     if (state_.transition_time > transition_span_ + 0.5f) {
       state_.transition_time = 0;
@@ -451,6 +453,48 @@ void EditorApp::AdvancePlayback(float dt) {
   since_change_ += dt;
   if (collisions_->Poll()) RebuildProblems();
   if (collisions_->due() && since_change_ > 0.3f) collisions_->Start(doc_.alphabet());
+}
+
+Workspace EditorApp::ShownWorkspace() const {
+  // The release workspace shows the letter until a cell is chosen.
+  return state_.workspace == Workspace::kRelease && transition_timeline_.keys.empty()
+             ? Workspace::kLetter
+             : state_.workspace;
+}
+
+std::string EditorApp::ViewportCaption() const {
+  char text[200];
+  switch (ShownWorkspace()) {
+    case Workspace::kWord:
+      std::snprintf(text, sizeof text, "Word preview: \"%.40s%s\", %.2f s", word_.text().c_str(),
+                    word_.text().size() > 40 ? "..." : "", word_.time());
+      return text;
+    case Workspace::kRelease: {
+      const Letter* from = doc_.FindLetter(state_.release_from);
+      const Letter* to = doc_.FindLetter(state_.release_to);
+      if (from == nullptr || to == nullptr) break;
+      std::snprintf(text, sizeof text, "Transition %s -> %s, %s, %.2f s", from->name.c_str(),
+                    to->name.c_str(),
+                    state_.through_release ? "through the release" : "release skipped",
+                    state_.transition_time);
+      return text;
+    }
+    case Workspace::kLetter:
+      break;
+  }
+  const Letter* letter = doc_.FindLetter(state_.letter);
+  if (letter == nullptr) return "No letter";
+  if (state_.playing || state_.time > 0) {
+    std::snprintf(text, sizeof text, "Letter %s, playing, %.2f s", letter->name.c_str(),
+                  state_.time);
+  } else {
+    const int hold = letter->gesture.HoldIndex();
+    const int last = static_cast<int>(letter->gesture.phases.size()) - 1;
+    std::snprintf(text, sizeof text, "Letter %s, phase %d%s", letter->name.c_str(),
+                  state_.phase + 1,
+                  state_.phase == hold ? " (hold)" : state_.phase == last ? " (release)" : "");
+  }
+  return text;
 }
 
 void EditorApp::Frame(int width, int height, float dt) {
@@ -527,6 +571,16 @@ void EditorApp::Frame(int width, int height, float dt) {
   DrawProblemsPanel(*this, ImVec2(kLeftWidth + center_w * 0.55f, h - kBottomHeight),
                     ImVec2(center_w * 0.45f, kBottomHeight));
   viewport_ = {kLeftWidth, top, center_w, h - top - kBottomHeight};
+  // What the viewport plays, in its top-left corner.
+  {
+    const std::string caption = ViewportCaption();
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    const ImVec2 at(viewport_.x + 10, viewport_.y + 8);
+    const ImVec2 size = ImGui::CalcTextSize(caption.c_str());
+    draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
+                        IM_COL32(255, 255, 255, 190), 3);
+    draw->AddText(at, IM_COL32(30, 32, 36, 255), caption.c_str());
+  }
 
   Autosave(dt);
   DrawDialogs();
@@ -762,11 +816,7 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
   }
   Phase pose;
   const Letter* letter = doc_.FindLetter(state_.letter);
-  // The release workspace shows the letter until a cell is chosen.
-  const Workspace shown = state_.workspace == Workspace::kRelease &&
-                                  transition_timeline_.keys.empty()
-                              ? Workspace::kLetter
-                              : state_.workspace;
+  const Workspace shown = ShownWorkspace();
   switch (shown) {
     case Workspace::kWord:
       word_.Sample(&pose);

@@ -119,8 +119,10 @@ class EditorApp {
   // distance. Done whenever another letter is selected or the hand is
   // mirrored, and by View -> Frame the letter.
   void FrameLetter();
-  void HandleShortcuts();
-  void HandleViewportMouse();
+  // What the viewport plays now, and its caption ("Letter A, phase 2
+  // (hold)", "Transition N -> A, release skipped, 0.47 s", "Word preview: ...").
+  Workspace ShownWorkspace() const;
+  std::string ViewportCaption() const;
 
   Document doc_;
   AlphabetFiles files_;  // What the files held as last loaded or saved.

@@ -124,6 +124,7 @@ void DrawAlphabetPanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
     const bool selected = app.state().letter == id;
     if (ImGui::Selectable(label.c_str(), selected, 0, ImVec2(cell, cell))) {
       app.state().letter = id;
+      app.state().ShowLetter();
       app.state().phase = std::max(0, letter.gesture.HoldIndex());
       app.state().time = 0;
     }

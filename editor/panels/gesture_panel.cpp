@@ -32,7 +32,10 @@ void DrawGesturePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
     if (p == g.HoldIndex()) label += "  (hold)";
     if (p == g.ReleaseIndex()) label += "  (release)";
     ImGui::PushID(p);
-    if (ImGui::Selectable(label.c_str(), state.phase == p)) state.phase = p;
+    if (ImGui::Selectable(label.c_str(), state.phase == p)) {
+      state.phase = p;
+      state.ShowLetter();
+    }
     ImGui::PopID();
   }
   ImGui::Separator();

@@ -38,12 +38,14 @@ void DrawPhaseSliders(EditorApp& app) {
     if (ImGui::SliderFloat("##v", &value, info.min, info.max, format.c_str(),
                            ImGuiSliderFlags_AlwaysClamp)) {
       app.Execute(SetDof(state.letter, state.phase, d, phase[d], value));
+      state.ShowLetter();  // What is edited is what the viewport shows.
     }
     if (ImGui::IsItemDeactivatedAfterEdit()) app.history().Seal();
     if (ImGui::IsItemHovered() || ImGui::IsItemActive()) state.hovered_dof = d;
     ImGui::SameLine();
     if (ImGui::SmallButton("0") && phase[d] != 0) {
       app.Execute(SetDof(state.letter, state.phase, d, phase[d], 0));
+      state.ShowLetter();
       app.history().Seal();
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Reset %s to 0", info.name.data());

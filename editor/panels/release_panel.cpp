@@ -40,6 +40,7 @@ void Select(EditorState& state, const Document& doc, int from, int to) {
   state.release_from = doc.IdAt(from);
   state.release_to = doc.IdAt(to);
   state.transition_playing = true;
+  state.workspace = Workspace::kRelease;  // The chosen cell is what plays.
 }
 
 // One swatch of the legend.

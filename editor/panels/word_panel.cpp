@@ -21,7 +21,10 @@ void DrawWordPreview(EditorApp& app) {
   // The whole text, however long (a loaded file may hold 64 KB).
   std::string text = word.text();
   ImGui::SetNextItemWidth(-1);
-  if (InputString("##word", "type a word or a sentence to spell", &text)) word.SetText(text);
+  if (InputString("##word", "type a word or a sentence to spell", &text)) {
+    word.SetText(text);
+    state.workspace = Workspace::kWord;  // The word being typed is what plays.
+  }
   if (ImGui::Button(word.paused() ? "Play" : "Pause")) word.TogglePause();
   ImGui::SameLine();
   if (ImGui::Button("|<")) word.Restart();

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The two tabbed windows and what they make the viewport play: the release
-// table's tab plays the selected cell's transition; otherwise the word
-// preview's tab plays the word; otherwise the selected letter.
+// The two tabbed windows and what they make the viewport play: the tab
+// turned to last (the release table's plays the selected cell's
+// transition, the word preview's the word), or the selected letter once a
+// phase is edited (EditorState::ShowTabs, ShowLetter).
 #include "../app/editor_app.h"
 #include "panels.h"
 
@@ -15,12 +16,6 @@ ImGuiTabItemFlags Select(const std::string& wanted, const char* name) {
 
 // The tab asked for on the command line, until both windows have drawn.
 std::string initial;
-
-void UpdateWorkspace(EditorState& state) {
-  state.workspace = state.release_tab ? Workspace::kRelease
-                    : state.word_tab  ? Workspace::kWord
-                                      : Workspace::kLetter;
-}
 
 }  // namespace
 
@@ -44,7 +39,6 @@ void DrawSidePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
     ImGui::EndTabBar();
   }
   ImGui::End();
-  UpdateWorkspace(app.state());
 }
 
 void DrawBottomPanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
@@ -66,7 +60,7 @@ void DrawBottomPanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
   }
   ImGui::End();
   initial.clear();  // Both windows have taken it.
-  UpdateWorkspace(app.state());
+  app.state().ShowTabs();  // After both panels (the side one draws first).
 }
 
 }  // namespace dactyl::editor

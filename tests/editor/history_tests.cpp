@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The editor's document model and undo history, without a window.
 #include "dactyl/editor/history.h"
+#include "dactyl/editor/editor_state.h"
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,26 @@ namespace {
 
 Document FixtureDocument() {
   return Document(testing::LoadFixture(), testing::FixtureDir());
+}
+
+TEST(EditorStateTest, TheViewportFollowsTheTabTurnedToLastAndTheEditedLetter) {
+  EditorState state;
+  auto frame = [&](bool release, bool word) {
+    state.release_tab = release;
+    state.word_tab = word;
+    state.ShowTabs();
+    return state.workspace;
+  };
+  EXPECT_EQ(frame(false, false), Workspace::kLetter);
+  EXPECT_EQ(frame(false, true), Workspace::kWord);  // The word tab opened.
+  EXPECT_EQ(frame(false, true), Workspace::kWord);
+  // A slider dragged with the word tab open: the letter is shown (it kept
+  // showing the word, so the drag changed nothing on screen).
+  state.ShowLetter();
+  EXPECT_EQ(frame(false, true), Workspace::kLetter);
+  EXPECT_EQ(frame(true, true), Workspace::kRelease);  // The release tab opened.
+  EXPECT_EQ(frame(false, true), Workspace::kWord);    // Closed: the word tab's turn.
+  EXPECT_EQ(frame(false, false), Workspace::kLetter);
 }
 
 TEST(HistoryTest, AValuePastItsLimitIsTakenAsTheLimit) {

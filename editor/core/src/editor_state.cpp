@@ -5,6 +5,20 @@
 
 namespace dactyl::editor {
 
+void EditorState::ShowTabs() {
+  if (release_tab && !shown_release_tab) {
+    workspace = Workspace::kRelease;
+  } else if (word_tab && !shown_word_tab) {
+    workspace = Workspace::kWord;
+  } else if (workspace == Workspace::kRelease && !release_tab) {
+    workspace = word_tab ? Workspace::kWord : Workspace::kLetter;
+  } else if (workspace == Workspace::kWord && !word_tab) {
+    workspace = release_tab ? Workspace::kRelease : Workspace::kLetter;
+  }
+  shown_release_tab = release_tab;
+  shown_word_tab = word_tab;
+}
+
 void EditorState::Clamp(const Document& doc) {
   if (doc.IndexOf(release_from) < 0 || doc.IndexOf(release_to) < 0) {
     release_from = release_to = -1;

@@ -25,9 +25,13 @@ struct EditorState {
   bool ghosts = false;    // The previous and next phase, see-through.
   bool left_hand = false; // Mirrored: a left hand, in every view and export.
 
+  // What the viewport plays: the tab the author turned to last, or the
+  // letter once a phase is edited or another letter chosen (ShowTabs,
+  // ShowLetter).
   Workspace workspace = Workspace::kLetter;
   bool release_tab = false;  // The side panel shows the release table.
   bool word_tab = false;     // The bottom panel shows the word preview.
+  bool shown_release_tab = false, shown_word_tab = false;  // Last frame's.
   // The release-table cell: letters from -> to, and how its transition
   // plays in the viewport.
   LetterId release_from = -1, release_to = -1;
@@ -41,6 +45,14 @@ struct EditorState {
   // by undo, a phase removed): falls back to the first letter and the last
   // valid phase.
   void Clamp(const Document& doc);
+
+  // Once a frame, after both tabbed panels: a tab just opened takes the
+  // viewport; closing the tab the viewport plays hands it to the other
+  // open one, or to the letter.
+  void ShowTabs();
+  // A phase was edited or a letter or phase chosen: the viewport shows it,
+  // whatever tab is open.
+  void ShowLetter() { workspace = Workspace::kLetter; }
 };
 
 }  // namespace dactyl::editor
