@@ -520,8 +520,25 @@ Problems CheckFileRoles(const Alphabet& alphabet, const std::string& dir) {
                                             alphabet.release_table_file +
                                             "' is the manifest's own file");
   }
+  // Names and files counted once; LetterProblem (which looks at every
+  // letter) only says what is wrong with a letter found wrong, so that a
+  // save of thousands of letters stays linear.
+  std::map<std::string, int> names, files;  // Folded, with how many letters have each.
+  std::vector<std::string> folded_names, folded_files;
+  for (const Letter& letter : alphabet.letters) {
+    folded_names.push_back(FoldForMatching(letter.name));
+    folded_files.push_back(FoldFileName(letter.file));
+    ++names[folded_names.back()];
+    ++files[folded_files.back()];
+  }
   for (size_t i = 0; i < alphabet.letters.size(); ++i) {
     const Letter& letter = alphabet.letters[i];
+    const bool shared = names[folded_names[i]] > 1 || files[folded_files[i]] > 1;
+    if (!shared && !letter.name.empty() && !HasControlCharacter(letter.name) &&
+        IsSafeFileName(letter.file) && !SameFileName(letter.file, kManifestFileName) &&
+        !SameFileName(letter.file, alphabet.release_table_file)) {
+      continue;
+    }
     const std::string problem = LetterProblem(alphabet, letter.name, letter.file,
                                               static_cast<int>(i));
     if (!problem.empty()) problems.AddError(manifest_path, 0, problem);

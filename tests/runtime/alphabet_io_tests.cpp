@@ -272,6 +272,17 @@ TEST(AlphabetIoTest, TheLinesOfTenThousandLettersAreRight) {
             "case-insensitively)");
 }
 
+TEST(AlphabetIoTest, FileRolesNameEveryLetterInvolved) {
+  Alphabet a = testing::LoadFixture();
+  EXPECT_TRUE(CheckFileRoles(a, "fx").empty());
+  a.letters[1].file = "a.XML";  // A's file, on Windows and macOS.
+  a.letters[2].file = "release.xml";
+  const Problems p = CheckFileRoles(a, "fx");
+  ASSERT_EQ(p.ErrorCount(), 3) << p.ToString();  // A and B share one; C is the table's.
+  EXPECT_NE(p.ToString().find("'C': file 'release.xml' is the release table's file"),
+            std::string::npos);
+}
+
 TEST(AlphabetIoTest, NamesWindowsCannotHoldAndControlCharacters) {
   for (const char* bad : {"CON", "con.xml", "NUL.xml", "com1.xml", "LPT9", "A.", "A ", "a:b"}) {
     EXPECT_TRUE(IsReservedOnWindows(bad)) << bad;
