@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The editor's document model and undo history, without a window.
+#include "dactyl/editor/alphabet_files.h"
 #include "dactyl/editor/history.h"
 #include "dactyl/editor/editor_state.h"
 
@@ -183,11 +184,14 @@ TEST(HistoryTest, RandomEditsUndoToTheOriginalAndRedoToTheEdited) {
 TEST(DocumentTest, SavingWritesOnlyTheChangedLetter) {
   testing::TempDir dir;
   ASSERT_EQ(std::system(("cp -r '" + testing::FixtureDir() + "/.' '" + dir.path() + "'").c_str()), 0);
-  Document doc(*LoadAlphabet(dir.path()).value, dir.path());
-  ASSERT_FALSE(doc.Save().HasErrors());  // Normalizes the fixture's files.
+  FileStamps stamps;
+  Document doc(*LoadAlphabet(dir.path(), &stamps).value, dir.path());
+  AlphabetFiles files(doc, stamps);  // The editor's save.
   History history;
   history.Execute(doc, SetDof(doc.IdAt(0), 0, 4, 0, 33));
-  ASSERT_FALSE(doc.Save().HasErrors());
+  const AlphabetFiles::Outcome out = files.Save(doc, false);
+  ASSERT_TRUE(out.saved()) << out.problems.ToString();
+  EXPECT_EQ(out.written, std::vector<std::string>{doc.alphabet().letters[0].file});
   history.MarkSaved();
   const Result<Alphabet> back = LoadAlphabet(dir.path());
   ASSERT_TRUE(back.ok());

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 
-#include "dactyl/alphabet_io.h"
 
 namespace dactyl::editor {
 
@@ -87,8 +86,6 @@ void Document::SetSettings(const Alphabet& settings) {
   alphabet_.timing = settings.timing;
   alphabet_.release_table_file = settings.release_table_file;
 }
-
-Problems Document::Save() const { return SaveAlphabet(dir_, alphabet_); }
 
 bool Document::operator==(const Document& o) const {
   if (ids_ != o.ids_ || alphabet_.release_table != o.alphabet_.release_table ||

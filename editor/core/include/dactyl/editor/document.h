@@ -46,8 +46,6 @@ class Document {
   // `settings` (its letters are ignored).
   void SetSettings(const Alphabet& settings);
 
-  // Writes every file that changed; see SaveAlphabet.
-  Problems Save() const;
 
   bool operator==(const Document& o) const;
   bool operator!=(const Document& o) const { return !(*this == o); }
