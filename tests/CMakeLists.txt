@@ -7,41 +7,54 @@ include(GoogleTest)
 # tests and the benchmark compare the runtime's FK with.
 add_library(dactyl_test_support STATIC support/naive_forward_kinematics.cpp
   support/random_poses.cpp)
-target_include_directories(dactyl_test_support PUBLIC support)
-target_link_libraries(dactyl_test_support PUBLIC dactyl_core glm::glm)
+# The tests also reach the collision library's private headers (the sweep
+# and the batch kernels are checked against scalar references).
+target_include_directories(dactyl_test_support PUBLIC support
+  ${PROJECT_SOURCE_DIR}/runtime/collision/src ${PROJECT_SOURCE_DIR}/runtime/src)
+target_link_libraries(dactyl_test_support PUBLIC dactyl_core dactyl_collision glm::glm)
 
+# dactyl_core, one folder of tests for each of its folders.
 add_executable(dactyl_runtime_tests
-  runtime/alphabet_io_tests.cpp
-  runtime/batch_kinematics_tests.cpp
-  runtime/collision_progress_tests.cpp
-  runtime/collision_tests.cpp
-  runtime/crash_safe_save_tests.cpp
-  runtime/bundled_alphabets_tests.cpp
   runtime/german_alphabet_tests.cpp
   runtime/international_alphabet_tests.cpp
-  runtime/dof_tests.cpp
-  runtime/forward_kinematics_tests.cpp
-  runtime/gltf_export_tests.cpp
-  runtime/gesture_io_tests.cpp
-  runtime/hand_model_io_tests.cpp
-  runtime/data_paths_tests.cpp
-  runtime/malformed_files_tests.cpp
-  runtime/mesh_io_tests.cpp
-  runtime/release_table_tests.cpp
-  runtime/sample_tests.cpp
-  runtime/speller_tests.cpp
-  runtime/sweep_refinement_tests.cpp
-  runtime/timing_tests.cpp
+  runtime/export/gltf_export_tests.cpp
+  runtime/io/alphabet_io_tests.cpp
+  runtime/io/crash_safe_save_tests.cpp
+  runtime/io/data_paths_tests.cpp
+  runtime/io/gesture_io_tests.cpp
+  runtime/io/hand_model_io_tests.cpp
+  runtime/io/malformed_files_tests.cpp
+  runtime/io/mesh_io_tests.cpp
+  runtime/model/dof_tests.cpp
+  runtime/model/forward_kinematics_tests.cpp
+  runtime/motion/release_table_tests.cpp
+  runtime/motion/sample_tests.cpp
+  runtime/motion/speller_tests.cpp
+  runtime/motion/timing_tests.cpp
 )
 target_link_libraries(dactyl_runtime_tests PRIVATE dactyl_core
   dactyl_test_support GTest::gtest_main)
-# The sweep's refinement decisions are tested against a scalar reference.
 target_include_directories(dactyl_runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 target_compile_definitions(dactyl_runtime_tests PRIVATE
   DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DACTYL_XMLLINT="${XMLLINT}")
 gtest_discover_tests(dactyl_runtime_tests DISCOVERY_TIMEOUT 60)
+
+# dactyl_collision.
+add_executable(dactyl_collision_tests
+  collision/batch_kinematics_tests.cpp
+  collision/bundled_alphabets_tests.cpp
+  collision/collision_progress_tests.cpp
+  collision/collision_tests.cpp
+  collision/sweep_refinement_tests.cpp
+)
+target_link_libraries(dactyl_collision_tests PRIVATE dactyl_collision
+  dactyl_test_support GTest::gtest_main)
+target_compile_definitions(dactyl_collision_tests PRIVATE
+  DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(dactyl_collision_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(dactyl_gl_tests
   gl/camera_tests.cpp
@@ -50,6 +63,7 @@ add_executable(dactyl_gl_tests
 )
 target_link_libraries(dactyl_gl_tests PRIVATE dactyl_core dactyl_gl GIF::GIF
   GTest::gtest_main)
+target_include_directories(dactyl_gl_tests PRIVATE support)
 target_compile_definitions(dactyl_gl_tests PRIVATE
   DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -59,6 +73,7 @@ add_executable(dactyl_editor_tests editor/alphabet_files_tests.cpp editor/collis
   editor/problem_list_tests.cpp
   editor/history_tests.cpp editor/release_review_tests.cpp editor/review_worker_tests.cpp)
 target_link_libraries(dactyl_editor_tests PRIVATE dactyl_editor_core GTest::gtest_main)
+target_include_directories(dactyl_editor_tests PRIVATE support)
 target_compile_definitions(dactyl_editor_tests PRIVATE
   DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -79,6 +94,7 @@ add_executable(dactyl_e2e_tests
 )
 target_include_directories(dactyl_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/apps)
 target_link_libraries(dactyl_e2e_tests PRIVATE dactyl_core dactyl_gl GTest::gtest_main)
+target_include_directories(dactyl_e2e_tests PRIVATE support)
 target_compile_definitions(dactyl_e2e_tests PRIVATE
   DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -12,17 +12,17 @@
 #include <glm/common.hpp>
 
 #include "../panels/panels.h"
-#include "dactyl/alphabet_io.h"
-#include "dactyl/data_paths.h"
+#include "dactyl/io/alphabet_io.h"
+#include "dactyl/io/data_paths.h"
 #include "dactyl/editor/problem_list.h"
 #include "dactyl/editor/text_diff.h"
 #include "dactyl/editor/user_paths.h"
-#include "dactyl/file_util.h"
-#include "dactyl/forward_kinematics.h"
-#include "dactyl/hand_model_io.h"
-#include "dactyl/mesh_io.h"
-#include "dactyl/sample.h"
-#include "dactyl/speller.h"
+#include "dactyl/io/file_util.h"
+#include "dactyl/model/forward_kinematics.h"
+#include "dactyl/io/hand_model_io.h"
+#include "dactyl/io/mesh_io.h"
+#include "dactyl/motion/sample.h"
+#include "dactyl/motion/speller.h"
 
 namespace dactyl::editor {
 namespace {

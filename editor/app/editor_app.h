@@ -18,9 +18,9 @@
 #include "dactyl/editor/release_review.h"
 #include "dactyl/gl/camera.h"
 #include "dactyl/gl/hand_renderer.h"
-#include "dactyl/hand_model.h"
-#include "dactyl/mesh.h"
-#include "dactyl/timeline.h"
+#include "dactyl/model/hand_model.h"
+#include "dactyl/model/mesh.h"
+#include "dactyl/motion/timeline.h"
 #include "player_state.h"
 #include "word_export.h"
 

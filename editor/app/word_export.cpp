@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "dactyl/forward_kinematics.h"
-#include "dactyl/gltf_export.h"
-#include "dactyl/sample.h"
+#include "dactyl/model/forward_kinematics.h"
+#include "dactyl/export/gltf_export.h"
+#include "dactyl/motion/sample.h"
 
 namespace dactyl::editor {
 

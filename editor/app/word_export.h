@@ -14,10 +14,10 @@
 #include "dactyl/gl/gif_writer.h"
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/gl/offscreen_target.h"
-#include "dactyl/hand_model.h"
-#include "dactyl/mesh.h"
+#include "dactyl/model/hand_model.h"
+#include "dactyl/model/mesh.h"
 #include "dactyl/problem.h"
-#include "dactyl/timeline.h"
+#include "dactyl/motion/timeline.h"
 #include "../../runtime/apps/dactyl/output_caps.h"
 
 namespace dactyl::editor {

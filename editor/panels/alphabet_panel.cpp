@@ -5,8 +5,8 @@
 #include <string>
 
 #include "../app/editor_app.h"
-#include "dactyl/alphabet_io.h"
-#include "dactyl/speller.h"
+#include "dactyl/io/alphabet_io.h"
+#include "dactyl/motion/speller.h"
 #include "panels.h"
 
 namespace dactyl::editor {

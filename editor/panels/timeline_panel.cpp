@@ -8,8 +8,8 @@
 #include <algorithm>
 
 #include "../app/editor_app.h"
-#include "dactyl/sample.h"
-#include "dactyl/timing.h"
+#include "dactyl/motion/sample.h"
+#include "dactyl/motion/timing.h"
 #include "panels.h"
 
 namespace dactyl::editor {

@@ -14,7 +14,7 @@ add_executable(dactyl
   dactyl/spell_command.cpp
   dactyl/text_input.cpp
 )
-target_link_libraries(dactyl PRIVATE dactyl_core dactyl_gl)
+target_link_libraries(dactyl PRIVATE dactyl_core dactyl_collision dactyl_gl)
 target_compile_options(dactyl PRIVATE -Wall -Wextra)
 install(TARGETS dactyl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

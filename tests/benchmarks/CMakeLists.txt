@@ -21,7 +21,7 @@ add_test(NAME gl_benchmarks_smoke
 # The collision benchmark compares with FCL, which nothing else uses.
 find_package(fcl REQUIRED)
 add_executable(dactyl_collision_benchmarks collision_benchmarks.cpp)
-target_link_libraries(dactyl_collision_benchmarks PRIVATE dactyl_core
+target_link_libraries(dactyl_collision_benchmarks PRIVATE dactyl_collision
   dactyl_test_support fcl
   benchmark::benchmark)
 target_compile_definitions(dactyl_collision_benchmarks PRIVATE

@@ -19,12 +19,12 @@
 
 #include <fcl/narrowphase/distance.h>
 
-#include "dactyl/alphabet_collisions.h"
-#include "dactyl/alphabet_io.h"
-#include "dactyl/batch_kinematics.h"
-#include "dactyl/forward_kinematics.h"
-#include "dactyl/hand_model_io.h"
-#include "dactyl/transition_sweep.h"
+#include "dactyl/collision/alphabet_collisions.h"
+#include "dactyl/io/alphabet_io.h"
+#include "batch_kinematics.h"
+#include "dactyl/model/forward_kinematics.h"
+#include "dactyl/io/hand_model_io.h"
+#include "transition_sweep.h"
 #include "bench_data.h"
 #include "random_poses.h"
 

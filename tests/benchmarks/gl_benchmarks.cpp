@@ -8,12 +8,12 @@
 
 #include <memory>
 
-#include "dactyl/forward_kinematics.h"
+#include "dactyl/model/forward_kinematics.h"
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/gl/headless_context.h"
 #include "dactyl/gl/offscreen_target.h"
-#include "dactyl/hand_model_io.h"
-#include "dactyl/mesh_io.h"
+#include "dactyl/io/hand_model_io.h"
+#include "dactyl/io/mesh_io.h"
 
 namespace dactyl::gl {
 namespace {

@@ -9,14 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "dactyl/alphabet_io.h"
-#include "dactyl/batch_kinematics.h"
-#include "dactyl/forward_kinematics.h"
-#include "dactyl/gltf_export.h"
-#include "dactyl/mesh_io.h"
-#include "dactyl/hand_model_io.h"
-#include "dactyl/sample.h"
-#include "dactyl/speller.h"
+#include "dactyl/io/alphabet_io.h"
+#include "batch_kinematics.h"
+#include "dactyl/model/forward_kinematics.h"
+#include "dactyl/export/gltf_export.h"
+#include "dactyl/io/mesh_io.h"
+#include "dactyl/io/hand_model_io.h"
+#include "dactyl/motion/sample.h"
+#include "dactyl/motion/speller.h"
 #include "naive_forward_kinematics.h"
 #include "bench_data.h"
 #include "random_poses.h"

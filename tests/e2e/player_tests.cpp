@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "../runtime/test_util.h"
+#include "test_util.h"
 #include "dactyl/gl/image.h"
 #include "common/player_state.h"
 

@@ -10,11 +10,11 @@
 
 #include <algorithm>
 
-#include "../runtime/test_util.h"
+#include "test_util.h"
 #include "dactyl/editor/history.h"
 #include "dactyl/editor/text_diff.h"
-#include "dactyl/gesture_io.h"
-#include "dactyl/release_table_io.h"
+#include "dactyl/io/gesture_io.h"
+#include "dactyl/io/release_table_io.h"
 
 namespace dactyl::editor {
 namespace {

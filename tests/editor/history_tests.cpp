@@ -8,8 +8,8 @@
 
 #include <random>
 
-#include "../runtime/test_util.h"
-#include "dactyl/alphabet_io.h"
+#include "test_util.h"
+#include "dactyl/io/alphabet_io.h"
 
 namespace dactyl::editor {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "../runtime/test_util.h"
+#include "test_util.h"
 
 namespace dactyl::editor {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "../runtime/test_util.h"
+#include "test_util.h"
 #include "dactyl/editor/command.h"
 #include "dactyl/editor/history.h"
 

@@ -8,8 +8,9 @@
 
 #include <string>
 
-#include "../runtime/test_util.h"
-#include "dactyl/alphabet_collisions.h"
+#include "test_util.h"
+#include "../collision/suggestion_text.h"
+#include "dactyl/collision/alphabet_collisions.h"
 #include "dactyl/editor/release_review.h"
 
 namespace dactyl::testing {

@@ -6,8 +6,8 @@
 #include <string_view>
 #include <vector>
 
-#include "dactyl/forward_kinematics.h"
-#include "dactyl/hand_model_io.h"
+#include "dactyl/model/forward_kinematics.h"
+#include "dactyl/io/hand_model_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

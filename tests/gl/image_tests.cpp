@@ -4,7 +4,7 @@
 #include <gif_lib.h>
 #include <gtest/gtest.h>
 
-#include "../runtime/test_util.h"
+#include "test_util.h"
 #include "dactyl/gl/gif_writer.h"
 #include "dactyl/gl/text_raster.h"
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "dactyl/alphabet_io.h"
-#include "dactyl/forward_kinematics.h"
-#include "dactyl/speller.h"
+#include "dactyl/io/alphabet_io.h"
+#include "dactyl/model/forward_kinematics.h"
+#include "dactyl/motion/speller.h"
 #include "test_util.h"
 
 namespace dactyl {

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "dactyl/alphabet_io.h"
-#include "dactyl/speller.h"
+#include "dactyl/io/alphabet_io.h"
+#include "dactyl/motion/speller.h"
 #include "test_util.h"
 
 namespace dactyl {

@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "dactyl/alphabet_io.h"
-#include "dactyl/hand_model_io.h"
+#include "dactyl/io/alphabet_io.h"
+#include "dactyl/io/hand_model_io.h"
 
 namespace dactyl::testing {
 

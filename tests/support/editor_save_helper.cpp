@@ -9,7 +9,7 @@
 
 #include <cstdio>
 
-#include "dactyl/alphabet_io.h"
+#include "dactyl/io/alphabet_io.h"
 #include "dactyl/editor/alphabet_files.h"
 #include "dactyl/editor/history.h"
 

@@ -8,9 +8,9 @@
 #include <glm/mat4x4.hpp>
 #include <vector>
 
-#include "dactyl/hand_model.h"
-#include "dactyl/phase.h"
-#include "dactyl/transform.h"
+#include "dactyl/model/hand_model.h"
+#include "dactyl/model/phase.h"
+#include "dactyl/model/transform.h"
 
 namespace dactyl::testing {
 

@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "dactyl/dof.h"
+#include "dactyl/model/dof.h"
 
 namespace dactyl::testing {
 

@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "dactyl/batch_kinematics.h"
-#include "dactyl/phase.h"
+#include "batch_kinematics.h"
+#include "dactyl/model/phase.h"
 
 namespace dactyl::testing {
 

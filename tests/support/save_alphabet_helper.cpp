@@ -4,7 +4,7 @@
 // write, fsync and rename (strace fault injection).
 #include <cstdio>
 
-#include "dactyl/alphabet_io.h"
+#include "dactyl/io/alphabet_io.h"
 
 int main(int argc, char** argv) {
   if (argc != 3) {

@@ -27,9 +27,9 @@
 #include <utility>
 #include <vector>
 
-#include "dactyl/file_util.h"
-#include "dactyl/hand_model.h"
-#include "dactyl/hand_model_io.h"
+#include "dactyl/io/file_util.h"
+#include "dactyl/model/hand_model.h"
+#include "dactyl/io/hand_model_io.h"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <cerrno>
 #include <cstring>
 
-#include "dactyl/gesture_io.h"
-#include "dactyl/release_table_io.h"
+#include "dactyl/io/gesture_io.h"
+#include "dactyl/io/release_table_io.h"
 
 namespace dactyl::editor {
 namespace {

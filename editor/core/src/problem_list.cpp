@@ -3,7 +3,7 @@
 
 #include <set>
 
-#include "dactyl/alphabet_io.h"
+#include "dactyl/io/alphabet_io.h"
 
 namespace dactyl::editor {
 

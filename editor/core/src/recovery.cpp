@@ -9,9 +9,9 @@
 #include <cstdlib>
 #include <functional>
 
-#include "dactyl/alphabet_io.h"
+#include "dactyl/io/alphabet_io.h"
 #include "dactyl/editor/user_paths.h"
-#include "dactyl/file_util.h"
+#include "dactyl/io/file_util.h"
 
 namespace dactyl::editor {
 namespace {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/editor/release_review.h"
 
-#include "dactyl/file_util.h"
+#include "dactyl/io/file_util.h"
 
 namespace dactyl::editor {
 

@@ -11,7 +11,7 @@
 #include <exception>
 #include <utility>
 
-#include "dactyl/alphabet_collisions.h"
+#include "dactyl/collision/alphabet_collisions.h"
 
 namespace dactyl::editor {
 namespace {

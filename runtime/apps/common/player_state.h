@@ -9,9 +9,9 @@
 #include <string>
 #include <string_view>
 
-#include "dactyl/alphabet.h"
-#include "dactyl/sample.h"
-#include "dactyl/speller.h"
+#include "dactyl/motion/alphabet.h"
+#include "dactyl/motion/sample.h"
+#include "dactyl/motion/speller.h"
 
 namespace dactyl::play {
 

@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "dactyl/speller.h"
+#include "dactyl/motion/speller.h"
 
 namespace dactyl::play {
 

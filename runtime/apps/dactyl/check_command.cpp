@@ -3,10 +3,10 @@
 #include <cstdio>
 
 #include "command.h"
-#include "dactyl/alphabet_collisions.h"
-#include "dactyl/alphabet_io.h"
-#include "dactyl/data_paths.h"
-#include "dactyl/hand_model_io.h"
+#include "dactyl/collision/alphabet_collisions.h"
+#include "dactyl/io/alphabet_io.h"
+#include "dactyl/io/data_paths.h"
+#include "dactyl/io/hand_model_io.h"
 #include "progress_line.h"
 
 namespace dactyl::cli {

@@ -3,10 +3,10 @@
 
 #include <cstdio>
 
-#include "dactyl/alphabet_io.h"
-#include "dactyl/data_paths.h"
-#include "dactyl/hand_model_io.h"
-#include "dactyl/mesh_io.h"
+#include "dactyl/io/alphabet_io.h"
+#include "dactyl/io/data_paths.h"
+#include "dactyl/io/hand_model_io.h"
+#include "dactyl/io/mesh_io.h"
 
 namespace dactyl::cli {
 namespace {

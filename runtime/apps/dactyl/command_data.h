@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "dactyl/alphabet.h"
-#include "dactyl/hand_model.h"
-#include "dactyl/mesh.h"
+#include "dactyl/motion/alphabet.h"
+#include "dactyl/model/hand_model.h"
+#include "dactyl/model/mesh.h"
 
 namespace dactyl::cli {
 

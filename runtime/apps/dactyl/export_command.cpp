@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: MIT
 // dactyl export DIR TEXT --out FILE.glb|.gltf: the spelled text as a glTF
-// 2.0 asset (runtime/include/dactyl/gltf_export.h).
+// 2.0 asset (runtime/include/dactyl/export/gltf_export.h).
 #include <chrono>
 #include <cstdio>
 
 #include "command.h"
 #include "command_data.h"
-#include "dactyl/data_paths.h"
-#include "dactyl/gltf_export.h"
-#include "dactyl/speller.h"
+#include "dactyl/io/data_paths.h"
+#include "dactyl/export/gltf_export.h"
+#include "dactyl/motion/speller.h"
 #include "output_caps.h"
 #include "output_files.h"
 #include "text_input.h"

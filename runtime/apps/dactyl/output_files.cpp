@@ -6,8 +6,8 @@
 
 #include <cstdio>
 
-#include "dactyl/alphabet_io.h"
-#include "dactyl/file_util.h"
+#include "dactyl/io/alphabet_io.h"
+#include "dactyl/io/file_util.h"
 
 namespace dactyl::cli {
 namespace {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "dactyl/alphabet.h"
+#include "dactyl/motion/alphabet.h"
 
 namespace dactyl::cli {
 

@@ -7,14 +7,14 @@
 
 #include "command.h"
 #include "command_data.h"
-#include "dactyl/alphabet_collisions.h"
-#include "dactyl/alphabet_io.h"
-#include "dactyl/data_paths.h"
-#include "dactyl/file_util.h"
-#include "dactyl/hand_model_io.h"
-#include "dactyl/gesture_io.h"
-#include "dactyl/release_table_io.h"
-#include "dactyl/release_tuning.h"
+#include "dactyl/collision/alphabet_collisions.h"
+#include "dactyl/io/alphabet_io.h"
+#include "dactyl/io/data_paths.h"
+#include "dactyl/io/file_util.h"
+#include "dactyl/io/hand_model_io.h"
+#include "dactyl/io/gesture_io.h"
+#include "dactyl/io/release_table_io.h"
+#include "dactyl/collision/release_tuning.h"
 #include "progress_line.h"
 
 namespace dactyl::cli {

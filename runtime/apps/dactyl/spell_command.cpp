@@ -4,9 +4,9 @@
 #include <string>
 
 #include "command.h"
-#include "dactyl/alphabet_io.h"
-#include "dactyl/data_paths.h"
-#include "dactyl/speller.h"
+#include "dactyl/io/alphabet_io.h"
+#include "dactyl/io/data_paths.h"
+#include "dactyl/motion/speller.h"
 #include "command_data.h"
 #include "text_input.h"
 

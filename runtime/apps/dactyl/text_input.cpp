@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string_view>
 
-#include "dactyl/file_util.h"
+#include "dactyl/io/file_util.h"
 #include "dactyl/problem.h"
 
 namespace dactyl::cli {

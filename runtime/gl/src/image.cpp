@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "dactyl/file_util.h"
+#include "dactyl/io/file_util.h"
 
 namespace dactyl::gl {
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "dactyl/file_util.h"
+#include "dactyl/io/file_util.h"
 
 namespace dactyl::gl {
 namespace {

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "dactyl/alphabet_io.h"
+#include "dactyl/io/alphabet_io.h"
 #include "dactyl/editor/command.h"
 #include "dactyl/editor/document.h"
 

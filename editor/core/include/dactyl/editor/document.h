@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "dactyl/alphabet.h"
+#include "dactyl/motion/alphabet.h"
 #include "dactyl/problem.h"
 
 namespace dactyl::editor {

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "dactyl/alphabet.h"
+#include "dactyl/motion/alphabet.h"
 #include "dactyl/problem.h"
 
 namespace dactyl::editor {

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "dactyl/alphabet.h"
-#include "dactyl/alphabet_collisions.h"
-#include "dactyl/collision.h"
-#include "dactyl/hand_model.h"
+#include "dactyl/motion/alphabet.h"
+#include "dactyl/collision/alphabet_collisions.h"
+#include "dactyl/collision/collision.h"
+#include "dactyl/model/hand_model.h"
 #include "dactyl/problem.h"
 #include "dactyl/progress.h"
 

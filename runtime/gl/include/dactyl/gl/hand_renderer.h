@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "dactyl/gl/camera.h"
-#include "dactyl/hand_model.h"
-#include "dactyl/mesh.h"
-#include "dactyl/transform.h"
+#include "dactyl/model/hand_model.h"
+#include "dactyl/model/mesh.h"
+#include "dactyl/model/transform.h"
 
 namespace dactyl::gl {
 

@@ -1,0 +1,21 @@
+# SPDX-License-Identifier: MIT
+# dactyl_collision: the hand's capsules and their contacts, the batch
+# kinematics, the swept check of a transition, the whole alphabet's release
+# suggestion and the tuning of the capsules' radii (docs/collisions.md).
+# Public: collision.h, alphabet_collisions.h, release_tuning.h; the sweep
+# and the batch kernels are private (src/).
+add_library(dactyl_collision STATIC
+  src/alphabet_collisions.cpp
+  src/batch_kinematics.cpp
+  src/collision.cpp
+  src/release_tuning.cpp
+  src/transition_sweep.cpp
+)
+target_include_directories(dactyl_collision PUBLIC include
+  PRIVATE src ${PROJECT_SOURCE_DIR}/runtime/src)
+target_link_libraries(dactyl_collision PUBLIC dactyl_core)
+target_compile_options(dactyl_collision PRIVATE -Wall -Wextra)
+# The batch kernels' square roots become one vector instruction when they
+# need not set errno (their arguments are never negative).
+set_source_files_properties(src/batch_kinematics.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-Wno-psabi")

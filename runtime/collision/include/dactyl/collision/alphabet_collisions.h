@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+// Collisions of an alphabet's gestures: penetrations in hold phases, and
+// for every ordered pair of letters whether the direct transition (release
+// skipped) and the path through the release are free of them. The release
+// table is tuned from the latter.
+#ifndef DACTYL_COLLISION_ALPHABET_COLLISIONS_H_
+#define DACTYL_COLLISION_ALPHABET_COLLISIONS_H_
+
+#include <string>
+#include <vector>
+
+#include "dactyl/motion/alphabet.h"
+#include "dactyl/collision/collision.h"
+#include "dactyl/model/hand_model.h"
+#include "dactyl/problem.h"
+#include "dactyl/progress.h"
+
+namespace dactyl {
+
+// A warning for every hold phase whose parts penetrate each other by more
+// than `tolerance`, naming the parts and the depth in mm.
+Problems CheckHoldCollisions(const Alphabet& alphabet, const HandModel& model,
+                             const std::string& dir,
+                             float tolerance = kDefaultCollisionTolerance);
+
+// The same for every phase of every gesture ("hold phase", "release
+// phase", "phase 2"), and for the swept path from each phase to the next
+// inside a gesture ("phase 1 -> hold phase: ... on the way"), which every
+// spelling of the letter plays. `progress` counts the letters checked (of
+// all, loaded or not); when it stops the check, the warnings found so far
+// come back.
+Problems CheckPhaseCollisions(const Alphabet& alphabet, const HandModel& model,
+                              const std::string& dir,
+                              float tolerance = kDefaultCollisionTolerance,
+                              const ProgressHook& progress = {});
+
+// What the collision check says about one ordered pair.
+struct ReleaseSuggestion {
+  int from = -1, to = -1;       // Indices into Alphabet::letters.
+  bool direct_collides = false; // hold(from) -> first(to) without release.
+  bool release_collides = false;// The same through from's release phase.
+  // The deepest contact found on each path, if any (the sweep stops at the
+  // first contacts it finds: not always the deepest of the path; see
+  // TransitionSweeper::set_first_contact_only). Its time is where on the path
+  // it is: the fraction of hold(from) -> first(to) for the direct path;
+  // 0 to 1 into the release and 1 to 2 from the release on for the other.
+  SweptContact direct_worst;
+  SweptContact release_worst;
+  // Skip the release where the direct transition is free.
+  bool skip() const { return !direct_collides; }
+};
+
+// Every ordered pair of loaded letters, in letter order. `progress` counts
+// the paths swept (2 n^2 + n for n loaded letters); when it stops the
+// sweep, nothing comes back.
+std::vector<ReleaseSuggestion> SuggestReleases(
+    const Alphabet& alphabet, const HandModel& model,
+    float tolerance = kDefaultCollisionTolerance, const ProgressHook& progress = {});
+
+// "thumb_3 / index_2 4.1 mm" for a contact.
+std::string DescribeContact(const CollisionModel& collisions, const Contact& c);
+
+// The same with where it is on its path (ReleaseSuggestion's times):
+// "thumb_3 / index_2 4.1 mm, 40 % of the way" for the direct path,
+// "..., 25 % of the way out of the release" for the path through it.
+std::string DescribePathContact(const CollisionModel& collisions, const SweptContact& c,
+                                bool through_release);
+
+// "A -> B collides even through the release: <DescribePathContact>", for a
+// suggestion whose release_collides is set.
+std::string DescribeReleaseCollision(const Alphabet& alphabet,
+                                     const CollisionModel& collisions,
+                                     const ReleaseSuggestion& s);
+
+}  // namespace dactyl
+
+#endif  // DACTYL_COLLISION_ALPHABET_COLLISIONS_H_

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// Small math types for the hand: a 3-vector and a rigid transform.
+//
+// Model space is right-handed, in metres: +x toward the viewer's right (the
+// thumb side of the right hand at rest), +y up (the fingers at rest), +z
+// toward the viewer (the palm's normal at rest).
+#ifndef DACTYL_MODEL_TRANSFORM_H_
+#define DACTYL_MODEL_TRANSFORM_H_
+
+namespace dactyl {
+
+struct Vec3 {
+  float x = 0, y = 0, z = 0;
+};
+
+inline Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline Vec3 operator*(Vec3 a, float s) { return {a.x * s, a.y * s, a.z * s}; }
+inline float Dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+// A rotation (its columns are the images of the unit axes) and a
+// translation: p' = x * p.x + y * p.y + z * p.z + t.
+struct Transform {
+  Vec3 x{1, 0, 0};
+  Vec3 y{0, 1, 0};
+  Vec3 z{0, 0, 1};
+  Vec3 t{0, 0, 0};
+
+  // The transform applied to point p.
+  Vec3 Apply(Vec3 p) const { return x * p.x + y * p.y + z * p.z + t; }
+  // The rotation applied to direction d.
+  Vec3 Rotate(Vec3 d) const { return x * d.x + y * d.y + z * d.z; }
+};
+
+// a * b: first b, then a.
+inline Transform operator*(const Transform& a, const Transform& b) {
+  return {a.Rotate(b.x), a.Rotate(b.y), a.Rotate(b.z), a.Apply(b.t)};
+}
+
+}  // namespace dactyl
+
+#endif  // DACTYL_MODEL_TRANSFORM_H_

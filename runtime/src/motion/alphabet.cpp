@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+#include "dactyl/motion/alphabet.h"
+
+namespace dactyl {
+
+int Alphabet::FindLetter(std::string_view name) const {
+  for (int i = 0; i < static_cast<int>(letters.size()); ++i) {
+    if (letters[i].name == name) return i;
+  }
+  return -1;
+}
+
+std::string_view HandednessName(Handedness h) {
+  return h == Handedness::kRight ? "right" : "left";
+}
+
+ReleaseSkipShare CountSkippedReleases(const Alphabet& alphabet) {
+  ReleaseSkipShare share;
+  int loaded = 0;
+  for (const Letter& letter : alphabet.letters) loaded += letter.loaded;
+  share.pairs = loaded * loaded;
+  for (const auto& [from, to] : alphabet.release_table.skipped_pairs()) {
+    const int a = alphabet.FindLetter(from), b = alphabet.FindLetter(to);
+    share.skipped += a >= 0 && b >= 0 && alphabet.letters[a].loaded && alphabet.letters[b].loaded;
+  }
+  return share;
+}
+
+}  // namespace dactyl
