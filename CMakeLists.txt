@@ -40,6 +40,7 @@ if(DACTYL_FUZZ)
   add_subdirectory(tests/fuzz)
   return()
 endif()
+add_subdirectory(app)
 add_subdirectory(runtime/apps)
 add_subdirectory(editor)
 

@@ -79,21 +79,19 @@ target_compile_definitions(dactyl_editor_tests PRIVATE
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dactyl_editor_tests DISCOVERY_TIMEOUT 60)
 
-# What the desktop programs share, without a window.
-add_executable(dactyl_app_tests apps/args_tests.cpp apps/input_queue_tests.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/apps/common/input_queue.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/apps/dactyl/args.cpp)
-target_include_directories(dactyl_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/apps)
-target_link_libraries(dactyl_app_tests PRIVATE GTest::gtest_main)
+# The shared layer (app/), without a window.
+add_executable(dactyl_app_tests app/camera_mouse_tests.cpp app/framing_tests.cpp
+  app/input_queue_tests.cpp app/options_tests.cpp app/release_stats_tests.cpp)
+target_link_libraries(dactyl_app_tests PRIVATE dactyl_app_window GTest::gtest_main)
+target_include_directories(dactyl_app_tests PRIVATE support)
+target_compile_definitions(dactyl_app_tests PRIVATE
+  DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dactyl_app_tests DISCOVERY_TIMEOUT 60)
 
 find_program(XVFB_RUN xvfb-run REQUIRED)
-add_executable(dactyl_e2e_tests
-  e2e/player_tests.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/apps/common/player_state.cpp
-)
-target_include_directories(dactyl_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/apps)
-target_link_libraries(dactyl_e2e_tests PRIVATE dactyl_core dactyl_gl GTest::gtest_main)
+add_executable(dactyl_e2e_tests e2e/player_tests.cpp)
+target_link_libraries(dactyl_e2e_tests PRIVATE dactyl_app GTest::gtest_main)
 target_include_directories(dactyl_e2e_tests PRIVATE support)
 target_compile_definitions(dactyl_e2e_tests PRIVATE
   DACTYL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -21,7 +21,7 @@
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/mesh.h"
 #include "dactyl/motion/timeline.h"
-#include "player_state.h"
+#include "dactyl/app/player_state.h"
 #include "word_export.h"
 
 namespace dactyl::editor {
@@ -90,7 +90,7 @@ class EditorApp {
   // it is due) and takes its result: a scripted run's last frame shows it.
   void FinishCollisionCheck();
   // The word preview: the same speller and release decisions as dactyl-play.
-  play::PlayerState& word() { return word_; }
+  app::PlayerState& word() { return word_; }
   // Reads a text file into the word preview; false with a message.
   bool LoadWordFile(const std::string& path, std::string* error);
   // Opens the export dialog for the word preview: glTF (`gif` false) or an
@@ -138,7 +138,7 @@ class EditorApp {
   Timeline letter_timeline_;
   Timeline transition_timeline_;
   float transition_start_ = 0, transition_span_ = 0;
-  play::PlayerState word_{doc_.alphabet()};
+  app::PlayerState word_{doc_.alphabet()};
   Problems file_problems_;        // From loading and saving.
   float since_change_ = 0;
   float word_end_wait_ = 0;       // Pause at the end of a looped word.

@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "../../runtime/apps/common/app_window.h"
-#include "../../runtime/apps/dactyl/args.h"
-#include "../../runtime/apps/dactyl/main_guard.h"
+#include "dactyl/app/app_window.h"
+#include "dactyl/app/options.h"
+#include "dactyl/app/main_guard.h"
 #include "dactyl/io/data_paths.h"
 #include "dactyl/editor/user_paths.h"
 #include "dactyl/io/file_util.h"
@@ -144,7 +144,7 @@ void OnScroll(GLFWwindow* w, double, double dy) {
 }
 
 int Run(int argc, char** argv) {
-  using namespace dactyl::cli;
+  using namespace dactyl::app;
   Args args;
   if (!ParseArgs(argc, argv, 1,
                  {"--data", "--size", "--frames", "--screenshot", "--letter", "--view",
@@ -170,7 +170,7 @@ int Run(int argc, char** argv) {
   const std::string dir = ResolveAlphabetDir(
       args.positional.empty() ? "international" : args.positional[0], data);
 
-  GLFWwindow* window = cli::OpenGlWindow("dactyl-editor", width, height, "Dactyl editor");
+  GLFWwindow* window = app::OpenGlWindow("dactyl-editor", width, height, "Dactyl editor");
   if (window == nullptr) return kExitProblems;
   glfwSwapInterval(frames_limit > 0 ? 0 : 1);
 
@@ -251,7 +251,7 @@ int Run(int argc, char** argv) {
     glfwSetDropCallback(window, OnDrop);
     glfwSetWindowFocusCallback(window, OnFocus);
 
-    cli::InitImGui(window, data, 16);
+    app::InitImGui(window, data, 16);
     ImGuiIO& io = ImGui::GetIO();
     // Software GL draws a frame in 50-150 ms: a double click needs time to
     // show in two of them.
@@ -279,7 +279,7 @@ int Run(int argc, char** argv) {
                              (frame == frames_limit ? review_wait : 0));
       }
       frame_start = wall_start;
-      cli::PollEvents(window);
+      app::PollEvents(window);
       if (app.close_allowed()) break;
       if (glfwWindowShouldClose(window)) {
         if (frames_limit > 0 || app.RequestClose()) break;
@@ -308,7 +308,7 @@ int Run(int argc, char** argv) {
       win.last_x = x;
       win.last_y = y;
 
-      cli::NewImGuiFrame();
+      app::NewImGuiFrame();
       const double ui_start = ThreadCpuSeconds();
       app.Frame(win_w, win_h, dt);
       ImGui::Render();
@@ -323,7 +323,7 @@ int Run(int argc, char** argv) {
       frame_cpu.push_back(ThreadCpuSeconds() - cpu_start);
       if (frame == 1) first_frame = WallSeconds() - open_start;
       if (frames_limit > 0 && frame >= frames_limit) {
-        if (!cli::SaveScreenshot(args.Get("--screenshot"), fb_w, fb_h)) {
+        if (!app::SaveScreenshot(args.Get("--screenshot"), fb_w, fb_h)) {
           exit_code = kExitProblems;
         }
         break;
@@ -355,7 +355,7 @@ int Run(int argc, char** argv) {
       SaveWindowSize(w, h);
     }
   }  // The app's GL objects go before the context.
-  cli::CloseGlWindow(window);
+  app::CloseGlWindow(window);
   return exit_code;
 }
 
@@ -363,5 +363,5 @@ int Run(int argc, char** argv) {
 
 // Out of memory (or any other escape) ends with a message, not an abort.
 int main(int argc, char** argv) {
-  return dactyl::cli::RunGuarded("dactyl-editor", Run, argc, argv);
+  return dactyl::app::RunGuarded("dactyl-editor", Run, argc, argv);
 }

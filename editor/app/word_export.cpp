@@ -1,12 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "word_export.h"
 
-#include <epoxy/gl.h>
-
 #include <cmath>
 #include <cstdio>
 
-#include "dactyl/model/forward_kinematics.h"
 #include "dactyl/export/gltf_export.h"
 #include "dactyl/motion/sample.h"
 
@@ -35,7 +32,7 @@ Problems GifExport::Start(const std::string& path, const Timeline& timeline, int
   }
   // Checked before anything is opened: a word lasting 1e10 s must not
   // become a 1-frame GIF, nor a frame count that overflows.
-  const double frames = cli::FrameCount(timeline.Duration(), fps);  // The CLI's rule.
+  const double frames = app::FrameCount(timeline.Duration(), fps);  // The CLI's rule.
   if (!std::isfinite(frames) || frames > kMaxGifFrames) {
     char text[160];
     std::snprintf(text, sizeof text,
@@ -45,12 +42,10 @@ Problems GifExport::Start(const std::string& path, const Timeline& timeline, int
     problems.AddError(path, 0, text);
     return problems;
   }
-  std::string error;
-  if (!target_.Create(size, size, 4, &error)) {
-    problems.AddError(path, 0, "cannot render the frames: " + error);
-    return problems;
+  for (const Problem& p : frames_.Create(size, size, 4)) {
+    problems.AddError(path, 0, "cannot render the frames: " + p.message);
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (problems.HasErrors()) return problems;
   auto writer = std::make_unique<gl::GifWriter>();
   problems = writer->Open(path, size, size, static_cast<int>(std::lround(100.0 / fps)));
   if (problems.HasErrors()) return problems;
@@ -68,34 +63,27 @@ Problems GifExport::Start(const std::string& path, const Timeline& timeline, int
 Problems GifExport::Step(const HandModel& model, gl::HandRenderer& renderer, int frames) {
   Problems problems;
   if (!writer_) return problems;
-  nodes_.resize(model.node_count());
   gl::RenderOptions options;
   options.mirror = left_;
   Phase pose;
-  gl::Image image;
   for (int i = 0; i < frames && done_ < total_; ++i, ++done_) {
     SampleTimeline(timeline_, static_cast<float>(done_) / fps_, &pose);
-    ComputeForwardKinematics(model, pose, nodes_.data(), model.node_count());
-    target_.Bind();
-    renderer.Draw(nodes_.data(), camera_, target_.width(), target_.height(), options);
-    target_.Read(&image);
-    problems.Append(writer_->AddFrame(image));
+    problems.Append(writer_->AddFrame(frames_.Render(model, renderer, pose, camera_, options)));
     if (problems.HasErrors()) break;
   }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (problems.HasErrors()) {
     Cancel();
   } else if (done_ >= total_) {
     problems.Append(writer_->Finish());
     writer_.reset();
-    target_.Release();
+    frames_.Release();
   }
   return problems;
 }
 
 void GifExport::Cancel() {
   writer_.reset();  // Its destructor discards the unfinished file.
-  target_.Release();
+  frames_.Release();
   done_ = total_ = 0;
 }
 

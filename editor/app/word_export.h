@@ -13,12 +13,12 @@
 #include "dactyl/gl/camera.h"
 #include "dactyl/gl/gif_writer.h"
 #include "dactyl/gl/hand_renderer.h"
-#include "dactyl/gl/offscreen_target.h"
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/mesh.h"
 #include "dactyl/problem.h"
 #include "dactyl/motion/timeline.h"
-#include "../../runtime/apps/dactyl/output_caps.h"
+#include "dactyl/app/output_caps.h"
+#include "dactyl/app/pose_renderer.h"
 
 namespace dactyl::editor {
 
@@ -28,7 +28,7 @@ Problems ExportWordGltf(const std::string& path, const HandModel& model,
                         const std::string& text, bool left);
 
 // The most frames a GIF export writes: the command line's cap.
-inline constexpr int kMaxGifFrames = cli::kMaxFrames;
+inline constexpr int kMaxGifFrames = app::kMaxFrames;
 
 class GifExport {
  public:
@@ -49,11 +49,10 @@ class GifExport {
 
  private:
   std::unique_ptr<gl::GifWriter> writer_;
-  gl::OffscreenTarget target_;
+  app::PoseRenderer frames_;
   Timeline timeline_;
   gl::Camera camera_;
   std::string path_;
-  std::vector<Transform> nodes_;
   bool left_ = false;
   int fps_ = 25, done_ = 0, total_ = 0;
 };

@@ -17,5 +17,5 @@ add_library(dactyl_editor_core STATIC
 )
 target_include_directories(dactyl_editor_core PUBLIC include)
 find_package(Threads REQUIRED)
-target_link_libraries(dactyl_editor_core PUBLIC dactyl_core dactyl_collision Threads::Threads)
+target_link_libraries(dactyl_editor_core PUBLIC dactyl_app Threads::Threads)
 target_compile_options(dactyl_editor_core PRIVATE -Wall -Wextra)

@@ -9,12 +9,12 @@
 
 #include "../app/editor_app.h"
 #include "panels.h"
-#include "text_strip.h"
+#include "dactyl/app/text_strip.h"
 
 namespace dactyl::editor {
 
 void DrawWordPreview(EditorApp& app) {
-  play::PlayerState& word = app.word();
+  app::PlayerState& word = app.word();
   EditorState& state = app.state();
   static char path[1024] = "";
   static std::string error;
@@ -55,7 +55,7 @@ void DrawWordPreview(EditorApp& app) {
                                   2 * ImGui::GetStyle().WindowPadding.y),
                     true,
                     ImGuiWindowFlags_NoScrollbar);
-  play::DrawTextStrip(word.text(), word.spelled(), word.text().empty() ? -1 : sample.letter,
+  app::DrawTextStrip(word.text(), word.spelled(), word.text().empty() ? -1 : sample.letter,
                       ImGui::GetContentRegionAvail().x);
   ImGui::EndChild();
   ImGui::PopStyleColor();

@@ -9,14 +9,14 @@
 
 #include "test_util.h"
 #include "dactyl/gl/image.h"
-#include "common/player_state.h"
+#include "dactyl/app/player_state.h"
 
 namespace dactyl {
 namespace {
 
 TEST(PlayerStateTest, AppendingKeepsThePlayhead) {
   const Alphabet alphabet = testing::LoadFixture();
-  play::PlayerState state(alphabet);
+  app::PlayerState state(alphabet);
   state.SetText("AB");
   state.Advance(0.2f);
   EXPECT_FLOAT_EQ(state.time(), 0.2f);
@@ -38,7 +38,7 @@ TEST(PlayerStateTest, AppendingKeepsThePlayhead) {
 
 TEST(PlayerStateTest, PauseSpeedAndRestart) {
   const Alphabet alphabet = testing::LoadFixture();
-  play::PlayerState state(alphabet);
+  app::PlayerState state(alphabet);
   state.SetText("HELLO");
   state.Advance(0.5f);
   state.TogglePause();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/editor/release_review.h"
 
+#include "dactyl/app/release_stats.h"
 #include "dactyl/io/file_util.h"
 
 namespace dactyl::editor {
@@ -20,12 +21,11 @@ bool ReleaseReview::Update(const Alphabet& alphabet, const ProgressHook& progres
   size_ = static_cast<int>(alphabet.letters.size());
   names_.clear();
   for (const Letter& letter : alphabet.letters) names_.push_back(letter.name);
-  cells_.assign(static_cast<size_t>(size_) * size_, ReleaseSuggestion{});
-  valid_.assign(static_cast<size_t>(size_) * size_, false);
-  for (const ReleaseSuggestion& s : suggestions) {
-    const size_t i = static_cast<size_t>(s.from) * size_ + s.to;
-    cells_[i] = s;
-    valid_[i] = true;
+  suggestions_ = suggestions;
+  cells_.assign(static_cast<size_t>(size_) * size_, -1);
+  for (size_t k = 0; k < suggestions_.size(); ++k) {
+    const ReleaseSuggestion& s = suggestions_[k];
+    cells_[static_cast<size_t>(s.from) * size_ + s.to] = static_cast<int>(k);
   }
   return true;
 }
@@ -41,29 +41,11 @@ bool ReleaseReview::MadeFor(const Alphabet& alphabet) const {
 const ReleaseSuggestion* ReleaseReview::At(int from, int to) const {
   if (from < 0 || to < 0 || from >= size_ || to >= size_) return nullptr;
   const size_t i = static_cast<size_t>(from) * size_ + to;
-  return valid_[i] ? &cells_[i] : nullptr;
+  return cells_[i] >= 0 ? &suggestions_[cells_[i]] : nullptr;
 }
 
 ReleaseReview::Counts ReleaseReview::Count(const Alphabet& alphabet) const {
-  Counts c;
-  for (int a = 0; a < size_; ++a) {
-    for (int b = 0; b < size_; ++b) {
-      const ReleaseSuggestion* s = At(a, b);
-      if (s == nullptr || a >= static_cast<int>(alphabet.letters.size()) ||
-          b >= static_cast<int>(alphabet.letters.size())) {
-        continue;
-      }
-      const bool skipped = alphabet.release_table.IsSkipped(alphabet.letters[a].name,
-                                                            alphabet.letters[b].name);
-      ++c.pairs;
-      c.skipped += skipped;
-      c.suggested_skips += s->skip();
-      c.disagreements += skipped != s->skip();
-      c.direct_collides += s->direct_collides;
-      c.stuck += s->release_collides;
-    }
-  }
-  return c;
+  return app::CountReleaseStats(alphabet, suggestions_);
 }
 
 bool ReleaseReview::Shows(const Alphabet& alphabet, int from, int to,

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "command.h"
+#include "dactyl/app/release_stats.h"
 #include "dactyl/collision/alphabet_collisions.h"
 #include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/data_paths.h"
@@ -72,8 +73,7 @@ int RunCheck(int argc, char** argv) {
     const ReleaseSkipShare share = CountSkippedReleases(a);
     std::printf("%s: %s, %d of %d letters loaded\n", dir.c_str(),
                 a.name.c_str(), loaded, n);
-    std::printf("release skipped in %d of %d pairs (%.1f %%)\n", share.skipped,
-                share.pairs, share.Percent());
+    std::printf("%s\n", SkipShareText(share.skipped, share.pairs).c_str());
     std::printf("hand model: %s\n", hand_path.c_str());
   }
   if (!args.Has("--quiet")) {

@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: MIT
-// The dactyl command-line tool's subcommands and their shared parsing.
+// The dactyl command-line tool's subcommands. They are written in terms of
+// the shared layer (app/: options, loading, framing, rendering, caps), whose
+// names they use unqualified.
 #ifndef DACTYL_APPS_DACTYL_COMMAND_H_
 #define DACTYL_APPS_DACTYL_COMMAND_H_
 
-#include "args.h"
+#include "dactyl/app/options.h"
 
 namespace dactyl::cli {
+
+using namespace dactyl::app;
 
 int RunCheck(int argc, char** argv);
 int RunSpell(int argc, char** argv);

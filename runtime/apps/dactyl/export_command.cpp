@@ -5,13 +5,13 @@
 #include <cstdio>
 
 #include "command.h"
-#include "command_data.h"
+#include "dactyl/app/load_report.h"
 #include "dactyl/io/data_paths.h"
 #include "dactyl/export/gltf_export.h"
 #include "dactyl/motion/speller.h"
-#include "output_caps.h"
+#include "dactyl/app/output_caps.h"
 #include "output_files.h"
-#include "text_input.h"
+#include "dactyl/app/text_input.h"
 
 namespace dactyl::cli {
 namespace {
@@ -59,8 +59,8 @@ int RunExport(int argc, char** argv) {
   GltfOptions options;
   options.left = args.Has("--left");
   int fps = static_cast<int>(options.fps);
-  if (!NumberOption(args, "--speed", kMinSpeed, kMaxSpeed, &spell.speed) ||
-      !IntegerOption(args, "--fps", 1, 240, &fps)) {
+  if (!SpeedOption(args, &spell.speed, "dactyl") ||
+      !FpsOption(args, 240, &fps, "dactyl")) {
     return kExitUsage;
   }
   options.fps = static_cast<float>(fps);

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "command.h"
-#include "main_guard.h"
+#include "dactyl/app/main_guard.h"
 
 namespace {
 
@@ -58,4 +58,4 @@ int Run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return dactyl::cli::RunGuarded("dactyl", Run, argc, argv); }
+int main(int argc, char** argv) { return dactyl::app::RunGuarded("dactyl", Run, argc, argv); }

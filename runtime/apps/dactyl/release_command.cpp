@@ -6,7 +6,8 @@
 #include <cstdio>
 
 #include "command.h"
-#include "command_data.h"
+#include "dactyl/app/release_stats.h"
+#include "dactyl/app/load_report.h"
 #include "dactyl/collision/alphabet_collisions.h"
 #include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/data_paths.h"
@@ -121,16 +122,12 @@ int RunRelease(int argc, char** argv) {
 
   // Pairs of letters that did not load keep their entries.
   ReleaseTable suggested = alphabet.release_table;
-  int suggested_skips = 0, disagreements = 0, stuck = 0;
   for (const ReleaseSuggestion& s : suggestions) {
     const std::string& from = alphabet.letters[s.from].name;
     const std::string& to = alphabet.letters[s.to].name;
     const bool current = alphabet.release_table.IsSkipped(from, to);
-    suggested_skips += s.skip();
     suggested.SetSkipped(from, to, s.skip());
-    const bool disagrees = current != s.skip();
-    disagreements += disagrees;
-    if (disagrees || args.Has("--all")) {
+    if (current != s.skip() || args.Has("--all")) {
       std::printf("%s -> %s: table %s, suggest %s", from.c_str(), to.c_str(),
                   current ? "skip" : "release", s.skip() ? "skip" : "release");
       if (s.direct_collides) {
@@ -140,22 +137,17 @@ int RunRelease(int argc, char** argv) {
       std::printf("\n");
     }
     if (s.release_collides) {
-      ++stuck;
       std::printf("%s: warning: %s\n", JoinPath(dir, alphabet.letters[s.from].file).c_str(),
                   DescribeReleaseCollision(alphabet, collisions, s).c_str());
     }
   }
-  const int pairs = static_cast<int>(suggestions.size());
-  auto percent = [&](int k) { return pairs > 0 ? 100.0 * k / pairs : 0.0; };
-  const ReleaseSkipShare current = CountSkippedReleases(alphabet);  // As check counts.
-  std::printf("current table: release skipped in %d of %d pairs (%.1f %%)\n",
-              current.skipped, current.pairs, current.Percent());
-  std::printf("suggestion: release skipped in %d of %d pairs (%.1f %%)\n",
-              suggested_skips, pairs, percent(suggested_skips));
+  const ReleaseStats stats = CountReleaseStats(alphabet, suggestions);  // As check counts.
+  std::printf("current table: %s\n", SkipShareText(stats.skipped, stats.pairs).c_str());
+  std::printf("suggestion: %s\n", SkipShareText(stats.suggested_skips, stats.pairs).c_str());
   std::printf("%d disagreement%s; %d transition%s collide even through the release; "
               "checked in %.2f s\n",
-              disagreements, disagreements == 1 ? "" : "s", stuck, stuck == 1 ? "" : "s",
-              seconds);
+              stats.disagreements, stats.disagreements == 1 ? "" : "s", stats.stuck,
+              stats.stuck == 1 ? "" : "s", seconds);
   if (args.Has("--write")) {
     Alphabet written = alphabet;
     written.release_table = suggested;

@@ -5,28 +5,26 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "command.h"
+#include "dactyl/app/framing.h"
+#include "dactyl/app/load_report.h"
+#include "dactyl/app/output_caps.h"
+#include "dactyl/app/pose_renderer.h"
+#include "dactyl/app/text_input.h"
 #include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/data_paths.h"
-#include "dactyl/model/forward_kinematics.h"
 #include "dactyl/gl/camera.h"
 #include "dactyl/gl/gif_writer.h"
-#include "dactyl/gl/hand_renderer.h"
-#include "dactyl/gl/headless_context.h"
-#include "dactyl/gl/offscreen_target.h"
 #include "dactyl/gl/text_raster.h"
-#include "dactyl/io/hand_model_io.h"
-#include "dactyl/io/mesh_io.h"
 #include "dactyl/motion/sample.h"
 #include "dactyl/motion/speller.h"
 #include "interrupt.h"
-#include "output_caps.h"
 #include "output_files.h"
 #include "progress_line.h"
-#include "text_input.h"
 
 namespace dactyl::cli {
 namespace {
@@ -68,64 +66,11 @@ struct Size {
   int width = 480, height = 480;
 };
 
-// Draws poses of one hand into an offscreen image.
-class Renderer {
- public:
-  bool Init(const HandModel& model, const std::vector<Mesh>& meshes, Size size,
-            std::string* error) {
-    context_ = gl::HeadlessContext::Create(error);
-    if (!context_) return false;
-    if (!target_.Create(size.width, size.height, 8, error)) return false;
-    if (!renderer_.Init(model, meshes, error)) return false;
-    model_ = &model;
-    nodes_.resize(model.node_count());
-    return true;
-  }
-  // The middle of the posed hand: the centre of the box around every
-  // segment's joint and tip except the forearm's.
-  glm::vec3 HandCentre(const Phase& pose) {
-    ComputeForwardKinematics(*model_, pose, nodes_.data(),
-                             static_cast<int>(nodes_.size()));
-    glm::vec3 lo(1e9f), hi(-1e9f);
-    for (int i = 1; i < model_->node_count(); ++i) {
-      const Vec3 tip = nodes_[i].Apply({0, model_->nodes()[i].length, 0});
-      for (const Vec3& p : {nodes_[i].t, tip}) {
-        lo = glm::min(lo, glm::vec3(p.x, p.y, p.z));
-        hi = glm::max(hi, glm::vec3(p.x, p.y, p.z));
-      }
-    }
-    return (lo + hi) * 0.5f;
-  }
-  gl::Image Render(const Phase& pose, const gl::Camera& camera,
-                   const gl::RenderOptions& options) {
-    ComputeForwardKinematics(*model_, pose, nodes_.data(),
-                             static_cast<int>(nodes_.size()));
-    target_.Bind();
-    renderer_.Draw(nodes_.data(), camera, target_.width(), target_.height(),
-                   options);
-    gl::Image image;
-    target_.Read(&image);
-    return image;
-  }
-
- private:
-  std::unique_ptr<gl::HeadlessContext> context_;
-  gl::OffscreenTarget target_;
-  gl::HandRenderer renderer_;
-  const HandModel* model_ = nullptr;
-  std::vector<Transform> nodes_;
-};
-
 // The file of frame `f` of a --frames sequence.
 std::string FramePath(const std::string& folder, int f) {
   char name[32];
   std::snprintf(name, sizeof name, "/frame_%05d.png", f);
   return folder + name;
-}
-
-bool Report(const Problems& problems) {
-  for (const Problem& p : problems) std::fprintf(stderr, "%s\n", p.ToString().c_str());
-  return !problems.HasErrors();
 }
 
 // True when the gesture's leading phases move the hand itself (J, Z), not
@@ -155,8 +100,8 @@ struct SheetLayout {
   int64_t width, height;  // Checked against kMaxSheetPixels before use.
 };
 
-gl::Image ContactSheet(const Alphabet& alphabet, Renderer& renderer,
-                       const gl::Camera& camera, const gl::RenderOptions& options,
+gl::Image ContactSheet(const Alphabet& alphabet, const HandModel& model,
+                       HeadlessPoseRenderer& renderer, const gl::Camera& camera, const gl::RenderOptions& options,
                        int cell, const gl::TextRasterizer& font,
                        const std::string& title) {
   const int n = static_cast<int>(alphabet.letters.size());
@@ -175,9 +120,7 @@ gl::Image ContactSheet(const Alphabet& alphabet, Renderer& renderer,
       // Each cell frames its own handshape, so letters held low or
       // sideways stay in view.
       gl::Camera framed = camera;
-      glm::vec3 centre = renderer.HandCentre(letter.gesture.Hold());
-      if (options.mirror) centre.x = -centre.x;
-      framed.set_target(centre);
+      FrameHand(model, letter.gesture.Hold(), options.mirror, &framed);
       image = renderer.Render(letter.gesture.Hold(), framed, options);
     }
     const float size = cell * 0.16f;
@@ -216,16 +159,12 @@ int RunRender(int argc, char** argv) {
     return kExitUsage;
   }
   Size size;
-  if (args.Has("--size") &&
-      !ParseSize(args.Get("--size"), 16, 8192, &size.width, &size.height)) {
-    std::fprintf(stderr, "dactyl: --size must be WIDTHxHEIGHT (16..8192), not '%s'\n",
-                 args.Get("--size").c_str());
-    return kExitUsage;
-  }
   int fps = 25;
   float speed = 1, time = -1, yaw = 0, pitch = 0;
-  if (!IntegerOption(args, "--fps", 1, 120, &fps) ||
-      !NumberOption(args, "--speed", kMinSpeed, kMaxSpeed, &speed) ||
+  std::optional<gl::View> view;
+  if (!SizeOption(args, 16, 16, &size.width, &size.height, "dactyl") ||
+      !FpsOption(args, 120, &fps, "dactyl") || !SpeedOption(args, &speed, "dactyl") ||
+      !ViewOption(args, &view, "dactyl") ||
       !NumberOption(args, "--time", 0, 1e6f, &time) ||
       !NumberOption(args, "--yaw", -360, 360, &yaw) ||
       !NumberOption(args, "--pitch", -89, 89, &pitch)) {
@@ -240,14 +179,7 @@ int RunRender(int argc, char** argv) {
     return kExitProblems;
   }
   gl::Camera camera;
-  if (args.Has("--view")) {
-    const std::optional<gl::View> view = gl::ParseView(args.Get("--view"));
-    if (!view) {
-      std::fprintf(stderr, "dactyl: --view must be viewer, signer, side or top\n");
-      return kExitUsage;
-    }
-    camera.SetView(*view);
-  }
+  if (view) camera.SetView(*view);
   camera.set_yaw(camera.yaw() + yaw);
   camera.set_pitch(camera.pitch() + pitch);
   gl::RenderOptions options;
@@ -259,10 +191,9 @@ int RunRender(int argc, char** argv) {
 
   const std::string data = FindDataDir(args.Get("--data"));
   const std::string dir = ResolveAlphabetDir(args.positional[0], data);
-  const Result<Alphabet> alphabet = LoadAlphabet(dir);
-  Report(alphabet.problems);
-  if (!alphabet.value) return kExitProblems;
-  const AlphabetFiles own_files(dir, *alphabet.value);
+  const std::optional<Alphabet> alphabet = LoadAlphabetOrReport(dir);
+  if (!alphabet) return kExitProblems;
+  const AlphabetFiles own_files(dir, *alphabet);
   for (const char* flag : {"--out", "--contact-sheet", "--gif"}) {
     if (args.Has(flag) && !own_files.CheckNotOverwritten(flag, args.Get(flag))) {
       return kExitProblems;
@@ -270,7 +201,7 @@ int RunRender(int argc, char** argv) {
   }
   SpellOptions spell_options;
   spell_options.speed = speed;
-  const SpellResult spelled = Spell(text, *alphabet.value, spell_options);
+  const SpellResult spelled = Spell(text, *alphabet, spell_options);
   for (const SkippedText& s : spelled.skipped) {
     std::fprintf(stderr, "skipped '%s' at byte %zu\n",
                  ShownSkippedText(text, s.offset, s.length,
@@ -289,7 +220,7 @@ int RunRender(int argc, char** argv) {
   Size render_size = size;
   if (sheet) {
     if (!args.Has("--size")) render_size = {240, 240};
-    const int letters = static_cast<int>(alphabet.value->letters.size());
+    const int letters = static_cast<int>(alphabet->letters.size());
     const SheetLayout layout(letters, render_size.width);
     if (!CheckSheetPixels(layout.width, layout.height, letters, render_size.width)) {
       return kExitProblems;
@@ -301,41 +232,43 @@ int RunRender(int argc, char** argv) {
       if (!own_files.CheckNotOverwritten("--frames", FramePath(folder, f))) return kExitProblems;
     }
   }
-  const std::string hand_path = DefaultHandModelPath(data);
-  Result<HandModel> model = LoadHandModel(hand_path);
-  if (!Report(model.problems)) return kExitProblems;
-  Result<std::vector<Mesh>> meshes = LoadHandMeshes(*model.value, hand_path);
-  if (!Report(meshes.problems)) return kExitProblems;
+  const std::optional<HandModel> model = LoadHandOrReport(data);
+  if (!model) return kExitProblems;
+  const std::optional<std::vector<Mesh>> meshes = LoadMeshesOrReport(*model, data);
+  if (!meshes) return kExitProblems;
 
-  Renderer renderer;
-  std::string error;
-  if (!renderer.Init(*model.value, *meshes.value, render_size, &error)) {
-    std::fprintf(stderr, "dactyl: cannot render: %s\n", error.c_str());
+  HeadlessPoseRenderer renderer;
+  const Problems started =
+      renderer.Create(*model, *meshes, render_size.width, render_size.height);
+  if (started.HasErrors()) {
+    std::fprintf(stderr, "dactyl: cannot render: %s\n", started.begin()->message.c_str());
     return kExitProblems;
   }
   CatchInterrupts();
 
   if (sheet) {
     gl::TextRasterizer font;
+    std::string error;
     const std::string font_path = gl::FindDefaultFont(data);
     if (font_path.empty() || !font.Load(font_path, &error)) {
       std::fprintf(stderr, "dactyl: no font for the labels (install fonts-dejavu-core)%s\n",
                    error.c_str());
       return kExitProblems;
     }
-    const std::string view = args.Get("--view", "viewer");
-    const std::string title =
-        alphabet.value->name + " — hold phases, " +
-        (view == "viewer" || view == "signer" ? view + "'s view" : view + " view");
+    const std::string view_name = args.Get("--view", "viewer");
+    const std::string title = alphabet->name + " — hold phases, " +
+                              (view_name == "viewer" || view_name == "signer"
+                                   ? view_name + "'s view"
+                                   : view_name + " view");
     // Closer than a single frame: each cell shows one handshape.
     gl::Camera sheet_camera = camera;
     sheet_camera.set_distance(camera.distance() * 0.8f);
-    const gl::Image image = ContactSheet(*alphabet.value, renderer, sheet_camera, options,
+    const gl::Image image = ContactSheet(*alphabet, *model, renderer, sheet_camera, options,
                                          render_size.width, font, title);
     if (Interrupted()) return ReportInterrupted(args.Get("--contact-sheet") + " not written");
-    if (!Report(gl::WritePng(args.Get("--contact-sheet"), image))) return kExitProblems;
+    if (!ReportProblems(gl::WritePng(args.Get("--contact-sheet"), image))) return kExitProblems;
     std::printf("wrote %s (%dx%d, %zu letters)\n", args.Get("--contact-sheet").c_str(),
-                image.width, image.height, alphabet.value->letters.size());
+                image.width, image.height, alphabet->letters.size());
   }
 
   Phase pose;
@@ -346,7 +279,7 @@ int RunRender(int argc, char** argv) {
       time = (first.hold_start + first.hold_end) / 2;
     }
     SampleTimeline(timeline, std::max(time, 0.f), &pose);
-    if (!Report(gl::WritePng(args.Get("--out"), renderer.Render(pose, camera, options)))) {
+    if (!ReportProblems(gl::WritePng(args.Get("--out"), renderer.Render(pose, camera, options)))) {
       return kExitProblems;
     }
     std::printf("wrote %s\n", args.Get("--out").c_str());
@@ -360,7 +293,7 @@ int RunRender(int argc, char** argv) {
                                  std::to_string(frame_count) + " frames in " + folder);
       }
       sampler.Sample(f / static_cast<float>(fps), &pose);
-      if (!Report(gl::WritePng(FramePath(folder, f), renderer.Render(pose, camera, options)))) {
+      if (!ReportProblems(gl::WritePng(FramePath(folder, f), renderer.Render(pose, camera, options)))) {
         return kExitProblems;
       }
       progress.Update(f + 1, frame_count);
@@ -369,7 +302,7 @@ int RunRender(int argc, char** argv) {
   }
   if (args.Has("--gif")) {
     gl::GifWriter gif;
-    if (!Report(gif.Open(args.Get("--gif"), render_size.width, render_size.height,
+    if (!ReportProblems(gif.Open(args.Get("--gif"), render_size.width, render_size.height,
                          static_cast<int>(std::lround(100.f / fps))))) {
       return kExitProblems;
     }
@@ -380,12 +313,12 @@ int RunRender(int argc, char** argv) {
       if (Interrupted()) return ReportInterrupted(args.Get("--gif") + " not written");
       if (f == frame_count) break;
       sampler.Sample(f / static_cast<float>(fps), &pose);
-      if (!Report(gif.AddFrame(renderer.Render(pose, camera, options)))) {
+      if (!ReportProblems(gif.AddFrame(renderer.Render(pose, camera, options)))) {
         return kExitProblems;
       }
       progress.Update(f + 1, frame_count);
     }
-    if (!Report(gif.Finish())) return kExitProblems;
+    if (!ReportProblems(gif.Finish())) return kExitProblems;
     std::printf("wrote %s (%d frames, %.2f s)\n", args.Get("--gif").c_str(),
                 frame_count, timeline.Duration());
   }

@@ -7,8 +7,8 @@
 #include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/data_paths.h"
 #include "dactyl/motion/speller.h"
-#include "command_data.h"
-#include "text_input.h"
+#include "dactyl/app/load_report.h"
+#include "dactyl/app/text_input.h"
 
 namespace dactyl::cli {
 namespace {
@@ -61,7 +61,7 @@ int RunSpell(int argc, char** argv) {
     return kExitUsage;
   }
   SpellOptions options;
-  if (!NumberOption(args, "--speed", kMinSpeed, kMaxSpeed, &options.speed)) {
+  if (!SpeedOption(args, &options.speed, "dactyl")) {
     return kExitUsage;
   }
   std::string text;

@@ -12,24 +12,24 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "../common/app_window.h"
-#include "../dactyl/args.h"
-#include "../dactyl/main_guard.h"
-#include "../dactyl/text_input.h"
-#include "dactyl/io/alphabet_io.h"
-#include "dactyl/io/data_paths.h"
-#include "dactyl/model/forward_kinematics.h"
+#include "dactyl/app/app_window.h"
+#include "dactyl/app/camera_mouse.h"
+#include "dactyl/app/load_report.h"
+#include "dactyl/app/main_guard.h"
+#include "dactyl/app/options.h"
+#include "dactyl/app/player_state.h"
+#include "dactyl/app/text_input.h"
+#include "dactyl/app/text_strip.h"
 #include "dactyl/gl/camera.h"
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/gl/offscreen_target.h"
 #include "dactyl/gl/text_raster.h"
-#include "dactyl/io/hand_model_io.h"
-#include "dactyl/io/mesh_io.h"
-#include "player_state.h"
-#include "text_strip.h"
+#include "dactyl/io/data_paths.h"
+#include "dactyl/model/forward_kinematics.h"
 
 namespace {
 
@@ -71,7 +71,7 @@ constexpr const char* kHelpLine =
     "F8 left/right hand  ·  PgUp/PgDn speed";
 
 struct App {
-  play::PlayerState* state = nullptr;
+  app::PlayerState* state = nullptr;
   gl::Camera camera;
   gl::View view = gl::View::kViewer;  // The last preset chosen.
   GLFWwindow* window = nullptr;
@@ -79,8 +79,8 @@ struct App {
   bool left_hand = false;  // Mirrored.
   bool fullscreen = false;
   int windowed_x = 100, windowed_y = 100, windowed_w = 1280, windowed_h = 800;
-  double last_x = 0, last_y = 0;
-  float wheel = 0;
+  app::CameraMouse mouse;
+  float wheel = 0;  // Scroll steps since the last frame.
 };
 
 App* AppOf(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
@@ -166,7 +166,7 @@ void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
 void OnScroll(GLFWwindow* w, double, double dy) { AppOf(w)->wheel += float(dy); }
 
 void DrawOverlay(App& app, int width, int height, float scale, ImFont* text_font) {
-  const play::PlayerState& state = *app.state;
+  const app::PlayerState& state = *app.state;
   Phase pose;
   const int current = state.Sample(&pose).letter;
   if (text_font != nullptr) ImGui::PushFont(text_font);
@@ -181,7 +181,7 @@ void DrawOverlay(App& app, int width, int height, float scale, ImFont* text_font
   if (state.text().empty()) {
     ImGui::TextColored(ImVec4(0.45f, 0.47f, 0.5f, 1), "Type to spell...");
   } else {
-    play::DrawTextStrip(state.text(), state.spelled(), current,
+    app::DrawTextStrip(state.text(), state.spelled(), current,
                         float(width) - 16 * scale);
   }
   ImGui::End();
@@ -207,7 +207,7 @@ void DrawOverlay(App& app, int width, int height, float scale, ImFont* text_font
 }
 
 int Run(int argc, char** argv) {
-  using namespace dactyl::cli;
+  using namespace dactyl::app;
   Args args;
   if (!ParseArgs(argc, argv, 1,
                  {"--alphabet", "--data", "--file", "--text", "--speed", "--view",
@@ -223,47 +223,30 @@ int Run(int argc, char** argv) {
   if (!GatherText(args, 0, &text)) return kExitProblems;
   float speed = 1;
   int frames_limit = -1;
-  if (!NumberOption(args, "--speed", kMinSpeed, kMaxSpeed, &speed, "dactyl-play") ||
-      !IntegerOption(args, "--frames", 1, 1000000, &frames_limit, "dactyl-play")) {
-    return kExitUsage;
-  }
   int width = 1280, height = 800;
-  if (args.Has("--size") && !ParseSize(args.Get("--size"), 160, 8192, &width, &height)) {
-    std::fputs("dactyl-play: --size must be WIDTHxHEIGHT\n", stderr);
+  std::optional<gl::View> view;
+  constexpr const char* kProgram = "dactyl-play";
+  if (!SpeedOption(args, &speed, kProgram) || !FramesOption(args, &frames_limit, kProgram) ||
+      !SizeOption(args, 160, 160, &width, &height, kProgram) || !ViewOption(args, &view, kProgram)) {
     return kExitUsage;
   }
   App app;
-  if (args.Has("--view")) {
-    const std::optional<gl::View> view = gl::ParseView(args.Get("--view"));
-    if (!view) {
-      std::fputs("dactyl-play: --view must be viewer, signer, side or top\n", stderr);
-      return kExitUsage;
-    }
-    SetView(app, *view);
-  }
+  if (view) SetView(app, *view);
 
   const std::string data = FindDataDir(args.Get("--data"));
   const std::string dir = ResolveAlphabetDir(args.Get("--alphabet", "international"), data);
-  const Result<Alphabet> alphabet = LoadAlphabet(dir);
-  for (const Problem& p : alphabet.problems) std::fprintf(stderr, "%s\n", p.ToString().c_str());
-  if (!alphabet.value) return kExitProblems;
-  const std::string hand_path = DefaultHandModelPath(data);
-  const Result<HandModel> model = LoadHandModel(hand_path);
-  if (!model.ok()) {
-    std::fputs(model.problems.ToString().c_str(), stderr);
-    return kExitProblems;
-  }
-  const Result<std::vector<Mesh>> meshes = LoadHandMeshes(*model.value, hand_path);
-  if (!meshes.ok()) {
-    std::fputs(meshes.problems.ToString().c_str(), stderr);
-    return kExitProblems;
-  }
+  const std::optional<Alphabet> alphabet = LoadAlphabetOrReport(dir);
+  if (!alphabet) return kExitProblems;
+  const std::optional<HandModel> model = LoadHandOrReport(data);
+  if (!model) return kExitProblems;
+  const std::optional<std::vector<Mesh>> meshes = LoadMeshesOrReport(*model, data);
+  if (!meshes) return kExitProblems;
 
-  app.window = cli::OpenGlWindow("dactyl-play", width, height, "Dactyl");
+  app.window = app::OpenGlWindow("dactyl-play", width, height, "Dactyl");
   if (app.window == nullptr) return kExitProblems;
   glfwSwapInterval(frames_limit > 0 ? 0 : 1);
 
-  play::PlayerState state(*alphabet.value, speed);
+  app::PlayerState state(*alphabet, speed);
   state.SetText(text);
   app.state = &state;
   glfwSetWindowUserPointer(app.window, &app);
@@ -272,27 +255,26 @@ int Run(int argc, char** argv) {
   glfwSetScrollCallback(app.window, OnScroll);
 
   ImFont* text_font = nullptr;
-  const float scale = cli::InitImGui(app.window, data, 17, 34, &text_font);
+  const float scale = app::InitImGui(app.window, data, 17, 34, &text_font);
   ImGuiIO& io = ImGui::GetIO();
 
   // Destroyed before the window: its GL objects need the context.
   auto renderer = std::make_unique<gl::HandRenderer>();
   std::string error;
-  if (!renderer->Init(*model.value, *meshes.value, &error)) {
+  if (!renderer->Init(*model, *meshes, &error)) {
     std::fprintf(stderr, "dactyl-play: %s\n", error.c_str());
     return kExitProblems;
   }
   if (args.Has("--fullscreen")) SetFullscreen(app, true);
   gl::RenderOptions options;
   app.left_hand = args.Has("--left");
-  std::vector<Transform> nodes(model.value->node_count());
+  std::vector<Transform> nodes(model->node_count());
   Phase pose;
   double last = glfwGetTime();
   int frame = 0;
   int exit_code = kExitOk;
-  glfwGetCursorPos(app.window, &app.last_x, &app.last_y);
   while (!glfwWindowShouldClose(app.window)) {
-    cli::PollEvents(app.window);
+    app::PollEvents(app.window);
     const double now = glfwGetTime();
     state.Advance(frames_limit > 0 ? 1.f / 60 : float(now - last));
     last = now;
@@ -300,36 +282,25 @@ int Run(int argc, char** argv) {
     int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
     glfwGetFramebufferSize(app.window, &fb_w, &fb_h);
     glfwGetWindowSize(app.window, &win_w, &win_h);
-    double x = 0, y = 0;
-    glfwGetCursorPos(app.window, &x, &y);
-    if (!io.WantCaptureMouse) {
-      if (glfwGetMouseButton(app.window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
-        app.camera.Orbit(float(x - app.last_x), float(y - app.last_y), float(win_h));
-      } else if (glfwGetMouseButton(app.window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
-                 glfwGetMouseButton(app.window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS) {
-        app.camera.Pan(float(x - app.last_x), float(y - app.last_y), float(win_h));
-      }
-      if (app.wheel != 0) app.camera.Zoom(app.wheel);
-    }
+    app.mouse.Apply(app::ReadMouse(app.window, app.wheel), !io.WantCaptureMouse, float(win_h),
+                    &app.camera);
     app.wheel = 0;
-    app.last_x = x;
-    app.last_y = y;
 
     state.Sample(&pose);
-    ComputeForwardKinematics(*model.value, pose, nodes.data(),
+    ComputeForwardKinematics(*model, pose, nodes.data(),
                              static_cast<int>(nodes.size()));
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     options.mirror = app.left_hand;
     renderer->Draw(nodes.data(), app.camera, fb_w, fb_h, options);
 
-    cli::NewImGuiFrame();
+    app::NewImGuiFrame();
     DrawOverlay(app, win_w, win_h, scale, text_font);
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
     ++frame;
     if (frames_limit > 0 && frame >= frames_limit) {
-      if (!cli::SaveScreenshot(args.Get("--screenshot"), fb_w, fb_h)) {
+      if (!app::SaveScreenshot(args.Get("--screenshot"), fb_w, fb_h)) {
         exit_code = kExitProblems;
       }
       break;
@@ -337,12 +308,12 @@ int Run(int argc, char** argv) {
     glfwSwapBuffers(app.window);
   }
   renderer.reset();
-  cli::CloseGlWindow(app.window);
+  app::CloseGlWindow(app.window);
   return exit_code;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return dactyl::cli::RunGuarded("dactyl-play", Run, argc, argv);
+  return dactyl::app::RunGuarded("dactyl-play", Run, argc, argv);
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dactyl/motion/alphabet.h"
+#include "dactyl/app/release_stats.h"
 #include "dactyl/collision/alphabet_collisions.h"
 #include "dactyl/collision/collision.h"
 #include "dactyl/model/hand_model.h"
@@ -44,18 +45,8 @@ class ReleaseReview {
 
   // Counts over the loaded pairs, against `table` (the document's current
   // table: toggling a cell needs no new sweep).
-  struct Counts {
-    int pairs = 0;
-    int skipped = 0;            // In the table.
-    int suggested_skips = 0;
-    int disagreements = 0;
-    int direct_collides = 0;
-    int stuck = 0;              // Collide even through the release.
-    double SkippedPercent() const { return pairs > 0 ? 100.0 * skipped / pairs : 0; }
-    double SuggestedPercent() const {
-      return pairs > 0 ? 100.0 * suggested_skips / pairs : 0;
-    }
-  };
+  // (app::ReleaseStats: the counts dactyl check and release suggest print.)
+  using Counts = app::ReleaseStats;
   Counts Count(const Alphabet& alphabet) const;
 
   bool Shows(const Alphabet& alphabet, int from, int to, ReleaseFilter filter) const;
@@ -77,8 +68,8 @@ class ReleaseReview {
   CollisionModel collisions_;
   int size_ = 0;
   std::vector<std::string> names_;  // The letters it was made for.
-  std::vector<ReleaseSuggestion> cells_;  // size_ * size_, row = from.
-  std::vector<bool> valid_;
+  std::vector<ReleaseSuggestion> suggestions_;  // As SuggestReleases made them.
+  std::vector<int> cells_;  // size_ * size_, row = from: into suggestions_, or -1.
 };
 
 }  // namespace dactyl::editor

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-#include "text_strip.h"
+#include "dactyl/app/text_strip.h"
 
 #include <imgui.h>
 
 #include <algorithm>
 #include <vector>
 
-namespace dactyl::play {
+namespace dactyl::app {
 namespace {
 
 enum class PieceKind { kLetter, kSkipped, kOther };
@@ -96,4 +96,4 @@ void DrawTextStrip(const std::string& text, const SpellResult& spelled,
   ImGui::Dummy(ImVec2(width, height + 2 * pad));
 }
 
-}  // namespace dactyl::play
+}  // namespace dactyl::app

@@ -1,13 +1,18 @@
 // SPDX-License-Identifier: MIT
-// Command-line parsing shared by dactyl and dactyl-play.
-#ifndef DACTYL_APPS_DACTYL_ARGS_H_
-#define DACTYL_APPS_DACTYL_ARGS_H_
+// Command-line parsing shared by dactyl, dactyl-play and dactyl-editor:
+// one number parser, and the options the programs have in common parsed
+// one way, with one range and one message each.
+#ifndef DACTYL_APP_OPTIONS_H_
+#define DACTYL_APP_OPTIONS_H_
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
-namespace dactyl::cli {
+#include "dactyl/gl/camera.h"
+
+namespace dactyl::app {
 
 // Command-line words split into positional arguments and --options.
 struct Args {
@@ -55,6 +60,24 @@ bool NumberOption(const Args& args, const std::string& option, float lo, float h
 bool IntegerOption(const Args& args, const std::string& option, int lo, int hi,
                    int* value, const char* program = "dactyl");
 
-}  // namespace dactyl::cli
+// The options the programs share. Each is true when the option is absent
+// (the value untouched) or valid; otherwise it prints
+// "PROGRAM: --OPTION ..." naming what it takes and what was given, and is
+// false (the caller exits with kExitUsage).
+//
+// --speed S: the spelling speed factor, kMinSpeed..kMaxSpeed (0.1..10).
+bool SpeedOption(const Args& args, float* speed, const char* program);
+// --view NAME: viewer, signer, side or top (gl::ParseView); `view` is set
+// when the option is given.
+bool ViewOption(const Args& args, std::optional<gl::View>* view, const char* program);
+// --frames N for the desktop programs' scripted runs: 1..1,000,000.
+bool FramesOption(const Args& args, int* frames, const char* program);
+// --size WxH: whole numbers from `min_width` x `min_height` to 8192x8192.
+bool SizeOption(const Args& args, int min_width, int min_height, int* width, int* height,
+                const char* program);
+// --fps N: 1..`max`.
+bool FpsOption(const Args& args, int max, int* fps, const char* program);
 
-#endif  // DACTYL_APPS_DACTYL_ARGS_H_
+}  // namespace dactyl::app
+
+#endif  // DACTYL_APP_OPTIONS_H_

@@ -5,16 +5,16 @@
 // with "terminate called after throwing ..." and an abort. The stack is
 // unwound first, so an unfinished output (a GIF's temporary file) is
 // removed by its owner's destructor.
-#ifndef DACTYL_APPS_DACTYL_MAIN_GUARD_H_
-#define DACTYL_APPS_DACTYL_MAIN_GUARD_H_
+#ifndef DACTYL_APP_MAIN_GUARD_H_
+#define DACTYL_APP_MAIN_GUARD_H_
 
 #include <cstdio>
 #include <exception>
 #include <new>
 
-#include "args.h"
+#include "dactyl/app/options.h"
 
-namespace dactyl::cli {
+namespace dactyl::app {
 
 // Returns run(argc, argv), or kExitProblems after printing
 // "PROGRAM: out of memory: ..." or "PROGRAM: internal error: WHAT" when it
@@ -34,6 +34,6 @@ int RunGuarded(const char* program, Run run, int argc, char** argv) {
   return kExitProblems;
 }
 
-}  // namespace dactyl::cli
+}  // namespace dactyl::app
 
-#endif  // DACTYL_APPS_DACTYL_MAIN_GUARD_H_
+#endif  // DACTYL_APP_MAIN_GUARD_H_

@@ -6,13 +6,13 @@
 // rendering, gigabytes of file), an export of it at 240 fps for 16 million
 // samples (gigabytes of memory), and an alphabet's timing allows a letter
 // of 1e10 s.
-#ifndef DACTYL_APPS_DACTYL_OUTPUT_CAPS_H_
-#define DACTYL_APPS_DACTYL_OUTPUT_CAPS_H_
+#ifndef DACTYL_APP_OUTPUT_CAPS_H_
+#define DACTYL_APP_OUTPUT_CAPS_H_
 
 #include <cstdint>
 #include <string>
 
-namespace dactyl::cli {
+namespace dactyl::app {
 
 // The most frames of render --frames or --gif, and the most samples of an
 // export's animation: 100,000, 66 minutes of spelling at 25 fps and 27 at
@@ -40,6 +40,6 @@ bool CheckFrameCount(const std::string& flag, double duration, int fps, const ch
 // cells of C pixels; the limit is 64 Mpixels ..." and returns false.
 bool CheckSheetPixels(int64_t width, int64_t height, int letters, int cell);
 
-}  // namespace dactyl::cli
+}  // namespace dactyl::app
 
-#endif  // DACTYL_APPS_DACTYL_OUTPUT_CAPS_H_
+#endif  // DACTYL_APP_OUTPUT_CAPS_H_

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "text_input.h"
+#include "dactyl/app/text_input.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include "dactyl/io/file_util.h"
 #include "dactyl/problem.h"
 
-namespace dactyl::cli {
+namespace dactyl::app {
 
 bool GatherText(const Args& args, size_t first_positional, std::string* text) {
   text->clear();
@@ -63,4 +63,4 @@ std::string ShownSkippedText(const std::string& text, size_t offset, size_t leng
   return shown;
 }
 
-}  // namespace dactyl::cli
+}  // namespace dactyl::app

@@ -17,14 +17,14 @@
 // typed before it, and a click shorter than a frame is down for one frame
 // and up the next): a button change never shares a frame with keys or
 // text, nor with another change of the same button.
-#ifndef DACTYL_APPS_COMMON_INPUT_QUEUE_H_
-#define DACTYL_APPS_COMMON_INPUT_QUEUE_H_
+#ifndef DACTYL_APP_INPUT_QUEUE_H_
+#define DACTYL_APP_INPUT_QUEUE_H_
 
 #include <cstddef>
 #include <deque>
 #include <vector>
 
-namespace dactyl::cli {
+namespace dactyl::app {
 
 class InputQueue {
  public:
@@ -52,6 +52,6 @@ class InputQueue {
   std::deque<Event> waiting_;
 };
 
-}  // namespace dactyl::cli
+}  // namespace dactyl::app
 
-#endif  // DACTYL_APPS_COMMON_INPUT_QUEUE_H_
+#endif  // DACTYL_APP_INPUT_QUEUE_H_

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-#include "common/input_queue.h"
+#include "dactyl/app/input_queue.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-namespace dactyl::cli {
+namespace dactyl::app {
 namespace {
 
 using Event = InputQueue::Event;
@@ -174,4 +174,4 @@ TEST(InputQueue, ACtrlClickHasCtrlDownFirst) {
 }
 
 }  // namespace
-}  // namespace dactyl::cli
+}  // namespace dactyl::app

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-#include "input_queue.h"
+#include "dactyl/app/input_queue.h"
 
 #include <algorithm>
 
-namespace dactyl::cli {
+namespace dactyl::app {
 namespace {
 
 constexpr int kRepeat = 2;
@@ -48,4 +48,4 @@ std::vector<InputQueue::Event> InputQueue::NextFrame() {
   return out;
 }
 
-}  // namespace dactyl::cli
+}  // namespace dactyl::app

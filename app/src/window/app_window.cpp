@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "app_window.h"
+#include "dactyl/app/app_window.h"
 
 #include <epoxy/gl.h>
 // GLFW after the GL loader.
@@ -14,9 +14,9 @@
 
 #include "dactyl/gl/offscreen_target.h"
 #include "dactyl/gl/text_raster.h"
-#include "input_queue.h"
+#include "dactyl/app/input_queue.h"
 
-namespace dactyl::cli {
+namespace dactyl::app {
 namespace {
 
 // Letters beyond ASCII that spelled text and letter names may hold, and
@@ -163,4 +163,4 @@ bool SaveScreenshot(const std::string& path, int fb_width, int fb_height) {
   return !p.HasErrors();
 }
 
-}  // namespace dactyl::cli
+}  // namespace dactyl::app

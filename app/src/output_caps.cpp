@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
-#include "output_caps.h"
+#include "dactyl/app/output_caps.h"
 
 #include <cmath>
 #include <cstdio>
 
-namespace dactyl::cli {
+namespace dactyl::app {
 
 double FrameCount(double duration, int fps) { return std::ceil(duration * fps) + 1; }
 
@@ -33,4 +33,4 @@ bool CheckSheetPixels(int64_t width, int64_t height, int letters, int cell) {
   return false;
 }
 
-}  // namespace dactyl::cli
+}  // namespace dactyl::app

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: MIT
-#include "args.h"
+#include "dactyl/app/options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <system_error>
 
-namespace dactyl::cli {
+#include "dactyl/motion/speller.h"
+
+namespace dactyl::app {
 namespace {
 
 bool IsDigit(char c) { return c >= '0' && c <= '9'; }
@@ -163,4 +166,44 @@ bool IntegerOption(const Args& args, const std::string& option, int lo, int hi,
   return false;
 }
 
-}  // namespace dactyl::cli
+bool SpeedOption(const Args& args, float* speed, const char* program) {
+  return NumberOption(args, "--speed", kMinSpeed, kMaxSpeed, speed, program);
+}
+
+bool ViewOption(const Args& args, std::optional<gl::View>* view, const char* program) {
+  if (!args.Has("--view")) return true;
+  const std::optional<gl::View> v = gl::ParseView(args.Get("--view"));
+  if (!v) {
+    std::fprintf(stderr, "%s: --view must be viewer, signer, side or top, not '%s'\n", program,
+                 args.Get("--view").c_str());
+    return false;
+  }
+  *view = v;
+  return true;
+}
+
+bool FramesOption(const Args& args, int* frames, const char* program) {
+  return IntegerOption(args, "--frames", 1, 1000000, frames, program);
+}
+
+bool SizeOption(const Args& args, int min_width, int min_height, int* width, int* height,
+                const char* program) {
+  constexpr int kMaxSide = 8192;
+  if (!args.Has("--size")) return true;
+  int w = 0, h = 0;
+  if (ParseSize(args.Get("--size"), std::min(min_width, min_height), kMaxSide, &w, &h) &&
+      w >= min_width && h >= min_height) {
+    *width = w;
+    *height = h;
+    return true;
+  }
+  std::fprintf(stderr, "%s: --size must be WIDTHxHEIGHT, from %dx%d to %dx%d, not '%s'\n",
+               program, min_width, min_height, kMaxSide, kMaxSide, args.Get("--size").c_str());
+  return false;
+}
+
+bool FpsOption(const Args& args, int max, int* fps, const char* program) {
+  return IntegerOption(args, "--fps", 1, max, fps, program);
+}
+
+}  // namespace dactyl::app

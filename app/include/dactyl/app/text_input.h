@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 // The text a command spells: --file, --text and positional words.
-#ifndef DACTYL_APPS_DACTYL_TEXT_INPUT_H_
-#define DACTYL_APPS_DACTYL_TEXT_INPUT_H_
+#ifndef DACTYL_APP_TEXT_INPUT_H_
+#define DACTYL_APP_TEXT_INPUT_H_
 
 #include <string>
 
-#include "args.h"
+#include "dactyl/app/options.h"
 
-namespace dactyl::cli {
+namespace dactyl::app {
 
 // The longest text a command spells (from a file and the command line
 // together): 256 KB, about 250,000 letters or 20 hours of fingerspelling.
@@ -28,6 +28,6 @@ bool GatherText(const Args& args, size_t first_positional, std::string* text);
 std::string ShownSkippedText(const std::string& text, size_t offset, size_t length,
                              bool invalid_utf8);
 
-}  // namespace dactyl::cli
+}  // namespace dactyl::app
 
-#endif  // DACTYL_APPS_DACTYL_TEXT_INPUT_H_
+#endif  // DACTYL_APP_TEXT_INPUT_H_

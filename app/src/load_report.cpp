@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "command_data.h"
+#include "dactyl/app/load_report.h"
 
 #include <cstdio>
 
@@ -8,27 +8,25 @@
 #include "dactyl/io/hand_model_io.h"
 #include "dactyl/io/mesh_io.h"
 
-namespace dactyl::cli {
-namespace {
+namespace dactyl::app {
 
-void PrintErrors(const Problems& problems) {
-  for (const Problem& p : problems) {
-    if (p.severity == Severity::kError) std::fprintf(stderr, "%s\n", p.ToString().c_str());
-  }
+bool ReportProblems(const Problems& problems) {
+  Problems shown;
+  shown.AppendAtMost(problems, kMaxReported);
+  for (const Problem& p : shown) std::fprintf(stderr, "%s\n", p.ToString().c_str());
+  return !problems.HasErrors();
 }
-
-}  // namespace
 
 std::optional<Alphabet> LoadAlphabetOrReport(const std::string& dir) {
   Result<Alphabet> loaded = LoadAlphabet(dir);
-  PrintErrors(loaded.problems);
+  ReportProblems(loaded.problems);
   if (!loaded.value) return std::nullopt;
   return std::move(*loaded.value);
 }
 
 std::optional<HandModel> LoadHandOrReport(const std::string& data) {
   Result<HandModel> model = LoadHandModel(DefaultHandModelPath(data));
-  PrintErrors(model.problems);
+  ReportProblems(model.problems);
   if (!model.ok()) return std::nullopt;
   return std::move(*model.value);
 }
@@ -36,9 +34,9 @@ std::optional<HandModel> LoadHandOrReport(const std::string& data) {
 std::optional<std::vector<Mesh>> LoadMeshesOrReport(const HandModel& model,
                                                     const std::string& data) {
   Result<std::vector<Mesh>> meshes = LoadHandMeshes(model, DefaultHandModelPath(data));
-  PrintErrors(meshes.problems);
+  ReportProblems(meshes.problems);
   if (!meshes.ok()) return std::nullopt;
   return std::move(*meshes.value);
 }
 
-}  // namespace dactyl::cli
+}  // namespace dactyl::app

@@ -4,15 +4,15 @@
 // scripted-run screenshot.
 // Keys, characters and mouse buttons reach ImGui in order, however short
 // or slow the frame (input_queue.h).
-#ifndef DACTYL_APPS_COMMON_APP_WINDOW_H_
-#define DACTYL_APPS_COMMON_APP_WINDOW_H_
+#ifndef DACTYL_APP_APP_WINDOW_H_
+#define DACTYL_APP_APP_WINDOW_H_
 
 #include <string>
 
 struct GLFWwindow;
 struct ImFont;
 
-namespace dactyl::cli {
+namespace dactyl::app {
 
 // Initializes GLFW and opens a width x height window (at most the primary
 // screen's work area) with a GL 3.3 core context (8x MSAA) made current; null, after a message naming `program`,
@@ -44,6 +44,6 @@ void CloseGlWindow(GLFWwindow* window);
 // written.
 bool SaveScreenshot(const std::string& path, int fb_width, int fb_height);
 
-}  // namespace dactyl::cli
+}  // namespace dactyl::app
 
-#endif  // DACTYL_APPS_COMMON_APP_WINDOW_H_
+#endif  // DACTYL_APP_APP_WINDOW_H_

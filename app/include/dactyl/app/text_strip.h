@@ -4,20 +4,20 @@
 // the current letter highlighted, letters already spelled dimmed, skipped
 // characters struck through. Long texts scroll to keep the current letter
 // in view.
-#ifndef DACTYL_APPS_COMMON_TEXT_STRIP_H_
-#define DACTYL_APPS_COMMON_TEXT_STRIP_H_
+#ifndef DACTYL_APP_TEXT_STRIP_H_
+#define DACTYL_APP_TEXT_STRIP_H_
 
 #include <string>
 
 #include "dactyl/motion/speller.h"
 
-namespace dactyl::play {
+namespace dactyl::app {
 
 // Draws into the current ImGui window's draw list at the cursor, `width`
 // pixels wide. `current` is the letter index the hand is at (or -1).
 void DrawTextStrip(const std::string& text, const SpellResult& spelled,
                    int current, float width);
 
-}  // namespace dactyl::play
+}  // namespace dactyl::app
 
-#endif  // DACTYL_APPS_COMMON_TEXT_STRIP_H_
+#endif  // DACTYL_APP_TEXT_STRIP_H_

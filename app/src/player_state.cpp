@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-#include "player_state.h"
+#include "dactyl/app/player_state.h"
 
 #include <algorithm>
 
-namespace dactyl::play {
+namespace dactyl::app {
 
 PlayerState::PlayerState(const Alphabet& alphabet, float speed)
     : alphabet_(alphabet), speed_(std::clamp(speed, kMinSpeed, kMaxSpeed)) {
@@ -59,4 +59,4 @@ TimelineSample PlayerState::Sample(Phase* pose) const {
   return SampleTimeline(spelled_.timeline, time_, pose);
 }
 
-}  // namespace dactyl::play
+}  // namespace dactyl::app

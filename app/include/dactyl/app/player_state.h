@@ -3,8 +3,8 @@
 // editor's word preview): the text, its timeline, the playhead, pause and
 // speed. Appending text keeps the playhead, so typed letters are spelled as
 // they come.
-#ifndef DACTYL_APPS_COMMON_PLAYER_STATE_H_
-#define DACTYL_APPS_COMMON_PLAYER_STATE_H_
+#ifndef DACTYL_APP_PLAYER_STATE_H_
+#define DACTYL_APP_PLAYER_STATE_H_
 
 #include <string>
 #include <string_view>
@@ -13,7 +13,7 @@
 #include "dactyl/motion/sample.h"
 #include "dactyl/motion/speller.h"
 
-namespace dactyl::play {
+namespace dactyl::app {
 
 class PlayerState {
  public:
@@ -58,6 +58,6 @@ class PlayerState {
   bool paused_ = false;
 };
 
-}  // namespace dactyl::play
+}  // namespace dactyl::app
 
-#endif  // DACTYL_APPS_COMMON_PLAYER_STATE_H_
+#endif  // DACTYL_APP_PLAYER_STATE_H_

@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: MIT
+# What the three programs (dactyl, dactyl-play, dactyl-editor) share.
+#
+# dactyl_app, without a window: the command-line options and their one
+# number parser, loading with one reporting policy, the text to spell, the
+# hand's extent and framing, the offscreen pose renderer, the export frame
+# rule and output caps, the release statistics and the playback of a text.
+add_library(dactyl_app STATIC
+  src/framing.cpp
+  src/load_report.cpp
+  src/options.cpp
+  src/output_caps.cpp
+  src/player_state.cpp
+  src/pose_renderer.cpp
+  src/release_stats.cpp
+  src/text_input.cpp
+)
+target_include_directories(dactyl_app PUBLIC include)
+target_link_libraries(dactyl_app PUBLIC dactyl_core dactyl_collision dactyl_gl)
+target_compile_options(dactyl_app PRIVATE -Wall -Wextra)
+
+# dactyl_app_window, the desktop programs' window: GLFW with a GL 3.3 core
+# context and Dear ImGui, input in order however slow the frame, the
+# camera's mouse, the letter strip.
+add_library(dactyl_app_window STATIC
+  src/window/app_window.cpp
+  src/window/camera_mouse.cpp
+  src/window/input_queue.cpp
+  src/window/text_strip.cpp
+)
+target_include_directories(dactyl_app_window PUBLIC include)
+target_link_libraries(dactyl_app_window PUBLIC dactyl_app PkgConfig::GLFW
+  PkgConfig::IMGUI PkgConfig::EPOXY dl)
+target_compile_options(dactyl_app_window PRIVATE -Wall -Wextra)
