@@ -10,11 +10,7 @@
 namespace dactyl::app {
 
 Problems PoseRenderer::Create(int width, int height, int samples) {
-  Problems problems;
-  std::string error;
-  if (!target_.Create(width, height, samples, &error)) {
-    problems.AddError("", 0, "cannot render offscreen: " + error);
-  }
+  Problems problems = target_.Create(width, height, samples);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return problems;
 }
@@ -36,13 +32,11 @@ void PoseRenderer::Release() { target_.Release(); }
 
 Problems HeadlessPoseRenderer::Create(const HandModel& model, const std::vector<Mesh>& meshes,
                                       int width, int height) {
-  Problems problems;
-  std::string error;
-  context_ = gl::HeadlessContext::Create(&error);
-  if (!context_ || !renderer_.Init(model, meshes, &error)) {
-    problems.AddError("", 0, error);
-    return problems;
-  }
+  Result<std::unique_ptr<gl::HeadlessContext>> context = gl::HeadlessContext::Create();
+  if (!context.ok()) return context.problems;
+  context_ = std::move(*context.value);
+  Problems problems = renderer_.Init(model, meshes);
+  if (problems.HasErrors()) return problems;
   model_ = &model;
   return poses_.Create(width, height, 8);
 }

@@ -54,7 +54,9 @@ bool EditorApp::Init(const std::string& data_dir, std::string* error) {
   renderer_ = std::make_unique<gl::HandRenderer>();
   collisions_ = std::make_unique<CollisionCheck>(model_);
   nodes_.resize(model_.node_count());
-  return renderer_->Init(model_, meshes_, error);
+  const Problems drawing = renderer_->Init(model_, meshes_);
+  if (drawing.HasErrors()) *error = drawing.ToString();
+  return !drawing.HasErrors();
 }
 
 void EditorApp::RequestOpen(const std::string& dir) {

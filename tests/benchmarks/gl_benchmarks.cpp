@@ -29,12 +29,16 @@ struct Scene {
   // tiny: one triangle a segment, so that the timing holds only our work
   // and the driver's per-call cost, not llvmpipe's software vertex shading.
   bool Init(int size, std::string* error, bool tiny = false) {
-    context = HeadlessContext::Create(error);
-    if (!context) return false;
+    Result<std::unique_ptr<HeadlessContext>> made = HeadlessContext::Create();
+    if (!made.ok()) {
+      *error = made.problems.ToString();
+      return false;
+    }
+    context = std::move(*made.value);
     const std::string path = std::string(DACTYL_SOURCE_DIR) + "/assets/hand/hand.json";
     model = *LoadHandModel(path).value;
     Result<std::vector<Mesh>> meshes = LoadHandMeshes(model, path);
-    if (!meshes.ok() || !target.Create(size, size, 8, error)) return false;
+    if (!meshes.ok() || target.Create(size, size, 8).HasErrors()) return false;
     if (tiny) {
       for (Mesh& m : *meshes.value) {
         m.positions.resize(3);
@@ -43,7 +47,7 @@ struct Scene {
       }
     }
     renderer = std::make_unique<HandRenderer>();
-    if (!renderer->Init(model, *meshes.value, error)) return false;
+    if (renderer->Init(model, *meshes.value).HasErrors()) return false;
     nodes.resize(model.node_count());
     Phase pose;
     pose[Dof::kIndex1x] = 40;

@@ -53,15 +53,25 @@ TEST(ImageTest, BlitClipsAtTheEdges) {
 
 TEST(TextRasterTest, DrawsUnicodeText) {
   TextRasterizer font;
-  std::string error;
   const std::string path = FindDefaultFont("");
   ASSERT_FALSE(path.empty()) << "install fonts-dejavu-core";
-  ASSERT_TRUE(font.Load(path, &error)) << error;
+  const Problems loaded = font.Load(path);
+  ASSERT_FALSE(loaded.HasErrors()) << loaded.ToString();
   Image image(200, 40, 0xffffffff);
   font.Draw("Šč Ж", 2, 2, 30, 0x000000ff, &image);
   EXPECT_GT(NonBackgroundFraction(image, 30), 0.05);
   EXPECT_GT(font.Measure("Šč Ж", 30), 40);
-  EXPECT_FALSE(font.Load("/nonexistent.ttf", &error));
+  const Problems missing = font.Load("/nonexistent.ttf");
+  ASSERT_TRUE(missing.HasErrors());
+  EXPECT_EQ(missing.begin()->path, "/nonexistent.ttf");  // Says which file.
+  testing::TempDir dir;
+  testing::WriteAll(dir.File("font.ttf"), "not a font");
+  const Problems not_a_font = font.Load(dir.File("font.ttf"));
+  ASSERT_TRUE(not_a_font.HasErrors());
+  EXPECT_EQ(not_a_font.begin()->ToString(), dir.File("font.ttf") + ": error: not a TrueType font");
+  // A font cut short: its table directory points past the end.
+  testing::WriteAll(dir.File("cut.ttf"), testing::ReadAll(path).substr(0, 2000));
+  EXPECT_TRUE(font.Load(dir.File("cut.ttf")).HasErrors());
 }
 
 TEST(GifWriterTest, WritesALoopingAnimation) {

@@ -27,17 +27,19 @@ constexpr double kPixelTolerance = 0.005;
 class RenderTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    std::string error;
-    context_ = HeadlessContext::Create(&error).release();
-    ASSERT_NE(context_, nullptr) << "no headless OpenGL: " << error;
+    Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::Create();
+    ASSERT_TRUE(context.ok()) << "no headless OpenGL: " << context.problems.ToString();
+    context_ = context.value->release();
     model_ = new HandModel(testing::LoadBundledHand());
     const Result<std::vector<Mesh>> meshes =
         LoadHandMeshes(*model_, testing::SourcePath("assets/hand/hand.json"));
     ASSERT_TRUE(meshes.ok()) << meshes.problems.ToString();
     target_ = new OffscreenTarget;
-    ASSERT_TRUE(target_->Create(kSize, kSize, 8, &error)) << error;
+    const Problems target = target_->Create(kSize, kSize, 8);
+    ASSERT_FALSE(target.HasErrors()) << target.ToString();
     renderer_ = new HandRenderer;
-    ASSERT_TRUE(renderer_->Init(*model_, *meshes.value, &error)) << error;
+    const Problems drawing = renderer_->Init(*model_, *meshes.value);
+    ASSERT_FALSE(drawing.HasErrors()) << drawing.ToString();
   }
   static void TearDownTestSuite() {
     delete renderer_;

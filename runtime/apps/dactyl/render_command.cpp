@@ -248,11 +248,13 @@ int RunRender(int argc, char** argv) {
 
   if (sheet) {
     gl::TextRasterizer font;
-    std::string error;
     const std::string font_path = gl::FindDefaultFont(data);
-    if (font_path.empty() || !font.Load(font_path, &error)) {
-      std::fprintf(stderr, "dactyl: no font for the labels (install fonts-dejavu-core)%s\n",
-                   error.c_str());
+    const Problems font_problems =
+        font_path.empty() ? Problems() : font.Load(font_path);
+    if (font_path.empty() || font_problems.HasErrors()) {
+      std::fprintf(stderr, "dactyl: no font for the labels (install fonts-dejavu-core)%s%s\n",
+                   font_problems.HasErrors() ? ": " : "",
+                   font_problems.HasErrors() ? font_problems.ToString().c_str() : "");
       return kExitProblems;
     }
     const std::string view_name = args.Get("--view", "viewer");

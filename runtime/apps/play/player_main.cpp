@@ -260,9 +260,9 @@ int Run(int argc, char** argv) {
 
   // Destroyed before the window: its GL objects need the context.
   auto renderer = std::make_unique<gl::HandRenderer>();
-  std::string error;
-  if (!renderer->Init(*model, *meshes, &error)) {
-    std::fprintf(stderr, "dactyl-play: %s\n", error.c_str());
+  const Problems drawing = renderer->Init(*model, *meshes);
+  if (drawing.HasErrors()) {
+    std::fprintf(stderr, "dactyl-play: %s\n", drawing.ToString().c_str());
     return kExitProblems;
   }
   if (args.Has("--fullscreen")) SetFullscreen(app, true);

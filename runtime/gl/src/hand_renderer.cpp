@@ -135,18 +135,20 @@ HandRenderer::~HandRenderer() {
   }
 }
 
-bool HandRenderer::Init(const HandModel& model, const std::vector<Mesh>& meshes,
-                        std::string* error) {
+Problems HandRenderer::Init(const HandModel& model, const std::vector<Mesh>& meshes) {
+  Problems problems;
   if (static_cast<int>(meshes.size()) != model.node_count()) {
-    *error = "one mesh per hand-model node is needed";
-    return false;
+    problems.AddError("", 0, "one mesh per hand-model node is needed");
+    return problems;
   }
-  skin_program_ = internal::CompileProgram(kSkinVertex, kSkinFragment, error);
+  std::string error;
+  skin_program_ = internal::CompileProgram(kSkinVertex, kSkinFragment, &error);
   background_program_ =
-      internal::CompileProgram(kBackgroundVertex, kBackgroundFragment, error);
-  line_program_ = internal::CompileProgram(kLineVertex, kLineFragment, error);
+      internal::CompileProgram(kBackgroundVertex, kBackgroundFragment, &error);
+  line_program_ = internal::CompileProgram(kLineVertex, kLineFragment, &error);
   if (skin_program_ == 0 || background_program_ == 0 || line_program_ == 0) {
-    return false;
+    problems.AddError("", 0, "the renderer's shaders do not build: " + error);
+    return problems;
   }
   glGenVertexArrays(1, &background_vao_);
 
@@ -204,7 +206,7 @@ bool HandRenderer::Init(const HandModel& model, const std::vector<Mesh>& meshes,
                         kFloatsPerOverlayVertex * sizeof(float),
                         reinterpret_cast<void*>(3 * sizeof(float)));
   glBindVertexArray(0);
-  return true;
+  return problems;
 }
 
 void HandRenderer::SetTint(int node, glm::vec4 rgba) {

@@ -4,28 +4,31 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
+#include <string>
+
 namespace dactyl::gl {
 
-std::unique_ptr<HeadlessContext> HeadlessContext::Create(std::string* error) {
+Result<std::unique_ptr<HeadlessContext>> HeadlessContext::Create() {
+  Result<std::unique_ptr<HeadlessContext>> made;
+  auto fail = [&](const char* what) {
+    made.problems.AddError("", 0, what);
+    return std::move(made);
+  };
   if (!epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless")) {
-    *error = "EGL has no EGL_MESA_platform_surfaceless (is Mesa's libegl-mesa0 installed?)";
-    return nullptr;
+    return fail("EGL has no EGL_MESA_platform_surfaceless (is Mesa's libegl-mesa0 installed?)");
   }
   EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA,
                                                 EGL_DEFAULT_DISPLAY, nullptr);
   if (display == EGL_NO_DISPLAY) {
-    *error = "eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA) failed";
-    return nullptr;
+    return fail("eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA) failed");
   }
   EGLint major = 0, minor = 0;
   if (!eglInitialize(display, &major, &minor)) {
-    *error = "eglInitialize failed";
-    return nullptr;
+    return fail("eglInitialize failed");
   }
   if (!eglBindAPI(EGL_OPENGL_API)) {
-    *error = "eglBindAPI(EGL_OPENGL_API) failed";
     eglTerminate(display);
-    return nullptr;
+    return fail("eglBindAPI(EGL_OPENGL_API) failed");
   }
   const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3,
                                EGL_CONTEXT_MINOR_VERSION, 3,
@@ -34,20 +37,19 @@ std::unique_ptr<HeadlessContext> HeadlessContext::Create(std::string* error) {
   EGLContext context =
       eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
   if (context == EGL_NO_CONTEXT) {
-    *error = "eglCreateContext (OpenGL 3.3 core, no config) failed";
     eglTerminate(display);
-    return nullptr;
+    return fail("eglCreateContext (OpenGL 3.3 core, no config) failed");
   }
   if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
-    *error = "eglMakeCurrent without a surface failed";
     eglDestroyContext(display, context);
     eglTerminate(display);
-    return nullptr;
+    return fail("eglMakeCurrent without a surface failed");
   }
   std::unique_ptr<HeadlessContext> result(new HeadlessContext);
   result->display_ = display;
   result->context_ = context;
-  return result;
+  made.value = std::move(result);
+  return made;
 }
 
 HeadlessContext::~HeadlessContext() {

@@ -19,8 +19,7 @@ void OffscreenTarget::Release() {
   msaa_fbo_ = resolve_fbo_ = msaa_color_ = msaa_depth_ = resolve_color_ = 0;
 }
 
-bool OffscreenTarget::Create(int width, int height, int samples,
-                             std::string* error) {
+Problems OffscreenTarget::Create(int width, int height, int samples) {
   Release();
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
@@ -50,8 +49,9 @@ bool OffscreenTarget::Create(int width, int height, int samples,
                             resolve_color_);
   ok = ok && glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (!ok) *error = "the offscreen framebuffer is incomplete";
-  return ok;
+  Problems problems;
+  if (!ok) problems.AddError("", 0, "the offscreen framebuffer is incomplete");
+  return problems;
 }
 
 void OffscreenTarget::Bind() const {

@@ -34,6 +34,32 @@ uint32_t NextCodePoint(std::string_view text, size_t* i) {
   return cp;
 }
 
+uint32_t BigEndian(const std::string& d, size_t at, int bytes) {
+  uint32_t v = 0;
+  for (int k = 0; k < bytes; ++k) v = v << 8 | static_cast<unsigned char>(d[at + k]);
+  return v;
+}
+
+// Whether `data` starts with a TrueType or OpenType table directory whose
+// tables all lie inside it. stb_truetype trusts the file: on anything else
+// it reads where the garbage points (a text file made it crash).
+bool LooksLikeAFont(const std::string& data) {
+  if (data.size() < 12) return false;
+  const uint32_t version = BigEndian(data, 0, 4);
+  if (version != 0x00010000 && version != 0x74727565 /* true */ &&
+      version != 0x4f54544f /* OTTO */) {
+    return false;
+  }
+  const size_t tables = BigEndian(data, 4, 2);
+  if (tables == 0 || 12 + tables * 16 > data.size()) return false;
+  for (size_t i = 0; i < tables; ++i) {
+    const uint64_t offset = BigEndian(data, 12 + i * 16 + 8, 4);
+    const uint64_t length = BigEndian(data, 12 + i * 16 + 12, 4);
+    if (offset + length > data.size()) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 struct TextRasterizer::Font {
@@ -44,20 +70,17 @@ struct TextRasterizer::Font {
 TextRasterizer::TextRasterizer() = default;
 TextRasterizer::~TextRasterizer() = default;
 
-bool TextRasterizer::Load(const std::string& path, std::string* error) {
+Problems TextRasterizer::Load(const std::string& path) {
   auto font = std::make_unique<Font>();
   Problems problems;
-  if (!ReadFile(path, &font->data, &problems)) {
-    *error = problems.ToString();
-    return false;
-  }
+  if (!ReadFile(path, &font->data, &problems)) return problems;
   const auto* bytes = reinterpret_cast<const unsigned char*>(font->data.data());
-  if (!stbtt_InitFont(&font->info, bytes, stbtt_GetFontOffsetForIndex(bytes, 0))) {
-    *error = path + ": error: not a TrueType font";
-    return false;
+  if (!LooksLikeAFont(font->data) || !stbtt_InitFont(&font->info, bytes, 0)) {
+    problems.AddError(path, 0, "not a TrueType font");
+    return problems;
   }
   font_ = std::move(font);
-  return true;
+  return problems;
 }
 
 int TextRasterizer::Measure(std::string_view text, float pixel_height) const {

@@ -16,6 +16,7 @@
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/mesh.h"
 #include "dactyl/model/transform.h"
+#include "dactyl/problem.h"
 
 namespace dactyl::gl {
 
@@ -36,9 +37,8 @@ class HandRenderer {
   HandRenderer& operator=(const HandRenderer&) = delete;
 
   // Uploads one mesh per node of `model` (meshes[i] may be empty). Needs a
-  // current GL 3.3 context; false with `error` set on failure.
-  bool Init(const HandModel& model, const std::vector<Mesh>& meshes,
-            std::string* error);
+  // current GL 3.3 context; an error saying what failed otherwise.
+  Problems Init(const HandModel& model, const std::vector<Mesh>& meshes);
 
   // Draws the hand posed by `nodes` (model.node_count() transforms from
   // forward kinematics) into the bound framebuffer's viewport.

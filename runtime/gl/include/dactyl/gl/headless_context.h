@@ -9,13 +9,15 @@
 #include <memory>
 #include <string>
 
+#include "dactyl/problem.h"
+
 namespace dactyl::gl {
 
 class HeadlessContext {
  public:
-  // Creates and makes current a context; null with `error` set when the
-  // machine has no usable EGL (the message says what failed).
-  static std::unique_ptr<HeadlessContext> Create(std::string* error);
+  // Creates and makes current a context; no value, and an error saying
+  // what failed, when the machine has no usable EGL.
+  static Result<std::unique_ptr<HeadlessContext>> Create();
   ~HeadlessContext();
   HeadlessContext(const HeadlessContext&) = delete;
   HeadlessContext& operator=(const HeadlessContext&) = delete;

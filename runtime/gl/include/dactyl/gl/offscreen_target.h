@@ -18,9 +18,9 @@ class OffscreenTarget {
   OffscreenTarget(const OffscreenTarget&) = delete;
   OffscreenTarget& operator=(const OffscreenTarget&) = delete;
 
-  // (Re)creates the buffers; needs a current GL context. False with `error`
-  // set when the framebuffer is incomplete.
-  bool Create(int width, int height, int samples, std::string* error);
+  // (Re)creates the buffers; needs a current GL context. An error when the
+  // framebuffer is incomplete.
+  Problems Create(int width, int height, int samples);
   // Binds it for drawing and sets the viewport.
   void Bind() const;
   // Resolves the samples and reads the pixels, top row first.

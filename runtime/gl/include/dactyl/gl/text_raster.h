@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "dactyl/gl/image.h"
+#include "dactyl/problem.h"
 
 namespace dactyl::gl {
 
@@ -19,8 +20,8 @@ class TextRasterizer {
   TextRasterizer(const TextRasterizer&) = delete;
   TextRasterizer& operator=(const TextRasterizer&) = delete;
 
-  // Loads a TrueType font; false (with `error` set) when it cannot.
-  bool Load(const std::string& ttf_path, std::string* error);
+  // Loads a TrueType font; an error (path: what is wrong) when it cannot.
+  Problems Load(const std::string& ttf_path);
   // Width in pixels of `text` at `pixel_height`.
   int Measure(std::string_view text, float pixel_height) const;
   // Draws `text` with its top-left corner at (x, y), blended over `image`.
