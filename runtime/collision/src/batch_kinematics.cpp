@@ -2,6 +2,7 @@
 #include "batch_kinematics.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -330,6 +331,7 @@ void PoseBatch::Resize(int count) {
 }
 
 void PoseBatch::Set(int i, const Phase& phase) {
+  assert(i >= 0 && i < count_);
   float* block = &values_[static_cast<size_t>(i / kBatchLanes) * kDofCount * kBatchLanes];
   for (int d = 0; d < kDofCount; ++d) {
     block[d * kBatchLanes + i % kBatchLanes] = phase.values[d];
@@ -337,6 +339,7 @@ void PoseBatch::Set(int i, const Phase& phase) {
 }
 
 void PoseBatch::SetLerp(int i, const Phase& a, const Phase& b, float s) {
+  assert(i >= 0 && i < count_);
   float* block = &values_[static_cast<size_t>(i / kBatchLanes) * kDofCount * kBatchLanes];
   for (int d = 0; d < kDofCount; ++d) {
     block[d * kBatchLanes + i % kBatchLanes] =
@@ -345,6 +348,7 @@ void PoseBatch::SetLerp(int i, const Phase& a, const Phase& b, float s) {
 }
 
 void PoseBatch::SetLerpBlock(int block, const Phase& a, const Phase& b, const float* s) {
+  assert(block >= 0 && block < blocks());
   float* out = &values_[static_cast<size_t>(block) * kDofCount * kBatchLanes];
   const V8 fractions = Load(s);
   for (int d = 0; d < kDofCount; ++d) {
@@ -353,6 +357,7 @@ void PoseBatch::SetLerpBlock(int block, const Phase& a, const Phase& b, const fl
 }
 
 Phase PoseBatch::Get(int i) const {
+  assert(i >= 0 && i < count_);
   Phase phase;
   for (int d = 0; d < kDofCount; ++d) {
     phase.values[d] = dof(i / kBatchLanes, d)[i % kBatchLanes];
@@ -361,6 +366,7 @@ Phase PoseBatch::Get(int i) const {
 }
 
 Transform TransformBatch::Get(int pose, int node) const {
+  assert(pose >= 0 && pose < count_ && node >= 0 && node < nodes_);
   const float* p = &values_[(static_cast<size_t>(pose / kBatchLanes) * nodes_ + node) *
                             12 * kBatchLanes] + pose % kBatchLanes;
   auto at = [&](int c) { return p[c * kBatchLanes]; };

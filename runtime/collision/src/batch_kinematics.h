@@ -34,6 +34,7 @@ class PoseBatch {
   int size() const { return count_; }
   int blocks() const { return (count_ + kBatchLanes - 1) / kBatchLanes; }
 
+  // Set, SetLerp and Get: 0 <= i < size(); SetLerpBlock: 0 <= block < blocks().
   void Set(int i, const Phase& phase);
   // pose i = a + (b - a) * s, the runtime's interpolation between two keys.
   void SetLerp(int i, const Phase& a, const Phase& b, float s);

@@ -2,6 +2,7 @@
 #include "dactyl/model/dof.h"
 
 #include <array>
+#include <cassert>
 
 #include "dactyl/model/phase.h"
 
@@ -38,7 +39,10 @@ constexpr std::array<DofInfo, kDofCount> kDofs = {{
 
 }  // namespace
 
-const DofInfo& GetDofInfo(int i) { return kDofs[i]; }
+const DofInfo& GetDofInfo(int i) {
+  assert(i >= 0 && i < kDofCount);
+  return kDofs[i];
+}
 
 std::optional<int> FindDof(std::string_view name) {
   for (int i = 0; i < kDofCount; ++i) {

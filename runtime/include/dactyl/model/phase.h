@@ -4,6 +4,7 @@
 #define DACTYL_MODEL_PHASE_H_
 
 #include <array>
+#include <cassert>
 
 #include "dactyl/model/dof.h"
 
@@ -14,8 +15,15 @@ namespace dactyl {
 struct Phase {
   std::array<float, kDofCount> values{};
 
-  float& operator[](int i) { return values[i]; }
-  float operator[](int i) const { return values[i]; }
+  // 0 <= i < kDofCount.
+  float& operator[](int i) {
+    assert(i >= 0 && i < kDofCount);
+    return values[i];
+  }
+  float operator[](int i) const {
+    assert(i >= 0 && i < kDofCount);
+    return values[i];
+  }
   float& operator[](Dof d) { return values[static_cast<int>(d)]; }
   float operator[](Dof d) const { return values[static_cast<int>(d)]; }
 

@@ -8,6 +8,7 @@
 #ifndef DACTYL_MOTION_GESTURE_H_
 #define DACTYL_MOTION_GESTURE_H_
 
+#include <cassert>
 #include <cstddef>
 #include <vector>
 
@@ -30,12 +31,20 @@ struct Gesture {
   bool IsValid() const {
     return static_cast<int>(phases.size()) >= kMinPhasesPerGesture;
   }
-  // Index of the hold phase (penultimate). Requires IsValid().
+  // Index of the hold phase (penultimate) and of the release phase (last);
+  // negative for a gesture of fewer phases (an author's letter being made:
+  // no phase is the hold then).
   int HoldIndex() const { return static_cast<int>(phases.size()) - 2; }
-  // Index of the release phase (last). Requires IsValid().
   int ReleaseIndex() const { return static_cast<int>(phases.size()) - 1; }
-  const Phase& Hold() const { return phases[HoldIndex()]; }
-  const Phase& Release() const { return phases[ReleaseIndex()]; }
+  // The hold and release phases. Require IsValid().
+  const Phase& Hold() const {
+    assert(IsValid());
+    return phases[HoldIndex()];
+  }
+  const Phase& Release() const {
+    assert(IsValid());
+    return phases[ReleaseIndex()];
+  }
 
   bool operator==(const Gesture& other) const { return phases == other.phases; }
   bool operator!=(const Gesture& other) const { return !(*this == other); }
