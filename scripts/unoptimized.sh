@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The runtime's unit tests built by GCC at -O1 without further inlining
+# The runtime's and the collision library's unit tests built by GCC at -O1 without further inlining
 # help, in build-o1/: the SIMD kernels are compiled twice (baseline x86-64
 # and AVX2) and GCC passes 32-byte vectors differently in the two, so an
 # AVX2 kernel that calls a helper instead of inlining it computes garbage
@@ -14,6 +14,7 @@ mkdir -p "$build"
 CXX=g++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None -DDACTYL_BUILD_BENCHMARKS=OFF \
   -DCMAKE_CXX_FLAGS="-O1 -g -fno-inline-small-functions" > "$build/configure.log" 2>&1 ||
   { cat "$build/configure.log"; exit 1; }
-cmake --build "$build" -j"${JOBS:-$(nproc)}" --target dactyl_runtime_tests > "$build/build.log" 2>&1 ||
-  { tail -40 "$build/build.log"; exit 1; }
+cmake --build "$build" -j"${JOBS:-$(nproc)}" --target dactyl_runtime_tests dactyl_collision_tests \
+  > "$build/build.log" 2>&1 || { tail -40 "$build/build.log"; exit 1; }
 "$build/tests/dactyl_runtime_tests" --gtest_brief=1
+"$build/tests/dactyl_collision_tests" --gtest_brief=1
