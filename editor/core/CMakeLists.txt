@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
-# dactyl_editor_core: the editor's document, commands and undo history.
-# Never includes imgui.h; tested without a window.
+# dactyl_editor_core: the editor's document, commands and undo history,
+# the session (open, save, recovery, recent folders) and the preview
+# playback. Never includes imgui.h; tested without a window.
 add_library(dactyl_editor_core STATIC
   src/alphabet_files.cpp
   src/collision_check.cpp
@@ -13,6 +14,8 @@ add_library(dactyl_editor_core STATIC
   src/recovery.cpp
   src/release_review.cpp
   src/review_worker.cpp
+  src/preview.cpp
+  src/session.cpp
   src/user_paths.cpp
 )
 target_include_directories(dactyl_editor_core PUBLIC include)
