@@ -4,8 +4,11 @@
 add_subdirectory(core)
 
 add_executable(dactyl-editor
+  app/dialogs.cpp
   app/editor_app.cpp
   app/main.cpp
+  app/menus.cpp
+  app/shortcuts.cpp
   app/word_export.cpp
   panels/alphabet_panel.cpp
   panels/gesture_panel.cpp
@@ -14,6 +17,7 @@ add_executable(dactyl-editor
   panels/problems_panel.cpp
   panels/release_panel.cpp
   panels/timeline_panel.cpp
+  panels/viewport_panel.cpp
   panels/word_panel.cpp
   panels/workspace_tabs.cpp
 )

@@ -1,21 +1,22 @@
 // SPDX-License-Identifier: MIT
-// EditorApp: the editor's window contents. Owns the document, its history
-// and the view state; panels (editor/panels/) draw from it and ask it for
-// changes through Execute().
+// EditorApp: the editor's window contents. Holds the session (document,
+// history, files, recovery; editor/core) and the preview playback, the view
+// state and the hand; panels (editor/panels/) draw from it and ask it for
+// changes through Execute(). Its members are defined by idea, one file
+// each: editor_app.cpp (the frame, the session's glue, the word export),
+// menus.cpp, dialogs.cpp, shortcuts.cpp and ../panels/viewport_panel.cpp.
 #ifndef DACTYL_EDITOR_APP_EDITOR_APP_H_
 #define DACTYL_EDITOR_APP_EDITOR_APP_H_
 
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "dactyl/editor/alphabet_files.h"
-#include "dactyl/editor/editor_state.h"
-#include "dactyl/editor/history.h"
-#include "dactyl/editor/recovery.h"
 #include "dactyl/editor/collision_check.h"
+#include "dactyl/editor/editor_state.h"
+#include "dactyl/editor/preview.h"
 #include "dactyl/editor/release_review.h"
+#include "dactyl/editor/session.h"
 #include "dactyl/gl/camera.h"
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/model/hand_model.h"
@@ -26,8 +27,18 @@
 
 namespace dactyl::editor {
 
+// What the panels' text fields hold from one frame to the next (view
+// state, not the document's).
+struct PanelText {
+  std::string letter_name;      // The add, rename and duplicate letter popups.
+  std::string word_file;        // The word preview's text file field,
+  std::string word_file_error;  // and why that file did not load.
+};
+
 class EditorApp {
  public:
+  EditorApp();
+
   // Loads the hand (model and meshes) from `data_dir`; false with `error`.
   bool Init(const std::string& data_dir, std::string* error);
   // Opens an alphabet folder; problems are listed, good letters editable.
@@ -40,8 +51,6 @@ class EditorApp {
   // Writes a new alphabet into the empty folder `dir` (a copy of the
   // current one, or blank) and opens it.
   Problems CreateAlphabet(const std::string& dir, bool copy);
-  // Recently opened folders, newest first.
-  const std::vector<std::string>& recent() const { return recent_; }
   // Writes the files the author changed; asks first when any of them
   // changed on disk since it was read.
   void Save();
@@ -51,8 +60,24 @@ class EditorApp {
 
   // One frame: the panels (ImGui) and the hand in the space between them.
   void Frame(int width, int height, float dt);
-  // Draws the hand into the viewport rectangle; call after ImGui::Render.
+  // Draws the hand into the viewport rectangle; call after ImGui::Render
+  // (viewport_panel.cpp).
   void DrawViewport(int framebuffer_width, int framebuffer_height);
+  // The pointer (window pixels) and its buttons this frame, before the
+  // ImGui frame: a drag in the viewport turns the hand (left button) or
+  // pans (right), the wheel zooms, unless ImGui has the mouse
+  // (viewport_panel.cpp).
+  struct Mouse {
+    double x = 0, y = 0;
+    bool left = false, right = false;
+    float wheel = 0;
+  };
+  void ViewportMouse(const Mouse& mouse);
+  // A key pressed (or repeated) with `mods`, GLFW's codes: Ctrl+S saves,
+  // Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo outside text fields,
+  // Ctrl+L switches hands. True for Ctrl+Q: the window is to close (it
+  // asks first; shortcuts.cpp).
+  bool Shortcut(int key, int mods);
 
   // The window is asked to close: with unsaved changes the app asks to
   // save, discard or cancel first. True when it may close now.
@@ -60,27 +85,24 @@ class EditorApp {
   // True once the user chose Save or Discard in the closing dialog.
   bool close_allowed() const { return close_allowed_; }
 
-  void Execute(std::unique_ptr<Command> command);
-  void Undo();
-  void Redo();
+  void Execute(std::unique_ptr<Command> command) { session_.Execute(std::move(command)); }
+  void Undo() { session_.Undo(); }
+  void Redo() { session_.Redo(); }
 
-  Document& doc() { return doc_; }
-  History& history() { return history_; }
+  const Document& doc() const { return session_.doc(); }
+  History& history() { return session_.history(); }
   EditorState& state() { return state_; }
   const Problems& problems() const { return problems_; }
   gl::Camera& camera() { return camera_; }
+  PanelText& panel_text() { return panel_text_; }
   // True when the letter differs from the file on disk.
-  bool LetterDirty(LetterId id) const;
-  bool dirty() const { return history_.IsDirty(); }
+  bool LetterDirty(LetterId id) const { return session_.LetterDirty(id); }
+  bool dirty() const { return session_.dirty(); }
   std::string Title() const;
-  // The selected letter's gesture spelled alone, for playback.
-  const Timeline& letter_timeline() const { return letter_timeline_; }
-  // The release-table cell's transition: its two letters spelled with the
-  // release skipped or played (EditorState::through_release).
-  const Timeline& transition_timeline() const { return transition_timeline_; }
-  // The stretch of it the viewport plays: from the first letter's hold to
-  // the second's, EditorState::transition_time running from 0 to this.
-  float transition_span() const { return transition_span_; }
+  // What the viewport plays (editor/core preview.h).
+  const Timeline& letter_timeline() const { return preview_.letter_timeline(); }
+  const Timeline& transition_timeline() const { return preview_.transition_timeline(); }
+  float transition_span() const { return preview_.transition_span(); }
   // The collision suggestion for every pair: the last finished check, of
   // the document's letters as they are unless collisions().checking() (it
   // runs on a thread of its own, a moment after the last edit of a letter).
@@ -90,7 +112,7 @@ class EditorApp {
   // it is due) and takes its result: a scripted run's last frame shows it.
   void FinishCollisionCheck();
   // The word preview: the same speller and release decisions as dactyl-play.
-  app::PlayerState& word() { return word_; }
+  app::PlayerState& word() { return preview_.word(); }
   // Reads a text file into the word preview; false with a message.
   bool LoadWordFile(const std::string& path, std::string* error);
   // Opens the export dialog for the word preview: glTF (`gif` false) or an
@@ -110,6 +132,7 @@ class EditorApp {
   Rect viewport() const { return viewport_; }
 
  private:
+  // After every edit, undo and redo (Session's on_change).
   void Recheck();
   // The problems of the files and of the collision check.
   void RebuildProblems();
@@ -119,14 +142,26 @@ class EditorApp {
   // distance. Done whenever another letter is selected or the hand is
   // mirrored, and by View -> Frame the letter.
   void FrameLetter();
-  // What the viewport plays now, and its caption ("Letter A, phase 2
-  // (hold)", "Transition N -> A, release skipped, 0.47 s", "Word preview: ...").
-  Workspace ShownWorkspace() const;
-  std::string ViewportCaption() const;
+  // The File, Edit and View menus and the status line (menus.cpp).
+  void DrawMenuBar();
+  // What the viewport plays, in its top-left corner (viewport_panel.cpp).
+  void DrawViewportCaption();
+  // Every modal dialog (dialogs.cpp).
+  void DrawDialogs();
+  void DrawNewAlphabetDialog();
+  void DrawSaveDialogs();
+  void DrawRestoreDialog();
+  void DrawDiskDialog();
+  void DrawExportDialogs();
+  // Looks for files changed on disk and, when there are any, asks about
+  // them (`at_save`: the save waits for the answer).
+  void AskAboutDisk(bool at_save);
+  // Starts a GIF (`gif_size` pixels square) or writes a glTF of the word
+  // preview; prints the outcome for scripts and tests.
+  Problems ExportWord(const std::string& path, bool gif, int gif_size, bool left);
 
-  Document doc_;
-  AlphabetFiles files_;  // What the files held as last loaded or saved.
-  History history_;
+  Session session_;
+  Preview preview_{session_.doc().alphabet()};
   EditorState state_;
   Problems problems_;
   HandModel model_;
@@ -135,65 +170,41 @@ class EditorApp {
   gl::Camera camera_;
   std::vector<Transform> nodes_;
   std::vector<Contact> contacts_;
-  Timeline letter_timeline_;
-  Timeline transition_timeline_;
-  float transition_start_ = 0, transition_span_ = 0;
-  app::PlayerState word_{doc_.alphabet()};
-  Problems file_problems_;        // From loading and saving.
   float since_change_ = 0;
-  float word_end_wait_ = 0;       // Pause at the end of a looped word.
-  long word_changes_ = -1;
-  struct TransitionKey {
-    LetterId from = -1, to = -1;
-    bool through = false;
-    long changes = -1;
-    bool operator==(const TransitionKey& o) const {
-      return from == o.from && to == o.to && through == o.through && changes == o.changes;
-    }
-  } transition_key_;
   std::string initial_tab_;
   GifExport gif_;
-  bool asking_export_ = false;
-  bool export_gif_ = false;
-  std::string export_error_;
-  void DrawExportDialogs();
-  // Starts a GIF (`gif_size` pixels square) or writes a glTF of the word
-  // preview; prints the outcome for scripts and tests.
-  Problems ExportWord(const std::string& path, bool gif, int gif_size, bool left);
   std::string status_;
   Rect viewport_;
-  void DrawDialogs();
-  void DrawDiskDialog();
-  // Looks for files changed on disk and, when there are any, asks about
-  // them (`at_save`: the save waits for the answer).
-  void AskAboutDisk(bool at_save);
-  // Files changed on disk, asked about in the "Changed on disk" dialog;
-  // `disk_at_save_`: the dialog came from a save, which goes on after it.
-  std::vector<AlphabetFiles::External> disk_changes_;
-  bool asking_disk_ = false;
-  bool disk_at_save_ = false;
-  std::string disk_diff_;
-  void Autosave(float dt);
-  void RestoreRecovery();
-  void LoadRecent();
-  void SaveRecent() const;
+  double mouse_x_ = 0, mouse_y_ = 0;  // The pointer as last seen.
+  LetterId framed_letter_ = -1;       // What the camera was last centred on,
+  bool framed_left_ = false;          // and for which hand.
+  PanelText panel_text_;
 
+  // The dialogs to open next frame, and what their fields hold (kept from
+  // one opening to the next).
   bool asking_new_ = false;
   bool asking_to_close_ = false;
-  bool close_allowed_ = false;
-  std::string pending_open_;     // A folder to open once the user answers.
   bool asking_to_open_ = false;
-  std::optional<Alphabet> recovered_;  // Offered for restoring.
   bool asking_to_restore_ = false;
-  Recovery recovery_{Recovery::DefaultRoot()};
-  float since_autosave_ = 0;
-  long changes_ = 0;        // Counts every edit, undo and redo.
-  long autosaved_at_ = -1;  // changes_ at the last autosave.
-  LetterId timeline_letter_ = -1;  // What letter_timeline_ was spelled from.
-  LetterId framed_letter_ = -1;    // What the camera was last centred on,
-  bool framed_left_ = false;       // and for which hand.
-  long timeline_changes_ = -1;
-  std::vector<std::string> recent_;
+  bool asking_disk_ = false;    // About Session::disk_changes().
+  bool asking_export_ = false;
+  bool close_allowed_ = false;
+  std::string pending_open_;    // A folder to open once the user answers.
+  std::string open_path_;       // File -> Open's folder field.
+  std::string disk_diff_;       // Shown in the "Changed on disk" dialog.
+  struct NewAlphabetFields {
+    std::string folder;
+    int copy = 1;  // 1: a copy of the open alphabet, 0: blank.
+    std::string error;
+  } new_alphabet_;
+  struct ExportFields {
+    bool gif = false;
+    std::string path;
+    bool left = false;
+    int size = 1;  // 240, 360, 480 pixels.
+    std::string error;
+  } export_;
+
   // Last: its thread reads model_, so it is joined before anything else
   // goes.
   std::unique_ptr<CollisionCheck> collisions_;

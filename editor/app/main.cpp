@@ -103,24 +103,23 @@ double WallSeconds() {
 
 struct Window {
   editor::EditorApp* app = nullptr;
-  double last_x = 0, last_y = 0;
-  float wheel = 0;
+  float wheel = 0;  // Scrolled since the last frame.
 };
+
+// The pointer, its buttons and the wheel, for the viewport's camera.
+editor::EditorApp::Mouse MouseOf(GLFWwindow* window, float wheel) {
+  editor::EditorApp::Mouse mouse;
+  glfwGetCursorPos(window, &mouse.x, &mouse.y);
+  mouse.left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+  mouse.right = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+  mouse.wheel = wheel;
+  return mouse;
+}
 
 void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
   if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
   auto* win = static_cast<Window*>(glfwGetWindowUserPointer(w));
-  if (!(mods & GLFW_MOD_CONTROL)) return;
-  if (key == GLFW_KEY_S) win->app->Save();
-  // In a text field Ctrl+Z and Ctrl+Y are the field's own undo and redo.
-  const bool typing = ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantTextInput;
-  if (!typing) {
-    if (key == GLFW_KEY_Z && (mods & GLFW_MOD_SHIFT)) win->app->Redo();
-    else if (key == GLFW_KEY_Z) win->app->Undo();
-    if (key == GLFW_KEY_Y) win->app->Redo();
-  }
-  if (key == GLFW_KEY_L) win->app->state().left_hand = !win->app->state().left_hand;
-  if (key == GLFW_KEY_Q) glfwSetWindowShouldClose(w, GLFW_TRUE);  // Asks first.
+  if (win->app->Shortcut(key, mods)) glfwSetWindowShouldClose(w, GLFW_TRUE);  // Asks first.
 }
 
 // Back in the window: files another program changed meanwhile are noticed.
@@ -258,7 +257,7 @@ int Run(int argc, char** argv) {
     io.MouseDoubleClickTime = 0.5f;
 
     double last = glfwGetTime();
-    glfwGetCursorPos(window, &win.last_x, &win.last_y);
+    app.ViewportMouse(MouseOf(window, 0));  // Where the pointer starts.
     std::vector<double> frame_cpu;  // Seconds a frame, swap excluded.
     std::vector<double> ui_cpu;     // Of which building the UI (no GL).
     std::vector<double> frame_wall;  // Seconds from a frame's start to the next's.
@@ -292,21 +291,8 @@ int Run(int argc, char** argv) {
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
       glfwGetWindowSize(window, &win_w, &win_h);
 
-      double x = 0, y = 0;
-      glfwGetCursorPos(window, &x, &y);
-      const editor::EditorApp::Rect v = app.viewport();
-      const bool inside = x >= v.x && x < v.x + v.w && y >= v.y && y < v.y + v.h;
-      if (!io.WantCaptureMouse && inside) {
-        if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
-          app.camera().Orbit(float(x - win.last_x), float(y - win.last_y), v.h);
-        } else if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) {
-          app.camera().Pan(float(x - win.last_x), float(y - win.last_y), v.h);
-        }
-        if (win.wheel != 0) app.camera().Zoom(win.wheel);
-      }
+      app.ViewportMouse(MouseOf(window, win.wheel));
       win.wheel = 0;
-      win.last_x = x;
-      win.last_y = y;
 
       app::NewImGuiFrame();
       const double ui_start = ThreadCpuSeconds();

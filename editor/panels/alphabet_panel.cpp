@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The letters of the alphabet, unsaved ones marked.
 #include <cctype>
-#include <cstdio>
 #include <string>
 
 #include "../app/editor_app.h"
@@ -22,14 +21,12 @@ std::string NameProblem(const Document& doc, const std::string& name, LetterId s
 }
 
 // A popup asking for a letter name; true when confirmed with a valid one.
-bool NamePopup(const char* id, const Document& doc, LetterId self, char* buffer,
-               size_t size) {
+bool NamePopup(const char* id, const Document& doc, LetterId self, std::string* name) {
   bool done = false;
   if (ImGui::BeginPopup(id)) {
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    const bool enter = ImGui::InputText("##name", buffer, size,
-                                        ImGuiInputTextFlags_EnterReturnsTrue);
-    const std::string problem = NameProblem(doc, buffer, self);
+    const bool enter = InputString("##name", "", name, ImGuiInputTextFlags_EnterReturnsTrue);
+    const std::string problem = NameProblem(doc, *name, self);
     if (!problem.empty()) ImGui::TextDisabled("%s", problem.c_str());
     ImGui::BeginDisabled(!problem.empty());
     if ((ImGui::Button("OK") || enter) && problem.empty()) {
@@ -46,15 +43,15 @@ bool NamePopup(const char* id, const Document& doc, LetterId self, char* buffer,
 
 // The buttons for adding, renaming, duplicating and deleting letters.
 void LetterActions(EditorApp& app) {
-  static char name[64] = "";
+  std::string& name = app.panel_text().letter_name;
   const Document& doc = app.doc();
   EditorState& state = app.state();
   const Letter* selected = doc.FindLetter(state.letter);
   if (ImGui::Button("Add")) {
-    name[0] = '\0';
+    name.clear();
     ImGui::OpenPopup("add letter");
   }
-  if (NamePopup("add letter", doc, -1, name, sizeof name)) {
+  if (NamePopup("add letter", doc, -1, &name)) {
     Letter letter;
     letter.name = name;
     letter.file = letter.name + ".xml";
@@ -68,18 +65,18 @@ void LetterActions(EditorApp& app) {
   ImGui::SameLine();
   ImGui::BeginDisabled(selected == nullptr);
   if (ImGui::Button("Rename") && selected != nullptr) {
-    std::snprintf(name, sizeof name, "%s", selected->name.c_str());
+    name = selected->name;
     ImGui::OpenPopup("rename letter");
   }
-  if (NamePopup("rename letter", doc, state.letter, name, sizeof name)) {
-    app.Execute(RenameLetter(doc, state.letter, name, std::string(name) + ".xml"));
+  if (NamePopup("rename letter", doc, state.letter, &name)) {
+    app.Execute(RenameLetter(doc, state.letter, name, name + ".xml"));
     app.history().Seal();
   }
   if (ImGui::Button("Duplicate") && selected != nullptr) {
-    std::snprintf(name, sizeof name, "%s2", selected->name.c_str());
+    name = selected->name + "2";
     ImGui::OpenPopup("duplicate letter");
   }
-  if (NamePopup("duplicate letter", doc, -1, name, sizeof name) && selected != nullptr) {
+  if (NamePopup("duplicate letter", doc, -1, &name) && selected != nullptr) {
     Letter copy = *selected;
     copy.name = name;
     copy.file = copy.name + ".xml";

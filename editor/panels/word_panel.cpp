@@ -4,7 +4,6 @@
 // to load. Spelled by the runtime's speller with the alphabet's release
 // table, as the player does; edits to a letter show at once.
 #include <cstdio>
-#include <cstring>
 #include <string>
 
 #include "../app/editor_app.h"
@@ -16,8 +15,8 @@ namespace dactyl::editor {
 void DrawWordPreview(EditorApp& app) {
   app::PlayerState& word = app.word();
   EditorState& state = app.state();
-  static char path[1024] = "";
-  static std::string error;
+  std::string& path = app.panel_text().word_file;
+  std::string& error = app.panel_text().word_file_error;
   // The whole text, however long (a loaded file may hold 64 KB).
   std::string text = word.text();
   ImGui::SetNextItemWidth(-1);
@@ -64,12 +63,12 @@ void DrawWordPreview(EditorApp& app) {
   }
 
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 90);
-  const bool enter = ImGui::InputTextWithHint("##file", "text file to spell", path, sizeof path,
-                                              ImGuiInputTextFlags_EnterReturnsTrue);
+  const bool enter = InputString("##file", "text file to spell", &path,
+                                 ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
-  if ((ImGui::Button("Load file") || enter) && path[0] != '\0') {
+  if ((ImGui::Button("Load file") || enter) && !path.empty()) {
     error.clear();
-    if (app.LoadWordFile(path, &error)) text[0] = '\0';
+    app.LoadWordFile(path, &error);
   }
   if (!error.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", error.c_str());
   ImGui::BeginDisabled(word.spelled().timeline.letters.empty());

@@ -1,0 +1,259 @@
+// SPDX-License-Identifier: MIT
+// Every modal dialog of the editor: new alphabet, unsaved changes (before
+// closing or opening another folder), restoring a crashed session's work,
+// files changed on disk (with their differences), and the word export with
+// its progress. Each opens on the frame after it was asked for; Esc is
+// Cancel. What they decide is done by the session (editor/core session.h).
+#include <imgui.h>
+
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "../panels/panels.h"
+#include "editor_app.h"
+
+namespace dactyl::editor {
+namespace {
+
+void ErrorText(const std::string& error) {
+  ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", error.c_str());
+}
+
+// A file name from the word (ASCII letters lowered, other letters such as
+// ß or Č kept whole), at most about 24 bytes.
+std::string FileNameOf(const std::string& word) {
+  std::string name;
+  for (char c : word) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (name.size() >= 24 && (u & 0xC0) != 0x80) break;  // At a character's start.
+    if (u >= 0x80) {
+      name += c;
+    } else if (std::isalnum(u)) {
+      name += static_cast<char>(std::tolower(u));
+    }
+  }
+  return name;
+}
+
+}  // namespace
+
+void EditorApp::DrawDialogs() {
+  DrawExportDialogs();
+  DrawDiskDialog();
+  DrawNewAlphabetDialog();
+  // Asked for on an earlier frame: the restore dialog by Open(), which one
+  // of the dialogs below may call.
+  if (asking_to_close_) {
+    ImGui::OpenPopup("Unsaved changes");
+    asking_to_close_ = false;
+  }
+  if (asking_to_open_) {
+    ImGui::OpenPopup("Open another alphabet");
+    asking_to_open_ = false;
+  }
+  if (asking_to_restore_) {
+    ImGui::OpenPopup("Restore unsaved work");
+    asking_to_restore_ = false;
+  }
+  DrawSaveDialogs();
+  DrawRestoreDialog();
+}
+
+void EditorApp::DrawNewAlphabetDialog() {
+  if (asking_new_) {
+    ImGui::OpenPopup("New alphabet");
+    asking_new_ = false;
+  }
+  if (!ImGui::BeginPopupModal("New alphabet", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    return;
+  }
+  NewAlphabetFields& f = new_alphabet_;
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  // Enter in the field creates, as the Create button does.
+  const bool enter = InputString("folder", "path of a new, empty folder", &f.folder,
+                                 ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::RadioButton("Copy of the current alphabet", &f.copy, 1);
+  ImGui::RadioButton("Blank", &f.copy, 0);
+  if (!f.error.empty()) ErrorText(f.error);
+  if ((ImGui::Button("Create") || enter) && !f.folder.empty()) {
+    const Problems p = CreateAlphabet(f.folder, f.copy == 1);
+    f.error = p.HasErrors() ? p[0].ToString() : "";
+    if (f.error.empty()) ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || CancelKey()) {
+    f.error.clear();
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void EditorApp::DrawSaveDialogs() {
+  // Save / Discard / Cancel, then `then` when not cancelled.
+  auto ask_to_save = [&](const char* title, const char* question, auto then) {
+    if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::Text(question, doc().alphabet().name.c_str());
+    if (ImGui::Button("Save")) {
+      Save();
+      if (!dirty()) then();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard")) {
+      session_.RemoveRecovery();
+      then();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || CancelKey()) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  };
+  ask_to_save("Unsaved changes", "Save the changes to %s before closing?",
+              [&] { close_allowed_ = true; });
+  ask_to_save("Open another alphabet", "Save the changes to %s first?",
+              [&] { Open(pending_open_); });
+}
+
+void EditorApp::DrawRestoreDialog() {
+  if (!ImGui::BeginPopupModal("Restore unsaved work", nullptr,
+                              ImGuiWindowFlags_AlwaysAutoResize)) {
+    return;
+  }
+  ImGui::Text("Dactyl was closed with unsaved changes to %s.", doc().alphabet().name.c_str());
+  ImGui::Text("Restore them? (They come back as edits you can undo.)");
+  if (ImGui::Button("Restore")) {
+    session_.RestoreRecovery();
+    status_ = "Restored the unsaved changes of the last session";
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Discard them")) {
+    session_.DiscardRecovery();
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void EditorApp::DrawDiskDialog() {
+  if (asking_disk_ && !ImGui::IsPopupOpen("Changed on disk")) {
+    ImGui::OpenPopup("Changed on disk");
+    disk_diff_.clear();
+  }
+  if (!ImGui::BeginPopupModal("Changed on disk", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    return;
+  }
+  const std::vector<AlphabetFiles::External>& changes = session_.disk_changes();
+  ImGui::Text("Another program changed %s since the editor read %s:",
+              changes.size() == 1 ? "this file" : "these files",
+              changes.size() == 1 ? "it" : "them");
+  std::vector<std::string> files;
+  for (const AlphabetFiles::External& e : changes) {
+    files.push_back(e.file);
+    ImGui::BulletText("%s%s", e.file.c_str(), e.edited_here ? "   (you changed it too)" : "");
+  }
+  const bool at_save = session_.disk_at_save();
+  if (at_save) {
+    ImGui::TextDisabled("Nothing has been saved yet.");
+  } else {
+    ImGui::TextDisabled("Files you did not change are never written over by a save.");
+  }
+  auto close = [&](bool save_now) {
+    asking_disk_ = false;
+    const bool was_save = session_.disk_at_save();
+    session_.EndDiskQuestion();
+    ImGui::CloseCurrentPopup();
+    if (save_now && was_save) Save();
+  };
+  if (ImGui::Button("Reload from disk")) {
+    if (session_.ReloadFromDisk(files)) {
+      status_ = "Reloaded from disk (Ctrl+Z takes your version back)";
+    }
+    close(true);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(session_.disk_at_save() ? "Keep mine and save" : "Keep mine")) {
+    session_.KeepMine(files);
+    close(true);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Show differences")) disk_diff_ = session_.DiskDiff(files);
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || CancelKey()) {
+    close(false);
+  }
+  if (!disk_diff_.empty()) {
+    ImGui::BeginChild("diff", ImVec2(640, 300), true, ImGuiWindowFlags_HorizontalScrollbar);
+    ImGui::TextUnformatted(disk_diff_.c_str());
+    ImGui::EndChild();
+  }
+  ImGui::EndPopup();
+}
+
+void EditorApp::DrawExportDialogs() {
+  ExportFields& f = export_;
+  if (asking_export_) {
+    // A file name from the word, in the home folder, as a start.
+    const std::string name = FileNameOf(word().text());
+    f.left = state_.left_hand;  // As the viewport shows it; the dialog may change it.
+    const char* home = std::getenv("HOME");
+    f.path = std::string(home ? home : ".") + "/" + (name.empty() ? "word" : name) + "." +
+             (f.gif ? "gif" : "glb");
+    ImGui::OpenPopup("Export word");
+    asking_export_ = false;
+  }
+  if (ImGui::BeginPopupModal("Export word", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    const app::PlayerState& word = preview_.word();
+    ImGui::Text("Export \"%.60s\" as %s", word.text().c_str(),
+                f.gif ? "an animated GIF (the viewport's view)" : "glTF 2.0");
+    // The speed is the word preview's: say so, and how long it lasts.
+    ImGui::Text("at the word preview's speed, %.2fx: %.1f s", word.speed(),
+                word.spelled().timeline.Duration());
+    ImGui::TextDisabled("(change the speed in the Word preview tab)");
+    ImGui::SetNextItemWidth(420);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const bool enter = InputString("file", "", &f.path, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::TextDisabled(f.gif ? "(.gif)" : "(.glb: one binary file; .gltf: JSON + .bin)");
+    ImGui::Checkbox("Left hand (mirrored)", &f.left);
+    if (f.gif) {
+      ImGui::RadioButton("240 px", &f.size, 0);
+      ImGui::SameLine();
+      ImGui::RadioButton("360 px", &f.size, 1);
+      ImGui::SameLine();
+      ImGui::RadioButton("480 px", &f.size, 2);
+    }
+    if (!f.error.empty()) ErrorText(f.error);
+    if (ImGui::Button("Export") || enter) {
+      const Problems p = ExportWord(f.path, f.gif, 240 + 120 * f.size, f.left);
+      if (p.HasErrors()) {
+        f.error = p[0].ToString();
+      } else {
+        ImGui::CloseCurrentPopup();
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || CancelKey()) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  // The GIF renders a few frames per editor frame (DrawViewport); its
+  // progress is shown here, with a way out.
+  if (gif_.running()) {
+    ImGui::SetNextWindowPos(ImVec2(viewport_.x + 12, viewport_.y + 12));
+    ImGui::Begin("Exporting GIF", nullptr,
+                 ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoCollapse);
+    ImGui::Text("%s", gif_.path().c_str());
+    char label[64];
+    std::snprintf(label, sizeof label, "frame %d of %d", gif_.done(), gif_.total());
+    ImGui::ProgressBar(gif_.progress(), ImVec2(320, 0), label);
+    if (ImGui::Button("Cancel export")) {
+      gif_.Cancel();
+      status_ = "GIF export cancelled";
+    }
+    ImGui::End();
+  }
+}
+
+}  // namespace dactyl::editor

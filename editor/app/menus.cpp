@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: MIT
+// The main menu bar: File (open, recent folders, new alphabet, save, word
+// export), Edit (undo, redo), View (camera views, what is drawn), and the
+// status line after them.
+#include <imgui.h>
+
+#include <string>
+
+#include "../panels/panels.h"
+#include "editor_app.h"
+
+namespace dactyl::editor {
+
+void EditorApp::DrawMenuBar() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    const std::vector<std::string>& recent = session_.recent();
+    if (ImGui::BeginMenu("Open recent", !recent.empty())) {
+      // Opening changes the list: the chosen entry is copied, and the loop
+      // ends there.
+      for (size_t i = 0; i < recent.size(); ++i) {
+        if (ImGui::MenuItem(recent[i].c_str())) {
+          const std::string chosen = recent[i];
+          RequestOpen(chosen);
+          break;
+        }
+      }
+      ImGui::EndMenu();
+    }
+    ImGui::SetNextItemWidth(280);
+    if (InputString("##open", "alphabet folder, Enter to open", &open_path_,
+                    ImGuiInputTextFlags_EnterReturnsTrue)) {
+      RequestOpen(open_path_);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::TextDisabled("(or drop a folder or gesture file on the window)");
+    if (ImGui::MenuItem("New alphabet...")) asking_new_ = true;
+    if (ImGui::MenuItem("Save", "Ctrl+S", false, dirty())) Save();
+    ImGui::Separator();
+    const bool word = !preview_.word().spelled().timeline.letters.empty();
+    if (ImGui::MenuItem("Export word as glTF...", nullptr, false, word)) RequestWordExport(false);
+    if (ImGui::MenuItem("Export word as GIF...", nullptr, false, word && !gif_.running())) {
+      RequestWordExport(true);
+    }
+    if (!word) ImGui::TextDisabled("(type a word in the Word preview tab first)");
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    const History& history = session_.history();
+    const std::string undo = "Undo " + history.UndoLabel();
+    const std::string redo = "Redo " + history.RedoLabel();
+    if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, history.CanUndo())) Undo();
+    if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, history.CanRedo())) Redo();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    for (gl::View v : {gl::View::kViewer, gl::View::kSigner, gl::View::kSide, gl::View::kTop}) {
+      const std::string name(gl::ViewName(v));
+      if (ImGui::MenuItem((name + " view").c_str())) {
+        camera_.SetView(v);
+        FrameLetter();
+      }
+    }
+    if (ImGui::MenuItem("Frame the letter")) FrameLetter();
+    ImGui::Separator();
+    ImGui::MenuItem("Skeleton and joint axes", nullptr, &state_.skeleton);
+    ImGui::MenuItem("Ghosts of the previous and next phase", nullptr, &state_.ghosts);
+    ImGui::MenuItem("Left hand (mirrored)", "Ctrl+L", &state_.left_hand);
+    ImGui::EndMenu();
+  }
+  if (!status_.empty()) ImGui::TextDisabled("   %s", status_.c_str());
+  ImGui::EndMainMenuBar();
+}
+
+}  // namespace dactyl::editor
