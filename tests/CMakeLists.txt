@@ -167,6 +167,21 @@ add_test(NAME cli_editor_frames_is_whole
   COMMAND dactyl-editor ${FIXTURE} --frames 1e3)
 set_tests_properties(cli_editor_frames_is_whole PROPERTIES
   PASS_REGULAR_EXPRESSION "dactyl-editor: --frames takes a whole number from 1 to 1000000, not '1e3'")
+# The options the three programs share are parsed before any window opens,
+# with one message each (app/options.h); the editor takes its documented
+# least size, 640x480 (one least side, 640, held for both and refused it).
+add_test(NAME cli_editor_view_refused_before_a_window
+  COMMAND dactyl-editor ${FIXTURE} --view under)
+set_tests_properties(cli_editor_view_refused_before_a_window PROPERTIES
+  PASS_REGULAR_EXPRESSION "dactyl-editor: --view must be viewer, signer, side or top, not 'under'")
+add_test(NAME cli_player_size_refused_with_its_limits
+  COMMAND dactyl-play --size 100x100 A)
+set_tests_properties(cli_player_size_refused_with_its_limits PROPERTIES
+  PASS_REGULAR_EXPRESSION "dactyl-play: --size must be WIDTHxHEIGHT, from 160x160 to 8192x8192, not '100x100'")
+add_test(NAME editor_opens_at_its_least_size
+  COMMAND ${XVFB_RUN} ${XVFB_ARGS} $<TARGET_FILE:dactyl-editor> ${FIXTURE} --size 640x480 --frames 2)
+set_tests_properties(editor_opens_at_its_least_size PROPERTIES ENVIRONMENT
+  "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/least-size/config;XDG_STATE_HOME=${CMAKE_CURRENT_BINARY_DIR}/least-size/state;DACTYL_RECOVERY_DIR=${CMAKE_CURRENT_BINARY_DIR}/least-size/recovery")
 # One skip share for check and release suggest: the broken alphabet's B
 # does not load, so A and L make 4 pairs, of which A -> L is skipped (check
 # counted 9 pairs, suggest 4).

@@ -8,9 +8,9 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <glm/common.hpp>
 
 #include "../panels/panels.h"
+#include "dactyl/app/framing.h"
 #include "dactyl/io/data_paths.h"
 #include "dactyl/editor/problem_list.h"
 #include "dactyl/io/file_util.h"
@@ -21,9 +21,12 @@
 namespace dactyl::editor {
 namespace {
 
-constexpr float kLeftWidth = 250;
-constexpr float kRightWidth = 400;
-constexpr float kBottomHeight = 220;
+// The panels' sizes: fixed in a window of 1280x800 or more, shrinking with
+// a smaller one (down to the least, 640x480) so that the viewport keeps
+// about half the width instead of vanishing under the side panel.
+constexpr float kLeftWidth = 250, kLeftShare = 0.2f;
+constexpr float kRightWidth = 400, kRightShare = 0.32f;
+constexpr float kBottomHeight = 220, kBottomShare = 0.3f;
 
 // For scripts and tests, as exports are.
 void Print(const std::string& line) {
@@ -35,26 +38,21 @@ void Print(const std::string& line) {
 
 EditorApp::EditorApp() { session_.set_on_change([this] { Recheck(); }); }
 
-bool EditorApp::Init(const std::string& data_dir, std::string* error) {
+Problems EditorApp::Init(const std::string& data_dir) {
   const std::string path = DefaultHandModelPath(data_dir);
   Result<HandModel> model = LoadHandModel(path);
-  if (!model.ok()) {
-    *error = model.problems.ToString();
-    return false;
-  }
+  Problems problems = model.problems;
+  if (!model.ok()) return problems;
   model_ = std::move(*model.value);
   Result<std::vector<Mesh>> meshes = LoadHandMeshes(model_, path);
-  if (!meshes.ok()) {
-    *error = meshes.problems.ToString();
-    return false;
-  }
+  problems.Append(meshes.problems);
+  if (!meshes.ok()) return problems;
   meshes_ = std::move(*meshes.value);
   renderer_ = std::make_unique<gl::HandRenderer>();
   collisions_ = std::make_unique<CollisionCheck>(model_);
   nodes_.resize(model_.node_count());
-  const Problems drawing = renderer_->Init(model_, meshes_);
-  if (drawing.HasErrors()) *error = drawing.ToString();
-  return !drawing.HasErrors();
+  problems.Append(renderer_->Init(model_, meshes_));
+  return problems;
 }
 
 void EditorApp::RequestOpen(const std::string& dir) {
@@ -173,21 +171,7 @@ void EditorApp::FrameLetter() {
   if (index < 0) return;
   const Letter& letter = doc().alphabet().letters[index];
   if (!letter.loaded || !letter.gesture.IsValid()) return;
-  std::vector<Transform> nodes(model_.node_count());
-  ComputeForwardKinematics(model_, letter.gesture.Hold(), nodes.data(), model_.node_count());
-  constexpr float kFar = 1e9f;
-  glm::vec3 lo(kFar), hi(-kFar);
-  for (const CollisionCapsule& c : review().collisions().capsules()) {
-    if (model_.nodes()[c.node].parent < 0) continue;  // The forearm.
-    for (const Vec3& end : {nodes[c.node].Apply(c.a), nodes[c.node].Apply(c.b)}) {
-      lo = glm::min(lo, glm::vec3(end.x, end.y, end.z));
-      hi = glm::max(hi, glm::vec3(end.x, end.y, end.z));
-    }
-  }
-  if (lo.x > hi.x) return;  // No capsules.
-  glm::vec3 centre = (lo + hi) * 0.5f;
-  if (state_.left_hand) centre.x = -centre.x;  // Mirrored as it is drawn.
-  camera_.set_target(centre);
+  app::FrameHand(model_, letter.gesture.Hold(), state_.left_hand, &camera_);
 }
 
 void EditorApp::AdvancePlayback(float dt) {
@@ -204,33 +188,35 @@ void EditorApp::Frame(int width, int height, float dt) {
   const float top = ImGui::GetFrameHeight();
   const float w = float(width), h = float(height);
   const float middle_h = (h - top) * 0.45f;
-  DrawAlphabetPanel(*this, ImVec2(0, top), ImVec2(kLeftWidth, middle_h));
-  DrawGesturePanel(*this, ImVec2(0, top + middle_h), ImVec2(kLeftWidth, h - top - middle_h));
-  DrawSidePanel(*this, ImVec2(w - kRightWidth, top), ImVec2(kRightWidth, h - top));
-  const float center_w = w - kLeftWidth - kRightWidth;
-  DrawBottomPanel(*this, ImVec2(kLeftWidth, h - kBottomHeight),
-                  ImVec2(center_w * 0.55f, kBottomHeight));
-  DrawProblemsPanel(*this, ImVec2(kLeftWidth + center_w * 0.55f, h - kBottomHeight),
-                    ImVec2(center_w * 0.45f, kBottomHeight));
-  viewport_ = {kLeftWidth, top, center_w, h - top - kBottomHeight};
+  const float left = std::min(kLeftWidth, w * kLeftShare);
+  const float right = std::min(kRightWidth, w * kRightShare);
+  const float bottom = std::min(kBottomHeight, h * kBottomShare);
+  DrawAlphabetPanel(*this, ImVec2(0, top), ImVec2(left, middle_h));
+  DrawGesturePanel(*this, ImVec2(0, top + middle_h), ImVec2(left, h - top - middle_h));
+  DrawSidePanel(*this, ImVec2(w - right, top), ImVec2(right, h - top));
+  const float center_w = w - left - right;
+  DrawBottomPanel(*this, ImVec2(left, h - bottom), ImVec2(center_w * 0.55f, bottom));
+  DrawProblemsPanel(*this, ImVec2(left + center_w * 0.55f, h - bottom),
+                    ImVec2(center_w * 0.45f, bottom));
+  viewport_ = {left, top, center_w, h - top - bottom};
   DrawViewportCaption();
 
   session_.Autosave(dt);
   DrawDialogs();
 }
 
-bool EditorApp::LoadWordFile(const std::string& path, std::string* error) {
+Problems EditorApp::LoadWordFile(const std::string& path) {
   constexpr size_t kMaxWordFile = 64 * 1024;
   std::string text;
   Problems problems;
   if (!ReadFile(path, &text, &problems, kMaxWordFile)) {
-    *error = problems.empty() ? path + ": cannot be read" : problems[0].ToString();
-    return false;
+    if (!problems.HasErrors()) problems.AddError(path, 0, "cannot be read");
+    return problems;
   }
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
   word().SetText(text);
   status_ = "Loaded " + path;
-  return true;
+  return problems;
 }
 
 void EditorApp::RequestWordExport(bool gif) {

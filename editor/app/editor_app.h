@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "dactyl/app/camera_mouse.h"
 #include "dactyl/editor/collision_check.h"
 #include "dactyl/editor/editor_state.h"
 #include "dactyl/editor/preview.h"
@@ -39,8 +40,9 @@ class EditorApp {
  public:
   EditorApp();
 
-  // Loads the hand (model and meshes) from `data_dir`; false with `error`.
-  bool Init(const std::string& data_dir, std::string* error);
+  // Loads the hand (model and meshes) from `data_dir` and sets up its
+  // renderer; errors when the editor cannot show it.
+  Problems Init(const std::string& data_dir);
   // Opens an alphabet folder; problems are listed, good letters editable.
   // Offers to restore a recovery left by a crash.
   // A folder without a readable manifest is refused (false, the reason in
@@ -64,15 +66,10 @@ class EditorApp {
   // (viewport_panel.cpp).
   void DrawViewport(int framebuffer_width, int framebuffer_height);
   // The pointer (window pixels) and its buttons this frame, before the
-  // ImGui frame: a drag in the viewport turns the hand (left button) or
-  // pans (right), the wheel zooms, unless ImGui has the mouse
-  // (viewport_panel.cpp).
-  struct Mouse {
-    double x = 0, y = 0;
-    bool left = false, right = false;
-    float wheel = 0;
-  };
-  void ViewportMouse(const Mouse& mouse);
+  // ImGui frame: in the viewport the camera's mouse of every program
+  // (app::CameraMouse: a left drag turns the hand, a right or middle drag
+  // pans, the wheel zooms), unless ImGui has the mouse (viewport_panel.cpp).
+  void ViewportMouse(const app::MouseFrame& mouse);
   // A key pressed (or repeated) with `mods`, GLFW's codes: Ctrl+S saves,
   // Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo outside text fields,
   // Ctrl+L switches hands. True for Ctrl+Q: the window is to close (it
@@ -113,8 +110,9 @@ class EditorApp {
   void FinishCollisionCheck();
   // The word preview: the same speller and release decisions as dactyl-play.
   app::PlayerState& word() { return preview_.word(); }
-  // Reads a text file into the word preview; false with a message.
-  bool LoadWordFile(const std::string& path, std::string* error);
+  // Reads a text file into the word preview; an error (path: why) when it
+  // cannot.
+  Problems LoadWordFile(const std::string& path);
   // Opens the export dialog for the word preview: glTF (`gif` false) or an
   // animated GIF seen from the viewport's camera.
   void RequestWordExport(bool gif);
@@ -175,7 +173,7 @@ class EditorApp {
   GifExport gif_;
   std::string status_;
   Rect viewport_;
-  double mouse_x_ = 0, mouse_y_ = 0;  // The pointer as last seen.
+  app::CameraMouse camera_mouse_;
   LetterId framed_letter_ = -1;       // What the camera was last centred on,
   bool framed_left_ = false;          // and for which hand.
   PanelText panel_text_;

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "dactyl/app/app_window.h"
+#include "dactyl/app/load_report.h"
 #include "dactyl/app/options.h"
 #include "dactyl/app/main_guard.h"
 #include "dactyl/io/data_paths.h"
@@ -107,15 +108,6 @@ struct Window {
 };
 
 // The pointer, its buttons and the wheel, for the viewport's camera.
-editor::EditorApp::Mouse MouseOf(GLFWwindow* window, float wheel) {
-  editor::EditorApp::Mouse mouse;
-  glfwGetCursorPos(window, &mouse.x, &mouse.y);
-  mouse.left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-  mouse.right = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
-  mouse.wheel = wheel;
-  return mouse;
-}
-
 void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
   if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
   auto* win = static_cast<Window*>(glfwGetWindowUserPointer(w));
@@ -157,12 +149,11 @@ int Run(int argc, char** argv) {
   }
   int width = 1600, height = 900;
   LoadWindowSize(&width, &height);
-  if (args.Has("--size") && !ParseSize(args.Get("--size"), 640, 8192, &width, &height)) {
-    std::fputs("dactyl-editor: --size must be WIDTHxHEIGHT (at least 640x480)\n", stderr);
-    return kExitUsage;
-  }
   int frames_limit = -1;
-  if (!IntegerOption(args, "--frames", 1, 1000000, &frames_limit, "dactyl-editor")) {
+  std::optional<gl::View> view;
+  constexpr const char* kProgram = "dactyl-editor";
+  if (!SizeOption(args, 640, 480, &width, &height, kProgram) ||
+      !FramesOption(args, &frames_limit, kProgram) || !ViewOption(args, &view, kProgram)) {
     return kExitUsage;
   }
   const std::string data = FindDataDir(args.Get("--data"));
@@ -176,11 +167,7 @@ int Run(int argc, char** argv) {
   int exit_code = kExitOk;
   {
     editor::EditorApp app;
-    std::string error;
-    if (!app.Init(data, &error)) {
-      std::fprintf(stderr, "dactyl-editor: %s\n", error.c_str());
-      return kExitProblems;
-    }
+    if (!ReportProblems(app.Init(data))) return kExitProblems;
     const double open_start = WallSeconds();
     app.Open(dir);
     if (args.Has("--letter")) {
@@ -193,14 +180,7 @@ int Run(int argc, char** argv) {
       app.state().letter = app.doc().IdAt(i);
       app.state().phase = std::max(0, app.doc().alphabet().letters[i].gesture.HoldIndex());
     }
-    if (args.Has("--view")) {
-      const std::optional<gl::View> view = gl::ParseView(args.Get("--view"));
-      if (!view) {
-        std::fputs("dactyl-editor: --view must be viewer, signer, side or top\n", stderr);
-        return kExitUsage;
-      }
-      app.camera().SetView(*view);
-    }
+    if (view) app.camera().SetView(*view);
     if (args.Has("--print-phase")) {
       const Letter* letter = app.doc().FindLetter(app.state().letter);
       if (letter != nullptr && letter->loaded) {
@@ -257,7 +237,7 @@ int Run(int argc, char** argv) {
     io.MouseDoubleClickTime = 0.5f;
 
     double last = glfwGetTime();
-    app.ViewportMouse(MouseOf(window, 0));  // Where the pointer starts.
+    app.ViewportMouse(app::ReadMouse(window, 0));  // Where the pointer starts.
     std::vector<double> frame_cpu;  // Seconds a frame, swap excluded.
     std::vector<double> ui_cpu;     // Of which building the UI (no GL).
     std::vector<double> frame_wall;  // Seconds from a frame's start to the next's.
@@ -291,7 +271,7 @@ int Run(int argc, char** argv) {
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
       glfwGetWindowSize(window, &win_w, &win_h);
 
-      app.ViewportMouse(MouseOf(window, win.wheel));
+      app.ViewportMouse(app::ReadMouse(window, win.wheel));
       win.wheel = 0;
 
       app::NewImGuiFrame();

@@ -25,21 +25,11 @@ void EditorApp::DrawViewportCaption() {
   draw->AddText(at, IM_COL32(30, 32, 36, 255), caption.c_str());
 }
 
-void EditorApp::ViewportMouse(const Mouse& mouse) {
+void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
   const Rect& v = viewport_;
   const bool inside =
       mouse.x >= v.x && mouse.x < v.x + v.w && mouse.y >= v.y && mouse.y < v.y + v.h;
-  if (!ImGui::GetIO().WantCaptureMouse && inside) {
-    const float dx = float(mouse.x - mouse_x_), dy = float(mouse.y - mouse_y_);
-    if (mouse.left) {
-      camera_.Orbit(dx, dy, v.h);
-    } else if (mouse.right) {
-      camera_.Pan(dx, dy, v.h);
-    }
-    if (mouse.wheel != 0) camera_.Zoom(mouse.wheel);
-  }
-  mouse_x_ = mouse.x;
-  mouse_y_ = mouse.y;
+  camera_mouse_.Apply(mouse, inside && !ImGui::GetIO().WantCaptureMouse, v.h, &camera_);
 }
 
 void EditorApp::DrawViewport(int fb_width, int fb_height) {

@@ -67,8 +67,8 @@ void DrawWordPreview(EditorApp& app) {
                                  ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
   if ((ImGui::Button("Load file") || enter) && !path.empty()) {
-    error.clear();
-    app.LoadWordFile(path, &error);
+    const Problems loaded = app.LoadWordFile(path);
+    error = loaded.HasErrors() ? loaded.begin()->ToString() : "";
   }
   if (!error.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", error.c_str());
   ImGui::BeginDisabled(word.spelled().timeline.letters.empty());
