@@ -63,7 +63,7 @@ The window keeps its size from one session to the next.
 
 Keys: Ctrl+S save, Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo, Ctrl+L left or right
 hand, Ctrl+Q quit; drag in the
-viewport to turn the hand, right-drag to pan, wheel to zoom.
+viewport to turn the hand, right- or middle-drag to pan, wheel to zoom.
 )";
 
 // The window size of the last session.

@@ -63,7 +63,7 @@ Keys and mouse:
   Page Up / Page Down faster / slower
   F11, Alt+Enter      full screen or windowed
   Esc                 leave full screen, or quit
-  left drag           turn the hand    right drag  pan    wheel  zoom
+  left drag           turn the hand    right or middle drag  pan    wheel  zoom
 )";
 
 constexpr const char* kHelpLine =
