@@ -319,3 +319,7 @@ add_test(NAME install_tree COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR
 if(DACTYL_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# Every C++ source as .clang-format says (scripts/format.sh --fix mends it).
+add_test(NAME sources_are_clang_formatted
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh)

@@ -58,13 +58,11 @@ std::string Bound(double v) {
 
 }  // namespace
 
-std::string Args::Get(const std::string& option,
-                      const std::string& fallback) const {
+std::string Args::Get(const std::string& option, const std::string& fallback) const {
   const auto it = options.find(option);
   return it == options.end() ? fallback : it->second;
 }
-bool ParseArgs(int argc, char** argv, int first,
-               const std::vector<std::string>& with_value,
+bool ParseArgs(int argc, char** argv, int first, const std::vector<std::string>& with_value,
                const std::vector<std::string>& flags, Args* args) {
   auto listed = [](const std::vector<std::string>& list, const std::string& s) {
     for (const std::string& item : list) {
@@ -106,8 +104,7 @@ bool ParseArgs(int argc, char** argv, int first,
       }
       args->options[word] = value;
     } else {
-      std::fprintf(stderr, "dactyl: unknown option '%s' (see --help)\n",
-                   word.c_str());
+      std::fprintf(stderr, "dactyl: unknown option '%s' (see --help)\n", word.c_str());
       return false;
     }
   }
@@ -136,8 +133,7 @@ bool ParseInteger(const std::string& text, int lo, int hi, int* value) {
   return true;
 }
 
-bool ParseSize(const std::string& text, int min, int max, int* width,
-               int* height) {
+bool ParseSize(const std::string& text, int min, int max, int* width, int* height) {
   const size_t x = text.find_first_of("xX");
   int w = 0, h = 0;
   if (x == std::string::npos || !ParseInteger(text.substr(0, x), min, max, &w) ||
@@ -149,17 +145,16 @@ bool ParseSize(const std::string& text, int min, int max, int* width,
   return true;
 }
 
-bool NumberOption(const Args& args, const std::string& option, float lo, float hi,
-                  float* value, const char* program) {
+bool NumberOption(const Args& args, const std::string& option, float lo, float hi, float* value,
+                  const char* program) {
   if (!args.Has(option) || ParseNumber(args.Get(option), lo, hi, value)) return true;
-  std::fprintf(stderr, "%s: %s takes a number from %s to %s, not '%s'\n", program,
-               option.c_str(), Bound(lo).c_str(), Bound(hi).c_str(),
-               args.Get(option).c_str());
+  std::fprintf(stderr, "%s: %s takes a number from %s to %s, not '%s'\n", program, option.c_str(),
+               Bound(lo).c_str(), Bound(hi).c_str(), args.Get(option).c_str());
   return false;
 }
 
-bool IntegerOption(const Args& args, const std::string& option, int lo, int hi,
-                   int* value, const char* program) {
+bool IntegerOption(const Args& args, const std::string& option, int lo, int hi, int* value,
+                   const char* program) {
   if (!args.Has(option) || ParseInteger(args.Get(option), lo, hi, value)) return true;
   std::fprintf(stderr, "%s: %s takes a whole number from %d to %d, not '%s'\n", program,
                option.c_str(), lo, hi, args.Get(option).c_str());
@@ -197,8 +192,8 @@ bool SizeOption(const Args& args, int min_width, int min_height, int* width, int
     *height = h;
     return true;
   }
-  std::fprintf(stderr, "%s: --size must be WIDTHxHEIGHT, from %dx%d to %dx%d, not '%s'\n",
-               program, min_width, min_height, kMaxSide, kMaxSide, args.Get("--size").c_str());
+  std::fprintf(stderr, "%s: --size must be WIDTHxHEIGHT, from %dx%d to %dx%d, not '%s'\n", program,
+               min_width, min_height, kMaxSide, kMaxSide, args.Get("--size").c_str());
   return false;
 }
 

@@ -11,8 +11,8 @@ ReleaseStats CountReleaseStats(const Alphabet& alphabet,
   const int n = static_cast<int>(alphabet.letters.size());
   for (const ReleaseSuggestion& s : suggestions) {
     if (s.from < 0 || s.to < 0 || s.from >= n || s.to >= n) continue;
-    const bool skipped =
-        alphabet.release_table.IsSkipped(alphabet.letters[s.from].name, alphabet.letters[s.to].name);
+    const bool skipped = alphabet.release_table.IsSkipped(alphabet.letters[s.from].name,
+                                                          alphabet.letters[s.to].name);
     ++c.pairs;
     c.skipped += skipped;
     c.suggested_skips += s.skip();

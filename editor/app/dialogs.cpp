@@ -118,8 +118,7 @@ void EditorApp::DrawSaveDialogs() {
 }
 
 void EditorApp::DrawRestoreDialog() {
-  if (!ImGui::BeginPopupModal("Restore unsaved work", nullptr,
-                              ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (!ImGui::BeginPopupModal("Restore unsaved work", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     return;
   }
   ImGui::Text("Dactyl was closed with unsaved changes to %s.", doc().alphabet().name.c_str());

@@ -11,12 +11,12 @@
 
 #include "../panels/panels.h"
 #include "dactyl/app/framing.h"
-#include "dactyl/io/data_paths.h"
 #include "dactyl/editor/problem_list.h"
+#include "dactyl/io/data_paths.h"
 #include "dactyl/io/file_util.h"
-#include "dactyl/model/forward_kinematics.h"
 #include "dactyl/io/hand_model_io.h"
 #include "dactyl/io/mesh_io.h"
+#include "dactyl/model/forward_kinematics.h"
 
 namespace dactyl::editor {
 namespace {
@@ -36,7 +36,9 @@ void Print(const std::string& line) {
 
 }  // namespace
 
-EditorApp::EditorApp() { session_.set_on_change([this] { Recheck(); }); }
+EditorApp::EditorApp() {
+  session_.set_on_change([this] { Recheck(); });
+}
 
 Problems EditorApp::Init(const std::string& data_dir) {
   const std::string path = DefaultHandModelPath(data_dir);
@@ -158,8 +160,8 @@ bool EditorApp::RequestClose() {
 }
 
 std::string EditorApp::Title() const {
-  std::string title = "Dactyl editor — " +
-                      (doc().alphabet().name.empty() ? doc().dir() : doc().alphabet().name);
+  std::string title =
+      "Dactyl editor — " + (doc().alphabet().name.empty() ? doc().dir() : doc().alphabet().name);
   if (dirty()) title += " *";
   return title;
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dactyl/app/camera_mouse.h"
+#include "dactyl/app/player_state.h"
 #include "dactyl/editor/collision_check.h"
 #include "dactyl/editor/editor_state.h"
 #include "dactyl/editor/preview.h"
@@ -23,7 +24,6 @@
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/mesh.h"
 #include "dactyl/motion/timeline.h"
-#include "dactyl/app/player_state.h"
 #include "word_export.h"
 
 namespace dactyl::editor {
@@ -126,7 +126,9 @@ class EditorApp {
   void set_initial_tab(std::string tab) { initial_tab_ = std::move(tab); }
 
   // The viewport rectangle (pixels, top-left origin) the layout leaves.
-  struct Rect { float x = 0, y = 0, w = 0, h = 0; };
+  struct Rect {
+    float x = 0, y = 0, w = 0, h = 0;
+  };
   Rect viewport() const { return viewport_; }
 
  private:
@@ -174,8 +176,8 @@ class EditorApp {
   std::string status_;
   Rect viewport_;
   app::CameraMouse camera_mouse_;
-  LetterId framed_letter_ = -1;       // What the camera was last centred on,
-  bool framed_left_ = false;          // and for which hand.
+  LetterId framed_letter_ = -1;  // What the camera was last centred on,
+  bool framed_left_ = false;     // and for which hand.
   PanelText panel_text_;
 
   // The dialogs to open next frame, and what their fields hold (kept from
@@ -184,12 +186,12 @@ class EditorApp {
   bool asking_to_close_ = false;
   bool asking_to_open_ = false;
   bool asking_to_restore_ = false;
-  bool asking_disk_ = false;    // About Session::disk_changes().
+  bool asking_disk_ = false;  // About Session::disk_changes().
   bool asking_export_ = false;
   bool close_allowed_ = false;
-  std::string pending_open_;    // A folder to open once the user answers.
-  std::string open_path_;       // File -> Open's folder field.
-  std::string disk_diff_;       // Shown in the "Changed on disk" dialog.
+  std::string pending_open_;  // A folder to open once the user answers.
+  std::string open_path_;     // File -> Open's folder field.
+  std::string disk_diff_;     // Shown in the "Changed on disk" dialog.
   struct NewAlphabetFields {
     std::string folder;
     int copy = 1;  // 1: a copy of the open alphabet, 0: blank.

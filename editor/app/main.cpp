@@ -12,23 +12,23 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "dactyl/app/app_window.h"
 #include "dactyl/app/load_report.h"
-#include "dactyl/app/options.h"
 #include "dactyl/app/main_guard.h"
-#include "dactyl/io/data_paths.h"
+#include "dactyl/app/options.h"
 #include "dactyl/editor/user_paths.h"
-#include "dactyl/io/file_util.h"
 #include "dactyl/gl/image.h"
 #include "dactyl/gl/offscreen_target.h"
 #include "dactyl/gl/text_raster.h"
+#include "dactyl/io/data_paths.h"
+#include "dactyl/io/file_util.h"
 #include "editor_app.h"
 
 namespace {
@@ -73,8 +73,8 @@ bool LoadWindowSize(int* width, int* height) {
   std::FILE* f = std::fopen(WindowFile().c_str(), "r");
   if (f == nullptr) return false;
   int w = 0, h = 0;
-  const bool ok = std::fscanf(f, "%d %d", &w, &h) == 2 && w >= 640 && h >= 480 &&
-                  w <= 8192 && h <= 8192;
+  const bool ok =
+      std::fscanf(f, "%d %d", &w, &h) == 2 && w >= 640 && h >= 480 && w <= 8192 && h <= 8192;
   std::fclose(f);
   if (ok) {
     *width = w;
@@ -138,8 +138,8 @@ int Run(int argc, char** argv) {
   using namespace dactyl::app;
   Args args;
   if (!ParseArgs(argc, argv, 1,
-                 {"--data", "--size", "--frames", "--screenshot", "--letter", "--view",
-                  "--tab", "--release-cell", "--word", "--export"},
+                 {"--data", "--size", "--frames", "--screenshot", "--letter", "--view", "--tab",
+                  "--release-cell", "--word", "--export"},
                  {"--ghosts", "--skeleton", "--left", "--print-phase"}, &args)) {
     return kExitUsage;
   }
@@ -157,8 +157,8 @@ int Run(int argc, char** argv) {
     return kExitUsage;
   }
   const std::string data = FindDataDir(args.Get("--data"));
-  const std::string dir = ResolveAlphabetDir(
-      args.positional.empty() ? "international" : args.positional[0], data);
+  const std::string dir =
+      ResolveAlphabetDir(args.positional.empty() ? "international" : args.positional[0], data);
 
   GLFWwindow* window = app::OpenGlWindow("dactyl-editor", width, height, "Dactyl editor");
   if (window == nullptr) return kExitProblems;
@@ -173,8 +173,8 @@ int Run(int argc, char** argv) {
     if (args.Has("--letter")) {
       const int i = app.doc().alphabet().FindLetter(args.Get("--letter"));
       if (i < 0) {
-        std::fprintf(stderr, "dactyl-editor: no letter '%s' in %s\n",
-                     args.Get("--letter").c_str(), dir.c_str());
+        std::fprintf(stderr, "dactyl-editor: no letter '%s' in %s\n", args.Get("--letter").c_str(),
+                     dir.c_str());
         return kExitUsage;
       }
       app.state().letter = app.doc().IdAt(i);
@@ -203,10 +203,10 @@ int Run(int argc, char** argv) {
     if (args.Has("--release-cell")) {
       const std::string cell = args.Get("--release-cell");
       const size_t comma = cell.find(',');
-      const int from = comma == std::string::npos ? -1
-                           : app.doc().alphabet().FindLetter(cell.substr(0, comma));
-      const int to = comma == std::string::npos ? -1
-                         : app.doc().alphabet().FindLetter(cell.substr(comma + 1));
+      const int from =
+          comma == std::string::npos ? -1 : app.doc().alphabet().FindLetter(cell.substr(0, comma));
+      const int to =
+          comma == std::string::npos ? -1 : app.doc().alphabet().FindLetter(cell.substr(comma + 1));
       if (from < 0 || to < 0) {
         std::fprintf(stderr, "dactyl-editor: --release-cell wants two letters of %s, as A,B\n",
                      dir.c_str());
@@ -238,9 +238,9 @@ int Run(int argc, char** argv) {
 
     double last = glfwGetTime();
     app.ViewportMouse(app::ReadMouse(window, 0));  // Where the pointer starts.
-    std::vector<double> frame_cpu;  // Seconds a frame, swap excluded.
-    std::vector<double> ui_cpu;     // Of which building the UI (no GL).
-    std::vector<double> frame_wall;  // Seconds from a frame's start to the next's.
+    std::vector<double> frame_cpu;                 // Seconds a frame, swap excluded.
+    std::vector<double> ui_cpu;                    // Of which building the UI (no GL).
+    std::vector<double> frame_wall;                // Seconds from a frame's start to the next's.
     double frame_start = 0, first_frame = 0;
     double review_wait = 0;  // Before the last frame of a scripted run.
     for (int frame = 1;; ++frame) {
@@ -254,8 +254,7 @@ int Run(int argc, char** argv) {
       const double cpu_start = ThreadCpuSeconds();
       const double wall_start = WallSeconds();
       if (frame > 1) {
-        frame_wall.push_back(wall_start - frame_start -
-                             (frame == frames_limit ? review_wait : 0));
+        frame_wall.push_back(wall_start - frame_start - (frame == frames_limit ? review_wait : 0));
       }
       frame_start = wall_start;
       app::PollEvents(window);
@@ -299,21 +298,21 @@ int Run(int argc, char** argv) {
     if (!frame_cpu.empty()) {
       std::sort(frame_cpu.begin(), frame_cpu.end());
       std::sort(ui_cpu.begin(), ui_cpu.end());
-      std::printf("frame CPU time (swap excluded): median %.2f ms, 90th percentile %.2f ms "
-                  "over %zu frames; building the UI: median %.2f ms; the rest is GL "
-                  "(on llvmpipe the driver shades vertices on this thread)\n",
-                  frame_cpu[frame_cpu.size() / 2] * 1000,
-                  frame_cpu[frame_cpu.size() * 9 / 10] * 1000, frame_cpu.size(),
-                  ui_cpu[ui_cpu.size() / 2] * 1000);
+      std::printf(
+          "frame CPU time (swap excluded): median %.2f ms, 90th percentile %.2f ms "
+          "over %zu frames; building the UI: median %.2f ms; the rest is GL "
+          "(on llvmpipe the driver shades vertices on this thread)\n",
+          frame_cpu[frame_cpu.size() / 2] * 1000, frame_cpu[frame_cpu.size() * 9 / 10] * 1000,
+          frame_cpu.size(), ui_cpu[ui_cpu.size() / 2] * 1000);
       std::sort(frame_wall.begin(), frame_wall.end());
-      std::printf("frame CPU time max %.2f ms; frame wall time (swap included): median "
-                  "%.2f ms, max %.2f ms; the first frame ended %.2f s after the alphabet "
-                  "began to open; waited %.2f s for the collision check before the last "
-                  "frame\n",
-                  frame_cpu.back() * 1000,
-                  frame_wall.empty() ? 0 : frame_wall[frame_wall.size() / 2] * 1000,
-                  frame_wall.empty() ? 0 : frame_wall.back() * 1000, first_frame,
-                  review_wait);
+      std::printf(
+          "frame CPU time max %.2f ms; frame wall time (swap included): median "
+          "%.2f ms, max %.2f ms; the first frame ended %.2f s after the alphabet "
+          "began to open; waited %.2f s for the collision check before the last "
+          "frame\n",
+          frame_cpu.back() * 1000,
+          frame_wall.empty() ? 0 : frame_wall[frame_wall.size() / 2] * 1000,
+          frame_wall.empty() ? 0 : frame_wall.back() * 1000, first_frame, review_wait);
     }
     if (frames_limit < 0) {
       int w = 0, h = 0;

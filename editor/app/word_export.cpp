@@ -22,8 +22,8 @@ Problems ExportWordGltf(const std::string& path, const HandModel& model,
   return WriteGltf(path, BuildGltf(model, meshes, timeline, text, options));
 }
 
-Problems GifExport::Start(const std::string& path, const Timeline& timeline, int size,
-                          int fps, const gl::Camera& camera, bool left) {
+Problems GifExport::Start(const std::string& path, const Timeline& timeline, int size, int fps,
+                          const gl::Camera& camera, bool left) {
   Cancel();
   Problems problems;
   if (timeline.letters.empty()) {

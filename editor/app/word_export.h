@@ -10,15 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "dactyl/app/output_caps.h"
+#include "dactyl/app/pose_renderer.h"
 #include "dactyl/gl/camera.h"
 #include "dactyl/gl/gif_writer.h"
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/mesh.h"
-#include "dactyl/problem.h"
 #include "dactyl/motion/timeline.h"
-#include "dactyl/app/output_caps.h"
-#include "dactyl/app/pose_renderer.h"
+#include "dactyl/problem.h"
 
 namespace dactyl::editor {
 

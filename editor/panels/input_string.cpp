@@ -19,8 +19,7 @@ int Resize(ImGuiInputTextCallbackData* data) {
 
 }  // namespace
 
-bool InputString(const char* id, const char* hint, std::string* text,
-                 ImGuiInputTextFlags flags) {
+bool InputString(const char* id, const char* hint, std::string* text, ImGuiInputTextFlags flags) {
   return ImGui::InputTextWithHint(id, hint, text->data(), text->capacity() + 1,
                                   flags | ImGuiInputTextFlags_CallbackResize, Resize, text);
 }

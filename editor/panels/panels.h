@@ -37,14 +37,12 @@ bool InputString(const char* id, const char* hint, std::string* text,
                  ImGuiInputTextFlags flags = 0);
 
 // Esc, pressed this frame: every dialog takes it as Cancel.
-inline bool CancelKey() {
-  return ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false);
-}
+inline bool CancelKey() { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false); }
 
 // The flags every fixed panel uses.
 inline constexpr ImGuiWindowFlags kPanelFlags =
-    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+    ImGuiWindowFlags_NoSavedSettings;
 
 }  // namespace dactyl::editor
 

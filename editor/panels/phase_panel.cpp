@@ -31,8 +31,7 @@ void DrawPhaseSliders(EditorApp& app) {
     }
     ImGui::PushID(d);
     float value = phase[d];
-    const std::string format =
-        "%.1f " + std::string(UnitSymbol(info.unit));
+    const std::string format = "%.1f " + std::string(UnitSymbol(info.unit));
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
     // AlwaysClamp: a value typed with Ctrl+click stays inside the limits.
     if (ImGui::SliderFloat("##v", &value, info.min, info.max, format.c_str(),
@@ -59,8 +58,8 @@ void DrawPhaseSliders(EditorApp& app) {
     if (!text.empty() && text[0] >= 'a' && text[0] <= 'z') text[0] = char(text[0] - 'a' + 'A');
     ImGui::TextUnformatted(text.c_str());
     if (ImGui::IsItemHovered()) {
-      ImGui::SetTooltip("%s (%s), %g .. %g %s", info.label.data(), info.name.data(),
-                        info.min, info.max, UnitSymbol(info.unit).data());
+      ImGui::SetTooltip("%s (%s), %g .. %g %s", info.label.data(), info.name.data(), info.min,
+                        info.max, UnitSymbol(info.unit).data());
     }
     ImGui::PopID();
   }

@@ -23,9 +23,7 @@ constexpr ImU32 kStuck = IM_COL32(90, 10, 10, 255);
 constexpr ImU32 kDisagrees = IM_COL32(245, 146, 18, 255);
 constexpr ImU32 kSelected = IM_COL32(30, 96, 230, 255);
 
-ImU32 Faded(ImU32 color, bool shown) {
-  return shown ? color : (color & 0x00FFFFFF) | (60u << 24);
-}
+ImU32 Faded(ImU32 color, bool shown) { return shown ? color : (color & 0x00FFFFFF) | (60u << 24); }
 
 void Toggle(EditorApp& app, int from, int to) {
   const Alphabet& a = app.doc().alphabet();
@@ -77,8 +75,8 @@ void DrawReleaseTable(EditorApp& app) {
   const ReleaseReview::Counts counts = review.Count(alphabet);
   ImGui::Text("Release skipped in %d of %d pairs (%.1f %%)", counts.skipped, counts.pairs,
               counts.SkippedPercent());
-  ImGui::TextDisabled("Suggestion: %.1f %% · %d cells disagree with it",
-                      counts.SuggestedPercent(), counts.disagreements);
+  ImGui::TextDisabled("Suggestion: %.1f %% · %d cells disagree with it", counts.SuggestedPercent(),
+                      counts.disagreements);
   ImGui::TextDisabled("%d transitions collide even through the release", counts.stuck);
   int filter = static_cast<int>(state.release_filter);
   ImGui::RadioButton("All", &filter, 0);
@@ -96,7 +94,9 @@ void DrawReleaseTable(EditorApp& app) {
   }
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
-    ImGui::SetTooltip("Skip the release wherever the direct transition is free, play it elsewhere (one undo step)");
+    ImGui::SetTooltip(
+        "Skip the release wherever the direct transition is free, play it elsewhere (one undo "
+        "step)");
   }
 
   // The grid: row labels on the left, column labels on top.

@@ -24,8 +24,7 @@ void DrawCurves(const Timeline& timeline, EditorState& state, ImVec2 size) {
   ImGui::InvisibleButton("curves", size);
   const float duration = std::max(timeline.Duration(), 1e-3f);
   if (ImGui::IsItemActive()) {
-    state.time = std::clamp((ImGui::GetIO().MousePos.x - origin.x) / size.x, 0.f, 1.f) *
-                 duration;
+    state.time = std::clamp((ImGui::GetIO().MousePos.x - origin.x) / size.x, 0.f, 1.f) * duration;
     state.playing = false;
   }
   draw->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y),
@@ -47,9 +46,9 @@ void DrawCurves(const Timeline& timeline, EditorState& state, ImVec2 size) {
     if (hi - lo < 1 && d != state.hovered_dof) continue;  // Still DOF.
     const DofInfo& info = GetDofInfo(d);
     const bool hovered = d == state.hovered_dof;
-    const ImU32 color = hovered ? IM_COL32(20, 90, 230, 255)
-                                : IM_COL32(60 + (d * 37) % 150, 90 + (d * 53) % 120,
-                                           100 + (d * 29) % 130, 170);
+    const ImU32 color =
+        hovered ? IM_COL32(20, 90, 230, 255)
+                : IM_COL32(60 + (d * 37) % 150, 90 + (d * 53) % 120, 100 + (d * 29) % 130, 170);
     ImVec2 previous;
     for (int i = 0; i <= kSamples; ++i) {
       const float t = duration * i / kSamples;
@@ -61,8 +60,7 @@ void DrawCurves(const Timeline& timeline, EditorState& state, ImVec2 size) {
     }
   }
   const float x = origin.x + std::min(state.time / duration, 1.f) * size.x;
-  draw->AddLine(ImVec2(x, origin.y), ImVec2(x, origin.y + size.y),
-                IM_COL32(230, 120, 0, 255), 2);
+  draw->AddLine(ImVec2(x, origin.y), ImVec2(x, origin.y + size.y), IM_COL32(230, 120, 0, 255), 2);
 }
 
 }  // namespace
@@ -96,8 +94,7 @@ void DrawLetterTimeline(EditorApp& app) {
   ImGui::SetNextItemWidth(110);
   ImGui::SliderFloat("##speed", &state.speed, 0.1f, 3.f, "speed %.2fx");
   ImGui::SetNextItemWidth(-1);
-  ImGui::SliderFloat("##time", &state.time, 0, std::max(timeline.Duration(), 0.01f),
-                     "%.3f s");
+  ImGui::SliderFloat("##time", &state.time, 0, std::max(timeline.Duration(), 0.01f), "%.3f s");
   if (letter != nullptr && letter->loaded && letter->gesture.phases.size() >= 2) {
     const Gesture& g = letter->gesture;
     const TimingSettings& timing = app.doc().alphabet().timing;
@@ -112,8 +109,8 @@ void DrawLetterTimeline(EditorApp& app) {
     }
     ImGui::TextWrapped("%s", line.c_str());
   }
-  DrawCurves(timeline, state, ImVec2(ImGui::GetContentRegionAvail().x,
-                                     ImGui::GetContentRegionAvail().y - 4));
+  DrawCurves(timeline, state,
+             ImVec2(ImGui::GetContentRegionAvail().x, ImGui::GetContentRegionAvail().y - 4));
 }
 
 }  // namespace dactyl::editor

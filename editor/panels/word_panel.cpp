@@ -7,8 +7,8 @@
 #include <string>
 
 #include "../app/editor_app.h"
-#include "panels.h"
 #include "dactyl/app/text_strip.h"
+#include "panels.h"
 
 namespace dactyl::editor {
 
@@ -49,13 +49,11 @@ void DrawWordPreview(EditorApp& app) {
   Phase pose;
   const TimelineSample sample = word.Sample(&pose);
   ImGui::PushStyleColor(ImGuiCol_ChildBg, IM_COL32(250, 250, 252, 255));
-  ImGui::BeginChild("strip",
-                    ImVec2(0, ImGui::GetTextLineHeight() + 8 +
-                                  2 * ImGui::GetStyle().WindowPadding.y),
-                    true,
-                    ImGuiWindowFlags_NoScrollbar);
+  ImGui::BeginChild(
+      "strip", ImVec2(0, ImGui::GetTextLineHeight() + 8 + 2 * ImGui::GetStyle().WindowPadding.y),
+      true, ImGuiWindowFlags_NoScrollbar);
   app::DrawTextStrip(word.text(), word.spelled(), word.text().empty() ? -1 : sample.letter,
-                      ImGui::GetContentRegionAvail().x);
+                     ImGui::GetContentRegionAvail().x);
   ImGui::EndChild();
   ImGui::PopStyleColor();
   if (!word.spelled().skipped.empty()) {
@@ -63,8 +61,8 @@ void DrawWordPreview(EditorApp& app) {
   }
 
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 90);
-  const bool enter = InputString("##file", "text file to spell", &path,
-                                 ImGuiInputTextFlags_EnterReturnsTrue);
+  const bool enter =
+      InputString("##file", "text file to spell", &path, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
   if ((ImGui::Button("Load file") || enter) && !path.empty()) {
     const Problems loaded = app.LoadWordFile(path);

@@ -59,7 +59,7 @@ void DrawBottomPanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
     ImGui::EndTabBar();
   }
   ImGui::End();
-  initial.clear();  // Both windows have taken it.
+  initial.clear();         // Both windows have taken it.
   app.state().ShowTabs();  // After both panels (the side one draws first).
 }
 

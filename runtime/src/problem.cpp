@@ -17,8 +17,7 @@ void Problems::AddError(std::string path, int line, std::string message) {
 }
 
 void Problems::AddWarning(std::string path, int line, std::string message) {
-  items_.push_back(
-      {Severity::kWarning, std::move(path), line, std::move(message)});
+  items_.push_back({Severity::kWarning, std::move(path), line, std::move(message)});
 }
 
 void Problems::Append(const Problems& other) {
@@ -37,8 +36,8 @@ void Problems::AppendAtMost(const Problems& other, size_t max) {
   }
   const size_t rest = other.size() - max;
   Problem summary{errors ? Severity::kError : Severity::kWarning, other.items_[max].path, 0,
-                  "... and " + std::to_string(rest) + " more problem" +
-                      (rest == 1 ? "" : "s") + " in this file, not shown"};
+                  "... and " + std::to_string(rest) + " more problem" + (rest == 1 ? "" : "s") +
+                      " in this file, not shown"};
   items_.push_back(std::move(summary));
 }
 
@@ -50,9 +49,7 @@ int Problems::ErrorCount() const {
   return n;
 }
 
-int Problems::WarningCount() const {
-  return static_cast<int>(items_.size()) - ErrorCount();
-}
+int Problems::WarningCount() const { return static_cast<int>(items_.size()) - ErrorCount(); }
 
 std::string Problems::ToString() const {
   std::string out;

@@ -145,7 +145,7 @@ TEST(InputQueue, AClickWaitsForTheTextTypedBeforeIt) {
   EXPECT_EQ(Frame(&q), "^65");
   EXPECT_EQ(Frame(&q), "click0");
   EXPECT_EQ(Frame(&q), "release0");  // A click shorter than a frame: down, then up.
-  EXPECT_EQ(Frame(&q), "v66 'b");   // Text after the click goes where it clicked.
+  EXPECT_EQ(Frame(&q), "v66 'b");    // Text after the click goes where it clicked.
   EXPECT_EQ(Frame(&q), "^66");
 }
 

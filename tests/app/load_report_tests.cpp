@@ -40,8 +40,7 @@ TEST(LoadReportTest, WarningsArePrintedToo) {
   const std::optional<Alphabet> a = LoadAlphabetOrReport(dir.path());
   const std::string printed = ::testing::internal::GetCapturedStderr();
   ASSERT_TRUE(a.has_value());
-  EXPECT_NE(printed.find(dir.File("alphabet.json") + ":2: warning:"), std::string::npos)
-      << printed;
+  EXPECT_NE(printed.find(dir.File("alphabet.json") + ":2: warning:"), std::string::npos) << printed;
   EXPECT_NE(printed.find("colour"), std::string::npos) << printed;
 }
 

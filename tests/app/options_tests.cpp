@@ -26,9 +26,9 @@ TEST(ArgsTest, NumbersAreDecimal) {
 
 TEST(ArgsTest, NumbersRejectHexInfinityNanAndSpaces) {
   float v = 7;
-  for (const char* text : {"0x1p0", "0x10", "inf", "-inf", "infinity", "nan", "NAN",
-                           " 1", "1 ", "\t1", "1\n", "", "-", ".", "1e", "e5", "1..2",
-                           "1,5", "1e999", "2x"}) {
+  for (const char* text :
+       {"0x1p0", "0x10", "inf", "-inf", "infinity", "nan", "NAN",  " 1",  "1 ",    "\t1",
+        "1\n",   "",     "-",   ".",    "1e",       "e5",  "1..2", "1,5", "1e999", "2x"}) {
     EXPECT_FALSE(ParseNumber(text, -1e30f, 1e30f, &v)) << "'" << text << "'";
   }
   EXPECT_EQ(v, 7) << "a rejected number leaves the value alone";
@@ -39,8 +39,8 @@ TEST(ArgsTest, WholeNumbersRejectFractionsAndExponents) {
   int v = 7;
   EXPECT_TRUE(ParseInteger("25", 1, 120, &v));
   EXPECT_EQ(v, 25);
-  for (const char* text : {"1e9", "3.5", "25.0", "0x19", " 25", "25 ", "", "inf", "nan",
-                           "121", "0", "99999999999999999999", "-1"}) {
+  for (const char* text : {"1e9", "3.5", "25.0", "0x19", " 25", "25 ", "", "inf", "nan", "121", "0",
+                           "99999999999999999999", "-1"}) {
     EXPECT_FALSE(ParseInteger(text, 1, 120, &v)) << "'" << text << "'";
   }
   EXPECT_EQ(v, 25);
@@ -53,9 +53,9 @@ TEST(ArgsTest, SizesDoNotOverflow) {
   EXPECT_EQ(h, 120);
   EXPECT_TRUE(ParseSize("64X64", 16, 8192, &w, &h));
   // 4294967312 is 2^32 + 16: sscanf's %d took it as 16.
-  for (const char* text : {"4294967312x16", "16x4294967312", "16x16x", "16 x16",
-                           "16x 16", " 16x16", "16x16 ", "0x10x16", "16.0x16", "1e2x16",
-                           "x16", "16x", "15x16", "8193x16"}) {
+  for (const char* text :
+       {"4294967312x16", "16x4294967312", "16x16x", "16 x16", "16x 16", " 16x16", "16x16 ",
+        "0x10x16", "16.0x16", "1e2x16", "x16", "16x", "15x16", "8193x16"}) {
     EXPECT_FALSE(ParseSize(text, 16, 8192, &w, &h)) << "'" << text << "'";
   }
   EXPECT_EQ(w, 64);
@@ -96,9 +96,8 @@ TEST(SharedOptionsTest, AbsentOptionsLeaveTheDefaults) {
 }
 
 TEST(SharedOptionsTest, GoodValuesAreTaken) {
-  const Args args =
-      Parse({"--speed", "10", "--frames", "1000000", "--fps", "60", "--size", "640x480",
-             "--view", "side"});
+  const Args args = Parse({"--speed", "10", "--frames", "1000000", "--fps", "60", "--size",
+                           "640x480", "--view", "side"});
   float speed = 1;
   int frames = -1, fps = 25, w = 0, h = 0;
   std::optional<gl::View> view;
@@ -123,17 +122,31 @@ TEST(SharedOptionsTest, BadValuesAreRefusedWithOneMessageEach) {
   float speed = 1;
   int frames = -1, fps = 25, w = 1280, h = 800;
   std::optional<gl::View> view;
-  EXPECT_EQ(Stderr([&] { EXPECT_FALSE(SpeedOption(Parse({"--speed", "11"}), &speed, "dactyl-play")); }),
+  EXPECT_EQ(Stderr([&] {
+              EXPECT_FALSE(SpeedOption(Parse({"--speed", "11"}), &speed, "dactyl-play"));
+            }),
             "dactyl-play: --speed takes a number from 0.1 to 10, not '11'\n");
-  EXPECT_EQ(Stderr([&] { EXPECT_FALSE(FramesOption(Parse({"--frames", "0"}), &frames, "dactyl-editor")); }),
+  EXPECT_EQ(Stderr([&] {
+              EXPECT_FALSE(FramesOption(Parse({"--frames", "0"}), &frames, "dactyl-editor"));
+            }),
             "dactyl-editor: --frames takes a whole number from 1 to 1000000, not '0'\n");
-  EXPECT_EQ(Stderr([&] { EXPECT_FALSE(FpsOption(Parse({"--fps", "121"}), 120, &fps, "dactyl")); }),
+  EXPECT_EQ(Stderr([&] {
+              EXPECT_FALSE(FpsOption(Parse({"--fps", "121"}), 120, &fps, "dactyl"));
+            }),
             "dactyl: --fps takes a whole number from 1 to 120, not '121'\n");
-  EXPECT_EQ(Stderr([&] { EXPECT_FALSE(SizeOption(Parse({"--size", "640x479"}), 640, 480, &w, &h, "dactyl-editor")); }),
-            "dactyl-editor: --size must be WIDTHxHEIGHT, from 640x480 to 8192x8192, not '640x479'\n");
-  EXPECT_EQ(Stderr([&] { EXPECT_FALSE(SizeOption(Parse({"--size", "100x100"}), 160, 160, &w, &h, "dactyl-play")); }),
-            "dactyl-play: --size must be WIDTHxHEIGHT, from 160x160 to 8192x8192, not '100x100'\n");
-  EXPECT_EQ(Stderr([&] { EXPECT_FALSE(ViewOption(Parse({"--view", "under"}), &view, "dactyl-editor")); }),
+  EXPECT_EQ(
+      Stderr([&] {
+        EXPECT_FALSE(SizeOption(Parse({"--size", "640x479"}), 640, 480, &w, &h, "dactyl-editor"));
+      }),
+      "dactyl-editor: --size must be WIDTHxHEIGHT, from 640x480 to 8192x8192, not '640x479'\n");
+  EXPECT_EQ(
+      Stderr([&] {
+        EXPECT_FALSE(SizeOption(Parse({"--size", "100x100"}), 160, 160, &w, &h, "dactyl-play"));
+      }),
+      "dactyl-play: --size must be WIDTHxHEIGHT, from 160x160 to 8192x8192, not '100x100'\n");
+  EXPECT_EQ(Stderr([&] {
+              EXPECT_FALSE(ViewOption(Parse({"--view", "under"}), &view, "dactyl-editor"));
+            }),
             "dactyl-editor: --view must be viewer, signer, side or top, not 'under'\n");
   EXPECT_EQ(speed, 1);
   EXPECT_EQ(frames, -1);

@@ -19,14 +19,14 @@
 
 #include <fcl/narrowphase/distance.h>
 
+#include "batch_kinematics.h"
+#include "bench_data.h"
 #include "dactyl/collision/alphabet_collisions.h"
 #include "dactyl/io/alphabet_io.h"
-#include "batch_kinematics.h"
-#include "dactyl/model/forward_kinematics.h"
 #include "dactyl/io/hand_model_io.h"
-#include "transition_sweep.h"
-#include "bench_data.h"
+#include "dactyl/model/forward_kinematics.h"
 #include "random_poses.h"
+#include "transition_sweep.h"
 
 namespace dactyl {
 namespace {
@@ -146,13 +146,15 @@ class FclReplay {
       }
       const std::vector<Transform>& nodes = it->second;
       const auto [a, b] = Collisions().pairs()[test.pair];
-      const fcl::Transform3d ta = ToFcl(nodes[Collisions().capsules()[a].node] * capsules_[a].local);
-      const fcl::Transform3d tb = ToFcl(nodes[Collisions().capsules()[b].node] * capsules_[b].local);
+      const fcl::Transform3d ta =
+          ToFcl(nodes[Collisions().capsules()[a].node] * capsules_[a].local);
+      const fcl::Transform3d tb =
+          ToFcl(nodes[Collisions().capsules()[b].node] * capsules_[b].local);
       fcl::DistanceRequestd request;
       request.gjk_solver_type = fcl::GST_INDEP;
       fcl::DistanceResultd result;
-      out->push_back(fcl::distance(&capsules_[a].shape, ta, &capsules_[b].shape, tb,
-                                   request, result));
+      out->push_back(
+          fcl::distance(&capsules_[a].shape, ta, &capsules_[b].shape, tb, request, result));
     }
   }
 
@@ -178,8 +180,7 @@ bool Agree(double fcl, float ours) {
 void BM_SuggestReleases_Dactyl(benchmark::State& state) {
   size_t stuck = 0;
   for (auto _ : state) {
-    const std::vector<ReleaseSuggestion> s =
-        SuggestReleases(International(), Hand());
+    const std::vector<ReleaseSuggestion> s = SuggestReleases(International(), Hand());
     stuck = 0;
     for (const ReleaseSuggestion& r : s) stuck += r.release_collides;
     benchmark::DoNotOptimize(s.data());
@@ -238,8 +239,8 @@ BENCHMARK(BM_PairTest_Dactyl);
 void BM_PairTest_Fcl(benchmark::State& state) {
   const std::vector<FclCapsule> capsules = FclCapsules();
   std::vector<Transform> nodes(Hand().node_count());
-  ComputeForwardKinematics(Hand(), International().letters[0].gesture.Hold(),
-                           nodes.data(), Hand().node_count());
+  ComputeForwardKinematics(Hand(), International().letters[0].gesture.Hold(), nodes.data(),
+                           Hand().node_count());
   std::vector<fcl::Transform3d> world;
   for (size_t c = 0; c < capsules.size(); ++c) {
     world.push_back(ToFcl(nodes[Collisions().capsules()[c].node] * capsules[c].local));
@@ -249,9 +250,8 @@ void BM_PairTest_Fcl(benchmark::State& state) {
   for (auto _ : state) {
     for (const auto& [a, b] : Collisions().pairs()) {
       fcl::DistanceResultd result;
-      benchmark::DoNotOptimize(fcl::distance(&capsules[a].shape, world[a],
-                                             &capsules[b].shape, world[b],
-                                             request, result));
+      benchmark::DoNotOptimize(fcl::distance(&capsules[a].shape, world[a], &capsules[b].shape,
+                                             world[b], request, result));
     }
   }
   state.SetItemsProcessed(state.iterations() * Collisions().pair_count());

@@ -8,12 +8,12 @@
 
 #include <memory>
 
-#include "dactyl/model/forward_kinematics.h"
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/gl/headless_context.h"
 #include "dactyl/gl/offscreen_target.h"
 #include "dactyl/io/hand_model_io.h"
 #include "dactyl/io/mesh_io.h"
+#include "dactyl/model/forward_kinematics.h"
 
 namespace dactyl::gl {
 namespace {
@@ -94,8 +94,7 @@ void BM_DrawHand_Frame(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_DrawHand_Frame)->Arg(240)->Arg(480)->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_DrawHand_Frame)->Arg(240)->Arg(480)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace dactyl::gl

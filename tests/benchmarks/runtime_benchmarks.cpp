@@ -9,16 +9,16 @@
 #include <string>
 #include <vector>
 
-#include "dactyl/io/alphabet_io.h"
 #include "batch_kinematics.h"
-#include "dactyl/model/forward_kinematics.h"
+#include "bench_data.h"
 #include "dactyl/export/gltf_export.h"
-#include "dactyl/io/mesh_io.h"
+#include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/hand_model_io.h"
+#include "dactyl/io/mesh_io.h"
+#include "dactyl/model/forward_kinematics.h"
 #include "dactyl/motion/sample.h"
 #include "dactyl/motion/speller.h"
 #include "naive_forward_kinematics.h"
-#include "bench_data.h"
 #include "random_poses.h"
 
 namespace dactyl {
@@ -73,8 +73,9 @@ BENCHMARK(BM_SampleFk_Naive);
 // Parsing a manifest of N letters: linear since JsonLines finds every key's
 // lines in one pass (it rescanned the text for each letter).
 void BM_ParseManifest(benchmark::State& state) {
-  std::string json = "{\"format\": \"dactyl-alphabet\", \"version\": 1, \"name\": \"x\",\n"
-                     "\"letters\": [\n";
+  std::string json =
+      "{\"format\": \"dactyl-alphabet\", \"version\": 1, \"name\": \"x\",\n"
+      "\"letters\": [\n";
   for (int i = 0; i < state.range(0); ++i) {
     json += std::string(i ? "," : "") + "{\"letter\": \"L" + std::to_string(i) + "\"}\n";
   }
@@ -100,8 +101,7 @@ void BM_SampleFk_Dactyl(benchmark::State& state) {
   job.output = out.data();
   job.output_size = static_cast<int>(out.size());
   job.portable = state.range(0) == 1;
-  state.SetLabel(job.portable || !ForwardKinematicsUsesAvx2() ? "portable"
-                                                               : "avx2");
+  state.SetLabel(job.portable || !ForwardKinematicsUsesAvx2() ? "portable" : "avx2");
   float t = 0;
   for (auto _ : state) {
     sampler.Sample(t, &pose);

@@ -50,7 +50,7 @@ TEST_F(BatchKinematicsTest, PortableKernelAgreesWithTheNaiveFk) {
 
 TEST_F(BatchKinematicsTest, AnglesBeyondHalfATurnTakeTheGeneralSineAndAgree) {
   std::vector<Phase> poses = RandomPoses(40, 13);
-  poses[3][Dof::kHandY] = 270;   // Beyond +-pi: the block takes the general
+  poses[3][Dof::kHandY] = 270;     // Beyond +-pi: the block takes the general
   poses[17][Dof::kWristZ] = -200;  // path; other blocks the short one.
   ExpectAgreesWithNaive(poses, false);
   ExpectAgreesWithNaive(poses, true);
@@ -122,8 +122,7 @@ TEST_F(BatchKinematicsTest, BlockSeparationsGiveEachPairAtTheEightPosesOfItsBloc
   std::vector<float> out(tests.size() * kBatchLanes);
   const int count = static_cast<int>(tests.size());
   std::vector<float> lanes_least(tests.size());
-  EXPECT_EQ(capsules.BlockSeparations(tests.data(), count, out.data(), lanes_least.data()),
-            count);
+  EXPECT_EQ(capsules.BlockSeparations(tests.data(), count, out.data(), lanes_least.data()), count);
   std::vector<float> least(tests.size(), 1e9f);  // Per test, over its lanes.
   for (size_t t = 0; t < tests.size(); ++t) {
     for (int lane = 0; lane < kBatchLanes; ++lane) {
@@ -169,16 +168,19 @@ TEST(SegmentDistanceTest, KnownCases) {
     float distance;
   };
   const Case cases[] = {
-      {{0, 0, 0}, {0, 1, 0}, {0.01f, 0, 0}, {0.01f, 1, 0}, 0.01f},        // Parallel.
+      {{0, 0, 0}, {0, 1, 0}, {0.01f, 0, 0}, {0.01f, 1, 0}, 0.01f},            // Parallel.
       {{0, 0, 0}, {0, 1, 0}, {-1, 0.5f, 0.003f}, {1, 0.5f, 0.003f}, 0.003f},  // Crossing.
-      {{0, 0, 0}, {0, 1, 0}, {0, 1.02f, 0}, {0, 2, 0}, 0.02f},            // End to end.
+      {{0, 0, 0}, {0, 1, 0}, {0, 1.02f, 0}, {0, 2, 0}, 0.02f},                // End to end.
       {{0, 0, 0}, {0, 1, 0}, {0.5f, 0.3f, 0.04f}, {0.5f, 0.3f, 0.04f}, std::sqrt(0.25f + 0.0016f)},
-      {{0, 0, 0}, {1, 0, 0}, {0.2f, -0.5f, 0}, {0.2f, 0.5f, 0}, 0},       // Through.
+      {{0, 0, 0}, {1, 0, 0}, {0.2f, -0.5f, 0}, {0.2f, 0.5f, 0}, 0},  // Through.
       // Nearly parallel (1e-5 m of skew over 20 mm), the closest pair at
       // one end: found by the FCL comparison, where treating them as
       // parallel gave 10 um too much.
-      {{0, 0.254f, 0}, {0, 0.3173f, 0}, {-0.0175f, 0.314851224f, 0.0642877668f},
-       {-0.0175f, 0.29465124f, 0.0642987117f}, 0.06662700f},
+      {{0, 0.254f, 0},
+       {0, 0.3173f, 0},
+       {-0.0175f, 0.314851224f, 0.0642877668f},
+       {-0.0175f, 0.29465124f, 0.0642987117f},
+       0.06662700f},
   };
   for (const Case& c : cases) {
     EXPECT_NEAR(std::sqrt(SegmentDistanceSquared(c.p1, c.q1, c.p2, c.q2)), c.distance, 1e-6f);

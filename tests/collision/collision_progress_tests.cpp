@@ -54,9 +54,8 @@ TEST_F(CollisionProgressTest, AHookThatSaysStopEndsTheSweepAtItsNextCall) {
       *LoadAlphabet(testing::SourcePath("alphabets/international")).value;
   Calls calls;
   calls.stop_at = 100;  // Of 26 * 26 * 2 + 26 = 1,378 paths.
-  EXPECT_TRUE(SuggestReleases(international, model_, kDefaultCollisionTolerance,
-                              calls.Hook())
-                  .empty());
+  EXPECT_TRUE(
+      SuggestReleases(international, model_, kDefaultCollisionTolerance, calls.Hook()).empty());
   ASSERT_FALSE(calls.heard.empty());
   // The call that said stop was the last one, a few dozen paths past 100.
   EXPECT_GE(calls.heard.back().first, 100);
@@ -77,10 +76,10 @@ TEST_F(CollisionProgressTest, ThePhaseCheckCountsLettersAndStopsBetweenThem) {
   // Stopped before the fourth letter: only the first three letters' warnings.
   Calls stopping;
   stopping.stop_at = 3;
-  const Problems part = CheckPhaseCollisions(fixture_, model_, "fx",
-                                             kDefaultCollisionTolerance, stopping.Hook());
+  const Problems part =
+      CheckPhaseCollisions(fixture_, model_, "fx", kDefaultCollisionTolerance, stopping.Hook());
   EXPECT_EQ(stopping.heard.size(), 4u);
-  EXPECT_FALSE(part.empty());  // A's six,
+  EXPECT_FALSE(part.empty());           // A's six,
   EXPECT_LT(part.size(), with.size());  // of the fixture's 36.
   Alphabet first_three = fixture_;
   first_three.letters.resize(3);

@@ -10,8 +10,8 @@
 #include <random>
 
 #include "dactyl/collision/alphabet_collisions.h"
-#include "dactyl/io/alphabet_io.h"
 #include "dactyl/collision/release_tuning.h"
+#include "dactyl/io/alphabet_io.h"
 #include "dactyl/model/forward_kinematics.h"
 #include "dactyl/motion/speller.h"
 #include "random_poses.h"
@@ -96,7 +96,8 @@ TEST_F(CollisionTest, TheSweepCatchesAPassThroughThatTheEndsDoNotShow) {
   direct.releases = SpellOptions::Releases::kAlwaysSkip;
   const Timeline t = SpellLetters({0, 0}, a, direct).timeline;
   const CollisionModel collisions(model_);
-  EXPECT_TRUE(SweepTimeline(collisions, model_, t, 0, t.Duration(), kDefaultCollisionTolerance).empty());
+  EXPECT_TRUE(
+      SweepTimeline(collisions, model_, t, 0, t.Duration(), kDefaultCollisionTolerance).empty());
   // A fast crossing: free at both ends, through each other between. The
   // index whirls past the middle finger spread into its way.
   Phase a_side, b_side;
@@ -113,8 +114,8 @@ TEST_F(CollisionTest, TheSweepCatchesAPassThroughThatTheEndsDoNotShow) {
   a.timing.min_transition = 0.001f;
   const Timeline fast = SpellLetters({0, 1}, a, direct).timeline;
   const std::vector<SweptContact> hits =
-      SweepTimeline(collisions, model_, fast, fast.letters[0].hold_end,
-                    fast.letters[1].hold_start, kDefaultCollisionTolerance);
+      SweepTimeline(collisions, model_, fast, fast.letters[0].hold_end, fast.letters[1].hold_start,
+                    kDefaultCollisionTolerance);
   ASSERT_FALSE(hits.empty());
   EXPECT_NE(Names(hits[0].contact).find("index"), std::string::npos);
   EXPECT_GT(hits[0].time, fast.letters[0].hold_end);
@@ -131,8 +132,10 @@ TEST_F(CollisionTest, HoldCheckNamesTheLetterAndTheParts) {
   a.letters[0].gesture.phases = {crossed, Phase{}};
   const Problems p = CheckHoldCollisions(a, model_, "fx");
   ASSERT_FALSE(p.empty());
-  EXPECT_NE(p[0].ToString().find("fx/A.xml: warning: hold phase: parts pass through each other: index_"),
-            std::string::npos) << p.ToString();
+  EXPECT_NE(
+      p[0].ToString().find("fx/A.xml: warning: hold phase: parts pass through each other: index_"),
+      std::string::npos)
+      << p.ToString();
 }
 
 TEST_F(CollisionTest, PhaseCheckSweepsThePathsInsideAGesture) {
@@ -151,7 +154,8 @@ TEST_F(CollisionTest, PhaseCheckSweepsThePathsInsideAGesture) {
   ASSERT_EQ(p.size(), 1u) << p.ToString();
   EXPECT_NE(p[0].ToString().find("fx/A.xml: warning: phase 1 -> hold phase: parts pass through "
                                  "each other on the way: "),
-            std::string::npos) << p.ToString();
+            std::string::npos)
+      << p.ToString();
   EXPECT_TRUE(CheckHoldCollisions(a, model_, "fx").empty());
   // Without the whirl the letter is clean.
   a.letters[0].gesture.phases = {from, from, from};
@@ -224,8 +228,7 @@ void ForEachSuggestionPath(Fn fn) {
 // The contact of `contacts` between the same two capsules as `c`, or null.
 const SweptContact* SamePair(const std::vector<SweptContact>& contacts, const SweptContact& c) {
   for (const SweptContact& d : contacts) {
-    if (d.contact.capsule_a == c.contact.capsule_a &&
-        d.contact.capsule_b == c.contact.capsule_b) {
+    if (d.contact.capsule_a == c.contact.capsule_a && d.contact.capsule_b == c.contact.capsule_b) {
       return &d;
     }
   }
@@ -357,8 +360,8 @@ TEST_F(CollisionTest, ThePlaneBoundNeverExceedsTheSeparation) {
       const auto [ca, cb] = collisions.pairs()[pair];
       for (int i = 0; i <= 200; ++i) {
         ASSERT_GE(capsules.Separation(i, ca, cb), bound - 1e-5f)
-            << "path " << path << " at " << i / 200.f << ": "
-            << collisions.capsules()[ca].name << " / " << collisions.capsules()[cb].name;
+            << "path " << path << " at " << i / 200.f << ": " << collisions.capsules()[ca].name
+            << " / " << collisions.capsules()[cb].name;
       }
     }
   }
@@ -399,8 +402,8 @@ TEST_F(CollisionTest, TheSpeedBoundNeverExceedsTheSeparationsChange) {
         const float change =
             std::fabs(capsules.Separation(i + 1, ca, cb) - capsules.Separation(i, ca, cb));
         ASSERT_LE(change, step + 1e-5f)
-            << "path " << path << " at " << i / 200.f << ": "
-            << collisions.capsules()[ca].name << " / " << collisions.capsules()[cb].name;
+            << "path " << path << " at " << i / 200.f << ": " << collisions.capsules()[ca].name
+            << " / " << collisions.capsules()[cb].name;
         if (step > 1e-4f) closest = std::max(closest, change / step);
       }
     }
@@ -421,8 +424,8 @@ TEST_F(CollisionTest, TheCurvatureBoundNeverExceedsTheSeparation) {
   std::mt19937 rng(8);
   constexpr int kPoints = 33;
   int bounded = 0, tighter = 0;  // Finite dips; dips below the speed bound's.
-  int needs_accel = 0;  // Intervals whose dip exceeds the bound without A.
-  float closest = 0;  // The largest dip met, as a share of its bound.
+  int needs_accel = 0;           // Intervals whose dip exceeds the bound without A.
+  float closest = 0;             // The largest dip met, as a share of its bound.
   for (int path = 0; path < 500; ++path) {
     std::vector<Phase> ends = testing::RandomPoses(2, 1000 + path);
     Phase& a = ends[0];
@@ -481,8 +484,10 @@ TEST_F(CollisionTest, TheCurvatureBoundNeverExceedsTheSeparation) {
   EXPECT_GT(bounded, 500 * collisions.pair_count() / 2);
   EXPECT_GT(tighter, bounded / 4);
   EXPECT_GT(needs_accel, 5);
-  std::printf("%d finite curvature bounds, %d tighter than the speed bound, %d below it without A; the deepest dip met is %.2f of its bound\n",
-              bounded, tighter, needs_accel, closest);
+  std::printf(
+      "%d finite curvature bounds, %d tighter than the speed bound, %d below it without A; the "
+      "deepest dip met is %.2f of its bound\n",
+      bounded, tighter, needs_accel, closest);
 }
 
 TEST_F(CollisionTest, TheSweepMissesNothingThatDenseSamplingFinds) {
@@ -503,7 +508,7 @@ TEST_F(CollisionTest, TheSweepMissesNothingThatDenseSamplingFinds) {
   std::vector<Transform> nodes(model_.node_count());
   std::vector<Contact> contacts;
   std::vector<SweptContact> swept;
-  int only_between = 0;  // Paths whose ends are free and middle is not.
+  int only_between = 0;     // Paths whose ends are free and middle is not.
   int between_samples = 0;  // Deep contacts that 16 even samples miss.
   for (int path = 0; path < 200; ++path) {
     Phase a = random_free_pose(), b = random_free_pose();
@@ -561,8 +566,10 @@ TEST_F(CollisionTest, TheSweepMissesNothingThatDenseSamplingFinds) {
   EXPECT_GE(between_samples, 3);
   // And the sweep is much cheaper than the dense sampling.
   EXPECT_LT(sweeper.poses_evaluated(), 200 * 4001 / 10);
-  std::printf("%d paths collide between free ends; %d deep contacts lie between 16 even samples; %lld poses swept\n",
-              only_between, between_samples, sweeper.poses_evaluated());
+  std::printf(
+      "%d paths collide between free ends; %d deep contacts lie between 16 even samples; %lld "
+      "poses swept\n",
+      only_between, between_samples, sweeper.poses_evaluated());
 }
 
 }  // namespace

@@ -15,8 +15,8 @@ namespace dactyl::testing {
 inline std::string SuggestionText(const ReleaseSuggestion& s) {
   auto contact = [](const SweptContact& c) {
     char text[96];
-    std::snprintf(text, sizeof text, "%d/%d %a@%a", c.contact.capsule_a,
-                  c.contact.capsule_b, c.contact.depth, c.time);
+    std::snprintf(text, sizeof text, "%d/%d %a@%a", c.contact.capsule_a, c.contact.capsule_b,
+                  c.contact.depth, c.time);
     return std::string(text);
   };
   char text[64];

@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "test_util.h"
-#include "dactyl/gl/image.h"
 #include "dactyl/app/player_state.h"
+#include "dactyl/gl/image.h"
+#include "test_util.h"
 
 namespace dactyl {
 namespace {
@@ -54,9 +54,9 @@ TEST(PlayerStateTest, PauseSpeedAndRestart) {
 }
 
 int RunPlayer(const std::string& arguments) {
-  const std::string command =
-      "xvfb-run -a -s '-screen 0 1280x800x24' '" + std::string(DACTYL_PLAY) +
-      "' --alphabet '" + testing::FixtureDir() + "' " + arguments;
+  const std::string command = "xvfb-run -a -s '-screen 0 1280x800x24' '" +
+                              std::string(DACTYL_PLAY) + "' --alphabet '" + testing::FixtureDir() +
+                              "' " + arguments;
   return std::system(command.c_str());
 }
 
@@ -81,11 +81,10 @@ TEST(PlayerSmokeTest, RunsScriptedFramesAndSavesAScreenshot) {
 TEST(EditorSmokeTest, OpensTheBundledAlphabetAndDrawsItsPanels) {
   testing::TempDir dir;
   const std::string shot = dir.File("editor.png");
-  const std::string command = "DACTYL_RECOVERY_DIR='" + dir.path() +
-                              "' XDG_CONFIG_HOME='" + dir.path() + "' xvfb-run -a -s '-screen 0 1280x800x24' '" +
-                              std::string(DACTYL_EDITOR) +
-                              "' international --size 1280x800 --frames 20 --screenshot '" +
-                              shot + "'";
+  const std::string command =
+      "DACTYL_RECOVERY_DIR='" + dir.path() + "' XDG_CONFIG_HOME='" + dir.path() +
+      "' xvfb-run -a -s '-screen 0 1280x800x24' '" + std::string(DACTYL_EDITOR) +
+      "' international --size 1280x800 --frames 20 --screenshot '" + shot + "'";
   ASSERT_EQ(std::system(command.c_str()), 0);
   const Result<gl::Image> image = gl::ReadPng(shot);
   ASSERT_TRUE(image.ok()) << image.problems.ToString();
@@ -113,11 +112,11 @@ TEST(EditorSmokeTest, TheSelectedLetterIsFramedInTheViewport) {
   for (const std::string letter : {"P", "H", "A"}) {
     for (const std::string hand : {"", " --left"}) {
       const std::string shot = dir.File(letter + (hand.empty() ? "" : "_left") + ".png");
-      const std::string command =
-          "DACTYL_RECOVERY_DIR='" + dir.path() + "' XDG_CONFIG_HOME='" + dir.path() +
-          "' xvfb-run -a -s '-screen 0 1280x800x24' '" + std::string(DACTYL_EDITOR) +
-          "' international --letter " + letter + hand + " --size 1280x800 --frames 10 " +
-          "--screenshot '" + shot + "' > /dev/null";
+      const std::string command = "DACTYL_RECOVERY_DIR='" + dir.path() + "' XDG_CONFIG_HOME='" +
+                                  dir.path() + "' xvfb-run -a -s '-screen 0 1280x800x24' '" +
+                                  std::string(DACTYL_EDITOR) + "' international --letter " +
+                                  letter + hand + " --size 1280x800 --frames 10 " +
+                                  "--screenshot '" + shot + "' > /dev/null";
       ASSERT_EQ(std::system(command.c_str()), 0);
       const Result<gl::Image> image = gl::ReadPng(shot);
       ASSERT_TRUE(image.ok()) << image.problems.ToString();
@@ -146,10 +145,11 @@ TEST(EditorSmokeTest, TheSelectedLetterIsFramedInTheViewport) {
 
 TEST(EditorSmokeTest, ABrokenAlphabetOpensWithoutCrashing) {
   testing::TempDir dir;
-  const std::string command =
-      "DACTYL_RECOVERY_DIR='" + dir.path() + "' XDG_CONFIG_HOME='" + dir.path() + "' xvfb-run -a -s '-screen 0 1280x800x24' '" +
-      std::string(DACTYL_EDITOR) + "' '" + testing::TestData("broken_alphabet") +
-      "' --frames 10 --screenshot '" + dir.File("broken.png") + "'";
+  const std::string command = "DACTYL_RECOVERY_DIR='" + dir.path() + "' XDG_CONFIG_HOME='" +
+                              dir.path() + "' xvfb-run -a -s '-screen 0 1280x800x24' '" +
+                              std::string(DACTYL_EDITOR) + "' '" +
+                              testing::TestData("broken_alphabet") +
+                              "' --frames 10 --screenshot '" + dir.File("broken.png") + "'";
   ASSERT_EQ(std::system(command.c_str()), 0);
   EXPECT_TRUE(gl::ReadPng(dir.File("broken.png")).ok());
 }

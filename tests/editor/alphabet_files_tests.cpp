@@ -10,11 +10,11 @@
 
 #include <algorithm>
 
-#include "test_util.h"
 #include "dactyl/editor/history.h"
 #include "dactyl/editor/text_diff.h"
 #include "dactyl/io/gesture_io.h"
 #include "dactyl/io/release_table_io.h"
+#include "test_util.h"
 
 namespace dactyl::editor {
 namespace {
@@ -42,9 +42,7 @@ struct Opened {
     doc = Document(*loaded.value, dir.path());
     files = AlphabetFiles(doc, stamps);
   }
-  LetterId Id(const std::string& name) const {
-    return doc.IdAt(doc.alphabet().FindLetter(name));
-  }
+  LetterId Id(const std::string& name) const { return doc.IdAt(doc.alphabet().FindLetter(name)); }
   void Bend(const std::string& name, float value) {
     const Letter* l = doc.FindLetter(Id(name));
     const int dof = static_cast<int>(Dof::kIndex1x);
@@ -153,8 +151,8 @@ TEST(AlphabetFilesTest, ReloadTakesTheDisksVersionAsOneUndoableStep) {
   Result<Alphabet> disk = LoadAlphabet(o.dir.path(), &stamps);
   ASSERT_TRUE(disk.ok());
   const Document before = o.doc;
-  o.history.Execute(o.doc, Composite(o.files.Reload(o.doc, changed, *disk.value, stamps),
-                                     "Reload from disk"));
+  o.history.Execute(
+      o.doc, Composite(o.files.Reload(o.doc, changed, *disk.value, stamps), "Reload from disk"));
   EXPECT_EQ(o.doc.FindLetter(o.Id("B"))->gesture.phases[0][static_cast<int>(Dof::kIndex1x)], 66);
   EXPECT_EQ(o.doc.alphabet().name, "Renamed elsewhere");
   EXPECT_TRUE(o.files.ChangedOnDisk(o.doc).empty());
@@ -168,9 +166,9 @@ TEST(AlphabetFilesTest, RenameCarriesTheReleasePairsAndTheFile) {
   Opened o;
   const ReleaseTable& t = o.doc.alphabet().release_table;
   ASSERT_TRUE(t.IsSkipped("A", "B"));
-  const int pairs_of_a = static_cast<int>(std::count_if(
-      t.skipped_pairs().begin(), t.skipped_pairs().end(),
-      [](const ReleaseTable::Pair& p) { return p.first == "A" || p.second == "A"; }));
+  const int pairs_of_a = static_cast<int>(
+      std::count_if(t.skipped_pairs().begin(), t.skipped_pairs().end(),
+                    [](const ReleaseTable::Pair& p) { return p.first == "A" || p.second == "A"; }));
   ASSERT_GT(pairs_of_a, 0);
   o.history.Execute(o.doc, RenameLetter(o.doc, o.Id("A"), "Q2", "Q2.xml"));
   EXPECT_TRUE(o.doc.alphabet().release_table.IsSkipped("Q2", "B"));
@@ -185,10 +183,9 @@ TEST(AlphabetFilesTest, RenameCarriesTheReleasePairsAndTheFile) {
   EXPECT_TRUE(reloaded.ok()) << reloaded.problems.ToString();
   EXPECT_EQ(reloaded.problems.WarningCount(), 0) << reloaded.problems.ToString();
   const ReleaseTable& r = reloaded.value->release_table;
-  EXPECT_EQ(std::count_if(r.skipped_pairs().begin(), r.skipped_pairs().end(),
-                          [](const ReleaseTable::Pair& p) {
-                            return p.first == "Q2" || p.second == "Q2";
-                          }),
+  EXPECT_EQ(std::count_if(
+                r.skipped_pairs().begin(), r.skipped_pairs().end(),
+                [](const ReleaseTable::Pair& p) { return p.first == "Q2" || p.second == "Q2"; }),
             pairs_of_a);
   // Undo brings the name and the pairs back in one step.
   o.history.Undo(o.doc);
@@ -199,8 +196,8 @@ TEST(AlphabetFilesTest, RenameCarriesTheReleasePairsAndTheFile) {
 TEST(AlphabetFilesTest, AnUnreadableReleaseTableIsAnErrorAndIsNeverWrittenOver) {
   Opened o;
   // Larger than any release table may be: it exists but cannot be read.
-  const std::string big = "<release-table>" + std::string(kMaxReleaseTableBytes, ' ') +
-                          "</release-table>";
+  const std::string big =
+      "<release-table>" + std::string(kMaxReleaseTableBytes, ' ') + "</release-table>";
   WriteAll(o.dir.File("release.xml"), big);
   FileStamps stamps;
   Result<Alphabet> loaded = LoadAlphabet(o.dir.path(), &stamps);
@@ -288,8 +285,7 @@ TEST(AlphabetFilesTest, SavingKeepsModeOwnerAndLinksAndRefusesReadOnlyFiles) {
 
 TEST(TextDiffTest, ListsTheChangedLinesOnly) {
   EXPECT_EQ(LineDiff("a\nb\nc\n", "a\nb\nc\n"), "");
-  EXPECT_EQ(LineDiff("a\nb\nc\n", "a\nB\nc\nd\n"),
-            "@@ line 2\n+ B\n- b\n@@ line 4\n+ d\n");
+  EXPECT_EQ(LineDiff("a\nb\nc\n", "a\nB\nc\nd\n"), "@@ line 2\n+ B\n- b\n@@ line 4\n+ d\n");
   EXPECT_NE(LineDiff(std::string(20, '\n'), "", 10).find("too long"), std::string::npos);
 }
 

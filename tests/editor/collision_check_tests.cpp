@@ -31,8 +31,8 @@ class CollisionCheckTest : public testing::HandAndFixtureTest {
     return took;
   }
   void ExpectTheCheckOf(const Alphabet& alphabet) {
-    testing::ExpectSameAsTheSynchronousCheck(check_->review(), check_->problems(), alphabet,
-                                             model_, "fx");
+    testing::ExpectSameAsTheSynchronousCheck(check_->review(), check_->problems(), alphabet, model_,
+                                             "fx");
   }
   std::optional<CollisionCheck> check_;
   Alphabet edited_;

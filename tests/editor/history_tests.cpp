@@ -1,22 +1,20 @@
 // SPDX-License-Identifier: MIT
 // The editor's document model and undo history, without a window.
 #include "dactyl/editor/alphabet_files.h"
-#include "dactyl/editor/history.h"
 #include "dactyl/editor/editor_state.h"
+#include "dactyl/editor/history.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "test_util.h"
 #include "dactyl/io/alphabet_io.h"
+#include "test_util.h"
 
 namespace dactyl::editor {
 namespace {
 
-Document FixtureDocument() {
-  return Document(testing::LoadFixture(), testing::FixtureDir());
-}
+Document FixtureDocument() { return Document(testing::LoadFixture(), testing::FixtureDir()); }
 
 TEST(EditorStateTest, TheViewportFollowsTheTabTurnedToLastAndTheEditedLetter) {
   EditorState state;
@@ -140,7 +138,8 @@ std::unique_ptr<Command> RandomEdit(const Document& doc, std::mt19937& rng) {
     }
     case 3: {  // Delete a phase, keeping two.
       Gesture after = g;
-      if (after.phases.size() > 2) after.phases.erase(after.phases.begin() + pick(static_cast<int>(g.phases.size())));
+      if (after.phases.size() > 2)
+        after.phases.erase(after.phases.begin() + pick(static_cast<int>(g.phases.size())));
       return ReplaceGesture(id, g, after, "Delete phase");
     }
     case 4: {
@@ -183,7 +182,8 @@ TEST(HistoryTest, RandomEditsUndoToTheOriginalAndRedoToTheEdited) {
 
 TEST(DocumentTest, SavingWritesOnlyTheChangedLetter) {
   testing::TempDir dir;
-  ASSERT_EQ(std::system(("cp -r '" + testing::FixtureDir() + "/.' '" + dir.path() + "'").c_str()), 0);
+  ASSERT_EQ(std::system(("cp -r '" + testing::FixtureDir() + "/.' '" + dir.path() + "'").c_str()),
+            0);
   FileStamps stamps;
   Document doc(*LoadAlphabet(dir.path(), &stamps).value, dir.path());
   AlphabetFiles files(doc, stamps);  // The editor's save.
@@ -218,7 +218,8 @@ TEST(RecoveryTest, WritesReadsAndRemovesARecoveredAlphabet) {
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(back->letters[0].gesture.phases[0][Dof::kWristX], 42);
   // The user's folder is untouched.
-  EXPECT_EQ(LoadAlphabet(testing::FixtureDir()).value->letters[0].gesture.phases[0][Dof::kWristX], 0);
+  EXPECT_EQ(LoadAlphabet(testing::FixtureDir()).value->letters[0].gesture.phases[0][Dof::kWristX],
+            0);
   // Another alphabet has no recovery.
   EXPECT_FALSE(recovery.Read(testing::TestData("broken_alphabet")).has_value());
   recovery.Remove(testing::FixtureDir());

@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "test_util.h"
 #include "dactyl/editor/history.h"
+#include "test_util.h"
 
 namespace dactyl::editor {
 namespace {
@@ -22,9 +22,7 @@ struct Previewed {
   Preview preview{doc.alphabet()};
 
   Previewed() { state.Clamp(doc); }
-  LetterId Id(const std::string& name) const {
-    return doc.IdAt(doc.alphabet().FindLetter(name));
-  }
+  LetterId Id(const std::string& name) const { return doc.IdAt(doc.alphabet().FindLetter(name)); }
   void Select(const std::string& name) {
     state.letter = Id(name);
     state.phase = doc.FindLetter(state.letter)->gesture.HoldIndex();
@@ -120,8 +118,7 @@ TEST(PreviewTest, ALetterEditRespellsTheLetterTimeline) {
   // Another letter chosen is spelled at once.
   p.Select("C");
   p.Advance(0);
-  EXPECT_EQ(p.preview.letter_timeline().letters.at(0).letter_id,
-            p.doc.alphabet().FindLetter("C"));
+  EXPECT_EQ(p.preview.letter_timeline().letters.at(0).letter_id, p.doc.alphabet().FindLetter("C"));
 }
 
 TEST(PreviewTest, TheLetterPlaysAndLoopsInItsWorkspace) {

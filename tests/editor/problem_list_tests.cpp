@@ -27,8 +27,7 @@ TEST(ProblemListTest, WholeAlphabetChecksFollowTheDocument) {
   twice.letters.push_back(one.letters[0]);
   twice.letters[1].name = "Q";
   twice.letters[1].file = "Q.xml";
-  EXPECT_NE(CurrentProblems(files, twice, "dir").ToString().find("identical"),
-            std::string::npos);
+  EXPECT_NE(CurrentProblems(files, twice, "dir").ToString().find("identical"), std::string::npos);
 }
 
 }  // namespace

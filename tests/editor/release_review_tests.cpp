@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "test_util.h"
 #include "dactyl/editor/command.h"
 #include "dactyl/editor/history.h"
+#include "test_util.h"
 
 namespace dactyl::editor {
 namespace {
@@ -65,8 +65,7 @@ TEST_F(ReleaseReviewTest, FiltersShowDisagreementsAndCollisions) {
   const int a = Index("A"), b = Index("B");
   EXPECT_TRUE(review.Shows(alphabet_, a, b, ReleaseFilter::kAll));
   EXPECT_TRUE(review.Shows(alphabet_, a, b, ReleaseFilter::kCollides));
-  const bool disagrees = alphabet_.release_table.IsSkipped("A", "B") !=
-                         review.At(a, b)->skip();
+  const bool disagrees = alphabet_.release_table.IsSkipped("A", "B") != review.At(a, b)->skip();
   EXPECT_EQ(review.Shows(alphabet_, a, b, ReleaseFilter::kDisagrees), disagrees);
   EXPECT_FALSE(review.Shows(alphabet_, Index("B"), Index("B"), ReleaseFilter::kCollides));
   int shown = 0;
@@ -97,7 +96,8 @@ TEST_F(ReleaseReviewTest, StuckTransitionsAreProblemsOfTheFirstLetter) {
   review.Update(alphabet_);
   const Problems p = review.StuckTransitions(alphabet_, "fx");
   EXPECT_EQ(p.size(), 74u);
-  EXPECT_EQ(p[0].ToString().rfind("fx/A.xml: warning: A -> A collides even through the release: ", 0), 0u)
+  EXPECT_EQ(
+      p[0].ToString().rfind("fx/A.xml: warning: A -> A collides even through the release: ", 0), 0u)
       << p[0].ToString();
   const std::string hover = review.Describe(alphabet_, Index("A"), Index("B"));
   EXPECT_NE(hover.find("Direct (release skipped): thumb_2 / index_1 11.7 mm"), std::string::npos)

@@ -8,10 +8,10 @@
 
 #include <string>
 
-#include "test_util.h"
 #include "../collision/suggestion_text.h"
 #include "dactyl/collision/alphabet_collisions.h"
 #include "dactyl/editor/release_review.h"
+#include "test_util.h"
 
 namespace dactyl::testing {
 

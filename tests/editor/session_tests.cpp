@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "test_util.h"
 #include "dactyl/editor/user_paths.h"
+#include "test_util.h"
 
 namespace dactyl::editor {
 namespace {
@@ -32,8 +32,8 @@ class SessionTest : public ::testing::Test {
   // A copy of the fixture alphabet in a folder of its own.
   std::string CopyOfFixture(const std::string& name) {
     const std::string dir = folders_.File(name);
-    std::system(("mkdir -p '" + dir + "' && cp -r '" + testing::FixtureDir() + "/.' '" + dir +
-                 "'").c_str());
+    std::system(("mkdir -p '" + dir + "' && cp -r '" + testing::FixtureDir() + "/.' '" + dir + "'")
+                    .c_str());
     return dir;
   }
   static void Open(Session& session, const std::string& dir) {

@@ -6,8 +6,8 @@
 #include <string_view>
 #include <vector>
 
-#include "dactyl/model/forward_kinematics.h"
 #include "dactyl/io/hand_model_io.h"
+#include "dactyl/model/forward_kinematics.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -15,8 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (r.value) {
     std::vector<dactyl::Transform> nodes(r.value->node_count());
     dactyl::Phase rest;
-    dactyl::ComputeForwardKinematics(*r.value, rest, nodes.data(),
-                                     static_cast<int>(nodes.size()));
+    dactyl::ComputeForwardKinematics(*r.value, rest, nodes.data(), static_cast<int>(nodes.size()));
   }
   return 0;
 }

@@ -10,7 +10,7 @@ TEST(CameraTest, PresetViewsLookFromTheirSide) {
   Camera c;
   EXPECT_GT(c.Eye().z, 0.5f);  // The viewer faces the palm (+z).
   c.SetView(View::kSigner);
-  EXPECT_LT(c.Eye().z, -0.4f);  // From behind the hand,
+  EXPECT_LT(c.Eye().z, -0.4f);                    // From behind the hand,
   EXPECT_GT(c.Eye().y, Camera::kTargetY + 0.1f);  // over the shoulder.
   c.SetView(View::kSide);
   EXPECT_GT(c.Eye().x, 0.5f);  // From the thumb side.

@@ -4,9 +4,9 @@
 #include <gif_lib.h>
 #include <gtest/gtest.h>
 
-#include "test_util.h"
 #include "dactyl/gl/gif_writer.h"
 #include "dactyl/gl/text_raster.h"
+#include "test_util.h"
 
 namespace dactyl::gl {
 namespace {

@@ -8,12 +8,12 @@
 #include <cstdlib>
 #include <memory>
 
-#include "test_util.h"
-#include "dactyl/model/forward_kinematics.h"
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/gl/headless_context.h"
 #include "dactyl/gl/offscreen_target.h"
 #include "dactyl/io/mesh_io.h"
+#include "dactyl/model/forward_kinematics.h"
+#include "test_util.h"
 
 namespace dactyl::gl {
 namespace {
@@ -50,8 +50,8 @@ class RenderTest : public ::testing::Test {
 
   Image Render(const Phase& pose, View view, RenderOptions options = {}) {
     std::vector<Transform> nodes(model_->node_count());
-    EXPECT_TRUE(ComputeForwardKinematics(*model_, pose, nodes.data(),
-                                         static_cast<int>(nodes.size())));
+    EXPECT_TRUE(
+        ComputeForwardKinematics(*model_, pose, nodes.data(), static_cast<int>(nodes.size())));
     Camera camera;
     camera.SetView(view);
     target_->Bind();
@@ -83,9 +83,8 @@ class RenderTest : public ::testing::Test {
       WritePng(::testing::TempDir() + name + "_actual.png", image);
     }
     EXPECT_LE(d.differing_fraction, kPixelTolerance)
-        << name << ": " << d.differing_pixels << " pixels differ (max "
-        << d.max_channel_difference << "); actual image written to "
-        << ::testing::TempDir() << name << "_actual.png";
+        << name << ": " << d.differing_pixels << " pixels differ (max " << d.max_channel_difference
+        << "); actual image written to " << ::testing::TempDir() << name << "_actual.png";
   }
 
   static HeadlessContext* context_;
@@ -100,17 +99,24 @@ OffscreenTarget* RenderTest::target_ = nullptr;
 HandRenderer* RenderTest::renderer_ = nullptr;
 
 TEST_F(RenderTest, ContextIsCoreOpenGL) {
-  EXPECT_NE(context_->Version().find("Core"), std::string::npos)
-      << context_->Version();
+  EXPECT_NE(context_->Version().find("Core"), std::string::npos) << context_->Version();
   EXPECT_GT(renderer_->triangle_count(), 545);  // Smoother than the paper's.
 }
 
-TEST_F(RenderTest, RestPoseFromTheViewer) { ExpectGolden(Render({}, View::kViewer), "rest_viewer"); }
+TEST_F(RenderTest, RestPoseFromTheViewer) {
+  ExpectGolden(Render({}, View::kViewer), "rest_viewer");
+}
 TEST_F(RenderTest, RestPoseFromTheSide) { ExpectGolden(Render({}, View::kSide), "rest_side"); }
-TEST_F(RenderTest, LetterAFromTheViewer) { ExpectGolden(Render(Hold("A"), View::kViewer), "A_viewer"); }
+TEST_F(RenderTest, LetterAFromTheViewer) {
+  ExpectGolden(Render(Hold("A"), View::kViewer), "A_viewer");
+}
 TEST_F(RenderTest, LetterAFromTheSide) { ExpectGolden(Render(Hold("A"), View::kSide), "A_side"); }
-TEST_F(RenderTest, LetterLFromTheViewer) { ExpectGolden(Render(Hold("L"), View::kViewer), "L_viewer"); }
-TEST_F(RenderTest, LetterLFromTheSigner) { ExpectGolden(Render(Hold("L"), View::kSigner), "L_signer"); }
+TEST_F(RenderTest, LetterLFromTheViewer) {
+  ExpectGolden(Render(Hold("L"), View::kViewer), "L_viewer");
+}
+TEST_F(RenderTest, LetterLFromTheSigner) {
+  ExpectGolden(Render(Hold("L"), View::kSigner), "L_signer");
+}
 
 TEST_F(RenderTest, AWrongPoseFailsTheComparison) {
   // The A hold with the index straightened must not pass as A.
@@ -136,8 +142,8 @@ TEST_F(RenderTest, SkeletonOverlayAndTintsChangeThePicture) {
   const Image plain = Render(Hold("L"), View::kViewer);
   RenderOptions skeleton;
   skeleton.skeleton = skeleton.joint_axes = true;
-  EXPECT_GT(CompareImages(plain, Render(Hold("L"), View::kViewer, skeleton), 30)
-                .differing_pixels, 200);
+  EXPECT_GT(CompareImages(plain, Render(Hold("L"), View::kViewer, skeleton), 30).differing_pixels,
+            200);
   renderer_->SetTint(model_->FindNode("index_3"), {1, 0, 0, 1});
   const Image tinted = Render(Hold("L"), View::kViewer);
   renderer_->ClearTints();

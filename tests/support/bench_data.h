@@ -27,8 +27,7 @@ inline const Alphabet& BenchFixture() {
 }
 
 inline const Alphabet& BenchInternational() {
-  static const Alphabet alphabet =
-      *LoadAlphabet(SourceFile("alphabets/international")).value;
+  static const Alphabet alphabet = *LoadAlphabet(SourceFile("alphabets/international")).value;
   return alphabet;
 }
 

@@ -9,9 +9,9 @@
 
 #include <cstdio>
 
-#include "dactyl/io/alphabet_io.h"
 #include "dactyl/editor/alphabet_files.h"
 #include "dactyl/editor/history.h"
+#include "dactyl/io/alphabet_io.h"
 
 int main(int argc, char** argv) {
   using namespace dactyl;

@@ -26,8 +26,7 @@ void NaiveForwardKinematics(const HandModel& model, const Phase& phase,
   for (size_t i = 0; i < nodes.size(); ++i) {
     const HandNode& node = nodes[i];
     glm::mat4 m = node.parent < 0 ? glm::mat4(1.f) : (*out)[node.parent];
-    m = m * glm::translate(glm::mat4(1.f),
-                           glm::vec3(node.offset.x, node.offset.y, node.offset.z));
+    m = m * glm::translate(glm::mat4(1.f), glm::vec3(node.offset.x, node.offset.y, node.offset.z));
     m = m * ToMat4(node.rest);
     for (const Channel& c : node.channels) {
       glm::vec3 axis(0.f);
@@ -47,8 +46,7 @@ float MaxDifference(const Transform& a, const glm::mat4& b) {
   const Vec3 cols[4] = {a.x, a.y, a.z, a.t};
   float worst = 0;
   for (int c = 0; c < 4; ++c) {
-    worst = std::max({worst, std::fabs(cols[c].x - b[c][0]),
-                      std::fabs(cols[c].y - b[c][1]),
+    worst = std::max({worst, std::fabs(cols[c].x - b[c][0]), std::fabs(cols[c].y - b[c][1]),
                       std::fabs(cols[c].z - b[c][2])});
   }
   return worst;

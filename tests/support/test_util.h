@@ -3,9 +3,9 @@
 #ifndef DACTYL_TESTS_SUPPORT_TEST_UTIL_H_
 #define DACTYL_TESTS_SUPPORT_TEST_UTIL_H_
 
+#include <dirent.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
-#include <dirent.h>
 #include <sys/stat.h>
 
 #include <cstdio>

@@ -12,9 +12,9 @@
 #include <cstdio>
 #include <string>
 
+#include "dactyl/app/input_queue.h"
 #include "dactyl/gl/offscreen_target.h"
 #include "dactyl/gl/text_raster.h"
-#include "dactyl/app/input_queue.h"
 
 namespace dactyl::app {
 namespace {
@@ -22,9 +22,8 @@ namespace {
 // Letters beyond ASCII that spelled text and letter names may hold, and
 // the punctuation and arrows the programs print.
 const ImWchar* GlyphRanges() {
-  static const ImWchar ranges[] = {0x0020, 0x024F, 0x0370, 0x03FF, 0x0400, 0x052F,
-                                   0x1E00, 0x1EFF, 0x2000, 0x206F, 0x2190, 0x21FF,
-                                   0};
+  static const ImWchar ranges[] = {0x0020, 0x024F, 0x0370, 0x03FF, 0x0400, 0x052F, 0x1E00,
+                                   0x1EFF, 0x2000, 0x206F, 0x2190, 0x21FF, 0};
   return ranges;
 }
 
@@ -60,12 +59,10 @@ std::string Because() { return glfw_error.empty() ? "" : " (" + glfw_error + ")"
 
 }  // namespace
 
-GLFWwindow* OpenGlWindow(const char* program, int width, int height,
-                         const char* title) {
+GLFWwindow* OpenGlWindow(const char* program, int width, int height, const char* title) {
   glfwSetErrorCallback(KeepGlfwError);
   if (!glfwInit()) {
-    std::fprintf(stderr, "%s: cannot open a window: no display%s\n", program,
-                 Because().c_str());
+    std::fprintf(stderr, "%s: cannot open a window: no display%s\n", program, Because().c_str());
     return nullptr;
   }
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -84,8 +81,7 @@ GLFWwindow* OpenGlWindow(const char* program, int width, int height,
   }
   GLFWwindow* window = glfwCreateWindow(width, height, title, nullptr, nullptr);
   if (window == nullptr) {
-    std::fprintf(stderr, "%s: cannot create an OpenGL 3.3 window%s\n", program,
-                 Because().c_str());
+    std::fprintf(stderr, "%s: cannot create an OpenGL 3.3 window%s\n", program, Because().c_str());
     glfwTerminate();
     return nullptr;
   }
@@ -93,8 +89,8 @@ GLFWwindow* OpenGlWindow(const char* program, int width, int height,
   return window;
 }
 
-float InitImGui(GLFWwindow* window, const std::string& data_dir, float font_px,
-                float large_px, ImFont** large) {
+float InitImGui(GLFWwindow* window, const std::string& data_dir, float font_px, float large_px,
+                ImFont** large) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -107,8 +103,7 @@ float InitImGui(GLFWwindow* window, const std::string& data_dir, float font_px,
   if (!font.empty()) {
     io.Fonts->AddFontFromFileTTF(font.c_str(), font_px * scale, nullptr, GlyphRanges());
     if (large_px > 0 && large != nullptr) {
-      *large = io.Fonts->AddFontFromFileTTF(font.c_str(), large_px * scale, nullptr,
-                                            GlyphRanges());
+      *large = io.Fonts->AddFontFromFileTTF(font.c_str(), large_px * scale, nullptr, GlyphRanges());
     }
   }
   ImGui::StyleColorsLight();

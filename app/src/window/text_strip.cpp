@@ -23,8 +23,7 @@ std::vector<Piece> Pieces(const std::string& text, const SpellResult& spelled) {
   std::vector<Piece> marked;
   const auto& letters = spelled.timeline.letters;
   for (int i = 0; i < static_cast<int>(letters.size()); ++i) {
-    marked.push_back({letters[i].text_offset,
-                      letters[i].text_offset + letters[i].text_length,
+    marked.push_back({letters[i].text_offset, letters[i].text_offset + letters[i].text_length,
                       PieceKind::kLetter, i});
   }
   for (const SkippedText& s : spelled.skipped) {
@@ -45,8 +44,7 @@ std::vector<Piece> Pieces(const std::string& text, const SpellResult& spelled) {
 
 }  // namespace
 
-void DrawTextStrip(const std::string& text, const SpellResult& spelled,
-                   int current, float width) {
+void DrawTextStrip(const std::string& text, const SpellResult& spelled, int current, float width) {
   const std::vector<Piece> pieces = Pieces(text, spelled);
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -66,8 +64,7 @@ void DrawTextStrip(const std::string& text, const SpellResult& spelled,
   if (x.back() > width) {
     scroll = std::clamp(current_x - width / 2, 0.f, x.back() - width);
   }
-  draw->PushClipRect(origin, ImVec2(origin.x + width, origin.y + height + 2 * pad),
-                     true);
+  draw->PushClipRect(origin, ImVec2(origin.x + width, origin.y + height + 2 * pad), true);
   for (size_t i = 0; i < pieces.size(); ++i) {
     const Piece& p = pieces[i];
     const ImVec2 at(origin.x + x[i] - scroll, origin.y + pad);
@@ -88,8 +85,7 @@ void DrawTextStrip(const std::string& text, const SpellResult& spelled,
     draw->AddText(at, color, b, e);
     if (p.kind == PieceKind::kSkipped) {
       const float mid = at.y + height * 0.55f;
-      draw->AddLine(ImVec2(at.x, mid), ImVec2(origin.x + x[i + 1] - scroll, mid),
-                    color, 1.5f);
+      draw->AddLine(ImVec2(at.x, mid), ImVec2(origin.x + x[i + 1] - scroll, mid), color, 1.5f);
     }
   }
   draw->PopClipRect();

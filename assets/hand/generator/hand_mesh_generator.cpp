@@ -28,8 +28,8 @@
 #include <vector>
 
 #include "dactyl/io/file_util.h"
-#include "dactyl/model/hand_model.h"
 #include "dactyl/io/hand_model_io.h"
+#include "dactyl/model/hand_model.h"
 
 namespace {
 
@@ -53,8 +53,8 @@ constexpr double kTipRoundness = 1.05;
 constexpr double kTipPastLength = 1.0;
 // The nail: a raised pad on the back (-z) of each distal segment.
 constexpr double kNailThickness = 0.45;
-constexpr double kNailStart = 0.42;      // Cuticle, as a fraction of length.
-constexpr double kNailShortOfTip = 2.5;  // Free edge, before the tip.
+constexpr double kNailStart = 0.42;                // Cuticle, as a fraction of length.
+constexpr double kNailShortOfTip = 2.5;            // Free edge, before the tip.
 constexpr double kNailHalfAngle = 46 * kPi / 180;  // Around the back.
 constexpr double kNailEdge = 1.0;                  // Width of its rounded edge.
 constexpr double kNailEdgeAngle = 8 * kPi / 180;
@@ -137,10 +137,8 @@ class Curve {
     while (x > p_[i + 1].first) ++i;
     const double h = p_[i + 1].first - p_[i].first;
     const double t = (x - p_[i].first) / h, t2 = t * t, t3 = t2 * t;
-    return (2 * t3 - 3 * t2 + 1) * p_[i].second +
-           (t3 - 2 * t2 + t) * h * slope_[i] +
-           (-2 * t3 + 3 * t2) * p_[i + 1].second +
-           (t3 - t2) * h * slope_[i + 1];
+    return (2 * t3 - 3 * t2 + 1) * p_[i].second + (t3 - 2 * t2 + t) * h * slope_[i] +
+           (-2 * t3 + 3 * t2) * p_[i + 1].second + (t3 - t2) * h * slope_[i + 1];
   }
 
  private:
@@ -155,8 +153,7 @@ class SurfaceMesh {
   // A closed surface from rings of equally many points between two poles:
   // fans at the poles, strips of quads between rings, each split along its
   // shorter diagonal. Turned so that the triangles face outward.
-  static SurfaceMesh FromRings(P3 first_pole,
-                               const std::vector<std::vector<P3>>& rings,
+  static SurfaceMesh FromRings(P3 first_pole, const std::vector<std::vector<P3>>& rings,
                                P3 last_pole) {
     SurfaceMesh mesh;
     const int n = static_cast<int>(rings.front().size());
@@ -168,12 +165,10 @@ class SurfaceMesh {
     }
     const int last = mesh.Add(last_pole);
     auto at = [&](size_t ring, int j) { return start[ring] + (j % n); };
-    for (int j = 0; j < n; ++j)
-      mesh.triangles_.push_back({first, at(0, j + 1), at(0, j)});
+    for (int j = 0; j < n; ++j) mesh.triangles_.push_back({first, at(0, j + 1), at(0, j)});
     for (size_t k = 0; k + 1 < rings.size(); ++k) {
       for (int j = 0; j < n; ++j) {
-        const int a = at(k, j), b = at(k, j + 1), c = at(k + 1, j + 1),
-                  d = at(k + 1, j);
+        const int a = at(k, j), b = at(k, j + 1), c = at(k + 1, j + 1), d = at(k + 1, j);
         if (Length(mesh.positions_[b] - mesh.positions_[d]) <
             Length(mesh.positions_[a] - mesh.positions_[c])) {
           mesh.triangles_.push_back({a, b, d});
@@ -185,8 +180,7 @@ class SurfaceMesh {
       }
     }
     const size_t k = rings.size() - 1;
-    for (int j = 0; j < n; ++j)
-      mesh.triangles_.push_back({last, at(k, j), at(k, j + 1)});
+    for (int j = 0; j < n; ++j) mesh.triangles_.push_back({last, at(k, j), at(k, j + 1)});
     if (mesh.SignedVolume() < 0) {
       for (std::array<int, 3>& t : mesh.triangles_) std::swap(t[1], t[2]);
     }
@@ -206,8 +200,8 @@ class SurfaceMesh {
   std::vector<P3> Normals() const {
     std::vector<P3> sum(positions_.size());
     for (const std::array<int, 3>& t : triangles_) {
-      const P3 cross = Cross(positions_[t[1]] - positions_[t[0]],
-                             positions_[t[2]] - positions_[t[0]]);
+      const P3 cross =
+          Cross(positions_[t[1]] - positions_[t[0]], positions_[t[2]] - positions_[t[0]]);
       if (Length(cross) == 0) continue;
       const P3 n = Normalized(cross);
       for (int k = 0; k < 3; ++k) {
@@ -272,18 +266,18 @@ class SurfaceMesh {
       return r == 0 ? 0.0 : r;  // No "-0.0000".
     };
     for (const P3& p : positions_) {
-      std::snprintf(line, sizeof line, "v %.4f %.4f %.4f\n", fixed(p.x, 1e4),
-                    fixed(p.y, 1e4), fixed(p.z, 1e4));
+      std::snprintf(line, sizeof line, "v %.4f %.4f %.4f\n", fixed(p.x, 1e4), fixed(p.y, 1e4),
+                    fixed(p.z, 1e4));
       out += line;
     }
     for (const P3& n : Normals()) {
-      std::snprintf(line, sizeof line, "vn %.5f %.5f %.5f\n", fixed(n.x, 1e5),
-                    fixed(n.y, 1e5), fixed(n.z, 1e5));
+      std::snprintf(line, sizeof line, "vn %.5f %.5f %.5f\n", fixed(n.x, 1e5), fixed(n.y, 1e5),
+                    fixed(n.z, 1e5));
       out += line;
     }
     for (const std::array<int, 3>& t : triangles_) {
-      std::snprintf(line, sizeof line, "f %d//%d %d//%d %d//%d\n", t[0] + 1,
-                    t[0] + 1, t[1] + 1, t[1] + 1, t[2] + 1, t[2] + 1);
+      std::snprintf(line, sizeof line, "f %d//%d %d//%d %d//%d\n", t[0] + 1, t[0] + 1, t[1] + 1,
+                    t[1] + 1, t[2] + 1, t[2] + 1);
       out += line;
     }
     return out;
@@ -317,8 +311,7 @@ struct Tube {
 // (theta = 0 toward +x, pi/2 toward +z).
 double SectionRadius(double theta, double w, double b, double palm_exponent) {
   const double n = std::sin(theta) > 0 ? palm_exponent : 2.0;
-  const double c = std::fabs(std::cos(theta)) / w,
-               s = std::fabs(std::sin(theta)) / b;
+  const double c = std::fabs(std::cos(theta)) / w, s = std::fabs(std::sin(theta)) / b;
   return 1 / std::pow(std::pow(c, n) + std::pow(s, n), 1 / n);
 }
 
@@ -338,23 +331,20 @@ SurfaceMesh BuildTube(const Tube& tube) {
   std::vector<std::vector<P3>> rings;
   for (int k = 1; k < res.base_rings; ++k) {
     const double lat = kPi / 2 * (1 - double(k) / res.base_rings);
-    rings.push_back(ring(0, tube.body_start - tube.base_length * std::sin(lat),
-                         std::cos(lat)));
+    rings.push_back(ring(0, tube.body_start - tube.base_length * std::sin(lat), std::cos(lat)));
   }
   const double length = tube.body_end - tube.body_start;
-  const int body =
-      std::max(res.min_body_rings, int(std::lround(length / res.ring_spacing)));
+  const int body = std::max(res.min_body_rings, int(std::lround(length / res.ring_spacing)));
   for (int i = 0; i <= body; ++i) {
     const double t = double(i) / body;
     rings.push_back(ring(t, tube.body_start + t * length, 1));
   }
   for (int k = 1; k < res.tip_rings; ++k) {
     const double lat = kPi / 2 * double(k) / res.tip_rings;
-    rings.push_back(ring(1, tube.body_end + tube.tip_length * std::sin(lat),
-                         std::cos(lat)));
+    rings.push_back(ring(1, tube.body_end + tube.tip_length * std::sin(lat), std::cos(lat)));
   }
-  return SurfaceMesh::FromRings({0, tube.body_start - tube.base_length, 0},
-                                rings, {0, tube.body_end + tube.tip_length, 0});
+  return SurfaceMesh::FromRings({0, tube.body_start - tube.base_length, 0}, rings,
+                                {0, tube.body_end + tube.tip_length, 0});
 }
 
 // The shape of a phalanx (or thumb metacarpal) from the joint at its base,
@@ -368,12 +358,9 @@ SurfaceMesh BuildDigitSegment(double r0, double r1, double length) {
   const double tip_half_width = distal ? kTipWidth * r0 : r1;
   tube.half_width = [=](double t) {
     const double waist = std::sin(kPi * t);
-    return Lerp(r0, tip_half_width, Smoothstep(0, 1, t)) *
-           (1 - kWaist * waist * waist);
+    return Lerp(r0, tip_half_width, Smoothstep(0, 1, t)) * (1 - kWaist * waist * waist);
   };
-  tube.half_depth = [w = tube.half_width](double t) {
-    return kDepthOverWidth * w(t);
-  };
+  tube.half_depth = [w = tube.half_width](double t) { return kDepthOverWidth * w(t); };
   tube.palm_exponent = [](double t) {
     const double pad = std::sin(kPi * t);
     return 2 + (kPadExponent - 2) * pad * pad;
@@ -393,11 +380,10 @@ SurfaceMesh BuildDigitSegment(double r0, double r1, double length) {
     mesh.Displace([=](P3 p) {
       // Angle from the back (-z) around the axis.
       const double from_back = std::fabs(std::atan2(p.x, -p.z));
-      const double across =
-          1 - Smoothstep(kNailHalfAngle - kNailEdgeAngle,
-                         kNailHalfAngle + kNailEdgeAngle, from_back);
-      const double along = Smoothstep(start, start + kNailEdge, p.y) *
-                           (1 - Smoothstep(end - kNailEdge, end, p.y));
+      const double across = 1 - Smoothstep(kNailHalfAngle - kNailEdgeAngle,
+                                           kNailHalfAngle + kNailEdgeAngle, from_back);
+      const double along =
+          Smoothstep(start, start + kNailEdge, p.y) * (1 - Smoothstep(end - kNailEdge, end, p.y));
       return kNailThickness * across * along;
     });
   }
@@ -413,8 +399,7 @@ SurfaceMesh BuildForearm(double length) {
     return [=](double t) {
       // sin^2(pi t) (1 - t) peaks at 0.5448 near t = 0.41.
       const double s = std::sin(kPi * t);
-      return Lerp(elbow, wrist, Smoothstep(0, 1, t)) +
-             belly * s * s * (1 - t) / 0.5448;
+      return Lerp(elbow, wrist, Smoothstep(0, 1, t)) + belly * s * s * (1 - t) / 0.5448;
     };
   };
   tube.half_width = profile(kElbowHalfWidth, kWristHalfWidth, kBellyWidth);
@@ -448,8 +433,7 @@ class PalmShape {
     x_mid_ = (radial_(mcp) + ulnar_(mcp)) / 2;
     half_breadth_ = (radial_(mcp) - ulnar_(mcp)) / 2;
     top_y_ = 0;
-    for (const Finger& f : fingers)
-      top_y_ = std::max(top_y_, f.y + kPalmPastMcp);
+    for (const Finger& f : fingers) top_y_ = std::max(top_y_, f.y + kPalmPastMcp);
     // The thenar eminence lies on the palm side of the thumb metacarpal,
     // the hypothenar along the little finger's side of the palm.
     const P3 depth = Normalized(P3{0, 0, 1} - thumb_axis * thumb_axis.z);
@@ -459,13 +443,11 @@ class PalmShape {
                depth,
                {20, 12, 9}};
     const double y = 0.45 * fingers.front().y;
-    hypothenar_ = {
-        P3{ulnar_(y) + 6, y, 8}, {0, 1, 0}, {1, 0, 0}, {0, 0, 1}, {22, 7.5, 8}};
+    hypothenar_ = {P3{ulnar_(y) + 6, y, 8}, {0, 1, 0}, {1, 0, 0}, {0, 0, 1}, {22, 7.5, 8}};
   }
 
   double operator()(P3 p) const {
-    return SmoothMin(SmoothMin(Slab(p), Ellipsoid(thenar_, p), 10),
-                     Ellipsoid(hypothenar_, p), 8);
+    return SmoothMin(SmoothMin(Slab(p), Ellipsoid(thenar_, p), 10), Ellipsoid(hypothenar_, p), 8);
   }
 
   // A point well inside, from which every ray leaves the palm once.
@@ -491,8 +473,7 @@ class PalmShape {
   // x of one side of the palm against y: the wrist's width at the base,
   // widening (from `widen` of the way to the finger) to the outer finger's
   // side plus `margin`; `sign` is -1 for the ulnar side.
-  static Curve Side(const Finger& outer, double sign, double margin,
-                    double widen) {
+  static Curve Side(const Finger& outer, double sign, double margin, double widen) {
     const double wrist = kWristHalfWidth - 0.5;
     const double edge = std::fabs(outer.x) + outer.radius + margin;
     return Curve({{kPalmBase, sign * (wrist - 0.5)},
@@ -502,11 +483,8 @@ class PalmShape {
                   {outer.y + 20, sign * edge}});
   }
   static Curve Thickness(double mcp, double wrist, double mid, double at_mcp) {
-    return Curve({{kPalmBase, wrist},
-                  {0, wrist},
-                  {0.5 * mcp, mid},
-                  {mcp, at_mcp},
-                  {mcp + 20, at_mcp}});
+    return Curve(
+        {{kPalmBase, wrist}, {0, wrist}, {0.5 * mcp, mid}, {mcp, at_mcp}, {mcp + 20, at_mcp}});
   }
 
   static double SmoothMin(double a, double b, double k) {
@@ -516,11 +494,9 @@ class PalmShape {
 
   static double Ellipsoid(const Blob& e, P3 p) {
     const P3 d = p - e.centre;
-    const P3 q{Dot(d, e.along) / e.semi_axes.x,
-               Dot(d, e.across) / e.semi_axes.y,
+    const P3 q{Dot(d, e.along) / e.semi_axes.x, Dot(d, e.across) / e.semi_axes.y,
                Dot(d, e.depth) / e.semi_axes.z};
-    return (Length(q) - 1) *
-           std::min({e.semi_axes.x, e.semi_axes.y, e.semi_axes.z});
+    return (Length(q) - 1) * std::min({e.semi_axes.x, e.semi_axes.y, e.semi_axes.z});
   }
 
   double Slab(P3 p) const {
@@ -533,8 +509,7 @@ class PalmShape {
     // The back is domed across the hand.
     const double across = (p.x - x_mid_) / half_breadth_;
     const double h =
-        p.z > 0 ? front_(p.y)
-                : back_(p.y) * (1 - 0.12 * std::min(across * across, 1.0));
+        p.z > 0 ? front_(p.y) : back_(p.y) * (1 - 0.12 * std::min(across * across, 1.0));
     const double rim = kRimRoundness * h;
     return h * (std::hypot(std::max(outline + rim, 0.0) / rim, p.z / h) - 1);
   }
@@ -571,16 +546,15 @@ SurfaceMesh BuildPalm(const PalmShape& shape) {
   constexpr double kTurnWeight = 10;
   const P3 centre = shape.Centre();
   auto direction = [](double azimuth, double polar) {
-    return P3{std::sin(polar) * std::cos(azimuth),
-              std::sin(polar) * std::sin(azimuth), std::cos(polar)};
+    return P3{std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth),
+              std::cos(polar)};
   };
   std::vector<std::vector<P3>> rings(kPalmRings - 1);
   for (int j = 0; j < kPalmAround; ++j) {
     const double azimuth = 2 * kPi * j / kPalmAround;
     std::vector<P3> fine;
     for (int i = 0; i <= kFine; ++i) {
-      fine.push_back(
-          CastRay(shape, centre, direction(azimuth, kPi * i / kFine)));
+      fine.push_back(CastRay(shape, centre, direction(azimuth, kPi * i / kFine)));
     }
     std::vector<double> cost(kFine + 1, 0);
     for (int i = 1; i <= kFine; ++i) {
@@ -590,8 +564,7 @@ SurfaceMesh BuildPalm(const PalmShape& shape) {
         const P3 b = Normalized(fine[i] - fine[i - 1]);
         turn = std::acos(std::clamp(Dot(a, b), -1.0, 1.0));
       }
-      cost[i] =
-          cost[i - 1] + Length(fine[i] - fine[i - 1]) + kTurnWeight * turn;
+      cost[i] = cost[i - 1] + Length(fine[i] - fine[i - 1]) + kTurnWeight * turn;
     }
     int i = 0;
     for (int k = 1; k < kPalmRings; ++k) {
@@ -612,8 +585,7 @@ SurfaceMesh BuildPalm(const PalmShape& shape) {
 double Mm(float metres) { return double(metres) * 1000; }
 
 int Run(const std::string& model_path, const std::string& out_dir) {
-  const dactyl::Result<dactyl::HandModel> loaded =
-      dactyl::LoadHandModel(model_path);
+  const dactyl::Result<dactyl::HandModel> loaded = dactyl::LoadHandModel(model_path);
   for (const dactyl::Problem& p : loaded.problems) {
     std::fprintf(stderr, "%s\n", p.ToString().c_str());
   }
@@ -623,8 +595,7 @@ int Run(const std::string& model_path, const std::string& out_dir) {
   const int palm = model.FindNode("palm");
   const int thumb = model.FindNode("thumb_1");
   if (palm < 0 || thumb < 0) {
-    std::fprintf(stderr, "%s: the model needs a 'palm' and a 'thumb_1' node\n",
-                 model_path.c_str());
+    std::fprintf(stderr, "%s: the model needs a 'palm' and a 'thumb_1' node\n", model_path.c_str());
     return 1;
   }
   // The node whose parent is `i` (the next segment of a digit), or -1.
@@ -638,15 +609,12 @@ int Run(const std::string& model_path, const std::string& out_dir) {
   std::vector<PalmShape::Finger> fingers;
   for (int i = 0; i < model.node_count(); ++i) {
     if (nodes[i].parent == palm && i != thumb) {
-      fingers.push_back(
-          {Mm(nodes[i].offset.x), Mm(nodes[i].offset.y), Mm(nodes[i].radius)});
+      fingers.push_back({Mm(nodes[i].offset.x), Mm(nodes[i].offset.y), Mm(nodes[i].radius)});
     }
   }
-  std::sort(fingers.begin(), fingers.end(),
-            [](const auto& a, const auto& b) { return a.x < b.x; });
+  std::sort(fingers.begin(), fingers.end(), [](const auto& a, const auto& b) { return a.x < b.x; });
   if (fingers.size() < 2) {
-    std::fprintf(stderr, "%s: the palm needs at least two fingers\n",
-                 model_path.c_str());
+    std::fprintf(stderr, "%s: the palm needs at least two fingers\n", model_path.c_str());
     return 1;
   }
   const dactyl::Vec3 t = nodes[thumb].offset, axis = nodes[thumb].rest.y;
@@ -664,23 +632,21 @@ int Run(const std::string& model_path, const std::string& out_dir) {
       mesh = BuildForearm(Mm(node.length));
     } else {
       const int child = child_of(i);
-      mesh = BuildDigitSegment(Mm(node.radius),
-                               child < 0 ? 0 : Mm(nodes[child].radius),
+      mesh = BuildDigitSegment(Mm(node.radius), child < 0 ? 0 : Mm(nodes[child].radius),
                                Mm(node.length));
     }
     const bool folded = i == palm && !mesh.FacesAwayFrom(palm_shape.Centre());
     if (!mesh.IsClosedAndOriented() || folded) {
-      std::fprintf(stderr, "%s: internal error: the mesh is %s\n",
-                   node.name.c_str(), folded ? "folded" : "not closed");
+      std::fprintf(stderr, "%s: internal error: the mesh is %s\n", node.name.c_str(),
+                   folded ? "folded" : "not closed");
       ++failures;
       continue;
     }
-    const std::string header =
-        "# Dactyl hand mesh '" + node.name +
-        "': " + std::to_string(mesh.triangle_count()) +
-        " triangles, millimetres, in the node's frame.\n"
-        "# Written by dactyl-hand-mesh-generator from the hand model; see "
-        "docs/hand-meshes.md.\n";
+    const std::string header = "# Dactyl hand mesh '" + node.name +
+                               "': " + std::to_string(mesh.triangle_count()) +
+                               " triangles, millimetres, in the node's frame.\n"
+                               "# Written by dactyl-hand-mesh-generator from the hand model; see "
+                               "docs/hand-meshes.md.\n";
     const std::string path = dactyl::JoinPath(out_dir, node.mesh);
     bool written = false;
     const dactyl::Problems problems =
@@ -694,8 +660,8 @@ int Run(const std::string& model_path, const std::string& out_dir) {
     std::printf(
         "%-12s %6d triangles  x %7.1f..%6.1f  y %7.1f..%6.1f  "
         "z %6.1f..%5.1f mm%s\n",
-        node.mesh.c_str(), mesh.triangle_count(), lo.x, hi.x, lo.y, hi.y, lo.z,
-        hi.z, written ? "" : "  (unchanged)");
+        node.mesh.c_str(), mesh.triangle_count(), lo.x, hi.x, lo.y, hi.y, lo.z, hi.z,
+        written ? "" : "  (unchanged)");
     total += mesh.triangle_count();
   }
   std::printf("%-12s %6d triangles\n", "total", total);

@@ -84,12 +84,10 @@ std::vector<AlphabetFiles::Change> AlphabetFiles::Plan(const Document& doc) cons
     const auto old = files_by_id_.find(doc.IdAt(i));
     if (old == files_by_id_.end() || old->second == alphabet.letters[i].file) continue;
     const std::string& file = old->second;
-    const bool used =
-        file == kManifestFileName || file == alphabet.release_table_file ||
-        std::any_of(alphabet.letters.begin(), alphabet.letters.end(),
-                    [&](const Letter& l) { return l.file == file; });
-    if (!used && gestures_.count(file) && stamps_.count(file) &&
-        !ChangedOnDisk(doc.dir(), file)) {
+    const bool used = file == kManifestFileName || file == alphabet.release_table_file ||
+                      std::any_of(alphabet.letters.begin(), alphabet.letters.end(),
+                                  [&](const Letter& l) { return l.file == file; });
+    if (!used && gestures_.count(file) && stamps_.count(file) && !ChangedOnDisk(doc.dir(), file)) {
       plan.push_back({file, "", true, false});
     }
   }
@@ -119,8 +117,7 @@ AlphabetFiles::Outcome AlphabetFiles::Save(const Document& doc, bool overwrite) 
   Outcome outcome;
   outcome.problems = CheckFileRoles(doc.alphabet(), doc.dir());
   if (outcome.problems.HasErrors()) return outcome;
-  if (doc.alphabet().release_table_read_only &&
-      doc.alphabet().release_table != table_) {
+  if (doc.alphabet().release_table_read_only && doc.alphabet().release_table != table_) {
     outcome.problems.AddError(JoinPath(doc.dir(), doc.alphabet().release_table_file), 0,
                               "not written: the release table could not be read when "
                               "the alphabet was opened");
@@ -142,9 +139,8 @@ AlphabetFiles::Outcome AlphabetFiles::Save(const Document& doc, bool overwrite) 
         gestures_.erase(c.file);
         outcome.written.push_back(c.file);
       } else {
-        outcome.problems.AddWarning(path, 0,
-                                    std::string("the renamed letter's old file stays: ") +
-                                        std::strerror(errno));
+        outcome.problems.AddWarning(
+            path, 0, std::string("the renamed letter's old file stays: ") + std::strerror(errno));
       }
       continue;
     }
@@ -166,15 +162,13 @@ AlphabetFiles::Outcome AlphabetFiles::Save(const Document& doc, bool overwrite) 
   return outcome;
 }
 
-std::vector<AlphabetFiles::External> AlphabetFiles::ChangedOnDisk(
-    const Document& doc) const {
+std::vector<AlphabetFiles::External> AlphabetFiles::ChangedOnDisk(const Document& doc) const {
   std::vector<External> changed;
   std::vector<std::string> edited;
   for (const Change& c : Plan(doc)) edited.push_back(c.file);
   for (const auto& [file, stamp] : stamps_) {
     if (StampFile(JoinPath(doc.dir(), file)) == stamp) continue;
-    changed.push_back(
-        {file, std::find(edited.begin(), edited.end(), file) != edited.end()});
+    changed.push_back({file, std::find(edited.begin(), edited.end(), file) != edited.end()});
   }
   return changed;
 }
@@ -185,9 +179,10 @@ void AlphabetFiles::KeepMine(const Document& doc, const std::vector<std::string>
   for (const std::string& file : files) stamps_[file] = StampFile(JoinPath(doc.dir(), file));
 }
 
-std::vector<std::unique_ptr<Command>> AlphabetFiles::Reload(
-    const Document& doc, const std::vector<std::string>& files, const Alphabet& disk,
-    const FileStamps& stamps) {
+std::vector<std::unique_ptr<Command>> AlphabetFiles::Reload(const Document& doc,
+                                                            const std::vector<std::string>& files,
+                                                            const Alphabet& disk,
+                                                            const FileStamps& stamps) {
   // Each command is made against the document as the ones before it leave
   // it, so that indices and undo values stay right.
   Document scratch = doc;

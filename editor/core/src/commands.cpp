@@ -13,9 +13,7 @@ class SetDofCommand : public Command {
       : letter_(letter), phase_(phase), dof_(dof), before_(before), after_(after) {}
   void Do(Document& doc) override { doc.SetPhaseValue(letter_, phase_, dof_, after_); }
   void Undo(Document& doc) override { doc.SetPhaseValue(letter_, phase_, dof_, before_); }
-  std::string Label() const override {
-    return "Set " + std::string(GetDofInfo(dof_).name);
-  }
+  std::string Label() const override { return "Set " + std::string(GetDofInfo(dof_).name); }
   bool MergeWith(const Command& next) override {
     const auto* other = dynamic_cast<const SetDofCommand*>(&next);
     if (other == nullptr || other->letter_ != letter_ || other->phase_ != phase_ ||
@@ -34,9 +32,10 @@ class SetDofCommand : public Command {
 
 class ReplaceGestureCommand : public Command {
  public:
-  ReplaceGestureCommand(LetterId letter, Gesture before, Gesture after,
-                        std::string label)
-      : letter_(letter), before_(std::move(before)), after_(std::move(after)),
+  ReplaceGestureCommand(LetterId letter, Gesture before, Gesture after, std::string label)
+      : letter_(letter),
+        before_(std::move(before)),
+        after_(std::move(after)),
         label_(std::move(label)) {}
   void Do(Document& doc) override { doc.SetGesture(letter_, after_); }
   void Undo(Document& doc) override { doc.SetGesture(letter_, before_); }
@@ -77,11 +76,14 @@ class DeleteLetterCommand : public Command {
 
 class RenameLetterCommand : public Command {
  public:
-  RenameLetterCommand(LetterId id, std::string old_name, std::string old_file,
-                      std::string name, std::string file, ReleaseTable old_table,
-                      ReleaseTable table)
-      : id_(id), old_name_(std::move(old_name)), old_file_(std::move(old_file)),
-        name_(std::move(name)), file_(std::move(file)), old_table_(std::move(old_table)),
+  RenameLetterCommand(LetterId id, std::string old_name, std::string old_file, std::string name,
+                      std::string file, ReleaseTable old_table, ReleaseTable table)
+      : id_(id),
+        old_name_(std::move(old_name)),
+        old_file_(std::move(old_file)),
+        name_(std::move(name)),
+        file_(std::move(file)),
+        old_table_(std::move(old_table)),
         table_(std::move(table)) {}
   void Do(Document& doc) override {
     doc.RenameLetter(id_, name_, file_);
@@ -176,15 +178,14 @@ std::unique_ptr<Command> ReplaceReleaseTable(ReleaseTable before, ReleaseTable a
                                                       std::move(label));
 }
 
-std::unique_ptr<Command> SetDof(LetterId letter, int phase, int dof, float before,
-                                float after) {
+std::unique_ptr<Command> SetDof(LetterId letter, int phase, int dof, float before, float after) {
   return std::make_unique<SetDofCommand>(letter, phase, dof, before, after);
 }
 
-std::unique_ptr<Command> ReplaceGesture(LetterId letter, Gesture before,
-                                        Gesture after, std::string label) {
-  return std::make_unique<ReplaceGestureCommand>(letter, std::move(before),
-                                                 std::move(after), std::move(label));
+std::unique_ptr<Command> ReplaceGesture(LetterId letter, Gesture before, Gesture after,
+                                        std::string label) {
+  return std::make_unique<ReplaceGestureCommand>(letter, std::move(before), std::move(after),
+                                                 std::move(label));
 }
 
 std::unique_ptr<Command> AddLetter(int index, Letter letter) {
@@ -197,8 +198,8 @@ std::unique_ptr<Command> DeleteLetter(const Document& doc, LetterId letter) {
                                                l != nullptr ? *l : Letter{});
 }
 
-std::unique_ptr<Command> RenameLetter(const Document& doc, LetterId letter,
-                                      std::string name, std::string file) {
+std::unique_ptr<Command> RenameLetter(const Document& doc, LetterId letter, std::string name,
+                                      std::string file) {
   const Letter* l = doc.FindLetter(letter);
   const std::string old_name = l != nullptr ? l->name : "";
   const ReleaseTable& old_table = doc.alphabet().release_table;
@@ -206,15 +207,15 @@ std::unique_ptr<Command> RenameLetter(const Document& doc, LetterId letter,
   for (const auto& [from, to] : old_table.skipped_pairs()) {
     table.SetSkipped(from == old_name ? name : from, to == old_name ? name : to, true);
   }
-  return std::make_unique<RenameLetterCommand>(
-      letter, old_name, l != nullptr ? l->file : "", std::move(name), std::move(file),
-      old_table, std::move(table));
+  return std::make_unique<RenameLetterCommand>(letter, old_name, l != nullptr ? l->file : "",
+                                               std::move(name), std::move(file), old_table,
+                                               std::move(table));
 }
 
 std::unique_ptr<Command> ReplaceSettings(const Document& doc, const Alphabet& after,
                                          std::string label) {
-  return std::make_unique<ReplaceSettingsCommand>(SettingsOf(doc.alphabet()),
-                                                  SettingsOf(after), std::move(label));
+  return std::make_unique<ReplaceSettingsCommand>(SettingsOf(doc.alphabet()), SettingsOf(after),
+                                                  std::move(label));
 }
 
 std::unique_ptr<Command> Composite(std::vector<std::unique_ptr<Command>> commands,
@@ -222,10 +223,8 @@ std::unique_ptr<Command> Composite(std::vector<std::unique_ptr<Command>> command
   return std::make_unique<CompositeCommand>(std::move(commands), std::move(label));
 }
 
-std::unique_ptr<Command> SetReleaseSkip(std::string from, std::string to, bool before,
-                                        bool after) {
-  return std::make_unique<SetReleaseSkipCommand>(std::move(from), std::move(to),
-                                                 before, after);
+std::unique_ptr<Command> SetReleaseSkip(std::string from, std::string to, bool before, bool after) {
+  return std::make_unique<SetReleaseSkipCommand>(std::move(from), std::move(to), before, after);
 }
 
 }  // namespace dactyl::editor

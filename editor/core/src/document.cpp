@@ -3,7 +3,6 @@
 
 #include <algorithm>
 
-
 namespace dactyl::editor {
 
 Document::Document(Alphabet alphabet, std::string dir)
@@ -36,9 +35,8 @@ bool Document::SetGesture(LetterId id, const Gesture& gesture) {
 
 bool Document::SetPhaseValue(LetterId id, int phase, int dof, float value) {
   Letter* letter = FindLetter(id);
-  if (letter == nullptr || phase < 0 ||
-      phase >= static_cast<int>(letter->gesture.phases.size()) || dof < 0 ||
-      dof >= kDofCount) {
+  if (letter == nullptr || phase < 0 || phase >= static_cast<int>(letter->gesture.phases.size()) ||
+      dof < 0 || dof >= kDofCount) {
     return false;
   }
   // A typed value past the DOF's limits is taken as the limit: no value
@@ -65,8 +63,7 @@ bool Document::RemoveLetter(LetterId id) {
   return true;
 }
 
-bool Document::RenameLetter(LetterId id, const std::string& name,
-                            const std::string& file) {
+bool Document::RenameLetter(LetterId id, const std::string& name, const std::string& file) {
   Letter* letter = FindLetter(id);
   if (letter == nullptr) return false;
   letter->name = name;
@@ -74,8 +71,7 @@ bool Document::RenameLetter(LetterId id, const std::string& name,
   return true;
 }
 
-void Document::SetReleaseSkipped(const std::string& from, const std::string& to,
-                                 bool skip) {
+void Document::SetReleaseSkipped(const std::string& from, const std::string& to, bool skip) {
   alphabet_.release_table.SetSkipped(from, to, skip);
 }
 
@@ -90,8 +86,7 @@ void Document::SetSettings(const Alphabet& settings) {
 bool Document::operator==(const Document& o) const {
   if (ids_ != o.ids_ || alphabet_.release_table != o.alphabet_.release_table ||
       alphabet_.name != o.alphabet_.name || alphabet_.language != o.alphabet_.language ||
-      alphabet_.handedness != o.alphabet_.handedness ||
-      alphabet_.timing != o.alphabet_.timing ||
+      alphabet_.handedness != o.alphabet_.handedness || alphabet_.timing != o.alphabet_.timing ||
       alphabet_.release_table_file != o.alphabet_.release_table_file ||
       alphabet_.letters.size() != o.alphabet_.letters.size()) {
     return false;
@@ -99,8 +94,7 @@ bool Document::operator==(const Document& o) const {
   for (size_t i = 0; i < alphabet_.letters.size(); ++i) {
     const Letter& a = alphabet_.letters[i];
     const Letter& b = o.alphabet_.letters[i];
-    if (a.name != b.name || a.file != b.file || a.gesture != b.gesture ||
-        a.loaded != b.loaded) {
+    if (a.name != b.name || a.file != b.file || a.gesture != b.gesture || a.loaded != b.loaded) {
       return false;
     }
   }

@@ -32,13 +32,9 @@ bool History::Redo(Document& doc) {
   return true;
 }
 
-std::string History::UndoLabel() const {
-  return CanUndo() ? steps_[cursor_ - 1]->Label() : "";
-}
+std::string History::UndoLabel() const { return CanUndo() ? steps_[cursor_ - 1]->Label() : ""; }
 
-std::string History::RedoLabel() const {
-  return CanRedo() ? steps_[cursor_]->Label() : "";
-}
+std::string History::RedoLabel() const { return CanRedo() ? steps_[cursor_]->Label() : ""; }
 
 void History::MarkSaved() {
   saved_cursor_ = cursor_;

@@ -58,8 +58,8 @@ void Preview::Advance(const Document& doc, EditorState& state, long changes, flo
 void Preview::SpellTransition(const Document& doc, EditorState& state, const TransitionKey& key) {
   const int from = doc.IndexOf(key.from), to = doc.IndexOf(key.to);
   SpellOptions options;
-  options.releases = key.through ? SpellOptions::Releases::kAlwaysPlay
-                                 : SpellOptions::Releases::kAlwaysSkip;
+  options.releases =
+      key.through ? SpellOptions::Releases::kAlwaysPlay : SpellOptions::Releases::kAlwaysSkip;
   const bool ok = from >= 0 && to >= 0 && doc.alphabet().letters[from].loaded &&
                   doc.alphabet().letters[to].loaded;
   transition_timeline_ =
@@ -87,8 +87,7 @@ Workspace Preview::SamplePose(const Document& doc, const EditorState& state, Pha
       break;
     case Workspace::kRelease:
       SampleTimeline(transition_timeline_,
-                     transition_start_ + std::min(state.transition_time, transition_span_),
-                     pose);
+                     transition_start_ + std::min(state.transition_time, transition_span_), pose);
       break;
     case Workspace::kLetter: {
       const Letter* letter = doc.FindLetter(state.letter);
@@ -131,9 +130,10 @@ std::string Preview::Caption(const Document& doc, const EditorState& state) cons
   } else {
     const int hold = letter->gesture.HoldIndex();
     const int last = static_cast<int>(letter->gesture.phases.size()) - 1;
-    std::snprintf(text, sizeof text, "Letter %s, phase %d%s", letter->name.c_str(),
-                  state.phase + 1,
-                  state.phase == hold ? " (hold)" : state.phase == last ? " (release)" : "");
+    std::snprintf(text, sizeof text, "Letter %s, phase %d%s", letter->name.c_str(), state.phase + 1,
+                  state.phase == hold   ? " (hold)"
+                  : state.phase == last ? " (release)"
+                                        : "");
   }
   return text;
 }

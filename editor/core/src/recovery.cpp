@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <functional>
 
-#include "dactyl/io/alphabet_io.h"
 #include "dactyl/editor/user_paths.h"
+#include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/file_util.h"
 
 namespace dactyl::editor {
@@ -48,8 +48,7 @@ std::optional<Alphabet> Recovery::Read(const std::string& dir) const {
   const std::string folder = FolderFor(dir);
   std::string source;
   Problems ignored;
-  if (!ReadFile(JoinPath(folder, "SOURCE"), &source, &ignored) ||
-      source != Absolute(dir) + "\n") {
+  if (!ReadFile(JoinPath(folder, "SOURCE"), &source, &ignored) || source != Absolute(dir) + "\n") {
     return std::nullopt;
   }
   Result<Alphabet> a = LoadAlphabet(folder);

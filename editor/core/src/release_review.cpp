@@ -6,17 +6,15 @@
 
 namespace dactyl::editor {
 
-ReleaseReview::ReleaseReview(const HandModel& model)
-    : model_(&model), collisions_(model) {}
+ReleaseReview::ReleaseReview(const HandModel& model) : model_(&model), collisions_(model) {}
 
 bool ReleaseReview::Update(const Alphabet& alphabet, const ProgressHook& progress) {
   bool stopped = false;
-  const std::vector<ReleaseSuggestion> suggestions =
-      SuggestReleases(alphabet, *model_, kDefaultCollisionTolerance,
-                      [&](int64_t done, int64_t total) {
-                        stopped = !ReportProgress(progress, done, total);
-                        return !stopped;
-                      });
+  const std::vector<ReleaseSuggestion> suggestions = SuggestReleases(
+      alphabet, *model_, kDefaultCollisionTolerance, [&](int64_t done, int64_t total) {
+        stopped = !ReportProgress(progress, done, total);
+        return !stopped;
+      });
   if (stopped) return false;
   size_ = static_cast<int>(alphabet.letters.size());
   names_.clear();
@@ -48,13 +46,14 @@ ReleaseReview::Counts ReleaseReview::Count(const Alphabet& alphabet) const {
   return app::CountReleaseStats(alphabet, suggestions_);
 }
 
-bool ReleaseReview::Shows(const Alphabet& alphabet, int from, int to,
-                          ReleaseFilter filter) const {
+bool ReleaseReview::Shows(const Alphabet& alphabet, int from, int to, ReleaseFilter filter) const {
   const ReleaseSuggestion* s = At(from, to);
   if (s == nullptr) return false;
   switch (filter) {
-    case ReleaseFilter::kAll: return true;
-    case ReleaseFilter::kCollides: return s->direct_collides;
+    case ReleaseFilter::kAll:
+      return true;
+    case ReleaseFilter::kCollides:
+      return s->direct_collides;
     case ReleaseFilter::kDisagrees:
       return alphabet.release_table.IsSkipped(alphabet.letters[from].name,
                                               alphabet.letters[to].name) != s->skip();
@@ -75,8 +74,7 @@ ReleaseTable ReleaseReview::SuggestedTable(const Alphabet& alphabet) const {
   return table;
 }
 
-Problems ReleaseReview::StuckTransitions(const Alphabet& alphabet,
-                                         const std::string& dir) const {
+Problems ReleaseReview::StuckTransitions(const Alphabet& alphabet, const std::string& dir) const {
   Problems problems;
   for (int a = 0; a < size_; ++a) {
     for (int b = 0; b < size_; ++b) {
@@ -100,11 +98,9 @@ std::string ReleaseReview::Describe(const Alphabet& alphabet, int from, int to) 
   text += std::string("Suggestion: ") + (s->skip() ? "skip it" : "play it") +
           (skipped != s->skip() ? "  (disagrees)" : "") + "\n";
   text += "Direct (release skipped): ";
-  text += s->direct_collides ? DescribePathContact(collisions_, s->direct_worst, false)
-                             : "free";
+  text += s->direct_collides ? DescribePathContact(collisions_, s->direct_worst, false) : "free";
   text += "\nThrough the release: ";
-  text += s->release_collides ? DescribePathContact(collisions_, s->release_worst, true)
-                              : "free";
+  text += s->release_collides ? DescribePathContact(collisions_, s->release_worst, true) : "free";
   return text;
 }
 

@@ -29,8 +29,7 @@ void GiveWayToTheUi() {
 
 }  // namespace
 
-ReviewWorker::ReviewWorker(const HandModel& model)
-    : model_(&model), thread_([this] { Loop(); }) {}
+ReviewWorker::ReviewWorker(const HandModel& model) : model_(&model), thread_([this] { Loop(); }) {}
 
 ReviewWorker::~ReviewWorker() {
   {
@@ -144,19 +143,16 @@ std::optional<ReviewResult> ReviewWorker::Run(const Job& job) {
       return Report(job.id, done, total + letters);
     });
     if (!swept) return std::nullopt;
-    result.problems =
-        CheckPhaseCollisions(alphabet, *model_, job.dir, kDefaultCollisionTolerance,
-                             [&](int64_t done, int64_t) {
-                               return Report(job.id, paths + done, paths + letters);
-                             });
+    result.problems = CheckPhaseCollisions(
+        alphabet, *model_, job.dir, kDefaultCollisionTolerance,
+        [&](int64_t done, int64_t) { return Report(job.id, paths + done, paths + letters); });
     if (!Report(job.id, paths + letters, paths + letters)) return std::nullopt;
     result.problems.Append(result.review.StuckTransitions(alphabet, job.dir));
   } catch (const std::exception& e) {
     // Most likely out of memory (tens of thousands of letters): said in
     // the problems, never the editor's end with unsaved work.
     result = ReviewResult{job.generation, ReleaseReview(*model_), {}};
-    result.problems.AddError(job.dir, 0,
-                             std::string("the collision check stopped: ") + e.what());
+    result.problems.AddError(job.dir, 0, std::string("the collision check stopped: ") + e.what());
   }
   return result;
 }

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "dactyl/io/alphabet_io.h"
 #include "dactyl/editor/problem_list.h"
 #include "dactyl/editor/text_diff.h"
 #include "dactyl/editor/user_paths.h"
+#include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/file_util.h"
 
 namespace dactyl::editor {

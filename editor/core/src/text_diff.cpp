@@ -25,8 +25,8 @@ std::string LineDiff(const std::string& ours, const std::string& theirs, int max
   const std::vector<std::string> a = Lines(ours), b = Lines(theirs);
   const int n = static_cast<int>(a.size()), m = static_cast<int>(b.size());
   if (n > max_lines || m > max_lines) {
-    return "(too long to compare line by line: " + std::to_string(n) + " and " +
-           std::to_string(m) + " lines)\n";
+    return "(too long to compare line by line: " + std::to_string(n) + " and " + std::to_string(m) +
+           " lines)\n";
   }
   // Longest common subsequence of lines, from the ends.
   std::vector<int> lcs(static_cast<size_t>(n + 1) * (m + 1), 0);

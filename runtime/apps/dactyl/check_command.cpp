@@ -49,8 +49,7 @@ int RunCheck(int argc, char** argv) {
   const Result<Alphabet> alphabet = LoadAlphabet(dir);
   Problems problems = alphabet.problems;
 
-  const std::string hand_path =
-      args.Get("--hand", data.empty() ? "" : DefaultHandModelPath(data));
+  const std::string hand_path = args.Get("--hand", data.empty() ? "" : DefaultHandModelPath(data));
   if (hand_path.empty()) {
     problems.AddError("", 0, "no hand model found: pass --hand or --data");
   } else {
@@ -71,8 +70,7 @@ int RunCheck(int argc, char** argv) {
     for (const Letter& letter : a.letters) loaded += letter.loaded;
     const int n = static_cast<int>(a.letters.size());
     const ReleaseSkipShare share = CountSkippedReleases(a);
-    std::printf("%s: %s, %d of %d letters loaded\n", dir.c_str(),
-                a.name.c_str(), loaded, n);
+    std::printf("%s: %s, %d of %d letters loaded\n", dir.c_str(), a.name.c_str(), loaded, n);
     std::printf("%s\n", SkipShareText(share.skipped, share.pairs).c_str());
     std::printf("hand model: %s\n", hand_path.c_str());
   }

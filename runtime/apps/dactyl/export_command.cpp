@@ -6,12 +6,12 @@
 
 #include "command.h"
 #include "dactyl/app/load_report.h"
-#include "dactyl/io/data_paths.h"
-#include "dactyl/export/gltf_export.h"
-#include "dactyl/motion/speller.h"
 #include "dactyl/app/output_caps.h"
-#include "output_files.h"
 #include "dactyl/app/text_input.h"
+#include "dactyl/export/gltf_export.h"
+#include "dactyl/io/data_paths.h"
+#include "dactyl/motion/speller.h"
+#include "output_files.h"
 
 namespace dactyl::cli {
 namespace {
@@ -59,8 +59,7 @@ int RunExport(int argc, char** argv) {
   GltfOptions options;
   options.left = args.Has("--left");
   int fps = static_cast<int>(options.fps);
-  if (!SpeedOption(args, &spell.speed, "dactyl") ||
-      !FpsOption(args, 240, &fps, "dactyl")) {
+  if (!SpeedOption(args, &spell.speed, "dactyl") || !FpsOption(args, 240, &fps, "dactyl")) {
     return kExitUsage;
   }
   options.fps = static_cast<float>(fps);
@@ -104,16 +103,17 @@ int RunExport(int argc, char** argv) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  std::printf("wrote %s: %zu letters, %.3f s of animation, %d nodes, %d samples, "
-              "%zu KB, in %.2f s\n",
-              out.c_str(), spelled.timeline.letters.size(), asset.duration, asset.nodes,
-              asset.samples, (asset.json.size() + asset.bin.size()) / 1024, seconds);
+  std::printf(
+      "wrote %s: %zu letters, %.3f s of animation, %d nodes, %d samples, "
+      "%zu KB, in %.2f s\n",
+      out.c_str(), spelled.timeline.letters.size(), asset.duration, asset.nodes, asset.samples,
+      (asset.json.size() + asset.bin.size()) / 1024, seconds);
   for (const SkippedText& s : spelled.skipped) {
-    std::printf("skipped '%s' at byte %zu: not spelled\n",
-                ShownSkippedText(text, s.offset, s.length,
-                                 s.reason == SkippedText::Reason::kInvalidUtf8)
-                    .c_str(),
-                s.offset);
+    std::printf(
+        "skipped '%s' at byte %zu: not spelled\n",
+        ShownSkippedText(text, s.offset, s.length, s.reason == SkippedText::Reason::kInvalidUtf8)
+            .c_str(),
+        s.offset);
   }
   return kExitOk;
 }

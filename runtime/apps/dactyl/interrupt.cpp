@@ -32,7 +32,9 @@ int Interrupted() { return g_signal; }
 int ReportInterrupted(const std::string& what) {
   const int signal = g_signal;
   std::fprintf(stderr, "dactyl: interrupted (%s): %s\n",
-               signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "signal",
+               signal == SIGINT    ? "SIGINT"
+               : signal == SIGTERM ? "SIGTERM"
+                                   : "signal",
                what.c_str());
   return 128 + signal;
 }

@@ -51,8 +51,7 @@ int Run(int argc, char** argv) {
   if (command == "render") return RunRender(argc, argv);
   if (command == "release") return RunRelease(argc, argv);
   if (command == "export") return RunExport(argc, argv);
-  std::fprintf(stderr, "dactyl: unknown command '%s' (see dactyl --help)\n",
-               command.c_str());
+  std::fprintf(stderr, "dactyl: unknown command '%s' (see dactyl --help)\n", command.c_str());
   return kExitUsage;
 }
 

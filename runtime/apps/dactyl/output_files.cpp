@@ -16,8 +16,9 @@ namespace {
 // folder does not exist.
 std::string RealName(const std::string& path) {
   const size_t slash = path.find_last_of('/');
-  const std::string folder =
-      slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  const std::string folder = slash == std::string::npos ? "."
+                             : slash == 0               ? "/"
+                                                        : path.substr(0, slash);
   char* real = realpath(folder.c_str(), nullptr);
   if (real == nullptr) return "";
   const std::string name = JoinPath(real, path.substr(slash + 1));
@@ -30,14 +31,12 @@ std::string RealName(const std::string& path) {
 bool CheckExtension(const std::string& path, const std::vector<std::string>& extensions) {
   std::string listed;
   for (const std::string& ext : extensions) {
-    if (path.size() > ext.size() &&
-        path.compare(path.size() - ext.size(), ext.size(), ext) == 0) {
+    if (path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0) {
       return true;
     }
     listed += (listed.empty() ? "" : " or ") + ext;
   }
-  std::fprintf(stderr, "dactyl: %s: the file name must end in %s\n", path.c_str(),
-               listed.c_str());
+  std::fprintf(stderr, "dactyl: %s: the file name must end in %s\n", path.c_str(), listed.c_str());
   return false;
 }
 
@@ -85,8 +84,7 @@ std::string AlphabetFiles::RoleOf(const std::string& path) const {
   return "";
 }
 
-bool AlphabetFiles::CheckNotOverwritten(const std::string& flag,
-                                        const std::string& path) const {
+bool AlphabetFiles::CheckNotOverwritten(const std::string& flag, const std::string& path) const {
   const std::string role = RoleOf(path);
   if (role.empty()) return true;
   std::fprintf(stderr, "dactyl: %s: refusing to overwrite %s: it is %s of the alphabet\n",

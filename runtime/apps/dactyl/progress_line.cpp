@@ -19,8 +19,8 @@ ProgressLine::ProgressLine(std::string what)
 
 bool ProgressLine::Update(int64_t done, int64_t total) {
   if (total <= 0) return true;
-  if (!shown_ && std::chrono::duration<double>(std::chrono::steady_clock::now() - start_)
-                         .count() < kQuietSeconds) {
+  if (!shown_ && std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() <
+                     kQuietSeconds) {
     return true;
   }
   const bool end = done >= total;
@@ -30,8 +30,7 @@ bool ProgressLine::Update(int64_t done, int64_t total) {
     if (percent == last_ && !end) return true;
     const int filled = static_cast<int>(done * kBarWidth / total);
     const std::string bar = std::string(filled, '=') + std::string(kBarWidth - filled, ' ');
-    std::fprintf(stderr, "\r%s [%s] %3d %% (%lld/%lld)", what_.c_str(), bar.c_str(), percent, d,
-                 t);
+    std::fprintf(stderr, "\r%s [%s] %3d %% (%lld/%lld)", what_.c_str(), bar.c_str(), percent, d, t);
     if (end) std::fputc('\n', stderr);
     last_ = percent;
   } else {

@@ -6,22 +6,23 @@
 #include <cstdio>
 
 #include "command.h"
-#include "dactyl/app/release_stats.h"
 #include "dactyl/app/load_report.h"
+#include "dactyl/app/release_stats.h"
 #include "dactyl/collision/alphabet_collisions.h"
+#include "dactyl/collision/release_tuning.h"
 #include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/data_paths.h"
 #include "dactyl/io/file_util.h"
-#include "dactyl/io/hand_model_io.h"
 #include "dactyl/io/gesture_io.h"
+#include "dactyl/io/hand_model_io.h"
 #include "dactyl/io/release_table_io.h"
-#include "dactyl/collision/release_tuning.h"
 #include "progress_line.h"
 
 namespace dactyl::cli {
 namespace {
 
-constexpr const char* kHelp = R"(Usage: dactyl release suggest DIR [--write] [--all] [--tolerance MM]
+constexpr const char* kHelp =
+    R"(Usage: dactyl release suggest DIR [--write] [--all] [--tolerance MM]
        dactyl release tune DIR LETTER... [--write] [--iterations N]
 
 For every ordered pair of letters, sweeps the direct transition (the first
@@ -58,16 +59,17 @@ int RunTune(const Args& args, const std::string& dir, const Alphabet& alphabet,
   for (size_t i = 2; i < args.positional.size(); ++i) {
     const int letter = alphabet.FindLetter(args.positional[i]);
     if (letter < 0 || !alphabet.letters[letter].loaded) {
-      std::fprintf(stderr, "dactyl: no loaded letter '%s' in %s\n",
-                   args.positional[i].c_str(), dir.c_str());
+      std::fprintf(stderr, "dactyl: no loaded letter '%s' in %s\n", args.positional[i].c_str(),
+                   dir.c_str());
       return kExitUsage;
     }
     const ReleaseTuning t = TuneRelease(alphabet, model, letter, iterations, 1, tolerance);
     const Letter& l = alphabet.letters[letter];
-    std::printf("%s: %d -> %d letters reached only through a collision "
-                "(depth %.1f -> %.1f mm, %d releases tried)\n",
-                l.name.c_str(), t.stuck_before, t.stuck_after, t.depth_before * 1000,
-                t.depth_after * 1000, t.evaluations);
+    std::printf(
+        "%s: %d -> %d letters reached only through a collision "
+        "(depth %.1f -> %.1f mm, %d releases tried)\n",
+        l.name.c_str(), t.stuck_before, t.stuck_after, t.depth_before * 1000, t.depth_after * 1000,
+        t.evaluations);
     worse += t.stuck_after > 0;
     if (args.Has("--write") && t.release != l.gesture.Release()) {
       Gesture g = l.gesture;
@@ -87,8 +89,8 @@ int RunTune(const Args& args, const std::string& dir, const Alphabet& alphabet,
 
 int RunRelease(int argc, char** argv) {
   Args args;
-  if (!ParseArgs(argc, argv, 2, {"--data", "--tolerance", "--iterations"},
-                 {"--write", "--all"}, &args)) {
+  if (!ParseArgs(argc, argv, 2, {"--data", "--tolerance", "--iterations"}, {"--write", "--all"},
+                 &args)) {
     return kExitUsage;
   }
   if (args.help) {
@@ -131,8 +133,7 @@ int RunRelease(int argc, char** argv) {
       std::printf("%s -> %s: table %s, suggest %s", from.c_str(), to.c_str(),
                   current ? "skip" : "release", s.skip() ? "skip" : "release");
       if (s.direct_collides) {
-        std::printf(" (direct: %s)",
-                    DescribeContact(collisions, s.direct_worst.contact).c_str());
+        std::printf(" (direct: %s)", DescribeContact(collisions, s.direct_worst.contact).c_str());
       }
       std::printf("\n");
     }
@@ -144,10 +145,11 @@ int RunRelease(int argc, char** argv) {
   const ReleaseStats stats = CountReleaseStats(alphabet, suggestions);  // As check counts.
   std::printf("current table: %s\n", SkipShareText(stats.skipped, stats.pairs).c_str());
   std::printf("suggestion: %s\n", SkipShareText(stats.suggested_skips, stats.pairs).c_str());
-  std::printf("%d disagreement%s; %d transition%s collide even through the release; "
-              "checked in %.2f s\n",
-              stats.disagreements, stats.disagreements == 1 ? "" : "s", stats.stuck,
-              stats.stuck == 1 ? "" : "s", seconds);
+  std::printf(
+      "%d disagreement%s; %d transition%s collide even through the release; "
+      "checked in %.2f s\n",
+      stats.disagreements, stats.disagreements == 1 ? "" : "s", stats.stuck,
+      stats.stuck == 1 ? "" : "s", seconds);
   if (args.Has("--write")) {
     Alphabet written = alphabet;
     written.release_table = suggested;

@@ -15,11 +15,11 @@
 #include "dactyl/app/output_caps.h"
 #include "dactyl/app/pose_renderer.h"
 #include "dactyl/app/text_input.h"
-#include "dactyl/io/alphabet_io.h"
-#include "dactyl/io/data_paths.h"
 #include "dactyl/gl/camera.h"
 #include "dactyl/gl/gif_writer.h"
 #include "dactyl/gl/text_raster.h"
+#include "dactyl/io/alphabet_io.h"
+#include "dactyl/io/data_paths.h"
 #include "dactyl/motion/sample.h"
 #include "dactyl/motion/speller.h"
 #include "interrupt.h"
@@ -76,8 +76,7 @@ std::string FramePath(const std::string& folder, int f) {
 // True when the gesture's leading phases move the hand itself (J, Z), not
 // only the fingers on their way into the handshape.
 bool TracesAPath(const Gesture& g) {
-  const Dof placement[] = {Dof::kHandTx, Dof::kHandTy, Dof::kHandY, Dof::kWristZ,
-                           Dof::kWristX};
+  const Dof placement[] = {Dof::kHandTx, Dof::kHandTy, Dof::kHandY, Dof::kWristZ, Dof::kWristX};
   for (int p = 0; p < g.HoldIndex(); ++p) {
     for (Dof d : placement) {
       if (g.phases[p][d] != g.Hold()[d]) return true;
@@ -101,14 +100,13 @@ struct SheetLayout {
 };
 
 gl::Image ContactSheet(const Alphabet& alphabet, const HandModel& model,
-                       HeadlessPoseRenderer& renderer, const gl::Camera& camera, const gl::RenderOptions& options,
-                       int cell, const gl::TextRasterizer& font,
+                       HeadlessPoseRenderer& renderer, const gl::Camera& camera,
+                       const gl::RenderOptions& options, int cell, const gl::TextRasterizer& font,
                        const std::string& title) {
   const int n = static_cast<int>(alphabet.letters.size());
   const SheetLayout layout(n, cell);
   const int columns = layout.columns, header = layout.header, gap = layout.gap;
-  gl::Image sheet(static_cast<int>(layout.width), static_cast<int>(layout.height),
-                  0xf4f4f2ff);
+  gl::Image sheet(static_cast<int>(layout.width), static_cast<int>(layout.height), 0xf4f4f2ff);
   font.Draw(title, gap + 6, header / 5, header * 0.45f, 0x202428ff, &sheet);
   ProgressLine progress("rendering letter");
   for (int i = 0; i < n && !Interrupted(); ++i) {
@@ -128,8 +126,8 @@ gl::Image ContactSheet(const Alphabet& alphabet, const HandModel& model,
     if (!letter.loaded) {
       font.Draw("failed to load", 8, cell / 2, cell * 0.08f, 0xaa2020ff, &image);
     } else if (TracesAPath(letter.gesture)) {
-      font.Draw("moves", cell - font.Measure("moves", cell * 0.08f) - 8, 8,
-                cell * 0.08f, 0x3a4a7aff, &image);
+      font.Draw("moves", cell - font.Measure("moves", cell * 0.08f) - 8, 8, cell * 0.08f,
+                0x3a4a7aff, &image);
     }
     gl::Blit(image, x, y, &sheet);
     progress.Update(i + 1, n);
@@ -142,9 +140,8 @@ gl::Image ContactSheet(const Alphabet& alphabet, const HandModel& model,
 int RunRender(int argc, char** argv) {
   Args args;
   if (!ParseArgs(argc, argv, 2,
-                 {"--data", "--text", "--file", "--out", "--frames", "--gif",
-                  "--contact-sheet", "--time", "--view", "--yaw", "--pitch",
-                  "--size", "--fps", "--speed"},
+                 {"--data", "--text", "--file", "--out", "--frames", "--gif", "--contact-sheet",
+                  "--time", "--view", "--yaw", "--pitch", "--size", "--fps", "--speed"},
                  {"--skeleton", "--left"}, &args)) {
     return kExitUsage;
   }
@@ -152,8 +149,8 @@ int RunRender(int argc, char** argv) {
     std::fputs(kHelp, stdout);
     return kExitOk;
   }
-  const bool any_output = args.Has("--out") || args.Has("--frames") ||
-                          args.Has("--gif") || args.Has("--contact-sheet");
+  const bool any_output =
+      args.Has("--out") || args.Has("--frames") || args.Has("--gif") || args.Has("--contact-sheet");
   if (args.positional.empty() || args.positional.size() > 2 || !any_output) {
     std::fputs(kHelp, stderr);
     return kExitUsage;
@@ -164,8 +161,7 @@ int RunRender(int argc, char** argv) {
   std::optional<gl::View> view;
   if (!SizeOption(args, 16, 16, &size.width, &size.height, "dactyl") ||
       !FpsOption(args, 120, &fps, "dactyl") || !SpeedOption(args, &speed, "dactyl") ||
-      !ViewOption(args, &view, "dactyl") ||
-      !NumberOption(args, "--time", 0, 1e6f, &time) ||
+      !ViewOption(args, &view, "dactyl") || !NumberOption(args, "--time", 0, 1e6f, &time) ||
       !NumberOption(args, "--yaw", -360, 360, &yaw) ||
       !NumberOption(args, "--pitch", -89, 89, &pitch)) {
     return kExitUsage;
@@ -203,11 +199,11 @@ int RunRender(int argc, char** argv) {
   spell_options.speed = speed;
   const SpellResult spelled = Spell(text, *alphabet, spell_options);
   for (const SkippedText& s : spelled.skipped) {
-    std::fprintf(stderr, "skipped '%s' at byte %zu\n",
-                 ShownSkippedText(text, s.offset, s.length,
-                                  s.reason == SkippedText::Reason::kInvalidUtf8)
-                     .c_str(),
-                 s.offset);
+    std::fprintf(
+        stderr, "skipped '%s' at byte %zu\n",
+        ShownSkippedText(text, s.offset, s.length, s.reason == SkippedText::Reason::kInvalidUtf8)
+            .c_str(),
+        s.offset);
   }
   const Timeline& timeline = spelled.timeline;
   int frame_count = 0;
@@ -238,8 +234,7 @@ int RunRender(int argc, char** argv) {
   if (!meshes) return kExitProblems;
 
   HeadlessPoseRenderer renderer;
-  const Problems started =
-      renderer.Create(*model, *meshes, render_size.width, render_size.height);
+  const Problems started = renderer.Create(*model, *meshes, render_size.width, render_size.height);
   if (started.HasErrors()) {
     std::fprintf(stderr, "dactyl: cannot render: %s\n", started.begin()->message.c_str());
     return kExitProblems;
@@ -249,8 +244,7 @@ int RunRender(int argc, char** argv) {
   if (sheet) {
     gl::TextRasterizer font;
     const std::string font_path = gl::FindDefaultFont(data);
-    const Problems font_problems =
-        font_path.empty() ? Problems() : font.Load(font_path);
+    const Problems font_problems = font_path.empty() ? Problems() : font.Load(font_path);
     if (font_path.empty() || font_problems.HasErrors()) {
       std::fprintf(stderr, "dactyl: no font for the labels (install fonts-dejavu-core)%s%s\n",
                    font_problems.HasErrors() ? ": " : "",
@@ -258,10 +252,10 @@ int RunRender(int argc, char** argv) {
       return kExitProblems;
     }
     const std::string view_name = args.Get("--view", "viewer");
-    const std::string title = alphabet->name + " — hold phases, " +
-                              (view_name == "viewer" || view_name == "signer"
-                                   ? view_name + "'s view"
-                                   : view_name + " view");
+    const std::string title =
+        alphabet->name + " — hold phases, " +
+        (view_name == "viewer" || view_name == "signer" ? view_name + "'s view"
+                                                        : view_name + " view");
     // Closer than a single frame: each cell shows one handshape.
     gl::Camera sheet_camera = camera;
     sheet_camera.set_distance(camera.distance() * 0.8f);
@@ -269,8 +263,8 @@ int RunRender(int argc, char** argv) {
                                          render_size.width, font, title);
     if (Interrupted()) return ReportInterrupted(args.Get("--contact-sheet") + " not written");
     if (!ReportProblems(gl::WritePng(args.Get("--contact-sheet"), image))) return kExitProblems;
-    std::printf("wrote %s (%dx%d, %zu letters)\n", args.Get("--contact-sheet").c_str(),
-                image.width, image.height, alphabet->letters.size());
+    std::printf("wrote %s (%dx%d, %zu letters)\n", args.Get("--contact-sheet").c_str(), image.width,
+                image.height, alphabet->letters.size());
   }
 
   Phase pose;
@@ -295,7 +289,8 @@ int RunRender(int argc, char** argv) {
                                  std::to_string(frame_count) + " frames in " + folder);
       }
       sampler.Sample(f / static_cast<float>(fps), &pose);
-      if (!ReportProblems(gl::WritePng(FramePath(folder, f), renderer.Render(pose, camera, options)))) {
+      if (!ReportProblems(
+              gl::WritePng(FramePath(folder, f), renderer.Render(pose, camera, options)))) {
         return kExitProblems;
       }
       progress.Update(f + 1, frame_count);
@@ -305,7 +300,7 @@ int RunRender(int argc, char** argv) {
   if (args.Has("--gif")) {
     gl::GifWriter gif;
     if (!ReportProblems(gif.Open(args.Get("--gif"), render_size.width, render_size.height,
-                         static_cast<int>(std::lround(100.f / fps))))) {
+                                 static_cast<int>(std::lround(100.f / fps))))) {
       return kExitProblems;
     }
     TimelineSampler sampler(timeline);
@@ -321,8 +316,8 @@ int RunRender(int argc, char** argv) {
       progress.Update(f + 1, frame_count);
     }
     if (!ReportProblems(gif.Finish())) return kExitProblems;
-    std::printf("wrote %s (%d frames, %.2f s)\n", args.Get("--gif").c_str(),
-                frame_count, timeline.Duration());
+    std::printf("wrote %s (%d frames, %.2f s)\n", args.Get("--gif").c_str(), frame_count,
+                timeline.Duration());
   }
   return kExitOk;
 }

@@ -4,16 +4,17 @@
 #include <string>
 
 #include "command.h"
+#include "dactyl/app/load_report.h"
+#include "dactyl/app/text_input.h"
 #include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/data_paths.h"
 #include "dactyl/motion/speller.h"
-#include "dactyl/app/load_report.h"
-#include "dactyl/app/text_input.h"
 
 namespace dactyl::cli {
 namespace {
 
-constexpr const char* kHelp = R"(Usage: dactyl spell DIR [TEXT...] [--file FILE] [--speed S] [--keys]
+constexpr const char* kHelp =
+    R"(Usage: dactyl spell DIR [TEXT...] [--file FILE] [--speed S] [--keys]
 
 Spells TEXT (or the contents of FILE) with the alphabet in DIR and prints
 the timeline: for each letter its start time, duration and hold (seconds),
@@ -29,9 +30,12 @@ Exit status: 0 spelled, 1 the alphabet or file could not be read, 2 bad usage.
 
 const char* ReasonText(SkippedText::Reason reason) {
   switch (reason) {
-    case SkippedText::Reason::kNotInAlphabet: return "not in the alphabet";
-    case SkippedText::Reason::kLetterNotLoaded: return "letter failed to load";
-    case SkippedText::Reason::kInvalidUtf8: return "invalid UTF-8";
+    case SkippedText::Reason::kNotInAlphabet:
+      return "not in the alphabet";
+    case SkippedText::Reason::kLetterNotLoaded:
+      return "letter failed to load";
+    case SkippedText::Reason::kInvalidUtf8:
+      return "invalid UTF-8";
   }
   return "";
 }
@@ -48,8 +52,7 @@ std::string Padded(const std::string& utf8, size_t width) {
 
 int RunSpell(int argc, char** argv) {
   Args args;
-  if (!ParseArgs(argc, argv, 2, {"--data", "--file", "--speed"}, {"--keys"},
-                 &args)) {
+  if (!ParseArgs(argc, argv, 2, {"--data", "--file", "--speed"}, {"--keys"}, &args)) {
     return kExitUsage;
   }
   if (args.help) {
@@ -75,33 +78,31 @@ int RunSpell(int argc, char** argv) {
 
   const SpellResult spelled = Spell(text, alphabet, options);
   const Timeline& timeline = spelled.timeline;
-  std::printf("%4s  %-8s %8s %8s %8s  %-8s %s\n", "#", "letter", "start",
-              "duration", "hold", "release", "notes");
+  std::printf("%4s  %-8s %8s %8s %8s  %-8s %s\n", "#", "letter", "start", "duration", "hold",
+              "release", "notes");
   for (size_t i = 0; i < timeline.letters.size(); ++i) {
     const TimelineLetter& l = timeline.letters[i];
     std::string notes;
     if (l.word_end) notes += "word end";
     if (l.doubled) notes += notes.empty() ? "doubled" : ", doubled";
     std::printf("%4zu  %s %8.3f %8.3f %8.3f  %-8s %s\n", i + 1,
-                Padded(alphabet.letters[l.letter_id].name, 8).c_str(), l.start,
-                l.end - l.start, l.hold_end - l.hold_start,
-                l.release_played ? "played" : "skipped", notes.c_str());
+                Padded(alphabet.letters[l.letter_id].name, 8).c_str(), l.start, l.end - l.start,
+                l.hold_end - l.hold_start, l.release_played ? "played" : "skipped", notes.c_str());
   }
   if (args.Has("--keys")) {
     std::printf("\n%8s  %-8s %5s  %s\n", "time", "letter", "phase", "stop");
     for (const TimelineKey& k : timeline.keys) {
-      const std::string& name =
-          alphabet.letters[timeline.letters[k.letter].letter_id].name;
+      const std::string& name = alphabet.letters[timeline.letters[k.letter].letter_id].name;
       std::printf("%8.3f  %s %5d  %s\n", k.time, Padded(name, 8).c_str(), k.phase + 1,
                   k.stop ? "stop" : "");
     }
   }
   for (const SkippedText& s : spelled.skipped) {
-    std::printf("skipped '%s' at byte %zu: %s\n",
-                ShownSkippedText(text, s.offset, s.length,
-                                 s.reason == SkippedText::Reason::kInvalidUtf8)
-                    .c_str(),
-                s.offset, ReasonText(s.reason));
+    std::printf(
+        "skipped '%s' at byte %zu: %s\n",
+        ShownSkippedText(text, s.offset, s.length, s.reason == SkippedText::Reason::kInvalidUtf8)
+            .c_str(),
+        s.offset, ReasonText(s.reason));
   }
   const size_t n = timeline.letters.size();
   const float duration = timeline.Duration();
@@ -111,11 +112,11 @@ int RunSpell(int argc, char** argv) {
   // lacks are counted apart (they were once printed as skipped releases).
   const size_t skipped_releases = n - static_cast<size_t>(releases);
   const size_t not_spelled = spelled.skipped.size();
-  std::printf("%zu letter%s in %.3f s (%.2f letters/s), %d release%s played, %zu skipped; "
-              "%zu character%s not spelled\n",
-              n, n == 1 ? "" : "s", duration, duration > 0 ? n / duration : 0.0, releases,
-              releases == 1 ? "" : "s", skipped_releases, not_spelled,
-              not_spelled == 1 ? "" : "s");
+  std::printf(
+      "%zu letter%s in %.3f s (%.2f letters/s), %d release%s played, %zu skipped; "
+      "%zu character%s not spelled\n",
+      n, n == 1 ? "" : "s", duration, duration > 0 ? n / duration : 0.0, releases,
+      releases == 1 ? "" : "s", skipped_releases, not_spelled, not_spelled == 1 ? "" : "s");
   return kExitOk;
 }
 

@@ -5,9 +5,9 @@
 #include <epoxy/gl.h>
 // GLFW after the GL loader.
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -92,12 +92,11 @@ void SetFullscreen(App& app, bool on) {
     glfwGetWindowPos(app.window, &app.windowed_x, &app.windowed_y);
     glfwGetWindowSize(app.window, &app.windowed_w, &app.windowed_h);
     const GLFWvidmode* mode = glfwGetVideoMode(monitor);
-    glfwSetWindowMonitor(app.window, monitor, 0, 0, mode->width, mode->height,
-                         mode->refreshRate);
+    glfwSetWindowMonitor(app.window, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
     app.fullscreen = true;
   } else if (!on) {
-    glfwSetWindowMonitor(app.window, nullptr, app.windowed_x, app.windowed_y,
-                         app.windowed_w, app.windowed_h, 0);
+    glfwSetWindowMonitor(app.window, nullptr, app.windowed_x, app.windowed_y, app.windowed_w,
+                         app.windowed_h, 0);
     app.fullscreen = false;
   }
 }
@@ -132,19 +131,45 @@ void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
   if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
   App& app = *AppOf(w);
   switch (key) {
-    case GLFW_KEY_BACKSPACE: app.state->Backspace(); break;
-    case GLFW_KEY_DELETE: app.state->Clear(); break;
-    case GLFW_KEY_F1: app.show_help = !app.show_help; break;
-    case GLFW_KEY_F2: SetView(app, gl::View::kViewer); break;
-    case GLFW_KEY_F3: SetView(app, gl::View::kSigner); break;
-    case GLFW_KEY_F4: SetView(app, gl::View::kSide); break;
-    case GLFW_KEY_F5: SetView(app, gl::View::kTop); break;
-    case GLFW_KEY_F6: if (action == GLFW_PRESS) app.state->TogglePause(); break;
-    case GLFW_KEY_F7: app.state->Restart(); break;
-    case GLFW_KEY_F8: if (action == GLFW_PRESS) app.left_hand = !app.left_hand; break;
-    case GLFW_KEY_PAGE_UP: app.state->ScaleSpeed(1.25f); break;
-    case GLFW_KEY_PAGE_DOWN: app.state->ScaleSpeed(0.8f); break;
-    case GLFW_KEY_F11: if (action == GLFW_PRESS) SetFullscreen(app, !app.fullscreen); break;
+    case GLFW_KEY_BACKSPACE:
+      app.state->Backspace();
+      break;
+    case GLFW_KEY_DELETE:
+      app.state->Clear();
+      break;
+    case GLFW_KEY_F1:
+      app.show_help = !app.show_help;
+      break;
+    case GLFW_KEY_F2:
+      SetView(app, gl::View::kViewer);
+      break;
+    case GLFW_KEY_F3:
+      SetView(app, gl::View::kSigner);
+      break;
+    case GLFW_KEY_F4:
+      SetView(app, gl::View::kSide);
+      break;
+    case GLFW_KEY_F5:
+      SetView(app, gl::View::kTop);
+      break;
+    case GLFW_KEY_F6:
+      if (action == GLFW_PRESS) app.state->TogglePause();
+      break;
+    case GLFW_KEY_F7:
+      app.state->Restart();
+      break;
+    case GLFW_KEY_F8:
+      if (action == GLFW_PRESS) app.left_hand = !app.left_hand;
+      break;
+    case GLFW_KEY_PAGE_UP:
+      app.state->ScaleSpeed(1.25f);
+      break;
+    case GLFW_KEY_PAGE_DOWN:
+      app.state->ScaleSpeed(0.8f);
+      break;
+    case GLFW_KEY_F11:
+      if (action == GLFW_PRESS) SetFullscreen(app, !app.fullscreen);
+      break;
     case GLFW_KEY_ENTER:
       if ((mods & GLFW_MOD_ALT) && action == GLFW_PRESS) {
         SetFullscreen(app, !app.fullscreen);
@@ -159,7 +184,8 @@ void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
         glfwSetWindowShouldClose(w, GLFW_TRUE);
       }
       break;
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -173,16 +199,14 @@ void DrawOverlay(App& app, int width, int height, float scale, ImFont* text_font
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(float(width), 0));
   ImGui::SetNextWindowBgAlpha(0.82f);
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration |
-                                 ImGuiWindowFlags_NoMove |
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                                  ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoFocusOnAppearing;
   ImGui::Begin("text", nullptr, flags);
   if (state.text().empty()) {
     ImGui::TextColored(ImVec4(0.45f, 0.47f, 0.5f, 1), "Type to spell...");
   } else {
-    app::DrawTextStrip(state.text(), state.spelled(), current,
-                        float(width) - 16 * scale);
+    app::DrawTextStrip(state.text(), state.spelled(), current, float(width) - 16 * scale);
   }
   ImGui::End();
   if (text_font != nullptr) ImGui::PopFont();
@@ -210,8 +234,8 @@ int Run(int argc, char** argv) {
   using namespace dactyl::app;
   Args args;
   if (!ParseArgs(argc, argv, 1,
-                 {"--alphabet", "--data", "--file", "--text", "--speed", "--view",
-                  "--size", "--frames", "--screenshot"},
+                 {"--alphabet", "--data", "--file", "--text", "--speed", "--view", "--size",
+                  "--frames", "--screenshot"},
                  {"--left", "--fullscreen"}, &args)) {
     return kExitUsage;
   }
@@ -227,7 +251,8 @@ int Run(int argc, char** argv) {
   std::optional<gl::View> view;
   constexpr const char* kProgram = "dactyl-play";
   if (!SpeedOption(args, &speed, kProgram) || !FramesOption(args, &frames_limit, kProgram) ||
-      !SizeOption(args, 160, 160, &width, &height, kProgram) || !ViewOption(args, &view, kProgram)) {
+      !SizeOption(args, 160, 160, &width, &height, kProgram) ||
+      !ViewOption(args, &view, kProgram)) {
     return kExitUsage;
   }
   App app;
@@ -287,8 +312,7 @@ int Run(int argc, char** argv) {
     app.wheel = 0;
 
     state.Sample(&pose);
-    ComputeForwardKinematics(*model, pose, nodes.data(),
-                             static_cast<int>(nodes.size()));
+    ComputeForwardKinematics(*model, pose, nodes.data(), static_cast<int>(nodes.size()));
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     options.mirror = app.left_hand;
     renderer->Draw(nodes.data(), app.camera, fb_w, fb_h, options);
@@ -314,6 +338,4 @@ int Run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  return dactyl::app::RunGuarded("dactyl-play", Run, argc, argv);
-}
+int main(int argc, char** argv) { return dactyl::app::RunGuarded("dactyl-play", Run, argc, argv); }

@@ -12,8 +12,8 @@ namespace dactyl {
 std::string DescribeContact(const CollisionModel& collisions, const Contact& c) {
   char depth[32];
   std::snprintf(depth, sizeof depth, "%.1f mm", c.depth * 1000);
-  return collisions.capsules()[c.capsule_a].name + " / " +
-         collisions.capsules()[c.capsule_b].name + " " + depth;
+  return collisions.capsules()[c.capsule_a].name + " / " + collisions.capsules()[c.capsule_b].name +
+         " " + depth;
 }
 
 std::string DescribePathContact(const CollisionModel& collisions, const SweptContact& c,
@@ -22,8 +22,7 @@ std::string DescribePathContact(const CollisionModel& collisions, const SweptCon
   if (!through_release) {
     std::snprintf(where, sizeof where, "%.0f %% of the way", 100.0 * c.time);
   } else if (c.time < 1) {
-    std::snprintf(where, sizeof where, "%.0f %% of the way into the release",
-                  100.0 * c.time);
+    std::snprintf(where, sizeof where, "%.0f %% of the way into the release", 100.0 * c.time);
   } else {
     std::snprintf(where, sizeof where, "%.0f %% of the way out of the release",
                   100.0 * (c.time - 1));
@@ -31,8 +30,7 @@ std::string DescribePathContact(const CollisionModel& collisions, const SweptCon
   return DescribeContact(collisions, c.contact) + ", " + where;
 }
 
-std::string DescribeReleaseCollision(const Alphabet& alphabet,
-                                     const CollisionModel& collisions,
+std::string DescribeReleaseCollision(const Alphabet& alphabet, const CollisionModel& collisions,
                                      const ReleaseSuggestion& s) {
   return alphabet.letters[s.from].name + " -> " + alphabet.letters[s.to].name +
          " collides even through the release: " +
@@ -48,9 +46,8 @@ std::string PhaseName(const Gesture& g, int phase) {
   return "phase " + std::to_string(phase + 1);
 }
 
-Problems CheckPhases(const Alphabet& alphabet, const HandModel& model,
-                     const std::string& dir, float tolerance, bool holds_only,
-                     const ProgressHook& progress) {
+Problems CheckPhases(const Alphabet& alphabet, const HandModel& model, const std::string& dir,
+                     float tolerance, bool holds_only, const ProgressHook& progress) {
   Problems problems;
   const CollisionModel collisions(model);
   TransitionSweeper sweeper(model, collisions);
@@ -70,8 +67,9 @@ Problems CheckPhases(const Alphabet& alphabet, const HandModel& model,
       ComputeForwardKinematics(model, g.phases[p], nodes.data(), model.node_count());
       collisions.Check(nodes.data(), tolerance, &contacts);
       for (const Contact& c : contacts) {
-        problems.AddWarning(file, 0, PhaseName(g, p) + ": parts pass through each other: " +
-                                         DescribeContact(collisions, c));
+        problems.AddWarning(
+            file, 0,
+            PhaseName(g, p) + ": parts pass through each other: " + DescribeContact(collisions, c));
       }
       // The way from the previous phase, played on every spelling of the
       // letter (reported only when both of its ends are free).
@@ -103,10 +101,8 @@ Problems CheckPhaseCollisions(const Alphabet& alphabet, const HandModel& model,
   return CheckPhases(alphabet, model, dir, tolerance, false, progress);
 }
 
-std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,
-                                               const HandModel& model,
-                                               float tolerance,
-                                               const ProgressHook& progress) {
+std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet, const HandModel& model,
+                                               float tolerance, const ProgressHook& progress) {
   const CollisionModel collisions(model);
   TransitionSweeper sweeper(model, collisions);
   sweeper.set_first_contact_only(true);  // Whether, not how deep.
@@ -115,8 +111,8 @@ std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,
   std::vector<Phase> poses;
   for (const Letter& letter : alphabet.letters) {
     if (!letter.loaded) continue;
-    poses.insert(poses.end(), {letter.gesture.Hold(), letter.gesture.Release(),
-                               letter.gesture.phases.front()});
+    poses.insert(poses.end(),
+                 {letter.gesture.Hold(), letter.gesture.Release(), letter.gesture.phases.front()});
   }
   const size_t loaded = poses.size() / 3;
   const int64_t total = static_cast<int64_t>(loaded * (2 * loaded + 1));  // The paths.
@@ -137,8 +133,8 @@ std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet,
   std::vector<TransitionSweeper::Path> paths;
   std::vector<size_t> into_release(n);  // Each letter's path into its release.
   std::vector<ReleaseSuggestion> out;
-  std::vector<size_t> direct_path;      // Per suggestion; its path out of the
-                                        // release follows it.
+  std::vector<size_t> direct_path;  // Per suggestion; its path out of the
+                                    // release follows it.
   paths.reserve(static_cast<size_t>(total));
   out.reserve(loaded * loaded);
   direct_path.reserve(loaded * loaded);

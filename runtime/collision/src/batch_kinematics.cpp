@@ -59,8 +59,8 @@ __attribute__((always_inline)) inline void Store(float* p, V8 v) {
 // (Kept out of structs and arrays: GCC copies aggregates of vectors through
 // general registers.)
 // u, v = u * c + v * s, v * c - u * s: a rotation in the plane of u and v.
-__attribute__((always_inline)) inline void Turn(V8& ux, V8& uy, V8& uz, V8& vx,
-                                                V8& vy, V8& vz, V8 s, V8 c) {
+__attribute__((always_inline)) inline void Turn(V8& ux, V8& uy, V8& uz, V8& vx, V8& vy, V8& vz,
+                                                V8 s, V8 c) {
   const V8 nx = ux * c + vx * s, ny = uy * c + vy * s, nz = uz * c + vz * s;
   vx = vx * c - ux * s;
   vy = vy * c - uy * s;
@@ -79,9 +79,9 @@ __attribute__((always_inline)) inline void Turn(V8& ux, V8& uy, V8& uz, V8& vx,
 // (forward_kinematics.cpp), on eight lanes.
 template <typename Sink>
 __attribute__((always_inline)) inline void BlockKernel(const HandModel& model,
-                                                       const PoseBatch& poses,
-                                                       int block, float* __restrict frames,
-                                                       uint64_t stored, Sink& sink) {
+                                                       const PoseBatch& poses, int block,
+                                                       float* __restrict frames, uint64_t stored,
+                                                       Sink& sink) {
   const Channel* channels = model.channels().data();
   const ChannelFactor* factors = model.channel_factors().data();
   const int channel_count = model.channel_count();
@@ -162,9 +162,15 @@ __attribute__((always_inline)) inline void BlockKernel(const HandModel& model,
         const Channel& ch = channels[k];
         if (ch.kind == Channel::Kind::kRotate) {
           switch (ch.axis) {
-            case 0: Turn(yx, yy, yz, zx, zy, zz, sin_v[k], cos_v[k]); break;
-            case 1: Turn(zx, zy, zz, xx, xy, xz, sin_v[k], cos_v[k]); break;
-            default: Turn(xx, xy, xz, yx, yy, yz, sin_v[k], cos_v[k]); break;
+            case 0:
+              Turn(yx, yy, yz, zx, zy, zz, sin_v[k], cos_v[k]);
+              break;
+            case 1:
+              Turn(zx, zy, zz, xx, xy, xz, sin_v[k], cos_v[k]);
+              break;
+            default:
+              Turn(xx, xy, xz, yx, yy, yz, sin_v[k], cos_v[k]);
+              break;
           }
         } else if (ch.axis == 0) {
           tx += xx * value[k], ty += xy * value[k], tz += xz * value[k];
@@ -342,8 +348,7 @@ void PoseBatch::SetLerp(int i, const Phase& a, const Phase& b, float s) {
   assert(i >= 0 && i < count_);
   float* block = &values_[static_cast<size_t>(i / kBatchLanes) * kDofCount * kBatchLanes];
   for (int d = 0; d < kDofCount; ++d) {
-    block[d * kBatchLanes + i % kBatchLanes] =
-        a.values[d] + (b.values[d] - a.values[d]) * s;
+    block[d * kBatchLanes + i % kBatchLanes] = a.values[d] + (b.values[d] - a.values[d]) * s;
   }
 }
 
@@ -367,16 +372,16 @@ Phase PoseBatch::Get(int i) const {
 
 Transform TransformBatch::Get(int pose, int node) const {
   assert(pose >= 0 && pose < count_ && node >= 0 && node < nodes_);
-  const float* p = &values_[(static_cast<size_t>(pose / kBatchLanes) * nodes_ + node) *
-                            12 * kBatchLanes] + pose % kBatchLanes;
+  const float* p =
+      &values_[(static_cast<size_t>(pose / kBatchLanes) * nodes_ + node) * 12 * kBatchLanes] +
+      pose % kBatchLanes;
   auto at = [&](int c) { return p[c * kBatchLanes]; };
-  return {{at(0), at(1), at(2)}, {at(3), at(4), at(5)},
-          {at(6), at(7), at(8)}, {at(9), at(10), at(11)}};
+  return {
+      {at(0), at(1), at(2)}, {at(3), at(4), at(5)}, {at(6), at(7), at(8)}, {at(9), at(10), at(11)}};
 }
 
-bool ComputeForwardKinematicsBatch(const HandModel& model,
-                                   const PoseBatch& poses, TransformBatch* out,
-                                   bool portable) {
+bool ComputeForwardKinematicsBatch(const HandModel& model, const PoseBatch& poses,
+                                   TransformBatch* out, bool portable) {
   if (!FitsKernel(model)) return false;
   out->count_ = poses.size();
   out->nodes_ = model.node_count();
@@ -404,16 +409,14 @@ void CapsuleBatch::Resize(int count) {
   ends_.resize(static_cast<size_t>(blocks) * capsule_count() * 6 * kBatchLanes);
 }
 
-bool CapsuleBatch::Compute(const HandModel& model, const PoseBatch& poses,
-                           bool portable) {
+bool CapsuleBatch::Compute(const HandModel& model, const PoseBatch& poses, bool portable) {
   if (!FitsKernel(model)) return false;
   Resize(poses.size());
   const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
   const uint64_t reloaded = ReloadedFrames(model);
   auto block = [&](int b) __attribute__((always_inline)) {
     CapsuleSink sink{capsules.data(), capsules.data() + capsules.size(),
-                     ends_.data() + static_cast<size_t>(b) * capsules.size() * 6 *
-                                        kBatchLanes};
+                     ends_.data() + static_cast<size_t>(b) * capsules.size() * 6 * kBatchLanes};
     alignas(32) float frames[kMaxNodes * 12 * kBatchLanes];
     BlockKernel(model, poses, b, frames, reloaded, sink);
   };
@@ -428,8 +431,9 @@ void CapsuleBatch::Compute(const TransformBatch& transforms) {
     for (int c = 0; c < capsule_count(); ++c) {
       const Transform m = transforms.Get(i, capsules[c].node);
       const Vec3 ends[2] = {m.Apply(capsules[c].a), m.Apply(capsules[c].b)};
-      float* p = &ends_[(static_cast<size_t>(i / kBatchLanes) * capsule_count() + c) *
-                        6 * kBatchLanes] + i % kBatchLanes;
+      float* p =
+          &ends_[(static_cast<size_t>(i / kBatchLanes) * capsule_count() + c) * 6 * kBatchLanes] +
+          i % kBatchLanes;
       for (int e = 0; e < 2; ++e) {
         p[(e * 3 + 0) * kBatchLanes] = ends[e].x;
         p[(e * 3 + 1) * kBatchLanes] = ends[e].y;
@@ -440,8 +444,7 @@ void CapsuleBatch::Compute(const TransformBatch& transforms) {
 }
 
 Vec3 CapsuleBatch::End(int pose, int capsule, int end) const {
-  const float* p = Block(pose / kBatchLanes, capsule) + end * 3 * kBatchLanes +
-                   pose % kBatchLanes;
+  const float* p = Block(pose / kBatchLanes, capsule) + end * 3 * kBatchLanes + pose % kBatchLanes;
   return {p[0], p[kBatchLanes], p[2 * kBatchLanes]};
 }
 
@@ -457,10 +460,9 @@ void CapsuleBatch::PairSeparations(float* separation) const {
     for (int k = 0; k < blocks; ++k) {
       const float* pa = Block(k, a);
       const float* pb = Block(k, b);
-      const V8 d = SegmentDistance(LoadEnd(pa), LoadEnd(pa + 3 * kBatchLanes),
-                                   LoadEnd(pb), LoadEnd(pb + 3 * kBatchLanes), lengths);
-      Store(separation + static_cast<size_t>(p) * stride() + k * kBatchLanes,
-            d - radii);
+      const V8 d = SegmentDistance(LoadEnd(pa), LoadEnd(pa + 3 * kBatchLanes), LoadEnd(pb),
+                                   LoadEnd(pb + 3 * kBatchLanes), lengths);
+      Store(separation + static_cast<size_t>(p) * stride() + k * kBatchLanes, d - radii);
     }
   };
   RunBlocks(pair, count, portable_);
@@ -484,8 +486,7 @@ void CapsuleBatch::Separations(const Test* tests, int count, float* out) const {
       cb[l] = t.b;
     }
     auto lanes = [&](auto value) __attribute__((always_inline)) {
-      return V8{value(0), value(1), value(2), value(3),
-                value(4), value(5), value(6), value(7)};
+      return V8{value(0), value(1), value(2), value(3), value(4), value(5), value(6), value(7)};
     };
     auto end = [&](const float* const* p, int k) __attribute__((always_inline)) {
       return V3{lanes([&](int l) { return p[l][k * kBatchLanes]; }),
@@ -496,10 +497,8 @@ void CapsuleBatch::Separations(const Test* tests, int count, float* out) const {
                           lanes([&](int l) { return length2_[cb[l]]; }),
                           lanes([&](int l) { return inv_length2_[ca[l]]; }),
                           lanes([&](int l) { return inv_length2_[cb[l]]; })};
-    const V8 radii =
-        lanes([&](int l) { return capsules[ca[l]].radius + capsules[cb[l]].radius; });
-    const V8 d = SegmentDistance(end(pa, 0), end(pa, 3), end(pb, 0), end(pb, 3), lengths) -
-                 radii;
+    const V8 radii = lanes([&](int l) { return capsules[ca[l]].radius + capsules[cb[l]].radius; });
+    const V8 d = SegmentDistance(end(pa, 0), end(pa, 3), end(pb, 0), end(pb, 3), lengths) - radii;
     const int n = std::min(kBatchLanes, count - g * kBatchLanes);
     if (n == kBatchLanes) {
       Store(out + g * kBatchLanes, d);
@@ -510,8 +509,8 @@ void CapsuleBatch::Separations(const Test* tests, int count, float* out) const {
   RunBlocks(group, groups, portable_);
 }
 
-int CapsuleBatch::BlockSeparations(const BlockTest* tests, int count, float* out,
-                                   float* least, float stop_below) const {
+int CapsuleBatch::BlockSeparations(const BlockTest* tests, int count, float* out, float* least,
+                                   float stop_below) const {
   const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
   // Test i: its separations and their least stored; true when that is
   // below stop_below.
@@ -531,8 +530,8 @@ int CapsuleBatch::BlockSeparations(const BlockTest* tests, int count, float* out
   return RunBlocks(test, count, portable_);
 }
 
-void SegmentDistances(const Vec3* p1, const Vec3* q1, const Vec3* p2,
-                      const Vec3* q2, int count, float* out) {
+void SegmentDistances(const Vec3* p1, const Vec3* q1, const Vec3* p2, const Vec3* q2, int count,
+                      float* out) {
   for (int g = 0; g < count; g += kBatchLanes) {
     alignas(32) float ends[12][kBatchLanes];
     for (int l = 0; l < kBatchLanes; ++l) {
@@ -545,16 +544,16 @@ void SegmentDistances(const Vec3* p1, const Vec3* q1, const Vec3* p2,
       }
     }
     alignas(32) float result[kBatchLanes];
-    Store(result, SegmentDistance(LoadEnd(ends[0]), LoadEnd(ends[3]),
-                                  LoadEnd(ends[6]), LoadEnd(ends[9])));
+    Store(result,
+          SegmentDistance(LoadEnd(ends[0]), LoadEnd(ends[3]), LoadEnd(ends[6]), LoadEnd(ends[9])));
     for (int l = 0; l < kBatchLanes && g + l < count; ++l) out[g + l] = result[l];
   }
 }
 
 float CapsuleBatch::Separation(int pose, int a, int b) const {
   const std::vector<CollisionCapsule>& capsules = collisions_->capsules();
-  const float d2 = SegmentDistanceSquared(End(pose, a, 0), End(pose, a, 1),
-                                          End(pose, b, 0), End(pose, b, 1));
+  const float d2 =
+      SegmentDistanceSquared(End(pose, a, 0), End(pose, a, 1), End(pose, b, 0), End(pose, b, 1));
   return std::sqrt(d2) - capsules[a].radius - capsules[b].radius;
 }
 

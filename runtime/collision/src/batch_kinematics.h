@@ -57,8 +57,8 @@ class TransformBatch {
   Transform Get(int pose, int node) const;
 
  private:
-  friend bool ComputeForwardKinematicsBatch(const HandModel&, const PoseBatch&,
-                                            TransformBatch*, bool);
+  friend bool ComputeForwardKinematicsBatch(const HandModel&, const PoseBatch&, TransformBatch*,
+                                            bool);
   int count_ = 0;
   int nodes_ = 0;
   std::vector<float> values_;  // [block][node][12 components][lane].
@@ -67,9 +67,8 @@ class TransformBatch {
 // FK of every pose of `poses` into `out` (resized). False, writing nothing,
 // when the model is too large for the FK (kMaxNodes, kMaxChannels).
 // `portable` picks the baseline x86-64 kernel even on AVX2 machines.
-bool ComputeForwardKinematicsBatch(const HandModel& model,
-                                   const PoseBatch& poses, TransformBatch* out,
-                                   bool portable = false);
+bool ComputeForwardKinematicsBatch(const HandModel& model, const PoseBatch& poses,
+                                   TransformBatch* out, bool portable = false);
 
 // The model-space ends of every collision capsule of every pose, and the
 // separation of capsule pairs: the distance between their axes minus both
@@ -82,8 +81,7 @@ class CapsuleBatch {
   // Capsules of every pose of `poses`, FK included, in one pass per block
   // (the node transforms are not kept: they stay in registers, and only
   // those a later node starts from go through a local buffer).
-  bool Compute(const HandModel& model, const PoseBatch& poses,
-               bool portable = false);
+  bool Compute(const HandModel& model, const PoseBatch& poses, bool portable = false);
   // Capsules from transforms computed before.
   void Compute(const TransformBatch& transforms);
 
@@ -91,9 +89,7 @@ class CapsuleBatch {
   // Separations of every pair of CollisionModel::pairs() at every pose:
   // pair p's at separation[p * stride() + i].
   void PairSeparations(float* separation) const;
-  int stride() const {
-    return (count_ + kBatchLanes - 1) / kBatchLanes * kBatchLanes;
-  }
+  int stride() const { return (count_ + kBatchLanes - 1) / kBatchLanes * kBatchLanes; }
   // One pair at one pose (scalar).
   float Separation(int pose, int a, int b) const;
   // Separations of many (pose, capsule a, capsule b) tests, eight tests a
@@ -118,12 +114,9 @@ class CapsuleBatch {
 
  private:
   const float* Block(int block, int capsule) const {
-    return &ends_[(static_cast<size_t>(block) * capsule_count() + capsule) * 6 *
-                  kBatchLanes];
+    return &ends_[(static_cast<size_t>(block) * capsule_count() + capsule) * 6 * kBatchLanes];
   }
-  int capsule_count() const {
-    return static_cast<int>(collisions_->capsules().size());
-  }
+  int capsule_count() const { return static_cast<int>(collisions_->capsules().size()); }
   void Resize(int count);
 
   const CollisionModel* collisions_;
@@ -137,8 +130,8 @@ class CapsuleBatch {
 
 // out[i] = the distance between segments p1[i]-q1[i] and p2[i]-q2[i], eight
 // at a time (the kernel of CapsuleBatch's separations).
-void SegmentDistances(const Vec3* p1, const Vec3* q1, const Vec3* p2,
-                      const Vec3* q2, int count, float* out);
+void SegmentDistances(const Vec3* p1, const Vec3* q1, const Vec3* p2, const Vec3* q2, int count,
+                      float* out);
 
 }  // namespace dactyl
 

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace dactyl {
 namespace {
 
@@ -79,20 +78,20 @@ CollisionModel::CollisionModel(const HandModel& model) {
       for (int k = 0; k < model.node_count(); ++k) {
         if (!IsFingerBase(model, k, palm)) continue;
         const Vec3 knuckle = model.nodes()[k].offset;
-        capsules_.push_back({i, "palm (" + model.nodes()[k].name.substr(0, model.nodes()[k].name.find('_')) + ")",
-                             {knuckle.x * 0.8f, node.radius, 0},
-                             {knuckle.x, knuckle.y - node.radius * 0.5f, 0},
-                             node.radius * kPalmCapsuleScale});
+        capsules_.push_back(
+            {i,
+             "palm (" + model.nodes()[k].name.substr(0, model.nodes()[k].name.find('_')) + ")",
+             {knuckle.x * 0.8f, node.radius, 0},
+             {knuckle.x, knuckle.y - node.radius * 0.5f, 0},
+             node.radius * kPalmCapsuleScale});
       }
       continue;
     }
     if (node.length <= 0) continue;
     // The forearm's capsule ends one radius short of the wrist, so that its
     // rounded end meets the palm instead of swallowing the thumb's base.
-    const float end = node.parent < 0 ? std::max(node.length - node.radius, 0.f)
-                                      : node.length;
-    const float radius = node.parent < 0 ? node.radius
-                                         : node.radius * kSegmentCapsuleScale;
+    const float end = node.parent < 0 ? std::max(node.length - node.radius, 0.f) : node.length;
+    const float radius = node.parent < 0 ? node.radius : node.radius * kSegmentCapsuleScale;
     capsules_.push_back({i, node.name, {0, 0, 0}, {0, end, 0}, radius});
   }
   // Adjacent parts touch by construction and are not checked: a segment
@@ -129,8 +128,8 @@ void CollisionModel::Check(const Transform* nodes, float tolerance,
     const Transform& ta = nodes[ca.node];
     const Transform& tb = nodes[cb.node];
     const float reach = ca.radius + cb.radius - tolerance;
-    const float d2 = SegmentDistanceSquared(ta.Apply(ca.a), ta.Apply(ca.b),
-                                            tb.Apply(cb.a), tb.Apply(cb.b));
+    const float d2 =
+        SegmentDistanceSquared(ta.Apply(ca.a), ta.Apply(ca.b), tb.Apply(cb.a), tb.Apply(cb.b));
     if (reach > 0 && d2 < reach * reach) {
       out->push_back({a, b, ca.radius + cb.radius - std::sqrt(d2)});
     }

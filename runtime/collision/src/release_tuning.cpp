@@ -20,10 +20,8 @@ struct Cost {
   bool blocked = false;  // The pose or the way into it collides.
   int stuck = 0;
   float depth = 0;
-  float change = 0;      // Degrees, summed over DOFs.
-  double Total() const {
-    return (blocked ? 1e6 : 0) + stuck * 100.0 + depth * 1e4 + change * 0.01;
-  }
+  float change = 0;  // Degrees, summed over DOFs.
+  double Total() const { return (blocked ? 1e6 : 0) + stuck * 100.0 + depth * 1e4 + change * 0.01; }
 };
 
 }  // namespace

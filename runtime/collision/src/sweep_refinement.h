@@ -33,8 +33,7 @@ inline bool NeedsRefinement(float g0, float g1, float h, float speed, float tole
 // K h^2 / 8 with K = speed^2 / delta + accel, delta a lower bound on the
 // axis distance there (the speed bound's, plus the radii); infinite when
 // that bound allows the axes to meet.
-inline float CurvatureDip(float g0, float g1, float h, float speed, float accel,
-                          float radii) {
+inline float CurvatureDip(float g0, float g1, float h, float speed, float accel, float radii) {
   const float delta = 0.5f * (g0 + g1 - h * speed) + radii;
   if (!(delta > 0)) return std::numeric_limits<float>::infinity();
   return (speed * speed / delta + accel) * (h * h * 0.125f);
@@ -43,28 +42,26 @@ inline float CurvatureDip(float g0, float g1, float h, float speed, float accel,
 // The least separation the speed and curvature bounds together allow on
 // an interval h long (the better of the two), and in *hidden how far below
 // the lesser sample that can be (the lesser of the two dips).
-inline float LeastSeparation(float g0, float g1, float h, float speed, float accel,
-                             float radii, float* hidden) {
+inline float LeastSeparation(float g0, float g1, float h, float speed, float accel, float radii,
+                             float* hidden) {
   const float dip = CurvatureDip(g0, g1, h, speed, accel, radii);
   *hidden = std::min(0.5f * h * speed, dip);
   return std::max(0.5f * (g0 + g1 - h * speed), std::min(g0, g1) - dip);
 }
 
 // NeedsRefinement with the curvature bound as well.
-inline bool NeedsRefinement(float g0, float g1, float h, float speed, float accel,
-                            float radii, float tolerance) {
+inline bool NeedsRefinement(float g0, float g1, float h, float speed, float accel, float radii,
+                            float tolerance) {
   float hidden;
   const float least = LeastSeparation(g0, g1, h, speed, accel, radii, &hidden);
-  return static_cast<int>(least < -tolerance) &
-         static_cast<int>(hidden > kMaxHiddenPenetration);
+  return static_cast<int>(least < -tolerance) & static_cast<int>(hidden > kMaxHiddenPenetration);
 }
 
 // Each bit of `quarters` (bit q for [q/4, (q+1)/4]) and `halves` spread
 // over the eighths it covers.
 inline unsigned CoveredEighths(unsigned eighths, unsigned quarters, unsigned halves) {
-  static constexpr unsigned char kQuarters8[16] = {
-      0x00, 0x03, 0x0c, 0x0f, 0x30, 0x33, 0x3c, 0x3f,
-      0xc0, 0xc3, 0xcc, 0xcf, 0xf0, 0xf3, 0xfc, 0xff};
+  static constexpr unsigned char kQuarters8[16] = {0x00, 0x03, 0x0c, 0x0f, 0x30, 0x33, 0x3c, 0x3f,
+                                                   0xc0, 0xc3, 0xcc, 0xcf, 0xf0, 0xf3, 0xfc, 0xff};
   static constexpr unsigned char kHalves8[4] = {0x00, 0x0f, 0xf0, 0xff};
   return eighths & kQuarters8[quarters] & kHalves8[halves];
 }
@@ -88,12 +85,11 @@ inline unsigned RefinedEighthsPortable(const float* inner, float g0, float g8, f
     eighths |= static_cast<unsigned>(BoundDips(g[k], g[k + 1], 0.125f, speed, tolerance)) << k;
   }
   for (int q = 0; q < 4; ++q) {
-    quarters |= static_cast<unsigned>(BoundDips(g[2 * q], g[2 * q + 2], 0.25f, speed,
-                                                tolerance)) << q;
+    quarters |= static_cast<unsigned>(BoundDips(g[2 * q], g[2 * q + 2], 0.25f, speed, tolerance))
+                << q;
   }
   for (int h = 0; h < 2; ++h) {
-    halves |= static_cast<unsigned>(BoundDips(g[4 * h], g[4 * h + 4], 0.5f, speed,
-                                              tolerance)) << h;
+    halves |= static_cast<unsigned>(BoundDips(g[4 * h], g[4 * h + 4], 0.5f, speed, tolerance)) << h;
   }
   return CoveredEighths(eighths, quarters, halves);
 }
@@ -115,15 +111,15 @@ inline unsigned RefinedEighths(const float* inner, float g0, float g8, float spe
       _mm_move_ss(_mm_shuffle_ps(g1_4, g1_4, _MM_SHUFFLE(2, 1, 0, 0)), _mm_set_ss(g0));
   const __m128 g7_8 = _mm_shuffle_ps(g5_7, _mm_set_ss(g8), _MM_SHUFFLE(0, 0, 2, 2));
   const __m128 g5_8 = _mm_shuffle_ps(g5_7, g7_8, _MM_SHUFFLE(2, 0, 1, 0));
-  const unsigned eighths = below(_mm_add_ps(g0_3, g1_4), 0.125f) |
-                           below(_mm_add_ps(g4_7, g5_8), 0.125f) << 4;
+  const unsigned eighths =
+      below(_mm_add_ps(g0_3, g1_4), 0.125f) | below(_mm_add_ps(g4_7, g5_8), 0.125f) << 4;
   // g[0, 2, 4, 6] + g[2, 4, 6, 8].
   const __m128 even = _mm_shuffle_ps(g0_3, g4_7, _MM_SHUFFLE(2, 0, 2, 0));
   const __m128 next = _mm_shuffle_ps(g1_4, g5_8, _MM_SHUFFLE(3, 1, 3, 1));
   const unsigned quarters = below(_mm_add_ps(even, next), 0.25f);
   const float g4 = inner[3];
-  const unsigned halves = BoundDips(g0, g4, 0.5f, speed, tolerance) |
-                          BoundDips(g4, g8, 0.5f, speed, tolerance) << 1;
+  const unsigned halves =
+      BoundDips(g0, g4, 0.5f, speed, tolerance) | BoundDips(g4, g8, 0.5f, speed, tolerance) << 1;
   return CoveredEighths(eighths, quarters, halves);
 }
 #else

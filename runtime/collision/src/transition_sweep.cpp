@@ -7,8 +7,8 @@
 #include <map>
 #include <tuple>
 
-#include "dactyl/model/forward_kinematics.h"
 #include "cpu_dispatch.h"
+#include "dactyl/model/forward_kinematics.h"
 #include "dactyl/motion/sample.h"
 #include "model/fast_trig.h"
 #include "sweep_refinement.h"
@@ -53,8 +53,7 @@ void AddChannels(const HandModel& model, int node, float distance, const float o
     const Channel& channel = model.channels()[k];
     const bool rotates = channel.kind == Channel::Kind::kRotate;
     const float turn = rotates ? std::fabs(f.factor) : 0.f;
-    const float lever =
-        k == end - 1 ? std::min(distance, off_axis[channel.axis]) : distance;
+    const float lever = k == end - 1 ? std::min(distance, off_axis[channel.axis]) : distance;
     out->push_back({f.dof, rotates ? turn * lever : std::fabs(f.factor), turn,
                     rotates ? turn * distance : std::fabs(f.factor)});
   }
@@ -72,8 +71,7 @@ void OffAxis(Vec3 v, float out[3]) {
 // about their joints, and those between `frame` and that ancestor move the
 // frame, which turns the capsule about their joints as seen from it.
 std::vector<TransitionSweeper::Reach> CapsuleReach(const HandModel& model,
-                                                   const CollisionCapsule& capsule,
-                                                   int frame) {
+                                                   const CollisionCapsule& capsule, int frame) {
   const std::vector<HandNode>& nodes = model.nodes();
   const int common = LowestCommonAncestor(model, frame, capsule.node);
   std::vector<TransitionSweeper::Reach> reach;
@@ -164,8 +162,8 @@ __attribute__((always_inline)) inline void FirstLevelLoop(
     const int* __restrict reach_b, const float* __restrict reach_speed,
     const int* __restrict gap_ab, const int* __restrict gap_ba,
     const float* __restrict gap_distance, const float* __restrict gap_sine,
-    const float* __restrict span_a, const float* __restrict span_b,
-    const float* __restrict radii, float tolerance) {
+    const float* __restrict span_a, const float* __restrict span_b, const float* __restrict radii,
+    float tolerance) {
   for (int p = 0; p < count; ++p) {
     const float g0 = g0s[p], g1 = g1s[p];
     const float v = reach_speed[reach_a[p]] + reach_speed[reach_b[p]];
@@ -190,8 +188,7 @@ DACTYL_AVX2_TARGET void FirstLevelAvx2(Args... args) {
 
 }  // namespace
 
-TransitionSweeper::TransitionSweeper(const HandModel& model,
-                                     const CollisionModel& collisions)
+TransitionSweeper::TransitionSweeper(const HandModel& model, const CollisionModel& collisions)
     : model_(&model), collisions_(&collisions), capsules_(collisions) {
   int frame = model.FindNode("palm");
   if (frame < 0) frame = 0;
@@ -242,8 +239,8 @@ TransitionSweeper::TransitionSweeper(const HandModel& model,
   gap_sine_.assign(gaps, 0.f);  // 0 for the palm's: its capsules span nothing.
   gap_distance_[no_planes] = -std::numeric_limits<float>::infinity();
   for (const auto& [ca, cb] : collisions.pairs()) {
-    int common = LowestCommonAncestor(model, collisions.capsules()[ca].node,
-                                      collisions.capsules()[cb].node);
+    int common =
+        LowestCommonAncestor(model, collisions.capsules()[ca].node, collisions.capsules()[cb].node);
     if (common < 0) common = frame;
     pair_.reach_a.push_back(reach_index(ca, common));
     pair_.reach_b.push_back(reach_index(cb, common));
@@ -289,8 +286,7 @@ void TransitionSweeper::SetReach(const Phase& a, const Phase& b) {
   }
 }
 
-TransitionSweeper::PairMotion TransitionSweeper::Motion(int pair, const Phase& a,
-                                                         const Phase& b) {
+TransitionSweeper::PairMotion TransitionSweeper::Motion(int pair, const Phase& a, const Phase& b) {
   SetReach(a, b);
   const int ra = pair_.reach_a[pair], rb = pair_.reach_b[pair];
   return {reach_speed_[ra] + reach_speed_[rb], reach_accel_[ra] + reach_accel_[rb]};
@@ -351,8 +347,7 @@ float TransitionSweeper::PlaneBound(int pair, const Phase& a, const Phase& b) {
                      pair_.span_b[pair], pair_.radii[pair]);
 }
 
-void TransitionSweeper::Record(int path, int pair, float separation, float s,
-                               float tolerance) {
+void TransitionSweeper::Record(int path, int pair, float separation, float s, float tolerance) {
   float& deepest = deepest_[static_cast<size_t>(path) * pair_count_ + pair];
   if (separation < -tolerance && separation < deepest) {
     if (deepest == 0) found_.push_back({path, pair});
@@ -388,15 +383,15 @@ std::vector<SweepEnd> TransitionSweeper::Prepare(const std::vector<Phase>& poses
   return ends;
 }
 
-void TransitionSweeper::Sweep(const SweepEnd& from, const SweepEnd& to,
-                              float tolerance, std::vector<SweptContact>* out) {
+void TransitionSweeper::Sweep(const SweepEnd& from, const SweepEnd& to, float tolerance,
+                              std::vector<SweptContact>* out) {
   one_path_.assign(1, {&from, &to});
   SweepMany(one_path_, tolerance, &one_result_);
   std::swap(*out, one_result_[0]);
 }
 
-void TransitionSweeper::SetItem(Item* item, int interval, int pair, float g0, float g1,
-                                float speed, float accel) {
+void TransitionSweeper::SetItem(Item* item, int interval, int pair, float g0, float g1, float speed,
+                                float accel) {
   item->interval = interval;
   item->pair = pair;
   item->g0 = g0;
@@ -452,8 +447,8 @@ void TransitionSweeper::StartPaths(const Path* paths, size_t n, float tolerance)
 }
 
 size_t TransitionSweeper::KeepPairs(const float* __restrict g0s, const float* __restrict g1s,
-                                     float tolerance, int interval, Item* __restrict items,
-                                     size_t* probe) {
+                                    float tolerance, int interval, Item* __restrict items,
+                                    size_t* probe) {
   float* speed = pair_speed_.data();
   float* score = pair_score_.data();
   int* kept = pair_kept_.data();
@@ -657,18 +652,17 @@ void TransitionSweeper::SweepChunk(const Path* paths, size_t n, float tolerance,
   for (size_t path = 0; path < n; ++path) out[path].clear();
   for (const auto& [path, pair] : found_) {
     const size_t slot = static_cast<size_t>(path) * pair_count_ + pair;
-    out[path].push_back({{pairs[pair].first, pairs[pair].second, -deepest_[slot]},
-                         deepest_at_[slot]});
+    out[path].push_back(
+        {{pairs[pair].first, pairs[pair].second, -deepest_[slot]}, deepest_at_[slot]});
   }
   for (size_t path = 0; path < n; ++path) {
     std::sort(out[path].begin(), out[path].end(), DeepestFirst);
   }
 }
 
-std::vector<SweptContact> SweepTimeline(const CollisionModel& collisions,
-                                        const HandModel& model,
-                                        const Timeline& timeline, float start,
-                                        float end, float tolerance) {
+std::vector<SweptContact> SweepTimeline(const CollisionModel& collisions, const HandModel& model,
+                                        const Timeline& timeline, float start, float end,
+                                        float tolerance) {
   TransitionSweeper sweeper(model, collisions);
   std::vector<SweptContact> deepest, stretch;
   const std::vector<TimelineKey>& keys = timeline.keys;

@@ -17,8 +17,8 @@
 #include "dactyl/collision/collision.h"
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/phase.h"
-#include "dactyl/progress.h"
 #include "dactyl/motion/timeline.h"
+#include "dactyl/progress.h"
 
 namespace dactyl {
 
@@ -45,10 +45,8 @@ class TransitionSweeper {
   // The deepest sampled contact of each capsule pair that penetrates by
   // more than `tolerance` on the path from `a` to `b`, deepest first, into
   // `out` (cleared first); SweptContact::time is the path fraction f.
-  void Sweep(const SweepEnd& a, const SweepEnd& b, float tolerance,
-             std::vector<SweptContact>* out);
-  void Sweep(const Phase& a, const Phase& b, float tolerance,
-             std::vector<SweptContact>* out) {
+  void Sweep(const SweepEnd& a, const SweepEnd& b, float tolerance, std::vector<SweptContact>* out);
+  void Sweep(const Phase& a, const Phase& b, float tolerance, std::vector<SweptContact>* out) {
     Sweep(Prepare(a), Prepare(b), tolerance, out);
   }
 
@@ -62,8 +60,7 @@ class TransitionSweeper {
     const SweepEnd* to;
   };
   bool SweepMany(const std::vector<Path>& paths, float tolerance,
-                 std::vector<std::vector<SweptContact>>* out,
-                 const ProgressHook& progress = {});
+                 std::vector<std::vector<SweptContact>>* out, const ProgressHook& progress = {});
 
   // With `first_only`, a sweep stops at the first contact it finds and
   // reports it: enough to know that a path collides, and by what, without
@@ -133,8 +130,7 @@ class TransitionSweeper {
   // Hands an item of `pair` on to the next level as next_items_[(*next)++],
   // in the interval *child, which is first made from `span` when it is -1
   // (the eighths and the deeper levels alike).
-  void HandOn(int* child, const Interval& span, const Item& item, float g0, float g1,
-              size_t* next);
+  void HandOn(int* child, const Interval& span, const Item& item, float g0, float g1, size_t* next);
   // The paths' first level: every pair's ends, speed bound and plane bound.
   void StartPaths(const Path* paths, size_t n, float tolerance);
   // The first three levels of halving at once: each path's seven points
@@ -192,14 +188,14 @@ class TransitionSweeper {
   // The first level of the path being started, per pair: its speed bound,
   // how likely it is to collide (least first) and whether it needs samples.
   std::vector<float> pair_speed_, pair_score_;
-  std::vector<int> pair_kept_;  // (Not char: a char store may alias anything.)
+  std::vector<int> pair_kept_;   // (Not char: a char store may alias anything.)
   std::vector<int> pair_index_;  // The kept pairs, in order.
   // StartPaths of one path whose ends have the separations g0s, g1s and
   // whose speeds and gaps are set: writes the pairs that need sampling as
   // items of `interval` and returns how many; *probe is the one likeliest
   // to collide.
-  size_t KeepPairs(const float* g0s, const float* g1s, float tolerance, int interval,
-                   Item* items, size_t* probe);
+  size_t KeepPairs(const float* g0s, const float* g1s, float tolerance, int interval, Item* items,
+                   size_t* probe);
 
   const HandModel* model_;
   const CollisionModel* collisions_;
@@ -214,7 +210,7 @@ class TransitionSweeper {
   // Per path and pair: the deepest sampled separation (-depth) and where.
   std::vector<float> deepest_;
   std::vector<float> deepest_at_;
-  std::vector<char> path_found_;             // Per path: a contact was found.
+  std::vector<char> path_found_;            // Per path: a contact was found.
   std::vector<std::pair<int, int>> found_;  // (path, pair) of every contact.
   PoseBatch poses_;
   CapsuleBatch capsules_;
@@ -229,7 +225,7 @@ class TransitionSweeper {
   std::vector<CapsuleBatch::BlockTest> block_tests_;
   std::vector<float> eighths_;
   std::vector<float> least_;
-  std::vector<int> child_;    // Next-level interval of each half, or -1.
+  std::vector<int> child_;  // Next-level interval of each half, or -1.
   std::vector<Path> one_path_;
   std::vector<std::vector<SweptContact>> one_result_;
   long long poses_evaluated_ = 0;
@@ -241,10 +237,9 @@ class TransitionSweeper {
 // The deepest contact of each pair met while the hand moves from time
 // `start` to `end` of `timeline`: every key-to-key stretch swept as above.
 // SweptContact::time is when it was deepest, to within the sampling.
-std::vector<SweptContact> SweepTimeline(const CollisionModel& collisions,
-                                        const HandModel& model,
-                                        const Timeline& timeline, float start,
-                                        float end, float tolerance);
+std::vector<SweptContact> SweepTimeline(const CollisionModel& collisions, const HandModel& model,
+                                        const Timeline& timeline, float start, float end,
+                                        float tolerance);
 
 }  // namespace dactyl
 

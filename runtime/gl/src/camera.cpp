@@ -16,10 +16,14 @@ constexpr float kMaxPitch = 89.f;
 
 std::string_view ViewName(View view) {
   switch (view) {
-    case View::kViewer: return "viewer";
-    case View::kSigner: return "signer";
-    case View::kSide: return "side";
-    case View::kTop: return "top";
+    case View::kViewer:
+      return "viewer";
+    case View::kSigner:
+      return "signer";
+    case View::kSide:
+      return "side";
+    case View::kTop:
+      return "top";
   }
   return "";
 }
@@ -35,12 +39,24 @@ void Camera::SetView(View view) {
   target_ = {0, kTargetY, 0};
   distance_ = kDefaultDistance;
   switch (view) {
-    case View::kViewer: yaw_ = 0; pitch_ = 0; break;
+    case View::kViewer:
+      yaw_ = 0;
+      pitch_ = 0;
+      break;
     // Over the signer's shoulder: from behind the hand, a little above.
-    case View::kSigner: yaw_ = 180; pitch_ = 20; break;
+    case View::kSigner:
+      yaw_ = 180;
+      pitch_ = 20;
+      break;
     // From the thumb side (the signer's left for a right hand).
-    case View::kSide: yaw_ = 90; pitch_ = 0; break;
-    case View::kTop: yaw_ = 0; pitch_ = kMaxPitch; break;
+    case View::kSide:
+      yaw_ = 90;
+      pitch_ = 0;
+      break;
+    case View::kTop:
+      yaw_ = 0;
+      pitch_ = kMaxPitch;
+      break;
   }
 }
 
@@ -52,8 +68,7 @@ void Camera::Orbit(float dx, float dy, float height) {
 }
 
 void Camera::Pan(float dx, float dy, float height) {
-  const float view_height =
-      2 * distance_ * std::tan(glm::radians(kFovYDegrees) / 2);
+  const float view_height = 2 * distance_ * std::tan(glm::radians(kFovYDegrees) / 2);
   const float metres_per_pixel = view_height / std::max(height, 1.f);
   const glm::mat4 view = ViewMatrix();
   const glm::vec3 right(view[0][0], view[1][0], view[2][0]);
@@ -61,13 +76,9 @@ void Camera::Pan(float dx, float dy, float height) {
   target_ += (-dx * right + dy * up) * metres_per_pixel;
 }
 
-void Camera::Zoom(float steps) {
-  set_distance(distance_ * std::pow(0.9f, steps));
-}
+void Camera::Zoom(float steps) { set_distance(distance_ * std::pow(0.9f, steps)); }
 
-void Camera::set_pitch(float degrees) {
-  pitch_ = std::clamp(degrees, -kMaxPitch, kMaxPitch);
-}
+void Camera::set_pitch(float degrees) { pitch_ = std::clamp(degrees, -kMaxPitch, kMaxPitch); }
 
 void Camera::set_distance(float metres) {
   distance_ = std::clamp(metres, kMinDistance, kMaxDistance);
@@ -81,9 +92,7 @@ glm::vec3 Camera::Eye() const {
   return target_ + direction * distance_;
 }
 
-glm::mat4 Camera::ViewMatrix() const {
-  return glm::lookAt(Eye(), target_, glm::vec3(0, 1, 0));
-}
+glm::mat4 Camera::ViewMatrix() const { return glm::lookAt(Eye(), target_, glm::vec3(0, 1, 0)); }
 
 glm::mat4 Camera::ProjectionMatrix(float aspect) const {
   return glm::perspective(glm::radians(kFovYDegrees), aspect, 0.02f, 10.f);

@@ -64,8 +64,7 @@ GifWriter::~GifWriter() {
   }
 }
 
-Problems GifWriter::Open(const std::string& path, int width, int height,
-                         int delay_cs) {
+Problems GifWriter::Open(const std::string& path, int width, int height, int delay_cs) {
   state_ = std::make_unique<State>();
   state_->path = path;
   state_->width = width;
@@ -116,8 +115,8 @@ Problems GifWriter::AddFrame(const Image& frame) {
     }
     int size = kPaletteSize;
     std::memset(s.palette, 0, sizeof s.palette);
-    if (GifQuantizeBuffer(s.width, s.height, &size, r.data(), g.data(), b.data(),
-                          out.data(), s.palette) == GIF_ERROR) {
+    if (GifQuantizeBuffer(s.width, s.height, &size, r.data(), g.data(), b.data(), out.data(),
+                          s.palette) == GIF_ERROR) {
       Problems p;
       p.AddError(s.path, 0, "cannot build the GIF's palette");
       return p;
@@ -145,10 +144,8 @@ Problems GifWriter::AddFrame(const Image& frame) {
   gcb.TransparentColor = NO_TRANSPARENT_COLOR;
   GifByteType extension[4];
   const size_t length = EGifGCBToExtension(&gcb, extension);
-  if (EGifPutExtension(s.gif, GRAPHICS_EXT_FUNC_CODE, int(length), extension) ==
-          GIF_ERROR ||
-      EGifPutImageDesc(s.gif, 0, 0, s.width, s.height, false, nullptr) ==
-          GIF_ERROR) {
+  if (EGifPutExtension(s.gif, GRAPHICS_EXT_FUNC_CODE, int(length), extension) == GIF_ERROR ||
+      EGifPutImageDesc(s.gif, 0, 0, s.width, s.height, false, nullptr) == GIF_ERROR) {
     return s.Error("cannot write a GIF frame", s.gif->Error);
   }
   for (int y = 0; y < s.height; ++y) {

@@ -104,8 +104,8 @@ constexpr int kFloatsPerOverlayVertex = 6;
 constexpr float kAxisLength = 0.012f;
 
 glm::mat4 ToMat4(const Transform& t) {
-  return glm::mat4(t.x.x, t.x.y, t.x.z, 0, t.y.x, t.y.y, t.y.z, 0, t.z.x,
-                   t.z.y, t.z.z, 0, t.t.x, t.t.y, t.t.z, 1);
+  return glm::mat4(t.x.x, t.x.y, t.x.z, 0, t.y.x, t.y.y, t.y.z, 0, t.z.x, t.z.y, t.z.z, 0, t.t.x,
+                   t.t.y, t.t.z, 1);
 }
 
 void PutVertex(float* out, glm::vec3 p, glm::vec3 color) {
@@ -143,8 +143,7 @@ Problems HandRenderer::Init(const HandModel& model, const std::vector<Mesh>& mes
   }
   std::string error;
   skin_program_ = internal::CompileProgram(kSkinVertex, kSkinFragment, &error);
-  background_program_ =
-      internal::CompileProgram(kBackgroundVertex, kBackgroundFragment, &error);
+  background_program_ = internal::CompileProgram(kBackgroundVertex, kBackgroundFragment, &error);
   line_program_ = internal::CompileProgram(kLineVertex, kLineFragment, &error);
   if (skin_program_ == 0 || background_program_ == 0 || line_program_ == 0) {
     problems.AddError("", 0, "the renderer's shaders do not build: " + error);
@@ -172,8 +171,8 @@ Problems HandRenderer::Init(const HandModel& model, const std::vector<Mesh>& mes
     glGenBuffers(1, &part.ibo);
     glBindVertexArray(part.vao);
     glBindBuffer(GL_ARRAY_BUFFER, part.vbo);
-    glBufferData(GL_ARRAY_BUFFER, interleaved.size() * sizeof(float),
-                 interleaved.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, interleaved.size() * sizeof(float), interleaved.data(),
+                 GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, part.ibo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(uint32_t),
                  mesh.indices.data(), GL_STATIC_DRAW);
@@ -190,20 +189,16 @@ Problems HandRenderer::Init(const HandModel& model, const std::vector<Mesh>& mes
     parents_.push_back(node.parent);
     lengths_.push_back(node.length);
   }
-  overlay_vertices_.assign(
-      meshes.size() * kOverlayVerticesPerNode * kFloatsPerOverlayVertex, 0);
+  overlay_vertices_.assign(meshes.size() * kOverlayVerticesPerNode * kFloatsPerOverlayVertex, 0);
   glGenVertexArrays(1, &overlay_vao_);
   glGenBuffers(1, &overlay_vbo_);
   glBindVertexArray(overlay_vao_);
   glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, overlay_vertices_.size() * sizeof(float),
-               nullptr, GL_DYNAMIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, overlay_vertices_.size() * sizeof(float), nullptr, GL_DYNAMIC_DRAW);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE,
-                        kFloatsPerOverlayVertex * sizeof(float), nullptr);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kFloatsPerOverlayVertex * sizeof(float), nullptr);
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE,
-                        kFloatsPerOverlayVertex * sizeof(float),
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kFloatsPerOverlayVertex * sizeof(float),
                         reinterpret_cast<void*>(3 * sizeof(float)));
   glBindVertexArray(0);
   return problems;
@@ -224,9 +219,8 @@ void HandRenderer::DrawBackground() {
   glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void HandRenderer::DrawInto(const Transform* nodes, const Camera& camera, int x,
-                            int y, int width, int height,
-                            const RenderOptions& options) {
+void HandRenderer::DrawInto(const Transform* nodes, const Camera& camera, int x, int y, int width,
+                            int height, const RenderOptions& options) {
   glViewport(x, y, width, height);
   glScissor(x, y, width, height);
   glEnable(GL_SCISSOR_TEST);
@@ -252,8 +246,7 @@ void HandRenderer::DrawInto(const Transform* nodes, const Camera& camera, int x,
   const glm::mat4 view = camera.ViewMatrix();
   const glm::mat4 view_projection =
       camera.ProjectionMatrix(float(width) / float(std::max(height, 1))) * view;
-  const glm::mat4 mirror =
-      glm::scale(glm::mat4(1), glm::vec3(options.mirror ? -1 : 1, 1, 1));
+  const glm::mat4 mirror = glm::scale(glm::mat4(1), glm::vec3(options.mirror ? -1 : 1, 1, 1));
   // Key light from the camera's upper left, fill from its right.
   const glm::mat3 camera_to_world = glm::transpose(glm::mat3(view));
   const glm::vec3 key = glm::normalize(camera_to_world * glm::vec3(-0.5f, 0.7f, 0.6f));
@@ -264,14 +257,12 @@ void HandRenderer::DrawInto(const Transform* nodes, const Camera& camera, int x,
   const GLint u_model = glGetUniformLocation(skin_program_, "u_model");
   const GLint u_normal = glGetUniformLocation(skin_program_, "u_normal_matrix");
   const GLint u_tint = glGetUniformLocation(skin_program_, "u_tint");
-  glUniformMatrix4fv(glGetUniformLocation(skin_program_, "u_view_projection"), 1,
-                     GL_FALSE, glm::value_ptr(view_projection));
+  glUniformMatrix4fv(glGetUniformLocation(skin_program_, "u_view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(view_projection));
   glUniform3fv(glGetUniformLocation(skin_program_, "u_eye"), 1, glm::value_ptr(eye));
   glUniform1f(glGetUniformLocation(skin_program_, "u_opacity"), options.opacity);
-  glUniform3fv(glGetUniformLocation(skin_program_, "u_key_direction"), 1,
-               glm::value_ptr(key));
-  glUniform3fv(glGetUniformLocation(skin_program_, "u_fill_direction"), 1,
-               glm::value_ptr(fill));
+  glUniform3fv(glGetUniformLocation(skin_program_, "u_key_direction"), 1, glm::value_ptr(key));
+  glUniform3fv(glGetUniformLocation(skin_program_, "u_fill_direction"), 1, glm::value_ptr(fill));
   for (size_t i = 0; i < parts_.size(); ++i) {
     const Part& part = parts_[i];
     if (part.index_count == 0) continue;
@@ -295,8 +286,7 @@ void HandRenderer::DrawInto(const Transform* nodes, const Camera& camera, int x,
   }
 }
 
-void HandRenderer::DrawOverlay(const Transform* nodes,
-                               const glm::mat4& view_projection,
+void HandRenderer::DrawOverlay(const Transform* nodes, const glm::mat4& view_projection,
                                const RenderOptions& options) {
   float* out = overlay_vertices_.data();
   const glm::vec3 bone_color(0.10f, 0.22f, 0.55f);
@@ -321,8 +311,8 @@ void HandRenderer::DrawOverlay(const Transform* nodes,
   glDisable(GL_DEPTH_TEST);
   glEnable(GL_PROGRAM_POINT_SIZE);
   glUseProgram(line_program_);
-  glUniformMatrix4fv(glGetUniformLocation(line_program_, "u_view_projection"), 1,
-                     GL_FALSE, glm::value_ptr(view_projection));
+  glUniformMatrix4fv(glGetUniformLocation(line_program_, "u_view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(view_projection));
   glBindVertexArray(overlay_vao_);
   glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo_);
   glBufferSubData(GL_ARRAY_BUFFER, 0, overlay_vertices_.size() * sizeof(float),

@@ -13,8 +13,8 @@ namespace dactyl::gl {
 
 Image::Image(int w, int h, uint32_t fill) : width(w), height(h) {
   rgba.resize(size_t(w) * h * 4);
-  const uint8_t c[4] = {uint8_t(fill >> 24), uint8_t(fill >> 16),
-                        uint8_t(fill >> 8), uint8_t(fill)};
+  const uint8_t c[4] = {uint8_t(fill >> 24), uint8_t(fill >> 16), uint8_t(fill >> 8),
+                        uint8_t(fill)};
   for (size_t i = 0; i < rgba.size(); i += 4) std::copy(c, c + 4, &rgba[i]);
 }
 
@@ -24,8 +24,8 @@ Problems WritePng(const std::string& path, const Image& image) {
     static_cast<std::string*>(context)->append(static_cast<char*>(data), size);
   };
   if (image.width <= 0 || image.height <= 0 ||
-      !stbi_write_png_to_func(append, &bytes, image.width, image.height, 4,
-                              image.rgba.data(), image.width * 4)) {
+      !stbi_write_png_to_func(append, &bytes, image.width, image.height, 4, image.rgba.data(),
+                              image.width * 4)) {
     Problems problems;
     problems.AddError(path, 0, "cannot encode the PNG image");
     return problems;
@@ -38,13 +38,12 @@ Result<Image> ReadPng(const std::string& path) {
   std::string bytes;
   if (!ReadFile(path, &bytes, &result.problems)) return result;
   int w = 0, h = 0, channels = 0;
-  unsigned char* pixels = stbi_load_from_memory(
-      reinterpret_cast<const unsigned char*>(bytes.data()),
-      static_cast<int>(bytes.size()), &w, &h, &channels, 4);
+  unsigned char* pixels =
+      stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
+                            static_cast<int>(bytes.size()), &w, &h, &channels, 4);
   if (pixels == nullptr) {
     result.problems.AddError(path, 0,
-                             std::string("not a readable image: ") +
-                                 stbi_failure_reason());
+                             std::string("not a readable image: ") + stbi_failure_reason());
     return result;
   }
   Image image;
@@ -68,8 +67,7 @@ ImageDifference CompareImages(const Image& a, const Image& b, int tolerance) {
     d.max_channel_difference = std::max(d.max_channel_difference, worst);
     d.differing_pixels += worst > tolerance;
   }
-  d.differing_fraction =
-      a.rgba.empty() ? 0 : double(d.differing_pixels) / (a.rgba.size() / 4);
+  d.differing_fraction = a.rgba.empty() ? 0 : double(d.differing_pixels) / (a.rgba.size() / 4);
   return d;
 }
 

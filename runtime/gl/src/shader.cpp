@@ -15,8 +15,7 @@ GLuint Compile(GLenum type, const char* source, std::string* error) {
   if (!ok) {
     char log[2048];
     glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    *error = std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-             " shader: " + log;
+    *error = std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader: " + log;
     glDeleteShader(shader);
     return 0;
   }
@@ -25,8 +24,7 @@ GLuint Compile(GLenum type, const char* source, std::string* error) {
 
 }  // namespace
 
-unsigned CompileProgram(const char* vertex, const char* fragment,
-                        std::string* error) {
+unsigned CompileProgram(const char* vertex, const char* fragment, std::string* error) {
   const GLuint vs = Compile(GL_VERTEX_SHADER, vertex, error);
   if (vs == 0) return 0;
   const GLuint fs = Compile(GL_FRAGMENT_SHADER, fragment, error);

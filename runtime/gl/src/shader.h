@@ -9,8 +9,7 @@ namespace dactyl::gl::internal {
 
 // Links a program from vertex and fragment source; 0 with `error` holding
 // the driver's log when compiling or linking fails.
-unsigned CompileProgram(const char* vertex, const char* fragment,
-                        std::string* error);
+unsigned CompileProgram(const char* vertex, const char* fragment, std::string* error);
 
 }  // namespace dactyl::gl::internal
 

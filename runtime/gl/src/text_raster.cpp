@@ -96,16 +96,14 @@ int TextRasterizer::Measure(std::string_view text, float pixel_height) const {
   return int(std::ceil(width));
 }
 
-void TextRasterizer::Draw(std::string_view text, int x, int y,
-                          float pixel_height, uint32_t rgba,
+void TextRasterizer::Draw(std::string_view text, int x, int y, float pixel_height, uint32_t rgba,
                           Image* image) const {
   if (!font_) return;
   const float scale = stbtt_ScaleForPixelHeight(&font_->info, pixel_height);
   int ascent = 0, descent = 0, gap = 0;
   stbtt_GetFontVMetrics(&font_->info, &ascent, &descent, &gap);
   const int baseline = y + int(std::round(ascent * scale));
-  const float color[3] = {float(rgba >> 24 & 255), float(rgba >> 16 & 255),
-                          float(rgba >> 8 & 255)};
+  const float color[3] = {float(rgba >> 24 & 255), float(rgba >> 16 & 255), float(rgba >> 8 & 255)};
   const float alpha = float(rgba & 255) / 255;
   float pen = float(x);
   std::vector<unsigned char> bitmap;
@@ -114,13 +112,11 @@ void TextRasterizer::Draw(std::string_view text, int x, int y,
     int advance = 0, bearing = 0;
     stbtt_GetCodepointHMetrics(&font_->info, int(cp), &advance, &bearing);
     int x0, y0, x1, y1;
-    stbtt_GetCodepointBitmapBox(&font_->info, int(cp), scale, scale, &x0, &y0,
-                                &x1, &y1);
+    stbtt_GetCodepointBitmapBox(&font_->info, int(cp), scale, scale, &x0, &y0, &x1, &y1);
     const int w = x1 - x0, h = y1 - y0;
     if (w > 0 && h > 0) {
       bitmap.assign(size_t(w) * h, 0);
-      stbtt_MakeCodepointBitmap(&font_->info, bitmap.data(), w, h, w, scale,
-                                scale, int(cp));
+      stbtt_MakeCodepointBitmap(&font_->info, bitmap.data(), w, h, w, scale, scale, int(cp));
       const int left = int(std::round(pen)) + x0;
       for (int row = 0; row < h; ++row) {
         const int py = baseline + y0 + row;

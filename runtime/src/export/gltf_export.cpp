@@ -67,8 +67,8 @@ class BufferBuilder {
   // Appends `count` elements of `type` ("VEC3", ...) with `components`
   // floats or uint32s each; returns the accessor index.
   template <typename T>
-  int Add(const T* data, size_t count, int components, const char* type,
-          int component_type, int target, const std::vector<float>* min = nullptr,
+  int Add(const T* data, size_t count, int components, const char* type, int component_type,
+          int target, const std::vector<float>* min = nullptr,
           const std::vector<float>* max = nullptr) {
     while (bin_.size() % 4 != 0) bin_.push_back(0);
     const size_t offset = bin_.size();
@@ -127,28 +127,24 @@ std::vector<float> SampleTimes(float duration, float fps) {
 }  // namespace
 
 GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
-                    const Timeline& timeline, const std::string& text,
-                    const GltfOptions& options) {
+                    const Timeline& timeline, const std::string& text, const GltfOptions& options) {
   const int n = model.node_count();
   const float mirror = options.left ? -1.f : 1.f;
   // x -> -x: positions and normals flip x, triangles their winding; a
   // rotation quaternion (x, y, z, w) becomes (x, -y, -z, w).
   auto mirror_vec = [&](Vec3 v) { return Vec3{v.x * mirror, v.y, v.z}; };
-  auto mirror_quat = [&](Quat q) {
-    return options.left ? Quat{q.x, -q.y, -q.z, q.w} : q;
-  };
+  auto mirror_quat = [&](Quat q) { return options.left ? Quat{q.x, -q.y, -q.z, q.w} : q; };
 
   json gltf;
   gltf["asset"] = {{"version", "2.0"}, {"generator", "Dactyl (dactyl export)"}};
   gltf["scene"] = 0;
   gltf["bufferViews"] = json::array();
   gltf["accessors"] = json::array();
-  gltf["materials"] = json::array(
-      {{{"name", "skin"},
-        {"pbrMetallicRoughness",
-         {{"baseColorFactor", {0.87, 0.64, 0.52, 1.0}},
-          {"metallicFactor", 0.0},
-          {"roughnessFactor", 0.55}}}}});
+  gltf["materials"] = json::array({{{"name", "skin"},
+                                    {"pbrMetallicRoughness",
+                                     {{"baseColorFactor", {0.87, 0.64, 0.52, 1.0}},
+                                      {"metallicFactor", 0.0},
+                                      {"roughnessFactor", 0.55}}}}});
   BufferBuilder buffer(&gltf);
 
   // Meshes, one a node that has one.
@@ -173,17 +169,16 @@ GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
     Bounds(positions.data(), mesh.positions.size(), 3, &lo, &hi);
     const int pos = buffer.Add(positions.data(), mesh.positions.size(), 3, "VEC3", kFloat,
                                kArrayBuffer, &lo, &hi);
-    const int nor = buffer.Add(normals.data(), mesh.normals.size(), 3, "VEC3", kFloat,
-                               kArrayBuffer);
-    const int idx = buffer.Add(indices.data(), indices.size(), 1, "SCALAR", kUnsignedInt,
-                               kElementArrayBuffer);
+    const int nor =
+        buffer.Add(normals.data(), mesh.normals.size(), 3, "VEC3", kFloat, kArrayBuffer);
+    const int idx =
+        buffer.Add(indices.data(), indices.size(), 1, "SCALAR", kUnsignedInt, kElementArrayBuffer);
     mesh_of[i] = static_cast<int>(gltf["meshes"].size());
-    gltf["meshes"].push_back(
-        {{"name", model.nodes()[i].name},
-         {"primitives",
-          {{{"attributes", {{"POSITION", pos}, {"NORMAL", nor}}},
-            {"indices", idx},
-            {"material", 0}}}}});
+    gltf["meshes"].push_back({{"name", model.nodes()[i].name},
+                              {"primitives",
+                               {{{"attributes", {{"POSITION", pos}, {"NORMAL", nor}}},
+                                 {"indices", idx},
+                                 {"material", 0}}}}});
   }
 
   // Every node's local transform at every sample.
@@ -219,10 +214,8 @@ GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
   gltf["nodes"] = json::array();
   for (int i = 0; i < n; ++i) {
     json node = {{"name", model.nodes()[i].name},
-                 {"rotation", {rotations[i][0], rotations[i][1], rotations[i][2],
-                               rotations[i][3]}},
-                 {"translation", {translations[i][0], translations[i][1],
-                                  translations[i][2]}}};
+                 {"rotation", {rotations[i][0], rotations[i][1], rotations[i][2], rotations[i][3]}},
+                 {"translation", {translations[i][0], translations[i][1], translations[i][2]}}};
     if (mesh_of[i] >= 0) node["mesh"] = mesh_of[i];
     gltf["nodes"].push_back(node);
   }
@@ -238,8 +231,7 @@ GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
   gltf["scenes"] = json::array({{{"name", options.name}, {"nodes", roots}}});
 
   // The animation: a sampler a channel, sharing the time accessor.
-  json animation = {{"name", "spelling"}, {"channels", json::array()},
-                    {"samplers", json::array()}};
+  json animation = {{"name", "spelling"}, {"channels", json::array()}, {"samplers", json::array()}};
   const std::vector<float> tmin{times.front()}, tmax{times.back()};
   const int input = buffer.Add(times.data(), samples, 1, "SCALAR", kFloat, 0, &tmin, &tmax);
   auto add_channel = [&](int node, const char* path, const std::vector<float>& values,
@@ -247,9 +239,8 @@ GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
     const int output = buffer.Add(values.data(), samples, components, type, kFloat, 0);
     animation["samplers"].push_back(
         {{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
-    animation["channels"].push_back(
-        {{"sampler", animation["samplers"].size() - 1},
-         {"target", {{"node", node}, {"path", path}}}});
+    animation["channels"].push_back({{"sampler", animation["samplers"].size() - 1},
+                                     {"target", {{"node", node}, {"path", path}}}});
   };
   // Only what moves gets a channel.
   auto varies = [&](const std::vector<float>& v, int components) {
@@ -275,8 +266,8 @@ GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
                        {"hold_end", l.hold_end},
                        {"end", l.end}});
   }
-  animation["extras"] = {{"text", text}, {"letters", letters},
-                         {"hand", options.left ? "left" : "right"}};
+  animation["extras"] = {
+      {"text", text}, {"letters", letters}, {"hand", options.left ? "left" : "right"}};
   if (!animation["channels"].empty()) gltf["animations"] = json::array({animation});
 
   GltfAsset asset;
@@ -309,10 +300,8 @@ Problems WriteGltf(const std::string& path, const GltfAsset& asset) {
     const std::string bin_path = GltfBufferPath(path);
     const size_t slash = bin_path.find_last_of('/');
     json gltf = json::parse(asset.json);
-    gltf["buffers"][0]["uri"] =
-        slash == std::string::npos ? bin_path : bin_path.substr(slash + 1);
-    problems.Append(WriteFileAtomic(
-        bin_path, std::string(asset.bin.begin(), asset.bin.end())));
+    gltf["buffers"][0]["uri"] = slash == std::string::npos ? bin_path : bin_path.substr(slash + 1);
+    problems.Append(WriteFileAtomic(bin_path, std::string(asset.bin.begin(), asset.bin.end())));
     if (problems.HasErrors()) return problems;
     problems.Append(WriteFileAtomic(path, gltf.dump(1)));
     return problems;

@@ -8,10 +8,10 @@
 #include <map>
 #include <set>
 
+#include "dactyl/io/file_util.h"
 #include "dactyl/io/gesture_io.h"
 #include "dactyl/io/release_table_io.h"
 #include "dactyl/motion/speller.h"
-#include "dactyl/io/file_util.h"
 #include "io/json_util.h"
 #include "io/number_format.h"
 #include "io/release_table_entries.h"
@@ -19,8 +19,8 @@
 namespace dactyl {
 namespace {
 
-using nlohmann::json;
 using internal::JsonLines;
+using nlohmann::json;
 
 constexpr const char* kFormat = "dactyl-alphabet";
 constexpr int kVersion = 1;
@@ -77,13 +77,12 @@ void ParseTiming(const json& j, const std::string& path, const JsonLines& lines,
         if (!dof) {
           problems->AddError(path, lines.Of(dof_name),
                              "dof_speeds: unknown DOF '" + dof_name + "'");
-        } else if (!internal::GetNumber(speed, &v) || v < kMinDofSpeed ||
-                   v > kMaxDofSpeed) {
-          problems->AddError(path, lines.Of(dof_name),
-                             "dof_speeds: '" + dof_name + "' must be " +
-                                 RangeText(kMinDofSpeed, kMaxDofSpeed,
-                                           GetDofInfo(*dof).unit == DofUnit::kCentimetres
-                                               ? "cm/s" : "deg/s"));
+        } else if (!internal::GetNumber(speed, &v) || v < kMinDofSpeed || v > kMaxDofSpeed) {
+          problems->AddError(
+              path, lines.Of(dof_name),
+              "dof_speeds: '" + dof_name + "' must be " +
+                  RangeText(kMinDofSpeed, kMaxDofSpeed,
+                            GetDofInfo(*dof).unit == DofUnit::kCentimetres ? "cm/s" : "deg/s"));
         } else {
           timing->dof_speeds[*dof] = static_cast<float>(v);
         }
@@ -95,16 +94,15 @@ void ParseTiming(const json& j, const std::string& path, const JsonLines& lines,
       if (key == f.key) field = &f;
     }
     if (field == nullptr) {
-      problems->AddWarning(path, key_line,
-                           "timing: unknown setting '" + key + "' ignored");
+      problems->AddWarning(path, key_line, "timing: unknown setting '" + key + "' ignored");
       continue;
     }
     double v = 0;
     const bool number = internal::GetNumber(value, &v);
     if (!number || v < field->lo || v > field->hi) {
-      problems->AddError(path, key_line,
-                         "timing: '" + key + "' must be " +
-                             RangeText(field->lo, field->hi, field->unit));
+      problems->AddError(
+          path, key_line,
+          "timing: '" + key + "' must be " + RangeText(field->lo, field->hi, field->unit));
       continue;
     }
     timing->*(field->member) = static_cast<float>(v);
@@ -138,9 +136,8 @@ std::string RoleOf(const Alphabet& alphabet, std::string_view file, int self) {
   return "";
 }
 
-void ParseLetters(const json& j, const std::string& path,
-                  const JsonLines& lines, Alphabet* alphabet,
-                  Problems* problems) {
+void ParseLetters(const json& j, const std::string& path, const JsonLines& lines,
+                  Alphabet* alphabet, Problems* problems) {
   if (!j.is_array()) {
     problems->AddError(path, lines.Of("letters"),
                        "'letters' must be an array of {\"letter\", \"file\"}");
@@ -151,11 +148,10 @@ void ParseLetters(const json& j, const std::string& path,
   int index = 0;
   for (const json& entry : j) {
     const int line = lines.Of("letter", index++);
-    if (!entry.is_object() || !entry.contains("letter") ||
-        !entry["letter"].is_string() || entry["letter"].get<std::string>().empty()) {
-      problems->AddError(path, line,
-                         "letter " + std::to_string(index) +
-                             ": needs a non-empty \"letter\" string");
+    if (!entry.is_object() || !entry.contains("letter") || !entry["letter"].is_string() ||
+        entry["letter"].get<std::string>().empty()) {
+      problems->AddError(
+          path, line, "letter " + std::to_string(index) + ": needs a non-empty \"letter\" string");
       continue;
     }
     Letter letter;
@@ -163,22 +159,19 @@ void ParseLetters(const json& j, const std::string& path,
     letter.file = letter.name + ".xml";
     if (entry.contains("file")) {
       if (!entry["file"].is_string()) {
-        problems->AddError(path, line,
-                           "letter '" + letter.name + "': \"file\" must be a string");
+        problems->AddError(path, line, "letter '" + letter.name + "': \"file\" must be a string");
         continue;
       }
       letter.file = entry["file"].get<std::string>();
     }
     if (HasControlCharacter(letter.name)) {
-      problems->AddError(path, line,
-                         "letter " + std::to_string(index) +
-                             ": the name holds a control character");
+      problems->AddError(
+          path, line, "letter " + std::to_string(index) + ": the name holds a control character");
       continue;
     }
     if (!IsSafeFileName(letter.file)) {
       problems->AddError(path, line,
-                         "letter '" + letter.name + "': file name '" +
-                             letter.file +
+                         "letter '" + letter.name + "': file name '" + letter.file +
                              "' must be a plain name inside the alphabet folder");
       continue;
     }
@@ -186,8 +179,7 @@ void ParseLetters(const json& j, const std::string& path,
         SameFileName(letter.file, alphabet->release_table_file)) {
       problems->AddError(path, line,
                          "letter '" + letter.name + "': file '" + letter.file + "' is " +
-                             RoleOf(*alphabet, letter.file, -1) +
-                             "; give the letter another file");
+                             RoleOf(*alphabet, letter.file, -1) + "; give the letter another file");
       continue;
     }
     if (IsReservedOnWindows(letter.file)) {
@@ -207,8 +199,8 @@ void ParseLetters(const json& j, const std::string& path,
     if (seen_files.count(folded_file)) {
       problems->AddError(path, line,
                          "letter '" + letter.name + "': file '" + letter.file +
-                             "' is already used (line " +
-                             std::to_string(seen_files[folded_file]) + ")");
+                             "' is already used (line " + std::to_string(seen_files[folded_file]) +
+                             ")");
       continue;
     }
     seen_names[folded] = line;
@@ -221,8 +213,7 @@ bool ReadString(const json& manifest, const char* key, const std::string& path,
                 const JsonLines& lines, std::string* out, Problems* problems) {
   if (!manifest.contains(key)) return false;
   if (!manifest[key].is_string()) {
-    problems->AddError(path, lines.Of(key),
-                       std::string("'") + key + "' must be a string");
+    problems->AddError(path, lines.Of(key), std::string("'") + key + "' must be a string");
     return false;
   }
   *out = manifest[key].get<std::string>();
@@ -262,10 +253,8 @@ bool IsReservedOnWindows(std::string_view file) {
 }
 
 bool IsSafeFileName(std::string_view file) {
-  return !file.empty() && file != "." && file != ".." &&
-         file.find('/') == std::string_view::npos &&
-         file.find('\\') == std::string_view::npos &&
-         file.find('\0') == std::string_view::npos;
+  return !file.empty() && file != "." && file != ".." && file.find('/') == std::string_view::npos &&
+         file.find('\\') == std::string_view::npos && file.find('\0') == std::string_view::npos;
 }
 
 static Result<Alphabet> ParseManifestUnguarded(std::string_view text_view,
@@ -280,24 +269,21 @@ static Result<Alphabet> ParseManifestUnguarded(std::string_view text_view,
   const JsonLines lines(text);
   Alphabet alphabet;
   std::string format;
-  if (!ReadString(manifest, "format", path, lines, &format, &problems) ||
-      format != kFormat) {
+  if (!ReadString(manifest, "format", path, lines, &format, &problems) || format != kFormat) {
     problems.AddError(path, lines.Of("format"),
                       std::string("'format' must be \"") + kFormat + "\"");
     return result;
   }
   double version = 0;
-  if (!manifest.contains("version") ||
-      !internal::GetNumber(manifest["version"], &version) || version < 1) {
-    problems.AddError(path, lines.Of("version"),
-                      "'version' must be a positive integer");
+  if (!manifest.contains("version") || !internal::GetNumber(manifest["version"], &version) ||
+      version < 1) {
+    problems.AddError(path, lines.Of("version"), "'version' must be a positive integer");
     return result;
   }
   if (version > kVersion) {
     problems.AddError(path, lines.Of("version"),
                       "version " + internal::FormatFloat(float(version)) +
-                          " is newer than this program reads (" +
-                          std::to_string(kVersion) + ")");
+                          " is newer than this program reads (" + std::to_string(kVersion) + ")");
     return result;
   }
   if (!ReadString(manifest, "name", path, lines, &alphabet.name, &problems)) {
@@ -312,12 +298,10 @@ static Result<Alphabet> ParseManifestUnguarded(std::string_view text_view,
       alphabet.handedness = Handedness::kLeft;
     } else if (handedness != "right") {
       problems.AddError(path, lines.Of("handedness"),
-                        "'handedness' must be \"right\" or \"left\", not '" +
-                            handedness + "'");
+                        "'handedness' must be \"right\" or \"left\", not '" + handedness + "'");
     }
   }
-  if (ReadString(manifest, "release_table", path, lines,
-                 &alphabet.release_table_file, &problems) &&
+  if (ReadString(manifest, "release_table", path, lines, &alphabet.release_table_file, &problems) &&
       !IsSafeFileName(alphabet.release_table_file)) {
     problems.AddError(path, lines.Of("release_table"),
                       "release table file '" + alphabet.release_table_file +
@@ -338,13 +322,11 @@ static Result<Alphabet> ParseManifestUnguarded(std::string_view text_view,
   } else {
     ParseLetters(manifest["letters"], path, lines, &alphabet, &problems);
   }
-  static const std::set<std::string> kKnown = {
-      "format", "version", "name", "language", "handedness",
-      "release_table", "timing", "letters"};
+  static const std::set<std::string> kKnown = {"format",     "version",       "name",   "language",
+                                               "handedness", "release_table", "timing", "letters"};
   for (const auto& [key, value] : manifest.items()) {
     if (!kKnown.count(key)) {
-      problems.AddWarning(path, lines.Of(key),
-                          "unknown key '" + key + "' ignored");
+      problems.AddWarning(path, lines.Of(key), "unknown key '" + key + "' ignored");
     }
   }
   result.value = std::move(alphabet);
@@ -352,8 +334,7 @@ static Result<Alphabet> ParseManifestUnguarded(std::string_view text_view,
 }
 
 Result<Alphabet> ParseManifest(std::string_view text, const std::string& path) {
-  return internal::GuardJson<Alphabet>(
-      path, [&] { return ParseManifestUnguarded(text, path); });
+  return internal::GuardJson<Alphabet>(path, [&] { return ParseManifestUnguarded(text, path); });
 }
 
 // A timing value for JSON: whole numbers as integers ("400", not "400.0"),
@@ -380,8 +361,7 @@ std::string FormatManifest(const Alphabet& alphabet) {
   nlohmann::ordered_json dof_speeds = nlohmann::ordered_json::object();
   for (int i = 0; i < kDofCount; ++i) {
     if (alphabet.timing.dof_speeds[i] > 0) {
-      dof_speeds[std::string(GetDofInfo(i).name)] =
-          TimingNumber(alphabet.timing.dof_speeds[i]);
+      dof_speeds[std::string(GetDofInfo(i).name)] = TimingNumber(alphabet.timing.dof_speeds[i]);
     }
   }
   timing["dof_speeds"] = dof_speeds;
@@ -427,19 +407,16 @@ Result<Alphabet> LoadAlphabet(const std::string& dir, FileStamps* stamps) {
     }
   }
 
-  const std::string table_path =
-      JoinPath(dir, alphabet.release_table_file);
+  const std::string table_path = JoinPath(dir, alphabet.release_table_file);
   std::string table_text;
   bool missing = false;
   Problems table_problems;
   if (alphabet.release_table_read_only) {
     // Its name is another file's (reported by ParseManifest).
-  } else if (!ReadFile(table_path, &table_text, &table_problems, kMaxReleaseTableBytes,
-                       &missing)) {
+  } else if (!ReadFile(table_path, &table_text, &table_problems, kMaxReleaseTableBytes, &missing)) {
     if (missing) {
       stamp(alphabet.release_table_file, FileStamp{});
-      result.problems.AddWarning(table_path, 0,
-                                 "no release table: every release is played");
+      result.problems.AddWarning(table_path, 0, "no release table: every release is played");
     } else {
       for (const Problem& p : table_problems) {
         result.problems.AddError(p.path, p.line,
@@ -453,8 +430,7 @@ Result<Alphabet> LoadAlphabet(const std::string& dir, FileStamps* stamps) {
   } else {
     stamp(alphabet.release_table_file, StampOf(table_text));
     std::vector<internal::ReleaseEntry> entries;
-    if (!internal::ParseReleaseEntries(table_text, table_path, &entries,
-                                       &table_problems)) {
+    if (!internal::ParseReleaseEntries(table_text, table_path, &entries, &table_problems)) {
       // Not even its XML reads: writing would lose whatever it holds.
       alphabet.release_table_read_only = true;
     }
@@ -501,8 +477,7 @@ Problems ValidateAlphabet(const Alphabet& alphabet, const std::string& dir) {
       const Letter& b = alphabet.letters[k];
       if (b.loaded && a.gesture == b.gesture) {
         problems.AddWarning(JoinPath(dir, b.file), 0,
-                            "gesture of '" + b.name + "' is identical to '" +
-                                a.name + "'");
+                            "gesture of '" + b.name + "' is identical to '" + a.name + "'");
       }
     }
   }
@@ -513,12 +488,12 @@ Problems CheckFileRoles(const Alphabet& alphabet, const std::string& dir) {
   Problems problems;
   const std::string manifest_path = JoinPath(dir, kManifestFileName);
   if (!IsSafeFileName(alphabet.release_table_file)) {
-    problems.AddError(manifest_path, 0, "unsafe release table file name '" +
-                                            alphabet.release_table_file + "'");
+    problems.AddError(manifest_path, 0,
+                      "unsafe release table file name '" + alphabet.release_table_file + "'");
   } else if (SameFileName(alphabet.release_table_file, kManifestFileName)) {
-    problems.AddError(manifest_path, 0, "the release table's file '" +
-                                            alphabet.release_table_file +
-                                            "' is the manifest's own file");
+    problems.AddError(manifest_path, 0,
+                      "the release table's file '" + alphabet.release_table_file +
+                          "' is the manifest's own file");
   }
   // Names and files counted once; LetterProblem (which looks at every
   // letter) only says what is wrong with a letter found wrong, so that a
@@ -539,15 +514,15 @@ Problems CheckFileRoles(const Alphabet& alphabet, const std::string& dir) {
         !SameFileName(letter.file, alphabet.release_table_file)) {
       continue;
     }
-    const std::string problem = LetterProblem(alphabet, letter.name, letter.file,
-                                              static_cast<int>(i));
+    const std::string problem =
+        LetterProblem(alphabet, letter.name, letter.file, static_cast<int>(i));
     if (!problem.empty()) problems.AddError(manifest_path, 0, problem);
   }
   return problems;
 }
 
-std::string LetterProblem(const Alphabet& alphabet, std::string_view name,
-                          std::string_view file, int self) {
+std::string LetterProblem(const Alphabet& alphabet, std::string_view name, std::string_view file,
+                          int self) {
   const std::string shown(name.substr(0, 64));
   if (name.empty()) return "a letter needs a name (one or more characters)";
   if (HasControlCharacter(name)) return "a letter name cannot hold a control character";
@@ -557,8 +532,7 @@ std::string LetterProblem(const Alphabet& alphabet, std::string_view name,
   }
   const std::string folded = FoldForMatching(name);
   for (size_t i = 0; i < alphabet.letters.size(); ++i) {
-    if (static_cast<int>(i) != self &&
-        FoldForMatching(alphabet.letters[i].name) == folded) {
+    if (static_cast<int>(i) != self && FoldForMatching(alphabet.letters[i].name) == folded) {
       return "the alphabet already has " + alphabet.letters[i].name +
              " (letters match case-insensitively)";
     }
@@ -570,8 +544,7 @@ std::string LetterProblem(const Alphabet& alphabet, std::string_view name,
   return "";
 }
 
-Problems SaveAlphabetReleaseTable(const std::string& dir, const Alphabet& alphabet,
-                                  bool* written) {
+Problems SaveAlphabetReleaseTable(const std::string& dir, const Alphabet& alphabet, bool* written) {
   if (written != nullptr) *written = false;
   Problems problems = CheckFileRoles(alphabet, dir);
   if (problems.HasErrors()) return problems;
@@ -585,13 +558,11 @@ Problems SaveAlphabetReleaseTable(const std::string& dir, const Alphabet& alphab
   return SaveReleaseTable(path, alphabet.release_table, written);
 }
 
-Problems SaveAlphabet(const std::string& dir, const Alphabet& alphabet,
-                      SaveReport* report) {
+Problems SaveAlphabet(const std::string& dir, const Alphabet& alphabet, SaveReport* report) {
   Problems problems = CheckFileRoles(alphabet, dir);
   if (problems.HasErrors()) return problems;
   if (!IsDirectory(dir) && mkdir(dir.c_str(), 0755) != 0) {
-    problems.AddError(dir, 0,
-                      std::string("cannot create folder: ") + std::strerror(errno));
+    problems.AddError(dir, 0, std::string("cannot create folder: ") + std::strerror(errno));
     return problems;
   }
   SaveReport local;
@@ -600,14 +571,12 @@ Problems SaveAlphabet(const std::string& dir, const Alphabet& alphabet,
     problems.Append(p);
   };
   bool written = false;
-  Problems p = WriteFileIfChanged(
-      JoinPath(dir, kManifestFileName), FormatManifest(alphabet),
-      &written);
+  Problems p =
+      WriteFileIfChanged(JoinPath(dir, kManifestFileName), FormatManifest(alphabet), &written);
   count(p, written);
   for (const Letter& letter : alphabet.letters) {
     if (!letter.loaded) continue;  // Never overwrite a file we could not read.
-    p = SaveGesture(JoinPath(dir, letter.file), letter.gesture,
-                    &written);
+    p = SaveGesture(JoinPath(dir, letter.file), letter.gesture, &written);
     count(p, written);
   }
   p = SaveAlphabetReleaseTable(dir, alphabet, &written);

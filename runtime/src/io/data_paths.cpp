@@ -22,8 +22,7 @@ bool Exists(const std::string& path) {
 }
 
 bool HoldsData(const std::string& dir) {
-  return !dir.empty() && Exists(JoinPath(dir, "alphabets")) &&
-         Exists(JoinPath(dir, "assets"));
+  return !dir.empty() && Exists(JoinPath(dir, "alphabets")) && Exists(JoinPath(dir, "assets"));
 }
 
 std::string ExecutableDir() {
@@ -49,15 +48,13 @@ std::string FindDataDir(const std::string& explicit_dir) {
   return "";
 }
 
-std::string ResolveAlphabetDir(const std::string& arg,
-                               const std::string& data_dir) {
+std::string ResolveAlphabetDir(const std::string& arg, const std::string& data_dir) {
   // An existing folder (or file) is what the user means, even without a
   // manifest: swapping it for the bundled alphabet of the same name would
   // let --write replace the bundled files.
   if (Exists(arg)) return arg;
   if (!data_dir.empty() && IsSafeFileName(arg)) {
-    const std::string bundled =
-        JoinPath(JoinPath(data_dir, "alphabets"), arg);
+    const std::string bundled = JoinPath(JoinPath(data_dir, "alphabets"), arg);
     if (Exists(JoinPath(bundled, kManifestFileName))) return bundled;
   }
   return arg;

@@ -14,8 +14,8 @@
 
 namespace dactyl {
 
-bool ReadFile(const std::string& path, std::string* out, Problems* problems,
-              size_t max_bytes, bool* missing) {
+bool ReadFile(const std::string& path, std::string* out, Problems* problems, size_t max_bytes,
+              bool* missing) {
   if (missing != nullptr) *missing = false;
   // O_NONBLOCK: opening a FIFO without a writer would wait forever.
   const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
@@ -24,8 +24,7 @@ bool ReadFile(const std::string& path, std::string* out, Problems* problems,
       *missing = true;
       return false;
     }
-    problems->AddError(path, 0,
-                       std::string("cannot open: ") + std::strerror(errno));
+    problems->AddError(path, 0, std::string("cannot open: ") + std::strerror(errno));
     return false;
   }
   struct stat st;
@@ -38,8 +37,7 @@ bool ReadFile(const std::string& path, std::string* out, Problems* problems,
   fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   if (static_cast<size_t>(st.st_size) > max_bytes) {
     problems->AddError(path, 0,
-                       "file too large (" + std::to_string(st.st_size) +
-                           " bytes; the limit is " +
+                       "file too large (" + std::to_string(st.st_size) + " bytes; the limit is " +
                            std::to_string(max_bytes) + ")");
     close(fd);
     return false;
@@ -51,8 +49,7 @@ bool ReadFile(const std::string& path, std::string* out, Problems* problems,
     const ssize_t n = read(fd, buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
-      problems->AddError(path, 0,
-                         std::string("cannot read: ") + std::strerror(errno));
+      problems->AddError(path, 0, std::string("cannot read: ") + std::strerror(errno));
       close(fd);
       return false;
     }
@@ -129,8 +126,8 @@ Problems WriteFileAtomic(const std::string& requested, const std::string& conten
         return problems;
       }
       if (folder.empty() || target.compare(0, folder.size() + 1, folder + "/") != 0) {
-        problems.AddError(requested, 0, "not written: a link to a file outside its folder (" +
-                                            target + ")");
+        problems.AddError(requested, 0,
+                          "not written: a link to a file outside its folder (" + target + ")");
         return problems;
       }
       path = target;
@@ -157,8 +154,7 @@ Problems WriteFileAtomic(const std::string& requested, const std::string& conten
   name.push_back('\0');
   const int fd = mkstemp(name.data());
   if (fd < 0) {
-    problems.AddError(requested, 0,
-                      std::string("cannot write: ") + std::strerror(errno));
+    problems.AddError(requested, 0, std::string("cannot write: ") + std::strerror(errno));
     return problems;
   }
   const std::string temp(name.data());
@@ -183,14 +179,12 @@ Problems WriteFileAtomic(const std::string& requested, const std::string& conten
   }
   if (fsync(fd) != 0) return fail("cannot flush to disk");
   if (close(fd) != 0) {
-    problems.AddError(requested, 0,
-                      std::string("cannot close: ") + std::strerror(errno));
+    problems.AddError(requested, 0, std::string("cannot close: ") + std::strerror(errno));
     unlink(temp.c_str());
     return problems;
   }
   if (rename(temp.c_str(), path.c_str()) != 0) {
-    problems.AddError(requested, 0,
-                      std::string("cannot replace: ") + std::strerror(errno));
+    problems.AddError(requested, 0, std::string("cannot replace: ") + std::strerror(errno));
     unlink(temp.c_str());
     return problems;
   }
@@ -203,8 +197,7 @@ Problems WriteFileAtomic(const std::string& requested, const std::string& conten
   return problems;
 }
 
-Problems WriteFileIfChanged(const std::string& path, const std::string& content,
-                            bool* written) {
+Problems WriteFileIfChanged(const std::string& path, const std::string& content, bool* written) {
   if (written != nullptr) *written = false;
   std::string existing;
   Problems ignored;

@@ -21,15 +21,14 @@ using tinyxml2::XMLElement;
 // Reads the 21 DOF elements of one <phase>; `number` is 1-based. A value
 // outside its DOF's limits is an error, read as the nearest limit and
 // counted in `clamped`; true when no other error was found.
-bool ParsePhase(const XMLElement& element, int number, const std::string& path,
-                Phase* phase, Problems* problems, int* clamped) {
+bool ParsePhase(const XMLElement& element, int number, const std::string& path, Phase* phase,
+                Problems* problems, int* clamped) {
   const std::string context = "phase " + std::to_string(number) + ": ";
   const int errors_before = problems->ErrorCount();
   const int clamped_before = *clamped;
   std::array<bool, kDofCount> seen{};
   int last = -1;
-  for (const tinyxml2::XMLAttribute* a = element.FirstAttribute(); a;
-       a = a->Next()) {
+  for (const tinyxml2::XMLAttribute* a = element.FirstAttribute(); a; a = a->Next()) {
     problems->AddError(path, element.GetLineNum(),
                        context + "unexpected attribute '" + a->Name() + "'");
   }
@@ -39,8 +38,7 @@ bool ParsePhase(const XMLElement& element, int number, const std::string& path,
     const int line = e->GetLineNum();
     const std::optional<int> dof = FindDof(e->Name());
     if (!dof) {
-      problems->AddError(path, line, context + "unknown element <" +
-                                         std::string(e->Name()) + ">");
+      problems->AddError(path, line, context + "unknown element <" + std::string(e->Name()) + ">");
       continue;
     }
     const std::string name(GetDofInfo(*dof).name);
@@ -50,16 +48,14 @@ bool ParsePhase(const XMLElement& element, int number, const std::string& path,
     }
     seen[*dof] = true;
     if (*dof < last) {
-      problems->AddError(
-          path, line,
-          context + "<" + name + "> comes after <" +
-              std::string(GetDofInfo(last).name) +
-              ">; the DOFs must follow the DTD's order");
+      problems->AddError(path, line,
+                         context + "<" + name + "> comes after <" +
+                             std::string(GetDofInfo(last).name) +
+                             ">; the DOFs must follow the DTD's order");
     }
     last = std::max(last, *dof);
     if (e->FirstChildElement() != nullptr) {
-      problems->AddError(path, line,
-                         context + "<" + name + "> must hold only a number");
+      problems->AddError(path, line, context + "<" + name + "> must hold only a number");
       continue;
     }
     const char* text = e->GetText();
@@ -74,8 +70,7 @@ bool ParsePhase(const XMLElement& element, int number, const std::string& path,
         std::string(text).substr(0, 40) + (std::strlen(text) > 40 ? "..." : "");
     if (!internal::ParseFloat(text, &value, &out_of_range)) {
       if (!out_of_range) {
-        problems->AddError(path, line,
-                           context + "<" + name + ">: not a number: '" + shown + "'");
+        problems->AddError(path, line, context + "<" + name + ">: not a number: '" + shown + "'");
         continue;
       }
       // A well-formed number too large (or too small) for a float.
@@ -84,13 +79,11 @@ bool ParsePhase(const XMLElement& element, int number, const std::string& path,
     }
     if (!(value >= info.min && value <= info.max)) {
       const float limit = value < info.min ? info.min : info.max;
-      problems->AddError(path, line,
-                         context + "value " +
-                             (out_of_range ? "'" + shown + "'" : internal::FormatFloat(value)) +
-                             " out of range for " + name + " (" +
-                             internal::FormatFloat(info.min) + ".." +
-                             internal::FormatFloat(info.max) + "); read as " +
-                             internal::FormatFloat(limit));
+      problems->AddError(
+          path, line,
+          context + "value " + (out_of_range ? "'" + shown + "'" : internal::FormatFloat(value)) +
+              " out of range for " + name + " (" + internal::FormatFloat(info.min) + ".." +
+              internal::FormatFloat(info.max) + "); read as " + internal::FormatFloat(limit));
       value = limit;
       ++*clamped;
     }
@@ -99,8 +92,7 @@ bool ParsePhase(const XMLElement& element, int number, const std::string& path,
   for (int i = 0; i < kDofCount; ++i) {
     if (!seen[i]) {
       problems->AddError(path, element.GetLineNum(),
-                         context + "missing <" +
-                             std::string(GetDofInfo(i).name) + ">");
+                         context + "missing <" + std::string(GetDofInfo(i).name) + ">");
     }
   }
   return problems->ErrorCount() - errors_before == *clamped - clamped_before;
@@ -111,11 +103,9 @@ bool ParsePhase(const XMLElement& element, int number, const std::string& path,
 Result<Gesture> ParseGesture(std::string_view xml, const std::string& path) {
   Result<Gesture> result;
   tinyxml2::XMLDocument doc;
-  const XMLElement* root =
-      internal::ParseXmlRoot(doc, xml, path, "gesture", &result.problems);
+  const XMLElement* root = internal::ParseXmlRoot(doc, xml, path, "gesture", &result.problems);
   if (root == nullptr) return result;
-  for (const tinyxml2::XMLAttribute* a = root->FirstAttribute(); a;
-       a = a->Next()) {
+  for (const tinyxml2::XMLAttribute* a = root->FirstAttribute(); a; a = a->Next()) {
     result.problems.AddError(path, root->GetLineNum(),
                              std::string("unexpected attribute '") + a->Name() +
                                  "' on <gesture> (metadata belongs in the "
@@ -125,18 +115,17 @@ Result<Gesture> ParseGesture(std::string_view xml, const std::string& path) {
   Gesture gesture;
   int number = 0;
   int clamped = 0;  // Values read as their limit: errors that still give a gesture.
-  for (const XMLElement* e = root->FirstChildElement(); e != nullptr;
-       e = e->NextSiblingElement()) {
+  for (const XMLElement* e = root->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     if (std::string_view(e->Name()) != "phase") {
-      result.problems.AddError(path, e->GetLineNum(),
-                               std::string("unexpected <") + e->Name() +
-                                   "> in <gesture>; expected <phase>");
+      result.problems.AddError(
+          path, e->GetLineNum(),
+          std::string("unexpected <") + e->Name() + "> in <gesture>; expected <phase>");
       continue;
     }
     if (number == kMaxPhasesPerGesture) {
-      result.problems.AddError(path, e->GetLineNum(),
-                               "too many phases: a gesture may have at most " +
-                                   std::to_string(kMaxPhasesPerGesture));
+      result.problems.AddError(
+          path, e->GetLineNum(),
+          "too many phases: a gesture may have at most " + std::to_string(kMaxPhasesPerGesture));
       break;
     }
     Phase phase;
@@ -145,10 +134,9 @@ Result<Gesture> ParseGesture(std::string_view xml, const std::string& path) {
     }
   }
   if (number < kMinPhasesPerGesture) {
-    result.problems.AddError(
-        path, root->GetLineNum(),
-        "a gesture needs at least 2 phases (a hold and a release), found " +
-            std::to_string(number));
+    result.problems.AddError(path, root->GetLineNum(),
+                             "a gesture needs at least 2 phases (a hold and a release), found " +
+                                 std::to_string(number));
   }
   if (result.problems.ErrorCount() == clamped) result.value = std::move(gesture);
   return result;
@@ -167,8 +155,7 @@ std::string FormatGesture(const Gesture& gesture) {
     out += "  <phase>\n";
     for (int i = 0; i < kDofCount; ++i) {
       const std::string name(GetDofInfo(i).name);
-      out += "    <" + name + ">" + internal::FormatFloat(phase[i]) + "</" +
-             name + ">\n";
+      out += "    <" + name + ">" + internal::FormatFloat(phase[i]) + "</" + name + ">\n";
     }
     out += "  </phase>\n";
   }
@@ -176,8 +163,7 @@ std::string FormatGesture(const Gesture& gesture) {
   return out;
 }
 
-Problems SaveGesture(const std::string& path, const Gesture& gesture,
-                     bool* written) {
+Problems SaveGesture(const std::string& path, const Gesture& gesture, bool* written) {
   return WriteFileIfChanged(path, FormatGesture(gesture), written);
 }
 

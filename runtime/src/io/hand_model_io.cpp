@@ -6,8 +6,8 @@
 #include <iterator>
 #include <map>
 
-#include "dactyl/model/dof.h"
 #include "dactyl/io/file_util.h"
+#include "dactyl/model/dof.h"
 #include "io/json_util.h"
 
 namespace dactyl {
@@ -63,16 +63,19 @@ bool ParseAxis(const std::string& text, int* axis, float* sign) {
     *sign = -1;
     t.remove_prefix(1);
   }
-  if (t == "x") *axis = 0;
-  else if (t == "y") *axis = 1;
-  else if (t == "z") *axis = 2;
-  else return false;
+  if (t == "x")
+    *axis = 0;
+  else if (t == "y")
+    *axis = 1;
+  else if (t == "z")
+    *axis = 2;
+  else
+    return false;
   return true;
 }
 
-bool ParseChannel(const json& j, const std::string& context,
-                  const std::string& path, int line, float dip_factor,
-                  Channel* out, Problems* problems) {
+bool ParseChannel(const json& j, const std::string& context, const std::string& path, int line,
+                  float dip_factor, Channel* out, Problems* problems) {
   auto error = [&](const std::string& message) {
     problems->AddError(path, line, context + message);
     return false;
@@ -85,33 +88,26 @@ bool ParseChannel(const json& j, const std::string& context,
   if (!dof) return error("unknown DOF '" + dof_name + "'");
   const bool rotate = j.contains("rotate");
   if (rotate == j.contains("translate")) {
-    return error("channel of " + dof_name +
-                 " needs exactly one of \"rotate\" and \"translate\"");
+    return error("channel of " + dof_name + " needs exactly one of \"rotate\" and \"translate\"");
   }
   for (const auto& [key, value] : j.items()) {
-    if (key != "dof" && key != "rotate" && key != "translate" &&
-        key != "scale" && key != "dip") {
-      problems->AddWarning(path, line,
-                           context + "channel of " + dof_name +
-                               ": unknown key '" + key + "' ignored");
+    if (key != "dof" && key != "rotate" && key != "translate" && key != "scale" && key != "dip") {
+      problems->AddWarning(
+          path, line, context + "channel of " + dof_name + ": unknown key '" + key + "' ignored");
     }
   }
   const json& axis_json = rotate ? j["rotate"] : j["translate"];
   float sign = 1;
-  if (!axis_json.is_string() ||
-      !ParseAxis(axis_json.get<std::string>(), &out->axis, &sign)) {
-    return error("channel of " + dof_name +
-                 ": axis must be one of x, y, z, -x, -y, -z");
+  if (!axis_json.is_string() || !ParseAxis(axis_json.get<std::string>(), &out->axis, &sign)) {
+    return error("channel of " + dof_name + ": axis must be one of x, y, z, -x, -y, -z");
   }
   const bool is_cm = GetDofInfo(*dof).unit == DofUnit::kCentimetres;
   if (rotate == is_cm) {
-    return error(std::string("channel of ") + dof_name + ": a " +
-                 (is_cm ? "length" : "angle") + " can only " +
-                 (is_cm ? "translate" : "rotate"));
+    return error(std::string("channel of ") + dof_name + ": a " + (is_cm ? "length" : "angle") +
+                 " can only " + (is_cm ? "translate" : "rotate"));
   }
   double scale = 1;
-  if (j.contains("scale") &&
-      (!internal::GetNumber(j["scale"], &scale) || std::fabs(scale) > 100)) {
+  if (j.contains("scale") && (!internal::GetNumber(j["scale"], &scale) || std::fabs(scale) > 100)) {
     return error("channel of " + dof_name + ": 'scale' must be a number");
   }
   if (j.contains("dip") && !j["dip"].is_boolean()) {
@@ -120,15 +116,14 @@ bool ParseChannel(const json& j, const std::string& context,
   const bool dip = j.contains("dip") && j["dip"].get<bool>();
   out->kind = rotate ? Channel::Kind::kRotate : Channel::Kind::kTranslate;
   out->dof = *dof;
-  out->scale = sign * float(scale) * (dip ? dip_factor : 1.f) *
-               (rotate ? 1.f : kCmToM);
+  out->scale = sign * float(scale) * (dip ? dip_factor : 1.f) * (rotate ? 1.f : kCmToM);
   return true;
 }
 
 }  // namespace
 
 static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
-                                          const std::string& path) {
+                                                 const std::string& path) {
   Result<HandModel> result;
   Problems& problems = result.problems;
   const std::string text(text_view);
@@ -136,8 +131,7 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
   if (!internal::ParseJsonObject(text, path, &j, &problems)) return result;
   const internal::JsonLines lines(text);
   auto is_string = [&](const char* key, const char* value) {
-    return j.contains(key) && j[key].is_string() &&
-           j[key].get<std::string>() == value;
+    return j.contains(key) && j[key].is_string() && j[key].get<std::string>() == value;
   };
   if (!is_string("format", kFormat)) {
     problems.AddError(path, lines.Of("format"),
@@ -149,9 +143,8 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
     problems.AddError(path, lines.Of("version"), "'version' must be 1");
     return result;
   }
-  static const char* const kKnown[] = {"format",       "version",     "units",
-                                       "comment",      "hand_length", "hand_breadth",
-                                       "dip_factor",   "nodes"};
+  static const char* const kKnown[] = {"format",      "version",      "units",      "comment",
+                                       "hand_length", "hand_breadth", "dip_factor", "nodes"};
   for (const auto& [key, value] : j.items()) {
     if (std::find(std::begin(kKnown), std::end(kKnown), key) == std::end(kKnown)) {
       problems.AddWarning(path, lines.Of(key), "unknown key '" + key + "' ignored");
@@ -163,10 +156,8 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
   }
   double dip_factor = 1;
   if (j.contains("dip_factor") &&
-      (!internal::GetNumber(j["dip_factor"], &dip_factor) || dip_factor < 0 ||
-       dip_factor > 2)) {
-    problems.AddError(path, lines.Of("dip_factor"),
-                      "'dip_factor' must be a number in 0..2");
+      (!internal::GetNumber(j["dip_factor"], &dip_factor) || dip_factor < 0 || dip_factor > 2)) {
+    problems.AddError(path, lines.Of("dip_factor"), "'dip_factor' must be a number in 0..2");
     return result;
   }
   if (!j.contains("nodes") || !j["nodes"].is_array() || j["nodes"].empty()) {
@@ -193,14 +184,11 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
     HandNode node;
     node.name = n["name"].get<std::string>();
     const std::string context = "node '" + node.name + "': ";
-    static const char* const kNodeKeys[] = {"name",   "parent", "offset",
-                                            "rest_rotation", "channels",
-                                            "length", "radius", "mesh"};
+    static const char* const kNodeKeys[] = {"name",     "parent", "offset", "rest_rotation",
+                                            "channels", "length", "radius", "mesh"};
     for (const auto& [key, value] : n.items()) {
-      if (std::find(std::begin(kNodeKeys), std::end(kNodeKeys), key) ==
-          std::end(kNodeKeys)) {
-        problems.AddWarning(path, line,
-                            context + "unknown key '" + key + "' ignored");
+      if (std::find(std::begin(kNodeKeys), std::end(kNodeKeys), key) == std::end(kNodeKeys)) {
+        problems.AddWarning(path, line, context + "unknown key '" + key + "' ignored");
       }
     }
     if (index_of.count(node.name)) {
@@ -208,19 +196,16 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
       continue;
     }
     if (n.contains("parent") && !n["parent"].is_null()) {
-      const std::string parent =
-          n["parent"].is_string() ? n["parent"].get<std::string>() : "";
+      const std::string parent = n["parent"].is_string() ? n["parent"].get<std::string>() : "";
       const auto it = index_of.find(parent);
       if (it == index_of.end()) {
         problems.AddError(path, line,
-                          context + "parent '" + parent +
-                              "' must be a node listed before it");
+                          context + "parent '" + parent + "' must be a node listed before it");
         continue;
       }
       node.parent = it->second;
     } else if (!first) {
-      problems.AddError(path, line,
-                        context + "only the first node may have no parent");
+      problems.AddError(path, line, context + "only the first node may have no parent");
       continue;
     }
     Vec3 offset;
@@ -231,20 +216,19 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
     node.offset = offset * kMmToM;
     Vec3 rest;
     if (n.contains("rest_rotation") && !GetVec3(n["rest_rotation"], &rest)) {
-      problems.AddError(path, line,
-                        context + "'rest_rotation' must be [x, y, z] in degrees");
+      problems.AddError(path, line, context + "'rest_rotation' must be [x, y, z] in degrees");
       continue;
     }
     node.has_rest = rest.x != 0 || rest.y != 0 || rest.z != 0;
     node.rest = RotationZ(rest.z) * RotationY(rest.y) * RotationX(rest.x);
     double length = 0, radius = 0;
-    if ((n.contains("length") && !internal::GetNumber(n["length"], &length)) ||
-        length < 0 || length > kMaxMm) {
+    if ((n.contains("length") && !internal::GetNumber(n["length"], &length)) || length < 0 ||
+        length > kMaxMm) {
       problems.AddError(path, line, context + "'length' must be a length in mm");
       continue;
     }
-    if ((n.contains("radius") && !internal::GetNumber(n["radius"], &radius)) ||
-        radius < 0 || radius > kMaxMm) {
+    if ((n.contains("radius") && !internal::GetNumber(n["radius"], &radius)) || radius < 0 ||
+        radius > kMaxMm) {
       problems.AddError(path, line, context + "'radius' must be a length in mm");
       continue;
     }
@@ -267,16 +251,16 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
         Channel channel;
         const bool has_dof = c.is_object() && c.contains("dof");
         const int channel_line = has_dof ? lines.Of("dof", channel_occurrence++) : 0;
-        if (!ParseChannel(c, context, path, channel_line ? channel_line : line,
-                          float(dip_factor), &channel, &problems)) {
+        if (!ParseChannel(c, context, path, channel_line ? channel_line : line, float(dip_factor),
+                          &channel, &problems)) {
           channels_ok = false;
           continue;
         }
         // The collision sweep's speed bounds take every joint's distance
         // from the points it turns from the model's lengths: a joint may
         // not slide. Only the root moves the whole hand, before it turns.
-        const bool turned = !node.channels.empty() &&
-                            node.channels.back().kind == Channel::Kind::kRotate;
+        const bool turned =
+            !node.channels.empty() && node.channels.back().kind == Channel::Kind::kRotate;
         if (channel.kind == Channel::Kind::kTranslate && (!first || turned)) {
           problems.AddError(path, channel_line ? channel_line : line,
                             context + "channel of " + std::string(GetDofInfo(channel.dof).name) +
@@ -299,8 +283,7 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
     }
     if (!used) {
       problems.AddWarning(path, 0,
-                          "DOF " + std::string(GetDofInfo(dof).name) +
-                              " drives no channel");
+                          "DOF " + std::string(GetDofInfo(dof).name) + " drives no channel");
     }
   }
   HandModel model;
@@ -313,8 +296,7 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
 }
 
 Result<HandModel> ParseHandModel(std::string_view text, const std::string& path) {
-  return internal::GuardJson<HandModel>(
-      path, [&] { return ParseHandModelUnguarded(text, path); });
+  return internal::GuardJson<HandModel>(path, [&] { return ParseHandModelUnguarded(text, path); });
 }
 
 Result<HandModel> LoadHandModel(const std::string& path) {

@@ -7,8 +7,8 @@
 
 namespace dactyl::internal {
 
-bool ParseJsonObject(const std::string& text, const std::string& path,
-                     nlohmann::json* out, Problems* problems) {
+bool ParseJsonObject(const std::string& text, const std::string& path, nlohmann::json* out,
+                     Problems* problems) {
   try {
     *out = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
@@ -57,8 +57,8 @@ JsonLines::JsonLines(const std::string& text) {
     i = end;
     // Only a key is followed by a colon.
     size_t next = end + 1;
-    while (next < n && (text[next] == ' ' || text[next] == '\t' || text[next] == '\n' ||
-                        text[next] == '\r')) {
+    while (next < n &&
+           (text[next] == ' ' || text[next] == '\t' || text[next] == '\n' || text[next] == '\r')) {
       ++next;
     }
     if (next < n && text[next] == ':') {
@@ -69,8 +69,7 @@ JsonLines::JsonLines(const std::string& text) {
 
 int JsonLines::Of(std::string_view key, int occurrence) const {
   const auto it = lines_.find(std::string(key));
-  if (it == lines_.end() || occurrence < 0 ||
-      occurrence >= static_cast<int>(it->second.size())) {
+  if (it == lines_.end() || occurrence < 0 || occurrence >= static_cast<int>(it->second.size())) {
     return 0;
   }
   return it->second[occurrence];

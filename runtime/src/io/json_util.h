@@ -17,8 +17,8 @@ namespace dactyl::internal {
 
 // Parses `text` as one JSON object into `out`; false after an error naming
 // the line.
-bool ParseJsonObject(const std::string& text, const std::string& path,
-                     nlohmann::json* out, Problems* problems);
+bool ParseJsonObject(const std::string& text, const std::string& path, nlohmann::json* out,
+                     Problems* problems);
 
 // Finds where keys are written in a JSON text: one pass over the text when
 // made, so that asking for each of many keys stays linear.

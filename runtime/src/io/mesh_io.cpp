@@ -28,8 +28,8 @@ int LineInMessage(const std::string& message) {
     size_t i = at + 4;
     while (i < message.size() && (message[i] == ':' || message[i] == ' ')) ++i;
     int line = 0;
-    const auto [end, ec] = std::from_chars(
-        message.data() + i, message.data() + message.size(), line);
+    const auto [end, ec] =
+        std::from_chars(message.data() + i, message.data() + message.size(), line);
     if (ec == std::errc() && end != message.data() + i && line > 0) return line;
   }
   return 0;
@@ -54,11 +54,11 @@ void ForEachLine(std::string_view text, F line) {
 
 // Adds each line of a tinyobjloader message as a problem. Messages that
 // ParseObjMesh reports better itself (with the right line) are left out.
-void AddMessages(const std::string& text, Severity severity,
-                 const std::string& path, Problems* problems) {
-  static const char* const kReportedBetter[] = {
-      "Vertex indices out of bounds", "Vertex normal indices out of bounds",
-      "Degenerated face found"};
+void AddMessages(const std::string& text, Severity severity, const std::string& path,
+                 Problems* problems) {
+  static const char* const kReportedBetter[] = {"Vertex indices out of bounds",
+                                                "Vertex normal indices out of bounds",
+                                                "Degenerated face found"};
   ForEachLine(text, [&](int, std::string_view message) {
     while (!message.empty() && message.back() == ' ') message.remove_suffix(1);
     // tinyobjloader ends some messages with "\n." or "\n\n".
@@ -83,8 +83,8 @@ struct ObjStatements {
 bool IsBlank(char c) { return c == ' ' || c == '\t'; }
 
 // Checks the first three numbers of a `v` or `vn` statement.
-void CheckNumbers(std::string_view rest, const char* what,
-                  const std::string& path, int line, Problems* problems) {
+void CheckNumbers(std::string_view rest, const char* what, const std::string& path, int line,
+                  Problems* problems) {
   for (int k = 0; k < 3; ++k) {
     while (!rest.empty() && IsBlank(rest.front())) rest.remove_prefix(1);
     size_t n = 0;
@@ -92,39 +92,31 @@ void CheckNumbers(std::string_view rest, const char* what,
     std::string_view token = rest.substr(0, n);
     rest.remove_prefix(n);
     if (token.empty()) {
-      problems->AddError(path, line,
-                         std::string(what) + " needs three numbers");
+      problems->AddError(path, line, std::string(what) + " needs three numbers");
       return;
     }
     std::string_view digits = token;
     if (digits.size() > 1 && digits.front() == '+') digits.remove_prefix(1);
     double value = 0;
-    const auto [end, ec] =
-        std::from_chars(digits.data(), digits.data() + digits.size(), value);
-    if (ec == std::errc::invalid_argument ||
-        end != digits.data() + digits.size()) {
-      problems->AddError(
-          path, line,
-          std::string(what) + ": '" + std::string(token) + "' is not a number");
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (ec == std::errc::invalid_argument || end != digits.data() + digits.size()) {
+      problems->AddError(path, line,
+                         std::string(what) + ": '" + std::string(token) + "' is not a number");
       continue;
     }
     // Too small to tell from 0 is fine; too large is infinite.
     const size_t e = digits.find_first_of("eE");
-    const bool tiny = ec == std::errc::result_out_of_range &&
-                      e != std::string_view::npos && e + 1 < digits.size() &&
-                      digits[e + 1] == '-';
-    if (!tiny &&
-        (ec == std::errc::result_out_of_range || !std::isfinite(value) ||
-         std::fabs(value) > std::numeric_limits<float>::max())) {
-      problems->AddError(path, line,
-                         std::string(what) + ": '" + std::string(token) +
-                             "' is not a finite number");
+    const bool tiny = ec == std::errc::result_out_of_range && e != std::string_view::npos &&
+                      e + 1 < digits.size() && digits[e + 1] == '-';
+    if (!tiny && (ec == std::errc::result_out_of_range || !std::isfinite(value) ||
+                  std::fabs(value) > std::numeric_limits<float>::max())) {
+      problems->AddError(
+          path, line, std::string(what) + ": '" + std::string(token) + "' is not a finite number");
     }
   }
 }
 
-ObjStatements ScanObj(std::string_view text, const std::string& path,
-                      Problems* problems) {
+ObjStatements ScanObj(std::string_view text, const std::string& path, Problems* problems) {
   ObjStatements found;
   ForEachLine(text, [&](int line, std::string_view s) {
     while (!s.empty() && IsBlank(s.front())) s.remove_prefix(1);
@@ -145,8 +137,7 @@ ObjStatements ScanObj(std::string_view text, const std::string& path,
       } else if (corners >= 3) {
         found.face_lines.push_back(line);
       } else {
-        problems->AddWarning(path, line,
-                             "face with fewer than three corners ignored");
+        problems->AddWarning(path, line, "face with fewer than three corners ignored");
       }
     }
   });
@@ -162,9 +153,8 @@ struct Triangles {
 
 // Splits tinyobjloader's faces into triangles, and reports the faces that
 // refer to missing vertices or normals on their lines.
-void CollectTriangles(const std::vector<tinyobj::shape_t>& shapes,
-                      const ObjStatements& statements, int vertex_count,
-                      int normal_count, const std::string& path,
+void CollectTriangles(const std::vector<tinyobj::shape_t>& shapes, const ObjStatements& statements,
+                      int vertex_count, int normal_count, const std::string& path,
                       Triangles* triangles, Problems* problems) {
   size_t faces = 0;
   for (const tinyobj::shape_t& shape : shapes) {
@@ -224,9 +214,7 @@ float Length(Vec3 a) { return std::hypot(a.x, a.y, a.z); }
 template <size_t N>
 struct FloatsKey {
   float v[N];
-  bool operator==(const FloatsKey& o) const {
-    return std::memcmp(v, o.v, sizeof v) == 0;
-  }
+  bool operator==(const FloatsKey& o) const { return std::memcmp(v, o.v, sizeof v) == 0; }
 };
 template <size_t N>
 FloatsKey<N> MakeKey(const float (&v)[N]) {
@@ -273,13 +261,11 @@ Positions ConvertPositions(const std::vector<tinyobj::real_t>& mm) {
 // Smooth normals: at each position, the normals of the triangles around it
 // weighted by their angle there (which does not depend on how the faces
 // were split into triangles). Indexed by position id.
-std::vector<Vec3> SmoothNormals(const Positions& positions,
-                                const std::vector<int>& corners) {
+std::vector<Vec3> SmoothNormals(const Positions& positions, const std::vector<int>& corners) {
   std::vector<Vec3> sum(positions.metres.size());
   for (size_t t = 0; t + 2 < corners.size(); t += 3) {
     const int v[3] = {corners[t], corners[t + 1], corners[t + 2]};
-    const Vec3 p[3] = {positions.metres[v[0]], positions.metres[v[1]],
-                       positions.metres[v[2]]};
+    const Vec3 p[3] = {positions.metres[v[0]], positions.metres[v[1]], positions.metres[v[2]]};
     const Vec3 n = Cross(p[1] - p[0], p[2] - p[0]);
     const float length = Length(n);
     if (!(length > 0)) continue;
@@ -287,8 +273,7 @@ std::vector<Vec3> SmoothNormals(const Positions& positions,
       const Vec3 a = p[(k + 1) % 3] - p[k], b = p[(k + 2) % 3] - p[k];
       const float la = Length(a), lb = Length(b);
       if (!(la > 0 && lb > 0)) continue;
-      const float angle =
-          std::acos(std::fmax(-1.f, std::fmin(1.f, Dot(a, b) / (la * lb))));
+      const float angle = std::acos(std::fmax(-1.f, std::fmin(1.f, Dot(a, b) / (la * lb))));
       Vec3& s = sum[positions.id[v[k]]];
       s = s + n * (angle / length);
     }
@@ -325,8 +310,8 @@ Result<Mesh> ParseObjMesh(std::string_view obj, const std::string& path) {
   const int normal_count = static_cast<int>(attrib.normals.size() / 3);
 
   Triangles triangles;
-  CollectTriangles(reader.GetShapes(), statements, vertex_count, normal_count,
-                   path, &triangles, &problems);
+  CollectTriangles(reader.GetShapes(), statements, vertex_count, normal_count, path, &triangles,
+                   &problems);
   const std::vector<int>& corners = triangles.corners;
   const std::vector<int>& corner_normals = triangles.normals;
   if (problems.HasErrors()) return result;
@@ -344,9 +329,8 @@ Result<Mesh> ParseObjMesh(std::string_view obj, const std::string& path) {
                  float(attrib.normals[3 * i + 2])};
     file_normals[i] = Normalized(n, {});
     if (Length(file_normals[i]) == 0) {
-      const int line = i < static_cast<int>(statements.normal_lines.size())
-                           ? statements.normal_lines[i]
-                           : 0;
+      const int line =
+          i < static_cast<int>(statements.normal_lines.size()) ? statements.normal_lines[i] : 0;
       problems.AddWarning(path, line, "zero normal replaced by a computed one");
     }
   }
@@ -372,8 +356,8 @@ Result<Mesh> ParseObjMesh(std::string_view obj, const std::string& path) {
       normal = Normalized(smooth[positions.id[v]], {0, 1, 0});
     }
     const float key[6] = {p.x, p.y, p.z, normal.x, normal.y, normal.z};
-    const auto [it, added] = vertex_of.emplace(
-        MakeKey(key), static_cast<uint32_t>(mesh.positions.size()));
+    const auto [it, added] =
+        vertex_of.emplace(MakeKey(key), static_cast<uint32_t>(mesh.positions.size()));
     if (added) {
       mesh.positions.push_back(p);
       mesh.normals.push_back(normal);
@@ -391,12 +375,10 @@ Result<Mesh> LoadObjMesh(const std::string& path) {
   return ParseObjMesh(text, path);
 }
 
-Result<std::vector<Mesh>> LoadHandMeshes(const HandModel& model,
-                                         const std::string& model_path) {
+Result<std::vector<Mesh>> LoadHandMeshes(const HandModel& model, const std::string& model_path) {
   Result<std::vector<Mesh>> result;
   const size_t slash = model_path.find_last_of('/');
-  const std::string dir =
-      slash == std::string::npos ? "" : model_path.substr(0, slash + 1);
+  const std::string dir = slash == std::string::npos ? "" : model_path.substr(0, slash + 1);
   std::vector<Mesh> meshes(model.nodes().size());
   for (size_t i = 0; i < meshes.size(); ++i) {
     const HandNode& node = model.nodes()[i];

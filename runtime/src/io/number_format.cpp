@@ -16,9 +16,7 @@ std::string FormatFloat(float value) {
 
 bool ParseFloat(std::string_view text, float* value, bool* out_of_range) {
   if (out_of_range != nullptr) *out_of_range = false;
-  auto is_space = [](char c) {
-    return c == ' ' || c == '\t' || c == '\n' || c == '\r';
-  };
+  auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
   while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
   while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
   if (!text.empty() && text.front() == '+') {
@@ -30,8 +28,7 @@ bool ParseFloat(std::string_view text, float* value, bool* out_of_range) {
   const char c = text.front() == '-' && text.size() > 1 ? text[1] : text.front();
   if (!(c >= '0' && c <= '9') && c != '.') return false;
   float parsed = 0;
-  const auto result =
-      std::from_chars(text.data(), text.data() + text.size(), parsed);
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), parsed);
   if (result.ptr != text.data() + text.size()) return false;
   if (result.ec == std::errc::result_out_of_range) {
     if (out_of_range != nullptr) *out_of_range = true;
@@ -43,8 +40,6 @@ bool ParseFloat(std::string_view text, float* value, bool* out_of_range) {
   return true;
 }
 
-double FloatToShortDouble(float value) {
-  return std::strtod(FormatFloat(value).c_str(), nullptr);
-}
+double FloatToShortDouble(float value) { return std::strtod(FormatFloat(value).c_str(), nullptr); }
 
 }  // namespace dactyl::internal

@@ -22,8 +22,7 @@ struct ReleaseEntry {
 // Every well-formed entry; problems for the others. False when the file as
 // a whole cannot be read.
 bool ParseReleaseEntries(std::string_view xml, const std::string& path,
-                         std::vector<ReleaseEntry>* entries,
-                         Problems* problems);
+                         std::vector<ReleaseEntry>* entries, Problems* problems);
 
 }  // namespace dactyl::internal
 

@@ -13,11 +13,9 @@ namespace dactyl {
 namespace internal {
 
 bool ParseReleaseEntries(std::string_view xml, const std::string& path,
-                         std::vector<ReleaseEntry>* entries,
-                         Problems* problems) {
+                         std::vector<ReleaseEntry>* entries, Problems* problems) {
   tinyxml2::XMLDocument doc;
-  const tinyxml2::XMLElement* root =
-      ParseXmlRoot(doc, xml, path, "release-table", problems);
+  const tinyxml2::XMLElement* root = ParseXmlRoot(doc, xml, path, "release-table", problems);
   if (root == nullptr) return false;
   CheckNoStrayText(*root, path, "", problems);
   std::map<std::pair<std::string, std::string>, ReleaseEntry> seen;
@@ -36,16 +34,15 @@ bool ParseReleaseEntries(std::string_view xml, const std::string& path,
     const char* to = e->Attribute("to");
     if (from == nullptr || to == nullptr || *from == '\0' || *to == '\0') {
       problems->AddError(path, line,
-                         "<" + name + "> needs non-empty 'from' and 'to' "
-                         "attributes");
+                         "<" + name +
+                             "> needs non-empty 'from' and 'to' "
+                             "attributes");
       continue;
     }
-    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a;
-         a = a->Next()) {
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
       const std::string attribute = a->Name();
       if (attribute != "from" && attribute != "to") {
-        problems->AddWarning(path, line,
-                             "unknown attribute '" + attribute + "' ignored");
+        problems->AddWarning(path, line, "unknown attribute '" + attribute + "' ignored");
       }
     }
     ReleaseEntry entry{from, to, name == "skip", line};
@@ -56,12 +53,11 @@ bool ParseReleaseEntries(std::string_view xml, const std::string& path,
       if (it->second.skip != entry.skip) {
         problems->AddError(path, line,
                            "pair " + entry.from + " -> " + entry.to +
-                               " is both skipped and released (see " + where +
-                               ")");
+                               " is both skipped and released (see " + where + ")");
       } else {
-        problems->AddWarning(path, line,
-                             "pair " + entry.from + " -> " + entry.to +
-                                 " is listed twice (see " + where + ")");
+        problems->AddWarning(
+            path, line,
+            "pair " + entry.from + " -> " + entry.to + " is listed twice (see " + where + ")");
       }
       continue;
     }
@@ -73,8 +69,7 @@ bool ParseReleaseEntries(std::string_view xml, const std::string& path,
 
 }  // namespace internal
 
-Result<ReleaseTable> ParseReleaseTable(std::string_view xml,
-                                       const std::string& path) {
+Result<ReleaseTable> ParseReleaseTable(std::string_view xml, const std::string& path) {
   Result<ReleaseTable> result;
   std::vector<internal::ReleaseEntry> entries;
   if (!internal::ParseReleaseEntries(xml, path, &entries, &result.problems)) {
@@ -101,15 +96,14 @@ std::string FormatReleaseTable(const ReleaseTable& table) {
       "<!-- Pairs not listed play the release phase. -->\n"
       "<release-table>\n";
   for (const auto& [from, to] : table.skipped_pairs()) {
-    out += "  <skip from=\"" + internal::EscapeXml(from) + "\" to=\"" +
-           internal::EscapeXml(to) + "\"/>\n";
+    out += "  <skip from=\"" + internal::EscapeXml(from) + "\" to=\"" + internal::EscapeXml(to) +
+           "\"/>\n";
   }
   out += "</release-table>\n";
   return out;
 }
 
-Problems SaveReleaseTable(const std::string& path, const ReleaseTable& table,
-                          bool* written) {
+Problems SaveReleaseTable(const std::string& path, const ReleaseTable& table, bool* written) {
   return WriteFileIfChanged(path, FormatReleaseTable(table), written);
 }
 

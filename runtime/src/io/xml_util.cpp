@@ -8,20 +8,28 @@ namespace {
 
 const char* Describe(tinyxml2::XMLError error) {
   switch (error) {
-    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "empty document";
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+      return "empty document";
     case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
       return "element not closed, or closed by another tag";
-    case tinyxml2::XML_ERROR_PARSING_ELEMENT: return "malformed element";
-    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: return "malformed attribute";
-    case tinyxml2::XML_ERROR_PARSING_TEXT: return "malformed text";
-    case tinyxml2::XML_ERROR_PARSING_CDATA: return "malformed CDATA section";
-    case tinyxml2::XML_ERROR_PARSING_COMMENT: return "malformed comment";
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+      return "malformed element";
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+      return "malformed attribute";
+    case tinyxml2::XML_ERROR_PARSING_TEXT:
+      return "malformed text";
+    case tinyxml2::XML_ERROR_PARSING_CDATA:
+      return "malformed CDATA section";
+    case tinyxml2::XML_ERROR_PARSING_COMMENT:
+      return "malformed comment";
     case tinyxml2::XML_ERROR_PARSING_DECLARATION:
       return "malformed declaration";
-    case tinyxml2::XML_ERROR_PARSING_UNKNOWN: return "malformed markup";
+    case tinyxml2::XML_ERROR_PARSING_UNKNOWN:
+      return "malformed markup";
     case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED:
       return "elements nested too deeply";
-    default: return "XML syntax error";
+    default:
+      return "XML syntax error";
   }
 }
 
@@ -36,10 +44,8 @@ bool IsBlank(const char* text) {
 
 }  // namespace
 
-const tinyxml2::XMLElement* ParseXmlRoot(tinyxml2::XMLDocument& doc,
-                                         std::string_view xml,
-                                         const std::string& path,
-                                         const char* root_name,
+const tinyxml2::XMLElement* ParseXmlRoot(tinyxml2::XMLDocument& doc, std::string_view xml,
+                                         const std::string& path, const char* root_name,
                                          Problems* problems) {
   const tinyxml2::XMLError error = doc.Parse(xml.data(), xml.size());
   if (error != tinyxml2::XML_SUCCESS) {
@@ -53,17 +59,16 @@ const tinyxml2::XMLElement* ParseXmlRoot(tinyxml2::XMLDocument& doc,
     return nullptr;
   }
   if (std::string_view(root->Name()) != root_name) {
-    problems->AddError(path, root->GetLineNum(),
-                       std::string("root element is <") + root->Name() +
-                           ">, expected <" + root_name + ">");
+    problems->AddError(
+        path, root->GetLineNum(),
+        std::string("root element is <") + root->Name() + ">, expected <" + root_name + ">");
     return nullptr;
   }
   return root;
 }
 
-void CheckNoStrayText(const tinyxml2::XMLElement& element,
-                      const std::string& path, const std::string& context,
-                      Problems* problems) {
+void CheckNoStrayText(const tinyxml2::XMLElement& element, const std::string& path,
+                      const std::string& context, Problems* problems) {
   for (const tinyxml2::XMLNode* node = element.FirstChild(); node != nullptr;
        node = node->NextSibling()) {
     if (const tinyxml2::XMLText* text = node->ToText()) {
@@ -72,8 +77,7 @@ void CheckNoStrayText(const tinyxml2::XMLElement& element,
         const size_t first = shown.find_first_not_of(" \t\r\n");
         const size_t last = shown.find_last_not_of(" \t\r\n");
         shown = shown.substr(first, std::min<size_t>(last - first + 1, 40));
-        problems->AddError(path, node->GetLineNum(),
-                           context + "unexpected text '" + shown + "'");
+        problems->AddError(path, node->GetLineNum(), context + "unexpected text '" + shown + "'");
       }
     }
   }
@@ -83,12 +87,23 @@ std::string EscapeXml(std::string_view text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;

@@ -51,9 +51,7 @@ std::optional<int> FindDof(std::string_view name) {
   return std::nullopt;
 }
 
-std::string_view UnitSymbol(DofUnit unit) {
-  return unit == DofUnit::kDegrees ? "deg" : "cm";
-}
+std::string_view UnitSymbol(DofUnit unit) { return unit == DofUnit::kDegrees ? "deg" : "cm"; }
 
 bool IsWithinLimits(const Phase& phase) {
   for (int i = 0; i < kDofCount; ++i) {

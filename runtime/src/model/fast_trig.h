@@ -21,20 +21,15 @@ __attribute__((always_inline)) inline void SinCosLanes(V a, V* s, V* c) {
   const I kSign = I{} + static_cast<int>(0x80000000u);
   const V two_over_pi = a * 0.636619772367581343f;
   // Round to the nearest quadrant: truncate after adding 0.5 with a's sign.
-  const V half =
-      (V)((I)(V{} + 0.5f) | ((I)two_over_pi & kSign));
+  const V half = (V)((I)(V{} + 0.5f) | ((I)two_over_pi & kSign));
   const I qi = __builtin_convertvector(two_over_pi + half, I);
   const V q = __builtin_convertvector(qi, V);
   // pi/2 split in two parts for an exact-enough range reduction.
   const V r = (a - q * 1.5707962513f) - q * 7.5497894159e-08f;  // |r| <= pi/4
   const V r2 = r * r;
   const V sr =
-      r + r * r2 *
-              (-1.f / 6 +
-               r2 * (1.f / 120 + r2 * (-1.f / 5040 + r2 * (1.f / 362880))));
-  const V cr =
-      1 + r2 * (-0.5f +
-                r2 * (1.f / 24 + r2 * (-1.f / 720 + r2 * (1.f / 40320))));
+      r + r * r2 * (-1.f / 6 + r2 * (1.f / 120 + r2 * (-1.f / 5040 + r2 * (1.f / 362880))));
+  const V cr = 1 + r2 * (-0.5f + r2 * (1.f / 24 + r2 * (-1.f / 720 + r2 * (1.f / 40320))));
   // Odd quadrants swap sine and cosine; quadrants 2, 3 negate the sine and
   // 1, 2 the cosine.
   const I swap = -(qi & 1);
@@ -55,12 +50,10 @@ __attribute__((always_inline)) inline void SinCosWithinPi(V a, V* s, V* c) {
   const V sh =
       h * (0.999999995699f +
            u * (-0.166666579478f +
-                u * (0.00833305017067f +
-                     u * (-0.000198090174087f + u * 2.60510763533e-6f))));
-  const V ch =
-      0.999999953028f +
-      u * (-0.499999047778f +
-           u * (0.0416635731602f + u * (-0.00138536295362f + u * 2.315241666e-5f)));
+                u * (0.00833305017067f + u * (-0.000198090174087f + u * 2.60510763533e-6f))));
+  const V ch = 0.999999953028f +
+               u * (-0.499999047778f +
+                    u * (0.0416635731602f + u * (-0.00138536295362f + u * 2.315241666e-5f)));
   *s = 2 * sh * ch;
   *c = (ch - sh) * (ch + sh);
 }

@@ -64,8 +64,7 @@ DACTYL_NO_TREE_VECTORIZE void ChannelValues(const ChannelFactor* factors, int co
 namespace {
 
 // The FK body, inlined into one kernel per instruction set.
-__attribute__((always_inline)) inline void Kernel(const HandModel* model,
-                                                  const Phase* phase,
+__attribute__((always_inline)) inline void Kernel(const HandModel* model, const Phase* phase,
                                                   Transform* output) {
   const Channel* channels = model->channels().data();
   const ChannelFactor* factors = model->channel_factors().data();
@@ -119,9 +118,15 @@ __attribute__((always_inline)) inline void Kernel(const HandModel* model,
         const Channel& ch = channels[k];
         if (ch.kind == Channel::Kind::kRotate) {
           switch (ch.axis) {
-            case 0: Turn(m.y, m.z, sin_v[k], cos_v[k]); break;
-            case 1: Turn(m.z, m.x, sin_v[k], cos_v[k]); break;
-            default: Turn(m.x, m.y, sin_v[k], cos_v[k]); break;
+            case 0:
+              Turn(m.y, m.z, sin_v[k], cos_v[k]);
+              break;
+            case 1:
+              Turn(m.z, m.x, sin_v[k], cos_v[k]);
+              break;
+            default:
+              Turn(m.x, m.y, sin_v[k], cos_v[k]);
+              break;
           }
         } else {
           const V4 axis = ch.axis == 0 ? m.x : ch.axis == 1 ? m.y : m.z;
@@ -145,30 +150,25 @@ __attribute__((always_inline)) inline void Kernel(const HandModel* model,
   }
 }
 
-void PortableKernel(const HandModel* model, const Phase* phase,
-                    Transform* output) {
+void PortableKernel(const HandModel* model, const Phase* phase, Transform* output) {
   Kernel(model, phase, output);
 }
 
 // AVX2 and FMA (x86-64-v3): the same code, fused multiply-adds and
 // three-operand instructions.
-DACTYL_AVX2_TARGET void Avx2Kernel(
-    const HandModel* model, const Phase* phase, Transform* output) {
+DACTYL_AVX2_TARGET void Avx2Kernel(const HandModel* model, const Phase* phase, Transform* output) {
   Kernel(model, phase, output);
 }
-
 
 }  // namespace
 
 bool ForwardKinematicsUsesAvx2() { return internal::CpuHasAvx2(); }
 
 bool ForwardKinematicsJob::Validate() const {
-  return model != nullptr && phase != nullptr && output != nullptr &&
-         model->node_count() > 0 && model->node_count() <= kMaxNodes &&
-         output_size >= model->node_count() &&
+  return model != nullptr && phase != nullptr && output != nullptr && model->node_count() > 0 &&
+         model->node_count() <= kMaxNodes && output_size >= model->node_count() &&
          model->channel_count() <= kMaxChannels;
 }
-
 
 bool ForwardKinematicsJob::Run() const {
   if (!Validate()) return false;
@@ -180,8 +180,8 @@ bool ForwardKinematicsJob::Run() const {
   return true;
 }
 
-bool ComputeForwardKinematics(const HandModel& model, const Phase& phase,
-                              Transform* output, int output_size) {
+bool ComputeForwardKinematics(const HandModel& model, const Phase& phase, Transform* output,
+                              int output_size) {
   ForwardKinematicsJob job;
   job.model = &model;
   job.phase = &phase;

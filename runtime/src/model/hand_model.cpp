@@ -26,21 +26,18 @@ bool HandModel::Set(std::vector<HandNode> nodes, float dip_factor) {
       }
       channels.push_back(c);
       constexpr float kDegToRad = 0.0174532925199432958f;
-      factors.push_back(
-          {c.dof, c.scale * (c.kind == Channel::Kind::kRotate ? kDegToRad : 1.f)});
+      factors.push_back({c.dof, c.scale * (c.kind == Channel::Kind::kRotate ? kDegToRad : 1.f)});
     }
     begin.push_back(static_cast<int>(channels.size()));
     auto rotates_about = [&](size_t k, int axis) {
-      return node.channels[k].kind == Channel::Kind::kRotate &&
-             node.channels[k].axis == axis;
+      return node.channels[k].kind == Channel::Kind::kRotate && node.channels[k].axis == axis;
     };
     JointShape shape = JointShape::kGeneric;
     if (node.parent >= 0 && !node.has_rest) {
-      if (node.offset.x == 0 && node.offset.z == 0 &&
-          node.channels.size() == 1 && rotates_about(0, 0)) {
+      if (node.offset.x == 0 && node.offset.z == 0 && node.channels.size() == 1 &&
+          rotates_about(0, 0)) {
         shape = JointShape::kHinge;
-      } else if (node.channels.size() == 2 && rotates_about(0, 2) &&
-                 rotates_about(1, 0)) {
+      } else if (node.channels.size() == 2 && rotates_about(0, 2) && rotates_about(1, 0)) {
         shape = JointShape::kKnuckle;
       }
     }

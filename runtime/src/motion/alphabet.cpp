@@ -10,9 +10,7 @@ int Alphabet::FindLetter(std::string_view name) const {
   return -1;
 }
 
-std::string_view HandednessName(Handedness h) {
-  return h == Handedness::kRight ? "right" : "left";
-}
+std::string_view HandednessName(Handedness h) { return h == Handedness::kRight ? "right" : "left"; }
 
 ReleaseSkipShare CountSkippedReleases(const Alphabet& alphabet) {
   ReleaseSkipShare share;

@@ -19,8 +19,7 @@ inline float Ease(float s, bool from_stop, bool to_stop) {
 }
 
 // Samples segment [keys[k], keys[k + 1]] at `time`.
-TimelineSample SampleSegment(const Timeline& timeline, int k, float time,
-                             Phase* pose) {
+TimelineSample SampleSegment(const Timeline& timeline, int k, float time, Phase* pose) {
   const std::vector<TimelineKey>& keys = timeline.keys;
   if (keys.size() == 1) {
     *pose = keys[0].pose;
@@ -41,17 +40,15 @@ TimelineSample SampleSegment(const Timeline& timeline, int k, float time,
 
 // The segment [keys[k], keys[k + 1]] holding `time`, by binary search.
 int FindSegment(const std::vector<TimelineKey>& keys, float time) {
-  const auto after = std::upper_bound(
-      keys.begin(), keys.end(), time,
-      [](float t, const TimelineKey& key) { return t < key.time; });
+  const auto after = std::upper_bound(keys.begin(), keys.end(), time,
+                                      [](float t, const TimelineKey& key) { return t < key.time; });
   const int k = static_cast<int>(after - keys.begin()) - 1;
   return std::clamp(k, 0, std::max(0, static_cast<int>(keys.size()) - 2));
 }
 
 }  // namespace
 
-TimelineSample SampleTimeline(const Timeline& timeline, float time,
-                              Phase* pose) {
+TimelineSample SampleTimeline(const Timeline& timeline, float time, Phase* pose) {
   if (timeline.keys.empty()) {
     *pose = Phase{};
     return {};

@@ -39,8 +39,7 @@ class LetterMatcher {
   }
 
   // The letter starting at graphemes[begin] and how many graphemes it takes.
-  std::pair<int, int> Match(const std::vector<Grapheme>& graphemes,
-                            int begin) const {
+  std::pair<int, int> Match(const std::vector<Grapheme>& graphemes, int begin) const {
     const int available = static_cast<int>(graphemes.size()) - begin;
     for (int n = std::min(max_graphemes_, available); n >= 1; --n) {
       std::string key;
@@ -73,8 +72,12 @@ std::vector<Token> Tokenize(std::string_view text, const Alphabet& alphabet) {
     token.length = g.length;
     int used = 1;
     switch (g.kind) {
-      case GraphemeKind::kSpace: token.kind = Token::Kind::kWordBreak; break;
-      case GraphemeKind::kClauseStop: token.kind = Token::Kind::kClause; break;
+      case GraphemeKind::kSpace:
+        token.kind = Token::Kind::kWordBreak;
+        break;
+      case GraphemeKind::kClauseStop:
+        token.kind = Token::Kind::kClause;
+        break;
       case GraphemeKind::kSentenceStop:
         token.kind = Token::Kind::kSentence;
         break;
@@ -90,8 +93,8 @@ std::vector<Token> Tokenize(std::string_view text, const Alphabet& alphabet) {
           token.letter_id = id;
         } else {
           token.kind = Token::Kind::kSkipped;
-          token.reason = id >= 0 ? SkippedText::Reason::kLetterNotLoaded
-                                 : SkippedText::Reason::kNotInAlphabet;
+          token.reason =
+              id >= 0 ? SkippedText::Reason::kLetterNotLoaded : SkippedText::Reason::kNotInAlphabet;
         }
         const Grapheme& last = graphemes[i + used - 1];
         token.length = last.offset + last.length - g.offset;
@@ -108,9 +111,7 @@ std::vector<Token> Tokenize(std::string_view text, const Alphabet& alphabet) {
 class TimelineBuilder {
  public:
   TimelineBuilder(const TimingSettings& timing, float speed)
-      : pace_(SecondsPerUnit(timing)),
-        min_transition_(timing.min_transition),
-        speed_(speed) {}
+      : pace_(SecondsPerUnit(timing)), min_transition_(timing.min_transition), speed_(speed) {}
 
   Timeline& timeline() { return timeline_; }
   float time() const { return time_; }
@@ -120,9 +121,7 @@ class TimelineBuilder {
     Add(pose, letter, phase, true);
   }
   void MoveTo(const Phase& pose, int letter, int phase, bool stop) {
-    time_ += TransitionDuration(timeline_.keys.back().pose, pose, pace_,
-                                min_transition_) /
-             speed_;
+    time_ += TransitionDuration(timeline_.keys.back().pose, pose, pace_, min_transition_) / speed_;
     Add(pose, letter, phase, stop);
   }
   // Stays at the last key's pose for `seconds` at speed 1.
@@ -156,30 +155,26 @@ class TimelineBuilder {
 // The phase moved sideways by `offset_cm`, kept inside hand_tx's limits.
 Phase Slid(Phase phase, float offset_cm) {
   const DofInfo& tx = GetDofInfo(Dof::kHandTx);
-  phase[Dof::kHandTx] =
-      std::clamp(phase[Dof::kHandTx] + offset_cm, tx.min, tx.max);
+  phase[Dof::kHandTx] = std::clamp(phase[Dof::kHandTx] + offset_cm, tx.min, tx.max);
   return phase;
 }
 
 }  // namespace
 
-std::string FoldForMatching(std::string_view utf8) {
-  return internal::Fold(utf8);
-}
+std::string FoldForMatching(std::string_view utf8) { return internal::Fold(utf8); }
 
 namespace {
 
 // Builds the timeline of tokens (letters, separators, skipped text).
-SpellResult SpellTokens(const std::vector<Token>& tokens,
-                        const Alphabet& alphabet, const SpellOptions& options) {
+SpellResult SpellTokens(const std::vector<Token>& tokens, const Alphabet& alphabet,
+                        const SpellOptions& options) {
   SpellResult result;
   const TimingSettings& timing = alphabet.timing;
   const float speed = std::clamp(options.speed, kMinSpeed, kMaxSpeed);
 
   const int n = static_cast<int>(alphabet.letters.size());
   using Releases = SpellOptions::Releases;
-  std::vector<char> skip(static_cast<size_t>(n) * n,
-                         options.releases == Releases::kAlwaysSkip);
+  std::vector<char> skip(static_cast<size_t>(n) * n, options.releases == Releases::kAlwaysSkip);
   if (options.releases == Releases::kTable) {
     for (const auto& [from, to] : alphabet.release_table.skipped_pairs()) {
       const int a = alphabet.FindLetter(from);
@@ -188,8 +183,7 @@ SpellResult SpellTokens(const std::vector<Token>& tokens,
     }
   }
 
-  const float slide_direction =
-      alphabet.handedness == Handedness::kRight ? -1.f : 1.f;
+  const float slide_direction = alphabet.handedness == Handedness::kRight ? -1.f : 1.f;
   TimelineBuilder builder(timing, speed);
   Timeline& timeline = builder.timeline();
   size_t letter_tokens = 0, max_phases = 0;
@@ -210,14 +204,11 @@ SpellResult SpellTokens(const std::vector<Token>& tokens,
     TimelineLetter& prev = timeline.letters[index];
     const Gesture& g = alphabet.letters[prev.letter_id].gesture;
     prev.word_end = separated || next_id < 0;
-    builder.Wait(timing.hold *
-                 (prev.word_end ? timing.word_end_hold_factor : 1.f));
+    builder.Wait(timing.hold * (prev.word_end ? timing.word_end_hold_factor : 1.f));
     prev.hold_end = builder.time();
-    prev.release_played =
-        next_id < 0 || !skip[static_cast<size_t>(prev.letter_id) * n + next_id];
+    prev.release_played = next_id < 0 || !skip[static_cast<size_t>(prev.letter_id) * n + next_id];
     if (prev.release_played) {
-      builder.MoveTo(Slid(g.Release(), slide[index]), index, g.ReleaseIndex(),
-                     next_id < 0);
+      builder.MoveTo(Slid(g.Release(), slide[index]), index, g.ReleaseIndex(), next_id < 0);
     }
     builder.Wait(pause);
     prev.end = builder.time();
@@ -248,12 +239,10 @@ SpellResult SpellTokens(const std::vector<Token>& tokens,
     letter.letter_id = token.letter_id;
     letter.text_offset = token.offset;
     letter.text_length = token.length;
-    letter.doubled = !first && !separated &&
-                     timeline.letters.back().letter_id == token.letter_id;
+    letter.doubled = !first && !separated && timeline.letters.back().letter_id == token.letter_id;
     float offset = 0;
     if (letter.doubled) {
-      offset = slide.back() == 0 ? slide_direction * timing.double_letter_slide
-                                 : 0.f;
+      offset = slide.back() == 0 ? slide_direction * timing.double_letter_slide : 0.f;
     }
     if (!first) finish_previous(token.letter_id);
     separated = false;
@@ -285,8 +274,7 @@ SpellResult SpellTokens(const std::vector<Token>& tokens,
 
 }  // namespace
 
-SpellResult Spell(std::string_view text, const Alphabet& alphabet,
-                  const SpellOptions& options) {
+SpellResult Spell(std::string_view text, const Alphabet& alphabet, const SpellOptions& options) {
   return SpellTokens(Tokenize(text, alphabet), alphabet, options);
 }
 
@@ -303,8 +291,8 @@ SpellResult SpellLetters(const std::vector<int>& ids, const Alphabet& alphabet,
       token.kind = Token::Kind::kLetter;
       token.letter_id = id;
     } else {
-      token.reason = valid ? SkippedText::Reason::kLetterNotLoaded
-                           : SkippedText::Reason::kNotInAlphabet;
+      token.reason =
+          valid ? SkippedText::Reason::kLetterNotLoaded : SkippedText::Reason::kNotInAlphabet;
     }
     tokens.push_back(token);
   }

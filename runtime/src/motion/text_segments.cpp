@@ -10,23 +10,38 @@ namespace {
 
 GraphemeKind Classify(utf8proc_int32_t cp) {
   switch (cp) {
-    case '.': case '!': case '?': case 0x2026: case 0x203C: case 0x2047:
-    case 0x3002: case 0xFF01: case 0xFF0E: case 0xFF1F:
+    case '.':
+    case '!':
+    case '?':
+    case 0x2026:
+    case 0x203C:
+    case 0x2047:
+    case 0x3002:
+    case 0xFF01:
+    case 0xFF0E:
+    case 0xFF1F:
       return GraphemeKind::kSentenceStop;
-    case '\'': case 0x2019: case 0x02BC:  // Apostrophes: inside words.
+    case '\'':
+    case 0x2019:
+    case 0x02BC:  // Apostrophes: inside words.
       return GraphemeKind::kOther;
     default:
       break;
   }
   switch (utf8proc_category(cp)) {
-    case UTF8PROC_CATEGORY_ZS: case UTF8PROC_CATEGORY_ZL:
-    case UTF8PROC_CATEGORY_ZP: case UTF8PROC_CATEGORY_CC:
+    case UTF8PROC_CATEGORY_ZS:
+    case UTF8PROC_CATEGORY_ZL:
+    case UTF8PROC_CATEGORY_ZP:
+    case UTF8PROC_CATEGORY_CC:
       return GraphemeKind::kSpace;
     case UTF8PROC_CATEGORY_PD:  // Dashes and hyphens separate words.
       return GraphemeKind::kSpace;
-    case UTF8PROC_CATEGORY_PC: case UTF8PROC_CATEGORY_PS:
-    case UTF8PROC_CATEGORY_PE: case UTF8PROC_CATEGORY_PI:
-    case UTF8PROC_CATEGORY_PF: case UTF8PROC_CATEGORY_PO:
+    case UTF8PROC_CATEGORY_PC:
+    case UTF8PROC_CATEGORY_PS:
+    case UTF8PROC_CATEGORY_PE:
+    case UTF8PROC_CATEGORY_PI:
+    case UTF8PROC_CATEGORY_PF:
+    case UTF8PROC_CATEGORY_PO:
       return GraphemeKind::kClauseStop;
     default:
       return GraphemeKind::kOther;
@@ -47,10 +62,10 @@ std::string Fold(std::string_view utf8) {
     return out;
   }
   utf8proc_uint8_t* nfc = nullptr;
-  const utf8proc_ssize_t n = utf8proc_map(
-      reinterpret_cast<const utf8proc_uint8_t*>(utf8.data()),
-      static_cast<utf8proc_ssize_t>(utf8.size()), &nfc,
-      static_cast<utf8proc_option_t>(UTF8PROC_STABLE | UTF8PROC_COMPOSE));
+  const utf8proc_ssize_t n =
+      utf8proc_map(reinterpret_cast<const utf8proc_uint8_t*>(utf8.data()),
+                   static_cast<utf8proc_ssize_t>(utf8.size()), &nfc,
+                   static_cast<utf8proc_option_t>(UTF8PROC_STABLE | UTF8PROC_COMPOSE));
   if (n < 0) return std::string(utf8);
   std::string out;
   out.reserve(static_cast<size_t>(n));
@@ -91,8 +106,7 @@ std::vector<Grapheme> SegmentText(std::string_view utf8) {
     if (extends) {
       out.back().length += static_cast<size_t>(len);
     } else {
-      out.push_back({static_cast<size_t>(i), static_cast<size_t>(len),
-                     Classify(cp), {}});
+      out.push_back({static_cast<size_t>(i), static_cast<size_t>(len), Classify(cp), {}});
     }
     previous = cp;
     i += len;

@@ -12,11 +12,11 @@
 namespace dactyl::internal {
 
 enum class GraphemeKind {
-  kOther,          // A letter, digit or symbol: may match an alphabet letter.
-  kSpace,          // White space, line breaks and control characters.
-  kSentenceStop,   // . ! ? and the like.
-  kClauseStop,     // , ; : and other punctuation that pauses.
-  kInvalid,        // A byte that is not valid UTF-8.
+  kOther,         // A letter, digit or symbol: may match an alphabet letter.
+  kSpace,         // White space, line breaks and control characters.
+  kSentenceStop,  // . ! ? and the like.
+  kClauseStop,    // , ; : and other punctuation that pauses.
+  kInvalid,       // A byte that is not valid UTF-8.
 };
 
 struct Grapheme {

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dactyl/model/forward_kinematics.h"
 #include "dactyl/io/mesh_io.h"
+#include "dactyl/model/forward_kinematics.h"
 #include "dactyl/motion/sample.h"
 #include "dactyl/motion/speller.h"
 #include "test_util.h"

@@ -14,8 +14,7 @@ namespace {
 using testing::TempDir;
 
 void CopyFixtureTo(const TempDir& dir) {
-  const std::string command =
-      "cp -r '" + testing::FixtureDir() + "/.' '" + dir.path() + "'";
+  const std::string command = "cp -r '" + testing::FixtureDir() + "/.' '" + dir.path() + "'";
   ASSERT_EQ(std::system(command.c_str()), 0);
 }
 
@@ -50,9 +49,11 @@ TEST(AlphabetIoTest, OneBadLetterDoesNotStopTheOthers) {
   EXPECT_TRUE(a.letters[2].loaded);
   const std::string all = r.problems.ToString();
   EXPECT_NE(all.find("broken_alphabet/B.xml:26: error: phase 2: missing <wrist_x>"),
-            std::string::npos) << all;
+            std::string::npos)
+      << all;
   EXPECT_NE(all.find("broken_alphabet/release.xml:4: warning: unknown letter 'Q'"),
-            std::string::npos) << all;
+            std::string::npos)
+      << all;
 }
 
 TEST(AlphabetIoTest, MissingFolderAndMissingLetterFileAreReported) {
@@ -64,8 +65,7 @@ TEST(AlphabetIoTest, MissingFolderAndMissingLetterFileAreReported) {
   const Result<Alphabet> r = LoadAlphabet(dir.path());
   ASSERT_TRUE(r.value.has_value());
   EXPECT_EQ(r.problems.ErrorCount(), 1) << r.problems.ToString();
-  EXPECT_NE(r.problems.ToString().find(
-                dir.File("O.xml") + ": error: cannot open: No such file"),
+  EXPECT_NE(r.problems.ToString().find(dir.File("O.xml") + ": error: cannot open: No such file"),
             std::string::npos);
   EXPECT_NE(r.problems.ToString().find("no release table: every release is played"),
             std::string::npos);
@@ -201,8 +201,7 @@ TEST(AlphabetIoTest, AFifoNeverHangsTheLoader) {
   ASSERT_TRUE(r.value.has_value());
   const std::string text = r.problems.ToString();
   EXPECT_NE(text.find("B.xml: error: not a regular file"), std::string::npos) << text;
-  EXPECT_NE(text.find("release.xml: error: release table: not a regular file"),
-            std::string::npos)
+  EXPECT_NE(text.find("release.xml: error: release table: not a regular file"), std::string::npos)
       << text;
   EXPECT_TRUE(r.value->release_table_read_only);
 }
@@ -259,8 +258,9 @@ TEST(AlphabetIoTest, AManifestLargerThanAMegabyteIsRefused) {
 }
 
 TEST(AlphabetIoTest, TheLinesOfTenThousandLettersAreRight) {
-  std::string json = "{\"format\": \"dactyl-alphabet\", \"version\": 1, \"name\": \"x\",\n"
-                     "\"letters\": [\n";
+  std::string json =
+      "{\"format\": \"dactyl-alphabet\", \"version\": 1, \"name\": \"x\",\n"
+      "\"letters\": [\n";
   for (int i = 0; i < 10000; ++i) {
     json += std::string(i ? "," : "") + "{\"letter\": \"L" + std::to_string(i) + "\"}\n";
   }

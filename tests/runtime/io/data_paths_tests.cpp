@@ -11,9 +11,7 @@
 namespace dactyl {
 namespace {
 
-TEST(DataPathsTest, ExplicitFolderWins) {
-  EXPECT_EQ(FindDataDir("/some/where"), "/some/where");
-}
+TEST(DataPathsTest, ExplicitFolderWins) { EXPECT_EQ(FindDataDir("/some/where"), "/some/where"); }
 
 TEST(DataPathsTest, EnvironmentComesNext) {
   setenv("DACTYL_DATA", "/from/env", 1);
@@ -42,8 +40,7 @@ TEST(DataPathsTest, AlphabetByPathOrByBundledName) {
   // Unknown names come back unchanged for the loader to report.
   EXPECT_EQ(ResolveAlphabetDir("missing", data.path()), "missing");
   // A name never climbs out of the data folder.
-  EXPECT_EQ(ResolveAlphabetDir("../alphabets/demo", data.path()),
-            "../alphabets/demo");
+  EXPECT_EQ(ResolveAlphabetDir("../alphabets/demo", data.path()), "../alphabets/demo");
 }
 
 TEST(DataPathsTest, AnExistingFolderIsNeverSwappedForTheBundledAlphabet) {

@@ -28,9 +28,8 @@ Gesture RandomGesture(std::mt19937& rng, int phases) {
 }
 
 int XmlLint(const std::string& dtd, const std::string& file) {
-  const std::string command = std::string(DACTYL_XMLLINT) +
-                              " --noout --dtdvalid '" + dtd + "' '" + file +
-                              "' 2>/dev/null";
+  const std::string command =
+      std::string(DACTYL_XMLLINT) + " --noout --dtdvalid '" + dtd + "' '" + file + "' 2>/dev/null";
   return std::system(command.c_str());
 }
 
@@ -212,9 +211,9 @@ TEST(HostileGestureTest, AHugeFileIsRefusedBeforeItIsParsed) {
   const Result<Gesture> r = LoadGesture(dir.File("huge.xml"));
   EXPECT_FALSE(r.value);
   ASSERT_FALSE(r.problems.empty());
-  EXPECT_EQ(r.problems[0].ToString(),
-            dir.File("huge.xml") + ": error: file too large (" + std::to_string(xml.size()) +
-                " bytes; the limit is " + std::to_string(kMaxGestureFileBytes) + ")");
+  EXPECT_EQ(r.problems[0].ToString(), dir.File("huge.xml") + ": error: file too large (" +
+                                          std::to_string(xml.size()) + " bytes; the limit is " +
+                                          std::to_string(kMaxGestureFileBytes) + ")");
 }
 
 TEST(HostileGestureTest, DeeplyNestedXmlIsAnErrorNotARecursion) {
@@ -235,7 +234,7 @@ TEST(GestureIoTest, AValuePastItsLimitIsAnErrorButTheLetterStillLoads) {
     xml += "<phase>";
     for (int d = 0; d < kDofCount; ++d) {
       const std::string n(GetDofInfo(d).name);
-      const char* v = phase == 0 && d == static_cast<int>(Dof::kIndex2x) ? "500"
+      const char* v = phase == 0 && d == static_cast<int>(Dof::kIndex2x)   ? "500"
                       : phase == 1 && d == static_cast<int>(Dof::kIndex1x) ? "-1e300"
                                                                            : "0";
       xml += "<" + n + ">" + v + "</" + n + ">";

@@ -9,8 +9,7 @@ namespace dactyl {
 namespace {
 
 TEST(HandModelIoTest, BundledModelDrivesEveryDofAndLoadsCleanly) {
-  const Result<HandModel> r =
-      LoadHandModel(testing::SourcePath("assets/hand/hand.json"));
+  const Result<HandModel> r = LoadHandModel(testing::SourcePath("assets/hand/hand.json"));
   ASSERT_TRUE(r.ok()) << r.problems.ToString();
   EXPECT_TRUE(r.problems.empty()) << r.problems.ToString();
   const HandModel& m = *r.value;
@@ -27,12 +26,14 @@ TEST(HandModelIoTest, BundledModelDrivesEveryDofAndLoadsCleanly) {
 TEST(HandModelIoTest, SegmentLengthsAreTheAnthropometricRatios) {
   const HandModel m = testing::LoadBundledHand();
   const float hl = 0.189f;
-  const struct { const char* node; float ratio; } kRatios[] = {
-      {"index_1", 0.245f}, {"index_2", 0.143f}, {"index_3", 0.097f},
-      {"middle_1", 0.266f}, {"middle_2", 0.170f}, {"middle_3", 0.108f},
-      {"ring_1", 0.244f}, {"ring_2", 0.165f}, {"ring_3", 0.107f},
-      {"pinky_1", 0.204f}, {"pinky_2", 0.117f}, {"pinky_3", 0.093f},
-      {"thumb_1", 0.251f}, {"thumb_2", 0.196f}, {"thumb_3", 0.158f}};
+  const struct {
+    const char* node;
+    float ratio;
+  } kRatios[] = {{"index_1", 0.245f},  {"index_2", 0.143f},  {"index_3", 0.097f},
+                 {"middle_1", 0.266f}, {"middle_2", 0.170f}, {"middle_3", 0.108f},
+                 {"ring_1", 0.244f},   {"ring_2", 0.165f},   {"ring_3", 0.107f},
+                 {"pinky_1", 0.204f},  {"pinky_2", 0.117f},  {"pinky_3", 0.093f},
+                 {"thumb_1", 0.251f},  {"thumb_2", 0.196f},  {"thumb_3", 0.158f}};
   for (const auto& r : kRatios) {
     const int i = m.FindNode(r.node);
     ASSERT_GE(i, 0) << r.node;
@@ -62,8 +63,7 @@ TEST(HandModelIoTest, UnusedDofIsAWarning) {
   const Result<HandModel> r = ParseHandModel(json, "tiny.json");
   ASSERT_TRUE(r.ok()) << r.problems.ToString();
   EXPECT_EQ(r.problems.WarningCount(), kDofCount - 1);
-  EXPECT_EQ(r.problems[0].ToString(),
-            "tiny.json: warning: DOF hand_ty drives no channel");
+  EXPECT_EQ(r.problems[0].ToString(), "tiny.json: warning: DOF hand_ty drives no channel");
 }
 
 // A node rejected early (here for its offset) still owns its channels'
@@ -80,8 +80,7 @@ TEST(HandModelIoTest, ErrorsAfterARejectedNodeNameTheirOwnLines) {
   const Result<HandModel> r = ParseHandModel(json, "hand.json");
   ASSERT_FALSE(r.ok());
   ASSERT_EQ(r.problems.ErrorCount(), 2) << r.problems.ToString();
-  EXPECT_EQ(r.problems[1].ToString(),
-            "hand.json:7: error: node 'index_1': unknown DOF 'index_1q'");
+  EXPECT_EQ(r.problems[1].ToString(), "hand.json:7: error: node 'index_1': unknown DOF 'index_1q'");
 
   const std::string no_root = R"({"format": "dactyl-hand-model", "version": 1,
     "units": "mm", "nodes": [

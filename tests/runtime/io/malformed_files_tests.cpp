@@ -68,15 +68,14 @@ TEST_P(MalformedFileTest, GivesItsExpectedMessage) {
   EXPECT_EQ(first_error, c.expected) << "all problems:\n" << problems.ToString();
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Corpus, MalformedFileTest, ::testing::ValuesIn(ReadCases()),
-    [](const ::testing::TestParamInfo<Case>& info) {
-      std::string name = info.param.file;
-      for (char& ch : name) {
-        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      }
-      return name;
-    });
+INSTANTIATE_TEST_SUITE_P(Corpus, MalformedFileTest, ::testing::ValuesIn(ReadCases()),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           std::string name = info.param.file;
+                           for (char& ch : name) {
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           }
+                           return name;
+                         });
 
 TEST(MalformedCorpusTest, EveryFileInTheFolderHasAnExpectation) {
   const std::vector<Case> cases = ReadCases();

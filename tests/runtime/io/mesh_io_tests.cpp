@@ -7,9 +7,9 @@
 #include <tuple>
 #include <utility>
 
+#include "dactyl/io/mesh_io.h"
 #include "dactyl/model/dof.h"
 #include "dactyl/model/forward_kinematics.h"
-#include "dactyl/io/mesh_io.h"
 #include "dactyl/model/phase.h"
 #include "test_util.h"
 
@@ -35,16 +35,13 @@ const BundledHand& Bundled() {
   static const BundledHand hand = [] {
     BundledHand h;
     h.model = testing::LoadBundledHand();
-    h.meshes =
-        LoadHandMeshes(h.model, testing::SourcePath("assets/hand/hand.json"));
+    h.meshes = LoadHandMeshes(h.model, testing::SourcePath("assets/hand/hand.json"));
     return h;
   }();
   return hand;
 }
 
-bool IsDigitSegment(const HandNode& node) {
-  return node.name != "forearm" && node.name != "palm";
-}
+bool IsDigitSegment(const HandNode& node) { return node.name != "forearm" && node.name != "palm"; }
 
 // Vertex ids after welding positions that coincide within 1e-6 m (normals
 // may split a position into several vertices).
@@ -52,10 +49,9 @@ std::vector<int> WeldedIds(const Mesh& mesh) {
   std::map<std::tuple<long, long, long>, int> id_of;
   std::vector<int> ids;
   for (const Vec3& p : mesh.positions) {
-    const auto key = std::make_tuple(
-        std::lround(p.x * 1e6), std::lround(p.y * 1e6), std::lround(p.z * 1e6));
-    ids.push_back(
-        id_of.emplace(key, static_cast<int>(id_of.size())).first->second);
+    const auto key =
+        std::make_tuple(std::lround(p.x * 1e6), std::lround(p.y * 1e6), std::lround(p.z * 1e6));
+    ids.push_back(id_of.emplace(key, static_cast<int>(id_of.size())).first->second);
   }
   return ids;
 }
@@ -64,8 +60,7 @@ float SignedVolume(const Mesh& mesh) {
   double six = 0;
   for (size_t i = 0; i < mesh.indices.size(); i += 3) {
     six += Dot(mesh.positions[mesh.indices[i]],
-               Cross(mesh.positions[mesh.indices[i + 1]],
-                     mesh.positions[mesh.indices[i + 2]]));
+               Cross(mesh.positions[mesh.indices[i + 1]], mesh.positions[mesh.indices[i + 2]]));
   }
   return static_cast<float>(six / 6);
 }
@@ -76,8 +71,7 @@ TEST(MeshIoTest, BundledHandMeshesLoadWithoutProblems) {
   EXPECT_TRUE(hand.meshes.problems.empty()) << hand.meshes.problems.ToString();
   ASSERT_EQ(hand.meshes.value->size(), hand.model.nodes().size());
   for (size_t i = 0; i < hand.meshes.value->size(); ++i) {
-    EXPECT_GT((*hand.meshes.value)[i].triangle_count(), 0)
-        << hand.model.nodes()[i].name;
+    EXPECT_GT((*hand.meshes.value)[i].triangle_count(), 0) << hand.model.nodes()[i].name;
   }
 }
 
@@ -98,8 +92,7 @@ TEST(MeshIoTest, BundledMeshesAreClosedAndOutward) {
     std::map<std::pair<int, int>, int> directed, undirected;
     for (size_t i = 0; i < mesh.indices.size(); i += 3) {
       for (int k = 0; k < 3; ++k) {
-        const int a = id[mesh.indices[i + k]],
-                  b = id[mesh.indices[i + (k + 1) % 3]];
+        const int a = id[mesh.indices[i + k]], b = id[mesh.indices[i + (k + 1) % 3]];
         ASSERT_NE(a, b) << "degenerate triangle " << i / 3;
         ++directed[{a, b}];
         ++undirected[{std::min(a, b), std::max(a, b)}];
@@ -183,9 +176,8 @@ double WindingNumber(const Mesh& mesh, const Transform& pose, Vec3 p) {
     const double det = v[0][0] * (v[1][1] * v[2][2] - v[1][2] * v[2][1]) -
                        v[0][1] * (v[1][0] * v[2][2] - v[1][2] * v[2][0]) +
                        v[0][2] * (v[1][0] * v[2][1] - v[1][1] * v[2][0]);
-    const double denominator = length[0] * length[1] * length[2] +
-                               dot(0, 1) * length[2] + dot(0, 2) * length[1] +
-                               dot(1, 2) * length[0];
+    const double denominator = length[0] * length[1] * length[2] + dot(0, 1) * length[2] +
+                               dot(0, 2) * length[1] + dot(1, 2) * length[0];
     sum += 2 * std::atan2(det, denominator);
   }
   return sum / (4 * kPi);
@@ -202,28 +194,24 @@ Vec3 RotateAbout(Vec3 v, Vec3 axis, float angle) {
 // section of half-size `half_size` across the axis), every 1 mm, in slices
 // across the axis. Each point must lie inside the parent's or the child's
 // mesh. Returns how many do not and describes the first.
-int CountUncovered(const Mesh& parent, const Transform& parent_pose,
-                   const Mesh& child, const Transform& child_pose, Vec3 axis,
-                   Vec3 from, Vec3 to, float radius, float half_size,
-                   std::string* first) {
+int CountUncovered(const Mesh& parent, const Transform& parent_pose, const Mesh& child,
+                   const Transform& child_pose, Vec3 axis, Vec3 from, Vec3 to, float radius,
+                   float half_size, std::string* first) {
   const float angle = std::atan2(Dot(Cross(from, to), axis), Dot(from, to));
   int uncovered = 0;
   for (const float slice : {-0.5f, 0.f, 0.5f}) {
     const float r = radius * std::sqrt(1 - slice * slice);
-    const int steps =
-        1 + static_cast<int>(std::ceil(std::fabs(angle) * r / kMm));
+    const int steps = 1 + static_cast<int>(std::ceil(std::fabs(angle) * r / kMm));
     for (int i = 0; i <= steps; ++i) {
       const float a = angle * i / steps;
-      const Vec3 p = child_pose.t + axis * (slice * half_size) +
-                     RotateAbout(from, axis, a) * r;
+      const Vec3 p = child_pose.t + axis * (slice * half_size) + RotateAbout(from, axis, a) * r;
       if (WindingNumber(child, child_pose, p) > 0.5 ||
           WindingNumber(parent, parent_pose, p) > 0.5) {
         continue;
       }
       if (uncovered++ == 0) {
         *first = "at " + std::to_string(a * 180 / kPi) + " deg of " +
-                 std::to_string(angle * 180 / kPi) + ", slice " +
-                 std::to_string(slice);
+                 std::to_string(angle * 180 / kPi) + ", slice " + std::to_string(slice);
       }
     }
   }
@@ -238,9 +226,7 @@ int DofAbout(const HandNode& node, int axis) {
   return -1;
 }
 
-Vec3 Axis(const Transform& t, int axis) {
-  return axis == 0 ? t.x : axis == 1 ? t.y : t.z;
-}
+Vec3 Axis(const Transform& t, int axis) { return axis == 0 ? t.x : axis == 1 ? t.y : t.z; }
 
 // Turns each joint that `checked` picks to either limit of the DOF that
 // turns it about its own axis `turn_axis`, alone, and expects the arcs about
@@ -249,8 +235,7 @@ Vec3 Axis(const Transform& t, int axis) {
 // ends that overlapped less than that would leave a notch and fail here.
 // Returns how many arcs it checked.
 template <typename F>
-int ExpectJointsCovered(int turn_axis, int side_axis, float half_size_share,
-                        F checked) {
+int ExpectJointsCovered(int turn_axis, int side_axis, float half_size_share, F checked) {
   const BundledHand& hand = Bundled();
   EXPECT_TRUE(hand.meshes.ok()) << hand.meshes.problems.ToString();
   if (!hand.meshes.value) return 0;
@@ -264,20 +249,18 @@ int ExpectJointsCovered(int turn_axis, int side_axis, float half_size_share,
     for (const float limit : {GetDofInfo(dof).min, GetDofInfo(dof).max}) {
       Phase phase;
       phase[dof] = limit;
-      EXPECT_TRUE(ComputeForwardKinematics(hand.model, phase, pose.data(),
-                                           static_cast<int>(pose.size())));
+      EXPECT_TRUE(
+          ComputeForwardKinematics(hand.model, phase, pose.data(), static_cast<int>(pose.size())));
       const Transform& p = pose[node.parent];
       const Transform& c = pose[n];
       for (const float side : {-1.f, 1.f}) {
         std::string first;
         const int uncovered = CountUncovered(
-            meshes[node.parent], p, meshes[n], c, Axis(c, turn_axis),
-            Axis(p, side_axis) * side, Axis(c, side_axis) * side,
-            0.7f * node.radius, half_size_share * node.radius, &first);
-        EXPECT_EQ(uncovered, 0)
-            << node.name << " with " << GetDofInfo(dof).name << " = " << limit
-            << ", toward " << (side < 0 ? "-" : "+") << "xyz"[side_axis] << ": "
-            << first;
+            meshes[node.parent], p, meshes[n], c, Axis(c, turn_axis), Axis(p, side_axis) * side,
+            Axis(c, side_axis) * side, 0.7f * node.radius, half_size_share * node.radius, &first);
+        EXPECT_EQ(uncovered, 0) << node.name << " with " << GetDofInfo(dof).name << " = " << limit
+                                << ", toward " << (side < 0 ? "-" : "+") << "xyz"[side_axis] << ": "
+                                << first;
         ++arcs;
       }
     }
@@ -288,16 +271,15 @@ int ExpectJointsCovered(int turn_axis, int side_axis, float half_size_share,
 // Every hinge of the hand (the thumb's saddle-shaped CMC aside) at its
 // flexion limits, on the back and on the palm side.
 TEST(MeshCrackTest, JointsStayCoveredAtTheirFlexionLimits) {
-  const int arcs =
-      ExpectJointsCovered(0, 2, 1, [](const HandNode&) { return true; });
+  const int arcs = ExpectJointsCovered(0, 2, 1, [](const HandNode&) { return true; });
   EXPECT_EQ(arcs, 15 * 2 * 2);
 }
 
 // The knuckles at their abduction limits, on both sides.
 TEST(MeshCrackTest, KnucklesStayCoveredAtTheirAbductionLimits) {
   const int palm = Bundled().model.FindNode("palm");
-  const int arcs = ExpectJointsCovered(
-      2, 0, 0.8f, [palm](const HandNode& node) { return node.parent == palm; });
+  const int arcs =
+      ExpectJointsCovered(2, 0, 0.8f, [palm](const HandNode& node) { return node.parent == palm; });
   EXPECT_EQ(arcs, 4 * 2 * 2);
 }
 
@@ -329,9 +311,7 @@ TEST(MeshIoTest, PaperSampleLoadsWithSmoothNormals) {
   EXPECT_NEAR(SignedVolume(mesh), 16 * 46 * 14 * 1e-9, 1e-10);
 }
 
-Result<Mesh> Parse(const std::string& obj) {
-  return ParseObjMesh(obj, "bad.obj");
-}
+Result<Mesh> Parse(const std::string& obj) { return ParseObjMesh(obj, "bad.obj"); }
 
 // The problems as text, for matching.
 std::string Text(const Result<Mesh>& r) { return r.problems.ToString(); }
@@ -349,8 +329,7 @@ TEST(MeshIoTest, QuadsAreSplitAndRelativeIndicesResolved) {
 }
 
 TEST(MeshIoTest, FileNormalsAreKeptAndMadeUnit) {
-  const Result<Mesh> r =
-      Parse(std::string(kTriangle) + "vn 0 0 2\nvn 0 3 0\nf 1//1 2//1 3//2\n");
+  const Result<Mesh> r = Parse(std::string(kTriangle) + "vn 0 0 2\nvn 0 3 0\nf 1//1 2//1 3//2\n");
   ASSERT_TRUE(r.ok()) << Text(r);
   ASSERT_EQ(r.value->normals.size(), 3u);
   EXPECT_NEAR(r.value->normals[0].z, 1, 1e-6);
@@ -369,8 +348,7 @@ TEST(MeshIoTest, IdenticalCornersAreMergedAndSplitNormalsKept) {
 }
 
 TEST(MeshIoTest, UnknownMaterialIsAWarning) {
-  const Result<Mesh> r =
-      Parse(std::string(kTriangle) + "usemtl skin\nf 1 2 3\n");
+  const Result<Mesh> r = Parse(std::string(kTriangle) + "usemtl skin\nf 1 2 3\n");
   ASSERT_TRUE(r.ok()) << Text(r);
   ASSERT_EQ(r.problems.WarningCount(), 1) << Text(r);
   EXPECT_EQ(r.problems[0].path, "bad.obj");
@@ -383,30 +361,24 @@ TEST(MeshIoTest, FaceWithMissingVertexIsAnErrorOnItsLine) {
             "bad.obj:5: error: face refers to vertex 4, but 3 vertices are "
             "defined\n");
   const Result<Mesh> before = Parse(std::string(kTriangle) + "f -1 -2 -4\n");
-  EXPECT_EQ(Text(before),
-            "bad.obj:4: error: face refers to a vertex before the first\n");
-  const Result<Mesh> normal =
-      Parse(std::string(kTriangle) + "vn 0 0 1\nf 1//1 2//1 3//2\n");
-  EXPECT_EQ(
-      Text(normal),
-      "bad.obj:5: error: face refers to normal 2, but 1 normals are defined\n");
+  EXPECT_EQ(Text(before), "bad.obj:4: error: face refers to a vertex before the first\n");
+  const Result<Mesh> normal = Parse(std::string(kTriangle) + "vn 0 0 1\nf 1//1 2//1 3//2\n");
+  EXPECT_EQ(Text(normal), "bad.obj:5: error: face refers to normal 2, but 1 normals are defined\n");
 }
 
 TEST(MeshIoTest, NotFiniteCoordinatesAreErrors) {
   for (const char* bad : {"nan", "-inf", "1e999", "NaN"}) {
-    const Result<Mesh> r =
-        Parse("v 0 0 0\nv 1 " + std::string(bad) + " 0\nv 0 1 0\nf 1 2 3\n");
+    const Result<Mesh> r = Parse("v 0 0 0\nv 1 " + std::string(bad) + " 0\nv 0 1 0\nf 1 2 3\n");
     EXPECT_FALSE(r.ok()) << bad;
-    EXPECT_EQ(Text(r), "bad.obj:2: error: vertex: '" + std::string(bad) +
-                           "' is not a finite number\n");
+    EXPECT_EQ(Text(r),
+              "bad.obj:2: error: vertex: '" + std::string(bad) + "' is not a finite number\n");
   }
   EXPECT_EQ(Text(Parse("v 0 0 0\nv 1 x 0\nv 0 1 0\nf 1 2 3\n")),
             "bad.obj:2: error: vertex: 'x' is not a number\n");
   EXPECT_EQ(Text(Parse("v 0 0 0\nv 1 1\nv 0 1 0\nf 1 2 3\n")),
             "bad.obj:2: error: vertex needs three numbers\n");
-  EXPECT_EQ(
-      Text(Parse(std::string(kTriangle) + "vn 0 nan 1\nf 1//1 2//1 3//1\n")),
-      "bad.obj:4: error: normal: 'nan' is not a finite number\n");
+  EXPECT_EQ(Text(Parse(std::string(kTriangle) + "vn 0 nan 1\nf 1//1 2//1 3//1\n")),
+            "bad.obj:4: error: normal: 'nan' is not a finite number\n");
 }
 
 TEST(MeshIoTest, ZeroIndexIsAnErrorOnItsLine) {
@@ -429,11 +401,10 @@ TEST(MeshIoTest, FileWithoutTrianglesIsAnError) {
 }
 
 TEST(MeshIoTest, OddInputNeverCrashes) {
-  for (const char* obj :
-       {"f", "f \n", "f 1/\n", "f 1//\n", "f /// // /\n", "v\nf 1 1 1\n",
-        "vn\nv 0 0 0\nf 1//1 1//1 1//1\n", "f 1 2 3\nv 0 0 0\n",
-        "\r\r\n\rv 1 2 3\r", "v 1 2 3\nf 1 1 1\n", "\xff\xfe\0garbage",
-        "f 2147483647 -2147483647 1\n", "v 1e-999 0 0\nf 1 1 1\n"}) {
+  for (const char* obj : {"f", "f \n", "f 1/\n", "f 1//\n", "f /// // /\n", "v\nf 1 1 1\n",
+                          "vn\nv 0 0 0\nf 1//1 1//1 1//1\n", "f 1 2 3\nv 0 0 0\n",
+                          "\r\r\n\rv 1 2 3\r", "v 1 2 3\nf 1 1 1\n", "\xff\xfe\0garbage",
+                          "f 2147483647 -2147483647 1\n", "v 1e-999 0 0\nf 1 1 1\n"}) {
     const Result<Mesh> r = Parse(obj);
     EXPECT_TRUE(r.ok() || r.problems.HasErrors()) << obj;
     for (const Problem& p : r.problems) EXPECT_EQ(p.path, "bad.obj");
@@ -457,18 +428,15 @@ TEST(MeshIoTest, HugeFileIsRefused) {
   const Result<Mesh> r = LoadObjMesh(path);
   EXPECT_FALSE(r.ok());
   ASSERT_EQ(r.problems.size(), 1u);
-  EXPECT_NE(r.problems[0].ToString().find("huge.obj: error: file too large"),
-            std::string::npos)
+  EXPECT_NE(r.problems[0].ToString().find("huge.obj: error: file too large"), std::string::npos)
       << r.problems[0].ToString();
 }
 
 TEST(MeshIoTest, HandMeshesComeFromTheModelsFolder) {
   testing::TempDir dir;
-  testing::WriteAll(dir.File("seg.obj"),
-                    testing::ReadAll(testing::TestData("paper_sample.obj")));
+  testing::WriteAll(dir.File("seg.obj"), testing::ReadAll(testing::TestData("paper_sample.obj")));
   std::vector<HandNode> nodes(5);
-  const char* const kMeshes[] = {"seg.obj", "../seg.obj", "sub/seg.obj",
-                                 "missing.obj", ""};
+  const char* const kMeshes[] = {"seg.obj", "../seg.obj", "sub/seg.obj", "missing.obj", ""};
   for (int i = 0; i < 5; ++i) {
     nodes[i].name = "n" + std::to_string(i);
     nodes[i].parent = i - 1;
@@ -484,8 +452,7 @@ TEST(MeshIoTest, HandMeshesComeFromTheModelsFolder) {
   for (int i = 1; i < 5; ++i) EXPECT_EQ((*r.value)[i].triangle_count(), 0) << i;
   ASSERT_EQ(r.problems.ErrorCount(), 3) << r.problems.ToString();
   EXPECT_EQ(r.problems[0].path, model_path);
-  EXPECT_NE(r.problems[0].message.find("node 'n1': mesh '../seg.obj'"),
-            std::string::npos)
+  EXPECT_NE(r.problems[0].message.find("node 'n1': mesh '../seg.obj'"), std::string::npos)
       << r.problems[0].message;
   EXPECT_EQ(r.problems[1].path, model_path);
   EXPECT_EQ(r.problems[2].path, dir.File("missing.obj"));

@@ -12,11 +12,9 @@ namespace {
 
 TEST(DofTest, NamesFollowThePapersOrder) {
   const char* expected[kDofCount] = {
-      "hand_tx",  "hand_ty",   "hand_y",    "wrist_z",   "wrist_x",
-      "thumb_1x", "thumb_1y",  "thumb_1z",  "thumb_2x",  "index_1z",
-      "index_1x", "index_2x",  "middle_1z", "middle_1x", "middle_2x",
-      "ring_1z",  "ring_1x",   "ring_2x",   "pinky_1z",  "pinky_1x",
-      "pinky_2x"};
+      "hand_tx",   "hand_ty",  "hand_y",   "wrist_z",  "wrist_x",  "thumb_1x",  "thumb_1y",
+      "thumb_1z",  "thumb_2x", "index_1z", "index_1x", "index_2x", "middle_1z", "middle_1x",
+      "middle_2x", "ring_1z",  "ring_1x",  "ring_2x",  "pinky_1z", "pinky_1x",  "pinky_2x"};
   for (int i = 0; i < kDofCount; ++i) {
     EXPECT_EQ(GetDofInfo(i).name, expected[i]);
     EXPECT_EQ(FindDof(expected[i]), i);
@@ -29,8 +27,7 @@ TEST(DofTest, NamesFollowThePapersOrder) {
 TEST(DofTest, UnitsAreCentimetresForTranslationsAndDegreesElsewhere) {
   for (int i = 0; i < kDofCount; ++i) {
     const bool translation = i == 0 || i == 1;
-    EXPECT_EQ(GetDofInfo(i).unit,
-              translation ? DofUnit::kCentimetres : DofUnit::kDegrees)
+    EXPECT_EQ(GetDofInfo(i).unit, translation ? DofUnit::kCentimetres : DofUnit::kDegrees)
         << GetDofInfo(i).name;
   }
 }
@@ -56,8 +53,8 @@ TEST(DofTest, LimitsRejectValuesOutside) {
 
 TEST(DofTest, FingerFlexionReachesAFist) {
   // A closed fist needs MCP and PIP flexion near 90 degrees on every finger.
-  for (Dof d : {Dof::kIndex1x, Dof::kIndex2x, Dof::kMiddle1x, Dof::kMiddle2x,
-                Dof::kRing1x, Dof::kRing2x, Dof::kPinky1x, Dof::kPinky2x}) {
+  for (Dof d : {Dof::kIndex1x, Dof::kIndex2x, Dof::kMiddle1x, Dof::kMiddle2x, Dof::kRing1x,
+                Dof::kRing2x, Dof::kPinky1x, Dof::kPinky2x}) {
     EXPECT_GE(GetDofInfo(d).max, 90.f) << GetDofInfo(d).name;
   }
 }

@@ -25,8 +25,8 @@ class ForwardKinematicsTest : public ::testing::Test {
     out_.resize(model_.node_count());
   }
   void Pose(const Phase& phase) {
-    ASSERT_TRUE(ComputeForwardKinematics(model_, phase, out_.data(),
-                                         static_cast<int>(out_.size())));
+    ASSERT_TRUE(
+        ComputeForwardKinematics(model_, phase, out_.data(), static_cast<int>(out_.size())));
   }
   const Transform& Node(const char* name) {
     const int i = model_.FindNode(name);
@@ -52,8 +52,8 @@ TEST_F(ForwardKinematicsTest, ModelHasTheSeventeenNodes) {
   EXPECT_EQ(model_.node_count(), 17);
   EXPECT_EQ(model_.nodes()[0].name, "forearm");
   EXPECT_EQ(model_.nodes()[0].parent, -1);
-  for (const char* n : {"palm", "thumb_1", "thumb_2", "thumb_3", "index_1",
-                        "index_2", "index_3", "middle_3", "ring_3", "pinky_3"}) {
+  for (const char* n : {"palm", "thumb_1", "thumb_2", "thumb_3", "index_1", "index_2", "index_3",
+                        "middle_3", "ring_3", "pinky_3"}) {
     EXPECT_GE(model_.FindNode(n), 0) << n;
   }
 }
@@ -77,9 +77,9 @@ TEST_F(ForwardKinematicsTest, RestPoseFingertipsStandStraightUp) {
 TEST_F(ForwardKinematicsTest, RestThumbLiesBesideTheIndex) {
   Pose(Phase{});
   const Vec3 tip = Tip("thumb_3");
-  EXPECT_GT(tip.x, 0.030f);             // Radial of the index MCP.
+  EXPECT_GT(tip.x, 0.030f);  // Radial of the index MCP.
   EXPECT_LT(tip.x, 0.085f);
-  EXPECT_GT(tip.y, (kForearm + 60) / 1000);  // Up beside the palm,
+  EXPECT_GT(tip.y, (kForearm + 60) / 1000);                 // Up beside the palm,
   EXPECT_LT(tip.y, (kForearm + 0.447f * kHl + 45) / 1000);  // not past it.
 }
 
@@ -114,8 +114,7 @@ TEST_F(ForwardKinematicsTest, AbductionIsPositiveTowardTheThumb) {
   p[Dof::kPinky1z] = -30;
   Pose(p);
   const float len = 0.485f * kHl;
-  ExpectNear(Tip("index_3"), {21.3f + len * 0.5f,
-                              kForearm + 0.447f * kHl + len * 0.8660254f, 0});
+  ExpectNear(Tip("index_3"), {21.3f + len * 0.5f, kForearm + 0.447f * kHl + len * 0.8660254f, 0});
   EXPECT_LT(Tip("pinky_3").x, -0.0342f - 0.030f);  // Spread away from the thumb.
 }
 

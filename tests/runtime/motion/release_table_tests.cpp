@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
-#include "dactyl/motion/release_table.h"
 #include "dactyl/io/release_table_io.h"
+#include "dactyl/motion/release_table.h"
 #include "test_util.h"
 
 namespace dactyl {
@@ -40,10 +40,9 @@ TEST(ReleaseTableTest, RoundTripsThroughItsFile) {
   const Result<ReleaseTable> back = LoadReleaseTable(dir.File("release.xml"));
   ASSERT_TRUE(back.ok()) << back.problems.ToString();
   EXPECT_EQ(*back.value, t);
-  const std::string command =
-      std::string(DACTYL_XMLLINT) + " --noout --dtdvalid '" +
-      testing::SourcePath("alphabets/release-table.dtd") + "' '" +
-      dir.File("release.xml") + "'";
+  const std::string command = std::string(DACTYL_XMLLINT) + " --noout --dtdvalid '" +
+                              testing::SourcePath("alphabets/release-table.dtd") + "' '" +
+                              dir.File("release.xml") + "'";
   EXPECT_EQ(std::system(command.c_str()), 0);
 }
 
@@ -54,8 +53,7 @@ TEST(ReleaseTableTest, DuplicatePairIsAWarning) {
       "t.xml");
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r.problems.size(), 1u);
-  EXPECT_EQ(r.problems[0].ToString(),
-            "t.xml:3: warning: pair A -> B is listed twice (see line 2)");
+  EXPECT_EQ(r.problems[0].ToString(), "t.xml:3: warning: pair A -> B is listed twice (see line 2)");
 }
 
 }  // namespace

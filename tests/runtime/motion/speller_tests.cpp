@@ -56,7 +56,10 @@ TEST_F(SpellerTest, FoldsNonAsciiLettersAndNormalizes) {
 }
 
 TEST_F(SpellerTest, ReportsSkippedCharactersWithTheirBytes) {
-  const SpellResult r = Spell("A1Ö\xFF" "B", alphabet_);
+  const SpellResult r = Spell(
+      "A1Ö\xFF"
+      "B",
+      alphabet_);
   EXPECT_EQ(Letters(r), (Names{"A", "B"}));
   ASSERT_EQ(r.skipped.size(), 3u);
   EXPECT_EQ(r.skipped[0].offset, 1u);
@@ -95,17 +98,17 @@ TEST_F(SpellerTest, TransitionTimesFollowTheBiggestJointDifference) {
   EXPECT_FLOAT_EQ(a.hold_start, 0);
   EXPECT_FLOAT_EQ(a.hold_end, alphabet_.timing.hold);
   EXPECT_FLOAT_EQ(b.start, a.hold_end);
-  EXPECT_FLOAT_EQ(b.hold_start - b.start,
-                  TransitionDuration(GestureOf("A").Hold(), GestureOf("B").Hold(),
-                                     alphabet_.timing));
+  EXPECT_FLOAT_EQ(
+      b.hold_start - b.start,
+      TransitionDuration(GestureOf("A").Hold(), GestureOf("B").Hold(), alphabet_.timing));
   // B is the last letter: held longer, then released.
   EXPECT_TRUE(b.word_end);
   EXPECT_FLOAT_EQ(b.hold_end - b.hold_start,
                   alphabet_.timing.hold * alphabet_.timing.word_end_hold_factor);
   EXPECT_TRUE(b.release_played);
-  EXPECT_FLOAT_EQ(r.timeline.Duration() - b.hold_end,
-                  TransitionDuration(GestureOf("B").Hold(), GestureOf("B").Release(),
-                                     alphabet_.timing));
+  EXPECT_FLOAT_EQ(
+      r.timeline.Duration() - b.hold_end,
+      TransitionDuration(GestureOf("B").Hold(), GestureOf("B").Release(), alphabet_.timing));
 }
 
 TEST_F(SpellerTest, TheReleaseTableDecidesEachRelease) {
@@ -136,8 +139,7 @@ TEST_F(SpellerTest, WordsEndWithALongerHoldAndAPause) {
   EXPECT_FLOAT_EQ(l[0].hold_end - l[0].hold_start, t.hold);
   EXPECT_FLOAT_EQ(l[1].hold_end - l[1].hold_start, t.hold * t.word_end_hold_factor);
   // B -> C plays the release, then pauses at it.
-  const float release = TransitionDuration(GestureOf("B").Hold(),
-                                           GestureOf("B").Release(), t);
+  const float release = TransitionDuration(GestureOf("B").Hold(), GestureOf("B").Release(), t);
   EXPECT_FLOAT_EQ(l[1].end - l[1].hold_end, release + t.word_pause);
   EXPECT_FLOAT_EQ(l[2].start, l[1].end);
 }

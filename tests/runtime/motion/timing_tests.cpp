@@ -26,7 +26,7 @@ TEST(TimingTest, TranslationsUseTheirOwnSpeed) {
   t.translation_speed = 20;
   t.rotation_speed = 1000;
   Phase a, b;
-  b[Dof::kHandTx] = 6;  // 0.3 s at 20 cm/s
+  b[Dof::kHandTx] = 6;   // 0.3 s at 20 cm/s
   b[Dof::kHandY] = 100;  // 0.1 s
   int limiting = -2;
   EXPECT_FLOAT_EQ(TransitionDuration(a, b, t, &limiting), 0.3f);

@@ -15,17 +15,16 @@ struct ImFont;
 namespace dactyl::app {
 
 // Initializes GLFW and opens a width x height window (at most the primary
-// screen's work area) with a GL 3.3 core context (8x MSAA) made current; null, after a message naming `program`,
-// when there is no display or no such context.
-GLFWwindow* OpenGlWindow(const char* program, int width, int height,
-                         const char* title);
+// screen's work area) with a GL 3.3 core context (8x MSAA) made current; null, after a message
+// naming `program`, when there is no display or no such context.
+GLFWwindow* OpenGlWindow(const char* program, int width, int height, const char* title);
 
 // Sets up ImGui on `window` with DejaVu Sans (Latin, Latin Extended, Greek,
 // Cyrillic) at `font_px` scaled by the monitor's content scale, plus a
 // second size `large_px` (0 for none) returned in `large`. Returns the
 // scale.
-float InitImGui(GLFWwindow* window, const std::string& data_dir, float font_px,
-                float large_px = 0, ImFont** large = nullptr);
+float InitImGui(GLFWwindow* window, const std::string& data_dir, float font_px, float large_px = 0,
+                ImFont** large = nullptr);
 
 // Polls the window system's events and hands this frame's keys and
 // characters to ImGui and the program's callbacks (input_queue.h; the

@@ -14,7 +14,7 @@ namespace dactyl::app {
 struct MouseFrame {
   double x = 0, y = 0;  // Window pixels, top-left origin.
   bool left = false, right = false, middle = false;
-  float wheel = 0;      // Scroll steps since the last frame.
+  float wheel = 0;  // Scroll steps since the last frame.
 };
 
 class CameraMouse {

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "dactyl/motion/alphabet.h"
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/mesh.h"
+#include "dactyl/motion/alphabet.h"
 #include "dactyl/problem.h"
 
 namespace dactyl::app {

@@ -27,8 +27,7 @@ struct Args {
 // Splits argv[first..] into Args. `with_value` lists the options that take a
 // value; `flags` those that do not. On an unknown option or a missing value
 // prints a message naming it and returns false.
-bool ParseArgs(int argc, char** argv, int first,
-               const std::vector<std::string>& with_value,
+bool ParseArgs(int argc, char** argv, int first, const std::vector<std::string>& with_value,
                const std::vector<std::string>& flags, Args* args);
 
 // Exit codes.
@@ -55,10 +54,10 @@ bool ParseSize(const std::string& text, int min, int max, int* width, int* heigh
 // ParseInteger. True when the option is absent (`value` untouched) or
 // parses; otherwise prints "PROGRAM: --speed takes a number from 0.1 to 10,
 // not 'x'" (or "takes a whole number") and returns false.
-bool NumberOption(const Args& args, const std::string& option, float lo, float hi,
-                  float* value, const char* program = "dactyl");
-bool IntegerOption(const Args& args, const std::string& option, int lo, int hi,
-                   int* value, const char* program = "dactyl");
+bool NumberOption(const Args& args, const std::string& option, float lo, float hi, float* value,
+                  const char* program = "dactyl");
+bool IntegerOption(const Args& args, const std::string& option, int lo, int hi, int* value,
+                   const char* program = "dactyl");
 
 // The options the programs share. Each is true when the option is absent
 // (the value untouched) or valid; otherwise it prints

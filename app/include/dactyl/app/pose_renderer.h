@@ -42,10 +42,8 @@ class PoseRenderer {
 // of its own and the hand's renderer (for the CLI).
 class HeadlessPoseRenderer {
  public:
-  Problems Create(const HandModel& model, const std::vector<Mesh>& meshes, int width,
-                  int height);
-  gl::Image Render(const Phase& pose, const gl::Camera& camera,
-                   const gl::RenderOptions& options) {
+  Problems Create(const HandModel& model, const std::vector<Mesh>& meshes, int width, int height);
+  gl::Image Render(const Phase& pose, const gl::Camera& camera, const gl::RenderOptions& options) {
     return poses_.Render(*model_, renderer_, pose, camera, options);
   }
 

@@ -15,8 +15,7 @@ namespace dactyl::app {
 
 // Draws into the current ImGui window's draw list at the cursor, `width`
 // pixels wide. `current` is the letter index the hand is at (or -1).
-void DrawTextStrip(const std::string& text, const SpellResult& spelled,
-                   int current, float width);
+void DrawTextStrip(const std::string& text, const SpellResult& spelled, int current, float width);
 
 }  // namespace dactyl::app
 

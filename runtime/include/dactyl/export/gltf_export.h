@@ -17,8 +17,8 @@
 
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/mesh.h"
-#include "dactyl/problem.h"
 #include "dactyl/motion/timeline.h"
+#include "dactyl/problem.h"
 
 namespace dactyl {
 
@@ -33,8 +33,8 @@ struct GltfAsset {
   std::string json;
   std::vector<uint8_t> bin;
   int nodes = 0;
-  int samples = 0;      // Keyframes of the animation.
-  float duration = 0;   // Seconds.
+  int samples = 0;     // Keyframes of the animation.
+  float duration = 0;  // Seconds.
 };
 
 // `text` is the spelled text (for the extras; the letters' byte ranges in

@@ -14,8 +14,8 @@
 #include <string>
 #include <string_view>
 
-#include "dactyl/motion/alphabet.h"
 #include "dactyl/io/file_util.h"
+#include "dactyl/motion/alphabet.h"
 #include "dactyl/problem.h"
 
 namespace dactyl {
@@ -81,8 +81,8 @@ Problems CheckFileRoles(const Alphabet& alphabet, const std::string& dir);
 // character, a name another letter has (case-insensitively), an unsafe
 // file name, or a file that another letter or role already uses. "" when
 // it can.
-std::string LetterProblem(const Alphabet& alphabet, std::string_view name,
-                          std::string_view file, int self = -1);
+std::string LetterProblem(const Alphabet& alphabet, std::string_view name, std::string_view file,
+                          int self = -1);
 
 // True when `file` is a plain file name that stays inside its folder (no
 // separators, not "." or "..", not empty).

@@ -18,8 +18,7 @@ std::string FindDataDir(const std::string& explicit_dir = "");
 // plain name that is no existing path means the bundled
 // <data_dir>/alphabets/<arg>, when that holds alphabet.json; `arg`
 // unchanged otherwise (the loader then reports it missing).
-std::string ResolveAlphabetDir(const std::string& arg,
-                               const std::string& data_dir);
+std::string ResolveAlphabetDir(const std::string& arg, const std::string& data_dir);
 
 // The bundled hand model, <data_dir>/assets/hand/hand.json.
 std::string DefaultHandModelPath(const std::string& data_dir);

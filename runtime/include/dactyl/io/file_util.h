@@ -51,8 +51,7 @@ Problems WriteFileAtomic(const std::string& path, const std::string& content);
 
 // As WriteFileAtomic, but leaves `path` untouched when it already holds
 // exactly `content`. `written` tells whether it wrote.
-Problems WriteFileIfChanged(const std::string& path, const std::string& content,
-                            bool* written);
+Problems WriteFileIfChanged(const std::string& path, const std::string& content, bool* written);
 
 // `dir` + "/" + `name` (no separator added when dir is empty).
 std::string JoinPath(const std::string& dir, const std::string& name);

@@ -36,8 +36,7 @@ std::string FormatGesture(const Gesture& gesture);
 
 // Writes atomically (temporary file, flush, rename); an unchanged file is not
 // rewritten. `written`, when set, tells whether the file was written.
-Problems SaveGesture(const std::string& path, const Gesture& gesture,
-                     bool* written = nullptr);
+Problems SaveGesture(const std::string& path, const Gesture& gesture, bool* written = nullptr);
 
 }  // namespace dactyl
 

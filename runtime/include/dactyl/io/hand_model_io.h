@@ -12,8 +12,7 @@
 
 namespace dactyl {
 
-Result<HandModel> ParseHandModel(std::string_view json,
-                                 const std::string& path);
+Result<HandModel> ParseHandModel(std::string_view json, const std::string& path);
 Result<HandModel> LoadHandModel(const std::string& path);
 
 }  // namespace dactyl

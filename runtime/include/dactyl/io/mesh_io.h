@@ -25,8 +25,7 @@ Result<Mesh> LoadObjMesh(const std::string& path);
 
 // The mesh of every node of `model` (empty for a node without a mesh file),
 // loaded from the folder of the hand-model file `model_path`.
-Result<std::vector<Mesh>> LoadHandMeshes(const HandModel& model,
-                                         const std::string& model_path);
+Result<std::vector<Mesh>> LoadHandMeshes(const HandModel& model, const std::string& model_path);
 
 }  // namespace dactyl
 

@@ -13,13 +13,12 @@
 #include <string>
 #include <string_view>
 
-#include "dactyl/problem.h"
 #include "dactyl/motion/release_table.h"
+#include "dactyl/problem.h"
 
 namespace dactyl {
 
-Result<ReleaseTable> ParseReleaseTable(std::string_view xml,
-                                       const std::string& path);
+Result<ReleaseTable> ParseReleaseTable(std::string_view xml, const std::string& path);
 Result<ReleaseTable> LoadReleaseTable(const std::string& path);
 // Lists the skipped pairs, sorted.
 std::string FormatReleaseTable(const ReleaseTable& table);

@@ -48,7 +48,7 @@ enum class DofUnit { kDegrees, kCentimetres };
 
 // What the editor, the loaders and the docs need to know about one DOF.
 struct DofInfo {
-  std::string_view name;   // Element name in the gesture XML ("index_1x").
+  std::string_view name;  // Element name in the gesture XML ("index_1x").
   DofUnit unit;
   float min;               // Lower limit, in the DOF's unit.
   float max;               // Upper limit, in the DOF's unit. Rotations: the
@@ -60,9 +60,7 @@ struct DofInfo {
 
 // Information on DOF `i`, 0 <= i < kDofCount.
 const DofInfo& GetDofInfo(int i);
-inline const DofInfo& GetDofInfo(Dof dof) {
-  return GetDofInfo(static_cast<int>(dof));
-}
+inline const DofInfo& GetDofInfo(Dof dof) { return GetDofInfo(static_cast<int>(dof)); }
 
 // The DOF with element name `name`, or nothing.
 std::optional<int> FindDof(std::string_view name);

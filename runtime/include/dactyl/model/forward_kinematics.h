@@ -38,8 +38,8 @@ struct ForwardKinematicsJob {
 bool ForwardKinematicsUsesAvx2();
 
 // Convenience: FK of `phase` into `output`, sized to the model.
-bool ComputeForwardKinematics(const HandModel& model, const Phase& phase,
-                              Transform* output, int output_size);
+bool ComputeForwardKinematics(const HandModel& model, const Phase& phase, Transform* output,
+                              int output_size);
 
 }  // namespace dactyl
 

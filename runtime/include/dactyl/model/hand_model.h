@@ -23,22 +23,22 @@ namespace dactyl {
 struct Channel {
   enum class Kind { kRotate, kTranslate };
   Kind kind = Kind::kRotate;
-  int dof = 0;       // Index of the driving DOF.
-  int axis = 0;      // 0 = x, 1 = y, 2 = z of the node's frame.
-  float scale = 1;   // Multiplies the DOF value; carries the axis' sign, the
-                     // DIP factor, and cm -> m for translations.
+  int dof = 0;      // Index of the driving DOF.
+  int axis = 0;     // 0 = x, 1 = y, 2 = z of the node's frame.
+  float scale = 1;  // Multiplies the DOF value; carries the axis' sign, the
+                    // DIP factor, and cm -> m for translations.
 };
 
 struct HandNode {
-  std::string name;           // "index_1", "palm", ...
-  int parent = -1;            // Index of the parent node; -1 for the root.
-  Vec3 offset;                // Joint position in the parent's frame (m).
-  Transform rest;             // Fixed rotation at the joint (t is zero).
-  bool has_rest = false;      // False when `rest` is the identity.
+  std::string name;               // "index_1", "palm", ...
+  int parent = -1;                // Index of the parent node; -1 for the root.
+  Vec3 offset;                    // Joint position in the parent's frame (m).
+  Transform rest;                 // Fixed rotation at the joint (t is zero).
+  bool has_rest = false;          // False when `rest` is the identity.
   std::vector<Channel> channels;  // Applied in order after `rest`.
-  std::string mesh;           // Mesh file, relative to the model file.
-  float length = 0;           // Segment length along its +y axis (m).
-  float radius = 0;           // Collision capsule radius (m).
+  std::string mesh;               // Mesh file, relative to the model file.
+  float length = 0;               // Segment length along its +y axis (m).
+  float radius = 0;               // Collision capsule radius (m).
 };
 
 // Per-channel data the FK loop needs, derived by HandModel::Set.
@@ -63,9 +63,7 @@ class HandModel {
   int channel_count() const { return static_cast<int>(channels_.size()); }
   // channels()[k].dof and the factor turning its value into radians (for
   // rotations) or metres (for translations).
-  const std::vector<ChannelFactor>& channel_factors() const {
-    return channel_factors_;
-  }
+  const std::vector<ChannelFactor>& channel_factors() const { return channel_factors_; }
   // The shape of node i's joint, for FK's short paths (derived by Set).
   enum class JointShape : char {
     kGeneric,

@@ -12,10 +12,10 @@
 namespace dactyl {
 
 struct Mesh {
-  std::vector<Vec3> positions;     // One per vertex (m).
-  std::vector<Vec3> normals;       // One unit normal per vertex.
-  std::vector<uint32_t> indices;   // Three per triangle, counter-clockwise
-                                   // seen from outside.
+  std::vector<Vec3> positions;    // One per vertex (m).
+  std::vector<Vec3> normals;      // One unit normal per vertex.
+  std::vector<uint32_t> indices;  // Three per triangle, counter-clockwise
+                                  // seen from outside.
 
   int triangle_count() const { return static_cast<int>(indices.size() / 3); }
 };

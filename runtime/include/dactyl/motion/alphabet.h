@@ -19,19 +19,19 @@ enum class Handedness { kRight, kLeft };
 // One letter: its name as written (one or more characters, "A", "CH", "Č"),
 // the gesture file it comes from and the gesture itself.
 struct Letter {
-  std::string name;     // UTF-8, NFC.
-  std::string file;     // File name inside the alphabet folder ("A.xml").
+  std::string name;  // UTF-8, NFC.
+  std::string file;  // File name inside the alphabet folder ("A.xml").
   Gesture gesture;
   bool loaded = false;  // False when the gesture file could not be read.
 };
 
 struct Alphabet {
-  std::string name;               // "International manual alphabet".
-  std::string language;           // BCP 47 tag, "en", "cs", ...
+  std::string name;      // "International manual alphabet".
+  std::string language;  // BCP 47 tag, "en", "cs", ...
   Handedness handedness = Handedness::kRight;
   TimingSettings timing;
   std::string release_table_file = "release.xml";
-  std::vector<Letter> letters;    // In manifest order.
+  std::vector<Letter> letters;  // In manifest order.
   ReleaseTable release_table;
   // True when the release table's file exists but could not be read (or its
   // name is another file's): nothing may write over it.

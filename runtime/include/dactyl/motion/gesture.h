@@ -28,9 +28,7 @@ struct Gesture {
   std::vector<Phase> phases;
 
   // True when the gesture has at least kMinPhasesPerGesture phases.
-  bool IsValid() const {
-    return static_cast<int>(phases.size()) >= kMinPhasesPerGesture;
-  }
+  bool IsValid() const { return static_cast<int>(phases.size()) >= kMinPhasesPerGesture; }
   // Index of the hold phase (penultimate) and of the release phase (last);
   // negative for a gesture of fewer phases (an author's letter being made:
   // no phase is the hold then).

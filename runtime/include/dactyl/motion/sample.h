@@ -17,8 +17,7 @@ struct TimelineSample {
 
 // Samples `timeline` at `time` (clamped to [0, Duration()]) into `pose`.
 // An empty timeline gives the rest pose. Binary search: O(log keys).
-TimelineSample SampleTimeline(const Timeline& timeline, float time,
-                              Phase* pose);
+TimelineSample SampleTimeline(const Timeline& timeline, float time, Phase* pose);
 
 // Samples one timeline at times that mostly increase (playback): remembers
 // where it was, so each sample is O(1) on average. Allocation-free.

@@ -18,7 +18,7 @@
 namespace dactyl {
 
 struct TimelineKey {
-  float time = 0;     // Seconds from the start.
+  float time = 0;  // Seconds from the start.
   Phase pose;
   int letter = -1;    // Index into Timeline::letters.
   int phase = -1;     // Index of the phase in the letter's gesture.
@@ -27,22 +27,22 @@ struct TimelineKey {
 
 // One spelled letter.
 struct TimelineLetter {
-  int letter_id = -1;         // Index into Alphabet::letters.
-  size_t text_offset = 0;     // Byte range of the letter in the spelled text.
+  int letter_id = -1;      // Index into Alphabet::letters.
+  size_t text_offset = 0;  // Byte range of the letter in the spelled text.
   size_t text_length = 0;
-  float start = 0;            // The hand starts moving toward the letter.
-  float hold_start = 0;       // The hold phase is reached.
-  float hold_end = 0;         // The hand leaves the hold phase.
-  float end = 0;              // The next letter's motion starts (or the end).
-  bool release_played = true; // The letter's release phase is played.
-  bool word_end = false;      // Last letter of a word.
-  bool doubled = false;       // Repeats the letter before it (slid aside).
-  int first_key = 0;          // Index of the letter's first key.
+  float start = 0;             // The hand starts moving toward the letter.
+  float hold_start = 0;        // The hold phase is reached.
+  float hold_end = 0;          // The hand leaves the hold phase.
+  float end = 0;               // The next letter's motion starts (or the end).
+  bool release_played = true;  // The letter's release phase is played.
+  bool word_end = false;       // Last letter of a word.
+  bool doubled = false;        // Repeats the letter before it (slid aside).
+  int first_key = 0;           // Index of the letter's first key.
 };
 
 struct Timeline {
-  std::vector<TimelineKey> keys;       // Sorted by time.
-  std::vector<TimelineLetter> letters; // In spelling order.
+  std::vector<TimelineKey> keys;        // Sorted by time.
+  std::vector<TimelineLetter> letters;  // In spelling order.
 
   // Time of the last key, or 0 when empty.
   float Duration() const { return keys.empty() ? 0.f : keys.back().time; }

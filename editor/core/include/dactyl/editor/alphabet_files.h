@@ -20,9 +20,9 @@
 #include <string>
 #include <vector>
 
-#include "dactyl/io/alphabet_io.h"
 #include "dactyl/editor/command.h"
 #include "dactyl/editor/document.h"
+#include "dactyl/io/alphabet_io.h"
 
 namespace dactyl::editor {
 
@@ -45,8 +45,8 @@ class AlphabetFiles {
   std::vector<Change> Plan(const Document& doc) const;
 
   struct Outcome {
-    std::vector<std::string> written;  // Files written (or removed).
-    Problems problems;                 // Files not written, and why.
+    std::vector<std::string> written;    // Files written (or removed).
+    Problems problems;                   // Files not written, and why.
     std::vector<std::string> conflicts;  // Changed on disk: nothing written.
     bool saved() const { return conflicts.empty() && !problems.HasErrors(); }
   };
@@ -72,8 +72,7 @@ class AlphabetFiles {
   // as what the files hold. One undo step when executed together.
   std::vector<std::unique_ptr<Command>> Reload(const Document& doc,
                                                const std::vector<std::string>& files,
-                                               const Alphabet& disk,
-                                               const FileStamps& stamps);
+                                               const Alphabet& disk, const FileStamps& stamps);
 
   // The text the file holds here (the author's version) and on disk now,
   // for showing the difference.
@@ -92,9 +91,9 @@ class AlphabetFiles {
   bool ChangedOnDisk(const std::string& dir, const std::string& file) const;
   void Wrote(const Document& doc, const std::string& file, const std::string& content);
 
-  Alphabet manifest_;                        // Settings and letter list, no gestures.
-  std::map<std::string, Gesture> gestures_;  // By file name.
-  ReleaseTable table_;                       // Empty when the file was missing.
+  Alphabet manifest_;                            // Settings and letter list, no gestures.
+  std::map<std::string, Gesture> gestures_;      // By file name.
+  ReleaseTable table_;                           // Empty when the file was missing.
   std::map<LetterId, std::string> files_by_id_;  // Each letter's file.
   FileStamps stamps_;
 };

@@ -13,10 +13,10 @@
 
 #include <string>
 
-#include "dactyl/motion/alphabet.h"
 #include "dactyl/editor/release_review.h"
 #include "dactyl/editor/review_worker.h"
 #include "dactyl/model/hand_model.h"
+#include "dactyl/motion/alphabet.h"
 #include "dactyl/problem.h"
 
 namespace dactyl::editor {

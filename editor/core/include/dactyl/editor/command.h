@@ -23,17 +23,19 @@ class Command {
   virtual std::string Label() const = 0;
   // Folds `next` (executed right after this one) into this command, as one
   // slider drag becomes one undo step. False when they do not combine.
-  virtual bool MergeWith(const Command& next) { (void)next; return false; }
+  virtual bool MergeWith(const Command& next) {
+    (void)next;
+    return false;
+  }
 };
 
 // Sets one DOF of one phase. Consecutive sets of the same value merge.
-std::unique_ptr<Command> SetDof(LetterId letter, int phase, int dof,
-                                float before, float after);
+std::unique_ptr<Command> SetDof(LetterId letter, int phase, int dof, float before, float after);
 
 // Replaces a letter's whole gesture: every structural phase edit (add,
 // insert, duplicate, delete, move, paste, reset) is one of these.
-std::unique_ptr<Command> ReplaceGesture(LetterId letter, Gesture before,
-                                        Gesture after, std::string label);
+std::unique_ptr<Command> ReplaceGesture(LetterId letter, Gesture before, Gesture after,
+                                        std::string label);
 
 // Adds a letter at `index` (a new id is chosen on first Do and kept).
 std::unique_ptr<Command> AddLetter(int index, Letter letter);
@@ -41,8 +43,8 @@ std::unique_ptr<Command> AddLetter(int index, Letter letter);
 std::unique_ptr<Command> DeleteLetter(const Document& doc, LetterId letter);
 // Renames a letter and its file; the release table's pairs of the letter
 // go with it, in the same step.
-std::unique_ptr<Command> RenameLetter(const Document& doc, LetterId letter,
-                                      std::string name, std::string file);
+std::unique_ptr<Command> RenameLetter(const Document& doc, LetterId letter, std::string name,
+                                      std::string file);
 // Sets the alphabet's name, language, handedness, timing and release-table
 // file to those of `after` (its letters are ignored).
 std::unique_ptr<Command> ReplaceSettings(const Document& doc, const Alphabet& after,
@@ -55,8 +57,7 @@ std::unique_ptr<Command> Composite(std::vector<std::unique_ptr<Command>> command
 std::unique_ptr<Command> ReplaceReleaseTable(ReleaseTable before, ReleaseTable after,
                                              std::string label);
 // Marks a release-table pair as skipped or released.
-std::unique_ptr<Command> SetReleaseSkip(std::string from, std::string to,
-                                        bool before, bool after);
+std::unique_ptr<Command> SetReleaseSkip(std::string from, std::string to, bool before, bool after);
 
 }  // namespace dactyl::editor
 

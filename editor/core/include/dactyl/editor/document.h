@@ -46,7 +46,6 @@ class Document {
   // `settings` (its letters are ignored).
   void SetSettings(const Alphabet& settings);
 
-
   bool operator==(const Document& o) const;
   bool operator!=(const Document& o) const { return !(*this == o); }
 

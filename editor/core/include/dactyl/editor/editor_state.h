@@ -14,16 +14,16 @@ namespace dactyl::editor {
 enum class Workspace { kLetter, kWord, kRelease };
 
 struct EditorState {
-  LetterId letter = -1;   // Selected letter, or -1.
-  int phase = 0;          // Selected phase of that letter.
-  bool playing = false;   // Playing the letter's gesture in the viewport.
+  LetterId letter = -1;  // Selected letter, or -1.
+  int phase = 0;         // Selected phase of that letter.
+  bool playing = false;  // Playing the letter's gesture in the viewport.
   bool loop = true;
-  float time = 0;         // Playhead in the letter's timeline, seconds.
-  float speed = 1;        // Playback speed factor.
-  int hovered_dof = -1;   // A slider under the mouse: its segment is tinted.
-  bool skeleton = false;  // Bones and joint axes over the hand.
-  bool ghosts = false;    // The previous and next phase, see-through.
-  bool left_hand = false; // Mirrored: a left hand, in every view and export.
+  float time = 0;          // Playhead in the letter's timeline, seconds.
+  float speed = 1;         // Playback speed factor.
+  int hovered_dof = -1;    // A slider under the mouse: its segment is tinted.
+  bool skeleton = false;   // Bones and joint axes over the hand.
+  bool ghosts = false;     // The previous and next phase, see-through.
+  bool left_hand = false;  // Mirrored: a left hand, in every view and export.
 
   // What the viewport plays: the tab the author turned to last, or the
   // letter once a phase is edited or another letter chosen (ShowTabs,

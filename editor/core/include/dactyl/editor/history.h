@@ -35,8 +35,8 @@ class History {
 
  private:
   std::vector<std::unique_ptr<Command>> steps_;
-  int cursor_ = 0;         // Steps [0, cursor_) are done.
-  int saved_cursor_ = 0;   // -1 when the saved state can no longer be reached.
+  int cursor_ = 0;        // Steps [0, cursor_) are done.
+  int saved_cursor_ = 0;  // -1 when the saved state can no longer be reached.
   bool sealed_ = true;
 };
 

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "dactyl/motion/alphabet.h"
 #include "dactyl/app/release_stats.h"
 #include "dactyl/collision/alphabet_collisions.h"
 #include "dactyl/collision/collision.h"
 #include "dactyl/model/hand_model.h"
+#include "dactyl/motion/alphabet.h"
 #include "dactyl/problem.h"
 #include "dactyl/progress.h"
 
@@ -67,7 +67,7 @@ class ReleaseReview {
   const HandModel* model_;
   CollisionModel collisions_;
   int size_ = 0;
-  std::vector<std::string> names_;  // The letters it was made for.
+  std::vector<std::string> names_;              // The letters it was made for.
   std::vector<ReleaseSuggestion> suggestions_;  // As SuggestReleases made them.
   std::vector<int> cells_;  // size_ * size_, row = from: into suggestions_, or -1.
 };

@@ -24,9 +24,9 @@
 #include <string>
 #include <thread>
 
-#include "dactyl/motion/alphabet.h"
 #include "dactyl/editor/release_review.h"
 #include "dactyl/model/hand_model.h"
+#include "dactyl/motion/alphabet.h"
 #include "dactyl/problem.h"
 
 namespace dactyl::editor {

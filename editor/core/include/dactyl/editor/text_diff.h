@@ -12,8 +12,7 @@ namespace dactyl::editor {
 // ("+ line"), in order, with "@@ line N" before each run of changes (N: its
 // line in `ours`). Common lines are left out. Texts of more than
 // `max_lines` lines are not compared line by line: the result says so.
-std::string LineDiff(const std::string& ours, const std::string& theirs,
-                     int max_lines = 5000);
+std::string LineDiff(const std::string& ours, const std::string& theirs, int max_lines = 5000);
 
 }  // namespace dactyl::editor
 

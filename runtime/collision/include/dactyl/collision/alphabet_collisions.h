@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "dactyl/motion/alphabet.h"
 #include "dactyl/collision/collision.h"
 #include "dactyl/model/hand_model.h"
+#include "dactyl/motion/alphabet.h"
 #include "dactyl/problem.h"
 #include "dactyl/progress.h"
 
@@ -20,8 +20,7 @@ namespace dactyl {
 // A warning for every hold phase whose parts penetrate each other by more
 // than `tolerance`, naming the parts and the depth in mm.
 Problems CheckHoldCollisions(const Alphabet& alphabet, const HandModel& model,
-                             const std::string& dir,
-                             float tolerance = kDefaultCollisionTolerance);
+                             const std::string& dir, float tolerance = kDefaultCollisionTolerance);
 
 // The same for every phase of every gesture ("hold phase", "release
 // phase", "phase 2"), and for the swept path from each phase to the next
@@ -30,15 +29,14 @@ Problems CheckHoldCollisions(const Alphabet& alphabet, const HandModel& model,
 // all, loaded or not); when it stops the check, the warnings found so far
 // come back.
 Problems CheckPhaseCollisions(const Alphabet& alphabet, const HandModel& model,
-                              const std::string& dir,
-                              float tolerance = kDefaultCollisionTolerance,
+                              const std::string& dir, float tolerance = kDefaultCollisionTolerance,
                               const ProgressHook& progress = {});
 
 // What the collision check says about one ordered pair.
 struct ReleaseSuggestion {
-  int from = -1, to = -1;       // Indices into Alphabet::letters.
-  bool direct_collides = false; // hold(from) -> first(to) without release.
-  bool release_collides = false;// The same through from's release phase.
+  int from = -1, to = -1;         // Indices into Alphabet::letters.
+  bool direct_collides = false;   // hold(from) -> first(to) without release.
+  bool release_collides = false;  // The same through from's release phase.
   // The deepest contact found on each path, if any (the sweep stops at the
   // first contacts it finds: not always the deepest of the path; see
   // TransitionSweeper::set_first_contact_only). Its time is where on the path
@@ -53,9 +51,9 @@ struct ReleaseSuggestion {
 // Every ordered pair of loaded letters, in letter order. `progress` counts
 // the paths swept (2 n^2 + n for n loaded letters); when it stops the
 // sweep, nothing comes back.
-std::vector<ReleaseSuggestion> SuggestReleases(
-    const Alphabet& alphabet, const HandModel& model,
-    float tolerance = kDefaultCollisionTolerance, const ProgressHook& progress = {});
+std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet, const HandModel& model,
+                                               float tolerance = kDefaultCollisionTolerance,
+                                               const ProgressHook& progress = {});
 
 // "thumb_3 / index_2 4.1 mm" for a contact.
 std::string DescribeContact(const CollisionModel& collisions, const Contact& c);
@@ -68,8 +66,7 @@ std::string DescribePathContact(const CollisionModel& collisions, const SweptCon
 
 // "A -> B collides even through the release: <DescribePathContact>", for a
 // suggestion whose release_collides is set.
-std::string DescribeReleaseCollision(const Alphabet& alphabet,
-                                     const CollisionModel& collisions,
+std::string DescribeReleaseCollision(const Alphabet& alphabet, const CollisionModel& collisions,
                                      const ReleaseSuggestion& s);
 
 }  // namespace dactyl

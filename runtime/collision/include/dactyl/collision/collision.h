@@ -31,7 +31,7 @@ struct CollisionCapsule {
 struct Contact {
   int capsule_a = 0;  // Indices into CollisionModel::capsules().
   int capsule_b = 0;
-  float depth = 0;    // How far they overlap, metres (> tolerance).
+  float depth = 0;  // How far they overlap, metres (> tolerance).
 };
 
 class CollisionModel {
@@ -47,8 +47,7 @@ class CollisionModel {
 
   // The contacts deeper than `tolerance` at the pose given by FK `nodes`,
   // deepest first, appended to `out` (cleared first).
-  void Check(const Transform* nodes, float tolerance,
-             std::vector<Contact>* out) const;
+  void Check(const Transform* nodes, float tolerance, std::vector<Contact>* out) const;
 
  private:
   std::vector<CollisionCapsule> capsules_;

@@ -7,18 +7,18 @@
 #ifndef DACTYL_COLLISION_RELEASE_TUNING_H_
 #define DACTYL_COLLISION_RELEASE_TUNING_H_
 
-#include "dactyl/motion/alphabet.h"
 #include "dactyl/collision/collision.h"
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/phase.h"
+#include "dactyl/motion/alphabet.h"
 
 namespace dactyl {
 
 struct ReleaseTuning {
-  Phase release;             // The tuned release phase (the old one if no better).
-  int stuck_before = 0;      // Letters reached only through a collision.
+  Phase release;         // The tuned release phase (the old one if no better).
+  int stuck_before = 0;  // Letters reached only through a collision.
   int stuck_after = 0;
-  float depth_before = 0;    // Their summed deepest contact, metres.
+  float depth_before = 0;  // Their summed deepest contact, metres.
   float depth_after = 0;
   int evaluations = 0;
 };

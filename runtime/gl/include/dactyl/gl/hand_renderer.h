@@ -48,8 +48,8 @@ class HandRenderer {
   }
   // The same into the rectangle (x, y, width, height) of the framebuffer
   // (GL's bottom-left origin), leaving the rest untouched.
-  void DrawInto(const Transform* nodes, const Camera& camera, int x, int y,
-                int width, int height, const RenderOptions& options);
+  void DrawInto(const Transform* nodes, const Camera& camera, int x, int y, int width, int height,
+                const RenderOptions& options);
 
   // Tints node `node`: rgb is the colour, a how strongly it replaces the
   // skin (0 none, 1 fully).

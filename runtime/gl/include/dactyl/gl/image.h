@@ -20,9 +20,7 @@ struct Image {
   Image() = default;
   Image(int w, int h, uint32_t fill_rgba = 0xffffffff);
   uint8_t* Pixel(int x, int y) { return &rgba[(size_t(y) * width + x) * 4]; }
-  const uint8_t* Pixel(int x, int y) const {
-    return &rgba[(size_t(y) * width + x) * 4];
-  }
+  const uint8_t* Pixel(int x, int y) const { return &rgba[(size_t(y) * width + x) * 4]; }
 };
 
 // Writes a PNG atomically (temporary file, then rename).

@@ -25,8 +25,8 @@ class TextRasterizer {
   // Width in pixels of `text` at `pixel_height`.
   int Measure(std::string_view text, float pixel_height) const;
   // Draws `text` with its top-left corner at (x, y), blended over `image`.
-  void Draw(std::string_view text, int x, int y, float pixel_height,
-            uint32_t rgba, Image* image) const;
+  void Draw(std::string_view text, int x, int y, float pixel_height, uint32_t rgba,
+            Image* image) const;
 
  private:
   struct Font;
