@@ -16,6 +16,10 @@
 #include "editor_app.h"
 
 namespace dactyl::editor {
+
+bool EditorApp::BeginDialog(const char* title) {
+  return ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+}
 namespace {
 
 void ErrorText(const std::string& error) {
@@ -67,7 +71,7 @@ void EditorApp::DrawNewAlphabetDialog() {
     ImGui::OpenPopup("New alphabet");
     asking_new_ = false;
   }
-  if (!ImGui::BeginPopupModal("New alphabet", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (!BeginDialog("New alphabet")) {
     return;
   }
   NewAlphabetFields& f = new_alphabet_;
@@ -94,7 +98,7 @@ void EditorApp::DrawNewAlphabetDialog() {
 void EditorApp::DrawSaveDialogs() {
   // Save / Discard / Cancel, then `then` when not cancelled.
   auto ask_to_save = [&](const char* title, const char* question, auto then) {
-    if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    if (!BeginDialog(title)) return;
     ImGui::Text(question, doc().alphabet().name.c_str());
     if (ImGui::Button("Save")) {
       Save();
@@ -118,7 +122,7 @@ void EditorApp::DrawSaveDialogs() {
 }
 
 void EditorApp::DrawRestoreDialog() {
-  if (!ImGui::BeginPopupModal("Restore unsaved work", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (!BeginDialog("Restore unsaved work")) {
     return;
   }
   ImGui::Text("Dactyl was closed with unsaved changes to %s.", doc().alphabet().name.c_str());
@@ -141,7 +145,7 @@ void EditorApp::DrawDiskDialog() {
     ImGui::OpenPopup("Changed on disk");
     disk_diff_.clear();
   }
-  if (!ImGui::BeginPopupModal("Changed on disk", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (!BeginDialog("Changed on disk")) {
     return;
   }
   const std::vector<AlphabetFiles::External>& changes = session_.disk_changes();
@@ -203,7 +207,7 @@ void EditorApp::DrawExportDialogs() {
     ImGui::OpenPopup("Export word");
     asking_export_ = false;
   }
-  if (ImGui::BeginPopupModal("Export word", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (BeginDialog("Export word")) {
     const app::PlayerState& word = preview_.word();
     ImGui::Text("Export \"%.60s\" as %s", word.text().c_str(),
                 f.gif ? "an animated GIF (the viewport's view)" : "glTF 2.0");

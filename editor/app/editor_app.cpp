@@ -5,6 +5,7 @@
 #include "editor_app.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // GetTopMostPopupModal.
 
 #include <algorithm>
 #include <cstdio>
@@ -205,6 +206,9 @@ void EditorApp::Frame(int width, int height, float dt) {
 
   session_.Autosave(dt);
   DrawDialogs();
+  // Whether a dialog stays open after this frame (not one that Esc or a
+  // button just closed: a Ctrl+Q right after the Esc must quit).
+  dialog_shown_ = ImGui::GetTopMostPopupModal() != nullptr;
 }
 
 Problems EditorApp::LoadWordFile(const std::string& path) {
@@ -229,8 +233,14 @@ void EditorApp::RequestWordExport(bool gif) {
 
 Problems EditorApp::ExportWord(const std::string& path, bool gif, int gif_size, bool left) {
   const Timeline& timeline = word().spelled().timeline;
-  const Problems p = gif ? gif_.Start(path, timeline, gif_size, 25, camera_, left)
-                         : ExportWordGltf(path, model_, meshes_, timeline, word().text(), left);
+  Problems p;
+  if (gif && (path.size() <= 4 || path.compare(path.size() - 4, 4, ".gif") != 0)) {
+    // As dactyl render --gif: a GIF named x.png was written without a word.
+    p.AddError(path, 0, "the file name must end in .gif");
+  } else {
+    p = gif ? gif_.Start(path, timeline, gif_size, 25, camera_, left)
+            : ExportWordGltf(path, model_, meshes_, timeline, word().text(), left);
+  }
   // A GIF reports when its last frame is written (DrawViewport).
   if (p.HasErrors()) {
     std::printf("export failed: %s\n", p[0].ToString().c_str());

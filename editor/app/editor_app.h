@@ -182,6 +182,15 @@ class EditorApp {
 
   // The dialogs to open next frame, and what their fields hold (kept from
   // one opening to the next).
+  // ImGui::BeginPopupModal as every dialog of the editor opens.
+  bool BeginDialog(const char* title);
+  // True while a modal dialog waits for an answer: one stayed open after
+  // the last frame, or one is about to open.
+  bool DialogOpen() const {
+    return dialog_shown_ || asking_new_ || asking_to_close_ || asking_to_open_ ||
+           asking_to_restore_ || asking_disk_ || asking_export_;
+  }
+  bool dialog_shown_ = false;
   bool asking_new_ = false;
   bool asking_to_close_ = false;
   bool asking_to_open_ = false;

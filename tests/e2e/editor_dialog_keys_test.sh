@@ -5,7 +5,9 @@
 # fits the screen (it did not: the Phase panel was off it); File -> New
 # alphabet takes the folder typed with Enter (it took only a click on
 # Create); Esc closes it and the export dialog without doing anything (it
-# closed no dialog). Run by ctest as
+# closed no dialog); while a dialog asks, Ctrl+Z, Ctrl+S and Ctrl+Q wait
+# (an undo and a save went on behind "Unsaved changes", so its Save wrote
+# another version than the one it asked about). Run by ctest as
 #   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_dialog_keys_test.sh EDITOR FIXTURE DTD
 source "$(dirname "$0")/editor_common.sh"
 "$editor" "$work/alphabet" --word "aba" > "$work/out.txt" &
@@ -38,5 +40,28 @@ for _ in $(seq 100); do [[ -e "$work/made/alphabet.json" ]] && break; sleep 0.2;
 [[ -e "$work/made/alphabet.json" ]] || fail "Enter in New alphabet created nothing: $(ls "$work")"
 [[ ! -e "$work/never" ]] || fail "Esc in New alphabet created the folder"
 grep -q "^exported" "$work/out.txt" && fail "Esc in the export dialog exported"
+# An unsaved edit (the first phase slider typed), Ctrl+Q: the Unsaved
+# changes dialog. Ctrl+Z, Ctrl+S and Ctrl+Q under it change nothing.
+window="$(xdotool search --name "Dactyl editor" | head -1)"
+xdotool keydown ctrl mousemove 990 100 mousedown 1 sleep 0.15 mouseup 1 keyup ctrl
+sleep 0.3
+press ctrl+a 4 Return
+for _ in $(seq 50); do [[ "$(xdotool getwindowname "$window")" == *" *" ]] && break; sleep 0.1; done
+[[ "$(xdotool getwindowname "$window")" == *" *" ]] || fail "typing a phase value made no edit"
+press ctrl+q
+sleep 0.8
+kill -0 "$pid" 2>/dev/null || fail "Ctrl+Q quit with unsaved changes"
+press ctrl+z ctrl+s ctrl+q
+sleep 1
+kill -0 "$pid" 2>/dev/null || fail "Ctrl+Q under the Unsaved changes dialog quit"
+[[ "$(xdotool getwindowname "$window")" == *" *" ]] ||
+  fail "Ctrl+Z or Ctrl+S under the Unsaved changes dialog acted: $(xdotool getwindowname "$window")"
+cmp -s "$fixture/A.xml" "$work/alphabet/A.xml" || fail "Ctrl+S under the dialog saved A.xml"
+# Esc: the dialog gone, the shortcuts work again.
+press Escape
+sleep 0.5
+press ctrl+z
+for _ in $(seq 50); do [[ "$(xdotool getwindowname "$window")" != *" *" ]] && break; sleep 0.1; done
+[[ "$(xdotool getwindowname "$window")" != *" *" ]] || fail "Ctrl+Z after the dialog did not undo"
 quit_editor
-echo "editor dialog keys test: 1 passed, 0 failed"
+echo "editor dialog keys test: 2 passed, 0 failed"

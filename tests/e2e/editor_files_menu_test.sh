@@ -15,7 +15,10 @@ title() { xdotool getwindowname "$(xdotool search --name "Dactyl editor" | head 
 type_folder() {
   press Escape
   sleep 0.3
-  xdotool mousemove 23 11 click 1 sleep 0.5 mousemove 120 61 click 1 sleep 0.3
+  # Clicks held across a frame and time for the field to take the focus:
+  # under the sanitizers a frame takes longer than xdotool's click.
+  xdotool mousemove 23 11 mousedown 1 sleep 0.15 mouseup 1 sleep 0.5 \
+          mousemove 120 61 mousedown 1 sleep 0.15 mouseup 1 sleep 0.6
   press ctrl+a
   xdotool type --delay 30 "$1"
   press Return
