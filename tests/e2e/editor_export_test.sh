@@ -45,7 +45,9 @@ sleep 0.5
 
 # A GIF export named .png: refused (it wrote a GIF named x.png).
 xdotool mousemove 407 767 mousedown 1 sleep 0.15 mouseup 1   # Export GIF...
-sleep 1
+# Until the dialog's field has the focus: keys sent before are lost, and
+# under the sanitizers on a busy machine that took over a second.
+sleep 2.5
 press ctrl+a
 xdotool type "$HOME/x.png"
 press Return
