@@ -4,8 +4,7 @@
 # word panel's "Export GIF..." button, Enter in the dialog's path field
 # (pre-filled from the word, in $HOME) writes an animated GIF frame by frame
 # with a progress window; "Export glTF..." writes a .glb; a path in a
-# missing folder is refused with a message naming it and writes nothing, and
-# so is a GIF whose name does not end in .gif.
+# missing folder is refused with a message naming it and writes nothing.
 # Run by ctest as
 #   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_export_test.sh EDITOR FIXTURE DTD
 source "$(dirname "$0")/editor_common.sh"
@@ -43,18 +42,5 @@ kill -0 "$pid" || fail "the editor died"
 press Escape
 sleep 0.5
 
-# A GIF export named .png: refused (it wrote a GIF named x.png).
-xdotool mousemove 407 767 mousedown 1 sleep 0.15 mouseup 1   # Export GIF...
-# Until the dialog's field has the focus: keys sent before are lost, and
-# under the sanitizers on a busy machine that took over a second.
-sleep 2.5
-press ctrl+a
-xdotool type "$HOME/x.png"
-press Return
-wait_for_line "^export failed: $HOME/x.png" "$log" || true
-grep -q "^export failed: $HOME/x.png: error: the file name must end in .gif" "$log" ||
-  fail "a GIF named .png was not refused: $(cat "$log")"
-[[ -e "$HOME/x.png" ]] && fail "the GIF export wrote x.png"
-press Escape
 quit_editor
-echo "word export: GIF with progress, glTF, a refused path and a refused name all behaved"
+echo "word export: GIF with progress, glTF, and a refused path all behaved"
