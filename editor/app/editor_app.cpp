@@ -22,6 +22,11 @@
 namespace dactyl::editor {
 namespace {
 
+// Whether `path` ends in .gif: the name says a GIF export.
+bool NamesAGif(const std::string& path) {
+  return path.size() > 4 && path.compare(path.size() - 4, 4, ".gif") == 0;
+}
+
 // The panels' sizes: fixed in a window of 1280x800 or more, shrinking with
 // a smaller one (down to the least, 640x480) so that the viewport keeps
 // about half the width instead of vanishing under the side panel.
@@ -234,7 +239,7 @@ void EditorApp::RequestWordExport(bool gif) {
 Problems EditorApp::ExportWord(const std::string& path, bool gif, int gif_size, bool left) {
   const Timeline& timeline = word().spelled().timeline;
   Problems p;
-  if (gif && (path.size() <= 4 || path.compare(path.size() - 4, 4, ".gif") != 0)) {
+  if (gif && !NamesAGif(path)) {
     // As dactyl render --gif: a GIF named x.png was written without a word.
     p.AddError(path, 0, "the file name must end in .gif");
   } else {
@@ -253,8 +258,7 @@ Problems EditorApp::ExportWord(const std::string& path, bool gif, int gif_size, 
 }
 
 bool EditorApp::StartWordExport(const std::string& path) {
-  const bool gif = path.size() > 4 && path.compare(path.size() - 4, 4, ".gif") == 0;
-  return !ExportWord(path, gif, 360, state_.left_hand).HasErrors();
+  return !ExportWord(path, NamesAGif(path), 360, state_.left_hand).HasErrors();
 }
 
 }  // namespace dactyl::editor
