@@ -18,6 +18,7 @@ add_library(dactyl_core STATIC
   src/model/dof.cpp
   src/model/forward_kinematics.cpp
   src/model/hand_model.cpp
+  src/model/skin.cpp
   src/motion/alphabet.cpp
   src/motion/release_table.cpp
   src/motion/sample.cpp

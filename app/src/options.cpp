@@ -201,4 +201,34 @@ bool FpsOption(const Args& args, int max, int* fps, const char* program) {
   return IntegerOption(args, "--fps", 1, max, fps, program);
 }
 
+bool HandMeshOptions(const Args& args, HandMeshChoice* choice, const char* program) {
+  HandMeshChoice c;
+  if (args.Has("--mesh")) {
+    const std::string mesh = args.Get("--mesh");
+    if (mesh != "skin" && mesh != "segments") {
+      std::fprintf(stderr, "%s: --mesh must be skin or segments, not '%s'\n", program,
+                   mesh.c_str());
+      return false;
+    }
+    c.segments = mesh == "segments";
+  }
+  c.hand = args.Get("--hand");
+  c.hand_map = args.Get("--hand-map");
+  if (args.Has("--hand") && c.hand.empty()) {
+    std::fprintf(stderr, "%s: --hand needs a glTF file\n", program);
+    return false;
+  }
+  if (args.Has("--hand-map") && c.hand.empty()) {
+    std::fprintf(stderr, "%s: --hand-map goes with --hand FILE.glb\n", program);
+    return false;
+  }
+  if (c.segments && !c.hand.empty()) {
+    std::fprintf(stderr, "%s: --hand draws a skinned hand; it cannot go with --mesh segments\n",
+                 program);
+    return false;
+  }
+  *choice = c;
+  return true;
+}
+
 }  // namespace dactyl::app

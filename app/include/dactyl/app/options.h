@@ -77,6 +77,20 @@ bool SizeOption(const Args& args, int min_width, int min_height, int* width, int
 // --fps N: 1..`max`.
 bool FpsOption(const Args& args, int max, int* fps, const char* program);
 
+// Which hand is drawn and exported: the skinned hand (by default the
+// bundled skin, or --hand FILE.glb with its --hand-map FILE.json), or the
+// rigid segments (--mesh segments).
+struct HandMeshChoice {
+  bool segments = false;
+  std::string hand;      // --hand: a rigged glTF hand; empty: the bundled skin.
+  std::string hand_map;  // --hand-map: its mapping file.
+};
+// --mesh skin|segments, --hand FILE, --hand-map FILE (the options a
+// program takes them with must be in its ParseArgs lists). False, with a
+// message, on another --mesh value, --hand-map without --hand, or --hand
+// with --mesh segments.
+bool HandMeshOptions(const Args& args, HandMeshChoice* choice, const char* program);
+
 }  // namespace dactyl::app
 
 #endif  // DACTYL_APP_OPTIONS_H_
