@@ -9,6 +9,7 @@ add_library(dactyl_collision STATIC
   src/batch_kinematics.cpp
   src/collision.cpp
   src/release_tuning.cpp
+  src/skin_fit.cpp
   src/transition_sweep.cpp
 )
 target_include_directories(dactyl_collision PUBLIC include

@@ -38,9 +38,25 @@ class CollisionTest : public ::testing::Test {
   HandModel model_;
 };
 
-TEST_F(CollisionTest, EverySegmentHasACapsuleAndThePalmFour) {
+TEST_F(CollisionTest, EverySegmentHasACapsuleThePalmSevenAndTheForearmTwo) {
   const CollisionModel c(model_);
-  EXPECT_EQ(c.capsules().size(), 16u + 4u);  // 15 digit segments, forearm, palm.
+  // 15 digit segments; the forearm's two side by side; the palm's one over
+  // each metacarpal and one between each two.
+  ASSERT_EQ(c.capsules().size(), 15u + 2u + 7u);
+  EXPECT_EQ(c.capsules()[0].name, "forearm (radial)");
+  EXPECT_EQ(c.capsules()[1].name, "forearm (ulnar)");
+  EXPECT_EQ(c.capsules()[2].name, "palm (index)");
+  EXPECT_EQ(c.capsules()[3].name, "palm (index-middle)");
+  EXPECT_EQ(c.capsules()[8].name, "palm (pinky)");
+  // The palm's capsules overlap enough that its skin has no valleys deeper
+  // than 1.3 mm between them (docs/hand-meshes.md).
+  for (int k = 2; k + 1 <= 8; ++k) {
+    const CollisionCapsule& a = c.capsules()[k];
+    const CollisionCapsule& b = c.capsules()[k + 1];
+    const float half_gap = std::abs(a.b.x - b.b.x) / 2;
+    const float valley = a.radius - std::sqrt(a.radius * a.radius - half_gap * half_gap);
+    EXPECT_LT(valley, 0.0013f) << a.name << " / " << b.name;
+  }
   EXPECT_GT(c.pair_count(), 140);
 }
 

@@ -7,12 +7,19 @@
 namespace dactyl {
 namespace {
 
-// The palm capsules' radius as a share of the palm's half thickness.
-constexpr float kPalmCapsuleScale = 0.75f;
-// A digit's mesh has an elliptical cross-section, `radius` wide and 0.85 x
-// `radius` deep (docs/hand-meshes.md); the capsule fitted to it takes the
-// mean of the two.
+// The palm capsules' radius as a share of the palm's half thickness (the
+// skin's palm is 24 mm thick).
+constexpr float kPalmCapsuleScale = 0.857f;
+// A digit's capsule: the skin's segment is round, 0.925 x `radius` (the
+// mean of the segment meshes' elliptical cross-section).
 constexpr float kSegmentCapsuleScale = 0.925f;
+// How far apart the palm capsules' wrist ends are, as a share of their
+// knuckle ends' (the heel of the hand is as wide as the wrist).
+constexpr float kPalmBaseSpread = 0.65f;
+// The forearm's two capsules: radius and distance from the axis as shares
+// of its radius.
+constexpr float kForearmCapsuleScale = 0.7f;
+constexpr float kForearmCapsuleSide = 0.2f;
 
 float Clamp01(float v) { return v < 0 ? 0 : v > 1 ? 1 : v; }
 
@@ -72,27 +79,52 @@ CollisionModel::CollisionModel(const HandModel& model) {
     const HandNode& node = model.nodes()[i];
     if (node.radius <= 0) continue;
     if (i == palm) {
-      // Four capsules, one over each finger's metacarpal, from near the
-      // wrist to the knuckle; their union is a rounded slab a little thinner
-      // than the palm's mesh (contact with the skin is allowed).
+      // One capsule over each finger's metacarpal, from near the wrist to
+      // the knuckle, and one between each two of them: their union is a
+      // rounded slab with valleys under 1.3 mm, the palm of the skin
+      // (docs/hand-meshes.md).
+      std::vector<int> bases;
       for (int k = 0; k < model.node_count(); ++k) {
-        if (!IsFingerBase(model, k, palm)) continue;
-        const Vec3 knuckle = model.nodes()[k].offset;
-        capsules_.push_back(
-            {i,
-             "palm (" + model.nodes()[k].name.substr(0, model.nodes()[k].name.find('_')) + ")",
-             {knuckle.x * 0.8f, node.radius, 0},
-             {knuckle.x, knuckle.y - node.radius * 0.5f, 0},
-             node.radius * kPalmCapsuleScale});
+        if (IsFingerBase(model, k, palm)) bases.push_back(k);
+      }
+      std::sort(bases.begin(), bases.end(), [&](int a, int b) {
+        return model.nodes()[a].offset.x > model.nodes()[b].offset.x;
+      });
+      const float radius = node.radius * kPalmCapsuleScale;
+      auto add = [&](Vec3 knuckle, const std::string& name) {
+        capsules_.push_back({i,
+                             "palm (" + name + ")",
+                             {knuckle.x * kPalmBaseSpread, radius, 0},
+                             {knuckle.x, knuckle.y - radius * 0.5f, 0},
+                             radius});
+      };
+      auto finger = [&](int k) {
+        const std::string& name = model.nodes()[k].name;
+        return name.substr(0, name.find('_'));
+      };
+      for (size_t b = 0; b < bases.size(); ++b) {
+        add(model.nodes()[bases[b]].offset, finger(bases[b]));
+        if (b + 1 < bases.size()) {
+          const Vec3 between =
+              (model.nodes()[bases[b]].offset + model.nodes()[bases[b + 1]].offset) * 0.5f;
+          add(between, finger(bases[b]) + "-" + finger(bases[b + 1]));
+        }
       }
       continue;
     }
     if (node.length <= 0) continue;
-    // The forearm's capsule ends one radius short of the wrist, so that its
-    // rounded end meets the palm instead of swallowing the thumb's base.
-    const float end = node.parent < 0 ? std::max(node.length - node.radius, 0.f) : node.length;
-    const float radius = node.parent < 0 ? node.radius : node.radius * kSegmentCapsuleScale;
-    capsules_.push_back({i, node.name, {0, 0, 0}, {0, end, 0}, radius});
+    if (node.parent < 0) {
+      // The forearm: two capsules side by side, a stadium 54 x 42 mm
+      // across, ending one of their radii short of the wrist.
+      const float radius = node.radius * kForearmCapsuleScale;
+      const float side = node.radius * kForearmCapsuleSide;
+      const float end = std::max(node.length - radius, 0.f);
+      capsules_.push_back({i, node.name + " (radial)", {side, 0, 0}, {side, end, 0}, radius});
+      capsules_.push_back({i, node.name + " (ulnar)", {-side, 0, 0}, {-side, end, 0}, radius});
+      continue;
+    }
+    capsules_.push_back(
+        {i, node.name, {0, 0, 0}, {0, node.length, 0}, node.radius * kSegmentCapsuleScale});
   }
   // Adjacent parts touch by construction and are not checked: a segment
   // and its parent, and a segment and its grandparent when its joint lies
