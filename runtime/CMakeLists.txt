@@ -4,6 +4,7 @@
 # export (export/). No GL, no GUI, no window, no collision code.
 add_library(dactyl_core STATIC
   src/problem.cpp
+  src/export/gltf_builder.cpp
   src/export/gltf_export.cpp
   src/io/alphabet_io.cpp
   src/io/data_paths.cpp
