@@ -18,6 +18,7 @@ add_executable(dactyl_runtime_tests
   runtime/german_alphabet_tests.cpp
   runtime/international_alphabet_tests.cpp
   runtime/export/gltf_export_tests.cpp
+  runtime/export/gltf_skinned_export_tests.cpp
   runtime/io/alphabet_io_tests.cpp
   runtime/io/crash_safe_save_tests.cpp
   runtime/io/data_paths_tests.cpp

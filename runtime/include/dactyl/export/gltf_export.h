@@ -8,6 +8,10 @@
 //              "hold_start": 0.12, "hold_end": 0.25, "end": 0.29}, ...]}
 // A left hand is the right one mirrored (x -> -x), baked into the meshes,
 // the node translations and the rotations: no negative scale.
+//
+// Two forms: BuildSkinnedGltf writes the hand as one skinned mesh and an
+// armature (what `dactyl export` writes by default), BuildGltf as the rigid
+// segment meshes, one a node (`--mesh segments`).
 #ifndef DACTYL_EXPORT_GLTF_EXPORT_H_
 #define DACTYL_EXPORT_GLTF_EXPORT_H_
 
@@ -17,6 +21,7 @@
 
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/mesh.h"
+#include "dactyl/model/skin.h"
 #include "dactyl/motion/timeline.h"
 #include "dactyl/problem.h"
 
@@ -32,7 +37,8 @@ struct GltfOptions {
 struct GltfAsset {
   std::string json;
   std::vector<uint8_t> bin;
-  int nodes = 0;
+  int nodes = 0;       // glTF nodes.
+  int joints = 0;      // Joints of the skin (0: the segments export).
   int samples = 0;     // Keyframes of the animation.
   float duration = 0;  // Seconds.
 };
@@ -43,6 +49,20 @@ struct GltfAsset {
 GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
                     const Timeline& timeline, const std::string& text,
                     const GltfOptions& options = {});
+
+// The skinned form: one mesh (POSITION, NORMAL, COLOR_0 when skin.colors is
+// given, JOINTS_0 and WEIGHTS_0) bound to one glTF skin whose joints are
+// nodes named as skin.joints, under one root node named options.name; the
+// mesh's node is that root's sibling (glTF ignores a skinned mesh node's
+// own placement, so it stands at the scene's root). The joint nodes hold
+// the bind pose; the animation turns them (a rotation channel for every
+// joint that turns, a translation one for those that move), its samples
+// the joints' placements from PoseSkinJoints, made local to their parents.
+// A timeline of zero length gives a rigged hand in its bind pose with no
+// animation, the same bytes for the same input. `skin` must pass
+// ValidateSkin for `model`.
+GltfAsset BuildSkinnedGltf(const HandModel& model, const Skin& skin, const Timeline& timeline,
+                           const std::string& text, const GltfOptions& options = {});
 
 // Writes `asset` as a binary .glb, or as a .gltf with its buffer in a .bin
 // file beside it (the same name), by the path's extension; atomically

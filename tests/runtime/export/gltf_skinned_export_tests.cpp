@@ -1,0 +1,288 @@
+// SPDX-License-Identifier: MIT
+// BuildSkinnedGltf: one skinned mesh, one skin, the joints' animation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include <nlohmann/json.hpp>
+
+#include "dactyl/export/gltf_export.h"
+#include "dactyl/io/mesh_io.h"
+#include "dactyl/model/forward_kinematics.h"
+#include "dactyl/model/skin.h"
+#include "dactyl/motion/sample.h"
+#include "dactyl/motion/speller.h"
+#include "test_util.h"
+
+namespace dactyl {
+namespace {
+
+using nlohmann::json;
+
+// The rigid transform of quaternion (x, y, z, w) and translation t.
+Transform FromTrs(const float* q, const float* t) {
+  const float x = q[0], y = q[1], z = q[2], w = q[3];
+  return {{1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w)},
+          {2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w)},
+          {2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y)},
+          {t[0], t[1], t[2]}};
+}
+
+void ExpectNear(Vec3 a, Vec3 b, float tolerance, const std::string& what) {
+  EXPECT_NEAR(a.x, b.x, tolerance) << what;
+  EXPECT_NEAR(a.y, b.y, tolerance) << what;
+  EXPECT_NEAR(a.z, b.z, tolerance) << what;
+}
+
+class GltfSkinnedExportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    model_ = testing::LoadBundledHand();
+    const std::vector<Mesh> meshes =
+        *LoadHandMeshes(model_, testing::SourcePath("assets/hand/hand.json")).value;
+    rest_.resize(model_.node_count());
+    ComputeForwardKinematics(model_, Phase{}, rest_.data(), model_.node_count());
+    skin_ = SkinFromSegments(model_, meshes, rest_.data());
+    alphabet_ = *LoadAlphabet(testing::SourcePath("alphabets/international")).value;
+  }
+  GltfAsset Export(const std::string& text, GltfOptions options = {}) {
+    timeline_ = Spell(text, alphabet_).timeline;
+    return BuildSkinnedGltf(model_, skin_, timeline_, text, options);
+  }
+  // The float at accessor `a`, element `i`, component `c` of `n`.
+  static float At(const json& g, const GltfAsset& asset, int a, size_t i, int c, int n) {
+    const json& acc = g["accessors"][a];
+    const json& view = g["bufferViews"][acc["bufferView"].get<int>()];
+    float v;
+    std::memcpy(&v, asset.bin.data() + view["byteOffset"].get<size_t>() + (i * n + c) * 4, 4);
+    return v;
+  }
+  // The joints' model-space placements from the exported nodes: their
+  // default TRS, or the animation's values at sample `sample` (-1: none).
+  std::vector<Transform> Placements(const json& g, const GltfAsset& asset, int sample) const {
+    std::vector<Transform> world(skin_.joint_count());
+    for (int j = 0; j < skin_.joint_count(); ++j) {
+      const json& node = g["nodes"][j + 1];
+      float q[4], t[3];
+      for (int c = 0; c < 4; ++c) q[c] = node["rotation"][c];
+      for (int c = 0; c < 3; ++c) t[c] = node["translation"][c];
+      if (sample >= 0) {
+        const json& anim = g["animations"][0];
+        for (const json& ch : anim["channels"]) {
+          if (ch["target"]["node"] != j + 1) continue;
+          const int out = anim["samplers"][ch["sampler"].get<int>()]["output"];
+          if (ch["target"]["path"] == "rotation") {
+            for (int c = 0; c < 4; ++c) q[c] = At(g, asset, out, sample, c, 4);
+          } else {
+            for (int c = 0; c < 3; ++c) t[c] = At(g, asset, out, sample, c, 3);
+          }
+        }
+      }
+      const Transform local = FromTrs(q, t);
+      const int parent = skin_.joints[j].parent;
+      world[j] = parent < 0 ? local : world[parent] * local;
+    }
+    return world;
+  }
+  // Joint j's placement at time t by PoseSkinJoints.
+  std::vector<Transform> Reference(float t) const {
+    Phase pose;
+    SampleTimeline(timeline_, t, &pose);
+    std::vector<Transform> now(model_.node_count()), transforms(skin_.joint_count());
+    ComputeForwardKinematics(model_, pose, now.data(), model_.node_count());
+    PoseSkinJoints(skin_, rest_.data(), now.data(), transforms.data());
+    for (int j = 0; j < skin_.joint_count(); ++j)
+      transforms[j] = transforms[j] * skin_.joints[j].bind;
+    return transforms;
+  }
+  Vec3 Fingertip(const std::vector<Transform>& placements) const {
+    const int j = model_.FindNode("index_3");
+    return placements[j].Apply({0, model_.nodes()[j].length, 0});
+  }
+
+  HandModel model_;
+  std::vector<Transform> rest_;
+  Skin skin_;
+  Alphabet alphabet_;
+  Timeline timeline_;
+};
+
+TEST_F(GltfSkinnedExportTest, HoldsOneMeshOneSkinAndTheJoints) {
+  const GltfAsset asset = Export("Hello", {30, false, "test"});
+  const json g = json::parse(asset.json);
+  ASSERT_EQ(g["meshes"].size(), 1u);
+  ASSERT_EQ(g["skins"].size(), 1u);
+  const int joints = skin_.joint_count();
+  EXPECT_EQ(joints, 17);
+  EXPECT_EQ(asset.joints, joints);
+  ASSERT_EQ(g["skins"][0]["joints"].size(), static_cast<size_t>(joints));
+  ASSERT_EQ(g["nodes"].size(), static_cast<size_t>(joints + 2));
+  EXPECT_EQ(g["nodes"][0]["name"], "test");
+  EXPECT_EQ(g["nodes"][0]["children"], json::array({1}));  // The forearm.
+  for (int j = 0; j < joints; ++j) {
+    EXPECT_EQ(g["nodes"][g["skins"][0]["joints"][j].get<int>()]["name"], skin_.joints[j].name);
+  }
+  // The mesh's node is the joint root's sibling, at the scene's root.
+  const json& mesh_node = g["nodes"][joints + 1];
+  EXPECT_EQ(mesh_node["mesh"], 0);
+  EXPECT_EQ(mesh_node["skin"], 0);
+  EXPECT_FALSE(mesh_node.contains("rotation"));
+  EXPECT_EQ(g["scenes"][0]["nodes"], json::array({0, joints + 1}));
+
+  const json& attributes = g["meshes"][0]["primitives"][0]["attributes"];
+  for (const char* name : {"POSITION", "NORMAL", "JOINTS_0", "WEIGHTS_0"}) {
+    EXPECT_TRUE(attributes.contains(name)) << name;
+  }
+  EXPECT_FALSE(attributes.contains("COLOR_0"));
+  const json& joint_accessor = g["accessors"][attributes["JOINTS_0"].get<int>()];
+  EXPECT_EQ(joint_accessor["componentType"], 5121);  // UNSIGNED_BYTE.
+  EXPECT_EQ(joint_accessor["type"], "VEC4");
+  EXPECT_EQ(joint_accessor["count"].get<int>(), skin_.vertex_count());
+  const int weights = attributes["WEIGHTS_0"];
+  EXPECT_EQ(g["accessors"][weights]["componentType"], 5126);
+  for (int v = 0; v < skin_.vertex_count(); v += 97) {
+    float sum = 0;
+    for (int c = 0; c < 4; ++c) sum += At(g, asset, weights, v, c, 4);
+    EXPECT_FLOAT_EQ(sum, 1) << "vertex " << v;
+  }
+  // The same sampling, extras and material as the segments export.
+  ASSERT_EQ(g["animations"].size(), 1u);
+  const json& anim = g["animations"][0];
+  EXPECT_EQ(asset.samples, static_cast<int>(std::ceil(timeline_.Duration() * 30)) + 1);
+  EXPECT_FLOAT_EQ(asset.duration, timeline_.Duration());
+  EXPECT_GE(anim["channels"].size(), 15u);
+  for (const json& ch : anim["channels"]) {
+    EXPECT_GE(ch["target"]["node"].get<int>(), 1);
+    EXPECT_LE(ch["target"]["node"].get<int>(), joints);
+  }
+  ASSERT_EQ(anim["extras"]["letters"].size(), 5u);
+  EXPECT_EQ(anim["extras"]["letters"][1]["text"], "e");
+  EXPECT_EQ(anim["extras"]["hand"], "right");
+  EXPECT_EQ(g["materials"][0]["name"], "skin");
+  EXPECT_EQ(g["buffers"][0]["byteLength"].get<size_t>(), asset.bin.size());
+}
+
+TEST_F(GltfSkinnedExportTest, TheInverseBindMatricesInvertTheBindPlacements) {
+  const GltfAsset asset = Export("A");
+  const json g = json::parse(asset.json);
+  const std::vector<Transform> bind = Placements(g, asset, -1);
+  const int ibm = g["skins"][0]["inverseBindMatrices"];
+  for (int j = 0; j < skin_.joint_count(); ++j) {
+    ExpectNear(bind[j].t, skin_.joints[j].bind.t, 1e-6f, skin_.joints[j].name);
+    float m[16];
+    for (int c = 0; c < 16; ++c) m[c] = At(g, asset, ibm, j, c, 16);
+    EXPECT_EQ(m[3], 0);
+    EXPECT_EQ(m[15], 1);
+    const Transform inverse{
+        {m[0], m[1], m[2]}, {m[4], m[5], m[6]}, {m[8], m[9], m[10]}, {m[12], m[13], m[14]}};
+    const Transform identity = inverse * skin_.joints[j].bind;
+    ExpectNear(identity.x, {1, 0, 0}, 1e-5f, skin_.joints[j].name);
+    ExpectNear(identity.y, {0, 1, 0}, 1e-5f, skin_.joints[j].name);
+    ExpectNear(identity.t, {0, 0, 0}, 1e-6f, skin_.joints[j].name);
+  }
+}
+
+TEST_F(GltfSkinnedExportTest, PosingByTheExportedRotationsReproducesPoseSkinJoints) {
+  const GltfAsset asset = Export("Lb");
+  const json g = json::parse(asset.json);
+  const int input = g["animations"][0]["samplers"][0]["input"];
+  for (int sample : {asset.samples / 4, asset.samples / 2, asset.samples - 1}) {
+    const float t = At(g, asset, input, sample, 0, 1);
+    const std::vector<Transform> exported = Placements(g, asset, sample);
+    const std::vector<Transform> reference = Reference(t);
+    ExpectNear(Fingertip(exported), Fingertip(reference), 1e-4f, "at " + std::to_string(t));
+    for (int j = 0; j < skin_.joint_count(); ++j) {
+      ExpectNear(exported[j].t, reference[j].t, 1e-4f, skin_.joints[j].name);
+      ExpectNear(exported[j].y, reference[j].y, 1e-4f, skin_.joints[j].name);
+    }
+  }
+  // It moves: the joints are elsewhere at the end than at a quarter.
+  const std::vector<Transform> quarter = Placements(g, asset, asset.samples / 4);
+  const std::vector<Transform> end = Placements(g, asset, asset.samples - 1);
+  float moved = 0;
+  for (int j = 0; j < skin_.joint_count(); ++j) {
+    moved += std::fabs(quarter[j].t.x - end[j].t.x) + std::fabs(quarter[j].t.y - end[j].t.y) +
+             std::fabs(quarter[j].t.z - end[j].t.z);
+  }
+  EXPECT_GT(moved, 0.01f);
+}
+
+TEST_F(GltfSkinnedExportTest, ALeftHandIsTheRightOneMirrored) {
+  const GltfAsset right_asset = Export("A");
+  const GltfAsset left_asset = Export("A", {60, true, "left"});
+  const json right = json::parse(right_asset.json);
+  const json left = json::parse(left_asset.json);
+  EXPECT_EQ(left["animations"][0]["extras"]["hand"], "left");
+  for (int j = 1; j <= skin_.joint_count(); ++j) {
+    const json& r = right["nodes"][j];
+    const json& l = left["nodes"][j];
+    EXPECT_FLOAT_EQ(l["translation"][0].get<float>(), -r["translation"][0].get<float>());
+    EXPECT_FLOAT_EQ(l["translation"][1].get<float>(), r["translation"][1].get<float>());
+    EXPECT_NEAR(l["rotation"][0].get<float>(), r["rotation"][0].get<float>(), 1e-6);
+    EXPECT_NEAR(l["rotation"][1].get<float>(), -r["rotation"][1].get<float>(), 1e-6);
+    EXPECT_NEAR(l["rotation"][2].get<float>(), -r["rotation"][2].get<float>(), 1e-6);
+    EXPECT_NEAR(l["rotation"][3].get<float>(), r["rotation"][3].get<float>(), 1e-6);
+  }
+  const int pos = right["meshes"][0]["primitives"][0]["attributes"]["POSITION"];
+  EXPECT_FLOAT_EQ(left["accessors"][pos]["min"][0].get<float>(),
+                  -right["accessors"][pos]["max"][0].get<float>());
+  // Posed, the left fingertip is the right one mirrored; the bind matrices
+  // still invert the (mirrored) joints.
+  const int sample = left_asset.samples / 2;
+  const Vec3 r = Fingertip(Placements(right, right_asset, sample));
+  const Vec3 l = Fingertip(Placements(left, left_asset, sample));
+  ExpectNear(l, {-r.x, r.y, r.z}, 1e-5f, "the mirrored fingertip");
+  const std::vector<Transform> bind = Placements(left, left_asset, -1);
+  const int ibm = left["skins"][0]["inverseBindMatrices"];
+  for (int j = 0; j < skin_.joint_count(); ++j) {
+    float m[16];
+    for (int c = 0; c < 16; ++c) m[c] = At(left, left_asset, ibm, j, c, 16);
+    const Transform inverse{
+        {m[0], m[1], m[2]}, {m[4], m[5], m[6]}, {m[8], m[9], m[10]}, {m[12], m[13], m[14]}};
+    const Transform identity = inverse * bind[j];
+    ExpectNear(identity.z, {0, 0, 1}, 1e-5f, skin_.joints[j].name);
+    ExpectNear(identity.t, {0, 0, 0}, 1e-5f, skin_.joints[j].name);
+    // A rotation, not a reflection: det = +1.
+    const Vec3 a = bind[j].x, b = bind[j].y, c = bind[j].z;
+    EXPECT_NEAR(a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) +
+                    a.z * (b.x * c.y - b.y * c.x),
+                1, 1e-5);
+  }
+}
+
+TEST_F(GltfSkinnedExportTest, ARestOnlyAssetHasNoAnimationAndTheSameBytesEachTime) {
+  const GltfAsset first = BuildSkinnedGltf(model_, skin_, Timeline{}, "");
+  const GltfAsset second = BuildSkinnedGltf(model_, skin_, Timeline{}, "");
+  const json g = json::parse(first.json);
+  EXPECT_FALSE(g.contains("animations"));
+  EXPECT_EQ(first.samples, 0);
+  EXPECT_EQ(first.duration, 0);
+  EXPECT_EQ(g["skins"].size(), 1u);
+  EXPECT_EQ(first.json, second.json);
+  EXPECT_EQ(first.bin, second.bin);
+  const testing::TempDir temp;
+  ASSERT_FALSE(WriteGltf(temp.File("a.glb"), first).HasErrors());
+  ASSERT_FALSE(WriteGltf(temp.File("b.glb"), second).HasErrors());
+  const std::string a = testing::ReadAll(temp.File("a.glb"));
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, testing::ReadAll(temp.File("b.glb")));
+  // The joints stand in the bind pose.
+  const std::vector<Transform> bind = Placements(g, first, -1);
+  for (int j = 0; j < skin_.joint_count(); ++j) {
+    ExpectNear(bind[j].t, skin_.joints[j].bind.t, 1e-6f, skin_.joints[j].name);
+  }
+}
+
+TEST_F(GltfSkinnedExportTest, VertexColoursBecomeColor0OverAWhiteMaterial) {
+  skin_.colors.assign(skin_.vertex_count(), Vec3{0.9f, 0.6f, 1.5f});
+  const GltfAsset asset = Export("A");
+  const json g = json::parse(asset.json);
+  const json& attributes = g["meshes"][0]["primitives"][0]["attributes"];
+  ASSERT_TRUE(attributes.contains("COLOR_0"));
+  EXPECT_FLOAT_EQ(At(g, asset, attributes["COLOR_0"], 3, 2, 3), 1);  // Clamped.
+  EXPECT_EQ(g["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"][1], 1.0);
+}
+
+}  // namespace
+}  // namespace dactyl
