@@ -7,6 +7,7 @@
 #include "dactyl/io/data_paths.h"
 #include "dactyl/io/hand_model_io.h"
 #include "dactyl/io/mesh_io.h"
+#include "dactyl/model/forward_kinematics.h"
 
 namespace dactyl::app {
 
@@ -37,6 +38,28 @@ std::optional<std::vector<Mesh>> LoadMeshesOrReport(const HandModel& model,
   ReportProblems(meshes.problems);
   if (!meshes.ok()) return std::nullopt;
   return std::move(*meshes.value);
+}
+
+std::optional<Skin> LoadSkinOrReport(const HandModel& model, const std::string& data,
+                                     const HandMeshChoice& choice) {
+  // TODO: the bundled skin.glb (assets/hand/skin.glb) and --hand FILE.glb;
+  // until then the rigid skin made of the segment meshes.
+  if (!choice.hand.empty()) {
+    std::fprintf(stderr, "%s: error: a rigged hand from --hand cannot be loaded yet\n",
+                 choice.hand.c_str());
+    return std::nullopt;
+  }
+  const std::optional<std::vector<Mesh>> meshes = LoadMeshesOrReport(model, data);
+  if (!meshes) return std::nullopt;
+  std::vector<Transform> rest(model.node_count());
+  ComputeForwardKinematics(model, Phase{}, rest.data(), model.node_count());
+  Skin skin = SkinFromSegments(model, *meshes, rest.data());
+  std::string why;
+  if (!ValidateSkin(skin, model, &why)) {
+    std::fprintf(stderr, "%s: error: %s\n", DefaultHandModelPath(data).c_str(), why.c_str());
+    return std::nullopt;
+  }
+  return skin;
 }
 
 }  // namespace dactyl::app

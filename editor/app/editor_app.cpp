@@ -12,6 +12,7 @@
 
 #include "../panels/panels.h"
 #include "dactyl/app/framing.h"
+#include "dactyl/app/load_report.h"
 #include "dactyl/editor/problem_list.h"
 #include "dactyl/io/data_paths.h"
 #include "dactyl/io/file_util.h"
@@ -56,6 +57,7 @@ Problems EditorApp::Init(const std::string& data_dir) {
   problems.Append(meshes.problems);
   if (!meshes.ok()) return problems;
   meshes_ = std::move(*meshes.value);
+  skin_ = app::LoadSkinOrReport(model_, data_dir, app::HandMeshChoice{});
   renderer_ = std::make_unique<gl::HandRenderer>();
   collisions_ = std::make_unique<CollisionCheck>(model_);
   nodes_.resize(model_.node_count());
@@ -244,7 +246,8 @@ Problems EditorApp::ExportWord(const std::string& path, bool gif, int gif_size, 
     p.AddError(path, 0, "the file name must end in .gif");
   } else {
     p = gif ? gif_.Start(path, timeline, gif_size, 25, camera_, left)
-            : ExportWordGltf(path, model_, meshes_, timeline, word().text(), left);
+            : ExportWordGltf(path, model_, skin_ ? &*skin_ : nullptr, meshes_, timeline,
+                             word().text(), left);
   }
   // A GIF reports when its last frame is written (DrawViewport).
   if (p.HasErrors()) {

@@ -9,6 +9,7 @@
 #define DACTYL_EDITOR_APP_EDITOR_APP_H_
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/mesh.h"
+#include "dactyl/model/skin.h"
 #include "dactyl/motion/timeline.h"
 #include "word_export.h"
 
@@ -166,6 +168,7 @@ class EditorApp {
   Problems problems_;
   HandModel model_;
   std::vector<Mesh> meshes_;
+  std::optional<Skin> skin_;  // What Export glTF writes (as dactyl export); none: the segments.
   std::unique_ptr<gl::HandRenderer> renderer_;
   gl::Camera camera_;
   std::vector<Transform> nodes_;

@@ -9,7 +9,7 @@
 
 namespace dactyl::editor {
 
-Problems ExportWordGltf(const std::string& path, const HandModel& model,
+Problems ExportWordGltf(const std::string& path, const HandModel& model, const Skin* skin,
                         const std::vector<Mesh>& meshes, const Timeline& timeline,
                         const std::string& text, bool left) {
   Problems problems;
@@ -19,7 +19,8 @@ Problems ExportWordGltf(const std::string& path, const HandModel& model,
   }
   GltfOptions options;
   options.left = left;
-  return WriteGltf(path, BuildGltf(model, meshes, timeline, text, options));
+  return WriteGltf(path, skin != nullptr ? BuildSkinnedGltf(model, *skin, timeline, text, options)
+                                         : BuildGltf(model, meshes, timeline, text, options));
 }
 
 Problems GifExport::Start(const std::string& path, const Timeline& timeline, int size, int fps,

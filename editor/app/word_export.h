@@ -17,13 +17,16 @@
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/mesh.h"
+#include "dactyl/model/skin.h"
 #include "dactyl/motion/timeline.h"
 #include "dactyl/problem.h"
 
 namespace dactyl::editor {
 
-// Writes the spelled `timeline` of `text` as .glb or .gltf.
-Problems ExportWordGltf(const std::string& path, const HandModel& model,
+// Writes the spelled `timeline` of `text` as .glb or .gltf: the skinned
+// hand when `skin` is given (the default, as dactyl export's), else the
+// segment `meshes`.
+Problems ExportWordGltf(const std::string& path, const HandModel& model, const Skin* skin,
                         const std::vector<Mesh>& meshes, const Timeline& timeline,
                         const std::string& text, bool left);
 

@@ -20,10 +20,11 @@ constexpr const char* kHelp = R"(Usage: dactyl export DIR [TEXT...] --out FILE [
 
 Spells TEXT (or --text, or --file) with the alphabet in DIR and writes the
 hand and its animation as glTF 2.0: FILE.glb (one binary file) or FILE.gltf
-(JSON, with its buffer in FILE.bin beside it). The asset holds the hand's
-node hierarchy with the segment meshes and a skin material, and one
-animation "spelling" with the player's timing; the letters and their times
-are in the animation's extras.
+(JSON, with its buffer in FILE.bin beside it). The asset holds the hand as
+one skinned mesh bound to an armature of the hand's joints (or, with
+--mesh segments, the node hierarchy with the rigid segment meshes), a skin
+material, and one animation "spelling" with the player's timing; the
+letters and their times are in the animation's extras.
 
 Options:
   --out FILE      the .glb or .gltf to write (written whole or not at all)
@@ -32,6 +33,8 @@ Options:
   --speed S       spelling speed factor, 0.1..10 (default 1)
   --fps N         animation samples a second, 1..240 (default 60)
   --left          a left hand (the right one mirrored)
+  --mesh KIND     skin (default: one skinned mesh and an armature) or
+                  segments (one rigid mesh a joint)
   --data DIR      folder holding alphabets/ and assets/
 
 The animation holds at most 100,000 samples (27 minutes of spelling at
@@ -43,8 +46,9 @@ alphabet read.
 
 int RunExport(int argc, char** argv) {
   Args args;
-  if (!ParseArgs(argc, argv, 2, {"--data", "--out", "--text", "--file", "--speed", "--fps"},
-                 {"--left"}, &args)) {
+  if (!ParseArgs(argc, argv, 2,
+                 {"--data", "--out", "--text", "--file", "--speed", "--fps", "--mesh"}, {"--left"},
+                 &args)) {
     return kExitUsage;
   }
   if (args.help) {
@@ -55,6 +59,8 @@ int RunExport(int argc, char** argv) {
     std::fputs(kHelp, stderr);
     return kExitUsage;
   }
+  HandMeshChoice hand_mesh;
+  if (!HandMeshOptions(args, &hand_mesh, "dactyl")) return kExitUsage;
   SpellOptions spell;
   GltfOptions options;
   options.left = args.Has("--left");
@@ -83,8 +89,15 @@ int RunExport(int argc, char** argv) {
   }
   const std::optional<HandModel> model = LoadHandOrReport(data);
   if (!model) return kExitProblems;
-  const std::optional<std::vector<Mesh>> meshes = LoadMeshesOrReport(*model, data);
-  if (!meshes) return kExitProblems;
+  std::optional<std::vector<Mesh>> meshes;
+  std::optional<Skin> skin;
+  if (hand_mesh.segments) {
+    meshes = LoadMeshesOrReport(*model, data);
+    if (!meshes) return kExitProblems;
+  } else {
+    skin = LoadSkinOrReport(*model, data, hand_mesh);
+    if (!skin) return kExitProblems;
+  }
   const auto started = std::chrono::steady_clock::now();
   const SpellResult spelled = Spell(text, *alphabet, spell);
   if (spelled.timeline.letters.empty()) {
@@ -95,7 +108,8 @@ int RunExport(int argc, char** argv) {
   if (!CheckFrameCount("--out", spelled.timeline.Duration(), fps, "samples")) {
     return kExitProblems;
   }
-  const GltfAsset asset = BuildGltf(*model, *meshes, spelled.timeline, text, options);
+  const GltfAsset asset = skin ? BuildSkinnedGltf(*model, *skin, spelled.timeline, text, options)
+                               : BuildGltf(*model, *meshes, spelled.timeline, text, options);
   const Problems written = WriteGltf(out, asset);
   if (written.HasErrors()) {
     std::fprintf(stderr, "%s\n", written.ToString().c_str());
@@ -104,10 +118,10 @@ int RunExport(int argc, char** argv) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::printf(
-      "wrote %s: %zu letters, %.3f s of animation, %d nodes, %d samples, "
+      "wrote %s: %zu letters, %.3f s of animation, %d nodes, %d joints, %d samples, "
       "%zu KB, in %.2f s\n",
-      out.c_str(), spelled.timeline.letters.size(), asset.duration, asset.nodes, asset.samples,
-      (asset.json.size() + asset.bin.size()) / 1024, seconds);
+      out.c_str(), spelled.timeline.letters.size(), asset.duration, asset.nodes, asset.joints,
+      asset.samples, (asset.json.size() + asset.bin.size()) / 1024, seconds);
   for (const SkippedText& s : spelled.skipped) {
     std::printf(
         "skipped '%s' at byte %zu: not spelled\n",

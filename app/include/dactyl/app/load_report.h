@@ -13,8 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "dactyl/app/options.h"
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/mesh.h"
+#include "dactyl/model/skin.h"
 #include "dactyl/motion/alphabet.h"
 #include "dactyl/problem.h"
 
@@ -34,6 +36,11 @@ std::optional<HandModel> LoadHandOrReport(const std::string& data);
 // Its meshes, one a node.
 std::optional<std::vector<Mesh>> LoadMeshesOrReport(const HandModel& model,
                                                     const std::string& data);
+// The skinned hand `choice` names (the bundled skin, or --hand), checked by
+// ValidateSkin: the one place the programs get their skin from. Nothing
+// when it cannot be had (the problems printed).
+std::optional<Skin> LoadSkinOrReport(const HandModel& model, const std::string& data,
+                                     const HandMeshChoice& choice);
 
 }  // namespace dactyl::app
 
