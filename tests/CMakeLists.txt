@@ -246,14 +246,20 @@ add_test(NAME editor_save_survives_a_kill_at_every_write
 # (Node.js and tests/js/node_modules from scripts/setup.sh test).
 find_program(NODE node REQUIRED)
 find_program(CHROMIUM chromium REQUIRED)
+# Our FK's fingertip and a skinned vertex at three times, for three.js, and
+# the rest-only skinned asset, for the validator.
+add_executable(dactyl_gltf_reference support/gltf_reference_helper.cpp)
+target_link_libraries(dactyl_gltf_reference PRIVATE dactyl_app)
 add_test(NAME gltf_export_passes_the_khronos_validator
   COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl> -DNODE=${NODE}
           -DJS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/js -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+          -DREFERENCE=$<TARGET_FILE:dactyl_gltf_reference>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf_export_test.cmake)
 add_test(NAME gltf_export_loads_in_three_js
   COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl> -DNODE=${NODE}
           -DJS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/js -DWORK=${CMAKE_CURRENT_BINARY_DIR}/three
-          -DTHREE=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf_export_test.cmake)
+          -DTHREE=ON -DREFERENCE=$<TARGET_FILE:dactyl_gltf_reference>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf_export_test.cmake)
 set_tests_properties(gltf_export_loads_in_three_js PROPERTIES TIMEOUT 180
   ENVIRONMENT "CHROMIUM=${CHROMIUM}")
 add_test(NAME cli_help COMMAND dactyl --help)

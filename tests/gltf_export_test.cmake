@@ -1,9 +1,14 @@
 # SPDX-License-Identifier: MIT
-# dactyl export end to end: "Hello, World" as .glb and as a left-handed
-# .gltf (+ .bin), German "Schöne Straße" as straße.glb, each checked by the Khronos glTF validator (zero errors,
-# zero warnings); with THREE set, the .glb is also loaded by three.js in
-# headless Chromium, which must see the exported duration and 17 hand nodes
-# and render the hand. Run by ctest.
+# dactyl export end to end: "Hello, World" as a skinned .glb, as a
+# left-handed skinned .gltf (+ .bin) and as the segments (--mesh segments),
+# German "Schöne Straße" as straße.glb, and the rest-only skinned hand (no
+# animation), each checked by the Khronos glTF validator (zero errors, zero
+# warnings); with THREE set, the skinned and
+# the segments .glb are also loaded by three.js in headless Chromium, which
+# must see the exported duration and 17 hand nodes and render the hand, and
+# for the skinned one (with REFERENCE, tests/support/gltf_reference_helper)
+# put the fingertip and a skinned vertex within 1 mm of our FK at three
+# times. Run by ctest.
 set(out "${WORK}/gltf-export")
 file(REMOVE_RECURSE "${out}")
 file(MAKE_DIRECTORY "${out}")
@@ -25,6 +30,8 @@ string(REGEX MATCH "([0-9.]+) s of animation" found "${last_output}")
 set(duration "${CMAKE_MATCH_1}")
 run(${DACTYL} export international --text "Hello, World" --left --fps 30
     --out "${out}/hello_left.gltf")
+run(${DACTYL} export international "Hello, World" --mesh segments
+    --out "${out}/hello_segments.glb")
 if(NOT EXISTS "${out}/hello_left.bin")
   message(FATAL_ERROR "the .gltf export wrote no hello_left.bin beside it")
 endif()
@@ -40,8 +47,16 @@ foreach(piece "\"text\":\"Sch\"" "\"text\":\"ö\"" "\"text\":\"ß\"" "\"text\":\
 endforeach()
 run(${NODE} "${JS_DIR}/validate.mjs" "${out}/hello.glb")
 run(${NODE} "${JS_DIR}/validate.mjs" "${out}/hello_left.gltf")
+run(${NODE} "${JS_DIR}/validate.mjs" "${out}/hello_segments.glb")
+# The rigged hand alone, in its bind pose (no animation), as skin.glb is.
+run(${REFERENCE} --rest "${out}/rest.glb")
+run(${NODE} "${JS_DIR}/validate.mjs" "${out}/rest.glb")
 run(${NODE} "${JS_DIR}/validate.mjs" "${out}/straße.glb")
 if(THREE)
+  run(${REFERENCE} international "Hello, World" 60)
+  file(WRITE "${out}/reference.json" "${last_output}")
   run(${NODE} "${JS_DIR}/three_check.mjs" "${out}/hello.glb" "${duration}" 17
-      "${out}/three.png")
+      "${out}/three.png" --reference "${out}/reference.json")
+  run(${NODE} "${JS_DIR}/three_check.mjs" "${out}/hello_segments.glb" "${duration}" 17
+      "${out}/three_segments.png")
 endif()

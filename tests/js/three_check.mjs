@@ -1,20 +1,30 @@
 // SPDX-License-Identifier: MIT
-// node three_check.mjs FILE.glb DURATION NODES [SCREENSHOT.png]
+// node three_check.mjs FILE.glb DURATION NODES [SCREENSHOT.png] [--reference REF.json]
 // Loads FILE with three.js's GLTFLoader in headless Chromium (Debian's
 // /usr/bin/chromium, driven by playwright-core), checks that the animation
 // lasts DURATION seconds (to 1 ms) and that the scene has NODES named nodes
 // of the hand, plays the animation to each letter's hold (from the asset's
 // extras), renders it and, with SCREENSHOT, saves the page as a PNG with
-// the hand at the second letter's hold. Exits with 1 on any mismatch.
+// the hand at the second letter's hold. With --reference (the output of
+// tests/support/gltf_reference_helper.cpp) the asset must hold a
+// SkinnedMesh, and at each of the reference's times the played animation
+// must put the fingertip (the joint node's world matrix applied to
+// (0, length, 0)) and the skinned vertex (three.js's own skinning) within
+// 1 mm of our FK's. Exits with 1 on any mismatch.
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 
-const [file, wantDuration, wantNodes, screenshot] = process.argv.slice(2);
-if (!file || !wantDuration || !wantNodes) {
-  console.error('usage: node three_check.mjs FILE.glb DURATION NODES [SCREENSHOT.png]');
+const argv = process.argv.slice(2);
+const refAt = argv.indexOf('--reference');
+const referenceFile = refAt >= 0 ? argv[refAt + 1] : undefined;
+if (refAt >= 0) argv.splice(refAt, 2);
+const [file, wantDuration, wantNodes, screenshot] = argv;
+if (!file || !wantDuration || !wantNodes || (refAt >= 0 && !referenceFile)) {
+  console.error('usage: node three_check.mjs FILE.glb DURATION NODES [SCREENSHOT.png] ' +
+                '[--reference REF.json]');
   process.exit(2);
 }
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -45,6 +55,26 @@ try {
   scene.add(sun);
   const mixer = new THREE.AnimationMixer(gltf.scene);
   mixer.clipAction(clip).play();
+  // Against our FK: the fingertip by the joint's node, the vertex by
+  // three.js's skinning of the SkinnedMesh.
+  const skinned = meshes.filter((m) => m.isSkinnedMesh);
+  const reference = await fetch('/reference.json').then((r) => (r.ok ? r.json() : null));
+  const compared = [];
+  if (reference) {
+    const bone = gltf.scene.getObjectByName(reference.joint);
+    for (const s of reference.samples) {
+      mixer.setTime(s.time);
+      gltf.scene.updateMatrixWorld(true);
+      const tip = new THREE.Vector3(0, reference.length, 0).applyMatrix4(bone.matrixWorld);
+      const row = { time: s.time, tip: tip.distanceTo(new THREE.Vector3(...s.fingertip)) };
+      if (skinned.length === 1) {
+        const v = skinned[0].getVertexPosition(reference.vertex, new THREE.Vector3());
+        v.applyMatrix4(skinned[0].matrixWorld);
+        row.vertex = v.distanceTo(new THREE.Vector3(...s.vertex));
+      }
+      compared.push(row);
+    }
+  }
   const letters = (gltf.parser.json.animations[0].extras || {}).letters || [];
   const hold = letters.length > 1 ? letters[1] : letters[0];
   const t = hold ? (hold.hold_start + hold.hold_end) / 2 : 0;
@@ -69,7 +99,8 @@ try {
   document.getElementById('label').textContent =
     'three.js ' + THREE.REVISION + ': "' + (hold ? hold.text : '') + '" at ' + t.toFixed(2) + ' s';
   window.result = { duration: clip.duration, tracks: clip.tracks.length, names: [...names],
-                    meshes: meshes.length, letters: letters.length, covered: covered / (480 * 480),
+                    meshes: meshes.length, skinned: skinned.length, compared,
+                    letters: letters.length, covered: covered / (480 * 480),
                     revision: THREE.REVISION };
 } catch (e) {
   window.result = { error: String(e && e.stack || e) };
@@ -83,6 +114,9 @@ const server = createServer(async (req, res) => {
     let body, type;
     if (url === '/') { body = page; type = types['.html']; }
     else if (url === '/asset.glb') { body = await readFile(file); type = types['.glb']; }
+    else if (url === '/reference.json' && referenceFile) {
+      body = await readFile(referenceFile); type = 'application/json';
+    }
     else if (url.startsWith('/three/')) {
       const p = path.join(three, path.normalize(url.slice('/three/'.length)));
       if (!p.startsWith(three)) throw new Error('outside');
@@ -111,7 +145,8 @@ try {
   if (r.error) throw new Error(r.error);
   const hand = r.names.filter((n) => /^(forearm|palm|thumb_\d|index_\d|middle_\d|ring_\d|pinky_\d)$/.test(n));
   console.log(`three.js r${r.revision}: duration ${r.duration.toFixed(3)} s, ${r.tracks} tracks, ` +
-              `${hand.length} hand nodes, ${r.meshes} meshes, ${r.letters} letters, ` +
+              `${hand.length} hand nodes, ${r.meshes} meshes (${r.skinned} skinned), ` +
+              `${r.letters} letters, ` +
               `hand covers ${(100 * r.covered).toFixed(1)} % of the picture`);
   if (Math.abs(r.duration - Number(wantDuration)) > 1e-3) {
     console.log(`FAIL: duration ${r.duration}, expected ${wantDuration}`); failed = true;
@@ -120,6 +155,18 @@ try {
     console.log(`FAIL: ${hand.length} hand nodes, expected ${wantNodes}`); failed = true;
   }
   if (!(r.covered > 0.02)) { console.log('FAIL: the rendered hand is missing'); failed = true; }
+  if (referenceFile) {
+    if (r.skinned !== 1) { console.log(`FAIL: ${r.skinned} skinned meshes, expected 1`); failed = true; }
+    if (r.compared.length !== 3) { console.log('FAIL: the reference has no three times'); failed = true; }
+    for (const c of r.compared) {
+      console.log(`at ${c.time.toFixed(3)} s: fingertip ${(1000 * c.tip).toFixed(3)} mm, ` +
+                  `skinned vertex ${c.vertex === undefined ? '-' : (1000 * c.vertex).toFixed(3)} mm ` +
+                  'from our FK');
+      if (!(c.tip <= 1e-3) || !(c.vertex <= 1e-3)) {
+        console.log(`FAIL: at ${c.time} s the hand is more than 1 mm from our FK`); failed = true;
+      }
+    }
+  }
   if (screenshot) await tab.screenshot({ path: screenshot });
 } catch (e) {
   console.log('FAIL: ' + e.message);

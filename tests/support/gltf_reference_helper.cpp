@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: MIT
+// dactyl_gltf_reference DIR TEXT FPS [--left]: what the exported hand must
+// look like, for the checks in tests/js (three_check.mjs --reference):
+// TEXT spelled with the alphabet DIR as `dactyl export` spells it, and at
+// three sample times (whole multiples of 1/FPS, so that a player
+// interpolating the samples lands on one) the index fingertip by our FK
+// (the index_3 node's frame applied to (0, length, 0)) and, by CPU skinning
+// of the skin the CLI exports, the position of the skin vertex farthest
+// along that segment. Prints one JSON object on stdout.
+// dactyl_gltf_reference --rest FILE.glb: writes the rest-only skinned asset
+// (no animation: what the hand-mesh generator writes as skin.glb), for the
+// validator.
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "dactyl/app/load_report.h"
+#include "dactyl/export/gltf_export.h"
+#include "dactyl/io/data_paths.h"
+#include "dactyl/model/forward_kinematics.h"
+#include "dactyl/motion/sample.h"
+#include "dactyl/motion/speller.h"
+
+using namespace dactyl;  // NOLINT: a test program.
+
+namespace {
+
+int WriteRestOnly(const std::string& path) {
+  const std::string data = FindDataDir();
+  const std::optional<HandModel> model = app::LoadHandOrReport(data);
+  if (!model) return 1;
+  const std::optional<Skin> skin = app::LoadSkinOrReport(*model, data, app::HandMeshChoice{});
+  if (!skin) return 1;
+  const Problems written = WriteGltf(path, BuildSkinnedGltf(*model, *skin, Timeline{}, ""));
+  if (written.HasErrors()) {
+    std::fprintf(stderr, "%s\n", written.ToString().c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--rest") return WriteRestOnly(argv[2]);
+  if (argc < 4) {
+    std::fputs("usage: dactyl_gltf_reference DIR TEXT FPS [--left] | --rest FILE.glb\n", stderr);
+    return 2;
+  }
+  const bool left = argc > 4 && std::string(argv[4]) == "--left";
+  const float fps = std::stof(argv[3]);
+  const std::string data = FindDataDir();
+  const std::optional<Alphabet> alphabet =
+      app::LoadAlphabetOrReport(ResolveAlphabetDir(argv[1], data));
+  const std::optional<HandModel> model = app::LoadHandOrReport(data);
+  if (!alphabet || !model) return 1;
+  const std::optional<Skin> skin = app::LoadSkinOrReport(*model, data, app::HandMeshChoice{});
+  if (!skin) return 1;
+  const Timeline timeline = Spell(argv[2], *alphabet).timeline;
+  const int node = model->FindNode("index_3");
+  int joint = -1;
+  for (int j = 0; j < skin->joint_count(); ++j) {
+    if (skin->joints[j].node == node) joint = j;
+  }
+  if (node < 0 || joint < 0 || timeline.Duration() <= 0) return 1;
+  const float length = model->nodes()[node].length;
+  // The vertex bound wholly to the joint farthest along its segment.
+  const Transform to_joint = Inverse(skin->joints[joint].bind);
+  int vertex = -1;
+  float farthest = -INFINITY;
+  for (int v = 0; v < skin->vertex_count(); ++v) {
+    if (skin->joint_indices[v][0] != joint || skin->weights[v][0] < 1) continue;
+    const float along = to_joint.Apply(skin->mesh.positions[v]).y;
+    if (along > farthest) farthest = along, vertex = v;
+  }
+  if (vertex < 0) return 1;
+
+  const int n = model->node_count();
+  std::vector<Transform> rest(n), now(n), transforms(skin->joint_count());
+  ComputeForwardKinematics(*model, Phase{}, rest.data(), n);
+  const float sign = left ? -1.f : 1.f;
+  std::printf("{\"joint\": \"index_3\", \"length\": %.9g, \"vertex\": %d, \"samples\": [", length,
+              vertex);
+  const float step = 1 / fps;
+  const int last = static_cast<int>(std::floor(timeline.Duration() * fps));
+  for (int k = 0; k < 3; ++k) {
+    const float t = static_cast<int>(std::lround(last * (0.3 + 0.25 * k))) * step;
+    Phase pose;
+    SampleTimeline(timeline, t, &pose);
+    ComputeForwardKinematics(*model, pose, now.data(), n);
+    const Vec3 tip = now[node].Apply({0, length, 0});
+    PoseSkinJoints(*skin, rest.data(), now.data(), transforms.data());
+    std::vector<Vec3> positions;
+    SkinVertices(*skin, transforms.data(), &positions, nullptr);
+    const Vec3 p = positions[vertex];
+    std::printf(
+        "%s{\"time\": %.9g, \"fingertip\": [%.9g, %.9g, %.9g], \"vertex\": [%.9g, %.9g, %.9g]}",
+        k == 0 ? "" : ", ", t, sign * tip.x, tip.y, tip.z, sign * p.x, p.y, p.z);
+  }
+  std::printf("]}\n");
+  return 0;
+}
