@@ -262,6 +262,13 @@ add_test(NAME gltf_export_loads_in_three_js
           -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf_export_test.cmake)
 set_tests_properties(gltf_export_loads_in_three_js PROPERTIES TIMEOUT 180
   ENVIRONMENT "CHROMIUM=${CHROMIUM}")
+# The skinned export in Blender (Debian's blender, scripts/debian-packages.txt).
+find_program(BLENDER blender REQUIRED)
+add_test(NAME gltf_export_imports_in_blender
+  COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl> -DBLENDER=${BLENDER}
+          -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/blender/check_gltf.py
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/blender_gltf_test.cmake)
+set_tests_properties(gltf_export_imports_in_blender PROPERTIES TIMEOUT 120)
 add_test(NAME cli_help COMMAND dactyl --help)
 set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "check DIR.*spell DIR")
 add_test(NAME cli_bad_option COMMAND dactyl spell ${FIXTURE} A --sped 2)
