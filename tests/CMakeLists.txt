@@ -18,6 +18,7 @@ add_executable(dactyl_runtime_tests
   runtime/german_alphabet_tests.cpp
   runtime/international_alphabet_tests.cpp
   runtime/export/gltf_export_tests.cpp
+  runtime/export/gltf_skinned_export_tests.cpp
   runtime/io/alphabet_io_tests.cpp
   runtime/io/crash_safe_save_tests.cpp
   runtime/io/data_paths_tests.cpp
@@ -245,16 +246,29 @@ add_test(NAME editor_save_survives_a_kill_at_every_write
 # (Node.js and tests/js/node_modules from scripts/setup.sh test).
 find_program(NODE node REQUIRED)
 find_program(CHROMIUM chromium REQUIRED)
+# Our FK's fingertip and a skinned vertex at three times, for three.js, and
+# the rest-only skinned asset, for the validator.
+add_executable(dactyl_gltf_reference support/gltf_reference_helper.cpp)
+target_link_libraries(dactyl_gltf_reference PRIVATE dactyl_app)
 add_test(NAME gltf_export_passes_the_khronos_validator
   COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl> -DNODE=${NODE}
           -DJS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/js -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+          -DREFERENCE=$<TARGET_FILE:dactyl_gltf_reference>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf_export_test.cmake)
 add_test(NAME gltf_export_loads_in_three_js
   COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl> -DNODE=${NODE}
           -DJS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/js -DWORK=${CMAKE_CURRENT_BINARY_DIR}/three
-          -DTHREE=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf_export_test.cmake)
+          -DTHREE=ON -DREFERENCE=$<TARGET_FILE:dactyl_gltf_reference>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf_export_test.cmake)
 set_tests_properties(gltf_export_loads_in_three_js PROPERTIES TIMEOUT 180
   ENVIRONMENT "CHROMIUM=${CHROMIUM}")
+# The skinned export in Blender (Debian's blender, scripts/debian-packages.txt).
+find_program(BLENDER blender REQUIRED)
+add_test(NAME gltf_export_imports_in_blender
+  COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl> -DBLENDER=${BLENDER}
+          -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/blender/check_gltf.py
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/blender_gltf_test.cmake)
+set_tests_properties(gltf_export_imports_in_blender PROPERTIES TIMEOUT 120)
 add_test(NAME cli_help COMMAND dactyl --help)
 set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "check DIR.*spell DIR")
 add_test(NAME cli_bad_option COMMAND dactyl spell ${FIXTURE} A --sped 2)
