@@ -12,12 +12,6 @@ Transform Transposed(const Transform& r) {
   return {{r.x.x, r.y.x, r.z.x}, {r.x.y, r.y.y, r.z.y}, {r.x.z, r.y.z, r.z.z}, {0, 0, 0}};
 }
 
-// A unit dual quaternion: the rotation (w, x, y, z) and the dual part.
-struct DualQuat {
-  float r[4];
-  float d[4];
-};
-
 void QuatMul(const float* a, const float* b, float* out) {
   out[0] = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
   out[1] = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
@@ -56,15 +50,6 @@ void MatrixToQuat(const Transform& m, float* q) {
   }
 }
 
-DualQuat ToDualQuat(const Transform& t) {
-  DualQuat dq;
-  MatrixToQuat(t, dq.r);
-  const float tq[4] = {0, t.t.x, t.t.y, t.t.z};
-  QuatMul(tq, dq.r, dq.d);
-  for (float& v : dq.d) v *= 0.5f;
-  return dq;
-}
-
 Vec3 Cross(Vec3 a, Vec3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
@@ -78,6 +63,15 @@ Vec3 RotateByQuat(const float* q, Vec3 v) {
 
 }  // namespace
 
+DualQuaternion ToDualQuaternion(const Transform& t) {
+  DualQuaternion dq;
+  MatrixToQuat(t, dq.real);
+  const float tq[4] = {0, t.t.x, t.t.y, t.t.z};
+  QuatMul(tq, dq.real, dq.dual);
+  for (float& v : dq.dual) v *= 0.5f;
+  return dq;
+}
+
 Transform Inverse(const Transform& t) {
   const Transform r = Transposed(t);
   const Vec3 inv_t = r.Rotate(t.t) * -1.f;
@@ -86,8 +80,8 @@ Transform Inverse(const Transform& t) {
 
 bool ValidateSkin(const Skin& skin, const HandModel& model, std::string* why) {
   const size_t n = skin.mesh.positions.size();
-  if (skin.mesh.normals.size() != n || skin.joint_indices.size() != n ||
-      skin.weights.size() != n || (!skin.colors.empty() && skin.colors.size() != n)) {
+  if (skin.mesh.normals.size() != n || skin.joint_indices.size() != n || skin.weights.size() != n ||
+      (!skin.colors.empty() && skin.colors.size() != n)) {
     *why = "the skin's vertex arrays differ in length";
     return false;
   }
@@ -102,8 +96,8 @@ bool ValidateSkin(const Skin& skin, const HandModel& model, std::string* why) {
   }
   for (uint32_t i : skin.mesh.indices) {
     if (i >= n) {
-      *why = "a triangle of the skin names vertex " + std::to_string(i) + " of " +
-             std::to_string(n);
+      *why =
+          "a triangle of the skin names vertex " + std::to_string(i) + " of " + std::to_string(n);
       return false;
     }
   }
@@ -172,43 +166,43 @@ void SkinVertices(const Skin& skin, const Transform* transforms, std::vector<Vec
   positions->resize(n);
   if (normals != nullptr) normals->resize(n);
   for (int v = 0; v < n; ++v) {
-    DualQuat blend{{0, 0, 0, 0}, {0, 0, 0, 0}};
+    DualQuaternion blend{{0, 0, 0, 0}, {0, 0, 0, 0}};
     const float* first = nullptr;
-    DualQuat dq0;
+    DualQuaternion dq0;
     for (int k = 0; k < kMaxSkinInfluences; ++k) {
       const float w = skin.weights[v][k];
       if (w <= 0) continue;
-      DualQuat dq = ToDualQuat(transforms[skin.joint_indices[v][k]]);
+      DualQuaternion dq = ToDualQuaternion(transforms[skin.joint_indices[v][k]]);
       if (first == nullptr) {
         dq0 = dq;
-        first = dq0.r;
+        first = dq0.real;
       }
-      const float dot = dq.r[0] * first[0] + dq.r[1] * first[1] + dq.r[2] * first[2] +
-                        dq.r[3] * first[3];
+      const float dot = dq.real[0] * first[0] + dq.real[1] * first[1] + dq.real[2] * first[2] +
+                        dq.real[3] * first[3];
       const float s = dot < 0 ? -w : w;
       for (int c = 0; c < 4; ++c) {
-        blend.r[c] += s * dq.r[c];
-        blend.d[c] += s * dq.d[c];
+        blend.real[c] += s * dq.real[c];
+        blend.dual[c] += s * dq.dual[c];
       }
     }
-    const float len = std::sqrt(blend.r[0] * blend.r[0] + blend.r[1] * blend.r[1] +
-                                blend.r[2] * blend.r[2] + blend.r[3] * blend.r[3]);
+    const float len = std::sqrt(blend.real[0] * blend.real[0] + blend.real[1] * blend.real[1] +
+                                blend.real[2] * blend.real[2] + blend.real[3] * blend.real[3]);
     if (len <= 0) {
       (*positions)[v] = skin.mesh.positions[v];
       if (normals != nullptr) (*normals)[v] = skin.mesh.normals[v];
       continue;
     }
     for (int c = 0; c < 4; ++c) {
-      blend.r[c] /= len;
-      blend.d[c] /= len;
+      blend.real[c] /= len;
+      blend.dual[c] /= len;
     }
     // Translation: 2 * d * conj(r).
-    const float conj[4] = {blend.r[0], -blend.r[1], -blend.r[2], -blend.r[3]};
+    const float conj[4] = {blend.real[0], -blend.real[1], -blend.real[2], -blend.real[3]};
     float t[4];
-    QuatMul(blend.d, conj, t);
+    QuatMul(blend.dual, conj, t);
     const Vec3 translation{2 * t[1], 2 * t[2], 2 * t[3]};
-    (*positions)[v] = RotateByQuat(blend.r, skin.mesh.positions[v]) + translation;
-    if (normals != nullptr) (*normals)[v] = RotateByQuat(blend.r, skin.mesh.normals[v]);
+    (*positions)[v] = RotateByQuat(blend.real, skin.mesh.positions[v]) + translation;
+    if (normals != nullptr) (*normals)[v] = RotateByQuat(blend.real, skin.mesh.normals[v]);
   }
 }
 

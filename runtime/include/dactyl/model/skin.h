@@ -34,11 +34,11 @@ inline constexpr int kMaxSkinInfluences = 4;
 inline constexpr int kMaxSkinJoints = 64;
 
 struct SkinJoint {
-  std::string name;        // The rig's own name ("index_1", "wrist", ...).
-  int parent = -1;         // Index of the parent joint (before this one); -1: root.
-  Transform bind;          // Model-space placement in the bind pose (rigid).
-  int node = -1;           // The hand-model node it follows; -1: fixed to its parent.
-  Transform correction;    // Rest-pose correction, in the joint's frame (rotation).
+  std::string name;      // The rig's own name ("index_1", "wrist", ...).
+  int parent = -1;       // Index of the parent joint (before this one); -1: root.
+  Transform bind;        // Model-space placement in the bind pose (rigid).
+  int node = -1;         // The hand-model node it follows; -1: fixed to its parent.
+  Transform correction;  // Rest-pose correction, in the joint's frame (rotation).
 };
 
 struct Skin {
@@ -58,6 +58,18 @@ struct Skin {
 
 // The inverse of a rigid transform.
 Transform Inverse(const Transform& t);
+
+// A unit dual quaternion: the rotation `real` and the dual part `dual`,
+// each (w, x, y, z); it moves p to real * p * conj(real) + 2 * dual * conj(real).
+struct DualQuaternion {
+  float real[4];
+  float dual[4];
+};
+
+// The unit dual quaternion of a rigid transform (what SkinVertices blends
+// and the renderer uploads). Either sign of `real` may come out: blending
+// flips a quaternion into the first one's hemisphere.
+DualQuaternion ToDualQuaternion(const Transform& t);
 
 // True when the skin's arrays agree (one entry a vertex, indices in range,
 // joints parents first, at most kMaxSkinJoints, nodes within `model`); else
