@@ -3,27 +3,109 @@
 
 #include <epoxy/gl.h>
 
+#include <cstddef>
+#include <cstdint>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat3x3.hpp>
+
+#include "dactyl/model/forward_kinematics.h"
 
 #include "shader.h"
 
 namespace dactyl::gl {
 namespace {
 
+// The skin's albedo (linear RGB) where nothing else is given.
+constexpr float kSkinTone[3] = {0.80f, 0.52f, 0.38f};
+
+// Segments: each drawn rigidly by its node's transform (u_model).
 constexpr const char* kSkinVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
+uniform vec3 u_albedo;
+uniform vec4 u_tint;
 out vec3 v_position;
 out vec3 v_normal;
+out vec3 v_albedo;
+out vec4 v_tint;
 void main() {
   vec4 world = u_model * vec4(a_position, 1.0);
   v_position = world.xyz;
   v_normal = u_normal_matrix * a_normal;
+  v_albedo = u_albedo;
+  v_tint = vec4(u_tint.rgb * u_tint.a, u_tint.a);
+  gl_Position = u_view_projection * world;
+}
+)";
+
+// The skin: dual-quaternion skinning as SkinVertices (skin.cpp) does it.
+// Each joint's unit dual quaternion arrives as u_real[j] and u_dual[j],
+// (x, y, z, w) each; a vertex blends those of its joints by weight, flipping
+// any whose rotation lies in the other hemisphere from its first
+// influence's, normalises the blend and moves the bind-pose position and
+// normal with it. u_model is only the mirror. A vertex's tint is the
+// weighted blend of its joints' tints (premultiplied: rgb * a, a).
+static_assert(kMaxSkinJoints == 64, "the skinning shader's arrays hold kMaxSkinJoints");
+constexpr const char* kSkinnedVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec3 a_albedo;
+layout(location = 3) in vec4 a_weights;
+layout(location = 4) in uvec4 a_joints;
+uniform vec4 u_real[64];
+uniform vec4 u_dual[64];
+uniform vec4 u_joint_tint[64];
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;
+uniform mat4 u_view_projection;
+out vec3 v_position;
+out vec3 v_normal;
+out vec3 v_albedo;
+out vec4 v_tint;
+vec3 Rotate(vec4 q, vec3 v) {
+  vec3 c = 2.0 * cross(q.xyz, v);
+  return v + c * q.w + cross(q.xyz, c);
+}
+void main() {
+  vec4 real = vec4(0.0);
+  vec4 dual = vec4(0.0);
+  vec4 first = vec4(0.0);
+  bool have_first = false;
+  vec4 tint = vec4(0.0);
+  for (int k = 0; k < 4; ++k) {
+    float w = a_weights[k];
+    if (w <= 0.0) continue;
+    int j = int(a_joints[k]);
+    vec4 r = u_real[j];
+    if (!have_first) {
+      first = r;
+      have_first = true;
+    }
+    float s = dot(r, first) < 0.0 ? -w : w;
+    real += s * r;
+    dual += s * u_dual[j];
+    tint += w * u_joint_tint[j];
+  }
+  vec3 position = a_position;
+  vec3 normal = a_normal;
+  float len = length(real);
+  if (len > 0.0) {
+    real /= len;
+    dual /= len;
+    // Translation: the vector part of 2 * dual * conj(real).
+    vec3 t = 2.0 * (real.w * dual.xyz - dual.w * real.xyz + cross(real.xyz, dual.xyz));
+    position = Rotate(real, a_position) + t;
+    normal = Rotate(real, a_normal);
+  }
+  vec4 world = u_model * vec4(position, 1.0);
+  v_position = world.xyz;
+  v_normal = u_normal_matrix * normal;
+  v_albedo = a_albedo;
+  v_tint = tint;
   gl_Position = u_view_projection * world;
 }
 )";
@@ -34,10 +116,11 @@ void main() {
 constexpr const char* kSkinFragment = R"(#version 330 core
 in vec3 v_position;
 in vec3 v_normal;
+in vec3 v_albedo;
+in vec4 v_tint;  // Premultiplied: rgb * a, a.
 uniform vec3 u_eye;
 uniform vec3 u_key_direction;
 uniform vec3 u_fill_direction;
-uniform vec4 u_tint;
 uniform float u_opacity;
 out vec4 o_color;
 vec3 ToSrgb(vec3 c) { return pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)); }
@@ -45,7 +128,7 @@ void main() {
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
   vec3 v = normalize(u_eye - v_position);
-  vec3 albedo = mix(vec3(0.80, 0.52, 0.38), u_tint.rgb, u_tint.a);
+  vec3 albedo = v_albedo * (1.0 - v_tint.a) + v_tint.rgb;
   const float wrap = 0.35;
   float key = max((dot(n, u_key_direction) + wrap) / (1.0 + wrap), 0.0);
   float fill = max((dot(n, u_fill_direction) + wrap) / (1.0 + wrap), 0.0);
@@ -108,6 +191,18 @@ glm::mat4 ToMat4(const Transform& t) {
                    t.t.y, t.t.z, 1);
 }
 
+// One vertex of the skin as uploaded.
+struct SkinVertex {
+  float position[3];
+  float normal[3];
+  float albedo[3];
+  float weights[kMaxSkinInfluences];
+  uint8_t joints[kMaxSkinInfluences];
+};
+
+// Rotation quaternions go to the shader as (x, y, z, w).
+glm::vec4 ShaderQuat(const float* wxyz) { return {wxyz[1], wxyz[2], wxyz[3], wxyz[0]}; }
+
 void PutVertex(float* out, glm::vec3 p, glm::vec3 color) {
   out[0] = p.x;
   out[1] = p.y;
@@ -126,6 +221,11 @@ HandRenderer::~HandRenderer() {
     glDeleteBuffers(1, &p.ibo);
   }
   if (skin_program_ != 0) {
+    // Names never made are 0, which GL ignores.
+    glDeleteVertexArrays(1, &skin_.vao);
+    glDeleteBuffers(1, &skin_.vbo);
+    glDeleteBuffers(1, &skin_.ibo);
+    glDeleteProgram(skinned_program_);
     glDeleteProgram(skin_program_);
     glDeleteProgram(background_program_);
     glDeleteProgram(line_program_);
@@ -135,10 +235,16 @@ HandRenderer::~HandRenderer() {
   }
 }
 
-Problems HandRenderer::Init(const HandModel& model, const std::vector<Mesh>& meshes) {
+Problems HandRenderer::Init(const HandModel& model, const std::vector<Mesh>& meshes,
+                            const Skin* skin) {
   Problems problems;
   if (static_cast<int>(meshes.size()) != model.node_count()) {
     problems.AddError("", 0, "one mesh per hand-model node is needed");
+    return problems;
+  }
+  std::string why;
+  if (skin != nullptr && !ValidateSkin(*skin, model, &why)) {
+    problems.AddError("", 0, "the skin cannot be drawn: " + why);
     return problems;
   }
   std::string error;
@@ -148,6 +254,10 @@ Problems HandRenderer::Init(const HandModel& model, const std::vector<Mesh>& mes
   if (skin_program_ == 0 || background_program_ == 0 || line_program_ == 0) {
     problems.AddError("", 0, "the renderer's shaders do not build: " + error);
     return problems;
+  }
+  if (skin != nullptr) {
+    problems.Append(InitSkin(model, *skin));
+    if (problems.HasErrors()) return problems;
   }
   glGenVertexArrays(1, &background_vao_);
 
@@ -204,6 +314,75 @@ Problems HandRenderer::Init(const HandModel& model, const std::vector<Mesh>& mes
   return problems;
 }
 
+Problems HandRenderer::InitSkin(const HandModel& model, const Skin& skin) {
+  Problems problems;
+  std::string error;
+  skinned_program_ = internal::CompileProgram(kSkinnedVertex, kSkinFragment, &error);
+  if (skinned_program_ == 0) {
+    problems.AddError("", 0, "the renderer's skinning shader does not build: " + error);
+    return problems;
+  }
+  rest_nodes_.resize(model.node_count());
+  if (!ComputeForwardKinematics(model, Phase{}, rest_nodes_.data(), model.node_count())) {
+    problems.AddError("", 0, "the hand model's rest pose cannot be posed");
+    return problems;
+  }
+  skinned_ = true;
+  u_real_ = glGetUniformLocation(skinned_program_, "u_real");
+  u_dual_ = glGetUniformLocation(skinned_program_, "u_dual");
+  u_joint_tint_ = glGetUniformLocation(skinned_program_, "u_joint_tint");
+  skin_joints_.joints = skin.joints;
+  tint_nodes_ = TintNodes(skin);
+  joint_transforms_.assign(skin.joint_count(), Transform{});
+  joint_real_.assign(skin.joint_count(), glm::vec4(0));
+  joint_dual_.assign(skin.joint_count(), glm::vec4(0));
+  joint_tints_.assign(skin.joint_count(), glm::vec4(0));
+
+  std::vector<SkinVertex> vertices(skin.vertex_count());
+  for (int v = 0; v < skin.vertex_count(); ++v) {
+    SkinVertex& out = vertices[v];
+    const Vec3& p = skin.mesh.positions[v];
+    const Vec3& n = skin.mesh.normals[v];
+    out.position[0] = p.x, out.position[1] = p.y, out.position[2] = p.z;
+    out.normal[0] = n.x, out.normal[1] = n.y, out.normal[2] = n.z;
+    if (skin.colors.empty()) {
+      for (int c = 0; c < 3; ++c) out.albedo[c] = kSkinTone[c];
+    } else {
+      const Vec3& a = skin.colors[v];
+      out.albedo[0] = a.x, out.albedo[1] = a.y, out.albedo[2] = a.z;
+    }
+    for (int k = 0; k < kMaxSkinInfluences; ++k) {
+      out.weights[k] = skin.weights[v][k];
+      out.joints[k] = skin.joint_indices[v][k];
+    }
+  }
+  skin_.index_count = static_cast<int>(skin.mesh.indices.size());
+  glGenVertexArrays(1, &skin_.vao);
+  glGenBuffers(1, &skin_.vbo);
+  glGenBuffers(1, &skin_.ibo);
+  glBindVertexArray(skin_.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, skin_.vbo);
+  glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(SkinVertex), vertices.data(),
+               GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, skin_.ibo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, skin.mesh.indices.size() * sizeof(uint32_t),
+               skin.mesh.indices.data(), GL_STATIC_DRAW);
+  const auto offset = [](size_t bytes) { return reinterpret_cast<void*>(bytes); };
+  constexpr GLsizei kStride = sizeof(SkinVertex);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, offset(offsetof(SkinVertex, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride, offset(offsetof(SkinVertex, normal)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, kStride, offset(offsetof(SkinVertex, albedo)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, kStride, offset(offsetof(SkinVertex, weights)));
+  glEnableVertexAttribArray(4);
+  glVertexAttribIPointer(4, 4, GL_UNSIGNED_BYTE, kStride, offset(offsetof(SkinVertex, joints)));
+  glBindVertexArray(0);
+  return problems;
+}
+
 void HandRenderer::SetTint(int node, glm::vec4 rgba) {
   if (node >= 0 && node < static_cast<int>(tints_.size())) tints_[node] = rgba;
 }
@@ -253,26 +432,12 @@ void HandRenderer::DrawInto(const Transform* nodes, const Camera& camera, int x,
   const glm::vec3 fill = glm::normalize(camera_to_world * glm::vec3(0.8f, -0.2f, 0.5f));
   const glm::vec3 eye = camera.Eye();
 
-  glUseProgram(skin_program_);
-  const GLint u_model = glGetUniformLocation(skin_program_, "u_model");
-  const GLint u_normal = glGetUniformLocation(skin_program_, "u_normal_matrix");
-  const GLint u_tint = glGetUniformLocation(skin_program_, "u_tint");
-  glUniformMatrix4fv(glGetUniformLocation(skin_program_, "u_view_projection"), 1, GL_FALSE,
-                     glm::value_ptr(view_projection));
-  glUniform3fv(glGetUniformLocation(skin_program_, "u_eye"), 1, glm::value_ptr(eye));
-  glUniform1f(glGetUniformLocation(skin_program_, "u_opacity"), options.opacity);
-  glUniform3fv(glGetUniformLocation(skin_program_, "u_key_direction"), 1, glm::value_ptr(key));
-  glUniform3fv(glGetUniformLocation(skin_program_, "u_fill_direction"), 1, glm::value_ptr(fill));
-  for (size_t i = 0; i < parts_.size(); ++i) {
-    const Part& part = parts_[i];
-    if (part.index_count == 0) continue;
-    const glm::mat4 model = mirror * ToMat4(nodes[i]);
-    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model)));
-    glUniformMatrix4fv(u_model, 1, GL_FALSE, glm::value_ptr(model));
-    glUniformMatrix3fv(u_normal, 1, GL_FALSE, glm::value_ptr(normal_matrix));
-    glUniform4fv(u_tint, 1, glm::value_ptr(tints_[i]));
-    glBindVertexArray(part.vao);
-    glDrawElements(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT, nullptr);
+  if (skinned_ && !options.segments) {
+    SetShading(skinned_program_, view_projection, eye, key, fill, options.opacity);
+    DrawSkin(nodes, mirror);
+  } else {
+    SetShading(skin_program_, view_projection, eye, key, fill, options.opacity);
+    DrawSegments(nodes, mirror);
   }
   glFrontFace(GL_CCW);
   if (options.skeleton || options.joint_axes) {
@@ -284,6 +449,60 @@ void HandRenderer::DrawInto(const Transform* nodes, const Camera& camera, int x,
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
   }
+}
+
+void HandRenderer::SetShading(unsigned program, const glm::mat4& view_projection,
+                              const glm::vec3& eye, const glm::vec3& key, const glm::vec3& fill,
+                              float opacity) {
+  glUseProgram(program);
+  glUniformMatrix4fv(glGetUniformLocation(program, "u_view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(view_projection));
+  glUniform3fv(glGetUniformLocation(program, "u_eye"), 1, glm::value_ptr(eye));
+  glUniform1f(glGetUniformLocation(program, "u_opacity"), opacity);
+  glUniform3fv(glGetUniformLocation(program, "u_key_direction"), 1, glm::value_ptr(key));
+  glUniform3fv(glGetUniformLocation(program, "u_fill_direction"), 1, glm::value_ptr(fill));
+}
+
+void HandRenderer::DrawSegments(const Transform* nodes, const glm::mat4& mirror) {
+  const GLint u_model = glGetUniformLocation(skin_program_, "u_model");
+  const GLint u_normal = glGetUniformLocation(skin_program_, "u_normal_matrix");
+  const GLint u_tint = glGetUniformLocation(skin_program_, "u_tint");
+  glUniform3fv(glGetUniformLocation(skin_program_, "u_albedo"), 1, kSkinTone);
+  for (size_t i = 0; i < parts_.size(); ++i) {
+    const Part& part = parts_[i];
+    if (part.index_count == 0) continue;
+    const glm::mat4 model = mirror * ToMat4(nodes[i]);
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model)));
+    glUniformMatrix4fv(u_model, 1, GL_FALSE, glm::value_ptr(model));
+    glUniformMatrix3fv(u_normal, 1, GL_FALSE, glm::value_ptr(normal_matrix));
+    glUniform4fv(u_tint, 1, glm::value_ptr(tints_[i]));
+    glBindVertexArray(part.vao);
+    glDrawElements(GL_TRIANGLES, part.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+}
+
+void HandRenderer::DrawSkin(const Transform* nodes, const glm::mat4& mirror) {
+  PoseSkinJoints(skin_joints_, rest_nodes_.data(), nodes, joint_transforms_.data());
+  const int n = skin_joints_.joint_count();
+  for (int j = 0; j < n; ++j) {
+    const DualQuaternion dq = ToDualQuaternion(joint_transforms_[j]);
+    joint_real_[j] = ShaderQuat(dq.real);
+    joint_dual_[j] = ShaderQuat(dq.dual);
+    const int node = tint_nodes_[j];
+    const glm::vec4 tint = node >= 0 ? tints_[node] : glm::vec4(0);
+    joint_tints_[j] = glm::vec4(glm::vec3(tint) * tint.a, tint.a);
+  }
+  glUniform4fv(u_real_, n, glm::value_ptr(joint_real_[0]));
+  glUniform4fv(u_dual_, n, glm::value_ptr(joint_dual_[0]));
+  glUniform4fv(u_joint_tint_, n, glm::value_ptr(joint_tints_[0]));
+  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(mirror)));
+  glUniformMatrix4fv(glGetUniformLocation(skinned_program_, "u_model"), 1, GL_FALSE,
+                     glm::value_ptr(mirror));
+  glUniformMatrix3fv(glGetUniformLocation(skinned_program_, "u_normal_matrix"), 1, GL_FALSE,
+                     glm::value_ptr(normal_matrix));
+  if (skin_.index_count == 0) return;
+  glBindVertexArray(skin_.vao);
+  glDrawElements(GL_TRIANGLES, skin_.index_count, GL_UNSIGNED_INT, nullptr);
 }
 
 void HandRenderer::DrawOverlay(const Transform* nodes, const glm::mat4& view_projection,
