@@ -60,6 +60,7 @@ add_executable(dactyl_gl_tests
   gl/camera_tests.cpp
   gl/image_tests.cpp
   gl/render_golden_tests.cpp
+  gl/skinned_render_tests.cpp
 )
 target_link_libraries(dactyl_gl_tests PRIVATE dactyl_core dactyl_gl GIF::GIF
   GTest::gtest_main)
