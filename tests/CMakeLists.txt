@@ -304,6 +304,9 @@ add_cli_refusal(cli_spell_speed_has_no_spaces "dactyl: --speed takes a number fr
   dactyl spell ${FIXTURE} A --speed " 2")
 add_cli_refusal(cli_export_fps_is_whole "dactyl: --fps takes a whole number from 1 to 240, not '1e2'"
   dactyl export international A --out ${NOWHERE}/a.glb --fps 1e2)
+add_cli_refusal(cli_export_mesh_is_skin_or_segments
+  "dactyl: --mesh must be skin or segments, not 'rigid'"
+  dactyl export international A --out ${NOWHERE}/a.glb --mesh rigid)
 add_cli_refusal(cli_play_frames_is_whole
   "dactyl-play: --frames takes a whole number from 1 to 1000000, not '1e9'"
   dactyl-play --alphabet ${FIXTURE} --frames 1e9 A)
