@@ -37,8 +37,9 @@ std::optional<HandModel> LoadHandOrReport(const std::string& data);
 std::optional<std::vector<Mesh>> LoadMeshesOrReport(const HandModel& model,
                                                     const std::string& data);
 // The skinned hand `choice` names (the bundled skin, or --hand), checked by
-// ValidateSkin: the one place the programs get their skin from. Nothing
-// when it cannot be had (the problems printed).
+// ValidateSkin: the one place the programs get their skin from (the
+// segments that choice.segments asks for are the caller's). Nothing when it
+// cannot be had (the problems printed).
 std::optional<Skin> LoadSkinOrReport(const HandModel& model, const std::string& data,
                                      const HandMeshChoice& choice);
 
