@@ -8,7 +8,7 @@
 # must see the exported duration and 17 hand nodes and render the hand, and
 # for the skinned one (with REFERENCE, tests/support/gltf_reference_helper)
 # put the fingertip and a skinned vertex within 1 mm of our FK at three
-# times. Run by ctest.
+# times (a left-handed .glb too, against our FK mirrored). Run by ctest.
 set(out "${WORK}/gltf-export")
 file(REMOVE_RECURSE "${out}")
 file(MAKE_DIRECTORY "${out}")
@@ -57,6 +57,12 @@ if(THREE)
   file(WRITE "${out}/reference.json" "${last_output}")
   run(${NODE} "${JS_DIR}/three_check.mjs" "${out}/hello.glb" "${duration}" 17
       "${out}/three.png" --reference "${out}/reference.json")
+  # The left hand: our FK mirrored.
+  run(${DACTYL} export international "Hello, World" --left --out "${out}/hello_left.glb")
+  run(${REFERENCE} international "Hello, World" 60 --left)
+  file(WRITE "${out}/reference_left.json" "${last_output}")
+  run(${NODE} "${JS_DIR}/three_check.mjs" "${out}/hello_left.glb" "${duration}" 17
+      --reference "${out}/reference_left.json")
   run(${NODE} "${JS_DIR}/three_check.mjs" "${out}/hello_segments.glb" "${duration}" 17
       "${out}/three_segments.png")
 endif()
