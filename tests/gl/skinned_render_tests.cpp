@@ -113,6 +113,54 @@ std::vector<Phase> RandomPoses(int count, unsigned seed) {
   return poses;
 }
 
+// A rectangle of the image (pixels, y down).
+struct Box {
+  float left = kSize, right = 0, top = kSize, bottom = 0;
+  // Within, or within a pixel of it.
+  bool Holds(int x, int y) const {
+    return x >= left - 1 && x <= right + 1 && y >= top - 1 && y <= bottom + 1;
+  }
+};
+
+// The image rectangle that `mesh` placed by `node` projects into.
+Box ProjectedBox(const Mesh& mesh, const Transform& node, const Camera& camera) {
+  const glm::mat4 view_projection = camera.ProjectionMatrix(1) * camera.ViewMatrix();
+  Box box;
+  for (const Vec3& p : mesh.positions) {
+    const Vec3 q = node.Apply(p);
+    const glm::vec4 clip = view_projection * glm::vec4(q.x, q.y, q.z, 1);
+    const float x = (clip.x / clip.w * 0.5f + 0.5f) * kSize;
+    const float y = (0.5f - clip.y / clip.w * 0.5f) * kSize;
+    box.left = std::min(box.left, x), box.right = std::max(box.right, x);
+    box.top = std::min(box.top, y), box.bottom = std::max(box.bottom, y);
+  }
+  return box;
+}
+
+struct Changes {
+  int changed = 0;     // Pixels off by more than 30/255 in some channel.
+  int outside = 0;     // Of those, outside the box.
+  int off_colour = 0;  // Of those, not of the colour looked for.
+};
+
+template <typename IsColour>
+Changes CountChanges(const Image& before, const Image& after, const Box& box, IsColour is_colour) {
+  Changes changes;
+  for (int y = 0; y < before.height; ++y) {
+    for (int x = 0; x < before.width; ++x) {
+      const uint8_t* a = before.Pixel(x, y);
+      const uint8_t* b = after.Pixel(x, y);
+      if (std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])}) <= 30) {
+        continue;
+      }
+      ++changes.changed;
+      if (!box.Holds(x, y)) ++changes.outside;
+      if (!is_colour(b)) ++changes.off_colour;
+    }
+  }
+  return changes;
+}
+
 class SkinnedRenderTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -298,37 +346,42 @@ TEST_F(SkinnedRenderTest, TintsColourTheSkinAsTheSegments) {
   EXPECT_TRUE(m.ok()) << m;
   std::printf("tinted: %s\n", Describe(m).c_str());
 
-  // The changed pixels lie within the fingertip's projection (its posed
-  // vertices, a pixel of margin), and they are red.
-  const Camera camera = Framing(nodes, View::kViewer, false);
-  const glm::mat4 view_projection = camera.ProjectionMatrix(1) * camera.ViewMatrix();
-  float left = kSize, right = 0, top = kSize, bottom = 0;
-  for (const Vec3& p : (*meshes_)[tip].positions) {
-    const Vec3 q = nodes[tip].Apply(p);
-    const glm::vec4 clip = view_projection * glm::vec4(q.x, q.y, q.z, 1);
-    const float x = (clip.x / clip.w * 0.5f + 0.5f) * kSize;
-    const float y = (0.5f - clip.y / clip.w * 0.5f) * kSize;
-    left = std::min(left, x), right = std::max(right, x);
-    top = std::min(top, y), bottom = std::max(bottom, y);
-  }
-  int changed = 0, outside = 0, not_red = 0;
-  for (int y = 0; y < kSize; ++y) {
-    for (int x = 0; x < kSize; ++x) {
-      const uint8_t* a = plain.Pixel(x, y);
-      const uint8_t* b = tinted.Pixel(x, y);
-      if (std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])}) <= 30) {
-        continue;
-      }
-      ++changed;
-      if (x < left - 1 || x > right + 1 || y < top - 1 || y > bottom + 1) ++outside;
-      if (!(b[0] > 2 * b[1] && b[0] > 2 * b[2])) ++not_red;
-    }
-  }
-  EXPECT_GT(changed, 40);
-  EXPECT_EQ(outside, 0) << "fingertip at x " << left << ".." << right << ", y " << top << ".."
-                        << bottom;
-  EXPECT_LE(not_red, changed / 10);
+  // The changed pixels lie within the fingertip's projection, and they
+  // are red.
+  const Box box = ProjectedBox((*meshes_)[tip], nodes[tip], Framing(nodes, View::kViewer, false));
+  const Changes changes = CountChanges(
+      plain, tinted, box, [](const uint8_t* c) { return c[0] > 2 * c[1] && c[0] > 2 * c[2]; });
+  EXPECT_GT(changes.changed, 40);
+  EXPECT_EQ(changes.outside, 0) << "fingertip at x " << box.left << ".." << box.right << ", y "
+                                << box.top << ".." << box.bottom;
+  EXPECT_LE(changes.off_colour, changes.changed / 10);
   EXPECT_EQ(CompareImages(plain, Render(skinned_, nodes), 0).differing_pixels, 0);
+}
+
+TEST_F(SkinnedRenderTest, PerVertexColoursAreTheAlbedo) {
+  // Every vertex of the skin tone draws as no colours at all; a blue
+  // fingertip, blue there only.
+  Skin toned = *rigid_skin_;
+  toned.colors.assign(toned.vertex_count(), Vec3{0.80f, 0.52f, 0.38f});
+  Skin blue_tip = toned;
+  const int tip = model_->FindNode("index_3");
+  for (int v = 0; v < blue_tip.vertex_count(); ++v) {
+    if (blue_tip.joint_indices[v][0] == tip) blue_tip.colors[v] = {0.15f, 0.25f, 0.9f};
+  }
+  HandRenderer toned_renderer, blue_renderer;
+  ASSERT_FALSE(toned_renderer.Init(*model_, *meshes_, &toned).HasErrors());
+  ASSERT_FALSE(blue_renderer.Init(*model_, *meshes_, &blue_tip).HasErrors());
+  const std::vector<Transform> nodes = Pose(Phase{});
+  const Image plain = Render(skinned_, nodes);
+  EXPECT_EQ(CompareImages(plain, Render(&toned_renderer, nodes), 1).differing_pixels, 0);
+  const Image blue = Render(&blue_renderer, nodes);
+  Save("colours_blue_tip", blue);
+  const Box box = ProjectedBox((*meshes_)[tip], nodes[tip], Framing(nodes, View::kViewer, false));
+  const Changes changes =
+      CountChanges(plain, blue, box, [](const uint8_t* c) { return c[2] > c[0] + 40; });
+  EXPECT_GT(changes.changed, 40);
+  EXPECT_EQ(changes.outside, 0);
+  EXPECT_LE(changes.off_colour, changes.changed / 10);
 }
 
 TEST_F(SkinnedRenderTest, ASkinThatDoesNotValidateIsRefused) {
