@@ -9,6 +9,9 @@ add_library(dactyl_core STATIC
   src/io/data_paths.cpp
   src/io/file_util.cpp
   src/io/gesture_io.cpp
+  src/io/gltf_reader.cpp
+  src/io/gltf_skin_io.cpp
+  src/io/hand_map_io.cpp
   src/io/hand_model_io.cpp
   src/io/json_util.cpp
   src/io/mesh_io.cpp
