@@ -22,6 +22,7 @@ add_executable(dactyl_runtime_tests
   runtime/io/crash_safe_save_tests.cpp
   runtime/io/data_paths_tests.cpp
   runtime/io/gesture_io_tests.cpp
+  runtime/io/gltf_skin_io_tests.cpp
   runtime/io/hand_model_io_tests.cpp
   runtime/io/malformed_files_tests.cpp
   runtime/io/mesh_io_tests.cpp
