@@ -7,7 +7,8 @@
 #                                whole test suite through ctest
 # Packages come from Debian (scripts/debian-packages.txt); the test suite's
 # JavaScript checks of the glTF export (the Khronos validator, three.js,
-# playwright-core driving Debian's Chromium) come from the npm registry at
+# playwright-core driving Debian's Chromium) and the rigged hand the skin
+# loader's tests read (@webxr-input-profiles/assets) come from the npm registry at
 # the versions in tests/js/package-lock.json, installed by `npm ci` for
 # `test` only. Nothing is downloaded at configure time. BUILD_DIR (default:
 # build) names the build folder.
