@@ -177,8 +177,14 @@ static Result<HandMap> ParseHandMapUnguarded(std::string_view text_view, const s
   }
   for (const auto& [name, entry] : j["joints"].items()) {
     HandMapJoint joint;
-    const int line = lines.Of(name);
-    if (lines.Of(name, 1) != 0) {
+    // The file's other keys are found by name too: a joint named like one
+    // of them ("node", "scale") is not told apart, so is not called twice.
+    static const char* const kKeys[] = {"format",    "version", "comment",    "source",
+                                        "placement", "joints",  "rotate_deg", "translate",
+                                        "scale",     "node",    "parent",     "correction_deg"};
+    const bool reserved = std::find(std::begin(kKeys), std::end(kKeys), name) != std::end(kKeys);
+    const int line = reserved ? 0 : lines.Of(name);
+    if (!reserved && lines.Of(name, 1) != 0) {
       problems.AddError(path, lines.Of(name, 1), "joint '" + name + "' is listed twice");
       ok = false;
     }

@@ -513,6 +513,9 @@ TEST(HandMapTest, ErrorsCarryTheLine) {
                 .find("m.json:6: error: joint 'a': "
                       "parent cycle: a -> a"),
             std::string::npos);
+  EXPECT_NE(text_of(MapText("    \"a\": {\"node\": \"palm\"},\n    \"a\": {\"node\": \"palm\"}"))
+                .find("m.json:7: error: joint 'a' is listed twice"),
+            std::string::npos);
   EXPECT_NE(text_of(MapText(R"(    "a": {"node": "palm"})", R"({"scale": -1})"))
                 .find("m.json:4: error: placement: 'scale' must be a number above 0"),
             std::string::npos);
