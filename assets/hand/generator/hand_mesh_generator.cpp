@@ -30,6 +30,7 @@
 #include "dactyl/io/file_util.h"
 #include "dactyl/io/hand_model_io.h"
 #include "dactyl/model/hand_model.h"
+#include "generator_geometry.h"
 
 namespace {
 
@@ -95,24 +96,13 @@ constexpr int kPalmAround = 64, kPalmRings = 26;
 
 // [SECTION] Geometry
 
-struct P3 {
-  double x = 0, y = 0, z = 0;
-};
-P3 operator+(P3 a, P3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-P3 operator-(P3 a, P3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-P3 operator*(P3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
-double Dot(P3 a, P3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-P3 Cross(P3 a, P3 b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double Length(P3 a) { return std::sqrt(Dot(a, a)); }
-P3 Normalized(P3 a) { return a * (1 / Length(a)); }
-
-double Smoothstep(double edge0, double edge1, double x) {
-  const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
-  return t * t * (3 - 2 * t);
-}
-double Lerp(double a, double b, double t) { return a + (b - a) * t; }
+using dactyl::generator::Cross;
+using dactyl::generator::Dot;
+using dactyl::generator::Length;
+using dactyl::generator::Lerp;
+using dactyl::generator::Normalized;
+using dactyl::generator::P3;
+using dactyl::generator::Smoothstep;
 
 // A smooth curve through points (x, y) sorted by x: cubic Hermite pieces
 // with finite-difference slopes, continued straight past the ends.

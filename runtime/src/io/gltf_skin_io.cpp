@@ -132,6 +132,7 @@ bool LocalMatrix(const Gltf& g, const json& node, uint64_t index, Mat4* out) {
 
 struct Primitive {
   std::vector<double> positions, normals, indices;
+  std::vector<double> colors;                        // COLOR_0 as RGB (its alpha dropped), or none.
   std::vector<std::vector<double>> joints, weights;  // One pair per JOINTS_n/WEIGHTS_n.
   uint64_t count = 0;
 };
@@ -176,6 +177,22 @@ bool ReadPrimitive(Gltf& g, const json& p, const std::string& what, Primitive* o
       !attribute("NORMAL", "VEC3", 3, Kind::kFloats, &out->normals)) {
     return false;
   }
+  if (attributes.contains("COLOR_0")) {
+    // VEC3 or VEC4, floats or normalised bytes or shorts.
+    if (!internal::GetField(g, attributes, "COLOR_0", std::nullopt, what, &index)) return false;
+    const json* accessor = internal::Element(g, "accessors", index, "COLOR_0 of " + what);
+    if (accessor == nullptr) return false;
+    const bool rgba = accessor->contains("type") && (*accessor)["type"] == "VEC4";
+    std::vector<double> values;
+    if (!attribute("COLOR_0", rgba ? "VEC4" : "VEC3", rgba ? 4 : 3, Kind::kWeights, &values)) {
+      return false;
+    }
+    const int stride = rgba ? 4 : 3;
+    out->colors.reserve(out->count * 3);
+    for (uint64_t v = 0; v < out->count; ++v) {
+      for (int c = 0; c < 3; ++c) out->colors.push_back(values[v * stride + c]);
+    }
+  }
   for (int set = 0;; ++set) {
     const std::string j = "JOINTS_" + std::to_string(set), w = "WEIGHTS_" + std::to_string(set);
     if (!attributes.contains(j) || !attributes.contains(w)) break;
@@ -214,6 +231,12 @@ bool ReadPrimitive(Gltf& g, const json& p, const std::string& what, Primitive* o
 bool AppendPrimitive(const Gltf& g, const Primitive& p, int joint_count, const std::string& what,
                      Skin* skin) {
   const uint32_t base = uint32_t(skin->mesh.positions.size());
+  // Colours for all the vertices or none: a primitive without them next to
+  // one with them gets the skin tone.
+  if (!p.colors.empty() && skin->colors.size() < base) skin->colors.resize(base, kSkinAlbedo);
+  if (p.colors.empty() && !skin->colors.empty()) {
+    skin->colors.resize(base + p.count, kSkinAlbedo);
+  }
   for (uint64_t v = 0; v < p.count; ++v) {
     const double* pos = &p.positions[v * 3];
     skin->mesh.positions.push_back({float(pos[0]), float(pos[1]), float(pos[2])});
@@ -224,6 +247,10 @@ bool AppendPrimitive(const Gltf& g, const Primitive& p, int joint_count, const s
       if (len > 1e-12) n = {float(d[0] / len), float(d[1] / len), float(d[2] / len)};
     }
     skin->mesh.normals.push_back(n);
+    if (!p.colors.empty()) {
+      const double* c = &p.colors[v * 3];
+      skin->colors.push_back({float(c[0]), float(c[1]), float(c[2])});
+    }
     std::vector<std::pair<float, int>> influences;  // (weight, joint)
     for (size_t set = 0; set < p.joints.size(); ++set) {
       for (int k = 0; k < 4; ++k) {

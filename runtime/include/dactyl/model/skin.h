@@ -30,6 +30,8 @@
 namespace dactyl {
 
 inline constexpr int kMaxSkinInfluences = 4;
+// The skin's albedo (linear RGB) where a skin gives no colours.
+inline constexpr Vec3 kSkinAlbedo{0.80f, 0.52f, 0.38f};
 // The most joints a skin may have (the renderer's uniform arrays).
 inline constexpr int kMaxSkinJoints = 64;
 
