@@ -20,3 +20,10 @@ target_compile_options(dactyl_collision PRIVATE -Wall -Wextra)
 # need not set errno (their arguments are never negative).
 set_source_files_properties(src/batch_kinematics.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-Wno-psabi")
+
+# Writes assets/hand/skin.glb from assets/hand/hand.json and the collision
+# capsules (docs/hand-meshes.md). A developer tool: not installed.
+add_executable(dactyl-hand-skin-generator
+  ${PROJECT_SOURCE_DIR}/assets/hand/generator/hand_skin_generator.cpp)
+target_link_libraries(dactyl-hand-skin-generator PRIVATE dactyl_collision dactyl_core)
+target_compile_options(dactyl-hand-skin-generator PRIVATE -Wall -Wextra)

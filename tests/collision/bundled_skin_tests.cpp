@@ -138,9 +138,9 @@ TEST_F(BundledSkinTest, CapsulesLieWithinOneAndAHalfMillimetresOfTheSkinInEveryH
     ASSERT_EQ(fits.size(), collisions.capsules().size());
     for (const CapsuleFit& fit : fits) {
       const std::string& capsule = collisions.capsules()[fit.capsule].name;
-      EXPECT_LE(fit.worst(), kSkinFitTolerance) << name << ": " << capsule << " "
-                                               << fit.skin_to_capsule * 1000 << " mm / "
-                                               << fit.capsule_to_skin * 1000 << " mm";
+      EXPECT_LE(fit.worst(), kSkinFitTolerance)
+          << name << ": " << capsule << " " << fit.skin_to_capsule * 1000 << " mm / "
+          << fit.capsule_to_skin * 1000 << " mm";
       // Each capsule stands for some skin, and is measured.
       EXPECT_GE(fit.skin_vertices, 40) << name << ": " << capsule;
       EXPECT_GE(fit.surface_samples, 2) << name << ": " << capsule;

@@ -96,13 +96,7 @@ constexpr int kPalmAround = 64, kPalmRings = 26;
 
 // [SECTION] Geometry
 
-using dactyl::generator::Cross;
-using dactyl::generator::Dot;
-using dactyl::generator::Length;
-using dactyl::generator::Lerp;
-using dactyl::generator::Normalized;
-using dactyl::generator::P3;
-using dactyl::generator::Smoothstep;
+using namespace dactyl::generator;  // NOLINT: P3 and its helpers.
 
 // A smooth curve through points (x, y) sorted by x: cubic Hermite pieces
 // with finite-difference slopes, continued straight past the ends.

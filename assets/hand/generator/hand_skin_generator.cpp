@@ -87,12 +87,7 @@ constexpr double kMaxTaper = 1.0, kTaperSplit = 0.6;
 
 // [SECTION] Geometry (double precision, millimetres)
 
-using dactyl::generator::Cross;
-using dactyl::generator::Dot;
-using dactyl::generator::Length;
-using dactyl::generator::Normalized;
-using dactyl::generator::P3;
-using dactyl::generator::Smoothstep;
+using namespace dactyl::generator;  // NOLINT: P3 and its helpers.
 
 P3 FromVec(Vec3 v) { return {v.x * 1000.0, v.y * 1000.0, v.z * 1000.0}; }
 Vec3 ToVec(P3 p) {
@@ -182,15 +177,14 @@ class ImplicitHand {
       } else {
         s.part = n.name.rfind("thumb", 0) == 0 ? Part::kThumb : Part::kFinger;
         s.segment = n.name.back() - '0';
-        s.blend_with_parent = n.parent == palm ? (s.part == Part::kThumb ? kBlendThenar
-                                                                          : kBlendKnuckle)
-                                               : kBlendDigit;
+        s.blend_with_parent = n.parent == palm
+                                  ? (s.part == Part::kThumb ? kBlendThenar : kBlendKnuckle)
+                                  : kBlendDigit;
       }
     }
     for (const dactyl::CollisionCapsule& c : collisions.capsules()) {
       const Transform& t = fk[c.node];
-      Cone cone{FromVec(t.Apply(c.a)), FromVec(t.Apply(c.b)), c.radius * 1000.0,
-                c.radius * 1000.0};
+      Cone cone{FromVec(t.Apply(c.a)), FromVec(t.Apply(c.b)), c.radius * 1000.0, c.radius * 1000.0};
       // A digit tapers to its child's radius (the tip to 92 % of its own);
       // where the two differ by more than kMaxTaper, they meet at
       // kTaperSplit of the way (the child's end has the pads and knuckles).
@@ -306,11 +300,12 @@ class ImplicitHand {
         const double palmar = len > 0 ? std::max(q.z / len, 0.0) : 0;
         const double back = len > 0 ? std::max(-q.z / len, 0.0) : 0;
         // The pad of each phalanx, fuller at the tip.
-        r += (s.segment == 3 ? kTipPad * Bell(t, 0.62, 0.28) : kPad * Bell(t, 0.5, 0.45)) *
-             palmar * palmar;
+        r += (s.segment == 3 ? kTipPad * Bell(t, 0.62, 0.28) : kPad * Bell(t, 0.5, 0.45)) * palmar *
+             palmar;
         // A knuckle on the back of the PIP and DIP joints (the thumb's MCP
         // and IP are flatter).
-        if (s.segment <= 2 && s.part == Part::kFinger) r += kKnuckle * 0.5 * Bell(q.y, s.length, 4.5) * back * back;
+        if (s.segment <= 2 && s.part == Part::kFinger)
+          r += kKnuckle * 0.5 * Bell(q.y, s.length, 4.5) * back * back;
         if (s.segment == 3) r += kNail * NailMask(s, q);
         break;
       }
@@ -363,7 +358,7 @@ SurfaceMesh MeshSurface(const ImplicitHand& hand) {
   // kForearmCell in its middle (and back toward the elbow's rounded end): a
   // plain tube needs fewer rings.
   std::vector<double> ys;
-  for (double y = lo.y; y < hi.y + kCell; ) {
+  for (double y = lo.y; y < hi.y + kCell;) {
     ys.push_back(y);
     const double t = std::min(std::clamp((kFineFrom - y) / (kFineFrom - kCoarseFrom), 0.0, 1.0),
                               std::clamp((y - kElbowFine) / kElbowFine, 0.0, 1.0));
@@ -376,7 +371,8 @@ SurfaceMesh MeshSurface(const ImplicitHand& hand) {
   std::vector<float> field(static_cast<size_t>(nx) * ny * nz);
   for (int k = 0; k < nz; ++k) {
     for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) field[index(i, j, k)] = static_cast<float>(hand.Distance(at(i, j, k)));
+      for (int i = 0; i < nx; ++i)
+        field[index(i, j, k)] = static_cast<float>(hand.Distance(at(i, j, k)));
     }
   }
   // One vertex in every cell whose corners change sign: the mean of the
@@ -436,7 +432,8 @@ SurfaceMesh MeshSurface(const ImplicitHand& hand) {
             std::copy(&c[0][0], &c[0][0] + 12, &cells[0][0]);
           }
           uint32_t q[4];
-          for (int c = 0; c < 4; ++c) q[c] = cell_vertex.at(index(cells[c][0], cells[c][1], cells[c][2]));
+          for (int c = 0; c < 4; ++c)
+            q[c] = cell_vertex.at(index(cells[c][0], cells[c][1], cells[c][2]));
           // Inside at the edge's start: the quad faces +axis; flip otherwise.
           if (here >= 0) std::swap(q[1], q[3]);
           mesh.quads.push_back({q[0], q[1], q[2], q[3]});
@@ -557,7 +554,7 @@ JointBand BandOf(const NodeShape& s) {
       return {s.radius * kDigitBand, {0.6, 1.6}};
     case Part::kFinger:
       return {s.radius * (s.segment == 1 ? kKnuckleBand : kDigitBand), {0.6, 1.6}};
-    case Part::kPalm:     // The heel weighs itself (Weigh).
+    case Part::kPalm:  // The heel weighs itself (Weigh).
     case Part::kForearm:
       break;
   }
@@ -595,7 +592,8 @@ Influences Weigh(const ImplicitHand& hand, P3 p) {
     for (int i = 0; i < n; ++i) {
       if (!hand.InHeel(i)) continue;
       const double h =
-          i == nearest ? 1 : std::max(1 - (d[i] - d[nearest]) / hand.HeelWeightReach(i, nearest), 0.0);
+          i == nearest ? 1
+                       : std::max(1 - (d[i] - d[nearest]) / hand.HeelWeightReach(i, nearest), 0.0);
       w[i] = i == nearest ? 1 : h * h * h;
       total += w[i];
     }
@@ -670,10 +668,12 @@ std::vector<Transform> Fk(const HandModel& model, const dactyl::Phase& phase) {
 void WriteObj(const dactyl::Skin& skin, const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (f == nullptr) return;
-  for (const Vec3& p : skin.mesh.positions) std::fprintf(f, "v %.3f %.3f %.3f\n", p.x * 1000, p.y * 1000, p.z * 1000);
+  for (const Vec3& p : skin.mesh.positions)
+    std::fprintf(f, "v %.3f %.3f %.3f\n", p.x * 1000, p.y * 1000, p.z * 1000);
   for (const Vec3& n : skin.mesh.normals) std::fprintf(f, "vn %.4f %.4f %.4f\n", n.x, n.y, n.z);
   for (size_t t = 0; t + 2 < skin.mesh.indices.size(); t += 3) {
-    const uint32_t a = skin.mesh.indices[t] + 1, b = skin.mesh.indices[t + 1] + 1, c = skin.mesh.indices[t + 2] + 1;
+    const uint32_t a = skin.mesh.indices[t] + 1, b = skin.mesh.indices[t + 1] + 1,
+                   c = skin.mesh.indices[t + 2] + 1;
     std::fprintf(f, "f %u//%u %u//%u %u//%u\n", a, a, b, b, c, c);
   }
   std::fclose(f);
@@ -681,7 +681,8 @@ void WriteObj(const dactyl::Skin& skin, const std::string& path) {
 
 int Run(const std::string& model_path, const std::string& out_path, const std::string& obj_path) {
   dactyl::Result<HandModel> loaded = dactyl::LoadHandModel(model_path);
-  for (const dactyl::Problem& p : loaded.problems) std::fprintf(stderr, "%s\n", p.ToString().c_str());
+  for (const dactyl::Problem& p : loaded.problems)
+    std::fprintf(stderr, "%s\n", p.ToString().c_str());
   if (!loaded.ok()) return 1;
   const HandModel& model = *loaded.value;
   const std::vector<Transform> spread = Fk(model, SpreadPose());
@@ -706,7 +707,8 @@ int Run(const std::string& model_path, const std::string& out_path, const std::s
     const float nail = static_cast<float>(hand.NailAmount(p));
     skin.colors.push_back(dactyl::kSkinAlbedo + (kNailColor - dactyl::kSkinAlbedo) * nail);
   }
-  for (const auto& t : surface.triangles) skin.mesh.indices.insert(skin.mesh.indices.end(), t.begin(), t.end());
+  for (const auto& t : surface.triangles)
+    skin.mesh.indices.insert(skin.mesh.indices.end(), t.begin(), t.end());
 
   // Posed into the rest pose and bound there.
   std::vector<Transform> transforms(model.node_count());

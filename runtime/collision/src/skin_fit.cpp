@@ -58,8 +58,7 @@ GridKey KeyOf(Vec3 p) {
 }  // namespace
 
 std::vector<CapsuleFit> MeasureSkinFit(const CollisionModel& collisions, const Skin& skin,
-                                       const std::vector<int>& tint_nodes,
-                                       const Transform* nodes,
+                                       const std::vector<int>& tint_nodes, const Transform* nodes,
                                        const std::vector<Vec3>& positions,
                                        const std::vector<Vec3>& normals, float min_weight) {
   const std::vector<CollisionCapsule>& capsules = collisions.capsules();
@@ -108,7 +107,8 @@ std::vector<CapsuleFit> MeasureSkinFit(const CollisionModel& collisions, const S
   for (int c = 0; c < count; ++c) {
     const Vec3 axis = b[c] - a[c];
     const Vec3 dir = Normalized(Length(axis) > 0 ? axis : Vec3{0, 1, 0});
-    const Vec3 side = Normalized(Cross(dir, std::abs(dir.x) < 0.9f ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+    const Vec3 side =
+        Normalized(Cross(dir, std::abs(dir.x) < 0.9f ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
     const Vec3 up = Cross(dir, side);
     const float r = capsules[c].radius;
     for (int ring = 0; ring <= kRings; ++ring) {

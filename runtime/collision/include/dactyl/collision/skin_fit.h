@@ -22,22 +22,23 @@
 namespace dactyl {
 
 inline constexpr float kSkinFitTolerance = 0.0015f;  // 1.5 mm
-inline constexpr float kSkinFitMinWeight = 0.9f;
+inline constexpr float kSkinFitMinWeight = 0.99f;
 
 struct CapsuleFit {
-  int capsule = 0;             // Index into CollisionModel::capsules().
-  int skin_vertices = 0;       // Skin vertices it stands for.
-  int surface_samples = 0;     // Exposed points of its surface measured.
-  float skin_to_capsule = 0;   // Largest distance, metres.
-  float capsule_to_skin = 0;   // Largest distance, metres.
-  float worst() const { return skin_to_capsule > capsule_to_skin ? skin_to_capsule : capsule_to_skin; }
+  int capsule = 0;            // Index into CollisionModel::capsules().
+  int skin_vertices = 0;      // Skin vertices it stands for.
+  int surface_samples = 0;    // Exposed points of its surface measured.
+  float skin_to_capsule = 0;  // Largest distance, metres.
+  float capsule_to_skin = 0;  // Largest distance, metres.
+  float worst() const {
+    return skin_to_capsule > capsule_to_skin ? skin_to_capsule : capsule_to_skin;
+  }
 };
 
 // The fit of every capsule at the pose given by `nodes` (FK) with the skin
 // posed there: `positions` and `normals` from SkinVertices.
 std::vector<CapsuleFit> MeasureSkinFit(const CollisionModel& collisions, const Skin& skin,
-                                       const std::vector<int>& tint_nodes,
-                                       const Transform* nodes,
+                                       const std::vector<int>& tint_nodes, const Transform* nodes,
                                        const std::vector<Vec3>& positions,
                                        const std::vector<Vec3>& normals,
                                        float min_weight = kSkinFitMinWeight);
