@@ -47,6 +47,7 @@ gtest_discover_tests(dactyl_runtime_tests DISCOVERY_TIMEOUT 60)
 add_executable(dactyl_collision_tests
   collision/batch_kinematics_tests.cpp
   collision/bundled_alphabets_tests.cpp
+  collision/bundled_skin_tests.cpp
   collision/collision_progress_tests.cpp
   collision/collision_tests.cpp
   collision/sweep_refinement_tests.cpp
@@ -139,6 +140,7 @@ add_editor_input_test(editor_files_menu_folders editor_files_menu_test.sh)
 add_editor_input_test(editor_undo_keys_in_a_text_field editor_text_field_test.sh)
 add_editor_input_test(editor_word_longer_than_4kb editor_long_word_test.sh)
 add_editor_input_test(editor_window_and_dialog_keys editor_dialog_keys_test.sh)
+add_editor_input_test(editor_hand_mesh_menu editor_hand_mesh_test.sh)
 add_test(NAME gif_frame_count_is_one_rule
   COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/gif_frame_count_test.sh
           $<TARGET_FILE:dactyl> $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
@@ -163,6 +165,12 @@ set_tests_properties(left_hand_switched_at_run_time PROPERTIES TIMEOUT 120 RUN_S
 add_test(NAME dtd_validation
   COMMAND ${CMAKE_COMMAND} -DXMLLINT=${XMLLINT} -DROOT=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_dtd.cmake)
+
+# The bundled skin is its generator's output.
+add_test(NAME bundled_skin_is_what_its_generator_writes
+  COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:dactyl-hand-skin-generator>
+          -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated_skin.glb
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/bundled_skin_generated_test.cmake)
 
 # The CLI, end to end.
 set(FIXTURE ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
@@ -278,6 +286,10 @@ set_tests_properties(cli_bad_option PROPERTIES WILL_FAIL TRUE)
 
 add_test(NAME cli_render COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl>
   -DWORK=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.cmake)
+add_test(NAME cli_hand_mesh_choices COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl>
+  -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}
+  -DWEBXR=${CMAKE_CURRENT_SOURCE_DIR}/js/node_modules/@webxr-input-profiles/assets/dist/profiles/generic-hand/right.glb
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/hand_mesh_cli_test.cmake)
 add_test(NAME cli_render_export_never_overwrite_an_alphabet COMMAND ${CMAKE_COMMAND}
   -DDACTYL=$<TARGET_FILE:dactyl> -DFIXTURE=${FIXTURE} -DWORK=${PROJECT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/output_files_cli_test.cmake)

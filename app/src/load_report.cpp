@@ -5,6 +5,7 @@
 
 #include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/data_paths.h"
+#include "dactyl/io/gltf_skin_io.h"
 #include "dactyl/io/hand_model_io.h"
 #include "dactyl/io/mesh_io.h"
 #include "dactyl/model/forward_kinematics.h"
@@ -42,24 +43,37 @@ std::optional<std::vector<Mesh>> LoadMeshesOrReport(const HandModel& model,
 
 std::optional<Skin> LoadSkinOrReport(const HandModel& model, const std::string& data,
                                      const HandMeshChoice& choice) {
-  // TODO: the bundled skin.glb (assets/hand/skin.glb) and --hand FILE.glb;
-  // until then the rigid skin made of the segment meshes.
-  if (!choice.hand.empty()) {
-    std::fprintf(stderr, "%s: error: a rigged hand from --hand cannot be loaded yet\n",
-                 choice.hand.c_str());
-    return std::nullopt;
+  std::optional<HandMap> map;
+  if (!choice.hand_map.empty()) {
+    Result<HandMap> loaded = LoadHandMap(choice.hand_map);
+    ReportProblems(loaded.problems);
+    if (!loaded.ok()) return std::nullopt;
+    map = std::move(*loaded.value);
   }
-  const std::optional<std::vector<Mesh>> meshes = LoadMeshesOrReport(model, data);
-  if (!meshes) return std::nullopt;
-  std::vector<Transform> rest(model.node_count());
-  ComputeForwardKinematics(model, Phase{}, rest.data(), model.node_count());
-  Skin skin = SkinFromSegments(model, *meshes, rest.data());
-  std::string why;
-  if (!ValidateSkin(skin, model, &why)) {
-    std::fprintf(stderr, "%s: error: %s\n", DefaultHandModelPath(data).c_str(), why.c_str());
-    return std::nullopt;
+  const std::string path = choice.hand.empty() ? DefaultHandSkinPath(data) : choice.hand;
+  Result<Skin> skin = LoadGltfSkin(path, model, map ? &*map : nullptr);
+  ReportProblems(skin.problems);
+  if (!skin.ok()) return std::nullopt;
+  return std::move(*skin.value);
+}
+
+std::optional<HandMeshes> LoadHandMeshesOrReport(const HandModel& model, const std::string& data,
+                                                 const HandMeshChoice& choice) {
+  HandMeshes hand;
+  std::optional<std::vector<Mesh>> segments = LoadMeshesOrReport(model, data);
+  if (!segments) return std::nullopt;
+  hand.segments = std::move(*segments);
+  hand.segments_drawn = choice.segments;
+  if (!choice.segments) {
+    hand.skin = LoadSkinOrReport(model, data, choice);
+    if (!hand.skin) return std::nullopt;
+  } else {
+    // The segments asked for: the bundled skin too, quietly, so that a
+    // window can switch to it; a skin that does not load is simply absent.
+    Result<Skin> skin = LoadGltfSkin(DefaultHandSkinPath(data), model, nullptr);
+    if (skin.ok()) hand.skin = std::move(*skin.value);
   }
-  return skin;
+  return hand;
 }
 
 }  // namespace dactyl::app

@@ -31,11 +31,11 @@ gl::Image PoseRenderer::Render(const HandModel& model, gl::HandRenderer& rendere
 void PoseRenderer::Release() { target_.Release(); }
 
 Problems HeadlessPoseRenderer::Create(const HandModel& model, const std::vector<Mesh>& meshes,
-                                      int width, int height) {
+                                      const Skin* skin, int width, int height) {
   Result<std::unique_ptr<gl::HeadlessContext>> context = gl::HeadlessContext::Create();
   if (!context.ok()) return context.problems;
   context_ = std::move(*context.value);
-  Problems problems = renderer_.Init(model, meshes);
+  Problems problems = renderer_.Init(model, meshes, skin);
   if (problems.HasErrors()) return problems;
   model_ = &model;
   return poses_.Create(width, height, 8);

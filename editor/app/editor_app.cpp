@@ -47,22 +47,19 @@ EditorApp::EditorApp() {
   session_.set_on_change([this] { Recheck(); });
 }
 
-Problems EditorApp::Init(const std::string& data_dir) {
-  const std::string path = DefaultHandModelPath(data_dir);
-  Result<HandModel> model = LoadHandModel(path);
-  Problems problems = model.problems;
-  if (!model.ok()) return problems;
-  model_ = std::move(*model.value);
-  Result<std::vector<Mesh>> meshes = LoadHandMeshes(model_, path);
-  problems.Append(meshes.problems);
-  if (!meshes.ok()) return problems;
-  meshes_ = std::move(*meshes.value);
-  skin_ = app::LoadSkinOrReport(model_, data_dir, app::HandMeshChoice{});
+bool EditorApp::Init(const std::string& data_dir, const app::HandMeshChoice& hand) {
+  std::optional<HandModel> model = app::LoadHandOrReport(data_dir);
+  if (!model) return false;
+  model_ = std::move(*model);
+  std::optional<app::HandMeshes> meshes = app::LoadHandMeshesOrReport(model_, data_dir, hand);
+  if (!meshes) return false;
+  meshes_ = std::move(meshes->segments);
+  skin_ = std::move(meshes->skin);
+  state_.segments = meshes->segments_drawn;
   renderer_ = std::make_unique<gl::HandRenderer>();
   collisions_ = std::make_unique<CollisionCheck>(model_);
   nodes_.resize(model_.node_count());
-  problems.Append(renderer_->Init(model_, meshes_));
-  return problems;
+  return app::ReportProblems(renderer_->Init(model_, meshes_, skin_ ? &*skin_ : nullptr));
 }
 
 void EditorApp::RequestOpen(const std::string& dir) {
@@ -82,7 +79,9 @@ bool EditorApp::Open(std::string dir) {
     return false;
   }
   const Document& doc = session_.doc();
+  const bool segments = state_.segments;  // The hand drawn is not the alphabet's.
   state_ = EditorState();
+  state_.segments = segments;
   state_.Clamp(doc);
   framed_letter_ = -1;  // Letter ids start again in every document.
   if (const Letter* first = doc.FindLetter(state_.letter)) {
@@ -245,9 +244,12 @@ Problems EditorApp::ExportWord(const std::string& path, bool gif, int gif_size, 
     // As dactyl render --gif: a GIF named x.png was written without a word.
     p.AddError(path, 0, "the file name must end in .gif");
   } else {
-    p = gif ? gif_.Start(path, timeline, gif_size, 25, camera_, left)
-            : ExportWordGltf(path, model_, skin_ ? &*skin_ : nullptr, meshes_, timeline,
-                             word().text(), left);
+    gl::RenderOptions look;
+    look.mirror = left;
+    look.segments = state_.segments;
+    p = gif ? gif_.Start(path, timeline, gif_size, 25, camera_, look)
+            : ExportWordGltf(path, model_, skin_ && !state_.segments ? &*skin_ : nullptr, meshes_,
+                             timeline, word().text(), left);
   }
   // A GIF reports when its last frame is written (DrawViewport).
   if (p.HasErrors()) {

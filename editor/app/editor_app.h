@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "dactyl/app/camera_mouse.h"
+#include "dactyl/app/options.h"
 #include "dactyl/app/player_state.h"
 #include "dactyl/editor/collision_check.h"
 #include "dactyl/editor/editor_state.h"
@@ -42,9 +43,10 @@ class EditorApp {
  public:
   EditorApp();
 
-  // Loads the hand (model and meshes) from `data_dir` and sets up its
-  // renderer; errors when the editor cannot show it.
-  Problems Init(const std::string& data_dir);
+  // Loads the hand (model, segments and the skin `hand` names) from
+  // `data_dir` and sets up its renderer; false (the problems printed) when
+  // the editor cannot show it.
+  bool Init(const std::string& data_dir, const app::HandMeshChoice& hand);
   // Opens an alphabet folder; problems are listed, good letters editable.
   // Offers to restore a recovery left by a crash.
   // A folder without a readable manifest is refused (false, the reason in

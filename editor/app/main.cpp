@@ -50,6 +50,9 @@ Options:
   --ghosts            show the previous and next phase see-through
   --skeleton          draw bones and joint axes
   --left              show a left hand (mirrored; Ctrl+L switches)
+  --mesh KIND         skin (default: the skinned hand) or segments (View menu)
+  --hand FILE.glb     a rigged glTF hand instead of the bundled skin
+  --hand-map FILE     how its joints sit on the model (docs/file-formats.md)
   --tab NAME          open a tab at start: release (the release table),
                       word (the word preview), phase or timeline
   --release-cell A,B  select the release-table cell A -> B (with --tab release)
@@ -139,7 +142,7 @@ int Run(int argc, char** argv) {
   Args args;
   if (!ParseArgs(argc, argv, 1,
                  {"--data", "--size", "--frames", "--screenshot", "--letter", "--view", "--tab",
-                  "--release-cell", "--word", "--export"},
+                  "--release-cell", "--word", "--export", "--mesh", "--hand", "--hand-map"},
                  {"--ghosts", "--skeleton", "--left", "--print-phase"}, &args)) {
     return kExitUsage;
   }
@@ -151,9 +154,11 @@ int Run(int argc, char** argv) {
   LoadWindowSize(&width, &height);
   int frames_limit = -1;
   std::optional<gl::View> view;
+  HandMeshChoice hand_mesh;
   constexpr const char* kProgram = "dactyl-editor";
   if (!SizeOption(args, 640, 480, &width, &height, kProgram) ||
-      !FramesOption(args, &frames_limit, kProgram) || !ViewOption(args, &view, kProgram)) {
+      !FramesOption(args, &frames_limit, kProgram) || !ViewOption(args, &view, kProgram) ||
+      !HandMeshOptions(args, &hand_mesh, kProgram)) {
     return kExitUsage;
   }
   const std::string data = FindDataDir(args.Get("--data"));
@@ -167,7 +172,7 @@ int Run(int argc, char** argv) {
   int exit_code = kExitOk;
   {
     editor::EditorApp app;
-    if (!ReportProblems(app.Init(data))) return kExitProblems;
+    if (!app.Init(data, hand_mesh)) return kExitProblems;
     const double open_start = WallSeconds();
     app.Open(dir);
     if (args.Has("--letter")) {

@@ -66,6 +66,11 @@ void EditorApp::DrawMenuBar() {
     ImGui::MenuItem("Skeleton and joint axes", nullptr, &state_.skeleton);
     ImGui::MenuItem("Ghosts of the previous and next phase", nullptr, &state_.ghosts);
     ImGui::MenuItem("Left hand (mirrored)", "Ctrl+L", &state_.left_hand);
+    if (ImGui::BeginMenu("Hand mesh", skin_.has_value())) {
+      if (ImGui::MenuItem("Skinned hand", nullptr, !state_.segments)) state_.segments = false;
+      if (ImGui::MenuItem("Segments", nullptr, state_.segments)) state_.segments = true;
+      ImGui::EndMenu();
+    }
     ImGui::EndMenu();
   }
   if (!status_.empty()) ImGui::TextDisabled("   %s", status_.c_str());

@@ -24,7 +24,7 @@ Problems ExportWordGltf(const std::string& path, const HandModel& model, const S
 }
 
 Problems GifExport::Start(const std::string& path, const Timeline& timeline, int size, int fps,
-                          const gl::Camera& camera, bool left) {
+                          const gl::Camera& camera, const gl::RenderOptions& look) {
   Cancel();
   Problems problems;
   if (timeline.letters.empty()) {
@@ -54,7 +54,7 @@ Problems GifExport::Start(const std::string& path, const Timeline& timeline, int
   timeline_ = timeline;
   camera_ = camera;
   path_ = path;
-  left_ = left;
+  look_ = look;
   fps_ = fps;
   done_ = 0;
   total_ = static_cast<int>(frames);
@@ -64,12 +64,10 @@ Problems GifExport::Start(const std::string& path, const Timeline& timeline, int
 Problems GifExport::Step(const HandModel& model, gl::HandRenderer& renderer, int frames) {
   Problems problems;
   if (!writer_) return problems;
-  gl::RenderOptions options;
-  options.mirror = left_;
   Phase pose;
   for (int i = 0; i < frames && done_ < total_; ++i, ++done_) {
     SampleTimeline(timeline_, static_cast<float>(done_) / fps_, &pose);
-    problems.Append(writer_->AddFrame(frames_.Render(model, renderer, pose, camera_, options)));
+    problems.Append(writer_->AddFrame(frames_.Render(model, renderer, pose, camera_, look_)));
     if (problems.HasErrors()) break;
   }
   if (problems.HasErrors()) {

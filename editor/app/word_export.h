@@ -36,9 +36,10 @@ inline constexpr int kMaxGifFrames = app::kMaxFrames;
 class GifExport {
  public:
   // Starts writing `path`: `timeline` at `fps`, `size` pixels square, seen
-  // by `camera`. Problems (an unwritable path) end it at once.
+  // by `camera`, drawn as `look` says (the left hand, the segments).
+  // Problems (an unwritable path) end it at once.
   Problems Start(const std::string& path, const Timeline& timeline, int size, int fps,
-                 const gl::Camera& camera, bool left);
+                 const gl::Camera& camera, const gl::RenderOptions& look);
   // Renders and adds up to `frames` frames with `renderer`; at the last
   // one finishes the file. Leaves framebuffer 0 bound.
   Problems Step(const HandModel& model, gl::HandRenderer& renderer, int frames);
@@ -56,7 +57,7 @@ class GifExport {
   Timeline timeline_;
   gl::Camera camera_;
   std::string path_;
-  bool left_ = false;
+  gl::RenderOptions look_;
   int fps_ = 25, done_ = 0, total_ = 0;
 };
 

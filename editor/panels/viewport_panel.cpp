@@ -76,6 +76,7 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
   gl::RenderOptions options;
   options.skeleton = options.joint_axes = state_.skeleton;
   options.mirror = state_.left_hand;
+  options.segments = state_.segments;
   renderer_->DrawInto(nodes_.data(), camera_, x, y, w, h, options);
   const Letter* letter = doc().FindLetter(state_.letter);
   const bool still = shown == Workspace::kLetter && !state_.playing && state_.time <= 0;
@@ -84,6 +85,7 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
     gl::RenderOptions ghost;
     ghost.opacity = 0.3f;
     ghost.mirror = state_.left_hand;
+    ghost.segments = state_.segments;
     for (int p : {state_.phase - 1, state_.phase + 1}) {
       if (p < 0 || p >= static_cast<int>(letter->gesture.phases.size())) continue;
       ComputeForwardKinematics(model_, letter->gesture.phases[p], nodes_.data(),

@@ -13,9 +13,13 @@ trap 'rm -rf "$work"' EXIT
 export XDG_CONFIG_HOME="$work/config" DACTYL_RECOVERY_DIR="$work/recovery"
 fail() { echo "FAIL: $*"; exit 1; }
 for word in Hello Bach Echo; do
-  cli="$("$dactyl" render "$fixture" --text "$word" --gif "$work/cli.gif" --fps 25 --size 16x16)"
+  # The rule does not depend on the hand drawn: the light segments keep
+  # 400 editor frames short on a machine without a GPU.
+  cli="$("$dactyl" render "$fixture" --text "$word" --gif "$work/cli.gif" --fps 25 --size 16x16 \
+    --mesh segments)"
   cli_frames="$(sed -n 's/.*(\([0-9]*\) frames.*/\1/p' <<<"$cli")"
-  ed="$("$editor" "$fixture" --size 1280x800 --word "$word" --export "$work/ed.gif" --frames 400)"
+  ed="$("$editor" "$fixture" --size 1280x800 --word "$word" --export "$work/ed.gif" --frames 400 \
+    --mesh segments)"
   ed_frames="$(sed -n 's/^Exported .* (\([0-9]*\) frames)$/\1/p' <<<"$ed" | head -1)"
   [[ -n "$cli_frames" && "$cli_frames" == "$ed_frames" ]] ||
     fail "$word: the CLI wrote $cli_frames frames, the editor ${ed_frames:-none}: $ed"

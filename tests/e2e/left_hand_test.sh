@@ -11,33 +11,44 @@ player="$1"
 shift
 source "$(dirname "$0")/editor_common.sh"
 
-# play NAME [OPTIONS...]: 900 fixed 1/60 s frames of HELLO, the last one
-# saved as NAME.png; with "key" first, F8 is pressed once the window is up.
+# play NAME [key KEY] [OPTIONS...]: FRAMES (900) fixed 1/60 s frames of
+# HELLO, the last one saved as NAME.png; with "key KEY" first, KEY is
+# pressed once the window is up.
 play() {
-  local name="$1" key=0
+  local name="$1" key=""
   shift
-  [[ "${1:-}" == key ]] && { key=1; shift; }
-  "$player" --size 480x320 --frames 900 --screenshot "$work/$name.png" "$@" HELLO &
+  [[ "${1:-}" == key ]] && { key="$2"; shift 2; }
+  "$player" --size 480x320 --frames "${FRAMES:-900}" --screenshot "$work/$name.png" "$@" HELLO &
   local p=$!
-  if ((key)); then
+  if [[ -n "$key" ]]; then
     for _ in $(seq 200); do
       xdotool search --name "^Dactyl$" >/dev/null 2>&1 && break
       sleep 0.1
     done
     # The pointer over the window (no window manager: the keyboard goes
-    # where the pointer is), a moment for the player to be ready, F8.
+    # where the pointer is), a moment for the player to be ready, the key.
     xdotool mousemove 240 160
     sleep 1
-    press F8
+    press "$key"
   fi
   wait "$p" || fail "the player failed ($name)"
 }
-play switched key
-play left --left
-play right
+# (The segments: 900 frames of the skinned hand are slow without a GPU; the
+# renderer's tests mirror the skin.)
+play switched key F8 --mesh segments
+play left --left --mesh segments
+play right --mesh segments
 cmp -s "$work/switched.png" "$work/left.png" ||
   fail "after F8 the player does not show the same left hand as --left"
 cmp -s "$work/switched.png" "$work/right.png" && fail "F8 changed nothing"
+# F9: the rigid segments, as --mesh segments draws them (the first letter's
+# hold: 120 frames).
+FRAMES=120 play segments_key key F9
+FRAMES=120 play segments --mesh segments
+FRAMES=120 play skin
+cmp -s "$work/segments_key.png" "$work/segments.png" ||
+  fail "after F9 the player does not show the segments as --mesh segments does"
+cmp -s "$work/segments.png" "$work/skin.png" && fail "--mesh segments drew the skinned hand"
 
 export HOME="$work/home"
 mkdir -p "$HOME"
@@ -52,4 +63,4 @@ wait_for_line "^exported $HOME/hello.glb" "$log" || true
 grep -q "^exported $HOME/hello.glb" "$log" || fail "no glTF export reported: $(cat "$log")"
 grep -aq '"hand":"left"' "$HOME/hello.glb" || fail "after Ctrl+L the export is not a left hand"
 quit_editor
-echo "left hand test: 2 passed, 0 failed"
+echo "left hand test: 4 passed, 0 failed"

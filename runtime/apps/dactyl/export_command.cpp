@@ -35,6 +35,8 @@ Options:
   --left          a left hand (the right one mirrored)
   --mesh KIND     skin (default: one skinned mesh and an armature) or
                   segments (one rigid mesh a joint)
+  --hand FILE.glb       export a rigged glTF hand instead of the bundled skin
+  --hand-map FILE.json  how that hand's joints sit on the model
   --data DIR      folder holding alphabets/ and assets/
 
 The animation holds at most 100,000 samples (27 minutes of spelling at
@@ -47,8 +49,9 @@ alphabet read.
 int RunExport(int argc, char** argv) {
   Args args;
   if (!ParseArgs(argc, argv, 2,
-                 {"--data", "--out", "--text", "--file", "--speed", "--fps", "--mesh"}, {"--left"},
-                 &args)) {
+                 {"--data", "--out", "--text", "--file", "--speed", "--fps", "--mesh", "--hand",
+                  "--hand-map"},
+                 {"--left"}, &args)) {
     return kExitUsage;
   }
   if (args.help) {

@@ -51,6 +51,10 @@ Options:
   --speed S               spelling speed factor (default 1)
   --skeleton              draw bones, joints and joint axes over the hand
   --left                  a left hand (mirrored)
+  --mesh KIND             skin (default: the skinned hand) or segments (the rigid
+                          segments of the paper's hand)
+  --hand FILE.glb         draw a rigged glTF hand instead of the bundled skin
+  --hand-map FILE.json    how that hand's joints sit on the model (docs/file-formats.md)
   --data DIR              folder holding alphabets/ and assets/
 
 Limits, checked before anything is rendered: --frames and --gif write at
@@ -141,7 +145,8 @@ int RunRender(int argc, char** argv) {
   Args args;
   if (!ParseArgs(argc, argv, 2,
                  {"--data", "--text", "--file", "--out", "--frames", "--gif", "--contact-sheet",
-                  "--time", "--view", "--yaw", "--pitch", "--size", "--fps", "--speed"},
+                  "--time", "--view", "--yaw", "--pitch", "--size", "--fps", "--speed", "--mesh",
+                  "--hand", "--hand-map"},
                  {"--skeleton", "--left"}, &args)) {
     return kExitUsage;
   }
@@ -166,6 +171,8 @@ int RunRender(int argc, char** argv) {
       !NumberOption(args, "--pitch", -89, 89, &pitch)) {
     return kExitUsage;
   }
+  HandMeshChoice hand_mesh;
+  if (!HandMeshOptions(args, &hand_mesh, "dactyl")) return kExitUsage;
   if ((args.Has("--out") && !CheckExtension(args.Get("--out"), {".png"})) ||
       (args.Has("--contact-sheet") && !CheckExtension(args.Get("--contact-sheet"), {".png"})) ||
       (args.Has("--gif") && !CheckExtension(args.Get("--gif"), {".gif"}))) {
@@ -230,11 +237,13 @@ int RunRender(int argc, char** argv) {
   }
   const std::optional<HandModel> model = LoadHandOrReport(data);
   if (!model) return kExitProblems;
-  const std::optional<std::vector<Mesh>> meshes = LoadMeshesOrReport(*model, data);
-  if (!meshes) return kExitProblems;
+  const std::optional<HandMeshes> hand = LoadHandMeshesOrReport(*model, data, hand_mesh);
+  if (!hand) return kExitProblems;
+  options.segments = hand->segments_drawn;
 
   HeadlessPoseRenderer renderer;
-  const Problems started = renderer.Create(*model, *meshes, render_size.width, render_size.height);
+  const Problems started = renderer.Create(*model, hand->segments, hand->skin_or_null(),
+                                           render_size.width, render_size.height);
   if (started.HasErrors()) {
     std::fprintf(stderr, "dactyl: cannot render: %s\n", started.begin()->message.c_str());
     return kExitProblems;

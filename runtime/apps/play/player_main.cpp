@@ -46,6 +46,9 @@ Options:
   --speed S           speed factor (default 1; 0.1..10)
   --view NAME         viewer (default), signer, side or top
   --left              start with a left hand (mirrored; F8 switches)
+  --mesh KIND         skin (default: the skinned hand) or segments (F9 switches)
+  --hand FILE.glb     a rigged glTF hand instead of the bundled skin
+  --hand-map FILE     how its joints sit on the model (docs/file-formats.md)
   --fullscreen        start in full screen
   --size WxH          window size (default 1280x800)
   --frames N          run N frames (at a fixed 1/60 s each), then exit
@@ -60,6 +63,7 @@ Keys and mouse:
   F6                  pause or resume
   F7                  restart from the beginning
   F8                  left or right hand (the left is the right mirrored)
+  F9                  skinned hand or rigid segments
   Page Up / Page Down faster / slower
   F11, Alt+Enter      full screen or windowed
   Esc                 leave full screen, or quit
@@ -77,6 +81,8 @@ struct App {
   GLFWwindow* window = nullptr;
   bool show_help = false;
   bool left_hand = false;  // Mirrored.
+  bool segments = false;   // The rigid segments instead of the skin.
+  bool has_skin = false;
   bool fullscreen = false;
   int windowed_x = 100, windowed_y = 100, windowed_w = 1280, windowed_h = 800;
   app::CameraMouse mouse;
@@ -161,6 +167,9 @@ void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
     case GLFW_KEY_F8:
       if (action == GLFW_PRESS) app.left_hand = !app.left_hand;
       break;
+    case GLFW_KEY_F9:
+      if (action == GLFW_PRESS && app.has_skin) app.segments = !app.segments;
+      break;
     case GLFW_KEY_PAGE_UP:
       app.state->ScaleSpeed(1.25f);
       break;
@@ -235,7 +244,7 @@ int Run(int argc, char** argv) {
   Args args;
   if (!ParseArgs(argc, argv, 1,
                  {"--alphabet", "--data", "--file", "--text", "--speed", "--view", "--size",
-                  "--frames", "--screenshot"},
+                  "--frames", "--screenshot", "--mesh", "--hand", "--hand-map"},
                  {"--left", "--fullscreen"}, &args)) {
     return kExitUsage;
   }
@@ -255,6 +264,8 @@ int Run(int argc, char** argv) {
       !ViewOption(args, &view, kProgram)) {
     return kExitUsage;
   }
+  app::HandMeshChoice hand_mesh;
+  if (!app::HandMeshOptions(args, &hand_mesh, kProgram)) return kExitUsage;
   App app;
   if (view) SetView(app, *view);
 
@@ -264,8 +275,10 @@ int Run(int argc, char** argv) {
   if (!alphabet) return kExitProblems;
   const std::optional<HandModel> model = LoadHandOrReport(data);
   if (!model) return kExitProblems;
-  const std::optional<std::vector<Mesh>> meshes = LoadMeshesOrReport(*model, data);
-  if (!meshes) return kExitProblems;
+  const std::optional<app::HandMeshes> hand = LoadHandMeshesOrReport(*model, data, hand_mesh);
+  if (!hand) return kExitProblems;
+  app.segments = hand->segments_drawn;
+  app.has_skin = hand->skin.has_value();
 
   app.window = app::OpenGlWindow("dactyl-play", width, height, "Dactyl");
   if (app.window == nullptr) return kExitProblems;
@@ -285,7 +298,7 @@ int Run(int argc, char** argv) {
 
   // Destroyed before the window: its GL objects need the context.
   auto renderer = std::make_unique<gl::HandRenderer>();
-  const Problems drawing = renderer->Init(*model, *meshes);
+  const Problems drawing = renderer->Init(*model, hand->segments, hand->skin_or_null());
   if (drawing.HasErrors()) {
     std::fprintf(stderr, "dactyl-play: %s\n", drawing.ToString().c_str());
     return kExitProblems;
@@ -315,6 +328,7 @@ int Run(int argc, char** argv) {
     ComputeForwardKinematics(*model, pose, nodes.data(), static_cast<int>(nodes.size()));
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     options.mirror = app.left_hand;
+    options.segments = app.segments;
     renderer->Draw(nodes.data(), app.camera, fb_w, fb_h, options);
 
     app::NewImGuiFrame();

@@ -17,7 +17,7 @@ namespace dactyl::gl {
 namespace {
 
 // The skin's albedo (linear RGB) where nothing else is given.
-constexpr float kSkinTone[3] = {0.80f, 0.52f, 0.38f};
+constexpr float kSkinTone[3] = {kSkinAlbedo.x, kSkinAlbedo.y, kSkinAlbedo.z};
 
 // Segments: each drawn rigidly by its node's transform (u_model).
 constexpr const char* kSkinVertex = R"(#version 330 core
@@ -434,7 +434,12 @@ void HandRenderer::DrawInto(const Transform* nodes, const Camera& camera, int x,
 
   if (skinned_ && !options.segments) {
     SetShading(skinned_program_, view_projection, eye, key, fill, options.opacity);
+    // Where a bent joint folds the skin, its triangles turn their backs:
+    // drawn too (with their normals turned toward the eye), they close
+    // the fold instead of leaving a hole. A ghost keeps culling: one layer.
+    if (!ghost) glDisable(GL_CULL_FACE);
     DrawSkin(nodes, mirror);
+    glEnable(GL_CULL_FACE);
   } else {
     SetShading(skin_program_, view_projection, eye, key, fill, options.opacity);
     DrawSegments(nodes, mirror);

@@ -64,4 +64,8 @@ std::string DefaultHandModelPath(const std::string& data_dir) {
   return JoinPath(data_dir, "assets/hand/hand.json");
 }
 
+std::string DefaultHandSkinPath(const std::string& data_dir) {
+  return JoinPath(data_dir, "assets/hand/skin.glb");
+}
+
 }  // namespace dactyl

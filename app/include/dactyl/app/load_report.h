@@ -43,6 +43,18 @@ std::optional<std::vector<Mesh>> LoadMeshesOrReport(const HandModel& model,
 std::optional<Skin> LoadSkinOrReport(const HandModel& model, const std::string& data,
                                      const HandMeshChoice& choice);
 
+// What a program draws the hand with: the segment meshes (always loaded:
+// --mesh segments and the View menu's Segments) and the skin (with --mesh
+// segments the bundled one, when it loads, for a window to switch to).
+struct HandMeshes {
+  std::vector<Mesh> segments;
+  std::optional<Skin> skin;
+  bool segments_drawn = false;  // --mesh segments.
+  const Skin* skin_or_null() const { return skin ? &*skin : nullptr; }
+};
+std::optional<HandMeshes> LoadHandMeshesOrReport(const HandModel& model, const std::string& data,
+                                                 const HandMeshChoice& choice);
+
 }  // namespace dactyl::app
 
 #endif  // DACTYL_APP_LOAD_REPORT_H_

@@ -16,6 +16,7 @@
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/mesh.h"
 #include "dactyl/model/phase.h"
+#include "dactyl/model/skin.h"
 #include "dactyl/model/transform.h"
 #include "dactyl/problem.h"
 
@@ -42,7 +43,10 @@ class PoseRenderer {
 // of its own and the hand's renderer (for the CLI).
 class HeadlessPoseRenderer {
  public:
-  Problems Create(const HandModel& model, const std::vector<Mesh>& meshes, int width, int height);
+  // `skin` (may be null: the segments only) must outlive the renderer's
+  // Init, which uploads it.
+  Problems Create(const HandModel& model, const std::vector<Mesh>& meshes, const Skin* skin,
+                  int width, int height);
   gl::Image Render(const Phase& pose, const gl::Camera& camera, const gl::RenderOptions& options) {
     return poses_.Render(*model_, renderer_, pose, camera, options);
   }

@@ -22,6 +22,8 @@ std::string ResolveAlphabetDir(const std::string& arg, const std::string& data_d
 
 // The bundled hand model, <data_dir>/assets/hand/hand.json.
 std::string DefaultHandModelPath(const std::string& data_dir);
+// The bundled skinned hand: DATA/assets/hand/skin.glb.
+std::string DefaultHandSkinPath(const std::string& data_dir);
 
 }  // namespace dactyl
 

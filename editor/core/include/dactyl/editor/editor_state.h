@@ -24,6 +24,8 @@ struct EditorState {
   bool skeleton = false;   // Bones and joint axes over the hand.
   bool ghosts = false;     // The previous and next phase, see-through.
   bool left_hand = false;  // Mirrored: a left hand, in every view and export.
+  bool segments = false;   // The rigid segments instead of the skinned hand
+                           // (in every view and export).
 
   // What the viewport plays: the tab the author turned to last, or the
   // letter once a phase is edited or another letter chosen (ShowTabs,
