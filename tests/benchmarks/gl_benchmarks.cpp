@@ -3,8 +3,8 @@
 // BM_DrawHand_Cpu times the CPU work of HandRenderer::Draw on the calling
 // thread (uniforms, draw calls); BM_DrawHand_Frame a whole frame, finished
 // and read back. BM_DrawSkin_* do the same for the segments (0), the rigid
-// skin of the bundled segments, skinned on the GPU (1), and a skin of about
-// 40k triangles (2: that one subdivided), the size of a generated skin.
+// skin of the bundled segments, skinned on the GPU (1), and the bundled
+// skinned hand (2: assets/hand/skin.glb, 38,228 triangles).
 // Results in docs/benchmarks.md.
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
@@ -18,6 +18,7 @@
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/gl/headless_context.h"
 #include "dactyl/gl/offscreen_target.h"
+#include "dactyl/io/gltf_skin_io.h"
 #include "dactyl/io/hand_model_io.h"
 #include "dactyl/io/mesh_io.h"
 #include "dactyl/model/forward_kinematics.h"
@@ -26,45 +27,7 @@
 namespace dactyl::gl {
 namespace {
 
-enum class Drawn { kSegments, kRigidSkin, kDenseSkin };
-
-// `skin` with its first triangles split in four (edge midpoints shared,
-// weights and normals interpolated) until it has about `triangles`.
-Skin Subdivided(const Skin& skin, int triangles) {
-  Skin out = skin;
-  out.mesh.indices.clear();
-  std::map<std::pair<uint32_t, uint32_t>, uint32_t> midpoints;
-  const auto midpoint = [&](uint32_t a, uint32_t b) {
-    const auto key = std::minmax(a, b);
-    const auto found = midpoints.find(key);
-    if (found != midpoints.end()) return found->second;
-    const uint32_t m = static_cast<uint32_t>(out.mesh.positions.size());
-    out.mesh.positions.push_back((out.mesh.positions[a] + out.mesh.positions[b]) * 0.5f);
-    Vec3 n = out.mesh.normals[a] + out.mesh.normals[b];
-    out.mesh.normals.push_back(n * (1 / std::sqrt(Dot(n, n))));
-    out.joint_indices.push_back(out.joint_indices[a]);
-    std::array<float, kMaxSkinInfluences> w = out.weights[a];
-    for (float& x : w) x *= 0.5f;
-    for (int k = 0; k < kMaxSkinInfluences; ++k) w[k] += 0.5f * out.weights[b][k];
-    out.weights.push_back(w);  // Same joints at both ends in a rigid skin.
-    midpoints[key] = m;
-    return m;
-  };
-  const int count = skin.mesh.triangle_count();
-  int made = count;
-  for (int t = 0; t < count; ++t) {
-    const uint32_t a = skin.mesh.indices[3 * t], b = skin.mesh.indices[3 * t + 1],
-                   c = skin.mesh.indices[3 * t + 2];
-    if (made >= triangles) {
-      out.mesh.indices.insert(out.mesh.indices.end(), {a, b, c});
-      continue;
-    }
-    const uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-    out.mesh.indices.insert(out.mesh.indices.end(), {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca});
-    made += 3;
-  }
-  return out;
-}
+enum class Drawn { kSegments, kRigidSkin, kBundledSkin };
 
 struct Scene {
   std::unique_ptr<HeadlessContext> context;
@@ -98,7 +61,17 @@ struct Scene {
     std::vector<Transform> rest(model.node_count());
     ComputeForwardKinematics(model, Phase{}, rest.data(), model.node_count());
     Skin skin = SkinFromSegments(model, *meshes.value, rest.data());
-    if (drawn == Drawn::kDenseSkin) skin = Subdivided(skin, 40000);
+    if (drawn == Drawn::kBundledSkin) {
+      Result<Skin> bundled =
+          LoadGltfSkin(std::string(DACTYL_SOURCE_DIR) + "/assets/hand/skin.glb", model, nullptr);
+      if (!bundled.ok()) {
+        *error = bundled.problems.ToString();
+        return false;
+      }
+      skin = std::move(*bundled.value);
+      // Tiny: its joints and one triangle, our CPU work alone.
+      if (tiny) skin.mesh.indices.resize(3);
+    }
     const Problems problems =
         renderer->Init(model, *meshes.value, drawn == Drawn::kSegments ? nullptr : &skin);
     if (problems.HasErrors()) {
@@ -157,7 +130,7 @@ BENCHMARK(BM_DrawHand_Frame)->Arg(240)->Arg(480)->Unit(benchmark::kMillisecond)-
 void BM_DrawSkin_Cpu(benchmark::State& state) {
   Scene scene;
   std::string error;
-  if (!scene.Init(480, &error, false, static_cast<Drawn>(state.range(0)))) {
+  if (!scene.Init(480, &error, state.range(1) == 1, static_cast<Drawn>(state.range(0)))) {
     state.SkipWithError(error.c_str());
     return;
   }
@@ -173,7 +146,13 @@ void BM_DrawSkin_Cpu(benchmark::State& state) {
   }
   state.counters["triangles"] = scene.renderer->triangle_count();
 }
-BENCHMARK(BM_DrawSkin_Cpu)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+// Second argument 1: one triangle a segment, or the skin's joints with one
+// triangle (our CPU work alone, without llvmpipe's vertex shading).
+BENCHMARK(BM_DrawSkin_Cpu)
+    ->ArgsProduct({{0, 1, 2}, {0}})
+    ->Args({0, 1})
+    ->Args({2, 1})
+    ->Unit(benchmark::kMicrosecond);
 
 // A whole 480x480 frame, finished and read back (wall time).
 void BM_DrawSkin_Frame(benchmark::State& state) {

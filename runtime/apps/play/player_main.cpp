@@ -72,7 +72,7 @@ Keys and mouse:
 
 constexpr const char* kHelpLine =
     "type to spell  ·  F1 help  ·  F2–F5 views  ·  F6 pause  ·  F7 restart  ·  "
-    "F8 left/right hand  ·  PgUp/PgDn speed";
+    "F8 left/right hand  ·  F9 skin/segments  ·  PgUp/PgDn speed";
 
 struct App {
   app::PlayerState* state = nullptr;
