@@ -46,7 +46,8 @@ bool GetVec3(const json& j, double limit, Vec3* out) {
 void WarnUnknownKeys(const json& j, std::initializer_list<const char*> known,
                      const std::string& path, int line, const std::string& context,
                      Problems* problems) {
-  for (const auto& [key, value] : j.items()) {
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();
     if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
       problems->AddWarning(path, line, context + "unknown key '" + key + "' ignored");
     }
