@@ -35,14 +35,19 @@ declare -A seeds=(
   [manifest]="$(seed manifest "$root"/alphabets/international/alphabet.json "$root"/tests/data/fixture/alphabet.json $m/manifest_*.json)"
   [hand_model]="$(seed hand_model "$root"/assets/hand/hand.json $m/hand_*.json)"
   [obj]="$(seed obj "$root"/assets/hand/*.obj)"
+  [hand_map]="$(seed hand_map "$root"/assets/hand/*.map.json)"
+  [gltf_skin]="$(seed gltf_skin "$root"/assets/hand/skin.glb \
+    "$root"/tests/js/node_modules/@webxr-input-profiles/assets/dist/profiles/generic-hand/*.glb)"
 )
 status=0
-for target in gesture release_table manifest hand_model obj; do
+for target in gesture release_table manifest hand_model obj hand_map gltf_skin; do
   corpus="$build/corpus/$target"
   mkdir -p "$corpus"
   echo "fuzz: $target for ${seconds}s"
+  max_len=65536
+  [[ "$target" == gltf_skin ]] && max_len=131072  # The WebXR hands are 94 kB.
   if ! (cd "$build" && "./tests/fuzz/${target}_fuzzer" -max_total_time="$seconds" \
-          -max_len=65536 -rss_limit_mb=1024 -timeout=10 -print_final_stats=1 \
+          -max_len="$max_len" -rss_limit_mb=1024 -timeout=10 -print_final_stats=1 \
           "$corpus" "${seeds[$target]}" > "$build/$target.log" 2>&1); then
     echo "fuzz: $target FAILED:"; tail -40 "$build/$target.log"; status=1
   fi
