@@ -146,17 +146,7 @@ static Result<HandMap> ParseHandMapUnguarded(std::string_view text_view, const s
   json j;
   if (!internal::ParseJsonObject(text, path, &j, &problems)) return result;
   const internal::JsonLines lines(text);
-  if (!j.contains("format") || !j["format"].is_string() ||
-      j["format"].get<std::string>() != kFormat) {
-    problems.AddError(path, lines.Of("format"),
-                      std::string("'format' must be \"") + kFormat + "\"");
-    return result;
-  }
-  if (!j.contains("version") || !j["version"].is_number_integer() ||
-      j["version"].get<long long>() != 1) {
-    problems.AddError(path, lines.Of("version"), "'version' must be 1");
-    return result;
-  }
+  if (!internal::CheckFormatAndVersion(j, lines, path, kFormat, 1, &problems)) return result;
   WarnUnknownKeys(j, {"format", "version", "comment", "source", "placement", "joints"}, path, 0, "",
                   &problems);
   HandMap map;

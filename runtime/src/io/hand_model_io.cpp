@@ -130,19 +130,10 @@ static Result<HandModel> ParseHandModelUnguarded(std::string_view text_view,
   json j;
   if (!internal::ParseJsonObject(text, path, &j, &problems)) return result;
   const internal::JsonLines lines(text);
+  if (!internal::CheckFormatAndVersion(j, lines, path, kFormat, 1, &problems)) return result;
   auto is_string = [&](const char* key, const char* value) {
     return j.contains(key) && j[key].is_string() && j[key].get<std::string>() == value;
   };
-  if (!is_string("format", kFormat)) {
-    problems.AddError(path, lines.Of("format"),
-                      std::string("'format' must be \"") + kFormat + "\"");
-    return result;
-  }
-  if (!j.contains("version") || !j["version"].is_number_integer() ||
-      j["version"].get<long long>() != 1) {
-    problems.AddError(path, lines.Of("version"), "'version' must be 1");
-    return result;
-  }
   static const char* const kKnown[] = {"format",      "version",      "units",      "comment",
                                        "hand_length", "hand_breadth", "dip_factor", "nodes"};
   for (const auto& [key, value] : j.items()) {

@@ -83,4 +83,20 @@ bool GetNumber(const nlohmann::json& j, double* value) {
   return true;
 }
 
+bool CheckFormatAndVersion(const nlohmann::json& j, const JsonLines& lines, const std::string& path,
+                           const char* format, int version, Problems* problems) {
+  if (!j.contains("format") || !j["format"].is_string() ||
+      j["format"].get<std::string>() != format) {
+    problems->AddError(path, lines.Of("format"),
+                       std::string("'format' must be \"") + format + "\"");
+    return false;
+  }
+  if (!j.contains("version") || !j["version"].is_number_integer() ||
+      j["version"].get<long long>() != version) {
+    problems->AddError(path, lines.Of("version"), "'version' must be " + std::to_string(version));
+    return false;
+  }
+  return true;
+}
+
 }  // namespace dactyl::internal

@@ -47,6 +47,13 @@ Result<T> GuardJson(const std::string& path, Parse parse) {
   }
 }
 
+// The header every Dactyl JSON file starts with: "format" must be the
+// string `format` and "version" the integer `version`; false after an
+// error at the key's line ("'format' must be \"...\"", "'version' must be
+// N").
+bool CheckFormatAndVersion(const nlohmann::json& j, const JsonLines& lines, const std::string& path,
+                           const char* format, int version, Problems* problems);
+
 // `j` as a finite number, or false.
 bool GetNumber(const nlohmann::json& j, double* value);
 
