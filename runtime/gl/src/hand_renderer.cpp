@@ -212,6 +212,21 @@ void PutVertex(float* out, glm::vec3 p, glm::vec3 color) {
   out[5] = color.b;
 }
 
+// Makes a vertex array with `vertex_bytes` of vertices and `indices` in
+// buffers of its own, left bound for its attributes to be set.
+void UploadBuffers(unsigned* vao, unsigned* vbo, unsigned* ibo, const void* vertices,
+                   size_t vertex_bytes, const std::vector<uint32_t>& indices) {
+  glGenVertexArrays(1, vao);
+  glGenBuffers(1, vbo);
+  glGenBuffers(1, ibo);
+  glBindVertexArray(*vao);
+  glBindBuffer(GL_ARRAY_BUFFER, *vbo);
+  glBufferData(GL_ARRAY_BUFFER, vertex_bytes, vertices, GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, *ibo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(uint32_t), indices.data(),
+               GL_STATIC_DRAW);
+}
+
 }  // namespace
 
 HandRenderer::~HandRenderer() {
@@ -276,16 +291,8 @@ Problems HandRenderer::Init(const HandModel& model, const std::vector<Mesh>& mes
       const Vec3& n = mesh.normals[v];
       interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
     }
-    glGenVertexArrays(1, &part.vao);
-    glGenBuffers(1, &part.vbo);
-    glGenBuffers(1, &part.ibo);
-    glBindVertexArray(part.vao);
-    glBindBuffer(GL_ARRAY_BUFFER, part.vbo);
-    glBufferData(GL_ARRAY_BUFFER, interleaved.size() * sizeof(float), interleaved.data(),
-                 GL_STATIC_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, part.ibo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(uint32_t),
-                 mesh.indices.data(), GL_STATIC_DRAW);
+    UploadBuffers(&part.vao, &part.vbo, &part.ibo, interleaved.data(),
+                  interleaved.size() * sizeof(float), mesh.indices);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
     glEnableVertexAttribArray(1);
@@ -357,16 +364,8 @@ Problems HandRenderer::InitSkin(const HandModel& model, const Skin& skin) {
     }
   }
   skin_.index_count = static_cast<int>(skin.mesh.indices.size());
-  glGenVertexArrays(1, &skin_.vao);
-  glGenBuffers(1, &skin_.vbo);
-  glGenBuffers(1, &skin_.ibo);
-  glBindVertexArray(skin_.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, skin_.vbo);
-  glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(SkinVertex), vertices.data(),
-               GL_STATIC_DRAW);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, skin_.ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, skin.mesh.indices.size() * sizeof(uint32_t),
-               skin.mesh.indices.data(), GL_STATIC_DRAW);
+  UploadBuffers(&skin_.vao, &skin_.vbo, &skin_.ibo, vertices.data(),
+                vertices.size() * sizeof(SkinVertex), skin.mesh.indices);
   const auto offset = [](size_t bytes) { return reinterpret_cast<void*>(bytes); };
   constexpr GLsizei kStride = sizeof(SkinVertex);
   glEnableVertexAttribArray(0);
