@@ -86,11 +86,13 @@ struct Scene {
   }
 };
 
-// Argument 1: one triangle a segment (17 draw calls, our CPU work alone).
-void BM_DrawHand_Cpu(benchmark::State& state) {
+// The CPU time of Draw at 480x480 for what `drawn` says (`tiny`: one
+// triangle a segment, or the skin's joints with one triangle: our CPU work
+// alone, without llvmpipe's vertex shading).
+void TimeDraw(benchmark::State& state, bool tiny, Drawn drawn) {
   Scene scene;
   std::string error;
-  if (!scene.Init(480, &error, state.range(0) == 1)) {
+  if (!scene.Init(480, &error, tiny, drawn)) {
     state.SkipWithError(error.c_str());
     return;
   }
@@ -106,13 +108,12 @@ void BM_DrawHand_Cpu(benchmark::State& state) {
   }
   state.counters["triangles"] = scene.renderer->triangle_count();
 }
-BENCHMARK(BM_DrawHand_Cpu)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
-void BM_DrawHand_Frame(benchmark::State& state) {
-  const int size = static_cast<int>(state.range(0));
+// A whole size x size frame of what `drawn` says, finished and read back.
+void TimeFrame(benchmark::State& state, int size, Drawn drawn) {
   Scene scene;
   std::string error;
-  if (!scene.Init(size, &error)) {
+  if (!scene.Init(size, &error, false, drawn)) {
     state.SkipWithError(error.c_str());
     return;
   }
@@ -123,31 +124,25 @@ void BM_DrawHand_Frame(benchmark::State& state) {
     scene.target.Read(&image);
   }
   state.SetItemsProcessed(state.iterations());
+  state.counters["triangles"] = scene.renderer->triangle_count();
+}
+
+// Argument 1: one triangle a segment (17 draw calls, our CPU work alone).
+void BM_DrawHand_Cpu(benchmark::State& state) {
+  TimeDraw(state, state.range(0) == 1, Drawn::kSegments);
+}
+BENCHMARK(BM_DrawHand_Cpu)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+void BM_DrawHand_Frame(benchmark::State& state) {
+  TimeFrame(state, static_cast<int>(state.range(0)), Drawn::kSegments);
 }
 BENCHMARK(BM_DrawHand_Frame)->Arg(240)->Arg(480)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Argument: what is drawn (Drawn: segments, rigid skin, ~40k-triangle skin).
+// First argument: what is drawn (Drawn: segments, rigid skin, the bundled
+// skin); second: 1 for the tiny form (TimeDraw).
 void BM_DrawSkin_Cpu(benchmark::State& state) {
-  Scene scene;
-  std::string error;
-  if (!scene.Init(480, &error, state.range(1) == 1, static_cast<Drawn>(state.range(0)))) {
-    state.SkipWithError(error.c_str());
-    return;
-  }
-  scene.target.Bind();
-  int n = 0;
-  for (auto _ : state) {
-    scene.renderer->Draw(scene.nodes.data(), scene.camera, 480, 480, {});
-    if (++n % 64 == 0) {
-      state.PauseTiming();
-      glFinish();
-      state.ResumeTiming();
-    }
-  }
-  state.counters["triangles"] = scene.renderer->triangle_count();
+  TimeDraw(state, state.range(1) == 1, static_cast<Drawn>(state.range(0)));
 }
-// Second argument 1: one triangle a segment, or the skin's joints with one
-// triangle (our CPU work alone, without llvmpipe's vertex shading).
 BENCHMARK(BM_DrawSkin_Cpu)
     ->ArgsProduct({{0, 1, 2}, {0}})
     ->Args({0, 1})
@@ -156,19 +151,7 @@ BENCHMARK(BM_DrawSkin_Cpu)
 
 // A whole 480x480 frame, finished and read back (wall time).
 void BM_DrawSkin_Frame(benchmark::State& state) {
-  Scene scene;
-  std::string error;
-  if (!scene.Init(480, &error, false, static_cast<Drawn>(state.range(0)))) {
-    state.SkipWithError(error.c_str());
-    return;
-  }
-  Image image;
-  for (auto _ : state) {
-    scene.target.Bind();
-    scene.renderer->Draw(scene.nodes.data(), scene.camera, 480, 480, {});
-    scene.target.Read(&image);
-  }
-  state.counters["triangles"] = scene.renderer->triangle_count();
+  TimeFrame(state, 480, static_cast<Drawn>(state.range(0)));
 }
 BENCHMARK(BM_DrawSkin_Frame)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 

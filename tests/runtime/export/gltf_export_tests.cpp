@@ -12,6 +12,7 @@
 #include "dactyl/model/forward_kinematics.h"
 #include "dactyl/motion/sample.h"
 #include "dactyl/motion/speller.h"
+#include "gltf_accessor.h"
 #include "test_util.h"
 
 namespace dactyl {
@@ -30,13 +31,8 @@ class GltfExportTest : public ::testing::Test {
     timeline_ = Spell(text, alphabet_).timeline;
     return BuildGltf(model_, meshes_, timeline_, text, options);
   }
-  // The float at accessor `a`, element `i`, component `c`.
   static float At(const json& g, const GltfAsset& asset, int a, size_t i, int c, int n) {
-    const json& acc = g["accessors"][a];
-    const json& view = g["bufferViews"][acc["bufferView"].get<int>()];
-    float v;
-    std::memcpy(&v, asset.bin.data() + view["byteOffset"].get<size_t>() + (i * n + c) * 4, 4);
-    return v;
+    return testing::AccessorFloat(g, asset, a, i, c, n);
   }
   HandModel model_;
   std::vector<Mesh> meshes_;

@@ -13,6 +13,7 @@
 #include "dactyl/model/skin.h"
 #include "dactyl/motion/sample.h"
 #include "dactyl/motion/speller.h"
+#include "gltf_accessor.h"
 #include "test_util.h"
 
 namespace dactyl {
@@ -50,13 +51,8 @@ class GltfSkinnedExportTest : public ::testing::Test {
     timeline_ = Spell(text, alphabet_).timeline;
     return BuildSkinnedGltf(model_, skin_, timeline_, text, options);
   }
-  // The float at accessor `a`, element `i`, component `c` of `n`.
   static float At(const json& g, const GltfAsset& asset, int a, size_t i, int c, int n) {
-    const json& acc = g["accessors"][a];
-    const json& view = g["bufferViews"][acc["bufferView"].get<int>()];
-    float v;
-    std::memcpy(&v, asset.bin.data() + view["byteOffset"].get<size_t>() + (i * n + c) * 4, 4);
-    return v;
+    return testing::AccessorFloat(g, asset, a, i, c, n);
   }
   // The joints' model-space placements from the exported nodes: their
   // default TRS, or the animation's values at sample `sample` (-1: none).
