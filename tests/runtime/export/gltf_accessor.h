@@ -13,8 +13,8 @@ namespace dactyl::testing {
 
 // The float at accessor `a` of glTF `g`, element `i`, component `c` of `n`
 // (a float accessor in `asset`'s buffer, tightly packed).
-inline float AccessorFloat(const nlohmann::json& g, const GltfAsset& asset, int a, size_t i,
-                           int c, int n) {
+inline float AccessorFloat(const nlohmann::json& g, const GltfAsset& asset, int a, size_t i, int c,
+                           int n) {
   const nlohmann::json& acc = g["accessors"][a];
   const nlohmann::json& view = g["bufferViews"][acc["bufferView"].get<int>()];
   float v;
