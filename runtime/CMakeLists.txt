@@ -25,6 +25,7 @@ add_library(dactyl_core STATIC
   src/model/hand_model.cpp
   src/model/skin.cpp
   src/motion/alphabet.cpp
+  src/motion/partial_release.cpp
   src/motion/release_table.cpp
   src/motion/sample.cpp
   src/motion/speller.cpp

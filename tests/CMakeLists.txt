@@ -29,10 +29,12 @@ add_executable(dactyl_runtime_tests
   runtime/io/mesh_io_tests.cpp
   runtime/model/dof_tests.cpp
   runtime/model/forward_kinematics_tests.cpp
+  runtime/motion/partial_release_tests.cpp
   runtime/motion/release_table_tests.cpp
   runtime/motion/sample_tests.cpp
   runtime/motion/speller_tests.cpp
   runtime/motion/timing_tests.cpp
+  runtime/motion/word_rate_tests.cpp
 )
 target_link_libraries(dactyl_runtime_tests PRIVATE dactyl_core
   dactyl_test_support GTest::gtest_main)
@@ -231,7 +233,7 @@ set_tests_properties(cli_spell_fixture PROPERTIES
 # skips four, the last letter's is played; no character is left out.
 add_test(NAME cli_spell_counts_skipped_releases COMMAND dactyl spell ${FIXTURE} "ABABE")
 set_tests_properties(cli_spell_counts_skipped_releases PROPERTIES
-  PASS_REGULAR_EXPRESSION "5 letters in [0-9.]+ s \\([0-9.]+ letters/s\\), 1 release played, 4 skipped; 0 characters not spelled")
+  PASS_REGULAR_EXPRESSION "5 letters in [0-9.]+ s \\([0-9.]+ letters/s\\), 1 release played, 0 partial, 4 skipped; 0 characters not spelled")
 add_test(NAME cli_spell_reports_skipped COMMAND dactyl spell ${FIXTURE} "A1")
 set_tests_properties(cli_spell_reports_skipped PROPERTIES
   PASS_REGULAR_EXPRESSION "skipped '1' at byte 1: not in the alphabet")

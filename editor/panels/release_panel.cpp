@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 // The release table as a grid: from-letters as rows, to-letters as columns.
-// Each cell shows whether the release is skipped, whether the collision
-// suggestion agrees, and whether the direct transition collides; a click
-// (or a right click, or the arrow keys) selects a cell, a double click or
-// Space toggles it (undoable, saved like any edit); the viewport plays the selected
-// transition with or without the release, parts that collide in red.
+// Each cell shows its kind (direct, partial, the whole release), whether
+// the collision suggestion agrees, and whether the direct transition
+// collides; a click (or a right click, or the arrow keys) selects a cell, a
+// double click or Space turns it to the next kind, and the buttons below
+// force any kind (undoable, saved like any edit); the viewport plays the
+// selected transition in the kind chosen below it, parts that collide in
+// red.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +19,7 @@ namespace dactyl::editor {
 namespace {
 
 constexpr ImU32 kSkipped = IM_COL32(112, 186, 170, 255);
+constexpr ImU32 kPartial = IM_COL32(150, 178, 232, 255);
 constexpr ImU32 kPlayed = IM_COL32(228, 229, 234, 255);
 constexpr ImU32 kCollides = IM_COL32(214, 38, 30, 255);
 constexpr ImU32 kStuck = IM_COL32(90, 10, 10, 255);
@@ -25,18 +28,53 @@ constexpr ImU32 kSelected = IM_COL32(30, 96, 230, 255);
 
 ImU32 Faded(ImU32 color, bool shown) { return shown ? color : (color & 0x00FFFFFF) | (60u << 24); }
 
-void Toggle(EditorApp& app, int from, int to) {
+ImU32 KindColor(TransitionKind kind) {
+  switch (kind) {
+    case TransitionKind::kDirect:
+      return kSkipped;
+    case TransitionKind::kPartial:
+      return kPartial;
+    case TransitionKind::kRelease:
+      break;
+  }
+  return kPlayed;
+}
+
+// Sets the cell's kind (one undo step); a partial one gets the table's,
+// the suggestion's or a default partial release.
+void SetKind(EditorApp& app, int from, int to, TransitionKind kind) {
   const Alphabet& a = app.doc().alphabet();
   const std::string& f = a.letters[from].name;
   const std::string& t = a.letters[to].name;
-  const bool skipped = a.release_table.IsSkipped(f, t);
-  app.Execute(SetReleaseSkip(f, t, skipped, !skipped));
+  const ReleaseTable::Entry before = a.release_table.EntryOf(f, t);
+  const ReleaseTable::Entry after{kind, app.review().PartialFor(a, from, to)};
+  if (after == before) return;
+  app.Execute(SetReleaseEntry(f, t, before, after));
   app.history().Seal();
 }
 
-void Select(EditorState& state, const Document& doc, int from, int to) {
+// The next kind: the release, direct, partial, and round again.
+void Cycle(EditorApp& app, int from, int to) {
+  const Alphabet& a = app.doc().alphabet();
+  switch (a.release_table.Kind(a.letters[from].name, a.letters[to].name)) {
+    case TransitionKind::kRelease:
+      return SetKind(app, from, to, TransitionKind::kDirect);
+    case TransitionKind::kDirect:
+      return SetKind(app, from, to, TransitionKind::kPartial);
+    case TransitionKind::kPartial:
+      return SetKind(app, from, to, TransitionKind::kRelease);
+  }
+}
+
+// Selects a cell; the viewport plays it as the table has it.
+void Select(EditorApp& app, int from, int to) {
+  EditorState& state = app.state();
+  const Document& doc = app.doc();
   state.release_from = doc.IdAt(from);
   state.release_to = doc.IdAt(to);
+  state.preview_kind = doc.alphabet().release_table.Kind(doc.alphabet().letters[from].name,
+                                                         doc.alphabet().letters[to].name);
+  state.preview_partial = app.review().PartialFor(doc.alphabet(), from, to);
   state.transition_playing = true;
   state.workspace = Workspace::kRelease;  // The chosen cell is what plays.
 }
@@ -73,9 +111,10 @@ void DrawReleaseTable(EditorApp& app) {
     return;
   }
   const ReleaseReview::Counts counts = review.Count(alphabet);
-  ImGui::Text("Release skipped in %d of %d pairs (%.1f %%)", counts.skipped, counts.pairs,
-              counts.SkippedPercent());
-  ImGui::TextDisabled("Suggestion: %.1f %% · %d cells disagree with it", counts.SuggestedPercent(),
+  ImGui::Text("Direct %d · partial %d · full release %d of %d pairs (%.1f %%)", counts.skipped,
+              counts.partial, counts.Full(), counts.pairs, counts.Percent(counts.Full()));
+  ImGui::TextDisabled("Suggestion: direct %d · partial %d · full %d · %d cells disagree with it",
+                      counts.suggested_skips, counts.suggested_partial, counts.SuggestedFull(),
                       counts.disagreements);
   ImGui::TextDisabled("%d transitions collide even through the release", counts.stuck);
   int filter = static_cast<int>(state.release_filter);
@@ -95,8 +134,8 @@ void DrawReleaseTable(EditorApp& app) {
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
     ImGui::SetTooltip(
-        "Skip the release wherever the direct transition is free, play it elsewhere (one undo "
-        "step)");
+        "Skip the release wherever the direct transition is free, a partial release where one is "
+        "free and quicker, the whole release elsewhere (one undo step)");
   }
 
   // The grid: row labels on the left, column labels on top.
@@ -148,11 +187,11 @@ void DrawReleaseTable(EditorApp& app) {
     hover_from = std::clamp(static_cast<int>((m.y - origin.y) / cell), 0, n - 1);
     // A click only looks (selects and plays); a double click toggles.
     if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
-      Toggle(app, hover_from, hover_to);
-      Select(state, doc, hover_from, hover_to);
+      Cycle(app, hover_from, hover_to);
+      Select(app, hover_from, hover_to);
     } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) ||
                ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
-      Select(state, doc, hover_from, hover_to);
+      Select(app, hover_from, hover_to);
     }
   }
   // Arrow keys move the selection and Space toggles it.
@@ -162,8 +201,11 @@ void DrawReleaseTable(EditorApp& app) {
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) t = std::min(t + 1, n - 1);
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_UpArrow))) f = std::max(f - 1, 0);
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_DownArrow))) f = std::min(f + 1, n - 1);
-    if (f != from_sel || t != to_sel) Select(state, doc, f, t);
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space))) Toggle(app, f, t);
+    if (f != from_sel || t != to_sel) Select(app, f, t);
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space))) {
+      Cycle(app, f, t);
+      Select(app, f, t);
+    }
   }
   // Only the cells in the window's view: a 1,000-letter grid is a million
   // cells, seconds of a frame's time.
@@ -184,15 +226,15 @@ void DrawReleaseTable(EditorApp& app) {
         continue;
       }
       const bool shown = review.Shows(alphabet, a, b, state.release_filter);
-      const bool skipped =
-          alphabet.release_table.IsSkipped(alphabet.letters[a].name, alphabet.letters[b].name);
-      draw->AddRectFilled(p0, p1, Faded(skipped ? kSkipped : kPlayed, shown));
+      const TransitionKind kind =
+          alphabet.release_table.Kind(alphabet.letters[a].name, alphabet.letters[b].name);
+      draw->AddRectFilled(p0, p1, Faded(KindColor(kind), shown));
       if (s->direct_collides) {
         const ImVec2 c((p0.x + p1.x) / 2, (p0.y + p1.y) / 2);
         draw->AddCircleFilled(c, cell * 0.2f, Faded(kCollides, shown));
         if (s->release_collides) draw->AddCircle(c, cell * 0.3f, Faded(kStuck, shown), 0, 1.5f);
       }
-      if (skipped != s->skip()) draw->AddRect(p0, p1, Faded(kDisagrees, shown), 0, 0, 2);
+      if (kind != s->kind()) draw->AddRect(p0, p1, Faded(kDisagrees, shown), 0, 0, 2);
     }
   }
   if (from_sel >= 0 && to_sel >= 0 && from_sel < n && to_sel < n) {
@@ -202,14 +244,16 @@ void DrawReleaseTable(EditorApp& app) {
   if (hover_from >= 0) {
     const ImVec2 p0(origin.x + hover_to * cell, origin.y + hover_from * cell);
     draw->AddRect(p0, ImVec2(p0.x + cell - 1, p0.y + cell - 1), IM_COL32(20, 20, 24, 255));
-    ImGui::SetTooltip("%s\n(click: play · double click or Space: toggle)",
+    ImGui::SetTooltip("%s\n(click: play · double click or Space: next kind)",
                       review.Describe(alphabet, hover_from, hover_to).c_str());
   }
 
   ImGui::Spacing();
-  Legend(kSkipped, 0, false, "skipped     ");
+  Legend(kSkipped, 0, false, "skipped  ");
   ImGui::SameLine();
-  Legend(kPlayed, 0, false, "played");
+  Legend(kPartial, 0, false, "partial  ");
+  ImGui::SameLine();
+  Legend(kPlayed, 0, false, "release played");
   Legend(kPlayed, kDisagrees, false, "disagrees with the suggestion");
   Legend(kPlayed, kCollides, true, "direct path collides (ringed: even via the release)");
 
@@ -221,11 +265,39 @@ void DrawReleaseTable(EditorApp& app) {
   ImGui::Text("%s → %s", alphabet.letters[from_sel].name.c_str(),
               alphabet.letters[to_sel].name.c_str());
   ImGui::SameLine();
-  int through = state.through_release ? 1 : 0;
-  ImGui::RadioButton("release skipped", &through, 0);
-  ImGui::SameLine();
-  ImGui::RadioButton("through the release", &through, 1);
-  state.through_release = through == 1;
+  // The table's entry, forced to any kind.
+  const TransitionKind table_kind =
+      alphabet.release_table.Kind(alphabet.letters[from_sel].name, alphabet.letters[to_sel].name);
+  ImGui::TextUnformatted("Table:");
+  const struct {
+    TransitionKind kind;
+    const char* label;
+  } kinds[] = {{TransitionKind::kDirect, "direct"},
+               {TransitionKind::kPartial, "partial"},
+               {TransitionKind::kRelease, "release"}};
+  for (const auto& k : kinds) {
+    ImGui::SameLine();
+    ImGui::PushID(k.label);
+    if (ImGui::RadioButton(k.label, table_kind == k.kind) && table_kind != k.kind) {
+      SetKind(app, from_sel, to_sel, k.kind);
+      Select(app, from_sel, to_sel);
+    }
+    ImGui::PopID();
+  }
+  // Which of the three the viewport plays.
+  ImGui::TextUnformatted("Play:");
+  for (const auto& k : kinds) {
+    ImGui::SameLine();
+    ImGui::PushID(k.label);
+    ImGui::PushID("play");
+    if (ImGui::RadioButton(k.label, state.preview_kind == k.kind)) {
+      state.preview_kind = k.kind;
+      state.preview_partial = app.review().PartialFor(alphabet, from_sel, to_sel);
+      state.transition_playing = true;
+    }
+    ImGui::PopID();
+    ImGui::PopID();
+  }
   if (ImGui::Button(state.transition_playing ? "Pause" : "Play")) {
     state.transition_playing = !state.transition_playing;
   }

@@ -8,6 +8,7 @@ add_library(dactyl_collision STATIC
   src/alphabet_collisions.cpp
   src/batch_kinematics.cpp
   src/collision.cpp
+  src/partial_search.cpp
   src/release_tuning.cpp
   src/skin_fit.cpp
   src/transition_sweep.cpp

@@ -8,6 +8,11 @@
 // (pose, capsule pair) it tested; the FCL run computes those poses' FK and
 // asks FCL for the distance of exactly those pairs. Before timing, the two
 // must agree on every tested separation to 1e-5 m.
+//
+// And what a user of FCL would write instead: FK and fcl::distance at
+// uniform samples of every path the suggestion sweeps, as many a path as
+// it takes to find every colliding path our sweep finds
+// (BM_SuggestReleases_FclUniform).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -26,6 +31,7 @@
 #include "dactyl/io/hand_model_io.h"
 #include "dactyl/model/forward_kinematics.h"
 #include "random_poses.h"
+#include "suggest_releases.h"
 #include "transition_sweep.h"
 
 namespace dactyl {
@@ -191,6 +197,16 @@ void BM_SuggestReleases_Dactyl(benchmark::State& state) {
 }
 BENCHMARK(BM_SuggestReleases_Dactyl)->Unit(benchmark::kMillisecond);
 
+// The same without the partial search: direct or the whole release only.
+void BM_SuggestReleases_NoPartial(benchmark::State& state) {
+  for (auto _ : state) {
+    const std::vector<ReleaseSuggestion> s =
+        SuggestReleases(International(), Hand(), kDefaultCollisionTolerance, {}, false);
+    benchmark::DoNotOptimize(s.data());
+  }
+}
+BENCHMARK(BM_SuggestReleases_NoPartial)->Unit(benchmark::kMillisecond);
+
 void BM_SuggestReleases_FclPairTests(benchmark::State& state) {
   FclReplay replay;
   std::vector<double> distances;
@@ -219,6 +235,111 @@ void BM_SuggestReleases_FclPairTests(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * TestCount());
 }
 BENCHMARK(BM_SuggestReleases_FclPairTests)->Unit(benchmark::kMillisecond);
+
+// What a user of FCL would write for the suggestion instead of our sweep:
+// FK at n + 1 uniform samples of each path (its ends included) and
+// fcl::distance on every checked pair, the capsules shrunk by half the
+// tolerance each (so that an overlap is a penetration deeper than it),
+// stopping at the first sample that collides. (fcl::collide on capsules
+// reports overlaps of a few tenths of a millimetre where there are none:
+// its distance is the exact one.)
+class FclUniform {
+ public:
+  FclUniform() : nodes_(Hand().node_count()) {
+    for (FclCapsule c : FclCapsules()) {
+      c.shape.radius -= kDefaultCollisionTolerance / 2;
+      capsules_.push_back(c);
+    }
+  }
+  bool Collides(const Phase& a, const Phase& b, int n) {
+    std::vector<fcl::Transform3d> world(capsules_.size());
+    for (int k = 0; k <= n; ++k) {
+      Phase pose;
+      for (int d = 0; d < kDofCount; ++d) pose[d] = a[d] + (b[d] - a[d]) * k / n;
+      ComputeForwardKinematics(Hand(), pose, nodes_.data(), Hand().node_count());
+      for (size_t c = 0; c < capsules_.size(); ++c) {
+        world[c] = ToFcl(nodes_[Collisions().capsules()[c].node] * capsules_[c].local);
+      }
+      for (const auto& [i, j] : Collisions().pairs()) {
+        fcl::DistanceRequestd request;
+        request.gjk_solver_type = fcl::GST_INDEP;
+        fcl::DistanceResultd result;
+        if (fcl::distance(&capsules_[i].shape, world[i], &capsules_[j].shape, world[j], request,
+                          result) <= 0) {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+ private:
+  std::vector<FclCapsule> capsules_;
+  std::vector<Transform> nodes_;
+};
+
+// Every path the suggestion sweeps: the direct and release paths of every
+// pair, and the partial search's candidates (each leg through each via).
+struct OwnedPath {
+  Phase from, to;
+};
+const std::vector<OwnedPath>& SweptPaths() {
+  static const std::vector<OwnedPath> paths = [] {
+    std::vector<std::pair<Phase, Phase>> traced;
+    internal::SuggestReleasesTraced(International(), Hand(), kDefaultCollisionTolerance, {}, true,
+                                    &traced);
+    std::vector<OwnedPath> out;
+    for (const auto& [from, to] : traced) out.push_back({from, to});
+    return out;
+  }();
+  return paths;
+}
+
+// The fewest uniform samples a path with which FCL finds every path our
+// sweep finds colliding (0 when some stay unfound up to `most`), and how
+// many those are.
+std::pair<int, int> UniformSamplesNeeded(int most) {
+  TransitionSweeper sweeper(Hand(), Collisions());
+  sweeper.set_first_contact_only(true);
+  std::vector<SweptContact> contacts;
+  std::vector<const OwnedPath*> colliding;
+  for (const OwnedPath& p : SweptPaths()) {
+    sweeper.Sweep(p.from, p.to, kDefaultCollisionTolerance, &contacts);
+    if (!contacts.empty()) colliding.push_back(&p);
+  }
+  FclUniform fcl;
+  for (int n = 1; n <= most; ++n) {
+    bool all = true;
+    for (const OwnedPath* p : colliding) {
+      if (!fcl.Collides(p->from, p->to, n)) {
+        all = false;
+        break;
+      }
+    }
+    if (all) return {n, static_cast<int>(colliding.size())};
+  }
+  return {0, static_cast<int>(colliding.size())};
+}
+
+void BM_SuggestReleases_FclUniform(benchmark::State& state) {
+  static const std::pair<int, int> needed = UniformSamplesNeeded(2000);
+  const auto [n, colliding] = needed;
+  if (n == 0) {
+    state.SkipWithError("FCL's uniform samples missed a colliding path even at 2000 a path");
+    return;
+  }
+  FclUniform fcl;
+  int found = 0;
+  for (auto _ : state) {
+    found = 0;
+    for (const OwnedPath& p : SweptPaths()) found += fcl.Collides(p.from, p.to, n);
+  }
+  state.counters["samples_a_path"] = n;
+  state.counters["paths"] = static_cast<double>(SweptPaths().size());
+  state.counters["colliding"] = colliding;
+  state.counters["found"] = found;
+}
+BENCHMARK(BM_SuggestReleases_FclUniform)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // One capsule pair test: SIMD across 64 poses against FCL's one at a time.
 void BM_PairTest_Dactyl(benchmark::State& state) {

@@ -3,12 +3,16 @@
 // every letter's gesture (and hold) differs from every other's, no phase
 // and no path inside a gesture has parts passing through each other, and
 // the release table is the collision suggestion with every played
-// transition free.
+// transition free (direct, partial or through the release).
 #include <gtest/gtest.h>
 
 #include "dactyl/collision/alphabet_collisions.h"
 #include "dactyl/io/alphabet_io.h"
+#include "dactyl/model/forward_kinematics.h"
+#include "dactyl/motion/sample.h"
+#include "dactyl/motion/speller.h"
 #include "test_util.h"
+#include "transition_sweep.h"
 
 namespace dactyl {
 namespace {
@@ -45,17 +49,66 @@ TEST_P(BundledAlphabetTest, NoPhaseHasPartsPassingThroughEachOther) {
 
 // The table is the collision suggestion, and every transition it plays is
 // free: skipped releases because the direct path is, played ones because
-// the path through the release is.
-TEST_P(BundledAlphabetTest, EveryPlayedTransitionIsFreeOfCollisions) {
+// the path through the release is, partial ones because both legs through
+// the via pose are.
+TEST_P(BundledAlphabetTest, TheTableIsTheSuggestion) {
   const Alphabet a = *LoadAlphabet(Dir()).value;
   const std::vector<ReleaseSuggestion> s = SuggestReleases(a, testing::LoadBundledHand());
   ASSERT_EQ(s.size(), a.letters.size() * a.letters.size());
+  int full = 0;
   for (const ReleaseSuggestion& r : s) {
-    const std::string pair = a.letters[r.from].name + " -> " + a.letters[r.to].name;
-    const bool skipped = a.release_table.IsSkipped(a.letters[r.from].name, a.letters[r.to].name);
-    EXPECT_EQ(skipped, r.skip()) << pair << ": the table differs from the suggestion";
-    EXPECT_FALSE(skipped ? r.direct_collides : r.release_collides)
-        << pair << " collides " << (skipped ? "directly" : "even through the release");
+    const std::string& from = a.letters[r.from].name;
+    const std::string& to = a.letters[r.to].name;
+    const std::string pair = from + " -> " + to;
+    const TransitionKind kind = a.release_table.Kind(from, to);
+    EXPECT_EQ(kind, r.kind()) << pair << ": the table differs from the suggestion";
+    if (kind == TransitionKind::kPartial && r.partial_found) {
+      EXPECT_EQ(*a.release_table.Partial(from, to), r.partial) << pair;
+    }
+    if (kind == TransitionKind::kDirect) EXPECT_FALSE(r.direct_collides) << pair;
+    if (kind == TransitionKind::kRelease) EXPECT_FALSE(r.release_collides) << pair;
+    full += kind == TransitionKind::kRelease;
+  }
+  // The bar: the whole release in at most 15 % of the pairs.
+  EXPECT_LE(full, static_cast<int>(0.15 * s.size())) << full << " full releases";
+}
+
+// What the speller plays for every ordered pair, at the slowest, the usual
+// and the fastest speed the player allows, swept as played (key to key),
+// and sampled densely with the static check as a second opinion: no parts
+// pass through each other anywhere from one hold to the next.
+TEST_P(BundledAlphabetTest, EveryTransitionIsFreeAsPlayed) {
+  const Alphabet a = *LoadAlphabet(Dir()).value;
+  const HandModel& model = testing::LoadBundledHand();
+  const CollisionModel collisions(model);
+  std::vector<Transform> nodes(model.node_count());
+  std::vector<Contact> contacts;
+  const int n = static_cast<int>(a.letters.size());
+  for (const float speed : {0.25f, 1.f, 3.f}) {
+    SpellOptions options;
+    options.speed = speed;
+    for (int from = 0; from < n; ++from) {
+      for (int to = 0; to < n; ++to) {
+        const Timeline t = SpellLetters({from, to}, a, options).timeline;
+        ASSERT_EQ(t.letters.size(), 2u);
+        const float start = t.letters[0].hold_end, end = t.letters[1].hold_start;
+        const std::string pair = a.letters[from].name + " -> " + a.letters[to].name;
+        const std::vector<SweptContact> swept =
+            SweepTimeline(collisions, model, t, start, end, kDefaultCollisionTolerance);
+        EXPECT_TRUE(swept.empty()) << pair << " at speed " << speed << ": "
+                                   << DescribeContact(collisions, swept.front().contact);
+        if (speed != 1) continue;  // The same path: sampled once.
+        constexpr int kSamples = 64;
+        for (int k = 0; k <= kSamples; ++k) {
+          Phase pose;
+          SampleTimeline(t, start + (end - start) * k / kSamples, &pose);
+          ComputeForwardKinematics(model, pose, nodes.data(), model.node_count());
+          collisions.Check(nodes.data(), kDefaultCollisionTolerance, &contacts);
+          EXPECT_TRUE(contacts.empty()) << pair << " at " << k << "/" << kSamples << ": "
+                                        << DescribeContact(collisions, contacts.front());
+        }
+      }
+    }
   }
 }
 

@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 
 #include "dactyl/editor/history.h"
+#include "dactyl/motion/speller.h"
 #include "test_util.h"
 
 namespace dactyl::editor {
@@ -53,10 +55,15 @@ TEST(PreviewTest, CaptionSaysWhatPlays) {
   p.Advance(0);
   EXPECT_EQ(p.preview.Shown(p.state), Workspace::kRelease);
   EXPECT_EQ(p.Caption(), "Transition A -> B, release skipped, 0.00 s");
-  p.state.through_release = true;
+  p.state.preview_kind = TransitionKind::kRelease;
   p.state.release_tab = true;
   p.Advance(0.5f);
   EXPECT_EQ(p.Caption(), "Transition A -> B, through the release, 0.50 s");
+  p.state.preview_kind = TransitionKind::kPartial;
+  p.state.preview_partial = {ChainBit(Chain::kThumb) | ChainBit(Chain::kPinky), 1, 0.5f,
+                             Stagger::kNone};
+  p.Advance(0);
+  EXPECT_EQ(p.Caption(), "Transition A -> B, partial: thumb pinky, 0.50 s");
 
   p.state.workspace = Workspace::kWord;
   p.preview.word().SetText("abc");
@@ -67,6 +74,38 @@ TEST(PreviewTest, CaptionSaysWhatPlays) {
   p.state.workspace = Workspace::kLetter;
   p.state.letter = -1;
   EXPECT_EQ(p.Caption(), "No letter");
+}
+
+// The selected cell plays any of its three ways, as the speller plays an
+// entry of that kind: through the via pose for a partial one.
+TEST(PreviewTest, TheCellPlaysEachOfItsThreeKinds) {
+  Previewed p;
+  p.state.workspace = Workspace::kRelease;
+  p.state.release_from = p.Id("C");
+  p.state.release_to = p.Id("A");
+  const PartialRelease partial{ChainBit(Chain::kIndex), 0.5f, 0.5f, Stagger::kLate};
+  p.state.preview_partial = partial;
+  std::map<TransitionKind, float> span;
+  for (TransitionKind kind :
+       {TransitionKind::kDirect, TransitionKind::kPartial, TransitionKind::kRelease}) {
+    p.state.preview_kind = kind;
+    p.Advance(0);
+    span[kind] = p.preview.transition_span();
+  }
+  EXPECT_LT(span[TransitionKind::kDirect], span[TransitionKind::kRelease]);
+  EXPECT_NE(span[TransitionKind::kPartial], span[TransitionKind::kDirect]);
+  // The partial one passes the via pose.
+  Alphabet a = p.doc.alphabet();
+  a.release_table.SetPartial("C", "A", partial);
+  const Timeline t = Spell("CA", a).timeline;
+  ASSERT_TRUE(t.letters[0].partial);
+  const TimelineKey& via = t.keys[t.letters[1].first_key - 1];
+  p.state.preview_kind = TransitionKind::kPartial;
+  p.Advance(0);
+  p.state.transition_time = via.time - t.letters[0].hold_start;
+  Phase pose;
+  EXPECT_EQ(p.preview.SamplePose(p.doc, p.state, &pose), Workspace::kRelease);
+  for (int i = 0; i < kDofCount; ++i) EXPECT_NEAR(pose[i], via.pose[i], 1e-3) << i;
 }
 
 TEST(PreviewTest, TheWordPlaysWhileItsTabIsOpen) {

@@ -32,7 +32,8 @@ TEST_F(ReleaseReviewTest, CellsAndCountsFollowTheSuggestionAndTheTable) {
   EXPECT_EQ(c.pairs, 100);
   EXPECT_EQ(c.skipped, 7);  // The fixture's table.
   EXPECT_EQ(c.suggested_skips, 26);
-  EXPECT_EQ(c.disagreements, 31);
+  EXPECT_EQ(c.suggested_partial, 3);  // Its crude gestures leave few ways.
+  EXPECT_EQ(c.disagreements, 33);
   EXPECT_EQ(c.stuck, 74);
   EXPECT_NEAR(c.SkippedPercent(), 7.0, 1e-9);
   const ReleaseSuggestion* bb = review.At(Index("B"), Index("B"));

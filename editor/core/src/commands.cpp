@@ -142,19 +142,29 @@ Alphabet SettingsOf(const Alphabet& alphabet) {
   return settings;
 }
 
-class SetReleaseSkipCommand : public Command {
+class SetReleaseEntryCommand : public Command {
  public:
-  SetReleaseSkipCommand(std::string from, std::string to, bool before, bool after)
+  SetReleaseEntryCommand(std::string from, std::string to, ReleaseTable::Entry before,
+                         ReleaseTable::Entry after)
       : from_(std::move(from)), to_(std::move(to)), before_(before), after_(after) {}
-  void Do(Document& doc) override { doc.SetReleaseSkipped(from_, to_, after_); }
-  void Undo(Document& doc) override { doc.SetReleaseSkipped(from_, to_, before_); }
+  void Do(Document& doc) override { doc.SetReleaseEntry(from_, to_, after_); }
+  void Undo(Document& doc) override { doc.SetReleaseEntry(from_, to_, before_); }
   std::string Label() const override {
-    return std::string(after_ ? "Skip" : "Play") + " release " + from_ + " → " + to_;
+    switch (after_.kind) {
+      case TransitionKind::kDirect:
+        return "Skip release " + from_ + " → " + to_;
+      case TransitionKind::kRelease:
+        return "Play release " + from_ + " → " + to_;
+      case TransitionKind::kPartial:
+        break;
+    }
+    return "Partial release " + from_ + " → " + to_ + " (" + ChainListText(after_.partial.chains) +
+           ")";
   }
 
  private:
   std::string from_, to_;
-  bool before_, after_;
+  ReleaseTable::Entry before_, after_;
 };
 
 class ReplaceReleaseTableCommand : public Command {
@@ -204,8 +214,12 @@ std::unique_ptr<Command> RenameLetter(const Document& doc, LetterId letter, std:
   const std::string old_name = l != nullptr ? l->name : "";
   const ReleaseTable& old_table = doc.alphabet().release_table;
   ReleaseTable table;
+  const auto renamed = [&](const std::string& n) { return n == old_name ? name : n; };
   for (const auto& [from, to] : old_table.skipped_pairs()) {
-    table.SetSkipped(from == old_name ? name : from, to == old_name ? name : to, true);
+    table.SetSkipped(renamed(from), renamed(to), true);
+  }
+  for (const auto& [pair, partial] : old_table.partial_pairs()) {
+    table.SetPartial(renamed(pair.first), renamed(pair.second), partial);
   }
   return std::make_unique<RenameLetterCommand>(letter, old_name, l != nullptr ? l->file : "",
                                                std::move(name), std::move(file), old_table,
@@ -223,8 +237,18 @@ std::unique_ptr<Command> Composite(std::vector<std::unique_ptr<Command>> command
   return std::make_unique<CompositeCommand>(std::move(commands), std::move(label));
 }
 
+std::unique_ptr<Command> SetReleaseEntry(std::string from, std::string to,
+                                         ReleaseTable::Entry before, ReleaseTable::Entry after) {
+  return std::make_unique<SetReleaseEntryCommand>(std::move(from), std::move(to), before, after);
+}
+
 std::unique_ptr<Command> SetReleaseSkip(std::string from, std::string to, bool before, bool after) {
-  return std::make_unique<SetReleaseSkipCommand>(std::move(from), std::move(to), before, after);
+  const auto entry = [](bool skip) {
+    ReleaseTable::Entry e;
+    e.kind = skip ? TransitionKind::kDirect : TransitionKind::kRelease;
+    return e;
+  };
+  return SetReleaseEntry(std::move(from), std::move(to), entry(before), entry(after));
 }
 
 }  // namespace dactyl::editor

@@ -71,8 +71,9 @@ bool Document::RenameLetter(LetterId id, const std::string& name, const std::str
   return true;
 }
 
-void Document::SetReleaseSkipped(const std::string& from, const std::string& to, bool skip) {
-  alphabet_.release_table.SetSkipped(from, to, skip);
+void Document::SetReleaseEntry(const std::string& from, const std::string& to,
+                               const ReleaseTable::Entry& entry) {
+  alphabet_.release_table.Set(from, to, entry);
 }
 
 void Document::SetSettings(const Alphabet& settings) {

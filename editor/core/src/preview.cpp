@@ -9,6 +9,23 @@
 
 namespace dactyl::editor {
 
+namespace {
+
+// "release skipped", "through the release", "partial: thumb index".
+std::string TransitionCaption(const EditorState& state) {
+  switch (state.preview_kind) {
+    case TransitionKind::kDirect:
+      return "release skipped";
+    case TransitionKind::kRelease:
+      return "through the release";
+    case TransitionKind::kPartial:
+      break;
+  }
+  return "partial: " + ChainListText(state.preview_partial.chains);
+}
+
+}  // namespace
+
 void Preview::Reset() { timeline_changes_ = -1; }
 
 void Preview::Advance(const Document& doc, EditorState& state, long changes, float dt) {
@@ -45,7 +62,8 @@ void Preview::Advance(const Document& doc, EditorState& state, long changes, flo
     }
   }
   // The release-table cell's transition, looped with a short rest.
-  const TransitionKey key{state.release_from, state.release_to, state.through_release, changes};
+  const TransitionKey key{state.release_from, state.release_to, state.preview_kind,
+                          state.preview_partial, changes};
   if (!(key == transition_key_)) SpellTransition(doc, state, key);
   if (state.release_tab && state.transition_playing) {
     state.transition_time += dt * state.speed;
@@ -57,13 +75,22 @@ void Preview::Advance(const Document& doc, EditorState& state, long changes, flo
 
 void Preview::SpellTransition(const Document& doc, EditorState& state, const TransitionKey& key) {
   const int from = doc.IndexOf(key.from), to = doc.IndexOf(key.to);
-  SpellOptions options;
-  options.releases =
-      key.through ? SpellOptions::Releases::kAlwaysPlay : SpellOptions::Releases::kAlwaysSkip;
-  const bool ok = from >= 0 && to >= 0 && doc.alphabet().letters[from].loaded &&
-                  doc.alphabet().letters[to].loaded;
-  transition_timeline_ =
-      ok ? SpellLetters({from, to}, doc.alphabet(), options).timeline : Timeline{};
+  const Alphabet& alphabet = doc.alphabet();
+  const bool ok =
+      from >= 0 && to >= 0 && alphabet.letters[from].loaded && alphabet.letters[to].loaded;
+  // The pair alone, as the chosen kind: exactly what the speller plays for
+  // that entry.
+  Alphabet pair;
+  pair.timing = alphabet.timing;
+  pair.handedness = alphabet.handedness;
+  if (ok) {
+    pair.letters = {alphabet.letters[from], alphabet.letters[to]};
+    if (from == to) pair.letters.resize(1);
+    pair.release_table.Set(pair.letters.front().name, pair.letters.back().name,
+                           {key.kind, key.partial});
+  }
+  const int second = static_cast<int>(pair.letters.size()) - 1;
+  transition_timeline_ = ok ? SpellLetters({0, second}, pair).timeline : Timeline{};
   // Played from the first letter's hold to the second's.
   transition_start_ = ok ? transition_timeline_.letters[0].hold_start : 0;
   transition_span_ = ok ? transition_timeline_.letters[1].hold_end - transition_start_ : 0;
@@ -114,9 +141,7 @@ std::string Preview::Caption(const Document& doc, const EditorState& state) cons
       const Letter* to = doc.FindLetter(state.release_to);
       if (from == nullptr || to == nullptr) break;
       std::snprintf(text, sizeof text, "Transition %s -> %s, %s, %.2f s", from->name.c_str(),
-                    to->name.c_str(),
-                    state.through_release ? "through the release" : "release skipped",
-                    state.transition_time);
+                    to->name.c_str(), TransitionCaption(state).c_str(), state.transition_time);
       return text;
     }
     case Workspace::kLetter:

@@ -213,11 +213,8 @@ void Session::RestoreRecovery() {
     }
   }
   const ReleaseTable current = doc_.alphabet().release_table;
-  for (const auto& [from, to] : current.skipped_pairs()) {
-    if (!r.release_table.IsSkipped(from, to)) Execute(SetReleaseSkip(from, to, true, false));
-  }
-  for (const auto& [from, to] : r.release_table.skipped_pairs()) {
-    if (!current.IsSkipped(from, to)) Execute(SetReleaseSkip(from, to, false, true));
+  if (current != r.release_table) {
+    Execute(ReplaceReleaseTable(current, r.release_table, "Restore the release table"));
   }
   history_.Seal();
   recovered_.reset();

@@ -29,11 +29,16 @@ For every ordered pair of letters, sweeps the direct transition (the first
 letter's hold straight to the second's first phase) and the path through the
 first letter's release phase, as the player interpolates them, and reports
 where parts of the hand pass through each other. The suggestion skips the
-release wherever the direct transition is free.
+release wherever the direct transition is free; where it collides, it
+searches a partial release: only the chains in the way (thumb, index,
+middle, ring, pinky) pass through a via pose part of the way toward the
+release, perhaps late or early, while the rest goes straight on. It keeps
+the quickest it proves free that is quicker than the whole release.
 
 Prints the pairs where the suggestion and the current table disagree, the
 transitions that collide even through the release (problems of those
-gestures), and the skip percentages.
+gestures), how many pairs go direct, partial and through the full release,
+and the time the suggestion saves over the current table.
 
 tune searches, for each LETTER, a release phase from which the hand reaches
 every letter's first phase without parts passing through each other: it
@@ -127,24 +132,50 @@ int RunRelease(int argc, char** argv) {
   for (const ReleaseSuggestion& s : suggestions) {
     const std::string& from = alphabet.letters[s.from].name;
     const std::string& to = alphabet.letters[s.to].name;
-    const bool current = alphabet.release_table.IsSkipped(from, to);
-    suggested.SetSkipped(from, to, s.skip());
-    if (current != s.skip() || args.Has("--all")) {
+    const TransitionKind current = alphabet.release_table.Kind(from, to);
+    if (s.kind() == TransitionKind::kPartial) {
+      suggested.SetPartial(from, to, s.partial);
+    } else {
+      suggested.SetSkipped(from, to, s.skip());
+    }
+    if (current != s.kind() || args.Has("--all")) {
       std::printf("%s -> %s: table %s, suggest %s", from.c_str(), to.c_str(),
-                  current ? "skip" : "release", s.skip() ? "skip" : "release");
+                  std::string(TransitionKindName(current)).c_str(),
+                  std::string(TransitionKindName(s.kind())).c_str());
+      if (s.kind() == TransitionKind::kPartial) {
+        std::printf(" (%s%s%s: %.0f ms; direct %.0f, release %.0f)",
+                    ChainListText(s.partial.chains).c_str(),
+                    s.partial.stagger == Stagger::kNone ? "" : ", ",
+                    s.partial.stagger == Stagger::kNone
+                        ? ""
+                        : std::string(StaggerName(s.partial.stagger)).c_str(),
+                    1000 * s.partial_seconds, 1000 * s.direct_seconds, 1000 * s.release_seconds);
+      }
       if (s.direct_collides) {
         std::printf(" (direct: %s)", DescribeContact(collisions, s.direct_worst.contact).c_str());
       }
       std::printf("\n");
     }
-    if (s.release_collides) {
+    if (s.release_collides && !s.partial_found) {
       std::printf("%s: warning: %s\n", JoinPath(dir, alphabet.letters[s.from].file).c_str(),
                   DescribeReleaseCollision(alphabet, collisions, s).c_str());
     }
   }
   const ReleaseStats stats = CountReleaseStats(alphabet, suggestions);  // As check counts.
-  std::printf("current table: %s\n", SkipShareText(stats.skipped, stats.pairs).c_str());
+  std::printf("current table: %s; %s; %s\n", SkipShareText(stats.skipped, stats.pairs).c_str(),
+              PairShareText("partial release", stats.partial, stats.pairs).c_str(),
+              PairShareText("full release", stats.Full(), stats.pairs).c_str());
   std::printf("suggestion: %s\n", SkipShareText(stats.suggested_skips, stats.pairs).c_str());
+  std::printf("suggestion: %s\n",
+              PairShareText("partial release", stats.suggested_partial, stats.pairs).c_str());
+  std::printf("%s\n", PairShareText("full release", stats.SuggestedFull(), stats.pairs).c_str());
+  const double saved = stats.table_seconds - stats.suggested_seconds;
+  std::printf(
+      "time saved over the current table: %.2f s of %.2f s over the %d pairs (%.1f %%, %.0f ms a "
+      "pair)\n",
+      saved, stats.table_seconds, stats.pairs,
+      stats.table_seconds > 0 ? 100 * saved / stats.table_seconds : 0.0,
+      stats.pairs > 0 ? 1000 * saved / stats.pairs : 0.0);
   std::printf(
       "%d disagreement%s; %d transition%s collide even through the release; "
       "checked in %.2f s\n",

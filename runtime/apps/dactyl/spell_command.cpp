@@ -18,7 +18,8 @@ constexpr const char* kHelp =
 
 Spells TEXT (or the contents of FILE) with the alphabet in DIR and prints
 the timeline: for each letter its start time, duration and hold (seconds),
-and whether its release phase is played or skipped.
+and whether its release phase is played, skipped or partial (only the
+chains named in the notes move aside, through a via pose).
 
 Options:
   --file FILE   spell the UTF-8 text in FILE
@@ -85,9 +86,16 @@ int RunSpell(int argc, char** argv) {
     std::string notes;
     if (l.word_end) notes += "word end";
     if (l.doubled) notes += notes.empty() ? "doubled" : ", doubled";
+    if (l.partial) {
+      notes += (notes.empty() ? "" : ", ") + ("moves aside: " + ChainListText(l.partial_chains));
+    }
     std::printf("%4zu  %s %8.3f %8.3f %8.3f  %-8s %s\n", i + 1,
                 Padded(alphabet.letters[l.letter_id].name, 8).c_str(), l.start, l.end - l.start,
-                l.hold_end - l.hold_start, l.release_played ? "played" : "skipped", notes.c_str());
+                l.hold_end - l.hold_start,
+                l.release_played ? "played"
+                : l.partial      ? "partial"
+                                 : "skipped",
+                notes.c_str());
   }
   if (args.Has("--keys")) {
     std::printf("\n%8s  %-8s %5s  %s\n", "time", "letter", "phase", "stop");
@@ -106,17 +114,22 @@ int RunSpell(int argc, char** argv) {
   }
   const size_t n = timeline.letters.size();
   const float duration = timeline.Duration();
-  int releases = 0;
-  for (const TimelineLetter& l : timeline.letters) releases += l.release_played;
-  // Releases played and skipped count letters; characters the alphabet
-  // lacks are counted apart (they were once printed as skipped releases).
-  const size_t skipped_releases = n - static_cast<size_t>(releases);
+  int releases = 0, partial = 0;
+  for (const TimelineLetter& l : timeline.letters) {
+    releases += l.release_played;
+    partial += l.partial;
+  }
+  // Releases played, partial and skipped count letters; characters the
+  // alphabet lacks are counted apart (they were once printed as skipped
+  // releases).
+  const size_t skipped_releases = n - static_cast<size_t>(releases + partial);
   const size_t not_spelled = spelled.skipped.size();
   std::printf(
-      "%zu letter%s in %.3f s (%.2f letters/s), %d release%s played, %zu skipped; "
+      "%zu letter%s in %.3f s (%.2f letters/s), %d release%s played, %d partial, %zu skipped; "
       "%zu character%s not spelled\n",
       n, n == 1 ? "" : "s", duration, duration > 0 ? n / duration : 0.0, releases,
-      releases == 1 ? "" : "s", skipped_releases, not_spelled, not_spelled == 1 ? "" : "s");
+      releases == 1 ? "" : "s", partial, skipped_releases, not_spelled,
+      not_spelled == 1 ? "" : "s");
   return kExitOk;
 }
 

@@ -2,9 +2,12 @@
 #include "dactyl/collision/alphabet_collisions.h"
 
 #include <cstdio>
+#include <limits>
 
 #include "dactyl/io/file_util.h"
 #include "dactyl/model/forward_kinematics.h"
+#include "partial_search.h"
+#include "suggest_releases.h"
 #include "transition_sweep.h"
 
 namespace dactyl {
@@ -102,9 +105,18 @@ Problems CheckPhaseCollisions(const Alphabet& alphabet, const HandModel& model,
 }
 
 std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet, const HandModel& model,
-                                               float tolerance, const ProgressHook& progress) {
+                                               float tolerance, const ProgressHook& progress,
+                                               bool search_partial) {
+  return internal::SuggestReleasesTraced(alphabet, model, tolerance, progress, search_partial,
+                                         nullptr);
+}
+
+std::vector<ReleaseSuggestion> internal::SuggestReleasesTraced(
+    const Alphabet& alphabet, const HandModel& model, float tolerance, const ProgressHook& progress,
+    bool search_partial, std::vector<std::pair<Phase, Phase>>* traced) {
   const CollisionModel collisions(model);
   TransitionSweeper sweeper(model, collisions);
+  sweeper.set_path_trace(traced);
   sweeper.set_first_contact_only(true);  // Whether, not how deep.
   const int n = static_cast<int>(alphabet.letters.size());
   // Each letter's hold, release and first phase, prepared once, together.
@@ -174,6 +186,37 @@ std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet, const H
       s.release_worst = into.front();
     }
   }
+  internal::PartialSearch search(model, collisions, &sweeper, alphabet.timing, tolerance);
+  std::vector<internal::PartialRequest> requests;
+  std::vector<size_t> requested;  // Index into `out` of each request.
+  for (size_t i = 0; i < out.size(); ++i) {
+    ReleaseSuggestion& s = out[i];
+    const Ends& from = ends[s.from];
+    const Ends& to = ends[s.to];
+    s.direct_seconds = search.Seconds(from.hold->pose, to.first->pose);
+    s.release_seconds = search.Seconds(from.hold->pose, from.release->pose) +
+                        search.Seconds(from.release->pose, to.first->pose);
+    if (!search_partial || !s.direct_collides) continue;
+    // Cheaper than the whole release; anything free, when that collides.
+    const internal::Cost limit =
+        s.release_collides
+            ? internal::Cost{std::numeric_limits<float>::infinity(), 0}
+            : internal::Cost{s.release_seconds,
+                             search.Motion(from.hold->pose, from.release->pose, to.first->pose)};
+    requests.push_back({from.hold, &from.release->pose, to.first, s.direct_worst.contact, limit});
+    requested.push_back(i);
+  }
+  const std::vector<internal::PartialResult> found = search.Find(requests);
+  for (size_t k = 0; k < found.size(); ++k) {
+    ReleaseSuggestion& s = out[requested[k]];
+    s.partial_candidates = found[k].swept;
+    s.partial_found = found[k].found;
+    if (found[k].found) {
+      s.partial = found[k].partial;
+      s.partial_seconds = found[k].seconds;
+    }
+  }
+  if (!ReportProgress(progress, total, total)) return {};
   return out;
 }
 

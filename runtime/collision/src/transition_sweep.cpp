@@ -562,6 +562,9 @@ bool TransitionSweeper::SweepMany(const std::vector<Path>& paths, float toleranc
                                   std::vector<std::vector<SweptContact>>* out,
                                   const ProgressHook& progress) {
   out->resize(paths.size());
+  if (path_trace_ != nullptr) {
+    for (const Path& p : paths) path_trace_->emplace_back(p.from->pose, p.to->pose);
+  }
   const int64_t total = static_cast<int64_t>(paths.size());
   if (!ReportProgress(progress, 0, total)) return false;
   // In chunks: full batches, and buffers small enough to stay allocated

@@ -103,6 +103,9 @@ class TransitionSweeper {
     int pair;  // Index into CollisionModel::pairs().
   };
   void set_trace(std::vector<PairTest>* trace) { trace_ = trace; }
+  // When set, the ends of every path later sweeps take are appended to
+  // `paths` (a benchmark checks the same paths another way).
+  void set_path_trace(std::vector<std::pair<Phase, Phase>>* paths) { path_trace_ = paths; }
 
   // One channel's bounds for a capsule's points: metres and radians they
   // can move and turn per unit of the DOF.
@@ -230,6 +233,7 @@ class TransitionSweeper {
   std::vector<std::vector<SweptContact>> one_result_;
   long long poses_evaluated_ = 0;
   std::vector<PairTest>* trace_ = nullptr;
+  std::vector<std::pair<Phase, Phase>>* path_trace_ = nullptr;
   bool first_only_ = false;
   bool portable_ = false;
 };

@@ -454,9 +454,7 @@ Result<Alphabet> LoadAlphabet(const std::string& dir, FileStamps* stamps) {
           names[k] = it->second;
         }
       }
-      if (known && e.skip) {
-        alphabet.release_table.SetSkipped(names[0], names[1], true);
-      }
+      if (known) internal::ApplyReleaseEntry(e, names[0], names[1], &alphabet.release_table);
     }
   }
   result.problems.AppendAtMost(table_problems, kMaxProblemsPerFile);

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dactyl/motion/release_table.h"
 #include "dactyl/problem.h"
 
 namespace dactyl::internal {
@@ -15,14 +16,20 @@ namespace dactyl::internal {
 struct ReleaseEntry {
   std::string from;
   std::string to;
-  bool skip = false;
+  TransitionKind kind = TransitionKind::kRelease;
+  PartialRelease partial;  // For kPartial.
   int line = 0;
 };
 
-// Every well-formed entry; problems for the others. False when the file as
-// a whole cannot be read.
+// Every well-formed entry; problems for the others (a bad <partial> is an
+// error, and its pair plays the whole release). False when the file as a
+// whole cannot be read.
 bool ParseReleaseEntries(std::string_view xml, const std::string& path,
                          std::vector<ReleaseEntry>* entries, Problems* problems);
+
+// Puts entry `e` into `table` under the names `from` and `to`.
+void ApplyReleaseEntry(const ReleaseEntry& e, const std::string& from, const std::string& to,
+                       ReleaseTable* table);
 
 }  // namespace dactyl::internal
 

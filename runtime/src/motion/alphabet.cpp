@@ -21,6 +21,10 @@ ReleaseSkipShare CountSkippedReleases(const Alphabet& alphabet) {
     const int a = alphabet.FindLetter(from), b = alphabet.FindLetter(to);
     share.skipped += a >= 0 && b >= 0 && alphabet.letters[a].loaded && alphabet.letters[b].loaded;
   }
+  for (const auto& [pair, partial] : alphabet.release_table.partial_pairs()) {
+    const int a = alphabet.FindLetter(pair.first), b = alphabet.FindLetter(pair.second);
+    share.partial += a >= 0 && b >= 0 && alphabet.letters[a].loaded && alphabet.letters[b].loaded;
+  }
   return share;
 }
 

@@ -121,9 +121,15 @@ class TimelineBuilder {
     Add(pose, letter, phase, true);
   }
   void MoveTo(const Phase& pose, int letter, int phase, bool stop) {
-    time_ += TransitionDuration(timeline_.keys.back().pose, pose, pace_, min_transition_) / speed_;
+    MoveFor(TransitionDuration(timeline_.keys.back().pose, pose, pace_, min_transition_), pose,
+            letter, phase, stop);
+  }
+  // The same in `seconds` at speed 1.
+  void MoveFor(float seconds, const Phase& pose, int letter, int phase, bool stop) {
+    time_ += seconds / speed_;
     Add(pose, letter, phase, stop);
   }
+  const DofPace& pace() const { return pace_; }
   // Stays at the last key's pose for `seconds` at speed 1.
   void Wait(float seconds) {
     if (seconds <= 0) return;
@@ -174,12 +180,24 @@ SpellResult SpellTokens(const std::vector<Token>& tokens, const Alphabet& alphab
 
   const int n = static_cast<int>(alphabet.letters.size());
   using Releases = SpellOptions::Releases;
-  std::vector<char> skip(static_cast<size_t>(n) * n, options.releases == Releases::kAlwaysSkip);
+  // Each pair's way, by letter index: the table's, or the option's.
+  std::vector<TransitionKind> kinds(static_cast<size_t>(n) * n,
+                                    options.releases == Releases::kAlwaysSkip
+                                        ? TransitionKind::kDirect
+                                        : TransitionKind::kRelease);
+  std::vector<const PartialRelease*> partials(static_cast<size_t>(n) * n, nullptr);
   if (options.releases == Releases::kTable) {
     for (const auto& [from, to] : alphabet.release_table.skipped_pairs()) {
       const int a = alphabet.FindLetter(from);
       const int b = alphabet.FindLetter(to);
-      if (a >= 0 && b >= 0) skip[static_cast<size_t>(a) * n + b] = 1;
+      if (a >= 0 && b >= 0) kinds[static_cast<size_t>(a) * n + b] = TransitionKind::kDirect;
+    }
+    for (const auto& [pair, partial] : alphabet.release_table.partial_pairs()) {
+      const int a = alphabet.FindLetter(pair.first);
+      const int b = alphabet.FindLetter(pair.second);
+      if (a < 0 || b < 0) continue;
+      kinds[static_cast<size_t>(a) * n + b] = TransitionKind::kPartial;
+      partials[static_cast<size_t>(a) * n + b] = &partial;
     }
   }
 
@@ -197,18 +215,39 @@ SpellResult SpellTokens(const std::vector<Token>& tokens, const Alphabet& alphab
   bool separated = false;    // A separator came after the previous letter.
   float pause = 0;           // The longest pause among those separators.
 
-  // Holds the previous letter, then plays or skips its release toward
-  // `next_id` (-1 at the end of the text).
-  auto finish_previous = [&](int next_id) {
+  // Holds the previous letter, then plays its release, a partial release
+  // or neither toward `next_id` (-1 at the end of the text), whose first
+  // pose is `next`.
+  // After a partial release, how long the way from the via pose to the
+  // next letter takes (seconds at speed 1), or -1: the paper's rule.
+  float next_leg = -1;
+  auto finish_previous = [&](int next_id, const Phase& next) {
+    next_leg = -1;
     const int index = static_cast<int>(timeline.letters.size()) - 1;
     TimelineLetter& prev = timeline.letters[index];
     const Gesture& g = alphabet.letters[prev.letter_id].gesture;
     prev.word_end = separated || next_id < 0;
     builder.Wait(timing.hold * (prev.word_end ? timing.word_end_hold_factor : 1.f));
     prev.hold_end = builder.time();
-    prev.release_played = next_id < 0 || !skip[static_cast<size_t>(prev.letter_id) * n + next_id];
+    const size_t pair = static_cast<size_t>(prev.letter_id) * n + std::max(next_id, 0);
+    const TransitionKind kind = next_id < 0 ? TransitionKind::kRelease : kinds[pair];
+    prev.release_played = kind == TransitionKind::kRelease;
+    const Phase release = Slid(g.Release(), slide[index]);
     if (prev.release_played) {
-      builder.MoveTo(Slid(g.Release(), slide[index]), index, g.ReleaseIndex(), next_id < 0);
+      builder.MoveTo(release, index, g.ReleaseIndex(), next_id < 0);
+    } else if (kind == TransitionKind::kPartial) {
+      // The hand eases into the via pose and out of it (a stop of no
+      // length): each leg a straight path, as the sweep proved it. A pause
+      // is made at the hold, not on the way.
+      builder.Wait(pause);
+      pause = 0;
+      prev.partial = true;
+      prev.partial_chains = partials[pair]->chains;
+      const Phase hold = timeline.keys.back().pose;
+      const Phase via = ViaPose(hold, release, next, *partials[pair]);
+      const ViaLegs legs = ViaLegDurations(hold, via, next, builder.pace(), timing.min_transition);
+      builder.MoveFor(legs.first, via, index, g.ReleaseIndex(), true);
+      next_leg = legs.second;
     }
     builder.Wait(pause);
     prev.end = builder.time();
@@ -244,18 +283,20 @@ SpellResult SpellTokens(const std::vector<Token>& tokens, const Alphabet& alphab
     if (letter.doubled) {
       offset = slide.back() == 0 ? slide_direction * timing.double_letter_slide : 0.f;
     }
-    if (!first) finish_previous(token.letter_id);
+    const Gesture& g = alphabet.letters[token.letter_id].gesture;
+    if (!first) finish_previous(token.letter_id, Slid(g.phases.front(), offset));
     separated = false;
     pause = 0;
 
     const int index = static_cast<int>(timeline.letters.size());
     letter.start = builder.time();
     letter.first_key = static_cast<int>(timeline.keys.size());
-    const Gesture& g = alphabet.letters[token.letter_id].gesture;
     for (int p = 0; p <= g.HoldIndex(); ++p) {
       const Phase pose = Slid(g.phases[p], offset);
       if (first && p == 0) {
         builder.Start(pose, index, p);
+      } else if (p == 0 && next_leg >= 0) {
+        builder.MoveFor(next_leg, pose, index, p, p == g.HoldIndex());
       } else {
         builder.MoveTo(pose, index, p, p == g.HoldIndex());
       }
@@ -266,7 +307,7 @@ SpellResult SpellTokens(const std::vector<Token>& tokens, const Alphabet& alphab
   }
   if (!timeline.letters.empty()) {
     pause = 0;
-    finish_previous(-1);
+    finish_previous(-1, Phase{});
   }
   result.timeline = std::move(timeline);
   return result;

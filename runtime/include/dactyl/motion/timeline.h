@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "dactyl/model/phase.h"
+#include "dactyl/motion/partial_release.h"
 
 namespace dactyl {
 
@@ -35,9 +36,13 @@ struct TimelineLetter {
   float hold_end = 0;          // The hand leaves the hold phase.
   float end = 0;               // The next letter's motion starts (or the end).
   bool release_played = true;  // The letter's release phase is played.
-  bool word_end = false;       // Last letter of a word.
-  bool doubled = false;        // Repeats the letter before it (slid aside).
-  int first_key = 0;           // Index of the letter's first key.
+  // A partial release was played instead (release_played is false): these
+  // chains passed through a via pose on the way to the next letter.
+  bool partial = false;
+  ChainMask partial_chains = 0;
+  bool word_end = false;  // Last letter of a word.
+  bool doubled = false;   // Repeats the letter before it (slid aside).
+  int first_key = 0;      // Index of the letter's first key.
 };
 
 struct Timeline {

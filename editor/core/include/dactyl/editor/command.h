@@ -56,7 +56,10 @@ std::unique_ptr<Command> Composite(std::vector<std::unique_ptr<Command>> command
 // Replaces the whole release table (applying the collision suggestion).
 std::unique_ptr<Command> ReplaceReleaseTable(ReleaseTable before, ReleaseTable after,
                                              std::string label);
-// Marks a release-table pair as skipped or released.
+// Sets a release-table pair's entry: direct, partial or the release.
+std::unique_ptr<Command> SetReleaseEntry(std::string from, std::string to,
+                                         ReleaseTable::Entry before, ReleaseTable::Entry after);
+// The same between skipped (true) and released (false).
 std::unique_ptr<Command> SetReleaseSkip(std::string from, std::string to, bool before, bool after);
 
 }  // namespace dactyl::editor

@@ -40,7 +40,8 @@ class Document {
   LetterId InsertLetter(int index, Letter letter, LetterId id = -1);
   bool RemoveLetter(LetterId id);
   bool RenameLetter(LetterId id, const std::string& name, const std::string& file);
-  void SetReleaseSkipped(const std::string& from, const std::string& to, bool skip);
+  void SetReleaseEntry(const std::string& from, const std::string& to,
+                       const ReleaseTable::Entry& entry);
   void SetReleaseTable(const ReleaseTable& table) { alphabet_.release_table = table; }
   // Takes the name, language, handedness, timing and release-table file of
   // `settings` (its letters are ignored).

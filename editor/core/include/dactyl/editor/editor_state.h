@@ -37,7 +37,10 @@ struct EditorState {
   // The release-table cell: letters from -> to, and how its transition
   // plays in the viewport.
   LetterId release_from = -1, release_to = -1;
-  bool through_release = false;  // Play the path through the release.
+  // Which of the three ways the viewport plays (direct, partial, through
+  // the release), and the partial release it plays.
+  TransitionKind preview_kind = TransitionKind::kDirect;
+  PartialRelease preview_partial;
   bool transition_playing = true;
   float transition_time = 0;
   ReleaseFilter release_filter = ReleaseFilter::kAll;

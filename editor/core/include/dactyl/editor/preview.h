@@ -46,7 +46,7 @@ class Preview {
   // The selected letter's gesture spelled alone.
   const Timeline& letter_timeline() const { return letter_timeline_; }
   // The release-table cell's transition: its two letters spelled with the
-  // release skipped or played (EditorState::through_release).
+  // release skipped or played (EditorState::preview_kind).
   const Timeline& transition_timeline() const { return transition_timeline_; }
   // The stretch of it the viewport plays, seconds: from the first letter's
   // hold to the second's, EditorState::transition_time running from 0 to
@@ -60,10 +60,12 @@ class Preview {
   // What transition_timeline_ was spelled from.
   struct TransitionKey {
     LetterId from = -1, to = -1;
-    bool through = false;
+    TransitionKind kind = TransitionKind::kDirect;
+    PartialRelease partial;
     long changes = -1;
     bool operator==(const TransitionKey& o) const {
-      return from == o.from && to == o.to && through == o.through && changes == o.changes;
+      return from == o.from && to == o.to && kind == o.kind && partial == o.partial &&
+             changes == o.changes;
     }
   };
   void SpellTransition(const Document& doc, EditorState& state, const TransitionKey& key);

@@ -51,7 +51,8 @@ class ReleaseReview {
 
   bool Shows(const Alphabet& alphabet, int from, int to, ReleaseFilter filter) const;
 
-  // The table the suggestion makes: skip wherever the direct path is free.
+  // The table the suggestion makes: skip wherever the direct path is free,
+  // the partial release found elsewhere, or else the release.
   ReleaseTable SuggestedTable(const Alphabet& alphabet) const;
 
   // "A -> B collides even through the release: thumb_3 / index_2 4.1 mm"
@@ -60,6 +61,10 @@ class ReleaseReview {
 
   // What a hover shows: the table's entry, the suggestion and the contacts.
   std::string Describe(const Alphabet& alphabet, int from, int to) const;
+
+  // The partial release an author gets for the cell: the table's, the
+  // suggestion's, or else every chain all the way toward the release.
+  PartialRelease PartialFor(const Alphabet& alphabet, int from, int to) const;
 
   const CollisionModel& collisions() const { return collisions_; }
 

@@ -44,16 +44,39 @@ struct ReleaseSuggestion {
   // 0 to 1 into the release and 1 to 2 from the release on for the other.
   SweptContact direct_worst;
   SweptContact release_worst;
+  // Where the direct path collides, the partial release found free, if
+  // any (with SuggestReleases' search_partial): the cheapest the search
+  // tried, least time then least motion, among those faster than the
+  // release (or any, when the release collides too).
+  bool partial_found = false;
+  PartialRelease partial;
+  int partial_candidates = 0;  // How many it swept.
+  // The time from hold(from) to first(to) at speed 1 each way, seconds
+  // (partial_seconds when partial_found).
+  float direct_seconds = 0, release_seconds = 0, partial_seconds = 0;
   // Skip the release where the direct transition is free.
   bool skip() const { return !direct_collides; }
+  // What the suggestion plays: direct where it is free, else the partial
+  // release found, else the whole release.
+  TransitionKind kind() const {
+    return skip()          ? TransitionKind::kDirect
+           : partial_found ? TransitionKind::kPartial
+                           : TransitionKind::kRelease;
+  }
+  float seconds() const {
+    return skip() ? direct_seconds : partial_found ? partial_seconds : release_seconds;
+  }
 };
 
 // Every ordered pair of loaded letters, in letter order. `progress` counts
-// the paths swept (2 n^2 + n for n loaded letters); when it stops the
-// sweep, nothing comes back.
+// the paths swept (2 n^2 + n for n loaded letters, then once more for the
+// partial search); when it stops the sweep, nothing comes back. With
+// `search_partial`, every pair whose direct path collides gets a partial
+// release searched (docs/collisions.md, "Partial releases").
 std::vector<ReleaseSuggestion> SuggestReleases(const Alphabet& alphabet, const HandModel& model,
                                                float tolerance = kDefaultCollisionTolerance,
-                                               const ProgressHook& progress = {});
+                                               const ProgressHook& progress = {},
+                                               bool search_partial = true);
 
 // "thumb_3 / index_2 4.1 mm" for a contact.
 std::string DescribeContact(const CollisionModel& collisions, const Contact& c);
