@@ -217,8 +217,7 @@ int Run(int argc, char** argv) {
                      dir.c_str());
         return kExitUsage;
       }
-      app.state().release_from = app.doc().IdAt(from);
-      app.state().release_to = app.doc().IdAt(to);
+      app.state().SelectReleaseCell(app.doc(), from, to, nullptr);
     }
     if (args.Has("--word")) app.word().SetText(args.Get("--word"));
     app.state().left_hand = args.Has("--left");

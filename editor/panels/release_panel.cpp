@@ -69,13 +69,7 @@ void Cycle(EditorApp& app, int from, int to) {
 // Selects a cell; the viewport plays it as the table has it.
 void Select(EditorApp& app, int from, int to) {
   EditorState& state = app.state();
-  const Document& doc = app.doc();
-  state.release_from = doc.IdAt(from);
-  state.release_to = doc.IdAt(to);
-  state.preview_kind = doc.alphabet().release_table.Kind(doc.alphabet().letters[from].name,
-                                                         doc.alphabet().letters[to].name);
-  state.preview_partial = app.review().PartialFor(doc.alphabet(), from, to);
-  state.transition_playing = true;
+  state.SelectReleaseCell(app.doc(), from, to, &app.review());
   state.workspace = Workspace::kRelease;  // The chosen cell is what plays.
 }
 
@@ -111,11 +105,10 @@ void DrawReleaseTable(EditorApp& app) {
     return;
   }
   const ReleaseReview::Counts counts = review.Count(alphabet);
-  ImGui::Text("Direct %d · partial %d · full release %d of %d pairs (%.1f %%)", counts.skipped,
-              counts.partial, counts.Full(), counts.pairs, counts.Percent(counts.Full()));
-  ImGui::TextDisabled("Suggestion: direct %d · partial %d · full %d · %d cells disagree with it",
-                      counts.suggested_skips, counts.suggested_partial, counts.SuggestedFull(),
-                      counts.disagreements);
+  ImGui::Text("%d pairs: direct %d · partial %d · release %d (%.1f %%)", counts.pairs,
+              counts.skipped, counts.partial, counts.Full(), counts.Percent(counts.Full()));
+  ImGui::TextDisabled("Suggestion: %d · %d · %d; %d cells disagree", counts.suggested_skips,
+                      counts.suggested_partial, counts.SuggestedFull(), counts.disagreements);
   ImGui::TextDisabled("%d transitions collide even through the release", counts.stuck);
   int filter = static_cast<int>(state.release_filter);
   ImGui::RadioButton("All", &filter, 0);

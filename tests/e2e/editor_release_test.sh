@@ -4,7 +4,9 @@
 # on the cell B -> C only selects it (the table stays as it was: a click
 # used to toggle it); a double click toggles it and Ctrl+S writes it to
 # release.xml (which still validates); Ctrl+Z and Ctrl+S take it back; the arrow keys move to
-# B -> CH and Space toggles that one; no gesture file is rewritten. Run by
+# B -> CH and Space toggles that one, then makes it partial (saved as a
+# valid <partial>, undone with Ctrl+Z) and back to the whole release; no
+# gesture file is rewritten. Run by
 # ctest as
 #   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_release_test.sh EDITOR FIXTURE DTD
 source "$(dirname "$0")/editor_common.sh"
@@ -44,6 +46,29 @@ press space
 sleep 0.3
 save
 has B CH || fail "Right then Space did not toggle B -> CH"
+# Space again: the third kind, a partial release, saved as <partial> (with
+# its chains) and still valid; Ctrl+Z takes it back to the skip.
+press space
+sleep 0.3
+save
+grep -q '<partial from="B" to="CH" chains="[a-z ]*" via="[0-9.]*" at="[0-9.]*"' "$table" \
+  || fail "a second Space on B -> CH did not make it partial in release.xml"
+has B CH && fail "B -> CH is both skipped and partial"
+xmllint --noout --dtdvalid "$(dirname "$dtd")/release-table.dtd" "$table" \
+  || fail "the table with a partial entry does not validate"
+xdotool key ctrl+z
+sleep 0.3
+save
+has B CH || fail "Ctrl+Z did not take the partial release back to the skip"
+grep -q '<partial ' "$table" && fail "Ctrl+Z left a partial entry"
+# Space twice more: partial, then the whole release (the cell leaves the file).
+press space
+sleep 0.3
+press space
+sleep 0.3
+save
+has B CH && fail "Space from partial did not play the whole release"
+grep -q 'to="CH"' "$table" && grep -q 'from="B" to="CH"' "$table" && fail "B -> CH is still listed"
 [[ "$(stat -c %Y.%i "$work/alphabet/A.xml")" == "$before_a" ]] || fail "a gesture file was rewritten"
 quit_editor
-echo "release grid: click to look, double click, undo, keyboard toggle and save all reached release.xml"
+echo "release grid: click to look, double click, undo, keyboard toggle, the partial kind and save all reached release.xml"

@@ -193,6 +193,37 @@ TEST(AlphabetFilesTest, RenameCarriesTheReleasePairsAndTheFile) {
   EXPECT_EQ(o.doc.alphabet().FindLetter("Q2"), -1);
 }
 
+// A cell forced to each kind in turn: each one undo step, saved, read back
+// as the same entry; renaming a letter takes its partial pairs along.
+TEST(AlphabetFilesTest, ACellTakesEachKindAndKeepsItOnDisk) {
+  Opened o;
+  const ReleaseTable::Entry release{TransitionKind::kRelease, {}};
+  const ReleaseTable::Entry direct{TransitionKind::kDirect, {}};
+  const ReleaseTable::Entry partial{
+      TransitionKind::kPartial,
+      {ChainBit(Chain::kThumb) | ChainBit(Chain::kMiddle), 0.75f, 0.3f, Stagger::kEarly}};
+  ASSERT_EQ(o.doc.alphabet().release_table.EntryOf("A", "C"), release);
+  o.history.Execute(o.doc, SetReleaseEntry("A", "C", release, partial));
+  EXPECT_EQ(o.doc.alphabet().release_table.EntryOf("A", "C"), partial);
+  ASSERT_TRUE(o.files.Save(o.doc, false).saved());
+  Result<Alphabet> back = LoadAlphabet(o.dir.path());
+  ASSERT_TRUE(back.ok()) << back.problems.ToString();
+  EXPECT_EQ(back.value->release_table.EntryOf("A", "C"), partial);
+  o.history.Execute(o.doc, SetReleaseEntry("A", "C", partial, direct));
+  EXPECT_EQ(o.doc.alphabet().release_table.EntryOf("A", "C"), direct);
+  ASSERT_TRUE(o.history.Undo(o.doc));
+  EXPECT_EQ(o.doc.alphabet().release_table.EntryOf("A", "C"), partial);
+  o.history.Execute(o.doc, RenameLetter(o.doc, o.Id("A"), "Q2", "Q2.xml"));
+  EXPECT_EQ(o.doc.alphabet().release_table.EntryOf("Q2", "C"), partial);
+  ASSERT_TRUE(o.files.Save(o.doc, false).saved());
+  back = LoadAlphabet(o.dir.path());
+  ASSERT_TRUE(back.ok()) << back.problems.ToString();
+  EXPECT_EQ(back.value->release_table.EntryOf("Q2", "C"), partial);
+  ASSERT_TRUE(o.history.Undo(o.doc));
+  ASSERT_TRUE(o.history.Undo(o.doc));
+  EXPECT_EQ(o.doc.alphabet().release_table.EntryOf("A", "C"), release);
+}
+
 TEST(AlphabetFilesTest, AnUnreadableReleaseTableIsAnErrorAndIsNeverWrittenOver) {
   Opened o;
   // Larger than any release table may be: it exists but cannot be read.

@@ -19,6 +19,23 @@ void EditorState::ShowTabs() {
   shown_word_tab = word_tab;
 }
 
+void EditorState::SelectReleaseCell(const Document& doc, int from, int to,
+                                    const ReleaseReview* review) {
+  const Alphabet& a = doc.alphabet();
+  release_from = doc.IdAt(from);
+  release_to = doc.IdAt(to);
+  preview_kind = a.release_table.Kind(a.letters[from].name, a.letters[to].name);
+  if (review != nullptr && review->MadeFor(a)) {
+    preview_partial = review->PartialFor(a, from, to);
+  } else if (const PartialRelease* p =
+                 a.release_table.Partial(a.letters[from].name, a.letters[to].name)) {
+    preview_partial = *p;
+  } else {
+    preview_partial = PartialRelease{kAllChains, 1, 0.5f, Stagger::kNone};
+  }
+  transition_playing = true;
+}
+
 void EditorState::Clamp(const Document& doc) {
   if (doc.IndexOf(release_from) < 0 || doc.IndexOf(release_to) < 0) {
     release_from = release_to = -1;

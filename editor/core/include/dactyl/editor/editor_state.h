@@ -51,6 +51,12 @@ struct EditorState {
   // valid phase.
   void Clamp(const Document& doc);
 
+  // Selects the release-table cell letters[from] -> letters[to] and plays
+  // it as the table has it; a partial one with the table's partial
+  // release, else `review`'s (ReleaseReview::PartialFor), when given one
+  // made for these letters.
+  void SelectReleaseCell(const Document& doc, int from, int to, const ReleaseReview* review);
+
   // Once a frame, after both tabbed panels: a tab just opened takes the
   // viewport; closing the tab the viewport plays hands it to the other
   // open one, or to the letter.
