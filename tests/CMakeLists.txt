@@ -234,6 +234,16 @@ set_tests_properties(cli_spell_fixture PROPERTIES
 add_test(NAME cli_spell_counts_skipped_releases COMMAND dactyl spell ${FIXTURE} "ABABE")
 set_tests_properties(cli_spell_counts_skipped_releases PROPERTIES
   PASS_REGULAR_EXPRESSION "5 letters in [0-9.]+ s \\([0-9.]+ letters/s\\), 1 release played, 0 partial, 4 skipped; 0 characters not spelled")
+# The bundled table's partial releases: spell marks them, release suggest
+# counts the three kinds and agrees with the table.
+add_test(NAME cli_spell_marks_partial_releases
+  COMMAND dactyl spell ${CMAKE_SOURCE_DIR}/alphabets/international "mnemonic")
+set_tests_properties(cli_spell_marks_partial_releases PROPERTIES
+  PASS_REGULAR_EXPRESSION "2  N .* partial  moves aside: thumb.*8 letters in [0-9.]+ s \\([0-9.]+ letters/s\\), 2 releases played, 3 partial, 3 skipped")
+add_test(NAME cli_release_suggest_counts_three_kinds
+  COMMAND dactyl release suggest ${CMAKE_SOURCE_DIR}/alphabets/international)
+set_tests_properties(cli_release_suggest_counts_three_kinds PROPERTIES
+  PASS_REGULAR_EXPRESSION "suggestion: release skipped in 269 of 676 pairs \\(39.8 %\\)\nsuggestion: partial release in [0-9]+ of 676 pairs \\([0-9.]+ %\\)\nfull release in [0-9]+ of 676 pairs \\([0-9.]+ %\\)\ntime saved over the current table: [0-9.]+ s of [0-9.]+ s over the 676 pairs.*\n0 disagreements; 0 transitions collide")
 add_test(NAME cli_spell_reports_skipped COMMAND dactyl spell ${FIXTURE} "A1")
 set_tests_properties(cli_spell_reports_skipped PROPERTIES
   PASS_REGULAR_EXPRESSION "skipped '1' at byte 1: not in the alphabet")
