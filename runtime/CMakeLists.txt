@@ -15,6 +15,7 @@ add_library(dactyl_core STATIC
   src/io/gltf_skin_io.cpp
   src/io/hand_map_io.cpp
   src/io/hand_model_io.cpp
+  src/io/landmarks_io.cpp
   src/io/json_util.cpp
   src/io/mesh_io.cpp
   src/io/number_format.cpp
@@ -22,7 +23,9 @@ add_library(dactyl_core STATIC
   src/io/xml_util.cpp
   src/model/dof.cpp
   src/model/forward_kinematics.cpp
+  src/model/hand_landmarks.cpp
   src/model/hand_model.cpp
+  src/model/pose_fit.cpp
   src/model/skin.cpp
   src/motion/alphabet.cpp
   src/motion/partial_release.cpp

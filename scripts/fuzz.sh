@@ -36,11 +36,12 @@ declare -A seeds=(
   [hand_model]="$(seed hand_model "$root"/assets/hand/hand.json $m/hand_*.json)"
   [obj]="$(seed obj "$root"/assets/hand/*.obj)"
   [hand_map]="$(seed hand_map "$root"/assets/hand/*.map.json)"
+  [landmarks]="$(seed landmarks "$root"/tests/data/landmarks/*.json)"
   [gltf_skin]="$(seed gltf_skin "$root"/assets/hand/skin.glb \
     "$root"/tests/js/node_modules/@webxr-input-profiles/assets/dist/profiles/generic-hand/*.glb)"
 )
 status=0
-for target in gesture release_table manifest hand_model obj hand_map gltf_skin; do
+for target in gesture release_table manifest hand_model obj hand_map gltf_skin landmarks; do
   corpus="$build/corpus/$target"
   mkdir -p "$corpus"
   echo "fuzz: $target for ${seconds}s"

@@ -29,6 +29,7 @@ add_executable(dactyl_runtime_tests
   runtime/io/mesh_io_tests.cpp
   runtime/model/dof_tests.cpp
   runtime/model/forward_kinematics_tests.cpp
+  runtime/model/pose_fit_tests.cpp
   runtime/motion/partial_release_tests.cpp
   runtime/motion/release_table_tests.cpp
   runtime/motion/sample_tests.cpp
@@ -76,7 +77,8 @@ target_compile_definitions(dactyl_gl_tests PRIVATE
 gtest_discover_tests(dactyl_gl_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(dactyl_editor_tests editor/alphabet_files_tests.cpp editor/collision_check_tests.cpp
-  editor/problem_list_tests.cpp editor/preview_tests.cpp editor/session_tests.cpp
+  editor/pose_import_tests.cpp editor/problem_list_tests.cpp editor/preview_tests.cpp
+  editor/session_tests.cpp
   editor/history_tests.cpp editor/release_review_tests.cpp editor/review_worker_tests.cpp)
 target_link_libraries(dactyl_editor_tests PRIVATE dactyl_editor_core GTest::gtest_main)
 target_include_directories(dactyl_editor_tests PRIVATE support)
@@ -143,6 +145,12 @@ add_editor_input_test(editor_undo_keys_in_a_text_field editor_text_field_test.sh
 add_editor_input_test(editor_word_longer_than_4kb editor_long_word_test.sh)
 add_editor_input_test(editor_window_and_dialog_keys editor_dialog_keys_test.sh)
 add_editor_input_test(editor_hand_mesh_menu editor_hand_mesh_test.sh)
+add_test(NAME editor_import_pose_through_real_input
+  COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_pose_import_test.sh
+          $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture
+          ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/landmarks/W_world.json)
+set_tests_properties(editor_import_pose_through_real_input PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME gif_frame_count_is_one_rule
   COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/gif_frame_count_test.sh
           $<TARGET_FILE:dactyl> $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
@@ -302,6 +310,10 @@ add_test(NAME cli_hand_mesh_choices COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_F
   -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}
   -DWEBXR=${CMAKE_CURRENT_SOURCE_DIR}/js/node_modules/@webxr-input-profiles/assets/dist/profiles/generic-hand/right.glb
   -P ${CMAKE_CURRENT_SOURCE_DIR}/hand_mesh_cli_test.cmake)
+add_test(NAME cli_pose_fit COMMAND ${CMAKE_COMMAND}
+  -DDACTYL=$<TARGET_FILE:dactyl> -DFIXTURE=${FIXTURE} -DSOURCE=${PROJECT_SOURCE_DIR}
+  -DXMLLINT=${XMLLINT} -DWORK=${PROJECT_BINARY_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/pose_fit_cli_test.cmake)
 add_test(NAME cli_render_export_never_overwrite_an_alphabet COMMAND ${CMAKE_COMMAND}
   -DDACTYL=$<TARGET_FILE:dactyl> -DFIXTURE=${FIXTURE} -DWORK=${PROJECT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/output_files_cli_test.cmake)

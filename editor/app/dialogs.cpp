@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../panels/panels.h"
+#include "dactyl/editor/pose_import.h"
 #include "editor_app.h"
 
 namespace dactyl::editor {
@@ -46,6 +47,7 @@ std::string FileNameOf(const std::string& word) {
 
 void EditorApp::DrawDialogs() {
   DrawExportDialogs();
+  DrawImportPoseDialog();
   DrawDiskDialog();
   DrawNewAlphabetDialog();
   // Asked for on an earlier frame: the restore dialog by Open(), which one
@@ -192,6 +194,51 @@ void EditorApp::DrawDiskDialog() {
     ImGui::TextUnformatted(disk_diff_.c_str());
     ImGui::EndChild();
   }
+  ImGui::EndPopup();
+}
+
+void EditorApp::DrawImportPoseDialog() {
+  ImportFields& f = import_;
+  if (asking_import_) {
+    if (f.path.empty()) {
+      const char* home = std::getenv("HOME");
+      f.path = std::string(home ? home : ".") + "/";
+    }
+    f.error.clear();
+    ImGui::OpenPopup("Import pose");
+    asking_import_ = false;
+  }
+  if (!BeginDialog("Import pose")) return;
+  const Letter* letter = doc().FindLetter(state_.letter);
+  if (letter == nullptr) {
+    ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    return;
+  }
+  ImGui::Text("Fit letter %s, phase %d, to a photo's hand landmarks", letter->name.c_str(),
+              state_.phase + 1);
+  ImGui::TextDisabled(
+      "(MediaPipe Hands' 21 landmarks as JSON: docs/file-formats.md, \"Hand landmarks\";\n"
+      "the hand's place is kept; one undo step)");
+  ImGui::SetNextItemWidth(420);
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  const bool enter = InputString("file", "", &f.path, ImGuiInputTextFlags_EnterReturnsTrue);
+  if (!f.error.empty()) ErrorText(f.error);
+  if (ImGui::Button("Import") || enter) {
+    PoseImport imported = ImportPose(doc(), state_.letter, state_.phase, model_, f.path);
+    if (imported.command == nullptr) {
+      f.error = imported.problems.empty() ? "nothing imported" : imported.problems[0].ToString();
+    } else {
+      Execute(std::move(imported.command));
+      history().Seal();
+      status_ = imported.summary;
+      std::printf("%s\n", imported.summary.c_str());  // For scripts and tests.
+      std::fflush(stdout);
+      ImGui::CloseCurrentPopup();
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || CancelKey()) ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The main menu bar: File (open, recent folders, new alphabet, save, word
-// export), Edit (undo, redo), View (camera views, what is drawn), and the
+// export, pose import), Edit (undo, redo), View (camera views, what is drawn), and the
 // status line after them.
 #include <imgui.h>
 
@@ -43,6 +43,12 @@ void EditorApp::DrawMenuBar() {
       RequestWordExport(true);
     }
     if (!word) ImGui::TextDisabled("(type a word in the Word preview tab first)");
+    ImGui::Separator();
+    const Letter* letter = doc().FindLetter(state_.letter);
+    if (ImGui::MenuItem("Import pose from landmarks...", nullptr, false,
+                        letter != nullptr && letter->loaded)) {
+      asking_import_ = true;
+    }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {

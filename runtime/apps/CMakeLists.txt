@@ -4,6 +4,7 @@ add_executable(dactyl
   dactyl/interrupt.cpp
   dactyl/main.cpp
   dactyl/output_files.cpp
+  dactyl/pose_command.cpp
   dactyl/check_command.cpp
   dactyl/export_command.cpp
   dactyl/progress_line.cpp

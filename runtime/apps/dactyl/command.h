@@ -16,6 +16,7 @@ int RunSpell(int argc, char** argv);
 int RunRender(int argc, char** argv);
 int RunRelease(int argc, char** argv);
 int RunExport(int argc, char** argv);
+int RunPose(int argc, char** argv);
 
 }  // namespace dactyl::cli
 

@@ -24,6 +24,8 @@ Commands:
                         each other; suggest (--write) the release table
   release tune DIR L... tune release phases until every letter can follow
   export DIR TEXT...    the spelled text as glTF 2.0 (--out FILE.glb or .gltf)
+  pose fit FILE [DIR]   fit a pose to a photo's hand landmarks (MediaPipe
+                        Hands); --letter L --phase N write it into DIR
 
 DIR is an alphabet folder (holding alphabet.json) or the name of a bundled
 alphabet, such as "international".
@@ -51,6 +53,7 @@ int Run(int argc, char** argv) {
   if (command == "render") return RunRender(argc, argv);
   if (command == "release") return RunRelease(argc, argv);
   if (command == "export") return RunExport(argc, argv);
+  if (command == "pose") return RunPose(argc, argv);
   std::fprintf(stderr, "dactyl: unknown command '%s' (see dactyl --help)\n", command.c_str());
   return kExitUsage;
 }
