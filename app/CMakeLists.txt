@@ -13,6 +13,7 @@ add_library(dactyl_app STATIC
   src/player_state.cpp
   src/pose_renderer.cpp
   src/release_stats.cpp
+  src/silhouettes.cpp
   src/text_input.cpp
 )
 target_include_directories(dactyl_app PUBLIC include)

@@ -7,6 +7,7 @@ add_library(dactyl_core STATIC
   src/export/gltf_builder.cpp
   src/export/gltf_export.cpp
   src/export/gltf_skinned_export.cpp
+  src/analysis/confusability.cpp
   src/io/alphabet_io.cpp
   src/io/data_paths.cpp
   src/io/file_util.cpp

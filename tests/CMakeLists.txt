@@ -15,6 +15,7 @@ target_link_libraries(dactyl_test_support PUBLIC dactyl_core dactyl_collision gl
 
 # dactyl_core, one folder of tests for each of its folders.
 add_executable(dactyl_runtime_tests
+  runtime/analysis/confusability_tests.cpp
   runtime/german_alphabet_tests.cpp
   runtime/international_alphabet_tests.cpp
   runtime/export/gltf_export_tests.cpp
@@ -248,6 +249,13 @@ add_test(NAME cli_spell_marks_partial_releases
   COMMAND dactyl spell ${CMAKE_SOURCE_DIR}/alphabets/international "mnemonic")
 set_tests_properties(cli_spell_marks_partial_releases PROPERTIES
   PASS_REGULAR_EXPRESSION "2  N .* partial  moves aside: thumb.*8 letters in [0-9.]+ s \\([0-9.]+ letters/s\\), 2 releases played, 3 partial, 3 skipped")
+# The confusable pairs with their silhouettes (headless GL): M / N and the
+# fists flagged, B / Y not.
+add_test(NAME cli_check_confusable
+  COMMAND dactyl check --confusable ${CMAKE_SOURCE_DIR}/alphabets/international)
+set_tests_properties(cli_check_confusable PROPERTIES
+  PASS_REGULAR_EXPRESSION "M / N: landmarks [0-9.]+ mm apart, silhouettes [0-9]+ % overlap; set apart by thumb.*A / S: landmarks.*[0-9]+ of 325 pairs look alike"
+  FAIL_REGULAR_EXPRESSION "B / Y")
 add_test(NAME cli_release_suggest_counts_three_kinds
   COMMAND dactyl release suggest ${CMAKE_SOURCE_DIR}/alphabets/international)
 set_tests_properties(cli_release_suggest_counts_three_kinds PROPERTIES

@@ -6,6 +6,7 @@ add_executable(dactyl
   dactyl/output_files.cpp
   dactyl/pose_command.cpp
   dactyl/check_command.cpp
+  dactyl/confusable_command.cpp
   dactyl/export_command.cpp
   dactyl/progress_line.cpp
   dactyl/release_command.cpp

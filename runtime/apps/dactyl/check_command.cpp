@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "command.h"
+#include "confusable.h"
 #include "dactyl/app/release_stats.h"
 #include "dactyl/collision/alphabet_collisions.h"
 #include "dactyl/io/alphabet_io.h"
@@ -14,12 +15,20 @@ namespace dactyl::cli {
 namespace {
 
 constexpr const char* kHelp = R"(Usage: dactyl check DIR [--data DIR] [--hand FILE] [--quiet]
+       dactyl check --confusable DIR [--all]
 
 Loads the alphabet in DIR (its manifest, every gesture file and the release
 table) and the hand model, checks every phase, and the way from each phase
 to the next inside a gesture, for parts of the hand passing through each
 other, and lists every problem as FILE:LINE: message.
 Prints a summary with the share of letter pairs whose release is skipped.
+
+With --confusable, lists instead the pairs of letters whose holds look
+alike from the viewer's view, closest first: the 21 joints and fingertips
+projected into that view within 12 mm of each other (root mean square), or
+within 25 mm with the rendered silhouettes overlapping 80 % or more; each
+with the three DOFs of the first letter that would set the two apart
+fastest. --all lists every pair.
 
 Options:
   --data DIR    folder holding alphabets/ and assets/ (default: found from
@@ -33,7 +42,8 @@ Exit status: 0 no errors (warnings allowed), 1 errors found, 2 bad usage.
 
 int RunCheck(int argc, char** argv) {
   Args args;
-  if (!ParseArgs(argc, argv, 2, {"--data", "--hand"}, {"--quiet"}, &args)) {
+  if (!ParseArgs(argc, argv, 2, {"--data", "--hand"}, {"--quiet", "--confusable", "--all"},
+                 &args)) {
     return kExitUsage;
   }
   if (args.help) {
@@ -46,6 +56,7 @@ int RunCheck(int argc, char** argv) {
   }
   const std::string data = FindDataDir(args.Get("--data"));
   const std::string dir = ResolveAlphabetDir(args.positional[0], data);
+  if (args.Has("--confusable")) return RunConfusable(args, dir, data);
   const Result<Alphabet> alphabet = LoadAlphabet(dir);
   Problems problems = alphabet.problems;
 
