@@ -14,6 +14,7 @@ add_library(dactyl_app STATIC
   src/pose_renderer.cpp
   src/release_stats.cpp
   src/silhouettes.cpp
+  src/viewport_pick.cpp
   src/text_input.cpp
 )
 target_include_directories(dactyl_app PUBLIC include)

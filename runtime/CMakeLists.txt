@@ -26,6 +26,7 @@ add_library(dactyl_core STATIC
   src/model/forward_kinematics.cpp
   src/model/hand_landmarks.cpp
   src/model/hand_model.cpp
+  src/model/inverse_kinematics.cpp
   src/model/pose_fit.cpp
   src/model/skin.cpp
   src/motion/alphabet.cpp

@@ -30,6 +30,7 @@ add_executable(dactyl_runtime_tests
   runtime/io/mesh_io_tests.cpp
   runtime/model/dof_tests.cpp
   runtime/model/forward_kinematics_tests.cpp
+  runtime/model/inverse_kinematics_tests.cpp
   runtime/model/pose_fit_tests.cpp
   runtime/motion/partial_release_tests.cpp
   runtime/motion/release_table_tests.cpp
@@ -90,6 +91,7 @@ gtest_discover_tests(dactyl_editor_tests DISCOVERY_TIMEOUT 60)
 
 # The shared layer (app/), without a window.
 add_executable(dactyl_app_tests app/camera_mouse_tests.cpp app/framing_tests.cpp
+  app/viewport_pick_tests.cpp
   app/load_report_tests.cpp
   app/input_queue_tests.cpp app/options_tests.cpp app/release_stats_tests.cpp)
 target_link_libraries(dactyl_app_tests PRIVATE dactyl_app_window GTest::gtest_main)
@@ -146,6 +148,7 @@ add_editor_input_test(editor_undo_keys_in_a_text_field editor_text_field_test.sh
 add_editor_input_test(editor_word_longer_than_4kb editor_long_word_test.sh)
 add_editor_input_test(editor_window_and_dialog_keys editor_dialog_keys_test.sh)
 add_editor_input_test(editor_hand_mesh_menu editor_hand_mesh_test.sh)
+add_editor_input_test(editor_pose_by_dragging editor_pose_drag_test.sh)
 add_test(NAME editor_import_pose_through_real_input
   COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_pose_import_test.sh
           $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture

@@ -70,7 +70,11 @@ class EditorApp {
   // (viewport_panel.cpp).
   void DrawViewport(int framebuffer_width, int framebuffer_height);
   // The pointer (window pixels) and its buttons this frame, before the
-  // ImGui frame: in the viewport the camera's mouse of every program
+  // ImGui frame: in the viewport, over the still phase of a letter, a left
+  // drag on a part of the hand poses it (inverse kinematics moves that
+  // finger's or the thumb's DOFs so that the part's end follows the
+  // pointer in the plane facing the camera; on the palm, the wrist): one
+  // undo step a drag. Elsewhere the camera's mouse of every program
   // (app::CameraMouse: a left drag turns the hand, a right or middle drag
   // pans, the wheel zooms), unless ImGui has the mouse (viewport_panel.cpp).
   void ViewportMouse(const app::MouseFrame& mouse);
@@ -184,6 +188,15 @@ class EditorApp {
   std::string status_;
   Rect viewport_;
   app::CameraMouse camera_mouse_;
+  // The viewport's posing drag (viewport_panel.cpp).
+  struct PoseDrag {
+    bool active = false;
+    int node = -1;        // The part dragged.
+    Vec3 local;           // Its end, in its frame.
+    Vec3 anchor, facing;  // The plane it moves in (model space).
+  } drag_;
+  int hover_node_ = -1;  // The part under the pointer that a drag would pose.
+  bool left_before_ = false;
   LetterId framed_letter_ = -1;  // What the camera was last centred on,
   bool framed_left_ = false;     // and for which hand.
   PanelText panel_text_;

@@ -3,14 +3,21 @@
 // where the hand is drawn (after ImGui's frame, straight into the default
 // framebuffer) with a caption saying what plays, and the mouse turns, pans
 // and zooms the camera. What plays is the preview's (editor/core
-// preview.h); a running GIF export renders its frames here too.
+// preview.h); a running GIF export renders its frames here too. Over a
+// letter's still phase a left drag on a part poses it by inverse
+// kinematics.
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "../app/editor_app.h"
+#include "dactyl/app/viewport_pick.h"
+#include "dactyl/model/dof.h"
 #include "dactyl/model/forward_kinematics.h"
+#include "dactyl/model/inverse_kinematics.h"
 #include "panels.h"
 
 namespace dactyl::editor {
@@ -29,7 +36,71 @@ void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
   const Rect& v = viewport_;
   const bool inside =
       mouse.x >= v.x && mouse.x < v.x + v.w && mouse.y >= v.y && mouse.y < v.y + v.h;
-  camera_mouse_.Apply(mouse, inside && !ImGui::GetIO().WantCaptureMouse, v.h, &camera_);
+  const bool free_mouse = inside && !ImGui::GetIO().WantCaptureMouse && !DialogOpen();
+  const bool pressed = mouse.left && !left_before_;
+  left_before_ = mouse.left;
+  // Only the still phase of a letter can be posed (not a word or a
+  // transition playing).
+  const Letter* letter = doc().FindLetter(state_.letter);
+  const bool posable = preview_.Shown(state_) == Workspace::kLetter && !state_.playing &&
+                       state_.time <= 0 && letter != nullptr && letter->loaded &&
+                       state_.phase >= 0 &&
+                       state_.phase < static_cast<int>(letter->gesture.phases.size());
+  hover_node_ = -1;
+  if (!posable) {
+    if (drag_.active) history().Seal();
+    drag_.active = false;
+    camera_mouse_.Apply(mouse, free_mouse, v.h, &camera_);
+    return;
+  }
+  const Phase& phase = letter->gesture.phases[state_.phase];
+  std::vector<Transform> nodes(model_.node_count());
+  ComputeForwardKinematics(model_, phase, nodes.data(), model_.node_count());
+  const app::Ray ray =
+      app::RayThrough(camera_, static_cast<float>(mouse.x - v.x), static_cast<float>(mouse.y - v.y),
+                      v.w, v.h, state_.left_hand);
+  if (drag_.active) {
+    camera_mouse_.Apply(mouse, false, v.h, &camera_);  // Follows the pointer only.
+    if (!mouse.left) {
+      drag_.active = false;
+      history().Seal();  // One drag, one undo step.
+      return;
+    }
+    Vec3 target;
+    if (!app::OnFacingPlane(ray, drag_.anchor, drag_.facing, &target)) return;
+    Phase posed = phase;
+    SolveIk(model_, {drag_.node, drag_.local, target}, IkDofs(model_, drag_.node, false), &posed);
+    // Tenths of a degree, as the sliders show them (and the files stay
+    // readable); inside the limits, which the solve kept.
+    for (int d = 0; d < kDofCount; ++d) {
+      const DofInfo& info = GetDofInfo(d);
+      posed[d] = std::clamp(std::round(posed[d] * 10) / 10, info.min, info.max);
+    }
+    hover_node_ = drag_.node;
+    if (posed != phase) {
+      Execute(SetPhase(state_.letter, state_.phase, phase, posed,
+                       "Drag " + model_.nodes()[drag_.node].name));
+    }
+    return;
+  }
+  const int capsule = free_mouse ? app::PickCapsule(review().collisions(), nodes.data(), ray) : -1;
+  if (capsule >= 0) {
+    const int node = review().collisions().capsules()[capsule].node;
+    if (!IkDofs(model_, node, false).empty()) hover_node_ = node;  // Not the forearm.
+  }
+  if (pressed && hover_node_ >= 0) {
+    const HandNode& node = model_.nodes()[hover_node_];
+    drag_.active = true;
+    drag_.node = hover_node_;
+    drag_.local = {0, node.length, 0};  // The part's end: a fingertip, a knuckle.
+    drag_.anchor = nodes[hover_node_].Apply(drag_.local);
+    const glm::vec3 forward = camera_.target() - camera_.Eye();
+    drag_.facing = {state_.left_hand ? -forward.x : forward.x, forward.y, forward.z};
+    history().Seal();  // The drag starts a step of its own.
+    camera_mouse_.Apply(mouse, false, v.h, &camera_);
+    return;
+  }
+  camera_mouse_.Apply(mouse, free_mouse, v.h, &camera_);
 }
 
 void EditorApp::DrawViewport(int fb_width, int fb_height) {
@@ -51,6 +122,17 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
   const Workspace shown = preview_.SamplePose(doc(), state_, &pose);
   ComputeForwardKinematics(model_, pose, nodes_.data(), model_.node_count());
   renderer_->ClearTints();
+  // The part under the pointer (or dragged) and the chain a drag moves.
+  if (hover_node_ >= 0 && shown == Workspace::kLetter) {
+    const std::vector<int> dofs = IkDofs(model_, hover_node_, false);
+    for (int i = 0; i < model_.node_count(); ++i) {
+      for (const Channel& c : model_.nodes()[i].channels) {
+        if (std::find(dofs.begin(), dofs.end(), c.dof) != dofs.end()) {
+          renderer_->SetTint(i, {0.2f, 0.75f, 0.35f, i == hover_node_ ? 0.6f : 0.3f});
+        }
+      }
+    }
+  }
   if (state_.hovered_dof >= 0 && shown == Workspace::kLetter) {
     for (int i = 0; i < model_.node_count(); ++i) {
       for (const Channel& c : model_.nodes()[i].channels) {

@@ -16,6 +16,7 @@
 #include "dactyl/io/hand_model_io.h"
 #include "dactyl/io/mesh_io.h"
 #include "dactyl/model/forward_kinematics.h"
+#include "dactyl/model/inverse_kinematics.h"
 #include "dactyl/motion/sample.h"
 #include "dactyl/motion/speller.h"
 #include "naive_forward_kinematics.h"
@@ -127,6 +128,28 @@ void BM_Fk_Naive(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_Fk_Naive);
+
+// One step of the viewport's drag: the index fingertip following the mouse
+// (the editor solves once a frame, from the last frame's pose), the target
+// moving 2 mm a step along a circle the finger can reach.
+void BM_IkDragStep(benchmark::State& state) {
+  const HandModel& model = testing::BenchHand();
+  const int node = model.FindNode("index_3");
+  const std::vector<int> dofs = IkDofs(model, node, false);
+  const Vec3 tip{0, model.nodes()[node].length, 0};
+  Phase pose;
+  pose[Dof::kIndex1x] = 40;
+  std::vector<Transform> nodes(model.node_count());
+  ComputeForwardKinematics(model, pose, nodes.data(), model.node_count());
+  const Vec3 centre = nodes[node].Apply(tip) + Vec3{0, -0.01f, 0.01f};
+  int step = 0;
+  for (auto _ : state) {
+    const float a = 0.08f * static_cast<float>(step++ % 78);  // 2 mm at a radius of 25 mm.
+    const Vec3 target = centre + Vec3{0.025f * std::sin(a), 0, 0.025f * std::cos(a) - 0.025f};
+    benchmark::DoNotOptimize(SolveIk(model, {node, tip, target}, dofs, &pose));
+  }
+}
+BENCHMARK(BM_IkDragStep);
 
 void BM_Fk_Dactyl(benchmark::State& state) {
   const std::vector<Phase> poses = RandomPoses(1024);

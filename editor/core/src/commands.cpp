@@ -30,6 +30,32 @@ class SetDofCommand : public Command {
   float before_, after_;
 };
 
+// A whole phase set at once; consecutive ones of the same phase (a drag in
+// the viewport) merge.
+class SetPhaseCommand : public Command {
+ public:
+  SetPhaseCommand(LetterId letter, int phase, Phase before, Phase after, std::string label)
+      : letter_(letter), phase_(phase), before_(before), after_(after), label_(std::move(label)) {}
+  void Do(Document& doc) override { Set(doc, after_); }
+  void Undo(Document& doc) override { Set(doc, before_); }
+  std::string Label() const override { return label_; }
+  bool MergeWith(const Command& next) override {
+    const auto* other = dynamic_cast<const SetPhaseCommand*>(&next);
+    if (other == nullptr || other->letter_ != letter_ || other->phase_ != phase_) return false;
+    after_ = other->after_;
+    return true;
+  }
+
+ private:
+  void Set(Document& doc, const Phase& pose) {
+    for (int d = 0; d < kDofCount; ++d) doc.SetPhaseValue(letter_, phase_, d, pose[d]);
+  }
+  LetterId letter_;
+  int phase_;
+  Phase before_, after_;
+  std::string label_;
+};
+
 class ReplaceGestureCommand : public Command {
  public:
   ReplaceGestureCommand(LetterId letter, Gesture before, Gesture after, std::string label)
@@ -190,6 +216,11 @@ std::unique_ptr<Command> ReplaceReleaseTable(ReleaseTable before, ReleaseTable a
 
 std::unique_ptr<Command> SetDof(LetterId letter, int phase, int dof, float before, float after) {
   return std::make_unique<SetDofCommand>(letter, phase, dof, before, after);
+}
+
+std::unique_ptr<Command> SetPhase(LetterId letter, int phase, const Phase& before,
+                                  const Phase& after, std::string label) {
+  return std::make_unique<SetPhaseCommand>(letter, phase, before, after, std::move(label));
 }
 
 std::unique_ptr<Command> ReplaceGesture(LetterId letter, Gesture before, Gesture after,

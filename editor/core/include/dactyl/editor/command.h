@@ -32,6 +32,11 @@ class Command {
 // Sets one DOF of one phase. Consecutive sets of the same value merge.
 std::unique_ptr<Command> SetDof(LetterId letter, int phase, int dof, float before, float after);
 
+// Sets every DOF of one phase (a drag in the viewport); consecutive sets
+// of the same phase merge until the step is sealed.
+std::unique_ptr<Command> SetPhase(LetterId letter, int phase, const Phase& before,
+                                  const Phase& after, std::string label);
+
 // Replaces a letter's whole gesture: every structural phase edit (add,
 // insert, duplicate, delete, move, paste, reset) is one of these.
 std::unique_ptr<Command> ReplaceGesture(LetterId letter, Gesture before, Gesture after,

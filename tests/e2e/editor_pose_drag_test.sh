@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Posing in the viewport through real input (xdotool under Xvfb): the
+# fixture's A is a fist with the thumb up; a left drag from the thumb's tip
+# moves only the thumb's DOFs (saved, tenths of a degree, still valid), and
+# Ctrl+Z takes the whole drag back in one step; a drag that starts beside
+# the hand turns the camera and changes nothing. Run by ctest as
+#   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_pose_drag_test.sh EDITOR FIXTURE DTD
+source "$(dirname "$0")/editor_common.sh"
+a="$work/alphabet/A.xml"
+original="$(cat "$a")"
+values() { grep -o "<$1>[^<]*" "$a" | head -1 | cut -d'>' -f2; }
+# drag X0 Y0 DX DY: press, ten moves, release (held across frames).
+drag() {
+  xdotool mousemove "$1" "$2" sleep 0.5 mousedown 1 sleep 0.3
+  for i in $(seq 1 10); do
+    xdotool mousemove $(($1 + $3 * i / 10)) $(($2 + $4 * i / 10))
+    sleep 0.12
+  done
+  sleep 0.4
+  xdotool mouseup 1
+  sleep 0.5
+}
+start_editor
+# Beside the hand: the camera turns, the letter stays.
+drag 400 450 60 0
+save
+[[ "$(cat "$a")" == "$original" ]] || fail "a drag beside the hand changed A.xml"
+xdotool key ctrl+z  # Nothing to undo but the camera, which undo leaves alone.
+sleep 0.3
+# Back to the viewer's view (View menu, first item), then drag the thumb tip.
+xdotool mousemove 111 11 sleep 0.2 mousedown 1 sleep 0.15 mouseup 1 sleep 0.5 \
+        mousemove 150 38 sleep 0.3 mousedown 1 sleep 0.15 mouseup 1 sleep 0.6
+drag 618 200 80 100
+save
+thumb="$(values thumb_2x)"
+[[ "$thumb" != "0" ]] || fail "the drag did not bend the thumb: $(cat "$a")"
+[[ "$thumb" =~ ^-?[0-9]+(\.[0-9])?$ ]] || fail "thumb_2x is not in tenths of a degree: $thumb"
+[[ "$(values index_1x)" == "90" && "$(values wrist_x)" == "0" ]] \
+  || fail "the drag moved more than the thumb: $(cat "$a")"
+xmllint --noout --dtdvalid "$dtd" "$a" || fail "the posed A.xml does not validate"
+xdotool key ctrl+z
+sleep 0.3
+save
+[[ "$(cat "$a")" == "$original" ]] || fail "Ctrl+Z did not take the drag back in one step"
+quit_editor
+echo "pose drag: the thumb follows the pointer, one undo step, beside the hand only the camera turns"
