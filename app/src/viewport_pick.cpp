@@ -27,11 +27,12 @@ Ray RayThrough(const gl::Camera& camera, float x, float y, float width, float he
 }
 
 int PickCapsule(const CollisionModel& collisions, const Transform* nodes, const Ray& ray,
-                float* hit_distance) {
+                float* hit_distance, Vec3* axis_point) {
   constexpr float kReach = 10;  // Metres: the ray as a long segment.
   const Vec3 end = ray.origin + ray.direction * kReach;
   int best = -1;
   float best_t = INFINITY;
+  Vec3 best_point{};
   for (size_t i = 0; i < collisions.capsules().size(); ++i) {
     const CollisionCapsule& c = collisions.capsules()[i];
     const Vec3 a = nodes[c.node].Apply(c.a), b = nodes[c.node].Apply(c.b);
@@ -54,9 +55,11 @@ int PickCapsule(const CollisionModel& collisions, const Transform* nodes, const 
     if (t < best_t) {
       best_t = t;
       best = static_cast<int>(i);
+      best_point = p;
     }
   }
   if (hit_distance != nullptr) *hit_distance = best_t;
+  if (axis_point != nullptr) *axis_point = best_point;
   return best;
 }
 

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Sliders for all 21 DOFs of the selected phase, grouped, with units and
 // the anatomical limits as ranges. Ctrl+click types a value. One drag is
-// one undo step.
+// one undo step. The DOFs of the part clicked in the viewport are
+// highlighted.
+#include <algorithm>
 #include <string>
 
 #include "../app/editor_app.h"
@@ -56,7 +58,14 @@ void DrawPhaseSliders(EditorApp& app) {
     }
     std::string text(label);
     if (!text.empty() && text[0] >= 'a' && text[0] <= 'z') text[0] = char(text[0] - 'a' + 'A');
-    ImGui::TextUnformatted(text.c_str());
+    // The DOFs of the part clicked in the viewport stand out.
+    const bool part =
+        std::find(state.part_dofs.begin(), state.part_dofs.end(), d) != state.part_dofs.end();
+    if (part) {
+      ImGui::TextColored(ImVec4(0.1f, 0.55f, 0.25f, 1), "%s", text.c_str());
+    } else {
+      ImGui::TextUnformatted(text.c_str());
+    }
     if (ImGui::IsItemHovered()) {
       ImGui::SetTooltip("%s (%s), %g .. %g %s", info.label.data(), info.name.data(), info.min,
                         info.max, UnitSymbol(info.unit).data());

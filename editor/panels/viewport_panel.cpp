@@ -83,19 +83,31 @@ void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
     }
     return;
   }
-  const int capsule = free_mouse ? app::PickCapsule(review().collisions(), nodes.data(), ray) : -1;
+  Vec3 grabbed{};
+  const int capsule =
+      free_mouse ? app::PickCapsule(review().collisions(), nodes.data(), ray, nullptr, &grabbed)
+                 : -1;
   if (capsule >= 0) {
     const int node = review().collisions().capsules()[capsule].node;
     if (!IkDofs(model_, node, false).empty()) hover_node_ = node;  // Not the forearm.
   }
+  // A click selects the part (its sliders highlighted) or, beside the
+  // hand, none.
+  if (pressed && free_mouse) {
+    state_.part_dofs = hover_node_ >= 0 ? IkDofs(model_, hover_node_, false) : std::vector<int>{};
+  }
   if (pressed && hover_node_ >= 0) {
-    const HandNode& node = model_.nodes()[hover_node_];
-    drag_.active = true;
-    drag_.node = hover_node_;
-    drag_.local = {0, node.length, 0};  // The part's end: a fingertip, a knuckle.
-    drag_.anchor = nodes[hover_node_].Apply(drag_.local);
     const glm::vec3 forward = camera_.target() - camera_.Eye();
     drag_.facing = {state_.left_hand ? -forward.x : forward.x, forward.y, forward.z};
+    // The point taken hold of: under the pointer, on the plane facing the
+    // camera through the part's axis; held in the part's frame, it stays
+    // under the pointer (a fingertip, a knuckle, the middle of a segment).
+    if (!app::OnFacingPlane(ray, grabbed, drag_.facing, &drag_.anchor)) drag_.anchor = grabbed;
+    const Transform& frame = nodes[hover_node_];
+    const Vec3 d = drag_.anchor - frame.t;
+    drag_.active = true;
+    drag_.node = hover_node_;
+    drag_.local = {Dot(d, frame.x), Dot(d, frame.y), Dot(d, frame.z)};
     history().Seal();  // The drag starts a step of its own.
     camera_mouse_.Apply(mouse, false, v.h, &camera_);
     return;

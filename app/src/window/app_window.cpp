@@ -133,6 +133,15 @@ void PollEvents(GLFWwindow* window) {
   }
 }
 
+QueuedButtons ReadQueuedButtons() {
+  QueuedButtons b;
+  for (int i = 0; i < 3; ++i) b.down[i] = mouse.down[i];
+  b.changed = mouse.moved;
+  b.x = mouse.x;
+  b.y = mouse.y;
+  return b;
+}
+
 void NewImGuiFrame() {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();

@@ -3,6 +3,8 @@
 
 #include <GLFW/glfw3.h>
 
+#include "dactyl/app/app_window.h"
+
 namespace dactyl::app {
 
 void CameraMouse::Apply(const MouseFrame& mouse, bool active, float view_height,
@@ -27,10 +29,19 @@ void CameraMouse::Apply(const MouseFrame& mouse, bool active, float view_height,
 
 MouseFrame ReadMouse(GLFWwindow* window, float wheel) {
   MouseFrame m;
-  glfwGetCursorPos(window, &m.x, &m.y);
-  m.left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-  m.right = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
-  m.middle = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+  // The buttons as the input queue handed them out this frame, and, when
+  // one changed, the pointer where it was then (a press during a slow
+  // frame lands where it was made); else the pointer now.
+  const QueuedButtons queued = ReadQueuedButtons();
+  if (queued.changed) {
+    m.x = queued.x;
+    m.y = queued.y;
+  } else {
+    glfwGetCursorPos(window, &m.x, &m.y);
+  }
+  m.left = queued.down[0];
+  m.right = queued.down[1];
+  m.middle = queued.down[2];
   m.wheel = wheel;
   return m;
 }

@@ -34,6 +34,16 @@ void PollEvents(GLFWwindow* window);
 // as the queue handed them out this frame, and the pointer where it was
 // when a button changed.
 void NewImGuiFrame();
+// The mouse buttons as the queue handed them out this frame (left, right,
+// middle), and, when one changed this frame, where the pointer was then:
+// what the programs' own mouse handling reads (app::ReadMouse), so that a
+// click during a slow frame lands where it was made.
+struct QueuedButtons {
+  bool down[3] = {false, false, false};
+  bool changed = false;
+  double x = 0, y = 0;
+};
+QueuedButtons ReadQueuedButtons();
 
 // Shuts ImGui down, destroys the window and ends GLFW.
 void CloseGlWindow(GLFWwindow* window);

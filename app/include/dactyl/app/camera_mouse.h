@@ -32,8 +32,9 @@ class CameraMouse {
   double last_x_ = 0, last_y_ = 0;
 };
 
-// The window's pointer and buttons now, with `wheel` steps gathered by the
-// program's scroll callback.
+// The window's buttons as the input queue handed them out this frame
+// (app_window.h), the pointer where it was when one changed (else where it
+// is now), with `wheel` steps gathered by the program's scroll callback.
 MouseFrame ReadMouse(GLFWwindow* window, float wheel);
 
 }  // namespace dactyl::app

@@ -23,9 +23,10 @@ struct Ray {
 Ray RayThrough(const gl::Camera& camera, float x, float y, float width, float height, bool mirror);
 
 // The capsule the ray meets first (index into collisions.capsules()), or -1;
-// *hit_distance: how far along the ray.
+// *hit_distance: how far along the ray; *axis_point: the point of the
+// capsule's axis nearest the ray (model space), what a drag takes hold of.
 int PickCapsule(const CollisionModel& collisions, const Transform* nodes, const Ray& ray,
-                float* hit_distance = nullptr);
+                float* hit_distance = nullptr, Vec3* axis_point = nullptr);
 
 // Where the ray crosses the plane through `point` that faces the ray's
 // direction `facing` (the camera's); false when it runs along the plane.

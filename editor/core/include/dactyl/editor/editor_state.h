@@ -4,6 +4,8 @@
 #ifndef DACTYL_EDITOR_EDITOR_STATE_H_
 #define DACTYL_EDITOR_EDITOR_STATE_H_
 
+#include <vector>
+
 #include "dactyl/editor/document.h"
 #include "dactyl/editor/release_review.h"
 
@@ -18,9 +20,12 @@ struct EditorState {
   int phase = 0;         // Selected phase of that letter.
   bool playing = false;  // Playing the letter's gesture in the viewport.
   bool loop = true;
-  float time = 0;          // Playhead in the letter's timeline, seconds.
-  float speed = 1;         // Playback speed factor.
-  int hovered_dof = -1;    // A slider under the mouse: its segment is tinted.
+  float time = 0;        // Playhead in the letter's timeline, seconds.
+  float speed = 1;       // Playback speed factor.
+  int hovered_dof = -1;  // A slider under the mouse: its segment is tinted.
+  // The part of the hand clicked (or hovered) in the viewport: the DOFs a
+  // drag on it moves, whose sliders the Phase panel highlights.
+  std::vector<int> part_dofs;
   bool skeleton = false;   // Bones and joint axes over the hand.
   bool ghosts = false;     // The previous and next phase, see-through.
   bool left_hand = false;  // Mirrored: a left hand, in every view and export.
