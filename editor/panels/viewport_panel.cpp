@@ -77,9 +77,11 @@ void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
       posed[d] = std::clamp(std::round(posed[d] * 10) / 10, info.min, info.max);
     }
     hover_node_ = drag_.node;
-    if (posed != phase) {
+    const std::vector<int> dofs = IkDofs(model_, drag_.node, false);
+    if (posed != phase && !dofs.empty()) {
+      // "Undo Drag of the Thumb", "Undo Drag of the Wrist".
       Execute(SetPhase(state_.letter, state_.phase, phase, posed,
-                       "Drag " + model_.nodes()[drag_.node].name));
+                       "Drag of the " + std::string(GetDofInfo(dofs.back()).group)));
     }
     return;
   }

@@ -59,7 +59,7 @@ TEST(HistoryTest, ASliderDragIsOneStep) {
   history.Seal();  // The slider was released.
   EXPECT_EQ(history.size(), 1);
   EXPECT_EQ(doc.FindLetter(a)->gesture.phases[0][Dof::kWristX], 9);
-  EXPECT_EQ(history.UndoLabel(), "Set wrist_x");
+  EXPECT_EQ(history.UndoLabel(), "Wrist flexion");  // The slider's name.
   history.Execute(doc, SetDof(a, 0, static_cast<int>(Dof::kWristX), 9, 12));
   EXPECT_EQ(history.size(), 2);
   ASSERT_TRUE(history.Undo(doc));

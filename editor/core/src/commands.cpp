@@ -13,7 +13,8 @@ class SetDofCommand : public Command {
       : letter_(letter), phase_(phase), dof_(dof), before_(before), after_(after) {}
   void Do(Document& doc) override { doc.SetPhaseValue(letter_, phase_, dof_, after_); }
   void Undo(Document& doc) override { doc.SetPhaseValue(letter_, phase_, dof_, before_); }
-  std::string Label() const override { return "Set " + std::string(GetDofInfo(dof_).name); }
+  // The slider's own name: "Undo Index PIP flexion".
+  std::string Label() const override { return std::string(GetDofInfo(dof_).label); }
   bool MergeWith(const Command& next) override {
     const auto* other = dynamic_cast<const SetDofCommand*>(&next);
     if (other == nullptr || other->letter_ != letter_ || other->phase_ != phase_ ||
