@@ -51,4 +51,9 @@ std::string SkipShareText(int skipped, int pairs) {
   return PairShareText("release skipped", skipped, pairs);
 }
 
+std::string KindShareText(int skipped, int partial, int pairs) {
+  return SkipShareText(skipped, pairs) + "; " + PairShareText("partial release", partial, pairs) +
+         "; " + PairShareText("full release", pairs - skipped - partial, pairs);
+}
+
 }  // namespace dactyl::app

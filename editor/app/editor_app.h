@@ -78,6 +78,9 @@ class EditorApp {
   // (app::CameraMouse: a left drag turns the hand, a right or middle drag
   // pans, the wheel zooms), unless ImGui has the mouse (viewport_panel.cpp).
   void ViewportMouse(const app::MouseFrame& mouse);
+  // The viewport shows the selected phase standing still (not the letter
+  // playing, a word or a transition): what ghosts and posing drags need.
+  bool PhaseShownStill() const;
   // A key pressed (or repeated) with `mods`, GLFW's codes: Ctrl+S saves,
   // Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo outside text fields,
   // Ctrl+L switches hands. True for Ctrl+Q: the window is to close (it

@@ -32,6 +32,10 @@ void EditorApp::DrawViewportCaption() {
   draw->AddText(at, IM_COL32(30, 32, 36, 255), caption.c_str());
 }
 
+bool EditorApp::PhaseShownStill() const {
+  return preview_.Shown(state_) == Workspace::kLetter && !state_.playing && state_.time <= 0;
+}
+
 void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
   const Rect& v = viewport_;
   const bool inside =
@@ -42,8 +46,7 @@ void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
   // Only the still phase of a letter can be posed (not a word or a
   // transition playing).
   const Letter* letter = doc().FindLetter(state_.letter);
-  const bool posable = preview_.Shown(state_) == Workspace::kLetter && !state_.playing &&
-                       state_.time <= 0 && letter != nullptr && letter->loaded &&
+  const bool posable = PhaseShownStill() && letter != nullptr && letter->loaded &&
                        state_.phase >= 0 &&
                        state_.phase < static_cast<int>(letter->gesture.phases.size());
   hover_node_ = -1;
@@ -68,8 +71,9 @@ void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
     }
     Vec3 target;
     if (!app::OnFacingPlane(ray, drag_.anchor, drag_.facing, &target)) return;
+    const std::vector<int> dofs = IkDofs(model_, drag_.node, false);
     Phase posed = phase;
-    SolveIk(model_, {drag_.node, drag_.local, target}, IkDofs(model_, drag_.node, false), &posed);
+    SolveIk(model_, {drag_.node, drag_.local, target}, dofs, &posed);
     // Tenths of a degree, as the sliders show them (and the files stay
     // readable); inside the limits, which the solve kept.
     for (int d = 0; d < kDofCount; ++d) {
@@ -77,7 +81,6 @@ void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
       posed[d] = std::clamp(std::round(posed[d] * 10) / 10, info.min, info.max);
     }
     hover_node_ = drag_.node;
-    const std::vector<int> dofs = IkDofs(model_, drag_.node, false);
     if (posed != phase && !dofs.empty()) {
       // "Undo Drag of the Thumb", "Undo Drag of the Wrist".
       Execute(SetPhase(state_.letter, state_.phase, phase, posed,
@@ -175,7 +178,7 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
   options.segments = state_.segments;
   renderer_->DrawInto(nodes_.data(), camera_, x, y, w, h, options);
   const Letter* letter = doc().FindLetter(state_.letter);
-  const bool still = shown == Workspace::kLetter && !state_.playing && state_.time <= 0;
+  const bool still = PhaseShownStill();
   if (state_.ghosts && still && letter != nullptr && letter->loaded) {
     renderer_->ClearTints();
     gl::RenderOptions ghost;

@@ -31,7 +31,7 @@ void EditorState::SelectReleaseCell(const Document& doc, int from, int to,
                  a.release_table.Partial(a.letters[from].name, a.letters[to].name)) {
     preview_partial = *p;
   } else {
-    preview_partial = PartialRelease{kAllChains, 1, 0.5f, Stagger::kNone};
+    preview_partial = kEveryChainToTheRelease;
   }
   transition_playing = true;
 }

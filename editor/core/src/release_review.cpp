@@ -106,7 +106,7 @@ PartialRelease ReleaseReview::PartialFor(const Alphabet& alphabet, int from, int
   }
   const ReleaseSuggestion* s = At(from, to);
   if (s != nullptr && s->partial_found) return s->partial;
-  return PartialRelease{kAllChains, 1, 0.5f, Stagger::kNone};
+  return kEveryChainToTheRelease;
 }
 
 Problems ReleaseReview::StuckTransitions(const Alphabet& alphabet, const std::string& dir) const {

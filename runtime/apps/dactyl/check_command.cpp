@@ -82,9 +82,7 @@ int RunCheck(int argc, char** argv) {
     const int n = static_cast<int>(a.letters.size());
     const ReleaseSkipShare share = CountSkippedReleases(a);
     std::printf("%s: %s, %d of %d letters loaded\n", dir.c_str(), a.name.c_str(), loaded, n);
-    std::printf("%s; %s; %s\n", SkipShareText(share.skipped, share.pairs).c_str(),
-                PairShareText("partial release", share.partial, share.pairs).c_str(),
-                PairShareText("full release", share.Full(), share.pairs).c_str());
+    std::printf("%s\n", KindShareText(share.skipped, share.partial, share.pairs).c_str());
     std::printf("hand model: %s\n", hand_path.c_str());
   }
   if (!args.Has("--quiet")) {

@@ -162,9 +162,8 @@ int RunRelease(int argc, char** argv) {
     }
   }
   const ReleaseStats stats = CountReleaseStats(alphabet, suggestions);  // As check counts.
-  std::printf("current table: %s; %s; %s\n", SkipShareText(stats.skipped, stats.pairs).c_str(),
-              PairShareText("partial release", stats.partial, stats.pairs).c_str(),
-              PairShareText("full release", stats.Full(), stats.pairs).c_str());
+  std::printf("current table: %s\n",
+              KindShareText(stats.skipped, stats.partial, stats.pairs).c_str());
   std::printf("suggestion: %s\n", SkipShareText(stats.suggested_skips, stats.pairs).c_str());
   std::printf("suggestion: %s\n",
               PairShareText("partial release", stats.suggested_partial, stats.pairs).c_str());

@@ -30,12 +30,12 @@ PartialSearch::PartialSearch(const HandModel& model, const CollisionModel& colli
       pace_(SecondsPerUnit(timing)),
       min_transition_(timing.min_transition),
       tolerance_(tolerance) {
+  // A capsule's chain: that of the DOFs that move its node (the palm's
+  // and the forearm's belong to none).
   for (const CollisionCapsule& c : collisions.capsules()) {
-    const std::string& node = model.nodes()[c.node].name;
     ChainMask chain = 0;
-    for (int k = 0; k < kChainCount; ++k) {
-      const std::string_view name = ChainName(static_cast<Chain>(k));
-      if (node.compare(0, name.size(), name) == 0) chain = ChainBit(static_cast<Chain>(k));
+    for (const Channel& channel : model.nodes()[c.node].channels) {
+      if (const std::optional<Chain> of = ChainOfDof(channel.dof)) chain |= ChainBit(*of);
     }
     capsule_chain_.push_back(chain);
   }

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <string>
 
-#include "dactyl/model/forward_kinematics.h"
 #include "dactyl/model/hand_landmarks.h"
 
 namespace dactyl {
@@ -26,8 +25,7 @@ class Projector {
   }
   bool ok() const { return ok_; }
   Projected Of(const Phase& pose) {
-    ComputeForwardKinematics(model_, pose, nodes_.data(), model_.node_count());
-    const Landmarks l = map_.Compute(nodes_.data());
+    const Landmarks l = map_.Of(model_, pose, &nodes_);
     Projected p;
     for (int i = 0; i < kLandmarkCount; ++i) {
       p.x[i] = l[i].x;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/model/hand_landmarks.h"
 
+#include "dactyl/model/forward_kinematics.h"
+
 namespace dactyl {
 namespace {
 
@@ -32,6 +34,13 @@ bool LandmarkMap::Init(const HandModel& model, std::string* error) {
     }
   }
   return true;
+}
+
+Landmarks LandmarkMap::Of(const HandModel& model, const Phase& pose,
+                          std::vector<Transform>* nodes) const {
+  nodes->resize(model.node_count());
+  ComputeForwardKinematics(model, pose, nodes->data(), model.node_count());
+  return Compute(nodes->data());
 }
 
 Landmarks LandmarkMap::Compute(const Transform* nodes) const {

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "dactyl/model/dof.h"
-#include "dactyl/model/forward_kinematics.h"
 
 namespace dactyl {
 namespace {
@@ -31,10 +30,7 @@ class Fitter {
   Fitter(const HandModel& model, const LandmarkMap& map, const Landmarks& observed)
       : model_(model), map_(map), observed_(observed), nodes_(model.node_count()) {}
 
-  Landmarks LandmarksOf(const Phase& pose) {
-    ComputeForwardKinematics(model_, pose, nodes_.data(), model_.node_count());
-    return map_.Compute(nodes_.data());
-  }
+  Landmarks LandmarksOf(const Phase& pose) { return map_.Of(model_, pose, &nodes_); }
 
   // The best scale and shift of the observed landmarks onto `model`
   // (least squares), and the summed squared distance left.

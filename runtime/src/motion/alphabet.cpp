@@ -17,13 +17,16 @@ ReleaseSkipShare CountSkippedReleases(const Alphabet& alphabet) {
   int loaded = 0;
   for (const Letter& letter : alphabet.letters) loaded += letter.loaded;
   share.pairs = loaded * loaded;
-  for (const auto& [from, to] : alphabet.release_table.skipped_pairs()) {
-    const int a = alphabet.FindLetter(from), b = alphabet.FindLetter(to);
-    share.skipped += a >= 0 && b >= 0 && alphabet.letters[a].loaded && alphabet.letters[b].loaded;
-  }
-  for (const auto& [pair, partial] : alphabet.release_table.partial_pairs()) {
+  // Only pairs of letters the alphabet has and loaded count.
+  auto counts = [&](const ReleaseTable::Pair& pair) {
     const int a = alphabet.FindLetter(pair.first), b = alphabet.FindLetter(pair.second);
-    share.partial += a >= 0 && b >= 0 && alphabet.letters[a].loaded && alphabet.letters[b].loaded;
+    return a >= 0 && b >= 0 && alphabet.letters[a].loaded && alphabet.letters[b].loaded;
+  };
+  for (const ReleaseTable::Pair& pair : alphabet.release_table.skipped_pairs()) {
+    share.skipped += counts(pair);
+  }
+  for (const auto& entry : alphabet.release_table.partial_pairs()) {
+    share.partial += counts(entry.first);
   }
   return share;
 }

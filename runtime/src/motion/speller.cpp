@@ -215,12 +215,12 @@ SpellResult SpellTokens(const std::vector<Token>& tokens, const Alphabet& alphab
   bool separated = false;    // A separator came after the previous letter.
   float pause = 0;           // The longest pause among those separators.
 
-  // Holds the previous letter, then plays its release, a partial release
-  // or neither toward `next_id` (-1 at the end of the text), whose first
-  // pose is `next`.
   // After a partial release, how long the way from the via pose to the
   // next letter takes (seconds at speed 1), or -1: the paper's rule.
   float next_leg = -1;
+  // Holds the previous letter, then plays its release, a partial release
+  // or neither toward `next_id` (-1 at the end of the text), whose first
+  // pose is `next`.
   auto finish_previous = [&](int next_id, const Phase& next) {
     next_leg = -1;
     const int index = static_cast<int>(timeline.letters.size()) - 1;

@@ -10,7 +10,6 @@
 #include <random>
 
 #include "dactyl/io/landmarks_io.h"
-#include "dactyl/model/forward_kinematics.h"
 #include "random_poses.h"
 #include "test_util.h"
 
@@ -27,9 +26,8 @@ class PoseFitTest : public ::testing::Test {
     ASSERT_TRUE(map_.Init(model_, &error)) << error;
   }
   Landmarks Of(const Phase& pose) {
-    std::vector<Transform> nodes(model_.node_count());
-    ComputeForwardKinematics(model_, pose, nodes.data(), model_.node_count());
-    return map_.Compute(nodes.data());
+    std::vector<Transform> nodes;
+    return map_.Of(model_, pose, &nodes);
   }
   HandModel model_;
   LandmarkMap map_;

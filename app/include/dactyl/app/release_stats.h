@@ -45,6 +45,9 @@ ReleaseStats CountReleaseStats(const Alphabet& alphabet,
 std::string SkipShareText(int skipped, int pairs);
 // "<what> in 269 of 676 pairs (39.8 %)", what = "full release", ...
 std::string PairShareText(const char* what, int count, int pairs);
+// The three kinds: "release skipped in ...; partial release in ...; full
+// release in ...", as check and release suggest print a table.
+std::string KindShareText(int skipped, int partial, int pairs);
 
 }  // namespace dactyl::app
 

@@ -9,8 +9,10 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "dactyl/model/hand_model.h"
+#include "dactyl/model/phase.h"
 #include "dactyl/model/transform.h"
 
 namespace dactyl {
@@ -33,6 +35,9 @@ class LandmarkMap {
   bool Init(const HandModel& model, std::string* error);
   // The landmarks of the pose whose FK is `nodes`, in model space.
   Landmarks Compute(const Transform* nodes) const;
+  // The same from the pose itself: its FK into `nodes` (the caller's
+  // buffer, kept from one call to the next), then Compute.
+  Landmarks Of(const HandModel& model, const Phase& pose, std::vector<Transform>* nodes) const;
 
  private:
   std::array<int, kLandmarkCount> node_{};

@@ -50,7 +50,6 @@ struct ReleaseSkipShare {
   int pairs = 0;
   int skipped = 0;
   int partial = 0;  // Pairs with a partial release.
-  int Full() const { return pairs - skipped - partial; }
   double Percent() const { return pairs > 0 ? 100.0 * skipped / pairs : 0.0; }
 };
 ReleaseSkipShare CountSkippedReleases(const Alphabet& alphabet);

@@ -63,6 +63,10 @@ struct PartialRelease {
   bool operator!=(const PartialRelease& o) const { return !(*this == o); }
 };
 
+// Every chain all the way to the release values, half way: what an
+// author's partial release starts from when none was found for the pair.
+inline constexpr PartialRelease kEveryChainToTheRelease{kAllChains, 1, 0.5f, Stagger::kNone};
+
 inline constexpr float kMinViaAt = 0.05f;
 inline constexpr float kMaxViaAt = 0.95f;
 
