@@ -64,6 +64,15 @@ TEST_P(BundledAlphabetTest, TheTableIsTheSuggestion) {
     EXPECT_EQ(kind, r.kind()) << pair << ": the table differs from the suggestion";
     if (kind == TransitionKind::kPartial && r.partial_found) {
       EXPECT_EQ(*a.release_table.Partial(from, to), r.partial) << pair;
+      // The search's fast cost and the speller's legs give the same time,
+      // to the last bit (release suggest's "time saved" is then 0 here).
+      const Gesture& g = a.letters[r.from].gesture;
+      const Phase& next = a.letters[r.to].gesture.phases.front();
+      const Phase via = ViaPose(g.Hold(), g.Release(), next, r.partial);
+      EXPECT_EQ(r.partial_seconds, ViaLegDurations(g.Hold(), via, next, SecondsPerUnit(a.timing),
+                                                   a.timing.min_transition)
+                                       .Total())
+          << pair;
     }
     if (kind == TransitionKind::kDirect) EXPECT_FALSE(r.direct_collides) << pair;
     if (kind == TransitionKind::kRelease) EXPECT_FALSE(r.release_collides) << pair;

@@ -50,8 +50,9 @@ float PartialSearch::Motion(const Phase& a, const Phase& via, const Phase& b) co
 }
 
 Cost PartialSearch::CostOf(const Phase& hold, const Phase& via, const Phase& next) const {
-  // ViaLegDurations and the motion in one pass (the search costs tens of
-  // thousands of candidates).
+  // ViaLegDurations' total and the motion in one pass (the search costs
+  // tens of thousands of candidates): the same products and the same
+  // max, so the same float.
   float first = 0, second = 0, motion = 0;
   for (int i = 0; i < kDofCount; ++i) {
     const float in = std::fabs(via[i] - hold[i]) * pace_[i];

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/motion/partial_release.h"
 
+#include <algorithm>
 #include <array>
 
 #include "dactyl/model/dof.h"
@@ -98,12 +99,13 @@ Phase ViaPose(const Phase& hold, const Phase& release, const Phase& next,
 
 ViaLegs ViaLegDurations(const Phase& hold, const Phase& via, const Phase& next, const DofPace& pace,
                         float min_transition) {
-  ViaLegs legs{TransitionDuration(hold, via, pace, 0), TransitionDuration(via, next, pace, 0)};
-  const float total = legs.Total();
-  if (total >= min_transition) return legs;
-  if (total <= 0) return {min_transition / 2, min_transition / 2};
-  const float stretch = min_transition / total;
-  return {legs.first * stretch, legs.second * stretch};
+  ViaLegs legs{TransitionDuration(hold, via, pace, 0), TransitionDuration(via, next, pace, 0), 0};
+  const float sum = legs.first + legs.second;
+  legs.total = std::max(sum, min_transition);
+  if (sum >= min_transition) return legs;
+  if (sum <= 0) return {min_transition / 2, min_transition / 2, legs.total};
+  const float stretch = min_transition / sum;
+  return {legs.first * stretch, legs.second * stretch, legs.total};
 }
 
 }  // namespace dactyl

@@ -85,7 +85,10 @@ Phase ViaPose(const Phase& hold, const Phase& release, const Phase& next,
 // stretched in proportion to reach it.
 struct ViaLegs {
   float first = 0, second = 0;
-  float Total() const { return first + second; }
+  // max(the two legs' own durations together, min_transition): what the
+  // partial search costs a candidate at, to the last bit.
+  float total = 0;
+  float Total() const { return total; }
 };
 ViaLegs ViaLegDurations(const Phase& hold, const Phase& via, const Phase& next, const DofPace& pace,
                         float min_transition);
