@@ -20,7 +20,9 @@ type_folder() {
   xdotool mousemove 23 11 mousedown 1 sleep 0.15 mouseup 1 sleep 0.5 \
           mousemove 120 61 mousedown 1 sleep 0.15 mouseup 1 sleep 0.6
   press ctrl+a
-  xdotool type --delay 30 "$1"
+  # Slower than a frame under load, so that no character overtakes Ctrl+A
+  # (it failed so, typed into the old text, when the machine was busy).
+  xdotool type --delay 120 "$1"
   press Return
 }
 # open_recent N: File, Open recent, its Nth entry.
