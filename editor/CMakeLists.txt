@@ -8,6 +8,7 @@ add_executable(dactyl-editor
   app/editor_app.cpp
   app/main.cpp
   app/menus.cpp
+  app/settings_dialog.cpp
   app/shortcuts.cpp
   app/word_export.cpp
   panels/alphabet_panel.cpp

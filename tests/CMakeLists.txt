@@ -149,6 +149,7 @@ add_editor_input_test(editor_word_longer_than_4kb editor_long_word_test.sh)
 add_editor_input_test(editor_window_and_dialog_keys editor_dialog_keys_test.sh)
 add_editor_input_test(editor_hand_mesh_menu editor_hand_mesh_test.sh)
 add_editor_input_test(editor_pose_by_dragging editor_pose_drag_test.sh)
+add_editor_input_test(editor_alphabet_settings editor_settings_test.sh)
 add_test(NAME editor_import_pose_through_real_input
   COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_pose_import_test.sh
           $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture

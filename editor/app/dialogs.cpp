@@ -48,6 +48,7 @@ std::string FileNameOf(const std::string& word) {
 void EditorApp::DrawDialogs() {
   DrawExportDialogs();
   DrawImportPoseDialog();
+  DrawSettingsDialog();
   DrawDiskDialog();
   DrawNewAlphabetDialog();
   // Asked for on an earlier frame: the restore dialog by Open(), which one

@@ -167,6 +167,8 @@ class EditorApp {
   // File -> Import pose: a landmarks file's fitted pose into the selected
   // phase.
   void DrawImportPoseDialog();
+  // Edit -> Alphabet settings (settings_dialog.cpp).
+  void DrawSettingsDialog();
   // Looks for files changed on disk and, when there are any, asks about
   // them (`at_save`: the save waits for the answer).
   void AskAboutDisk(bool at_save);
@@ -212,7 +214,8 @@ class EditorApp {
   // the last frame, or one is about to open.
   bool DialogOpen() const {
     return dialog_shown_ || asking_new_ || asking_to_close_ || asking_to_open_ ||
-           asking_to_restore_ || asking_disk_ || asking_export_ || asking_import_;
+           asking_to_restore_ || asking_disk_ || asking_export_ || asking_import_ ||
+           asking_settings_;
   }
   bool dialog_shown_ = false;
   bool asking_new_ = false;
@@ -222,6 +225,7 @@ class EditorApp {
   bool asking_disk_ = false;  // About Session::disk_changes().
   bool asking_export_ = false;
   bool asking_import_ = false;
+  bool asking_settings_ = false;
   bool close_allowed_ = false;
   std::string pending_open_;  // A folder to open once the user answers.
   std::string open_path_;     // File -> Open's folder field.
@@ -242,6 +246,9 @@ class EditorApp {
     std::string path;  // Kept: the next import starts in the same folder.
     std::string error;
   } import_;
+  struct SettingsFields {
+    Alphabet draft;  // The settings being edited (no letters).
+  } settings_;
 
   // Last: its thread reads model_, so it is joined before anything else
   // goes.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The main menu bar: File (open, recent folders, new alphabet, save, word
-// export, pose import), Edit (undo, redo), View (camera views, what is drawn), and the
-// status line after them.
+// export, pose import), Edit (undo, redo, alphabet settings), View (camera views, what is drawn),
+// and the status line after them.
 #include <imgui.h>
 
 #include <string>
@@ -57,6 +57,8 @@ void EditorApp::DrawMenuBar() {
     const std::string redo = "Redo " + history.RedoLabel();
     if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, history.CanUndo())) Undo();
     if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, history.CanRedo())) Redo();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Alphabet settings...")) asking_settings_ = true;
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {

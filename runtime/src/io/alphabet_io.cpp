@@ -25,28 +25,33 @@ using nlohmann::json;
 constexpr const char* kFormat = "dactyl-alphabet";
 constexpr int kVersion = 1;
 
+// A DOF's own speed, in its unit (deg/s or cm/s) per second.
+constexpr double kMinDofSpeed = 0.1, kMaxDofSpeed = 1e5;
+
+}  // namespace
+
 // The timing settings by manifest key, with the range each must lie in:
 // wide enough for any real signing, narrow enough that every duration the
 // speller makes stays finite and playable (docs/file-formats.md).
-struct TimingField {
-  const char* key;
-  float TimingSettings::*member;
-  double lo, hi;
-  const char* unit;
-};
-constexpr TimingField kTimingFields[] = {
-    {"rotation_speed", &TimingSettings::rotation_speed, 1, 1e5, "deg/s"},
-    {"translation_speed", &TimingSettings::translation_speed, 0.1, 1e5, "cm/s"},
-    {"min_transition", &TimingSettings::min_transition, 0, 10, "s"},
-    {"hold", &TimingSettings::hold, 0, 10, "s"},
-    {"word_end_hold_factor", &TimingSettings::word_end_hold_factor, 0.1, 10, "x hold"},
-    {"word_pause", &TimingSettings::word_pause, 0, 10, "s"},
-    {"clause_pause", &TimingSettings::clause_pause, 0, 10, "s"},
-    {"sentence_pause", &TimingSettings::sentence_pause, 0, 10, "s"},
-    {"double_letter_slide", &TimingSettings::double_letter_slide, 0, 20, "cm"},
-};
-// A DOF's own speed, in its unit (deg/s or cm/s) per second.
-constexpr double kMinDofSpeed = 0.1, kMaxDofSpeed = 1e5;
+const std::array<TimingField, kTimingFieldCount>& TimingFields() {
+  static constexpr std::array<TimingField, kTimingFieldCount> kFields = {{
+      {"rotation_speed", "Rotation speed", &TimingSettings::rotation_speed, 1, 1e5, "deg/s"},
+      {"translation_speed", "Translation speed", &TimingSettings::translation_speed, 0.1, 1e5,
+       "cm/s"},
+      {"min_transition", "Shortest transition", &TimingSettings::min_transition, 0, 10, "s"},
+      {"hold", "Hold", &TimingSettings::hold, 0, 10, "s"},
+      {"word_end_hold_factor", "Word-final hold", &TimingSettings::word_end_hold_factor, 0.1, 10,
+       "x hold"},
+      {"word_pause", "Pause between words", &TimingSettings::word_pause, 0, 10, "s"},
+      {"clause_pause", "Pause at , ; :", &TimingSettings::clause_pause, 0, 10, "s"},
+      {"sentence_pause", "Pause at . ! ?", &TimingSettings::sentence_pause, 0, 10, "s"},
+      {"double_letter_slide", "Doubled letter slide", &TimingSettings::double_letter_slide, 0, 20,
+       "cm"},
+  }};
+  return kFields;
+}
+
+namespace {
 
 std::string RangeText(double lo, double hi, const char* unit) {
   auto number = [](double v) {
@@ -90,7 +95,7 @@ void ParseTiming(const json& j, const std::string& path, const JsonLines& lines,
       continue;
     }
     const TimingField* field = nullptr;
-    for (const TimingField& f : kTimingFields) {
+    for (const TimingField& f : TimingFields()) {
       if (key == f.key) field = &f;
     }
     if (field == nullptr) {
@@ -355,7 +360,7 @@ std::string FormatManifest(const Alphabet& alphabet) {
   j["handedness"] = std::string(HandednessName(alphabet.handedness));
   j["release_table"] = alphabet.release_table_file;
   nlohmann::ordered_json timing;
-  for (const TimingField& f : kTimingFields) {
+  for (const TimingField& f : TimingFields()) {
     timing[f.key] = TimingNumber(alphabet.timing.*(f.member));
   }
   nlohmann::ordered_json dof_speeds = nlohmann::ordered_json::object();

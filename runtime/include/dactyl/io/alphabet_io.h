@@ -10,6 +10,7 @@
 #ifndef DACTYL_IO_ALPHABET_IO_H_
 #define DACTYL_IO_ALPHABET_IO_H_
 
+#include <array>
 #include <map>
 #include <string>
 #include <string_view>
@@ -28,6 +29,18 @@ inline constexpr size_t kMaxManifestBytes = 1u << 20;
 inline constexpr size_t kMaxReleaseTableBytes = 4u << 20;
 // Problems listed for one file before the rest are summed up in one line.
 inline constexpr size_t kMaxProblemsPerFile = 100;
+
+// A timing setting of the manifest: its key, its name in the editor, the
+// member it sets and the range a loaded value must lie in (inclusive).
+struct TimingField {
+  const char* key;    // "min_transition"
+  const char* label;  // "Shortest transition"
+  float TimingSettings::*member;
+  double lo, hi;
+  const char* unit;  // "s", "deg/s", "x hold"
+};
+inline constexpr size_t kTimingFieldCount = 9;
+const std::array<TimingField, kTimingFieldCount>& TimingFields();
 
 // Parses the manifest only (letters without gestures).
 Result<Alphabet> ParseManifest(std::string_view json, const std::string& path);
