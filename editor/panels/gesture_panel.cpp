@@ -1,18 +1,13 @@
 // SPDX-License-Identifier: MIT
 // The phases of the selected letter: select, add, duplicate, delete, move,
-// reset to rest, copy and paste.
+// reset to rest, copy and paste (whole, or one part of the hand), presets.
 #include <string>
 
 #include "../app/editor_app.h"
+#include "dactyl/editor/pose_presets.h"
 #include "panels.h"
 
 namespace dactyl::editor {
-namespace {
-
-Phase g_clipboard;  // Copied phase (shared across letters).
-bool g_has_clipboard = false;
-
-}  // namespace
 
 void DrawGesturePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
   ImGui::SetNextWindowPos(pos);
@@ -87,17 +82,47 @@ void DrawGesturePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
     edit(after, "Reset phase", p);
   }
   if (ImGui::Button("Copy phase")) {
-    g_clipboard = g.phases[p];
-    g_has_clipboard = true;
+    state.clipboard = g.phases[p];
+    state.clipboard_from = letter->name + " " + std::to_string(p + 1);
   }
   ImGui::SameLine();
-  ImGui::BeginDisabled(!g_has_clipboard);
-  if (ImGui::Button("Paste phase")) {
+  ImGui::BeginDisabled(!state.clipboard.has_value());
+  if (ImGui::Button("Paste phase") && state.clipboard) {
     Gesture after = g;
-    after.phases[p] = g_clipboard;
+    after.phases[p] = *state.clipboard;
     edit(after, "Paste phase", p);
   }
   ImGui::EndDisabled();
+  if (ImGui::Button("Preset...")) ImGui::OpenPopup("preset");
+  if (ImGui::BeginPopup("preset")) {
+    ImGui::TextDisabled("Thumb and fingers (the wrist stays)");
+    for (PosePreset preset : kPosePresets) {
+      const std::string name(PresetName(preset));
+      if (ImGui::MenuItem(name.c_str())) {
+        Gesture after = g;
+        after.phases[p] = WithPreset(g.phases[p], preset);
+        edit(after, (name + " preset").c_str(), p);
+      }
+    }
+    ImGui::EndPopup();
+  }
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!state.clipboard.has_value());
+  if (ImGui::Button("Paste part...")) ImGui::OpenPopup("paste part");
+  ImGui::EndDisabled();
+  if (ImGui::BeginPopup("paste part") && state.clipboard) {
+    ImGui::TextDisabled("From %s:", state.clipboard_from.c_str());
+    for (std::string_view group : DofGroups()) {
+      const std::string name(group);
+      if (ImGui::MenuItem(name.c_str())) {
+        Gesture after = g;
+        after.phases[p] = WithGroupFrom(g.phases[p], *state.clipboard, group);
+        edit(after, ("Paste " + name).c_str(), p);
+      }
+    }
+    ImGui::EndPopup();
+  }
+  if (state.clipboard) ImGui::TextDisabled("Copied: %s", state.clipboard_from.c_str());
   ImGui::End();
 }
 

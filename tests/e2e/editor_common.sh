@@ -31,11 +31,17 @@ wait_for_line() {
 }
 
 # save: Ctrl+S, then until the window's title no longer marks unsaved
-# changes (at most 10 s).
+# changes (at most 10 s). On a slow frame the edit just made may not have
+# reached the title yet, and the title would read as saved before the save:
+# first it waits (at most 2 s) for the title to mark the edit.
 save() {
-  xdotool key ctrl+s
   local window
   window="$(xdotool search --name "Dactyl editor" | head -1)"
+  for _ in $(seq 10); do
+    [[ "$(xdotool getwindowname "$window")" == *" *" ]] && break
+    sleep 0.2
+  done
+  xdotool key ctrl+s
   for _ in $(seq 50); do
     [[ "$(xdotool getwindowname "$window")" != *" *" ]] && break
     sleep 0.2

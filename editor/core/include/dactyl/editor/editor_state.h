@@ -4,6 +4,8 @@
 #ifndef DACTYL_EDITOR_EDITOR_STATE_H_
 #define DACTYL_EDITOR_EDITOR_STATE_H_
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "dactyl/editor/document.h"
@@ -26,6 +28,10 @@ struct EditorState {
   // The part of the hand clicked (or hovered) in the viewport: the DOFs a
   // drag on it moves, whose sliders the Phase panel highlights.
   std::vector<int> part_dofs;
+  // The phase Copy phase took (from any letter) and where from ("B 1"):
+  // what Paste phase and Paste part put into the selected phase.
+  std::optional<Phase> clipboard;
+  std::string clipboard_from;
   bool skeleton = false;   // Bones and joint axes over the hand.
   bool ghosts = false;     // The previous and next phase, see-through.
   bool left_hand = false;  // Mirrored: a left hand, in every view and export.
