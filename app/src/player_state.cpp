@@ -48,6 +48,11 @@ void PlayerState::Advance(float seconds) {
   time_ = std::min(time_ + seconds, spelled_.timeline.Duration());
 }
 
+void PlayerState::Seek(float seconds) {
+  // NaN fails both comparisons of clamp: it is the start.
+  time_ = seconds >= 0 ? std::min(seconds, spelled_.timeline.Duration()) : 0.f;
+}
+
 void PlayerState::ScaleSpeed(float factor) {
   const float old_speed = speed_;
   speed_ = std::clamp(speed_ * factor, kMinSpeed, kMaxSpeed);

@@ -1,16 +1,41 @@
 // SPDX-License-Identifier: MIT
 // Word preview: a text box and transport (play, pause, restart, loop,
-// speed), the letter strip exactly as dactyl-play draws it, and a text file
-// to load. Spelled by the runtime's speller with the alphabet's release
+// speed, a scrubber), the letter strip exactly as dactyl-play draws it (a
+// click on a letter goes to its hold; each letter's times shown), and a
+// text file to load. Spelled by the runtime's speller with the alphabet's release
 // table, as the player does; edits to a letter show at once.
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "../app/editor_app.h"
 #include "dactyl/app/text_strip.h"
+#include "dactyl/motion/partial_release.h"
 #include "panels.h"
 
 namespace dactyl::editor {
+namespace {
+
+// "L, 3 of 5: hold 0.14 s at 1.02 s, 0.21 s into it, then a partial
+// release (thumb)": the times of letter `i` of the spelled word.
+std::string LetterTimes(const Alphabet& alphabet, const Timeline& t, int i) {
+  const TimelineLetter& l = t.letters[i];
+  std::string after = "then the release";
+  if (l.partial) {
+    after = "then a partial release (" + ChainListText(l.partial_chains) + ")";
+  } else if (!l.release_played) {
+    after = "then straight on";
+  }
+  if (i + 1 == static_cast<int>(t.letters.size())) after = "the end";
+  char text[256];
+  std::snprintf(text, sizeof text, "%s, %d of %zu: hold %.2f s at %.2f s, %.2f s into it, %s",
+                alphabet.letters[l.letter_id].name.c_str(), i + 1, t.letters.size(),
+                l.hold_end - l.hold_start, l.hold_start, l.hold_start - l.start, after.c_str());
+  return text;
+}
+
+}  // namespace
 
 void DrawWordPreview(EditorApp& app) {
   app::PlayerState& word = app.word();
@@ -40,11 +65,21 @@ void DrawWordPreview(EditorApp& app) {
   const Timeline& t = word.spelled().timeline;
   const float duration = t.Duration();
   const int letters = static_cast<int>(t.letters.size());
-  ImGui::Text("%.2f / %.2f s · %d letters", word.time(), duration, letters);
+  // The scrubber: dragging it moves the playhead (and shows the word).
+  char format[96];
+  std::snprintf(format, sizeof format, "%%.2f s of %.2f s · %d letters", duration, letters);
   if (duration > 0 && letters > 0) {
-    ImGui::SameLine();
-    ImGui::TextDisabled("(%.1f letters/s)", letters / duration);
+    const size_t used = std::strlen(format);
+    std::snprintf(format + used, sizeof format - used, " · %.1f/s", letters / duration);
   }
+  ImGui::SetNextItemWidth(-1);
+  float at = word.time();
+  ImGui::BeginDisabled(duration <= 0);
+  if (ImGui::SliderFloat("##scrub", &at, 0, std::max(duration, 0.01f), format)) {
+    word.Seek(at);
+    state.workspace = Workspace::kWord;
+  }
+  ImGui::EndDisabled();
 
   Phase pose;
   const TimelineSample sample = word.Sample(&pose);
@@ -52,10 +87,24 @@ void DrawWordPreview(EditorApp& app) {
   ImGui::BeginChild(
       "strip", ImVec2(0, ImGui::GetTextLineHeight() + 8 + 2 * ImGui::GetStyle().WindowPadding.y),
       true, ImGuiWindowFlags_NoScrollbar);
-  app::DrawTextStrip(word.text(), word.spelled(), word.text().empty() ? -1 : sample.letter,
-                     ImGui::GetContentRegionAvail().x);
+  const app::TextStripPointer pointer =
+      app::DrawTextStrip(word.text(), word.spelled(), word.text().empty() ? -1 : sample.letter,
+                         ImGui::GetContentRegionAvail().x);
+  if (pointer.hovered >= 0) {
+    ImGui::SetTooltip("%s\nClick to go to its hold.",
+                      LetterTimes(app.doc().alphabet(), t, pointer.hovered).c_str());
+  }
+  if (pointer.clicked >= 0) {  // Jumps to the letter's hold.
+    word.Seek(t.letters[pointer.clicked].hold_start);
+    state.workspace = Workspace::kWord;
+  }
   ImGui::EndChild();
   ImGui::PopStyleColor();
+  if (!word.text().empty() && sample.letter >= 0) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%s", LetterTimes(app.doc().alphabet(), t, sample.letter).c_str());
+    ImGui::PopStyleColor();
+  }
   if (!word.spelled().skipped.empty()) {
     ImGui::TextDisabled("struck through: not in this alphabet");
   }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "dactyl/app/player_state.h"
@@ -50,6 +51,24 @@ TEST(PlayerStateTest, PauseSpeedAndRestart) {
   EXPECT_FLOAT_EQ(state.time(), 0.25f);  // Same point of the text.
   EXPECT_NEAR(state.spelled().timeline.Duration(), duration / 2, 1e-4);
   state.Restart();
+  EXPECT_EQ(state.time(), 0);
+}
+
+TEST(PlayerStateTest, SeekIsHeldToTheTimeline) {
+  const Alphabet alphabet = testing::LoadFixture();
+  app::PlayerState state(alphabet);
+  state.SetText("HOLA");
+  const Timeline& t = state.spelled().timeline;
+  state.TogglePause();
+  state.Seek(t.letters[2].hold_start);  // As a click on L in the strip.
+  Phase pose;
+  EXPECT_EQ(state.Sample(&pose).letter, 2);
+  EXPECT_TRUE(state.paused());  // Seeking does not start or stop playback.
+  state.Seek(-1);
+  EXPECT_EQ(state.time(), 0);
+  state.Seek(1e9f);
+  EXPECT_EQ(state.time(), t.Duration());
+  state.Seek(std::nanf(""));
   EXPECT_EQ(state.time(), 0);
 }
 

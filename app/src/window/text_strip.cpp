@@ -44,7 +44,8 @@ std::vector<Piece> Pieces(const std::string& text, const SpellResult& spelled) {
 
 }  // namespace
 
-void DrawTextStrip(const std::string& text, const SpellResult& spelled, int current, float width) {
+TextStripPointer DrawTextStrip(const std::string& text, const SpellResult& spelled, int current,
+                               float width) {
   const std::vector<Piece> pieces = Pieces(text, spelled);
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -89,7 +90,18 @@ void DrawTextStrip(const std::string& text, const SpellResult& spelled, int curr
     }
   }
   draw->PopClipRect();
-  ImGui::Dummy(ImVec2(width, height + 2 * pad));
+  ImGui::InvisibleButton("text strip", ImVec2(std::max(width, 1.f), height + 2 * pad));
+  TextStripPointer pointer;
+  if (ImGui::IsItemHovered()) {
+    const float mouse = ImGui::GetIO().MousePos.x - origin.x + scroll;
+    for (size_t i = 0; i < pieces.size(); ++i) {
+      if (pieces[i].kind == PieceKind::kLetter && mouse >= x[i] && mouse < x[i + 1]) {
+        pointer.hovered = pieces[i].letter;
+      }
+    }
+    if (ImGui::IsItemClicked(ImGuiMouseButton_Left)) pointer.clicked = pointer.hovered;
+  }
+  return pointer;
 }
 
 }  // namespace dactyl::app

@@ -201,7 +201,7 @@ void OnKey(GLFWwindow* w, int key, int, int action, int mods) {
 void OnScroll(GLFWwindow* w, double, double dy) { AppOf(w)->wheel += float(dy); }
 
 void DrawOverlay(App& app, int width, int height, float scale, ImFont* text_font) {
-  const app::PlayerState& state = *app.state;
+  app::PlayerState& state = *app.state;
   Phase pose;
   const int current = state.Sample(&pose).letter;
   if (text_font != nullptr) ImGui::PushFont(text_font);
@@ -215,7 +215,12 @@ void DrawOverlay(App& app, int width, int height, float scale, ImFont* text_font
   if (state.text().empty()) {
     ImGui::TextColored(ImVec4(0.45f, 0.47f, 0.5f, 1), "Type to spell...");
   } else {
-    app::DrawTextStrip(state.text(), state.spelled(), current, float(width) - 16 * scale);
+    // A click on a letter jumps to its hold.
+    const app::TextStripPointer pointer =
+        app::DrawTextStrip(state.text(), state.spelled(), current, float(width) - 16 * scale);
+    if (pointer.clicked >= 0) {
+      state.Seek(state.spelled().timeline.letters[pointer.clicked].hold_start);
+    }
   }
   ImGui::End();
   if (text_font != nullptr) ImGui::PopFont();

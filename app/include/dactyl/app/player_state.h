@@ -31,6 +31,8 @@ class PlayerState {
   // Moves the playhead by `seconds` of wall time unless paused.
   void Advance(float seconds);
   void Restart() { time_ = 0; }
+  // Puts the playhead at `seconds`, held to the timeline (paused or not).
+  void Seek(float seconds);
   void TogglePause() { paused_ = !paused_; }
   // Multiplies the speed (clamped to kMinSpeed..kMaxSpeed); the playhead
   // stays on the same point of the text.
