@@ -58,6 +58,7 @@ bool EditorApp::Init(const std::string& data_dir, const app::HandMeshChoice& han
   state_.segments = meshes->segments_drawn;
   renderer_ = std::make_unique<gl::HandRenderer>();
   collisions_ = std::make_unique<CollisionCheck>(model_);
+  tuner_ = std::make_unique<ReleaseTuner>(model_);
   nodes_.resize(model_.node_count());
   return app::ReportProblems(renderer_->Init(model_, meshes_, skin_ ? &*skin_ : nullptr));
 }
@@ -189,6 +190,22 @@ void EditorApp::AdvancePlayback(float dt) {
   since_change_ += dt;
   if (collisions_->Poll()) RebuildProblems();
   if (collisions_->due() && since_change_ > 0.3f) collisions_->Start(doc().alphabet());
+  if (std::optional<ReleaseTuner::Outcome> tuned = tuner_->Poll(doc())) {
+    if (tuned->command) {
+      Execute(std::move(tuned->command));
+      history().Seal();
+    }
+    status_ = tuned->summary;
+    std::printf("%s\n", tuned->summary.c_str());  // For scripts and tests.
+    std::fflush(stdout);
+  }
+}
+
+void EditorApp::TuneSelectedRelease() {
+  const Letter* letter = doc().FindLetter(state_.letter);
+  if (letter != nullptr && tuner_->Start(doc(), state_.letter)) {
+    status_ = "Tuning " + letter->name + "'s release...";
+  }
 }
 
 void EditorApp::Frame(int width, int height, float dt) {

@@ -20,6 +20,7 @@
 #include "dactyl/editor/editor_state.h"
 #include "dactyl/editor/preview.h"
 #include "dactyl/editor/release_review.h"
+#include "dactyl/editor/release_tuner.h"
 #include "dactyl/editor/session.h"
 #include "dactyl/gl/camera.h"
 #include "dactyl/gl/hand_renderer.h"
@@ -116,6 +117,10 @@ class EditorApp {
   // runs on a thread of its own, a moment after the last edit of a letter).
   const ReleaseReview& review() const { return collisions_->review(); }
   const CollisionCheck& collisions() const { return *collisions_; }
+  // Gesture -> Tune release: the selected letter's release tuned behind
+  // the editor; applied as one undo step when it is done (AdvancePlayback).
+  void TuneSelectedRelease();
+  const ReleaseTuner& tuner() const { return *tuner_; }
   // Waits for the collision check of the document as it is (starting it if
   // it is due) and takes its result: a scripted run's last frame shows it.
   void FinishCollisionCheck();
@@ -250,8 +255,9 @@ class EditorApp {
     Alphabet draft;  // The settings being edited (no letters).
   } settings_;
 
-  // Last: its thread reads model_, so it is joined before anything else
-  // goes.
+  // Last: their threads read model_, so they are joined before anything
+  // else goes.
+  std::unique_ptr<ReleaseTuner> tuner_;
   std::unique_ptr<CollisionCheck> collisions_;
 };
 

@@ -15,6 +15,7 @@ add_library(dactyl_editor_core STATIC
   src/problem_list.cpp
   src/recovery.cpp
   src/release_review.cpp
+  src/release_tuner.cpp
   src/review_worker.cpp
   src/preview.cpp
   src/session.cpp

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The phases of the selected letter: select, add, duplicate, delete, move,
-// reset to rest, copy and paste (whole, or one part of the hand), presets.
+// reset to rest, copy and paste (whole, or one part of the hand), presets,
+// tuning the release.
 #include <string>
 
 #include "../app/editor_app.h"
@@ -123,6 +124,21 @@ void DrawGesturePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
     ImGui::EndPopup();
   }
   if (state.clipboard) ImGui::TextDisabled("Copied: %s", state.clipboard_from.c_str());
+  ImGui::Separator();
+  const ReleaseTuner& tuner = app.tuner();
+  ImGui::BeginDisabled(tuner.busy() || !letter->loaded);
+  if (ImGui::Button("Tune release")) app.TuneSelectedRelease();
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip(
+        "Searches a release phase from which the hand reaches every other letter\n"
+        "without fingers passing through each other (as dactyl release tune).\n"
+        "One undo step; applied only when better.");
+  }
+  if (tuner.busy()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("tuning...");
+  }
   ImGui::End();
 }
 
