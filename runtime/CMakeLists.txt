@@ -20,6 +20,7 @@ add_library(dactyl_core STATIC
   src/io/json_util.cpp
   src/io/mesh_io.cpp
   src/io/number_format.cpp
+  src/io/reference_images_io.cpp
   src/io/release_table_io.cpp
   src/io/xml_util.cpp
   src/model/dof.cpp

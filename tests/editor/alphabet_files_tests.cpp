@@ -151,8 +151,8 @@ TEST(AlphabetFilesTest, ReloadTakesTheDisksVersionAsOneUndoableStep) {
   Result<Alphabet> disk = LoadAlphabet(o.dir.path(), &stamps);
   ASSERT_TRUE(disk.ok());
   const Document before = o.doc;
-  o.history.Execute(
-      o.doc, Composite(o.files.Reload(o.doc, changed, *disk.value, stamps), "Reload from disk"));
+  o.history.Execute(o.doc, Composite(o.files.Reload(o.doc, changed, *disk.value, {}, stamps),
+                                     "Reload from disk"));
   EXPECT_EQ(o.doc.FindLetter(o.Id("B"))->gesture.phases[0][static_cast<int>(Dof::kIndex1x)], 66);
   EXPECT_EQ(o.doc.alphabet().name, "Renamed elsewhere");
   EXPECT_TRUE(o.files.ChangedOnDisk(o.doc).empty());

@@ -22,9 +22,11 @@ Alphabet ManifestOf(const Alphabet& alphabet) {
 
 }  // namespace
 
-AlphabetFiles::AlphabetFiles(const Document& doc, FileStamps stamps)
+AlphabetFiles::AlphabetFiles(const Document& doc, FileStamps stamps, bool references_readable)
     : manifest_(ManifestOf(doc.alphabet())),
       table_(doc.alphabet().release_table),
+      references_(doc.References()),
+      references_readable_(references_readable),
       stamps_(std::move(stamps)) {
   for (int i = 0; i < doc.letter_count(); ++i) {
     const Letter& letter = doc.alphabet().letters[i];
@@ -36,6 +38,7 @@ AlphabetFiles::AlphabetFiles(const Document& doc, FileStamps stamps)
 std::optional<std::string> AlphabetFiles::BaseContent(const std::string& file) const {
   if (file == kManifestFileName) return FormatManifest(manifest_);
   if (file == manifest_.release_table_file) return FormatReleaseTable(table_);
+  if (file == kReferencesFileName) return FormatReferenceImages(references_);
   const auto it = gestures_.find(file);
   if (it != gestures_.end()) return FormatGesture(it->second);
   return std::nullopt;
@@ -48,6 +51,12 @@ std::optional<std::string> AlphabetFiles::OurContent(const Document& doc,
   if (file == alphabet.release_table_file) {
     if (alphabet.release_table_read_only) return std::nullopt;
     return FormatReleaseTable(alphabet.release_table);
+  }
+  if (file == kReferencesFileName) {
+    const ReferenceImages ours = doc.References();
+    // No sidecar is made for an alphabet that never had a reference.
+    if (!references_readable_ || (ours.empty() && references_.empty())) return std::nullopt;
+    return FormatReferenceImages(ours);
   }
   for (const Letter& letter : alphabet.letters) {
     if (letter.file == file) {
@@ -77,6 +86,7 @@ std::vector<AlphabetFiles::Change> AlphabetFiles::Plan(const Document& doc) cons
   // Letters and the table first, the manifest last (see the header).
   for (const Letter& letter : alphabet.letters) consider(letter.file);
   consider(alphabet.release_table_file);
+  consider(kReferencesFileName);
   consider(kManifestFileName);
   // A renamed letter's old file goes, unless something else uses it now
   // or another program changed it.
@@ -106,6 +116,8 @@ void AlphabetFiles::Wrote(const Document& doc, const std::string& file,
     }
   } else if (file == alphabet.release_table_file) {
     table_ = alphabet.release_table;
+  } else if (file == kReferencesFileName) {
+    references_ = doc.References();
   } else {
     for (const Letter& letter : alphabet.letters) {
       if (letter.file == file) gestures_[file] = letter.gesture;
@@ -121,6 +133,11 @@ AlphabetFiles::Outcome AlphabetFiles::Save(const Document& doc, bool overwrite) 
     outcome.problems.AddError(JoinPath(doc.dir(), doc.alphabet().release_table_file), 0,
                               "not written: the release table could not be read when "
                               "the alphabet was opened");
+  }
+  if (!references_readable_ && doc.References() != references_) {
+    outcome.problems.AddError(JoinPath(doc.dir(), kReferencesFileName), 0,
+                              "not written: the reference images could not be read when the "
+                              "alphabet was opened (mend or remove the file, then open it again)");
   }
   const std::vector<Change> plan = Plan(doc);
   if (!overwrite) {
@@ -182,6 +199,7 @@ void AlphabetFiles::KeepMine(const Document& doc, const std::vector<std::string>
 std::vector<std::unique_ptr<Command>> AlphabetFiles::Reload(const Document& doc,
                                                             const std::vector<std::string>& files,
                                                             const Alphabet& disk,
+                                                            const ReferenceImages& disk_references,
                                                             const FileStamps& stamps) {
   // Each command is made against the document as the ones before it leave
   // it, so that indices and undo values stay right.
@@ -218,6 +236,21 @@ std::vector<std::unique_ptr<Command>> AlphabetFiles::Reload(const Document& doc,
       add(ReplaceReleaseTable(scratch.alphabet().release_table, disk.release_table,
                               "Reload release table"));
       table_ = disk.release_table;
+    } else if (file == kReferencesFileName) {
+      const Document theirs(scratch.alphabet(), scratch.dir(), disk_references);
+      for (int i = 0; i < scratch.letter_count(); ++i) {
+        const ReferenceImage* ours = scratch.Reference(scratch.IdAt(i));
+        const ReferenceImage* disk_one = theirs.Reference(theirs.IdAt(i));
+        if ((ours == nullptr) == (disk_one == nullptr) && (ours == nullptr || *ours == *disk_one)) {
+          continue;
+        }
+        const auto value = [](const ReferenceImage* r) {
+          return r ? std::optional<ReferenceImage>(*r) : std::nullopt;
+        };
+        add(SetReference(scratch.IdAt(i), value(ours), value(disk_one), "Reload reference images"));
+      }
+      references_ = scratch.References();
+      references_readable_ = true;
     } else {
       const int ours = [&] {
         for (int i = 0; i < scratch.letter_count(); ++i) {

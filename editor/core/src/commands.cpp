@@ -141,6 +141,30 @@ class ReplaceSettingsCommand : public Command {
   std::string label_;
 };
 
+class SetReferenceCommand : public Command {
+ public:
+  SetReferenceCommand(LetterId letter, std::optional<ReferenceImage> before,
+                      std::optional<ReferenceImage> after, std::string label)
+      : letter_(letter),
+        before_(std::move(before)),
+        after_(std::move(after)),
+        label_(std::move(label)) {}
+  void Do(Document& doc) override { doc.SetReference(letter_, after_ ? &*after_ : nullptr); }
+  void Undo(Document& doc) override { doc.SetReference(letter_, before_ ? &*before_ : nullptr); }
+  std::string Label() const override { return label_; }
+  bool MergeWith(const Command& next) override {
+    const auto* other = dynamic_cast<const SetReferenceCommand*>(&next);
+    if (other == nullptr || other->letter_ != letter_ || other->label_ != label_) return false;
+    after_ = other->after_;
+    return true;
+  }
+
+ private:
+  LetterId letter_;
+  std::optional<ReferenceImage> before_, after_;
+  std::string label_;
+};
+
 class CompositeCommand : public Command {
  public:
   CompositeCommand(std::vector<std::unique_ptr<Command>> commands, std::string label)
@@ -262,6 +286,12 @@ std::unique_ptr<Command> ReplaceSettings(const Document& doc, const Alphabet& af
                                          std::string label) {
   return std::make_unique<ReplaceSettingsCommand>(SettingsOf(doc.alphabet()), SettingsOf(after),
                                                   std::move(label));
+}
+
+std::unique_ptr<Command> SetReference(LetterId letter, std::optional<ReferenceImage> before,
+                                      std::optional<ReferenceImage> after, std::string label) {
+  return std::make_unique<SetReferenceCommand>(letter, std::move(before), std::move(after),
+                                               std::move(label));
 }
 
 std::unique_ptr<Command> Composite(std::vector<std::unique_ptr<Command>> commands,

@@ -5,9 +5,13 @@
 
 namespace dactyl::editor {
 
-Document::Document(Alphabet alphabet, std::string dir)
+Document::Document(Alphabet alphabet, std::string dir, const ReferenceImages& references)
     : alphabet_(std::move(alphabet)), dir_(std::move(dir)) {
   for (size_t i = 0; i < alphabet_.letters.size(); ++i) ids_.push_back(next_id_++);
+  for (const LetterReference& r : references) {
+    const int i = alphabet_.FindLetter(r.letter);
+    if (i >= 0) SetReference(ids_[i], &r.reference);
+  }
 }
 
 int Document::IndexOf(LetterId id) const {
@@ -84,9 +88,34 @@ void Document::SetSettings(const Alphabet& settings) {
   alphabet_.release_table_file = settings.release_table_file;
 }
 
+void Document::SetReference(LetterId id, const ReferenceImage* reference) {
+  if (reference == nullptr) {
+    references_.erase(id);
+    return;
+  }
+  ReferenceImage r = *reference;
+  r.Clamp();
+  references_[id] = std::move(r);
+}
+
+const ReferenceImage* Document::Reference(LetterId id) const {
+  const auto it = references_.find(id);
+  return it == references_.end() || IndexOf(id) < 0 ? nullptr : &it->second;
+}
+
+ReferenceImages Document::References() const {
+  ReferenceImages list;
+  for (int i = 0; i < letter_count(); ++i) {
+    if (const ReferenceImage* r = Reference(ids_[i]))
+      list.push_back({alphabet_.letters[i].name, *r});
+  }
+  return list;
+}
+
 bool Document::operator==(const Document& o) const {
-  if (ids_ != o.ids_ || alphabet_.release_table != o.alphabet_.release_table ||
-      alphabet_.name != o.alphabet_.name || alphabet_.language != o.alphabet_.language ||
+  if (ids_ != o.ids_ || References() != o.References() ||
+      alphabet_.release_table != o.alphabet_.release_table || alphabet_.name != o.alphabet_.name ||
+      alphabet_.language != o.alphabet_.language ||
       alphabet_.handedness != o.alphabet_.handedness || alphabet_.timing != o.alphabet_.timing ||
       alphabet_.release_table_file != o.alphabet_.release_table_file ||
       alphabet_.letters.size() != o.alphabet_.letters.size()) {

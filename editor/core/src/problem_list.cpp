@@ -4,6 +4,7 @@
 #include <set>
 
 #include "dactyl/io/alphabet_io.h"
+#include "dactyl/io/reference_images_io.h"
 
 namespace dactyl::editor {
 
@@ -22,6 +23,18 @@ Problems CurrentProblems(const Problems& file_problems, const Alphabet& current,
                          const std::string& dir) {
   Problems problems = file_problems;
   problems.Append(ValidateAlphabet(current, dir));
+  return problems;
+}
+
+Problems ReferenceImageProblems(const Document& doc) {
+  Problems problems;
+  for (const LetterReference& r : doc.References()) {
+    const std::string why = ReferenceImageFileProblem(doc.dir(), r.reference.image);
+    if (!why.empty()) {
+      problems.AddError(JoinPath(doc.dir(), kReferencesFileName), 0,
+                        "letter '" + r.letter + "': " + why);
+    }
+  }
   return problems;
 }
 

@@ -58,12 +58,22 @@ bool Session::Open(std::string dir, std::string* why) {  // A copy: `dir` may be
     return false;
   }
   Alphabet alphabet = loaded.value ? std::move(*loaded.value) : Alphabet{};
-  doc_ = Document(alphabet, dir);
-  files_ = AlphabetFiles(doc_, std::move(stamps));
+  Result<ReferenceImages> references = LoadReferenceImages(dir, &stamps[kReferencesFileName]);
+  doc_ = Document(alphabet, dir, references.value.value_or(ReferenceImages{}));
+  files_ = AlphabetFiles(doc_, std::move(stamps), references.value.has_value());
   disk_changes_.clear();
   history_ = History();
   // The checks of the whole alphabet are made again on every rebuild.
   file_problems_ = WithoutWholeAlphabetChecks(loaded.problems, doc_.alphabet(), dir);
+  file_problems_.AppendAtMost(references.problems, kMaxProblemsPerFile);
+  for (const LetterReference& r : references.value.value_or(ReferenceImages{})) {
+    if (doc_.alphabet().FindLetter(r.letter) < 0) {
+      file_problems_.AddWarning(JoinPath(dir, kReferencesFileName), 0,
+                                "letter '" + r.letter +
+                                    "' is not in the alphabet: its reference image is ignored "
+                                    "(and left out when the references are next saved)");
+    }
+  }
   if (loaded.value) {
     LoadRecent();
     recent_.erase(std::remove(recent_.begin(), recent_.end(), dir), recent_.end());
@@ -159,7 +169,15 @@ bool Session::ReloadFromDisk(const std::vector<std::string>& files) {
   FileStamps stamps;
   Result<Alphabet> disk = LoadAlphabet(doc_.dir(), &stamps);
   if (!disk.value) return false;
-  std::vector<std::unique_ptr<Command>> reload = files_.Reload(doc_, files, *disk.value, stamps);
+  const Result<ReferenceImages> references =
+      LoadReferenceImages(doc_.dir(), &stamps[kReferencesFileName]);
+  // A sidecar that no longer reads is not taken as "no references".
+  std::vector<std::string> taken = files;
+  if (!references.value) {
+    taken.erase(std::remove(taken.begin(), taken.end(), kReferencesFileName), taken.end());
+  }
+  std::vector<std::unique_ptr<Command>> reload =
+      files_.Reload(doc_, taken, *disk.value, references.value.value_or(ReferenceImages{}), stamps);
   if (!reload.empty()) {
     Execute(Composite(std::move(reload), "Reload from disk"));
     history_.Seal();

@@ -7,7 +7,8 @@
 //
 // What a save promises (docs/robustness.md): every file is written
 // atomically, so each one on disk is either its old or its new version;
-// letter files and the release table are written before the manifest, and
+// letter files, the release table and the reference images' sidecar are
+// written before the manifest, and
 // when any of them fails the manifest is not written, so the manifest never
 // lists a letter whose file is missing; the outcome names every file
 // written and every file not written, with the reason.
@@ -29,8 +30,10 @@ namespace dactyl::editor {
 class AlphabetFiles {
  public:
   AlphabetFiles() = default;
-  // `doc` as just loaded from its folder; `stamps` from LoadAlphabet.
-  AlphabetFiles(const Document& doc, FileStamps stamps);
+  // `doc` as just loaded from its folder; `stamps` from LoadAlphabet, with
+  // that of references.json. `references_readable`: false when the sidecar
+  // exists but could not be read, which then is never written over.
+  AlphabetFiles(const Document& doc, FileStamps stamps, bool references_readable = true);
 
   // One file a save writes or removes.
   struct Change {
@@ -68,11 +71,14 @@ class AlphabetFiles {
   void KeepMine(const Document& doc, const std::vector<std::string>& files);
 
   // The commands that replace the author's version of `files` with the
-  // disk's (`disk`, loaded now with `stamps`), and take the disk's version
-  // as what the files hold. One undo step when executed together.
+  // disk's (`disk` and `disk_references`, loaded now with `stamps`), and
+  // take the disk's version as what the files hold. One undo step when
+  // executed together.
   std::vector<std::unique_ptr<Command>> Reload(const Document& doc,
                                                const std::vector<std::string>& files,
-                                               const Alphabet& disk, const FileStamps& stamps);
+                                               const Alphabet& disk,
+                                               const ReferenceImages& disk_references,
+                                               const FileStamps& stamps);
 
   // The text the file holds here (the author's version) and on disk now,
   // for showing the difference.
@@ -91,9 +97,11 @@ class AlphabetFiles {
   bool ChangedOnDisk(const std::string& dir, const std::string& file) const;
   void Wrote(const Document& doc, const std::string& file, const std::string& content);
 
-  Alphabet manifest_;                            // Settings and letter list, no gestures.
-  std::map<std::string, Gesture> gestures_;      // By file name.
-  ReleaseTable table_;                           // Empty when the file was missing.
+  Alphabet manifest_;                        // Settings and letter list, no gestures.
+  std::map<std::string, Gesture> gestures_;  // By file name.
+  ReleaseTable table_;                       // Empty when the file was missing.
+  ReferenceImages references_;               // Those of the document's letters.
+  bool references_readable_ = true;
   std::map<LetterId, std::string> files_by_id_;  // Each letter's file.
   FileStamps stamps_;
 };

@@ -6,6 +6,7 @@
 #define DACTYL_EDITOR_COMMAND_H_
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,11 @@ std::unique_ptr<Command> RenameLetter(const Document& doc, LetterId letter, std:
 // file to those of `after` (its letters are ignored).
 std::unique_ptr<Command> ReplaceSettings(const Document& doc, const Alphabet& after,
                                          std::string label);
+// Sets the letter's reference image (nullopt: none) from `before` to
+// `after`. Consecutive sets of the same letter with the same label (one
+// slider's drag) merge until the step is sealed.
+std::unique_ptr<Command> SetReference(LetterId letter, std::optional<ReferenceImage> before,
+                                      std::optional<ReferenceImage> after, std::string label);
 // Several commands as one undo step, done in order and undone in reverse.
 std::unique_ptr<Command> Composite(std::vector<std::unique_ptr<Command>> commands,
                                    std::string label);

@@ -1,13 +1,18 @@
 // SPDX-License-Identifier: MIT
 // The editor's document: one alphabet folder being edited. Knows nothing of
 // ImGui. Letters carry stable ids, so that commands keep addressing the
-// right letter when others are added, deleted or renamed.
+// right letter when others are added, deleted or renamed. Beside the
+// alphabet it holds each letter's reference image (the sidecar
+// references.json), by id: a renamed letter keeps its image, and a deleted
+// one gets it back with undo.
 #ifndef DACTYL_EDITOR_DOCUMENT_H_
 #define DACTYL_EDITOR_DOCUMENT_H_
 
+#include <map>
 #include <string>
 #include <vector>
 
+#include "dactyl/io/reference_images_io.h"
 #include "dactyl/motion/alphabet.h"
 #include "dactyl/problem.h"
 
@@ -18,8 +23,9 @@ using LetterId = int;
 class Document {
  public:
   Document() = default;
-  // Wraps a loaded alphabet; `dir` is where it is saved.
-  Document(Alphabet alphabet, std::string dir);
+  // Wraps a loaded alphabet; `dir` is where it is saved. References of
+  // letters the alphabet lacks are left out.
+  Document(Alphabet alphabet, std::string dir, const ReferenceImages& references = {});
 
   const Alphabet& alphabet() const { return alphabet_; }
   const std::string& dir() const { return dir_; }
@@ -46,6 +52,15 @@ class Document {
   // Takes the name, language, handedness, timing and release-table file of
   // `settings` (its letters are ignored).
   void SetSettings(const Alphabet& settings);
+  // Sets (or, with nullptr, removes) the letter's reference image, its
+  // numbers clamped to their ranges.
+  void SetReference(LetterId id, const ReferenceImage* reference);
+
+  // The letter's reference image, or nullptr.
+  const ReferenceImage* Reference(LetterId id) const;
+  // The references of the document's letters, by name, in the letters'
+  // order: what references.json holds.
+  ReferenceImages References() const;
 
   bool operator==(const Document& o) const;
   bool operator!=(const Document& o) const { return !(*this == o); }
@@ -54,6 +69,8 @@ class Document {
   Alphabet alphabet_;
   std::string dir_;
   std::vector<LetterId> ids_;  // Parallel to alphabet_.letters.
+  // Kept for deleted letters too (an undo brings them back with it).
+  std::map<LetterId, ReferenceImage> references_;
   LetterId next_id_ = 1;
 };
 
