@@ -12,6 +12,8 @@ add_library(dactyl_app STATIC
   src/output_caps.cpp
   src/player_state.cpp
   src/pose_renderer.cpp
+  src/reference_image_cache.cpp
+  src/reference_layout.cpp
   src/release_stats.cpp
   src/silhouettes.cpp
   src/viewport_pick.cpp

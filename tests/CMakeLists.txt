@@ -94,7 +94,8 @@ gtest_discover_tests(dactyl_editor_tests DISCOVERY_TIMEOUT 60)
 add_executable(dactyl_app_tests app/camera_mouse_tests.cpp app/framing_tests.cpp
   app/viewport_pick_tests.cpp
   app/load_report_tests.cpp
-  app/input_queue_tests.cpp app/options_tests.cpp app/release_stats_tests.cpp)
+  app/input_queue_tests.cpp app/options_tests.cpp app/reference_layout_tests.cpp
+  app/release_stats_tests.cpp)
 target_link_libraries(dactyl_app_tests PRIVATE dactyl_app_window GTest::gtest_main)
 target_include_directories(dactyl_app_tests PRIVATE support)
 target_compile_definitions(dactyl_app_tests PRIVATE

@@ -7,6 +7,7 @@ add_library(dactyl_gl STATIC
   src/hand_renderer.cpp
   src/gif_writer.cpp
   src/image.cpp
+  src/image_quad.cpp
   src/offscreen_target.cpp
   src/shader.cpp
   src/text_raster.cpp

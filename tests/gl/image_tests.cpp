@@ -31,6 +31,21 @@ TEST(ImageTest, ReadingAMissingOrBrokenPngIsAnError) {
   EXPECT_NE(r.problems[0].message.find("not a readable image"), std::string::npos);
 }
 
+TEST(ImageTest, ReadsAJpegAndShrinksKeepingTheAspect) {
+  const Result<Image> jpeg = ReadImage(testing::TestData("reference/letter_a.jpg"));
+  ASSERT_TRUE(jpeg.ok()) << jpeg.problems.ToString();
+  EXPECT_EQ(jpeg.value->width, 240);
+  EXPECT_EQ(jpeg.value->height, 320);
+  const Image small = Downscaled(*jpeg.value, 80);
+  EXPECT_EQ(small.width, 60);
+  EXPECT_EQ(small.height, 80);
+  EXPECT_EQ(Downscaled(*jpeg.value, 400).rgba, jpeg.value->rgba);
+  // A box of four pixels averages them.
+  Image four(2, 2, 0x000000ff);
+  four.Pixel(1, 1)[0] = 200;
+  EXPECT_EQ(Downscaled(four, 1).Pixel(0, 0)[0], 50);
+}
+
 TEST(ImageTest, CompareCountsPixelsOverTheTolerance) {
   Image a(10, 10, 0x808080ff), b = a;
   b.Pixel(1, 1)[1] += 5;

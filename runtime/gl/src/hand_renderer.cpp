@@ -397,6 +397,16 @@ void HandRenderer::DrawBackground() {
   glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
+void HandRenderer::ClearInto(int x, int y, int width, int height) {
+  glViewport(x, y, width, height);
+  glScissor(x, y, width, height);
+  glEnable(GL_SCISSOR_TEST);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  DrawBackground();
+  glBindVertexArray(0);
+  glDisable(GL_SCISSOR_TEST);
+}
+
 void HandRenderer::DrawInto(const Transform* nodes, const Camera& camera, int x, int y, int width,
                             int height, const RenderOptions& options) {
   glViewport(x, y, width, height);

@@ -33,14 +33,20 @@ Problems WritePng(const std::string& path, const Image& image) {
   return WriteFileAtomic(path, bytes);
 }
 
-Result<Image> ReadPng(const std::string& path) {
+Result<Image> ReadImage(const std::string& path) {
   Result<Image> result;
   std::string bytes;
   if (!ReadFile(path, &bytes, &result.problems)) return result;
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const int size = static_cast<int>(bytes.size());
   int w = 0, h = 0, channels = 0;
-  unsigned char* pixels =
-      stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
-                            static_cast<int>(bytes.size()), &w, &h, &channels, 4);
+  if (stbi_info_from_memory(data, size, &w, &h, &channels) && int64_t(w) * h > kMaxImagePixels) {
+    result.problems.AddError(path, 0,
+                             "the image is " + std::to_string(w) + "x" + std::to_string(h) +
+                                 " pixels; at most 100 megapixels are read");
+    return result;
+  }
+  unsigned char* pixels = stbi_load_from_memory(data, size, &w, &h, &channels, 4);
   if (pixels == nullptr) {
     result.problems.AddError(path, 0,
                              std::string("not a readable image: ") + stbi_failure_reason());
@@ -53,6 +59,28 @@ Result<Image> ReadPng(const std::string& path) {
   stbi_image_free(pixels);
   result.value = std::move(image);
   return result;
+}
+
+Image Downscaled(const Image& image, int max_side) {
+  const int longer = std::max(image.width, image.height);
+  if (longer <= max_side || max_side <= 0) return image;
+  const double f = double(longer) / max_side;
+  Image out(std::max(1, int(image.width / f)), std::max(1, int(image.height / f)));
+  for (int y = 0; y < out.height; ++y) {
+    const int y0 = int(y * f), y1 = std::max(y0 + 1, std::min(image.height, int((y + 1) * f)));
+    for (int x = 0; x < out.width; ++x) {
+      const int x0 = int(x * f), x1 = std::max(x0 + 1, std::min(image.width, int((x + 1) * f)));
+      uint32_t sum[4] = {0, 0, 0, 0};
+      for (int sy = y0; sy < y1; ++sy) {
+        for (int sx = x0; sx < x1; ++sx) {
+          for (int c = 0; c < 4; ++c) sum[c] += image.Pixel(sx, sy)[c];
+        }
+      }
+      const uint32_t n = uint32_t(y1 - y0) * uint32_t(x1 - x0);
+      for (int c = 0; c < 4; ++c) out.Pixel(x, y)[c] = uint8_t((sum[c] + n / 2) / n);
+    }
+  }
+  return out;
 }
 
 ImageDifference CompareImages(const Image& a, const Image& b, int tolerance) {

@@ -64,6 +64,12 @@ class HandRenderer {
   void DrawInto(const Transform* nodes, const Camera& camera, int x, int y, int width, int height,
                 const RenderOptions& options);
 
+  // Clears the rectangle (x, y, width, height) of the framebuffer (GL's
+  // bottom-left origin) to the background gradient, as DrawInto does
+  // before the hand: what goes between the two (an image behind the hand)
+  // is then drawn, and the hand over it with options.background false.
+  void ClearInto(int x, int y, int width, int height);
+
   // Tints node `node`: rgb is the colour, a how strongly it replaces the
   // skin (0 none, 1 fully). On the skin a vertex takes the weighted blend of
   // the tints of the nodes its joints stand for (TintNodes).

@@ -23,9 +23,20 @@ struct Image {
   const uint8_t* Pixel(int x, int y) const { return &rgba[(size_t(y) * width + x) * 4]; }
 };
 
+// The most pixels an image read may have (a 100-megapixel photo: 400 MB
+// decoded); a larger one is refused before it is decoded.
+inline constexpr int64_t kMaxImagePixels = 100'000'000;
+
 // Writes a PNG atomically (temporary file, then rename).
 Problems WritePng(const std::string& path, const Image& image);
-Result<Image> ReadPng(const std::string& path);
+// Reads a PNG or JPEG (any format stb_image reads); an error naming the
+// path when it cannot, or when it has more than kMaxImagePixels.
+Result<Image> ReadImage(const std::string& path);
+inline Result<Image> ReadPng(const std::string& path) { return ReadImage(path); }
+
+// `image` shrunk (averaging boxes of pixels) so that neither side exceeds
+// `max_side`, its aspect kept; a copy when it already fits.
+Image Downscaled(const Image& image, int max_side);
 
 struct ImageDifference {
   bool same_size = false;
