@@ -8,6 +8,7 @@ add_executable(dactyl-editor
   app/editor_app.cpp
   app/main.cpp
   app/menus.cpp
+  app/reference_images.cpp
   app/shortcuts.cpp
   app/word_export.cpp
   panels/alphabet_panel.cpp
@@ -15,6 +16,7 @@ add_executable(dactyl-editor
   panels/input_string.cpp
   panels/phase_panel.cpp
   panels/problems_panel.cpp
+  panels/reference_panel.cpp
   panels/release_panel.cpp
   panels/timeline_panel.cpp
   panels/viewport_panel.cpp

@@ -157,6 +157,13 @@ add_test(NAME editor_import_pose_through_real_input
           ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd
           ${CMAKE_CURRENT_SOURCE_DIR}/data/landmarks/W_world.json)
 set_tests_properties(editor_import_pose_through_real_input PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+add_test(NAME editor_reference_image_through_real_input
+  COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_reference_image_test.sh
+          $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture
+          ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/reference/letter_a.png)
+set_tests_properties(editor_reference_image_through_real_input PROPERTIES
+  TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME gif_frame_count_is_one_rule
   COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/gif_frame_count_test.sh
           $<TARGET_FILE:dactyl> $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)

@@ -147,6 +147,7 @@ void EditorApp::Recheck() {
   collisions_->Edited(doc().alphabet());
   since_change_ = 0;
   state_.Clamp(doc());
+  if (ReferencedImagesChanged()) RebuildProblems();
 }
 
 void EditorApp::FinishCollisionCheck() {
@@ -156,6 +157,7 @@ void EditorApp::FinishCollisionCheck() {
 
 void EditorApp::RebuildProblems() {
   problems_ = CurrentProblems(session_.file_problems(), doc().alphabet(), doc().dir());
+  problems_.Append(ReferenceProblems());
   problems_.Append(collisions_->problems());
 }
 
@@ -187,7 +189,7 @@ void EditorApp::AdvancePlayback(float dt) {
   if (state_.letter != framed_letter_ || state_.left_hand != framed_left_) FrameLetter();
   preview_.Advance(doc(), state_, session_.changes(), dt);
   since_change_ += dt;
-  if (collisions_->Poll()) RebuildProblems();
+  if (collisions_->Poll() || ReferencedImagesChanged()) RebuildProblems();
   if (collisions_->due() && since_change_ > 0.3f) collisions_->Start(doc().alphabet());
 }
 

@@ -4,7 +4,8 @@
 // state and the hand; panels (editor/panels/) draw from it and ask it for
 // changes through Execute(). Its members are defined by idea, one file
 // each: editor_app.cpp (the frame, the session's glue, the word export),
-// menus.cpp, dialogs.cpp, shortcuts.cpp and ../panels/viewport_panel.cpp.
+// menus.cpp, dialogs.cpp, shortcuts.cpp, reference_images.cpp and
+// ../panels/viewport_panel.cpp.
 #ifndef DACTYL_EDITOR_APP_EDITOR_APP_H_
 #define DACTYL_EDITOR_APP_EDITOR_APP_H_
 
@@ -16,6 +17,8 @@
 #include "dactyl/app/camera_mouse.h"
 #include "dactyl/app/options.h"
 #include "dactyl/app/player_state.h"
+#include "dactyl/app/reference_image_cache.h"
+#include "dactyl/app/reference_layout.h"
 #include "dactyl/editor/collision_check.h"
 #include "dactyl/editor/editor_state.h"
 #include "dactyl/editor/preview.h"
@@ -37,6 +40,12 @@ struct PanelText {
   std::string letter_name;      // The add, rename and duplicate letter popups.
   std::string word_file;        // The word preview's text file field,
   std::string word_file_error;  // and why that file did not load.
+  // The reference image's path field: what it holds, for which letter,
+  // the document's image it last showed, and why a typed path was refused.
+  std::string reference_path;
+  LetterId reference_letter = -1;
+  std::string reference_shown;
+  std::string reference_error;
 };
 
 class EditorApp {
@@ -137,10 +146,18 @@ class EditorApp {
   void set_initial_tab(std::string tab) { initial_tab_ = std::move(tab); }
 
   // The viewport rectangle (pixels, top-left origin) the layout leaves.
-  struct Rect {
-    float x = 0, y = 0, w = 0, h = 0;
-  };
+  using Rect = app::PixelRect;
   Rect viewport() const { return viewport_; }
+
+  // The selected letter's reference image (reference_images.cpp): the
+  // file at `typed` (absolute, or relative to the alphabet folder or else
+  // to the current folder), kept relative to the alphabet folder, as one
+  // undoable step. False, with the reason in the panel's field and the
+  // status line, when it is no PNG or JPEG that can be shown.
+  bool LoadReferenceImage(const std::string& typed);
+  // Sets or removes (nullopt) the selected letter's reference; slider
+  // drags of one `label` merge until the history is sealed.
+  void SetReference(std::optional<ReferenceImage> after, const std::string& label);
 
  private:
   // After every edit, undo and redo (Session's on_change).
@@ -157,6 +174,17 @@ class EditorApp {
   void DrawMenuBar();
   // What the viewport plays, in its top-left corner (viewport_panel.cpp).
   void DrawViewportCaption();
+  // The reference image of the letter the viewport shows, or nullptr; and
+  // where it and the hand go (reference_images.cpp).
+  const ReferenceImage* ShownReference() const;
+  app::ReferenceLayout ShownReferenceLayout() const;
+  // Draws the shown letter's reference image into the framebuffer, over
+  // the background and under the hand (reference_images.cpp).
+  void DrawReferenceImage(const ReferenceImage& reference, int framebuffer_height);
+  // The reference images' problems for RebuildProblems; true when the
+  // images referenced changed since last asked (Recheck).
+  Problems ReferenceProblems() const;
+  bool ReferencedImagesChanged();
   // Every modal dialog (dialogs.cpp).
   void DrawDialogs();
   void DrawNewAlphabetDialog();
@@ -190,6 +218,9 @@ class EditorApp {
   GifExport gif_;
   std::string status_;
   Rect viewport_;
+  app::ReferenceImageCache reference_images_;
+  int reference_generation_ = 0;   // Of reference_images_ when last listed.
+  std::string referenced_images_;  // Letters and images, when last listed.
   app::CameraMouse camera_mouse_;
   // The viewport's posing drag (viewport_panel.cpp).
   struct PoseDrag {

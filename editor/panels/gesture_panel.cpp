@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The phases of the selected letter: select, add, duplicate, delete, move,
-// reset to rest, copy and paste.
+// reset to rest, copy and paste; under them its reference image.
 #include <string>
 
 #include "../app/editor_app.h"
@@ -98,6 +98,7 @@ void DrawGesturePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
     edit(after, "Paste phase", p);
   }
   ImGui::EndDisabled();
+  DrawReferenceImageSection(app);
   ImGui::End();
 }
 

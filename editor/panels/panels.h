@@ -14,6 +14,9 @@ class EditorApp;
 
 void DrawAlphabetPanel(EditorApp& app, ImVec2 pos, ImVec2 size);
 void DrawGesturePanel(EditorApp& app, ImVec2 pos, ImVec2 size);
+// The selected letter's reference image, drawn into the Gesture panel
+// (reference_panel.cpp).
+void DrawReferenceImageSection(EditorApp& app);
 void DrawProblemsPanel(EditorApp& app, ImVec2 pos, ImVec2 size);
 // The tabbed windows (workspace_tabs.cpp): right, the phase sliders or the
 // release table; bottom, the letter's timeline or the word preview. The

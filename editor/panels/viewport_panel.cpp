@@ -5,7 +5,8 @@
 // and zooms the camera. What plays is the preview's (editor/core
 // preview.h); a running GIF export renders its frames here too. Over a
 // letter's still phase a left drag on a part poses it by inverse
-// kinematics.
+// kinematics. A letter's reference image goes behind the hand or beside
+// it (reference_images.cpp).
 #include <imgui.h>
 
 #include <algorithm>
@@ -37,8 +38,11 @@ bool EditorApp::PhaseShownStill() const {
 }
 
 void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
-  const Rect& v = viewport_;
-  const bool inside =
+  // The hand's part of the viewport (its left half beside an image).
+  const Rect v = ShownReferenceLayout().hand;
+  const bool inside = mouse.x >= viewport_.x && mouse.x < viewport_.x + viewport_.w &&
+                      mouse.y >= viewport_.y && mouse.y < viewport_.y + viewport_.h;
+  const bool on_hand =
       mouse.x >= v.x && mouse.x < v.x + v.w && mouse.y >= v.y && mouse.y < v.y + v.h;
   const bool free_mouse = inside && !ImGui::GetIO().WantCaptureMouse && !DialogOpen();
   const bool pressed = mouse.left && !left_before_;
@@ -89,9 +93,9 @@ void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
     return;
   }
   Vec3 grabbed{};
-  const int capsule =
-      free_mouse ? app::PickCapsule(review().collisions(), nodes.data(), ray, nullptr, &grabbed)
-                 : -1;
+  const int capsule = free_mouse && on_hand ? app::PickCapsule(review().collisions(), nodes.data(),
+                                                               ray, nullptr, &grabbed)
+                                            : -1;
   if (capsule >= 0) {
     const int node = review().collisions().capsules()[capsule].node;
     if (!IkDofs(model_, node, false).empty()) hover_node_ = node;  // Not the forearm.
@@ -165,14 +169,28 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
                          {0.95f, 0.12f, 0.08f, 0.75f});
     }
   }
-  // The viewport in framebuffer pixels, GL's bottom-left origin.
+  // The viewport and the hand's part of it in framebuffer pixels, GL's
+  // bottom-left origin.
   const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
-  const int x = int(viewport_.x * scale.x);
-  const int w = int(viewport_.w * scale.x);
-  const int h = int(viewport_.h * scale.y);
-  const int y = fb_height - int((viewport_.y + viewport_.h) * scale.y);
-  if (w <= 0 || h <= 0 || x + w > fb_width) return;
+  const auto framebuffer = [&](const Rect& r, int* rx, int* ry, int* rw, int* rh) {
+    *rx = int(r.x * scale.x);
+    *rw = int(r.w * scale.x);
+    *rh = int(r.h * scale.y);
+    *ry = fb_height - int((r.y + r.h) * scale.y);
+  };
+  int vx, vy, vw, vh;
+  framebuffer(viewport_, &vx, &vy, &vw, &vh);
+  if (vw <= 0 || vh <= 0 || vx + vw > fb_width) return;
+  const ReferenceImage* reference = shown == Workspace::kLetter ? ShownReference() : nullptr;
+  int x = vx, y = vy, w = vw, h = vh;
   gl::RenderOptions options;
+  if (reference != nullptr) {
+    // The background, the image, then the hand over it.
+    renderer_->ClearInto(vx, vy, vw, vh);
+    DrawReferenceImage(*reference, fb_height);
+    framebuffer(ShownReferenceLayout().hand, &x, &y, &w, &h);
+    options.background = false;
+  }
   options.skeleton = options.joint_axes = state_.skeleton;
   options.mirror = state_.left_hand;
   options.segments = state_.segments;
