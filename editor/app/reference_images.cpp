@@ -113,8 +113,12 @@ Problems EditorApp::ReferenceProblems() const {
   Problems problems = ReferenceImageProblems(doc());
   for (const LetterReference& r : doc().References()) {
     const std::string path = ReferenceImagePath(doc().dir(), r.reference.image);
+    // As the file checks say it: which letter, which image, what is wrong.
     for (const Problem& p : reference_images_.problems()) {
-      if (p.path == path) problems.Add(p);
+      if (p.path != path) continue;
+      problems.AddError(
+          JoinPath(doc().dir(), kReferencesFileName), 0,
+          "letter '" + r.letter + "': image '" + r.reference.image + "' " + p.message);
     }
   }
   return problems;

@@ -54,7 +54,8 @@ void DrawReferenceImageSection(EditorApp& app) {
   const bool entered = InputString("##path", "PNG or JPEG file", &text.reference_path,
                                    ImGuiInputTextFlags_EnterReturnsTrue);
   if (!ImGui::IsItemActive() && text.reference_shown != image) follow();
-  if (entered || ImGui::Button("Load")) app.LoadReferenceImage(text.reference_path);
+  const bool load = ImGui::Button("Load");  // Drawn on Enter's frame too.
+  if (entered || load) app.LoadReferenceImage(text.reference_path);
   ImGui::SameLine();
   ImGui::BeginDisabled(reference == nullptr);
   if (ImGui::Button("Clear")) {

@@ -26,6 +26,13 @@ namespace dactyl::editor {
 void EditorApp::DrawViewportCaption() {
   const std::string caption = preview_.Caption(doc(), state_);
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  // A reference image beside the hand: a thin line between the two.
+  if (const ReferenceImage* r = ShownReference();
+      r && r->placement == ReferencePlacement::kBeside) {
+    const float x = ShownReferenceLayout().area.x;
+    draw->AddLine(ImVec2(x, viewport_.y), ImVec2(x, viewport_.y + viewport_.h),
+                  IM_COL32(120, 128, 140, 160));
+  }
   const ImVec2 at(viewport_.x + 10, viewport_.y + 8);
   const ImVec2 size = ImGui::CalcTextSize(caption.c_str());
   draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
