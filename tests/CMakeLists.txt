@@ -79,7 +79,8 @@ target_compile_definitions(dactyl_gl_tests PRIVATE
 gtest_discover_tests(dactyl_gl_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(dactyl_editor_tests editor/alphabet_files_tests.cpp editor/collision_check_tests.cpp
-  editor/pose_import_tests.cpp editor/pose_presets_tests.cpp editor/problem_list_tests.cpp editor/preview_tests.cpp
+  editor/pose_import_tests.cpp editor/pose_presets_tests.cpp editor/problem_list_tests.cpp
+  editor/preview_tests.cpp editor/reference_images_tests.cpp
   editor/session_tests.cpp
   editor/history_tests.cpp editor/release_review_tests.cpp editor/release_tuner_tests.cpp
   editor/review_worker_tests.cpp)
@@ -94,7 +95,8 @@ gtest_discover_tests(dactyl_editor_tests DISCOVERY_TIMEOUT 60)
 add_executable(dactyl_app_tests app/camera_mouse_tests.cpp app/framing_tests.cpp
   app/viewport_pick_tests.cpp
   app/load_report_tests.cpp
-  app/input_queue_tests.cpp app/options_tests.cpp app/release_stats_tests.cpp)
+  app/input_queue_tests.cpp app/options_tests.cpp app/reference_layout_tests.cpp
+  app/release_stats_tests.cpp)
 target_link_libraries(dactyl_app_tests PRIVATE dactyl_app_window GTest::gtest_main)
 target_include_directories(dactyl_app_tests PRIVATE support)
 target_compile_definitions(dactyl_app_tests PRIVATE
@@ -160,6 +162,13 @@ add_test(NAME editor_import_pose_through_real_input
           ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd
           ${CMAKE_CURRENT_SOURCE_DIR}/data/landmarks/W_world.json)
 set_tests_properties(editor_import_pose_through_real_input PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+add_test(NAME editor_reference_image_through_real_input
+  COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_reference_image_test.sh
+          $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture
+          ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/reference/letter_a.png)
+set_tests_properties(editor_reference_image_through_real_input PROPERTIES
+  TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME gif_frame_count_is_one_rule
   COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/gif_frame_count_test.sh
           $<TARGET_FILE:dactyl> $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The phases of the selected letter: select, add, duplicate, delete, move,
 // reset to rest, copy and paste (whole, or one part of the hand), presets,
-// tuning the release.
+// tuning the release; under them its reference image.
 #include <string>
 
 #include "../app/editor_app.h"
@@ -139,6 +139,7 @@ void DrawGesturePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
     ImGui::SameLine();
     ImGui::TextDisabled("tuning...");
   }
+  DrawReferenceImageSection(app);
   ImGui::End();
 }
 
