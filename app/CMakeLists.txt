@@ -30,6 +30,7 @@ add_library(dactyl_app_window STATIC
   src/window/app_window.cpp
   src/window/camera_mouse.cpp
   src/window/input_queue.cpp
+  src/window/orientation_gizmo.cpp
   src/window/text_strip.cpp
 )
 target_include_directories(dactyl_app_window PUBLIC include)

@@ -93,6 +93,7 @@ gtest_discover_tests(dactyl_editor_tests DISCOVERY_TIMEOUT 60)
 
 # The shared layer (app/), without a window.
 add_executable(dactyl_app_tests app/camera_mouse_tests.cpp app/framing_tests.cpp
+  app/orientation_gizmo_tests.cpp
   app/viewport_pick_tests.cpp
   app/load_report_tests.cpp
   app/input_queue_tests.cpp app/options_tests.cpp app/reference_layout_tests.cpp

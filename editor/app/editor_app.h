@@ -104,8 +104,15 @@ class EditorApp {
   bool close_allowed() const { return close_allowed_; }
 
   void Execute(std::unique_ptr<Command> command) { session_.Execute(std::move(command)); }
-  void Undo() { session_.Undo(); }
-  void Redo() { session_.Redo(); }
+  // Each selects what the step changed (EditorState::SelectTouched).
+  void Undo() {
+    Command::Touched touched;
+    if (session_.Undo(&touched)) state_.SelectTouched(doc(), touched);
+  }
+  void Redo() {
+    Command::Touched touched;
+    if (session_.Redo(&touched)) state_.SelectTouched(doc(), touched);
+  }
 
   const Document& doc() const { return session_.doc(); }
   History& history() { return session_.history(); }

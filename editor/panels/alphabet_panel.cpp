@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The letters of the alphabet, unsaved ones marked.
+// The letters of the alphabet, unsaved ones marked; the arrow keys move
+// between them.
+#include <algorithm>
 #include <cctype>
 #include <string>
 
@@ -99,6 +101,27 @@ void LetterActions(EditorApp& app) {
   ImGui::EndDisabled();
 }
 
+// Selects letter `id` as a click on it does: its hold, from the start.
+void SelectLetter(EditorApp& app, LetterId id) {
+  EditorState& state = app.state();
+  state.letter = id;
+  state.ShowLetter();
+  state.phase = std::max(0, app.doc().FindLetter(id)->gesture.HoldIndex());
+  state.time = 0;
+}
+
+// The arrow keys while the panel has the focus (and no text field): left
+// and right step one letter, up and down one row of `columns`.
+int ArrowStep(int columns) {
+  if (!ImGui::IsWindowFocused() || ImGui::GetIO().WantTextInput) return 0;
+  auto pressed = [](ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); };
+  if (pressed(ImGuiKey_LeftArrow)) return -1;
+  if (pressed(ImGuiKey_RightArrow)) return 1;
+  if (pressed(ImGuiKey_UpArrow)) return -columns;
+  if (pressed(ImGuiKey_DownArrow)) return columns;
+  return 0;
+}
+
 }  // namespace
 
 void DrawAlphabetPanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
@@ -119,18 +142,18 @@ void DrawAlphabetPanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
     if (app.LetterDirty(id)) label += "*";
     if (!letter.loaded) label += "!";
     const bool selected = app.state().letter == id;
-    if (ImGui::Selectable(label.c_str(), selected, 0, ImVec2(cell, cell))) {
-      app.state().letter = id;
-      app.state().ShowLetter();
-      app.state().phase = std::max(0, letter.gesture.HoldIndex());
-      app.state().time = 0;
-    }
+    if (ImGui::Selectable(label.c_str(), selected, 0, ImVec2(cell, cell))) SelectLetter(app, id);
     if (ImGui::IsItemHovered()) {
       ImGui::SetTooltip("%s (%s)%s", letter.name.c_str(), letter.file.c_str(),
                         letter.loaded ? "" : " — failed to load, see Problems");
     }
     ImGui::PopID();
     if ((i + 1) % columns != 0) ImGui::SameLine();
+  }
+  const int step = ArrowStep(columns);
+  const int at = doc.IndexOf(app.state().letter);
+  if (step != 0 && at >= 0) {
+    SelectLetter(app, doc.IdAt(std::clamp(at + step, 0, doc.letter_count() - 1)));
   }
   ImGui::End();
 }

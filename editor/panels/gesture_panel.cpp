@@ -2,6 +2,7 @@
 // The phases of the selected letter: select, add, duplicate, delete, move,
 // reset to rest, copy and paste (whole, or one part of the hand), presets,
 // tuning the release; under them its reference image.
+#include <algorithm>
 #include <string>
 
 #include "../app/editor_app.h"
@@ -33,6 +34,17 @@ void DrawGesturePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
       state.ShowLetter();
     }
     ImGui::PopID();
+  }
+  // Up and down step through the phases while the panel has the focus.
+  if (ImGui::IsWindowFocused() && !ImGui::GetIO().WantTextInput) {
+    const int last = static_cast<int>(g.phases.size()) - 1;
+    int step = 0;
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_UpArrow))) step = -1;
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_DownArrow))) step = 1;
+    if (step != 0) {
+      state.phase = std::clamp(state.phase + step, 0, last);
+      state.ShowLetter();
+    }
   }
   ImGui::Separator();
   const int p = state.phase;

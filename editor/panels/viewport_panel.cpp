@@ -15,6 +15,7 @@
 #include <string>
 
 #include "../app/editor_app.h"
+#include "dactyl/app/orientation_gizmo.h"
 #include "dactyl/app/viewport_pick.h"
 #include "dactyl/model/dof.h"
 #include "dactyl/model/forward_kinematics.h"
@@ -38,6 +39,10 @@ void EditorApp::DrawViewportCaption() {
   draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
                       IM_COL32(255, 255, 255, 190), 3);
   draw->AddText(at, IM_COL32(30, 32, 36, 255), caption.c_str());
+  // Which way is up, the thumb side and the viewer, bottom left.
+  const float gizmo = 84;
+  app::DrawOrientationGizmo(draw, camera_, state_.left_hand, viewport_.x + 8,
+                            viewport_.y + viewport_.h - gizmo - 8, gizmo);
 }
 
 bool EditorApp::PhaseShownStill() const {

@@ -17,6 +17,16 @@
 namespace dactyl::editor {
 namespace {
 
+// `text` with every % doubled, to stand in a printf format.
+std::string Escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    out += c;
+    if (c == '%') out += '%';
+  }
+  return out;
+}
+
 // "L, 3 of 5: hold 0.14 s at 1.02 s, 0.21 s into it, then a partial
 // release (thumb)": the times of letter `i` of the spelled word.
 std::string LetterTimes(const Alphabet& alphabet, const Timeline& t, int i) {
@@ -65,12 +75,19 @@ void DrawWordPreview(EditorApp& app) {
   const Timeline& t = word.spelled().timeline;
   const float duration = t.Duration();
   const int letters = static_cast<int>(t.letters.size());
-  // The scrubber: dragging it moves the playhead (and shows the word).
-  char format[96];
-  std::snprintf(format, sizeof format, "%%.2f s of %.2f s · %d letters", duration, letters);
-  if (duration > 0 && letters > 0) {
+  Phase pose;
+  const TimelineSample sample = word.Sample(&pose);
+  // The scrubber: dragging it moves the playhead (and shows the word). It
+  // reads the time and the current letter's hold: "0.78 / 2.86 s · L 3 of
+  // 6, hold 0.14 s".
+  char format[128];
+  std::snprintf(format, sizeof format, "%%.2f / %.2f s", duration);
+  if (!word.text().empty() && sample.letter >= 0 && sample.letter < letters) {
+    const TimelineLetter& l = t.letters[sample.letter];
     const size_t used = std::strlen(format);
-    std::snprintf(format + used, sizeof format - used, " · %.1f/s", letters / duration);
+    std::snprintf(format + used, sizeof format - used, " · %s %d of %d, hold %.2f s",
+                  Escaped(app.doc().alphabet().letters[l.letter_id].name).c_str(),
+                  sample.letter + 1, letters, l.hold_end - l.hold_start);
   }
   ImGui::SetNextItemWidth(-1);
   float at = word.time();
@@ -80,9 +97,11 @@ void DrawWordPreview(EditorApp& app) {
     state.workspace = Workspace::kWord;
   }
   ImGui::EndDisabled();
+  if (duration > 0 && ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("%d letters in %.2f s (%.1f letters/s)", letters, duration,
+                      letters / duration);
+  }
 
-  Phase pose;
-  const TimelineSample sample = word.Sample(&pose);
   ImGui::PushStyleColor(ImGuiCol_ChildBg, IM_COL32(250, 250, 252, 255));
   ImGui::BeginChild(
       "strip", ImVec2(0, ImGui::GetTextLineHeight() + 8 + 2 * ImGui::GetStyle().WindowPadding.y),
@@ -100,11 +119,6 @@ void DrawWordPreview(EditorApp& app) {
   }
   ImGui::EndChild();
   ImGui::PopStyleColor();
-  if (!word.text().empty() && sample.letter >= 0) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-    ImGui::TextWrapped("%s", LetterTimes(app.doc().alphabet(), t, sample.letter).c_str());
-    ImGui::PopStyleColor();
-  }
   if (!word.spelled().skipped.empty()) {
     ImGui::TextDisabled("struck through: not in this alphabet");
   }

@@ -36,6 +36,51 @@ TEST(EditorStateTest, TheViewportFollowsTheTabTurnedToLastAndTheEditedLetter) {
   EXPECT_EQ(frame(false, false), Workspace::kLetter);
 }
 
+TEST(HistoryTest, UndoAndRedoSelectWhatTheyChanged) {
+  Document doc = FixtureDocument();
+  History history;
+  EditorState state;
+  const LetterId a = doc.IdAt(0), c = doc.IdAt(2);
+  // A slider on A's phase 2, a phase of C inserted, C deleted.
+  history.Execute(doc, SetDof(a, 1, static_cast<int>(Dof::kWristX), 0, 20));
+  history.Seal();
+  const Gesture before = doc.FindLetter(c)->gesture;
+  Gesture inserted = before;
+  inserted.phases.insert(inserted.phases.begin() + 1, Phase{});
+  history.Execute(doc, ReplaceGesture(c, before, inserted, "Insert phase"));
+  history.Execute(doc, DeleteLetter(doc, c));
+  state.letter = doc.IdAt(0);
+  state.phase = 0;
+  auto undo = [&] {
+    Command::Touched touched;
+    EXPECT_TRUE(history.Undo(doc, &touched));
+    state.SelectTouched(doc, touched);
+  };
+  auto redo = [&] {
+    Command::Touched touched;
+    EXPECT_TRUE(history.Redo(doc, &touched));
+    state.SelectTouched(doc, touched);
+  };
+  undo();  // C is back: it is selected.
+  EXPECT_EQ(state.letter, c);
+  undo();  // The inserted phase goes: the phase now at its place.
+  EXPECT_EQ(state.letter, c);
+  EXPECT_EQ(state.phase, 1);
+  undo();  // A's wrist, on phase 2.
+  EXPECT_EQ(state.letter, a);
+  EXPECT_EQ(state.phase, 1);
+  state.workspace = Workspace::kWord;
+  redo();
+  EXPECT_EQ(state.letter, a);
+  EXPECT_EQ(state.workspace, Workspace::kLetter);  // Shown, whatever tab was open.
+  redo();                                          // The inserted phase, selected.
+  EXPECT_EQ(state.letter, c);
+  EXPECT_EQ(state.phase, 1);
+  redo();  // C deleted: the selection falls back to a letter that exists.
+  EXPECT_NE(doc.FindLetter(state.letter), nullptr);
+  EXPECT_NE(state.letter, c);
+}
+
 TEST(HistoryTest, AValuePastItsLimitIsTakenAsTheLimit) {
   Document doc = FixtureDocument();
   History history;

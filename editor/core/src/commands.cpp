@@ -15,6 +15,7 @@ class SetDofCommand : public Command {
   void Undo(Document& doc) override { doc.SetPhaseValue(letter_, phase_, dof_, before_); }
   // The slider's own name: "Undo Index PIP flexion".
   std::string Label() const override { return std::string(GetDofInfo(dof_).label); }
+  Touched TouchedBy(bool) const override { return {letter_, phase_}; }
   bool MergeWith(const Command& next) override {
     const auto* other = dynamic_cast<const SetDofCommand*>(&next);
     if (other == nullptr || other->letter_ != letter_ || other->phase_ != phase_ ||
@@ -40,6 +41,7 @@ class SetPhaseCommand : public Command {
   void Do(Document& doc) override { Set(doc, after_); }
   void Undo(Document& doc) override { Set(doc, before_); }
   std::string Label() const override { return label_; }
+  Touched TouchedBy(bool) const override { return {letter_, phase_}; }
   bool MergeWith(const Command& next) override {
     const auto* other = dynamic_cast<const SetPhaseCommand*>(&next);
     if (other == nullptr || other->letter_ != letter_ || other->phase_ != phase_) return false;
@@ -67,6 +69,18 @@ class ReplaceGestureCommand : public Command {
   void Do(Document& doc) override { doc.SetGesture(letter_, after_); }
   void Undo(Document& doc) override { doc.SetGesture(letter_, before_); }
   std::string Label() const override { return label_; }
+  // The first phase that differs (its place in the gesture shown).
+  Touched TouchedBy(bool undone) const override {
+    const Gesture& shown = undone ? before_ : after_;
+    const Gesture& other = undone ? after_ : before_;
+    const int n = static_cast<int>(shown.phases.size());
+    for (int p = 0; p < n; ++p) {
+      if (p >= static_cast<int>(other.phases.size()) || shown.phases[p] != other.phases[p]) {
+        return {letter_, p};
+      }
+    }
+    return {letter_, n > 0 ? n - 1 : -1};
+  }
 
  private:
   LetterId letter_;
@@ -80,6 +94,7 @@ class AddLetterCommand : public Command {
   void Do(Document& doc) override { id_ = doc.InsertLetter(index_, letter_, id_); }
   void Undo(Document& doc) override { doc.RemoveLetter(id_); }
   std::string Label() const override { return "Add letter " + letter_.name; }
+  Touched TouchedBy(bool undone) const override { return {undone ? -1 : id_, -1}; }
 
  private:
   int index_;
@@ -94,6 +109,7 @@ class DeleteLetterCommand : public Command {
   void Do(Document& doc) override { doc.RemoveLetter(id_); }
   void Undo(Document& doc) override { doc.InsertLetter(index_, letter_, id_); }
   std::string Label() const override { return "Delete letter " + letter_.name; }
+  Touched TouchedBy(bool undone) const override { return {undone ? id_ : -1, -1}; }
 
  private:
   LetterId id_;
@@ -121,6 +137,7 @@ class RenameLetterCommand : public Command {
     doc.SetReleaseTable(old_table_);
   }
   std::string Label() const override { return "Rename " + old_name_ + " to " + name_; }
+  Touched TouchedBy(bool) const override { return {id_, -1}; }
 
  private:
   LetterId id_;
@@ -152,6 +169,7 @@ class SetReferenceCommand : public Command {
   void Do(Document& doc) override { doc.SetReference(letter_, after_ ? &*after_ : nullptr); }
   void Undo(Document& doc) override { doc.SetReference(letter_, before_ ? &*before_ : nullptr); }
   std::string Label() const override { return label_; }
+  Touched TouchedBy(bool) const override { return {letter_, -1}; }
   bool MergeWith(const Command& next) override {
     const auto* other = dynamic_cast<const SetReferenceCommand*>(&next);
     if (other == nullptr || other->letter_ != letter_ || other->label_ != label_) return false;
@@ -176,6 +194,11 @@ class CompositeCommand : public Command {
     for (auto it = commands_.rbegin(); it != commands_.rend(); ++it) (*it)->Undo(doc);
   }
   std::string Label() const override { return label_; }
+  // What the last one done (or, undone, the first one undone last) shows.
+  Touched TouchedBy(bool undone) const override {
+    if (commands_.empty()) return {};
+    return undone ? commands_.front()->TouchedBy(true) : commands_.back()->TouchedBy(false);
+  }
 
  private:
   std::vector<std::unique_ptr<Command>> commands_;

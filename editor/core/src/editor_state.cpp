@@ -19,6 +19,16 @@ void EditorState::ShowTabs() {
   shown_word_tab = word_tab;
 }
 
+void EditorState::SelectTouched(const Document& doc, const Command::Touched& touched) {
+  if (doc.FindLetter(touched.letter) != nullptr) {
+    if (touched.letter != letter) time = 0;
+    letter = touched.letter;
+    if (touched.phase >= 0) phase = touched.phase;
+    ShowLetter();
+  }
+  Clamp(doc);
+}
+
 void EditorState::SelectReleaseCell(const Document& doc, int from, int to,
                                     const ReleaseReview* review) {
   const Alphabet& a = doc.alphabet();

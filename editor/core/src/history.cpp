@@ -18,16 +18,18 @@ void History::Execute(Document& doc, std::unique_ptr<Command> command) {
   sealed_ = false;
 }
 
-bool History::Undo(Document& doc) {
+bool History::Undo(Document& doc, Command::Touched* touched) {
   if (!CanUndo()) return false;
   steps_[--cursor_]->Undo(doc);
+  if (touched != nullptr) *touched = steps_[cursor_]->TouchedBy(true);
   sealed_ = true;
   return true;
 }
 
-bool History::Redo(Document& doc) {
+bool History::Redo(Document& doc, Command::Touched* touched) {
   if (!CanRedo()) return false;
   steps_[cursor_++]->Do(doc);
+  if (touched != nullptr) *touched = steps_[cursor_ - 1]->TouchedBy(false);
   sealed_ = true;
   return true;
 }

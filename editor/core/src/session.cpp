@@ -118,14 +118,14 @@ void Session::Execute(std::unique_ptr<Command> command) {
   Changed();
 }
 
-bool Session::Undo() {
-  if (!history_.Undo(doc_)) return false;
+bool Session::Undo(Command::Touched* touched) {
+  if (!history_.Undo(doc_, touched)) return false;
   Changed();
   return true;
 }
 
-bool Session::Redo() {
-  if (!history_.Redo(doc_)) return false;
+bool Session::Redo(Command::Touched* touched) {
+  if (!history_.Redo(doc_, touched)) return false;
   Changed();
   return true;
 }

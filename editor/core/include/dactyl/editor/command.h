@@ -22,6 +22,17 @@ class Command {
   virtual void Undo(Document& doc) = 0;
   // "Set index_1x", "Delete phase 2 of B", ...
   virtual std::string Label() const = 0;
+  // What an undo or redo of it shows the author: the letter it changed
+  // and, when it changed one phase, that phase (-1: none, or keep the
+  // selected one). `undone`: as it is after Undo(), else after Do().
+  struct Touched {
+    LetterId letter = -1;
+    int phase = -1;
+  };
+  virtual Touched TouchedBy(bool undone) const {
+    (void)undone;
+    return {};
+  }
   // Folds `next` (executed right after this one) into this command, as one
   // slider drag becomes one undo step. False when they do not combine.
   virtual bool MergeWith(const Command& next) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "dactyl/editor/command.h"
 #include "dactyl/editor/document.h"
 #include "dactyl/editor/release_review.h"
 
@@ -61,6 +62,10 @@ struct EditorState {
   // by undo, a phase removed): falls back to the first letter and the last
   // valid phase.
   void Clamp(const Document& doc);
+
+  // After an undo or redo: selects the letter and phase it changed (when
+  // they still exist) and shows them, so the author sees what came back.
+  void SelectTouched(const Document& doc, const Command::Touched& touched);
 
   // Selects the release-table cell letters[from] -> letters[to] and plays
   // it as the table has it; a partial one with the table's partial

@@ -19,8 +19,10 @@ class History {
   void Execute(Document& doc, std::unique_ptr<Command> command);
   // Ends the current step: the next command will not merge into it.
   void Seal() { sealed_ = true; }
-  bool Undo(Document& doc);
-  bool Redo(Document& doc);
+  // Undoes or redoes a step; `touched`, when given, receives what it
+  // changed (Command::TouchedBy), for the editor to select.
+  bool Undo(Document& doc, Command::Touched* touched = nullptr);
+  bool Redo(Document& doc, Command::Touched* touched = nullptr);
   bool CanUndo() const { return cursor_ > 0; }
   bool CanRedo() const { return cursor_ < static_cast<int>(steps_.size()); }
   // Labels of the step Undo / Redo would take, or "".

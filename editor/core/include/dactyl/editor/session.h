@@ -43,8 +43,9 @@ class Session {
   // The one door for edits. `on_change` (set_on_change) runs after every
   // edit, undo and redo.
   void Execute(std::unique_ptr<Command> command);
-  bool Undo();
-  bool Redo();
+  // `touched`: what the step changed (History::Undo).
+  bool Undo(Command::Touched* touched = nullptr);
+  bool Redo(Command::Touched* touched = nullptr);
   void set_on_change(std::function<void()> on_change) { on_change_ = std::move(on_change); }
   // Counts every edit, undo and redo since the session began.
   long changes() const { return changes_; }
