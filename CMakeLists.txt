@@ -28,6 +28,8 @@ if(NOT DACTYL_FUZZ)
   find_package(GIF REQUIRED)
   pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  # The desktop's file chooser for the editor's path fields (GtkFileChooserNative).
+  pkg_check_modules(GTK3 REQUIRED IMPORTED_TARGET gtk+-3.0)
 endif()
 
 # Where the programs look for alphabets/ and assets/ when run from the build

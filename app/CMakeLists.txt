@@ -23,14 +23,17 @@ target_compile_options(dactyl_app PRIVATE -Wall -Wextra)
 
 # dactyl_app_window, the desktop programs' window: GLFW with a GL 3.3 core
 # context and Dear ImGui, input in order however slow the frame, the
-# camera's mouse, the letter strip.
+# camera's mouse, the letter strip, the desktop's file chooser (GTK 3,
+# kept out of the headers).
 add_library(dactyl_app_window STATIC
   src/window/app_window.cpp
   src/window/camera_mouse.cpp
+  src/window/file_chooser.cpp
   src/window/input_queue.cpp
   src/window/text_strip.cpp
 )
 target_include_directories(dactyl_app_window PUBLIC include)
 target_link_libraries(dactyl_app_window PUBLIC dactyl_app PkgConfig::GLFW
   PkgConfig::IMGUI PkgConfig::EPOXY dl)
+target_link_libraries(dactyl_app_window PRIVATE PkgConfig::GTK3)
 target_compile_options(dactyl_app_window PRIVATE -Wall -Wextra)
