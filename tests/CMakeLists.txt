@@ -81,7 +81,7 @@ gtest_discover_tests(dactyl_gl_tests DISCOVERY_TIMEOUT 60)
 add_executable(dactyl_editor_tests editor/alphabet_files_tests.cpp editor/collision_check_tests.cpp
   editor/pose_import_tests.cpp editor/problem_list_tests.cpp editor/preview_tests.cpp
   editor/session_tests.cpp
-  editor/history_tests.cpp editor/release_review_tests.cpp editor/review_worker_tests.cpp)
+  editor/history_tests.cpp editor/last_folders_tests.cpp editor/release_review_tests.cpp editor/review_worker_tests.cpp)
 target_link_libraries(dactyl_editor_tests PRIVATE dactyl_editor_core GTest::gtest_main)
 target_include_directories(dactyl_editor_tests PRIVATE support)
 target_compile_definitions(dactyl_editor_tests PRIVATE

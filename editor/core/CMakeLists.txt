@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # dactyl_editor_core: the editor's document, commands and undo history,
-# the session (open, save, recovery, recent folders) and the preview
-# playback. Never includes imgui.h; tested without a window.
+# the session (open, save, recovery, recent folders), the file dialogs'
+# last folders and the preview playback. Never includes imgui.h; tested without a window.
 add_library(dactyl_editor_core STATIC
   src/alphabet_files.cpp
   src/collision_check.cpp
@@ -10,6 +10,7 @@ add_library(dactyl_editor_core STATIC
   src/document.cpp
   src/editor_state.cpp
   src/history.cpp
+  src/last_folders.cpp
   src/pose_import.cpp
   src/problem_list.cpp
   src/recovery.cpp
