@@ -4,6 +4,7 @@
 add_subdirectory(core)
 
 add_executable(dactyl-editor
+  app/browse.cpp
   app/dialogs.cpp
   app/editor_app.cpp
   app/main.cpp

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
-// Every modal dialog of the editor: new alphabet, unsaved changes (before
+// Every modal dialog of the editor: open and new alphabet, unsaved changes (before
 // closing or opening another folder), restoring a crashed session's work,
 // files changed on disk (with their differences), and the word export with
 // its progress. Each opens on the frame after it was asked for; Esc is
-// Cancel. What they decide is done by the session (editor/core session.h).
+// Cancel. Their path fields have a Browse button (browse.cpp). What they decide is done by the
+// session (editor/core session.h).
 #include <imgui.h>
 
 #include <cctype>
@@ -25,6 +26,17 @@ namespace {
 
 void ErrorText(const std::string& error) {
   ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", error.c_str());
+}
+
+// Where a path field starts: the folder dialogs of `folders` last used,
+// else the home folder; with a slash at the end.
+std::string StartFolder(EditorApp& app, const char* folders) {
+  std::string folder = app.LastFolder(folders);
+  if (folder.empty()) {
+    const char* home = std::getenv("HOME");
+    folder = home ? home : ".";
+  }
+  return folder.back() == '/' ? folder : folder + "/";
 }
 
 // A file name from the word (ASCII letters lowered, other letters such as
@@ -50,6 +62,7 @@ void EditorApp::DrawDialogs() {
   DrawImportPoseDialog();
   DrawDiskDialog();
   DrawNewAlphabetDialog();
+  DrawOpenDialog();
   // Asked for on an earlier frame: the restore dialog by Open(), which one
   // of the dialogs below may call.
   if (asking_to_close_) {
@@ -68,6 +81,28 @@ void EditorApp::DrawDialogs() {
   DrawRestoreDialog();
 }
 
+void EditorApp::DrawOpenDialog() {
+  if (asking_open_) {
+    ImGui::OpenPopup("Open alphabet");
+    asking_open_ = false;
+  }
+  if (!BeginDialog("Open alphabet")) return;
+  ImGui::SetNextItemWidth(420);
+  if (ImGui::IsWindowAppearing() || TakeFocus(&open_path_)) ImGui::SetKeyboardFocusHere();
+  const bool enter =
+      InputString("##folder", "alphabet folder", &open_path_, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  BrowseButton("browse", AlphabetChooser("Open an alphabet folder"), kAlphabetFolders, &open_path_);
+  if ((ImGui::Button("Open") || enter) && !open_path_.empty()) {
+    RememberFolder(kAlphabetFolders, open_path_);
+    RequestOpen(open_path_);
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || CancelKey()) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
 void EditorApp::DrawNewAlphabetDialog() {
   if (asking_new_) {
     ImGui::OpenPopup("New alphabet");
@@ -77,17 +112,24 @@ void EditorApp::DrawNewAlphabetDialog() {
     return;
   }
   NewAlphabetFields& f = new_alphabet_;
-  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  ImGui::SetNextItemWidth(420);
+  if (ImGui::IsWindowAppearing() || TakeFocus(&f.folder)) ImGui::SetKeyboardFocusHere();
   // Enter in the field creates, as the Create button does.
-  const bool enter = InputString("folder", "path of a new, empty folder", &f.folder,
+  const bool enter = InputString("##folder", "path of a new, empty folder", &f.folder,
                                  ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  BrowseButton("browse", AlphabetChooser("Folder of the new alphabet"), kAlphabetFolders,
+               &f.folder);
   ImGui::RadioButton("Copy of the current alphabet", &f.copy, 1);
   ImGui::RadioButton("Blank", &f.copy, 0);
   if (!f.error.empty()) ErrorText(f.error);
   if ((ImGui::Button("Create") || enter) && !f.folder.empty()) {
     const Problems p = CreateAlphabet(f.folder, f.copy == 1);
     f.error = p.HasErrors() ? p[0].ToString() : "";
-    if (f.error.empty()) ImGui::CloseCurrentPopup();
+    if (f.error.empty()) {
+      RememberFolder(kAlphabetFolders, f.folder);
+      ImGui::CloseCurrentPopup();
+    }
   }
   ImGui::SameLine();
   if (ImGui::Button("Cancel") || CancelKey()) {
@@ -200,10 +242,7 @@ void EditorApp::DrawDiskDialog() {
 void EditorApp::DrawImportPoseDialog() {
   ImportFields& f = import_;
   if (asking_import_) {
-    if (f.path.empty()) {
-      const char* home = std::getenv("HOME");
-      f.path = std::string(home ? home : ".") + "/";
-    }
+    if (f.path.empty()) f.path = StartFolder(*this, kLandmarksFolders);
     f.error.clear();
     ImGui::OpenPopup("Import pose");
     asking_import_ = false;
@@ -221,8 +260,13 @@ void EditorApp::DrawImportPoseDialog() {
       "(MediaPipe Hands' 21 landmarks as JSON: docs/file-formats.md, \"Hand landmarks\";\n"
       "the hand's place is kept; one undo step)");
   ImGui::SetNextItemWidth(420);
-  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-  const bool enter = InputString("file", "", &f.path, ImGuiInputTextFlags_EnterReturnsTrue);
+  if (ImGui::IsWindowAppearing() || TakeFocus(&f.path)) ImGui::SetKeyboardFocusHere();
+  const bool enter = InputString("##file", "", &f.path, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  BrowseButton("browse",
+               app::FilesRequest(app::ChooserKind::kOpenFile, "Landmarks to import",
+                                 "Landmarks (JSON)", {"*.json"}),
+               kLandmarksFolders, &f.path);
   if (!f.error.empty()) ErrorText(f.error);
   if (ImGui::Button("Import") || enter) {
     PoseImport imported = ImportPose(doc(), state_.letter, state_.phase, model_, f.path);
@@ -231,6 +275,7 @@ void EditorApp::DrawImportPoseDialog() {
     } else {
       Execute(std::move(imported.command));
       history().Seal();
+      RememberFolder(kLandmarksFolders, f.path);
       status_ = imported.summary;
       std::printf("%s\n", imported.summary.c_str());  // For scripts and tests.
       std::fflush(stdout);
@@ -245,11 +290,11 @@ void EditorApp::DrawImportPoseDialog() {
 void EditorApp::DrawExportDialogs() {
   ExportFields& f = export_;
   if (asking_export_) {
-    // A file name from the word, in the home folder, as a start.
+    // A file name from the word, in the last export's folder (else the
+    // home folder), as a start.
     const std::string name = FileNameOf(word().text());
     f.left = state_.left_hand;  // As the viewport shows it; the dialog may change it.
-    const char* home = std::getenv("HOME");
-    f.path = std::string(home ? home : ".") + "/" + (name.empty() ? "word" : name) + "." +
+    f.path = StartFolder(*this, kExportFolders) + (name.empty() ? "word" : name) + "." +
              (f.gif ? "gif" : "glb");
     ImGui::OpenPopup("Export word");
     asking_export_ = false;
@@ -263,8 +308,15 @@ void EditorApp::DrawExportDialogs() {
                 word.spelled().timeline.Duration());
     ImGui::TextDisabled("(change the speed in the Word preview tab)");
     ImGui::SetNextItemWidth(420);
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    const bool enter = InputString("file", "", &f.path, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (ImGui::IsWindowAppearing() || TakeFocus(&f.path)) ImGui::SetKeyboardFocusHere();
+    const bool enter = InputString("##file", "", &f.path, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    BrowseButton("browse",
+                 f.gif ? app::FilesRequest(app::ChooserKind::kSaveFile, "Export the word as GIF",
+                                           "GIF", {"*.gif"})
+                       : app::FilesRequest(app::ChooserKind::kSaveFile, "Export the word as glTF",
+                                           "glTF", {"*.glb", "*.gltf"}),
+                 kExportFolders, &f.path);
     ImGui::TextDisabled(f.gif ? "(.gif)" : "(.glb: one binary file; .gltf: JSON + .bin)");
     ImGui::Checkbox("Left hand (mirrored)", &f.left);
     if (f.gif) {
@@ -280,6 +332,7 @@ void EditorApp::DrawExportDialogs() {
       if (p.HasErrors()) {
         f.error = p[0].ToString();
       } else {
+        RememberFolder(kExportFolders, f.path);
         ImGui::CloseCurrentPopup();
       }
     }

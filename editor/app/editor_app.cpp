@@ -192,6 +192,7 @@ void EditorApp::AdvancePlayback(float dt) {
 }
 
 void EditorApp::Frame(int width, int height, float dt) {
+  PollBrowse();
   AdvancePlayback(dt);
   DrawMenuBar();
   const float top = ImGui::GetFrameHeight();

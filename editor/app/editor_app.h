@@ -4,20 +4,24 @@
 // state and the hand; panels (editor/panels/) draw from it and ask it for
 // changes through Execute(). Its members are defined by idea, one file
 // each: editor_app.cpp (the frame, the session's glue, the word export),
-// menus.cpp, dialogs.cpp, shortcuts.cpp and ../panels/viewport_panel.cpp.
+// menus.cpp, dialogs.cpp, browse.cpp, shortcuts.cpp and
+// ../panels/viewport_panel.cpp.
 #ifndef DACTYL_EDITOR_APP_EDITOR_APP_H_
 #define DACTYL_EDITOR_APP_EDITOR_APP_H_
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "dactyl/app/camera_mouse.h"
+#include "dactyl/app/file_chooser.h"
 #include "dactyl/app/options.h"
 #include "dactyl/app/player_state.h"
 #include "dactyl/editor/collision_check.h"
 #include "dactyl/editor/editor_state.h"
+#include "dactyl/editor/last_folders.h"
 #include "dactyl/editor/preview.h"
 #include "dactyl/editor/release_review.h"
 #include "dactyl/editor/session.h"
@@ -38,6 +42,13 @@ struct PanelText {
   std::string word_file;        // The word preview's text file field,
   std::string word_file_error;  // and why that file did not load.
 };
+
+// The kinds of file dialogs, each opening in the folder it last used
+// (LastFolders).
+inline constexpr char kAlphabetFolders[] = "alphabet";    // Open, New alphabet.
+inline constexpr char kExportFolders[] = "export";        // The word's glTF and GIF.
+inline constexpr char kTextFolders[] = "text";            // The word preview's text file.
+inline constexpr char kLandmarksFolders[] = "landmarks";  // Import pose.
 
 class EditorApp {
  public:
@@ -131,6 +142,26 @@ class EditorApp {
   // the next frames); false, with the reason printed, when it cannot start.
   bool StartWordExport(const std::string& path);
   const GifExport& gif_export() const { return gif_; }
+
+  // A "Browse..." button (ImGui id `id`) beside the path field `field`
+  // (browse.cpp): the desktop's file chooser as `request` says, starting in
+  // the field's folder, else where dialogs of `folders` (kAlphabetFolders
+  // ...) were last used, else request.folder. The chosen path goes into
+  // the field (a later frame; then `then` runs) for the author to confirm;
+  // a cancelled chooser leaves it as it was. True when the chooser opened.
+  // Without a display for it the button is disabled and says so.
+  bool BrowseButton(const char* id, app::ChooserRequest request, const char* folders,
+                    std::string* field, std::function<void()> then = {});
+  // True once, on the frame after a chooser for `field` closed: the field
+  // is to take the keyboard (ImGui::SetKeyboardFocusHere before it).
+  bool TakeFocus(const std::string* field);
+  // `path` was confirmed in a dialog of `folders`: the next chooser of that
+  // kind opens in its folder.
+  void RememberFolder(const char* folders, const std::string& path) {
+    last_folders_.Remember(folders, path);
+  }
+  // The folder dialogs of `folders` last used; empty when none did.
+  std::string LastFolder(const char* folders) { return last_folders_.Get(folders); }
   // The tab to show first ("release", "word"), from the command line; the
   // panels take it once.
   std::string TakeInitialTab() { return std::move(initial_tab_); }
@@ -159,6 +190,8 @@ class EditorApp {
   void DrawViewportCaption();
   // Every modal dialog (dialogs.cpp).
   void DrawDialogs();
+  // File -> Browse: the chosen folder, to open with Enter or Open.
+  void DrawOpenDialog();
   void DrawNewAlphabetDialog();
   void DrawSaveDialogs();
   void DrawRestoreDialog();
@@ -170,6 +203,12 @@ class EditorApp {
   // Looks for files changed on disk and, when there are any, asks about
   // them (`at_save`: the save waits for the answer).
   void AskAboutDisk(bool at_save);
+  // A chooser of alphabet folders titled `title`, starting beside the open
+  // alphabet (browse.cpp).
+  app::ChooserRequest AlphabetChooser(const char* title) const;
+  // Hands a closed file chooser's answer to its field (browse.cpp; every
+  // frame).
+  void PollBrowse();
   // Starts a GIF (`gif_size` pixels square) or writes a glTF of the word
   // preview; prints the outcome for scripts and tests.
   Problems ExportWord(const std::string& path, bool gif, int gif_size, bool left);
@@ -211,11 +250,12 @@ class EditorApp {
   // True while a modal dialog waits for an answer: one stayed open after
   // the last frame, or one is about to open.
   bool DialogOpen() const {
-    return dialog_shown_ || asking_new_ || asking_to_close_ || asking_to_open_ ||
+    return dialog_shown_ || asking_new_ || asking_open_ || asking_to_close_ || asking_to_open_ ||
            asking_to_restore_ || asking_disk_ || asking_export_ || asking_import_;
   }
   bool dialog_shown_ = false;
   bool asking_new_ = false;
+  bool asking_open_ = false;  // The Open dialog, with a folder chosen.
   bool asking_to_close_ = false;
   bool asking_to_open_ = false;
   bool asking_to_restore_ = false;
@@ -224,7 +264,7 @@ class EditorApp {
   bool asking_import_ = false;
   bool close_allowed_ = false;
   std::string pending_open_;  // A folder to open once the user answers.
-  std::string open_path_;     // File -> Open's folder field.
+  std::string open_path_;     // File -> Open's folder field (and the Open dialog's).
   std::string disk_diff_;     // Shown in the "Changed on disk" dialog.
   struct NewAlphabetFields {
     std::string folder;
@@ -242,6 +282,17 @@ class EditorApp {
     std::string path;  // Kept: the next import starts in the same folder.
     std::string error;
   } import_;
+
+  // The desktop's file chooser, the field waiting for its answer and the
+  // one to take the keyboard next (browse.cpp).
+  app::FileChooser chooser_;
+  LastFolders last_folders_;
+  struct Browsing {
+    std::string* field = nullptr;
+    std::string folders;
+    std::function<void()> then;
+  } browsing_;
+  const std::string* focus_field_ = nullptr;
 
   // Last: its thread reads model_, so it is joined before anything else
   // goes.

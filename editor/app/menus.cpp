@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The main menu bar: File (open, recent folders, new alphabet, save, word
-// export, pose import), Edit (undo, redo), View (camera views, what is drawn), and the
-// status line after them.
+// The main menu bar: File (open a typed or browsed folder, recent folders,
+// new alphabet, save, word export, pose import), Edit (undo, redo), View
+// (camera views, what is drawn), and the status line after them.
 #include <imgui.h>
 
 #include <string>
@@ -30,7 +30,14 @@ void EditorApp::DrawMenuBar() {
     ImGui::SetNextItemWidth(280);
     if (InputString("##open", "alphabet folder, Enter to open", &open_path_,
                     ImGuiInputTextFlags_EnterReturnsTrue)) {
+      RememberFolder(kAlphabetFolders, open_path_);
       RequestOpen(open_path_);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    // The chosen folder comes back in the Open dialog, to confirm.
+    if (BrowseButton("browse open", AlphabetChooser("Open an alphabet folder"), kAlphabetFolders,
+                     &open_path_, [this] { asking_open_ = true; })) {
       ImGui::CloseCurrentPopup();
     }
     ImGui::TextDisabled("(or drop a folder or gesture file on the window)");

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Word preview: a text box and transport (play, pause, restart, loop,
 // speed), the letter strip exactly as dactyl-play draws it, and a text file
-// to load. Spelled by the runtime's speller with the alphabet's release
-// table, as the player does; edits to a letter show at once.
+// to load (typed or browsed for). Spelled by the runtime's speller with the
+// alphabet's release table, as the player does; edits to a letter show at
+// once.
 #include <cstdio>
 #include <string>
 
@@ -60,13 +61,20 @@ void DrawWordPreview(EditorApp& app) {
     ImGui::TextDisabled("struck through: not in this alphabet");
   }
 
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 90);
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 180);
+  if (app.TakeFocus(&path)) ImGui::SetKeyboardFocusHere();
   const bool enter =
       InputString("##file", "text file to spell", &path, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  app.BrowseButton("browse text",
+                   app::FilesRequest(app::ChooserKind::kOpenFile, "Text file to spell",
+                                     "Text files", {"*.txt", "*.text"}),
+                   kTextFolders, &path);
   ImGui::SameLine();
   if ((ImGui::Button("Load file") || enter) && !path.empty()) {
     const Problems loaded = app.LoadWordFile(path);
     error = loaded.HasErrors() ? loaded.begin()->ToString() : "";
+    if (error.empty()) app.RememberFolder(kTextFolders, path);
   }
   if (!error.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", error.c_str());
   ImGui::BeginDisabled(word.spelled().timeline.letters.empty());

@@ -64,7 +64,7 @@ xdotool mousemove 23 11 sleep 0.2 mousedown 1 sleep 0.15 mouseup 1 sleep 0.5 \
         mousemove 65 104 sleep 0.3 mousedown 1 sleep 0.15 mouseup 1 sleep 0.8 \
         mousemove 600 372 sleep 0.2 mousedown 1 sleep 0.15 mouseup 1 sleep 0.3
 xdotool type "$work/newalphaaaaaa"
-xdotool mousemove 517 450 click 1
+xdotool mousemove 416 450 click 1  # Create
 for _ in $(seq 100); do [[ -e "$work/newalphaaaaaa/alphabet.json" ]] && break; sleep 0.2; done
 [[ -e "$work/newalphaaaaaa/alphabet.json" ]] ||
   fail "New alphabet did not create newalphaaaaaa: $(ls "$work")"
