@@ -8,7 +8,11 @@
 # leaks to build-asan/lsan/; a leak whose allocation passes through
 # Dactyl's code fails the run, while memory that Mesa's llvmpipe keeps
 # until exit (allocated from JIT code or inside the GL and X libraries,
-# with no Dactyl frame) is only counted.
+# with no Dactyl frame) is only counted. So is what GTK keeps until exit
+# once the editor's file chooser started it (allocated inside GTK and the
+# libraries under it: its types, display, theme, fonts and settings), even
+# with Dactyl's frames above: GLib's allocator and GObject alone do not
+# make a leak GTK's.
 #   bash scripts/sanitize.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -33,10 +37,13 @@ ctest --output-on-failure -j"${JOBS:-$(nproc)}"
 # Leak reports, one paragraph each: ours when a frame is in Dactyl's code
 # (the reports go to stderr, the two counts to stdout).
 shopt -s nullglob
-counts="$(awk -v root="$root" '
+gtk='lib(gtk|gdk)-3\.so|libgio-2\.0\.so|libgmodule-2\.0\.so|libpango|libcairo|libharfbuzz|libgdk_pixbuf|libatk|libdconf'
+counts="$(awk -v root="$root" -v gtk="$gtk" '
   BEGIN { RS = ""; ours = 0; theirs = 0 }
   /leak of/ {
-    if ($0 ~ /dactyl::/ || index($0, root "/runtime/") || index($0, root "/editor/") ||
+    if ($0 ~ gtk) {
+      theirs++
+    } else if ($0 ~ /dactyl::/ || index($0, root "/runtime/") || index($0, root "/editor/") ||
         index($0, root "/tests/")) {
       ours++
       print "sanitize: a leak of Dactyl'"'"'s own (" FILENAME "):\n" $0 "\n" > "/dev/stderr"
@@ -47,5 +54,5 @@ counts="$(awk -v root="$root" '
   END { print ours, theirs }' /dev/null "$build"/lsan/leaks.*)"
 read -r ours theirs <<<"$counts"
 echo "sanitize: no memory errors or undefined behaviour; leaks of Dactyl's own: $ours;" \
-     "left by the system's GL and X libraries (not ours): $theirs"
+     "left by the system's GL, X and GTK libraries (not ours): $theirs"
 ((ours == 0))
