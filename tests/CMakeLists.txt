@@ -82,8 +82,8 @@ add_executable(dactyl_editor_tests editor/alphabet_files_tests.cpp editor/collis
   editor/pose_import_tests.cpp editor/pose_presets_tests.cpp editor/problem_list_tests.cpp
   editor/preview_tests.cpp editor/reference_images_tests.cpp
   editor/session_tests.cpp
-  editor/history_tests.cpp editor/release_review_tests.cpp editor/release_tuner_tests.cpp
-  editor/review_worker_tests.cpp)
+  editor/history_tests.cpp editor/last_folders_tests.cpp editor/release_review_tests.cpp
+  editor/release_tuner_tests.cpp editor/review_worker_tests.cpp)
 target_link_libraries(dactyl_editor_tests PRIVATE dactyl_editor_core GTest::gtest_main)
 target_include_directories(dactyl_editor_tests PRIVATE support)
 target_compile_definitions(dactyl_editor_tests PRIVATE
@@ -148,6 +148,7 @@ add_editor_input_test(editor_save_beside_another_program editor_disk_test.sh)
 add_editor_input_test(editor_two_editors_on_one_folder editor_two_editors_test.sh)
 add_editor_input_test(editor_typed_value_past_its_limit editor_limits_test.sh)
 add_editor_input_test(editor_files_menu_folders editor_files_menu_test.sh)
+add_editor_input_test(editor_file_chooser_browse editor_file_chooser_test.sh)
 add_editor_input_test(editor_undo_keys_in_a_text_field editor_text_field_test.sh)
 add_editor_input_test(editor_word_longer_than_4kb editor_long_word_test.sh)
 add_editor_input_test(editor_window_and_dialog_keys editor_dialog_keys_test.sh)

@@ -211,6 +211,7 @@ void EditorApp::TuneSelectedRelease() {
 }
 
 void EditorApp::Frame(int width, int height, float dt) {
+  PollBrowse();
   AdvancePlayback(dt);
   DrawMenuBar();
   const float top = ImGui::GetFrameHeight();
