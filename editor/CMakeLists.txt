@@ -16,6 +16,7 @@ add_executable(dactyl-editor
   panels/alphabet_panel.cpp
   panels/gesture_panel.cpp
   panels/input_string.cpp
+  panels/lookalikes_panel.cpp
   panels/phase_panel.cpp
   panels/problems_panel.cpp
   panels/reference_panel.cpp

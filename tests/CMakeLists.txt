@@ -82,7 +82,8 @@ add_executable(dactyl_editor_tests editor/alphabet_files_tests.cpp editor/collis
   editor/pose_import_tests.cpp editor/pose_presets_tests.cpp editor/problem_list_tests.cpp
   editor/preview_tests.cpp editor/reference_images_tests.cpp
   editor/session_tests.cpp
-  editor/history_tests.cpp editor/last_folders_tests.cpp editor/release_review_tests.cpp
+  editor/history_tests.cpp editor/last_folders_tests.cpp editor/lookalike_check_tests.cpp
+  editor/release_review_tests.cpp
   editor/release_tuner_tests.cpp editor/review_worker_tests.cpp)
 target_link_libraries(dactyl_editor_tests PRIVATE dactyl_editor_core GTest::gtest_main)
 target_include_directories(dactyl_editor_tests PRIVATE support)
@@ -158,6 +159,8 @@ add_editor_input_test(editor_alphabet_settings editor_settings_test.sh)
 add_editor_input_test(editor_presets_and_paste_part editor_presets_test.sh)
 add_editor_input_test(editor_word_strip_and_scrubber editor_word_scrub_test.sh)
 add_editor_input_test(editor_tune_release editor_tune_release_test.sh)
+add_editor_input_test(editor_two_views_and_compare editor_views_test.sh)
+add_editor_input_test(editor_lookalikes editor_lookalikes_test.sh)
 add_test(NAME editor_import_pose_through_real_input
   COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_pose_import_test.sh
           $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture

@@ -53,12 +53,14 @@ bool EditorApp::Init(const std::string& data_dir, const app::HandMeshChoice& han
   model_ = std::move(*model);
   std::optional<app::HandMeshes> meshes = app::LoadHandMeshesOrReport(model_, data_dir, hand);
   if (!meshes) return false;
+  lookalike_meshes_ = *meshes;  // The Look-alikes check's own, for its thread.
   meshes_ = std::move(meshes->segments);
   skin_ = std::move(meshes->skin);
   state_.segments = meshes->segments_drawn;
   renderer_ = std::make_unique<gl::HandRenderer>();
   collisions_ = std::make_unique<CollisionCheck>(model_);
   tuner_ = std::make_unique<ReleaseTuner>(model_);
+  lookalike_check_ = std::make_unique<LookalikeCheck>(model_, lookalike_meshes_);
   nodes_.resize(model_.node_count());
   return app::ReportProblems(renderer_->Init(model_, meshes_, skin_ ? &*skin_ : nullptr));
 }
@@ -192,6 +194,15 @@ void EditorApp::AdvancePlayback(float dt) {
   since_change_ += dt;
   if (collisions_->Poll() || ReferencedImagesChanged()) RebuildProblems();
   if (collisions_->due() && since_change_ > 0.3f) collisions_->Start(doc().alphabet());
+  if (std::optional<LookalikeResult> result = lookalike_check_->Poll()) {
+    lookalikes_ = std::move(*result);
+    char text[96];
+    std::snprintf(text, sizeof text, "%d of %zu pairs of letters look alike", lookalikes_->flagged,
+                  lookalikes_->pairs.size());
+    status_ = text;
+    std::printf("%s\n", text);  // For scripts and tests.
+    std::fflush(stdout);
+  }
   if (std::optional<ReleaseTuner::Outcome> tuned = tuner_->Poll(doc())) {
     if (tuned->command) {
       Execute(std::move(tuned->command));
@@ -201,6 +212,26 @@ void EditorApp::AdvancePlayback(float dt) {
     std::printf("%s\n", tuned->summary.c_str());  // For scripts and tests.
     std::fflush(stdout);
   }
+}
+
+void EditorApp::CheckLookalikes() {
+  if (lookalike_check_->Start(doc().alphabet())) status_ = "Comparing the letters' holds...";
+}
+
+void EditorApp::CompareLookalike(const LookalikeResult::Pair& pair) {
+  const int a = doc().alphabet().FindLetter(pair.a);
+  const int b = doc().alphabet().FindLetter(pair.b);
+  if (a < 0 || b < 0) {
+    status_ = pair.a + " or " + pair.b + " is no longer a letter: check again.";
+    return;
+  }
+  state_.letter = doc().IdAt(a);
+  state_.phase = std::max(0, doc().alphabet().letters[a].gesture.HoldIndex());
+  state_.time = 0;
+  state_.ShowLetter();
+  compare_letter_ = doc().IdAt(b);
+  camera_.SetView(gl::View::kViewer);  // As the check sees them.
+  FrameLetter();
 }
 
 void EditorApp::TuneSelectedRelease() {

@@ -24,6 +24,7 @@
 #include "dactyl/editor/collision_check.h"
 #include "dactyl/editor/editor_state.h"
 #include "dactyl/editor/last_folders.h"
+#include "dactyl/editor/lookalike_check.h"
 #include "dactyl/editor/preview.h"
 #include "dactyl/editor/release_review.h"
 #include "dactyl/editor/release_tuner.h"
@@ -147,6 +148,13 @@ class EditorApp {
   // the editor; applied as one undo step when it is done (AdvancePlayback).
   void TuneSelectedRelease();
   const ReleaseTuner& tuner() const { return *tuner_; }
+  // The Look-alikes tab: the check behind the editor, its last result, and
+  // a pair shown (its first letter selected, the second as a ghost, from
+  // the viewer's view).
+  void CheckLookalikes();
+  bool lookalikes_busy() const { return lookalike_check_->busy(); }
+  const std::optional<LookalikeResult>& lookalikes() const { return lookalikes_; }
+  void CompareLookalike(const LookalikeResult::Pair& pair);
   // Waits for the collision check of the document as it is (starting it if
   // it is due) and takes its result: a scripted run's last frame shows it.
   void FinishCollisionCheck();
@@ -218,6 +226,17 @@ class EditorApp {
   void DrawViewportCaption();
   // The reference image of the letter the viewport shows, or nullptr; and
   // where it and the hand go (reference_images.cpp).
+  // The viewport's views, inside the hand's part of it: the first, which
+  // the mouse turns and poses, and, with a second view or a letter
+  // compared side by side, the second in the right half.
+  struct Views {
+    Rect main;
+    std::optional<Rect> second;
+  };
+  Views ViewRects() const;
+  // The letter compared with the selected one (its hold), when it is one
+  // still there and the selected letter is shown still.
+  const Letter* ComparedLetter() const;
   const ReferenceImage* ShownReference() const;
   app::ReferenceLayout ShownReferenceLayout() const;
   // Draws the shown letter's reference image into the framebuffer, over
@@ -283,6 +302,12 @@ class EditorApp {
   } drag_;
   int hover_node_ = -1;  // The part under the pointer that a drag would pose.
   bool left_before_ = false;
+  // View -> Second view: the same pose from a preset view, beside the
+  // first; View -> Compare with: another letter's hold over the hand (a
+  // ghost) or beside it.
+  std::optional<gl::View> second_view_;
+  LetterId compare_letter_ = -1;
+  bool compare_beside_ = false;
   LetterId framed_letter_ = -1;  // What the camera was last centred on,
   bool framed_left_ = false;     // and for which hand.
   PanelText panel_text_;
@@ -346,6 +371,9 @@ class EditorApp {
   // Last: their threads read model_, so they are joined before anything
   // else goes.
   std::unique_ptr<ReleaseTuner> tuner_;
+  app::HandMeshes lookalike_meshes_;
+  std::optional<LookalikeResult> lookalikes_;
+  std::unique_ptr<LookalikeCheck> lookalike_check_;
   std::unique_ptr<CollisionCheck> collisions_;
 };
 

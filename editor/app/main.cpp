@@ -54,7 +54,8 @@ Options:
   --hand FILE.glb     a rigged glTF hand instead of the bundled skin
   --hand-map FILE     how its joints sit on the model (docs/file-formats.md)
   --tab NAME          open a tab at start: release (the release table),
-                      word (the word preview), phase or timeline
+                      word (the word preview), phase, timeline or
+                      lookalikes
   --release-cell A,B  select the release-table cell A -> B (with --tab release)
   --word TEXT         text for the word preview
   --export FILE       export the word preview at start: FILE.gif (the
@@ -199,8 +200,10 @@ int Run(int argc, char** argv) {
     }
     if (args.Has("--tab")) {
       const std::string tab = args.Get("--tab");
-      if (tab != "release" && tab != "word" && tab != "phase" && tab != "timeline") {
-        std::fputs("dactyl-editor: --tab must be release, word, phase or timeline\n", stderr);
+      if (tab != "release" && tab != "word" && tab != "phase" && tab != "timeline" &&
+          tab != "lookalikes") {
+        std::fputs("dactyl-editor: --tab must be release, word, phase, timeline or lookalikes\n",
+                   stderr);
         return kExitUsage;
       }
       app.set_initial_tab(tab);

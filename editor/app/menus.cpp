@@ -87,6 +87,37 @@ void EditorApp::DrawMenuBar() {
       if (ImGui::MenuItem("Segments", nullptr, state_.segments)) state_.segments = true;
       ImGui::EndMenu();
     }
+    ImGui::Separator();
+    if (ImGui::BeginMenu("Second view")) {
+      if (ImGui::MenuItem("None", nullptr, !second_view_)) second_view_.reset();
+      for (gl::View v : {gl::View::kSide, gl::View::kViewer, gl::View::kTop, gl::View::kSigner}) {
+        const std::string name(gl::ViewName(v));
+        if (ImGui::MenuItem((name + " view").c_str(), nullptr, second_view_ == v)) {
+          second_view_ = v;
+          compare_beside_ = false;  // One second half: the view, or the letter compared.
+        }
+      }
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Compare with")) {
+      if (ImGui::MenuItem("None", nullptr, compare_letter_ < 0)) compare_letter_ = -1;
+      if (ImGui::MenuItem("As a ghost over the hand", nullptr, !compare_beside_)) {
+        compare_beside_ = false;
+      }
+      if (ImGui::MenuItem("Side by side", nullptr, compare_beside_)) {
+        compare_beside_ = true;
+        second_view_.reset();
+      }
+      ImGui::Separator();
+      for (int i = 0; i < doc().letter_count(); ++i) {
+        const Letter& l = doc().alphabet().letters[i];
+        const LetterId id = doc().IdAt(i);
+        if (ImGui::MenuItem(l.name.c_str(), nullptr, compare_letter_ == id, l.loaded)) {
+          compare_letter_ = id;
+        }
+      }
+      ImGui::EndMenu();
+    }
     ImGui::EndMenu();
   }
   if (!status_.empty()) ImGui::TextDisabled("   %s", status_.c_str());

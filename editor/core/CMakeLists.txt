@@ -11,6 +11,7 @@ add_library(dactyl_editor_core STATIC
   src/editor_state.cpp
   src/history.cpp
   src/last_folders.cpp
+  src/lookalike_check.cpp
   src/pose_import.cpp
   src/pose_presets.cpp
   src/problem_list.cpp

@@ -27,6 +27,7 @@ void DrawBottomPanel(EditorApp& app, ImVec2 pos, ImVec2 size);
 // Tab contents, drawn into the current window.
 void DrawPhaseSliders(EditorApp& app);
 void DrawReleaseTable(EditorApp& app);
+void DrawLookalikes(EditorApp& app);
 void DrawLetterTimeline(EditorApp& app);
 void DrawWordPreview(EditorApp& app);
 

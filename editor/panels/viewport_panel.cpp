@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -23,6 +24,24 @@
 #include "panels.h"
 
 namespace dactyl::editor {
+
+EditorApp::Views EditorApp::ViewRects() const {
+  const Rect hand = ShownReferenceLayout().hand;
+  const bool split = preview_.Shown(state_) == Workspace::kLetter &&
+                     (second_view_ || (compare_beside_ && ComparedLetter() != nullptr));
+  if (!split) return {hand, std::nullopt};
+  Rect left = hand, right = hand;
+  left.w = std::floor(hand.w / 2);
+  right.x = hand.x + left.w;
+  right.w = hand.w - left.w;
+  return {left, right};
+}
+
+const Letter* EditorApp::ComparedLetter() const {
+  const Letter* l = doc().FindLetter(compare_letter_);
+  if (l == nullptr || !l->loaded || !l->gesture.IsValid()) return nullptr;
+  return preview_.Shown(state_) == Workspace::kLetter ? l : nullptr;
+}
 
 void EditorApp::DrawViewportCaption() {
   const std::string caption = preview_.Caption(doc(), state_);
@@ -39,6 +58,32 @@ void EditorApp::DrawViewportCaption() {
   draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
                       IM_COL32(255, 255, 255, 190), 3);
   draw->AddText(at, IM_COL32(30, 32, 36, 255), caption.c_str());
+  // The second view's own caption, and a line between the two.
+  const Views views = ViewRects();
+  const Letter* compared = ComparedLetter();
+  std::string second;
+  if (views.second && second_view_) {
+    second = std::string(gl::ViewName(*second_view_)) + " view";
+    second[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(second[0])));
+  } else if (views.second && compared != nullptr) {
+    second = compared->name + " (hold), compared";
+  } else if (compared != nullptr) {
+    second = "Ghost: " + compared->name + " (hold)";
+  }
+  if (views.second) {
+    draw->AddLine(ImVec2(views.second->x, views.second->y),
+                  ImVec2(views.second->x, views.second->y + views.second->h),
+                  IM_COL32(120, 128, 140, 160));
+  }
+  if (!second.empty()) {
+    const ImVec2 where = views.second ? ImVec2(views.second->x + 10, views.second->y + 8)
+                                      : ImVec2(at.x, at.y + size.y + 8);
+    const ImVec2 extent = ImGui::CalcTextSize(second.c_str());
+    draw->AddRectFilled(ImVec2(where.x - 4, where.y - 2),
+                        ImVec2(where.x + extent.x + 4, where.y + extent.y + 2),
+                        IM_COL32(255, 255, 255, 190), 3);
+    draw->AddText(where, IM_COL32(40, 70, 140, 255), second.c_str());
+  }
   // Which way is up, the thumb side and the viewer, bottom left.
   const float gizmo = 84;
   app::DrawOrientationGizmo(draw, camera_, state_.left_hand, viewport_.x + 8,
@@ -51,7 +96,7 @@ bool EditorApp::PhaseShownStill() const {
 
 void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
   // The hand's part of the viewport (its left half beside an image).
-  const Rect v = ShownReferenceLayout().hand;
+  const Rect v = ViewRects().main;
   const bool inside = mouse.x >= viewport_.x && mouse.x < viewport_.x + viewport_.w &&
                       mouse.y >= viewport_.y && mouse.y < viewport_.y + viewport_.h;
   const bool on_hand =
@@ -200,9 +245,10 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
     // The background, the image, then the hand over it.
     renderer_->ClearInto(vx, vy, vw, vh);
     DrawReferenceImage(*reference, fb_height);
-    framebuffer(ShownReferenceLayout().hand, &x, &y, &w, &h);
     options.background = false;
   }
+  const Views views = ViewRects();
+  framebuffer(views.main, &x, &y, &w, &h);
   options.skeleton = options.joint_axes = state_.skeleton;
   options.mirror = state_.left_hand;
   options.segments = state_.segments;
@@ -221,6 +267,37 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
                                model_.node_count());
       renderer_->DrawInto(nodes_.data(), camera_, x, y, w, h, ghost);
     }
+  }
+  const Letter* compared = ComparedLetter();
+  if (compared != nullptr && !views.second) {
+    // The letter compared, as a blue ghost over the hand.
+    ComputeForwardKinematics(model_, compared->gesture.Hold(), nodes_.data(), model_.node_count());
+    for (int i = 0; i < model_.node_count(); ++i) {
+      renderer_->SetTint(i, {0.15f, 0.35f, 1.f, 0.85f});
+    }
+    gl::RenderOptions ghost;
+    ghost.opacity = 0.45f;
+    ghost.mirror = state_.left_hand;
+    ghost.segments = state_.segments;
+    renderer_->DrawInto(nodes_.data(), camera_, x, y, w, h, ghost);
+  }
+  if (views.second) {
+    // The same pose from the second view, or the letter compared from the
+    // first one's camera.
+    gl::Camera camera = camera_;
+    const Phase* shown = &pose;
+    if (second_view_) {
+      gl::Camera preset;
+      preset.SetView(*second_view_);
+      camera.set_yaw(preset.yaw());
+      camera.set_pitch(preset.pitch());
+    } else if (compared != nullptr) {
+      shown = &compared->gesture.Hold();
+    }
+    ComputeForwardKinematics(model_, *shown, nodes_.data(), model_.node_count());
+    renderer_->ClearTints();
+    framebuffer(*views.second, &x, &y, &w, &h);
+    renderer_->DrawInto(nodes_.data(), camera, x, y, w, h, options);
   }
 }
 

@@ -36,6 +36,10 @@ void DrawSidePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
       DrawReleaseTable(app);
       ImGui::EndTabItem();
     }
+    if (ImGui::BeginTabItem("Look-alikes", nullptr, Select(initial, "lookalikes"))) {
+      DrawLookalikes(app);
+      ImGui::EndTabItem();
+    }
     ImGui::EndTabBar();
   }
   ImGui::End();

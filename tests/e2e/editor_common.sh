@@ -67,3 +67,22 @@ quit_editor() {
   kill -0 "$pid" 2>/dev/null && fail "Ctrl+Q did not quit a saved document"
   wait "$pid" || fail "the editor exited with an error"
 }
+
+# delete_letter X Y: the letter at (X, Y) of the Alphabet panel, deleted
+# with its Delete button and the confirmation's.
+delete_letter() {
+  xdotool mousemove "$1" "$2" click 1
+  sleep 0.5
+  xdotool mousemove 116 109 click 1  # Delete
+  sleep 0.5
+  xdotool mousemove 150 148 click 1  # The popup's Delete
+  sleep 0.5
+}
+
+# count_pixels GEOMETRY CONDITION: of a screenshot's GEOMETRY crop, the
+# pixels whose r, g, b (0-255) meet the awk CONDITION ("b > r + 25").
+count_pixels() {
+  import -window root "$work/screen.png"
+  convert "$work/screen.png" -crop "$1" +repage -depth 8 txt:- |
+    awk -F'[(),]' "NR > 1 { r = \$3; g = \$4; b = \$5; n += ($2) } END { print n + 0 }"
+}

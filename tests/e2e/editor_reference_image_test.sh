@@ -13,10 +13,10 @@ mkdir -p "$work/photos"
 cp "$image" "$work/photos/letter_a.png"
 sidecar="$work/alphabet/references.json"
 a_before="$(cat "$work/alphabet/A.xml")"
-# The Gesture panel's "Reference image" path field (under A's two phases),
-# then Enter.
+# The Gesture panel's "Reference image" path field (under the phases'
+# buttons), then Enter.
 set_path() {
-  xdotool mousemove 120 584 sleep 0.2 click 1 sleep 0.3
+  xdotool mousemove 120 640 sleep 0.2 click 1 sleep 0.3
   press ctrl+a
   # Slower than a frame, so that no character waits behind another.
   xdotool type --delay 120 "$1"
@@ -38,7 +38,7 @@ set_path "$work/photos/letter_a.png"
 wait_for_line "^Reference image of A: \.\./photos/letter_a\.png$" "$work/out.txt" \
   || fail "the image was not set: $(cat "$work/out.txt")"
 # Beside (the radio button right of Behind).
-xdotool mousemove 100 635 sleep 0.2 click 1
+xdotool mousemove 112 692 sleep 0.2 click 1
 sleep 0.5
 save
 [[ -e "$sidecar" ]] || fail "Ctrl+S wrote no references.json"

@@ -6,36 +6,26 @@
 
 namespace dactyl::editor {
 
-ReleaseTuner::~ReleaseTuner() {
-  if (thread_.joinable()) thread_.join();
-}
-
 bool ReleaseTuner::Start(const Document& doc, LetterId letter, int iterations) {
   const Letter* l = doc.FindLetter(letter);
-  if (running_ || l == nullptr || !l->loaded || l->gesture.phases.empty()) return false;
-  if (thread_.joinable()) thread_.join();
+  if (busy() || l == nullptr || !l->loaded || l->gesture.phases.empty()) return false;
   letter_ = letter;
   before_ = l->gesture;
-  delivered_ = false;
-  running_ = true;
-  thread_ = std::thread([this, alphabet = doc.alphabet(), index = doc.IndexOf(letter), iterations] {
-    result_ = TuneRelease(alphabet, model_, index, iterations);
-    running_ = false;
+  return job_.Start([this, alphabet = doc.alphabet(), index = doc.IndexOf(letter), iterations] {
+    return TuneRelease(alphabet, model_, index, iterations);
   });
-  return true;
 }
 
 std::optional<ReleaseTuner::Outcome> ReleaseTuner::Poll(const Document& doc) {
-  if (running_ || delivered_) return std::nullopt;
-  delivered_ = true;
-  thread_.join();
+  const std::optional<ReleaseTuning> result = job_.Poll();
+  if (!result) return std::nullopt;
   const Letter* l = doc.FindLetter(letter_);
   Outcome out;
   if (l == nullptr || l->gesture != before_) {
     out.summary = "The letter changed while its release was tuned: nothing applied; tune again.";
     return out;
   }
-  const ReleaseTuning& t = result_;
+  const ReleaseTuning& t = *result;
   char text[200];
   std::snprintf(text, sizeof text,
                 "%s's release: %d -> %d letters reached only through a collision "

@@ -9,13 +9,12 @@
 #ifndef DACTYL_EDITOR_RELEASE_TUNER_H_
 #define DACTYL_EDITOR_RELEASE_TUNER_H_
 
-#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "dactyl/collision/release_tuning.h"
+#include "dactyl/editor/background_job.h"
 #include "dactyl/editor/command.h"
 #include "dactyl/editor/document.h"
 
@@ -25,15 +24,12 @@ class ReleaseTuner {
  public:
   // `model` must outlive the tuner.
   explicit ReleaseTuner(const HandModel& model) : model_(model) {}
-  ~ReleaseTuner();
-  ReleaseTuner(const ReleaseTuner&) = delete;
-  ReleaseTuner& operator=(const ReleaseTuner&) = delete;
 
   // Tunes the release of `letter` of `doc` as it is now; false (and
   // nothing started) while a run is going or when the letter is not a
   // loaded one.
   bool Start(const Document& doc, LetterId letter, int iterations = 3000);
-  bool busy() const { return running_; }
+  bool busy() const { return job_.busy(); }
   LetterId letter() const { return letter_; }
 
   struct Outcome {
@@ -45,12 +41,9 @@ class ReleaseTuner {
 
  private:
   const HandModel& model_;
-  std::thread thread_;
-  std::atomic<bool> running_{false};
-  bool delivered_ = true;
   LetterId letter_ = -1;
   Gesture before_;
-  ReleaseTuning result_;  // Written by the thread, read after running_ fell.
+  BackgroundJob<ReleaseTuning> job_;  // Last: joined first.
 };
 
 }  // namespace dactyl::editor

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The Look-alikes tab through real input (xdotool under Xvfb): Check
+# (pressed twice: one run) finds the fixture's one pair, E / O, as `dactyl
+# check --confusable` does; a click on it selects E with O as a blue ghost
+# over it, read back from the screen; with O deleted, a click on the pair
+# says so and shows no ghost. Run by ctest as
+#   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_lookalikes_test.sh EDITOR FIXTURE DTD
+source "$(dirname "$0")/editor_common.sh"
+blue_pixels() {
+  xdotool mousemove 700 300  # No tooltip.
+  sleep 1
+  count_pixels 630x520+250+40 "b > r + 25 && b > 120"
+}
+start_editor > "$work/out.txt" 2>&1
+xdotool mousemove 1093 41 click 1  # The Look-alikes tab.
+sleep 0.5
+xdotool mousemove 950 70 click 1   # Check look-alikes,
+sleep 0.1
+xdotool click 1                    # twice.
+wait_for_line "^1 of 45 pairs of letters look alike$" "$work/out.txt" ||
+  fail "the check did not report E / O: $(cat "$work/out.txt")"
+sleep 1
+(($(grep -c "pairs of letters look alike" "$work/out.txt") == 1)) || fail "two checks ran"
+before="$(blue_pixels)"
+xdotool mousemove 940 183 click 1  # The pair.
+ghost="$(blue_pixels)"
+((ghost > before + 1500)) || fail "no ghost of O after a click on E / O ($before, then $ghost)"
+
+# O deleted (Ctrl+Z could bring it back): the pair no longer shows it.
+delete_letter 151 178  # O
+xdotool mousemove 940 183 click 1  # The pair again.
+after="$(blue_pixels)"
+kill -0 "$pid" 2>/dev/null || fail "the editor died"
+((after < ghost / 4)) || fail "a deleted letter's ghost showed ($after blue pixels)"
+echo "editor look-alikes test: 1 passed, 0 failed"

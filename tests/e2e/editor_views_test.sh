@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Two views and a compared letter through real input (xdotool under Xvfb),
+# read back from the screen: View -> Second view -> Side view puts a second
+# hand in the viewport's right half; Compare with -> Side by side, C shows
+# another hand there; As a ghost draws C, blue, over A; deleting C while it
+# is compared takes the ghost away and the editor goes on. Run by ctest as
+#   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_views_test.sh EDITOR FIXTURE DTD
+source "$(dirname "$0")/editor_common.sh"
+# count GEOMETRY CONDITION: count_pixels a second after the last input.
+count() {
+  sleep 1
+  count_pixels "$1" "$2"
+}
+skin="(r > 150 && r - b > 35)"
+blue="(b > r + 25 && b > 120)"
+right_half="300x520+580+40"  # The viewport's right half, under the caption.
+# menu ITEM_Y SUB_Y: View -> the submenu at ITEM_Y -> its item at SUB_Y.
+menu() {
+  xdotool mousemove 111 11 click 1
+  sleep 0.5
+  xdotool mousemove 140 "$1"
+  sleep 0.6
+  xdotool mousemove 480 "$1" sleep 0.3 mousemove 480 "$2" sleep 0.3 click 1
+  sleep 0.6
+}
+start_editor
+one="$(count "$right_half" "$skin")"
+menu 226 246  # Second view -> Side view
+two="$(count "$right_half" "$skin")"
+((two > one + 2000)) || fail "no second hand on the right: $one skin pixels before, $two after"
+convert "$work/screen.png" -crop "$right_half" +repage "$work/side.png"
+
+menu 246 286  # Compare with -> Side by side
+menu 246 350  # Compare with -> C
+beside="$(count "$right_half" "$skin")"
+convert "$work/screen.png" -crop "$right_half" +repage "$work/compared.png"
+((beside > one + 2000)) || fail "no hand of C on the right: $beside skin pixels"
+blue_beside="$(count_pixels "630x520+250+40" "$blue")"
+((blue_beside < 500)) || fail "side by side drew a ghost too ($blue_beside blue pixels)"
+differ="$(compare -metric AE -fuzz 10% "$work/side.png" "$work/compared.png" null: 2>&1 || true)"
+((${differ%%.*} > 3000)) || fail "C beside A looks like A's side view ($differ pixels differ)"
+
+menu 246 266  # Compare with -> As a ghost over the hand
+ghost="$(count "630x520+250+40" "$blue")"
+((ghost > 1500)) || fail "no blue ghost of C over A ($ghost blue pixels)"
+
+# C deleted while compared: no ghost, no crash; Ctrl+Z brings both back.
+delete_letter 104 136  # C
+xdotool mousemove 13 136 click 1   # A
+gone="$(count "630x520+250+40" "$blue")"
+kill -0 "$pid" 2>/dev/null || fail "the editor died when the compared letter was deleted"
+((gone < ghost / 4)) || fail "the ghost of a deleted letter stayed ($gone blue pixels)"
+press ctrl+z
+xdotool mousemove 13 136 click 1   # A
+back="$(count "630x520+250+40" "$blue")"
+((back > 1500)) || fail "undoing the delete did not bring the ghost back ($back)"
+kill -0 "$pid" || fail "the editor died"
+echo "editor views test: 1 passed, 0 failed"
