@@ -3,8 +3,8 @@
 // closing or opening another folder), restoring a crashed session's work,
 // files changed on disk (with their differences), and the word export with
 // its progress. Each opens on the frame after it was asked for; Esc is
-// Cancel. Their path fields have a Browse button (browse.cpp). What they decide is done by the
-// session (editor/core session.h).
+// Cancel, Enter the first button (or the field's OK). Their path fields have a Browse button
+// (browse.cpp). What they decide is done by the session (editor/core session.h).
 #include <imgui.h>
 
 #include <cctype>
@@ -145,7 +145,7 @@ void EditorApp::DrawSaveDialogs() {
   auto ask_to_save = [&](const char* title, const char* question, auto then) {
     if (!BeginDialog(title)) return;
     ImGui::Text(question, doc().alphabet().name.c_str());
-    if (ImGui::Button("Save")) {
+    if (ImGui::Button("Save") || ConfirmKey()) {
       Save();
       if (!dirty()) then();
       ImGui::CloseCurrentPopup();
@@ -172,7 +172,8 @@ void EditorApp::DrawRestoreDialog() {
   }
   ImGui::Text("Dactyl was closed with unsaved changes to %s.", doc().alphabet().name.c_str());
   ImGui::Text("Restore them? (They come back as edits you can undo.)");
-  if (ImGui::Button("Restore")) {
+  // Enter restores (undoable); no key discards: that takes a click.
+  if (ImGui::Button("Restore") || ConfirmKey()) {
     session_.RestoreRecovery();
     status_ = "Restored the unsaved changes of the last session";
     ImGui::CloseCurrentPopup();

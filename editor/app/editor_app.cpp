@@ -87,6 +87,9 @@ bool EditorApp::Open(std::string dir) {
   state_.segments = segments;
   state_.Clamp(doc);
   framed_letter_ = -1;  // Letter ids start again in every document.
+  compare_letter_ = -1;
+  lookalikes_.reset();
+  ++document_;  // A look-alikes check or a tuning still running is of the old one.
   if (const Letter* first = doc.FindLetter(state_.letter)) {
     state_.phase = std::max(0, first->gesture.HoldIndex());
   }
@@ -194,7 +197,8 @@ void EditorApp::AdvancePlayback(float dt) {
   since_change_ += dt;
   if (collisions_->Poll() || ReferencedImagesChanged()) RebuildProblems();
   if (collisions_->due() && since_change_ > 0.3f) collisions_->Start(doc().alphabet());
-  if (std::optional<LookalikeResult> result = lookalike_check_->Poll()) {
+  std::optional<LookalikeResult> result = lookalike_check_->Poll();
+  if (result && lookalike_document_ == document_) {
     lookalikes_ = std::move(*result);
     char text[96];
     std::snprintf(text, sizeof text, "%d of %zu pairs of letters look alike", lookalikes_->flagged,
@@ -203,7 +207,8 @@ void EditorApp::AdvancePlayback(float dt) {
     std::printf("%s\n", text);  // For scripts and tests.
     std::fflush(stdout);
   }
-  if (std::optional<ReleaseTuner::Outcome> tuned = tuner_->Poll(doc())) {
+  std::optional<ReleaseTuner::Outcome> tuned = tuner_->Poll(doc());
+  if (tuned && tuner_document_ == document_) {
     if (tuned->command) {
       Execute(std::move(tuned->command));
       history().Seal();
@@ -215,7 +220,10 @@ void EditorApp::AdvancePlayback(float dt) {
 }
 
 void EditorApp::CheckLookalikes() {
-  if (lookalike_check_->Start(doc().alphabet())) status_ = "Comparing the letters' holds...";
+  if (lookalike_check_->Start(doc().alphabet())) {
+    lookalike_document_ = document_;
+    status_ = "Comparing the letters' holds...";
+  }
 }
 
 void EditorApp::CompareLookalike(const LookalikeResult::Pair& pair) {
@@ -230,6 +238,7 @@ void EditorApp::CompareLookalike(const LookalikeResult::Pair& pair) {
   state_.time = 0;
   state_.ShowLetter();
   compare_letter_ = doc().IdAt(b);
+  compare_beside_ = false;             // The ghost over the hand.
   camera_.SetView(gl::View::kViewer);  // As the check sees them.
   FrameLetter();
 }
@@ -237,6 +246,7 @@ void EditorApp::CompareLookalike(const LookalikeResult::Pair& pair) {
 void EditorApp::TuneSelectedRelease() {
   const Letter* letter = doc().FindLetter(state_.letter);
   if (letter != nullptr && tuner_->Start(doc(), state_.letter)) {
+    tuner_document_ = document_;
     status_ = "Tuning " + letter->name + "'s release...";
   }
 }

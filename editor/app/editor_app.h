@@ -59,6 +59,7 @@ inline constexpr char kAlphabetFolders[] = "alphabet";    // Open, New alphabet.
 inline constexpr char kExportFolders[] = "export";        // The word's glTF and GIF.
 inline constexpr char kTextFolders[] = "text";            // The word preview's text file.
 inline constexpr char kLandmarksFolders[] = "landmarks";  // Import pose.
+inline constexpr char kReferenceFolders[] = "reference";  // A letter's reference image.
 
 class EditorApp {
  public:
@@ -373,6 +374,9 @@ class EditorApp {
   std::unique_ptr<ReleaseTuner> tuner_;
   app::HandMeshes lookalike_meshes_;
   std::optional<LookalikeResult> lookalikes_;
+  // Which document (counted up by Open) each background job was started
+  // for: a result of another is dropped.
+  long document_ = 0, lookalike_document_ = 0, tuner_document_ = 0;
   std::unique_ptr<LookalikeCheck> lookalike_check_;
   std::unique_ptr<CollisionCheck> collisions_;
 };

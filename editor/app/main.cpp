@@ -59,7 +59,8 @@ Options:
   --release-cell A,B  select the release-table cell A -> B (with --tab release)
   --word TEXT         text for the word preview
   --export FILE       export the word preview at start: FILE.gif (the
-                      viewport's view, with its progress shown), .glb or .gltf
+                      viewport's view, with its progress shown), .glb or .gltf;
+                      with --frames N the run ends once it is written
   --print-phase       print the selected phase's values as the editor shows
                       them (for tests)
 
@@ -250,7 +251,10 @@ int Run(int argc, char** argv) {
     std::vector<double> frame_wall;                // Seconds from a frame's start to the next's.
     double frame_start = 0, first_frame = 0;
     double review_wait = 0;  // Before the last frame of a scripted run.
+    const bool exporting = args.Has("--export");
     for (int frame = 1;; ++frame) {
+      // A scripted export ends on the frame after the export is written.
+      if (exporting && frames_limit > frame && !app.gif_export().running()) frames_limit = frame;
       if (frame == frames_limit) {
         // A scripted run's last frame (its screenshot) shows the finished
         // collision check, however long it takes.

@@ -112,9 +112,11 @@ void EditorApp::DrawMenuBar() {
       for (int i = 0; i < doc().letter_count(); ++i) {
         const Letter& l = doc().alphabet().letters[i];
         const LetterId id = doc().IdAt(i);
+        ImGui::PushID(id);
         if (ImGui::MenuItem(l.name.c_str(), nullptr, compare_letter_ == id, l.loaded)) {
           compare_letter_ = id;
         }
+        ImGui::PopID();
       }
       ImGui::EndMenu();
     }

@@ -53,13 +53,10 @@ void EditorApp::DrawSettingsDialog() {
   for (const TimingField& f : TimingFields()) TimingInput(f, &draft.timing);
   const bool named = !draft.name.empty();
   if (!named) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "Type the alphabet's name.");
-  const bool enter = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false) ||
-                     ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter), false);
+  const bool enter = ConfirmKey();
   ImGui::BeginDisabled(!named);
   if ((ImGui::Button("OK") || enter) && named) {
-    const Alphabet& now = doc().alphabet();
-    if (draft.name != now.name || draft.language != now.language ||
-        draft.handedness != now.handedness || draft.timing != now.timing) {
+    if (!SameSettings(draft, doc().alphabet())) {
       Execute(ReplaceSettings(doc(), draft, "Alphabet settings"));
       history().Seal();
     }

@@ -24,6 +24,14 @@ void DrawGesturePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
   }
   const Gesture& g = letter->gesture;
   ImGui::Text("Letter %s — %zu phases", letter->name.c_str(), g.phases.size());
+  // A letter whose file did not load has no phases to edit (Problems says
+  // why); nor has the selection a phase past the last.
+  if (g.phases.empty() || state.phase < 0 || state.phase >= static_cast<int>(g.phases.size())) {
+    ImGui::TextDisabled("%s",
+                        letter->loaded ? "No phase selected" : "Failed to load: see Problems");
+    ImGui::End();
+    return;
+  }
   for (int p = 0; p < static_cast<int>(g.phases.size()); ++p) {
     std::string label = "Phase " + std::to_string(p + 1);
     if (p == g.HoldIndex()) label += "  (hold)";
@@ -123,7 +131,7 @@ void DrawGesturePanel(EditorApp& app, ImVec2 pos, ImVec2 size) {
   ImGui::BeginDisabled(!state.clipboard.has_value());
   if (ImGui::Button("Paste part...")) ImGui::OpenPopup("paste part");
   ImGui::EndDisabled();
-  if (ImGui::BeginPopup("paste part") && state.clipboard) {
+  if (state.clipboard && ImGui::BeginPopup("paste part")) {
     ImGui::TextDisabled("From %s:", state.clipboard_from.c_str());
     for (std::string_view group : DofGroups()) {
       const std::string name(group);

@@ -60,20 +60,27 @@ void DrawLookalikes(EditorApp& app) {
     const LookalikeResult::Pair& p = result->pairs[i];
     if (!p.alike && !show_all) continue;
     ++shown;
-    char label[160];
+    char numbers[48];
     const float overlap = p.likeness.overlap;
     if (overlap >= 0) {
-      std::snprintf(label, sizeof label, "%s / %s   %.1f mm   %.0f %%##%zu", p.a.c_str(),
-                    p.b.c_str(), p.likeness.distance * 1000, overlap * 100, i);
+      std::snprintf(numbers, sizeof numbers, "   %.1f mm   %.0f %%", p.likeness.distance * 1000,
+                    overlap * 100);
     } else {
-      std::snprintf(label, sizeof label, "%s / %s   %.1f mm##%zu", p.a.c_str(), p.b.c_str(),
-                    p.likeness.distance * 1000, i);
+      std::snprintf(numbers, sizeof numbers, "   %.1f mm", p.likeness.distance * 1000);
     }
-    if (!p.alike)
-      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-    if (ImGui::Selectable(label)) app.CompareLookalike(p);
-    if (!p.alike) ImGui::PopStyleColor();
-    if (ImGui::IsItemHovered()) {
+    // The names are the author's: drawn as text, so a "##" in one is no ID.
+    ImGui::PushID(static_cast<int>(i));
+    if (ImGui::Selectable("##pair")) app.CompareLookalike(p);
+    const bool hovered = ImGui::IsItemHovered();
+    ImGui::SameLine(ImGui::GetStyle().ItemSpacing.x);
+    const std::string label = p.a + " / " + p.b + numbers;
+    if (p.alike) {
+      ImGui::TextUnformatted(label.c_str());
+    } else {
+      ImGui::TextDisabled("%s", label.c_str());
+    }
+    ImGui::PopID();
+    if (hovered) {
       ImGui::SetTooltip("%s / %s: %s\nTo set them apart, move %s's %s", p.a.c_str(), p.b.c_str(),
                         p.alike ? "look alike" : "look different enough", p.a.c_str(),
                         SeparatingText(p.likeness).c_str());

@@ -42,6 +42,12 @@ bool InputString(const char* id, const char* hint, std::string* text,
 
 // Esc, pressed this frame: every dialog takes it as Cancel.
 inline bool CancelKey() { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false); }
+// Enter (or the keypad's), pressed this frame: a dialog without a text
+// field takes it as its first button (Save, Restore, OK).
+inline bool ConfirmKey() {
+  return ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false) ||
+         ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter), false);
+}
 
 // The flags every fixed panel uses.
 inline constexpr ImGuiWindowFlags kPanelFlags =

@@ -64,6 +64,15 @@ void DrawReferenceImageSection(EditorApp& app) {
     text.reference_error.clear();
   }
   ImGui::EndDisabled();
+  ImGui::SameLine();
+  // The chosen photo goes into the field and is loaded at once.
+  PanelText* fields = &text;
+  app.BrowseButton(
+      "browse reference",
+      app::FilesRequest(app::ChooserKind::kOpenFile, "Reference image", "PNG and JPEG images",
+                        {"*.png", "*.jpg", "*.jpeg", "*.PNG", "*.JPG", "*.JPEG"}),
+      kReferenceFolders, &text.reference_path,
+      [&app, fields] { app.LoadReferenceImage(fields->reference_path); });
   if (!text.reference_error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.75f, 0.1f, 0.1f, 1));
     ImGui::TextWrapped("%s", text.reference_error.c_str());

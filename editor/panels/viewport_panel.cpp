@@ -53,36 +53,34 @@ void EditorApp::DrawViewportCaption() {
     draw->AddLine(ImVec2(x, viewport_.y), ImVec2(x, viewport_.y + viewport_.h),
                   IM_COL32(120, 128, 140, 160));
   }
+  // A caption on a light box, top-left at `where`; its height.
+  const auto tag = [&](ImVec2 where, const std::string& text, ImU32 color) {
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    draw->AddRectFilled(ImVec2(where.x - 4, where.y - 2),
+                        ImVec2(where.x + size.x + 4, where.y + size.y + 2),
+                        IM_COL32(255, 255, 255, 190), 3);
+    draw->AddText(where, color, text.c_str());
+    return size.y;
+  };
   const ImVec2 at(viewport_.x + 10, viewport_.y + 8);
-  const ImVec2 size = ImGui::CalcTextSize(caption.c_str());
-  draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
-                      IM_COL32(255, 255, 255, 190), 3);
-  draw->AddText(at, IM_COL32(30, 32, 36, 255), caption.c_str());
-  // The second view's own caption, and a line between the two.
+  const float line = tag(at, caption, IM_COL32(30, 32, 36, 255)) + 8;
+  // The letter compared as a ghost, under the caption; the second view's
+  // own caption, and a line between the two views.
   const Views views = ViewRects();
   const Letter* compared = ComparedLetter();
-  std::string second;
-  if (views.second && second_view_) {
-    second = std::string(gl::ViewName(*second_view_)) + " view";
-    second[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(second[0])));
-  } else if (views.second && compared != nullptr) {
-    second = compared->name + " (hold), compared";
-  } else if (compared != nullptr) {
-    second = "Ghost: " + compared->name + " (hold)";
+  const ImU32 blue = IM_COL32(40, 70, 140, 255);
+  if (compared != nullptr && !compare_beside_) {
+    tag(ImVec2(at.x, at.y + line), "Ghost: " + compared->name + " (hold)", blue);
   }
   if (views.second) {
     draw->AddLine(ImVec2(views.second->x, views.second->y),
                   ImVec2(views.second->x, views.second->y + views.second->h),
                   IM_COL32(120, 128, 140, 160));
-  }
-  if (!second.empty()) {
-    const ImVec2 where = views.second ? ImVec2(views.second->x + 10, views.second->y + 8)
-                                      : ImVec2(at.x, at.y + size.y + 8);
-    const ImVec2 extent = ImGui::CalcTextSize(second.c_str());
-    draw->AddRectFilled(ImVec2(where.x - 4, where.y - 2),
-                        ImVec2(where.x + extent.x + 4, where.y + extent.y + 2),
-                        IM_COL32(255, 255, 255, 190), 3);
-    draw->AddText(where, IM_COL32(40, 70, 140, 255), second.c_str());
+    std::string second = std::string(gl::ViewName(second_view_.value_or(gl::View::kSide)));
+    second = static_cast<char>(std::toupper(static_cast<unsigned char>(second[0]))) +
+             second.substr(1) + " view";  // "Side view"
+    if (compared != nullptr && compare_beside_) second = compared->name + " (hold), compared";
+    tag(ImVec2(views.second->x + 10, views.second->y + 8), second, blue);
   }
   // Which way is up, the thumb side and the viewer, bottom left.
   const float gizmo = 84;
@@ -118,6 +116,9 @@ void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
     return;
   }
   const Phase& phase = letter->gesture.phases[state_.phase];
+  // Shift: the wrist moves too (a fingertip reaches farther, the hand turns
+  // toward it); without it the wrist and the other chains stay put.
+  const bool with_wrist = ImGui::GetIO().KeyShift;
   std::vector<Transform> nodes(model_.node_count());
   ComputeForwardKinematics(model_, phase, nodes.data(), model_.node_count());
   const app::Ray ray =
@@ -132,7 +133,7 @@ void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
     }
     Vec3 target;
     if (!app::OnFacingPlane(ray, drag_.anchor, drag_.facing, &target)) return;
-    const std::vector<int> dofs = IkDofs(model_, drag_.node, false);
+    const std::vector<int> dofs = IkDofs(model_, drag_.node, with_wrist);
     Phase posed = phase;
     SolveIk(model_, {drag_.node, drag_.local, target}, dofs, &posed);
     // Tenths of a degree, as the sliders show them (and the files stay
@@ -143,9 +144,12 @@ void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
     }
     hover_node_ = drag_.node;
     if (posed != phase && !dofs.empty()) {
-      // "Undo Drag of the Thumb", "Undo Drag of the Wrist".
-      Execute(SetPhase(state_.letter, state_.phase, phase, posed,
-                       "Drag of the " + std::string(GetDofInfo(dofs.back()).group)));
+      // "Undo Drag of the Thumb", "Undo Drag of the Wrist", "Undo Drag of
+      // the Index and the wrist".
+      const std::string part(GetDofInfo(dofs.back()).group);
+      Execute(SetPhase(
+          state_.letter, state_.phase, phase, posed,
+          "Drag of the " + part + (with_wrist && part != "Wrist" ? " and the wrist" : "")));
     }
     return;
   }
@@ -160,7 +164,8 @@ void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
   // A click selects the part (its sliders highlighted) or, beside the
   // hand, none.
   if (pressed && free_mouse) {
-    state_.part_dofs = hover_node_ >= 0 ? IkDofs(model_, hover_node_, false) : std::vector<int>{};
+    state_.part_dofs =
+        hover_node_ >= 0 ? IkDofs(model_, hover_node_, with_wrist) : std::vector<int>{};
   }
   if (pressed && hover_node_ >= 0) {
     const glm::vec3 forward = camera_.target() - camera_.Eye();
@@ -202,7 +207,7 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
   renderer_->ClearTints();
   // The part under the pointer (or dragged) and the chain a drag moves.
   if (hover_node_ >= 0 && shown == Workspace::kLetter) {
-    const std::vector<int> dofs = IkDofs(model_, hover_node_, false);
+    const std::vector<int> dofs = IkDofs(model_, hover_node_, ImGui::GetIO().KeyShift);
     for (int i = 0; i < model_.node_count(); ++i) {
       for (const Channel& c : model_.nodes()[i].channels) {
         if (std::find(dofs.begin(), dofs.end(), c.dof) != dofs.end()) {
@@ -269,7 +274,7 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
     }
   }
   const Letter* compared = ComparedLetter();
-  if (compared != nullptr && !views.second) {
+  if (compared != nullptr && !compare_beside_) {
     // The letter compared, as a blue ghost over the hand.
     ComputeForwardKinematics(model_, compared->gesture.Hold(), nodes_.data(), model_.node_count());
     for (int i = 0; i < model_.node_count(); ++i) {

@@ -7,7 +7,6 @@
 // a letter show at once.
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <string>
 
 #include "../app/editor_app.h"
@@ -28,9 +27,20 @@ std::string Escaped(const std::string& text) {
   return out;
 }
 
+// The alphabet's name of spelled letter `l`; as typed in `text` when the
+// alphabet changed since the word was spelled (it is spelled again at the
+// next frame).
+std::string LetterName(const Alphabet& alphabet, const std::string& text, const TimelineLetter& l) {
+  if (l.letter_id >= 0 && l.letter_id < static_cast<int>(alphabet.letters.size())) {
+    return alphabet.letters[l.letter_id].name;
+  }
+  return l.text_offset <= text.size() ? text.substr(l.text_offset, l.text_length) : "?";
+}
+
 // "L, 3 of 5: hold 0.14 s at 1.02 s, 0.21 s into it, then a partial
 // release (thumb)": the times of letter `i` of the spelled word.
-std::string LetterTimes(const Alphabet& alphabet, const Timeline& t, int i) {
+std::string LetterTimes(const Alphabet& alphabet, const std::string& text, const Timeline& t,
+                        int i) {
   const TimelineLetter& l = t.letters[i];
   std::string after = "then the release";
   if (l.partial) {
@@ -39,11 +49,10 @@ std::string LetterTimes(const Alphabet& alphabet, const Timeline& t, int i) {
     after = "then straight on";
   }
   if (i + 1 == static_cast<int>(t.letters.size())) after = "the end";
-  char text[256];
-  std::snprintf(text, sizeof text, "%s, %d of %zu: hold %.2f s at %.2f s, %.2f s into it, %s",
-                alphabet.letters[l.letter_id].name.c_str(), i + 1, t.letters.size(),
-                l.hold_end - l.hold_start, l.hold_start, l.hold_start - l.start, after.c_str());
-  return text;
+  char times[160];
+  std::snprintf(times, sizeof times, ", %d of %zu: hold %.2f s at %.2f s, %.2f s into it, ", i + 1,
+                t.letters.size(), l.hold_end - l.hold_start, l.hold_start, l.hold_start - l.start);
+  return LetterName(alphabet, text, l) + times + after;
 }
 
 }  // namespace
@@ -81,19 +90,19 @@ void DrawWordPreview(EditorApp& app) {
   // The scrubber: dragging it moves the playhead (and shows the word). It
   // reads the time and the current letter's hold: "0.78 / 2.86 s · L 3 of
   // 6, hold 0.14 s".
-  char format[128];
-  std::snprintf(format, sizeof format, "%%.2f / %.2f s", duration);
+  char times[64];
+  std::snprintf(times, sizeof times, " / %.2f s", duration);
+  std::string format = std::string("%.2f") + times;
   if (!word.text().empty() && sample.letter >= 0 && sample.letter < letters) {
     const TimelineLetter& l = t.letters[sample.letter];
-    const size_t used = std::strlen(format);
-    std::snprintf(format + used, sizeof format - used, " · %s %d of %d, hold %.2f s",
-                  Escaped(app.doc().alphabet().letters[l.letter_id].name).c_str(),
-                  sample.letter + 1, letters, l.hold_end - l.hold_start);
+    std::snprintf(times, sizeof times, " %d of %d, hold %.2f s", sample.letter + 1, letters,
+                  l.hold_end - l.hold_start);
+    format += " · " + Escaped(LetterName(app.doc().alphabet(), word.text(), l)) + times;
   }
   ImGui::SetNextItemWidth(-1);
   float at = word.time();
   ImGui::BeginDisabled(duration <= 0);
-  if (ImGui::SliderFloat("##scrub", &at, 0, std::max(duration, 0.01f), format)) {
+  if (ImGui::SliderFloat("##scrub", &at, 0, std::max(duration, 0.01f), format.c_str())) {
     word.Seek(at);
     state.workspace = Workspace::kWord;
   }
@@ -112,7 +121,7 @@ void DrawWordPreview(EditorApp& app) {
                          ImGui::GetContentRegionAvail().x);
   if (pointer.hovered >= 0) {
     ImGui::SetTooltip("%s\nClick to go to its hold.",
-                      LetterTimes(app.doc().alphabet(), t, pointer.hovered).c_str());
+                      LetterTimes(app.doc().alphabet(), word.text(), t, pointer.hovered).c_str());
   }
   if (pointer.clicked >= 0) {  // Jumps to the letter's hold.
     word.Seek(t.letters[pointer.clicked].hold_start);

@@ -7,7 +7,8 @@
 # Create); Esc closes it and the export dialog without doing anything (it
 # closed no dialog); while a dialog asks, Ctrl+Z, Ctrl+S and Ctrl+Q wait
 # (an undo and a save went on behind "Unsaved changes", so its Save wrote
-# another version than the one it asked about). Run by ctest as
+# another version than the one it asked about); Enter in it saves and
+# quits. Run by ctest as
 #   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_dialog_keys_test.sh EDITOR FIXTURE DTD
 source "$(dirname "$0")/editor_common.sh"
 "$editor" "$work/alphabet" --word "aba" > "$work/out.txt" &
@@ -42,12 +43,19 @@ for _ in $(seq 100); do [[ -e "$work/made/alphabet.json" ]] && break; sleep 0.2;
 grep -q "^exported" "$work/out.txt" && fail "Esc in the export dialog exported"
 # An unsaved edit (the first phase slider typed), Ctrl+Q: the Unsaved
 # changes dialog. Ctrl+Z, Ctrl+S and Ctrl+Q under it change nothing.
+# (The alphabet open is the one New alphabet made.)
 window="$(xdotool search --name "Dactyl editor" | head -1)"
-xdotool keydown ctrl mousemove 990 100 mousedown 1 sleep 0.15 mouseup 1 keyup ctrl
-sleep 0.3
-press ctrl+a 4 Return
-for _ in $(seq 50); do [[ "$(xdotool getwindowname "$window")" == *" *" ]] && break; sleep 0.1; done
-[[ "$(xdotool getwindowname "$window")" == *" *" ]] || fail "typing a phase value made no edit"
+made_a="$(cat "$work/made/A.xml")"
+# type_first_slider VALUE: Ctrl+click the first phase slider, type VALUE,
+# Enter; until the title marks the edit.
+type_first_slider() {
+  xdotool keydown ctrl mousemove 990 100 mousedown 1 sleep 0.15 mouseup 1 keyup ctrl
+  sleep 0.3
+  press ctrl+a "$1" Return
+  for _ in $(seq 50); do [[ "$(xdotool getwindowname "$window")" == *" *" ]] && break; sleep 0.1; done
+  [[ "$(xdotool getwindowname "$window")" == *" *" ]] || fail "typing $1 in a phase slider made no edit"
+}
+type_first_slider 4
 press ctrl+q
 sleep 0.8
 kill -0 "$pid" 2>/dev/null || fail "Ctrl+Q quit with unsaved changes"
@@ -56,12 +64,21 @@ sleep 1
 kill -0 "$pid" 2>/dev/null || fail "Ctrl+Q under the Unsaved changes dialog quit"
 [[ "$(xdotool getwindowname "$window")" == *" *" ]] ||
   fail "Ctrl+Z or Ctrl+S under the Unsaved changes dialog acted: $(xdotool getwindowname "$window")"
-cmp -s "$fixture/A.xml" "$work/alphabet/A.xml" || fail "Ctrl+S under the dialog saved A.xml"
+[[ "$(cat "$work/made/A.xml")" == "$made_a" ]] || fail "Ctrl+S under the dialog saved A.xml"
 # Esc: the dialog gone, the shortcuts work again.
 press Escape
 sleep 0.5
 press ctrl+z
 for _ in $(seq 50); do [[ "$(xdotool getwindowname "$window")" != *" *" ]] && break; sleep 0.1; done
 [[ "$(xdotool getwindowname "$window")" != *" *" ]] || fail "Ctrl+Z after the dialog did not undo"
-quit_editor
-echo "editor dialog keys test: 2 passed, 0 failed"
+# Another edit, Ctrl+Q, Enter: Enter is the dialog's Save; the editor
+# saves and quits.
+type_first_slider 5
+press ctrl+q
+sleep 0.8
+press Return
+for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+kill -0 "$pid" 2>/dev/null && fail "Enter in Unsaved changes did not save and quit"
+wait "$pid" || fail "the editor exited with an error"
+[[ "$(cat "$work/made/A.xml")" != "$made_a" ]] || fail "Enter in Unsaved changes did not save A.xml"
+echo "editor dialog keys test: 3 passed, 0 failed"

@@ -4,7 +4,8 @@
 # fixture's A is a fist with the thumb up; a left drag from the thumb's tip
 # moves only the thumb's DOFs (saved, tenths of a degree, still valid), and
 # Ctrl+Z takes the whole drag back in one step; a drag that starts beside
-# the hand turns the camera and changes nothing. Run by ctest as
+# the hand turns the camera and changes nothing; with Shift held, the drag
+# moves the wrist too, still no other finger. Run by ctest as
 #   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_pose_drag_test.sh EDITOR FIXTURE DTD
 source "$(dirname "$0")/editor_common.sh"
 a="$work/alphabet/A.xml"
@@ -43,5 +44,14 @@ xdotool key ctrl+z
 sleep 0.3
 save
 [[ "$(cat "$a")" == "$original" ]] || fail "Ctrl+Z did not take the drag back in one step"
+# With Shift held the same drag moves the wrist too.
+xdotool keydown shift
+drag 618 200 80 100
+xdotool keyup shift
+save
+[[ "$(values wrist_x)" != "0" || "$(values wrist_z)" != "0" ]] \
+  || fail "a Shift drag left the wrist: $(cat "$a")"
+[[ "$(values index_1x)" == "90" ]] || fail "a Shift drag moved another finger: $(cat "$a")"
+xmllint --noout --dtdvalid "$dtd" "$a" || fail "the Shift-posed A.xml does not validate"
 quit_editor
 echo "pose drag: the thumb follows the pointer, one undo step, beside the hand only the camera turns"

@@ -145,6 +145,9 @@ TEST(EditorSmokeTest, TheSelectedLetterIsFramedInTheViewport) {
       int top = kBottom, left = kRight, right = kLeft;
       for (int y = kTop; y < kBottom; ++y) {
         for (int x = kLeft; x < kRight; ++x) {
+          // Not the orientation indicator in the bottom-left corner (its
+          // thumb axis is red).
+          if (x < kLeft + 100 && y > kBottom - 100) continue;
           const unsigned char* p = image.value->Pixel(x, y);
           if (p[0] > 150 && p[0] - p[2] > 40) {
             top = std::min(top, y);

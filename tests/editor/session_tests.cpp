@@ -206,6 +206,9 @@ TEST_F(SessionTest, OffersTheRecoveryAfterACrash) {
     EXPECT_FALSE(crashed.recovered().has_value());
     Bend(crashed, "B", 40);
     edited = crashed.doc().FindLetter(Id(crashed, "B"))->gesture;
+    Alphabet settings = crashed.doc().alphabet();
+    settings.timing.hold = 0.5f;  // Edit -> Alphabet settings.
+    crashed.Execute(ReplaceSettings(crashed.doc(), settings, "Alphabet settings"));
     crashed.Autosave(1);  // Not yet: every 20 s.
     EXPECT_FALSE(Recovery(RecoveryRoot()).Read(dir).has_value());
     crashed.Autosave(60);
@@ -218,7 +221,9 @@ TEST_F(SessionTest, OffersTheRecoveryAfterACrash) {
   next.RestoreRecovery();
   EXPECT_FALSE(next.recovered().has_value());
   EXPECT_EQ(next.doc().FindLetter(Id(next, "B"))->gesture, edited);
+  EXPECT_EQ(next.doc().alphabet().timing.hold, 0.5f);  // The settings came back too.
   EXPECT_TRUE(next.dirty());
+  EXPECT_TRUE(next.Undo());  // The settings, a step of their own.
   EXPECT_TRUE(next.Undo());  // It came back as an ordinary edit.
   EXPECT_EQ(next.doc().FindLetter(Id(next, "B"))->gesture, on_disk);
   // A save removes the recovery: nothing is offered next time.

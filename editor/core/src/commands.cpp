@@ -305,6 +305,11 @@ std::unique_ptr<Command> RenameLetter(const Document& doc, LetterId letter, std:
                                                std::move(table));
 }
 
+bool SameSettings(const Alphabet& a, const Alphabet& b) {
+  return a.name == b.name && a.language == b.language && a.handedness == b.handedness &&
+         a.timing == b.timing && a.release_table_file == b.release_table_file;
+}
+
 std::unique_ptr<Command> ReplaceSettings(const Document& doc, const Alphabet& after,
                                          std::string label) {
   return std::make_unique<ReplaceSettingsCommand>(SettingsOf(doc.alphabet()), SettingsOf(after),

@@ -230,6 +230,10 @@ void Session::RestoreRecovery() {
       history_.Seal();
     }
   }
+  if (!SameSettings(doc_.alphabet(), r)) {
+    Execute(ReplaceSettings(doc_, r, "Restore the alphabet settings"));
+    history_.Seal();
+  }
   const ReleaseTable current = doc_.alphabet().release_table;
   if (current != r.release_table) {
     Execute(ReplaceReleaseTable(current, r.release_table, "Restore the release table"));

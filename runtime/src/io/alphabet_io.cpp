@@ -376,7 +376,9 @@ std::string FormatManifest(const Alphabet& alphabet) {
     letters.push_back({{"letter", letter.name}, {"file", letter.file}});
   }
   j["letters"] = letters;
-  return j.dump(2) + "\n";
+  // Names are UTF-8 wherever they come from; should one not be, it is
+  // written with U+FFFD rather than thrown on.
+  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 Result<Alphabet> LoadAlphabet(const std::string& dir, FileStamps* stamps) {

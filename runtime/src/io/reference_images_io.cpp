@@ -86,8 +86,10 @@ bool ParseEntry(const json& e, const std::string& path, int line, const std::set
                              Number(field->hi) + ", not " + value.dump().substr(0, 24));
       return false;
     }
-    const float clamped = static_cast<float>(std::clamp(v, double(field->lo), double(field->hi)));
-    if (static_cast<float>(v) != clamped) {
+    // Compared as doubles: 1e39 cast to float first would be undefined.
+    const double held = std::clamp(v, double(field->lo), double(field->hi));
+    const float clamped = static_cast<float>(held);
+    if (held != v) {
       problems->AddWarning(path, line,
                            who + "'" + key + "' " + value.dump().substr(0, 24) +
                                " is out of range (" + Number(field->lo) + " to " +
@@ -182,7 +184,9 @@ std::string FormatReferenceImages(const ReferenceImages& references) {
     list.push_back(e);
   }
   j["references"] = list;
-  return j.dump(2) + "\n";
+  // A path that is not UTF-8 (a file name can be any bytes) is written
+  // with U+FFFD, not thrown on: the image is then reported as not found.
+  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 Result<ReferenceImages> LoadReferenceImages(const std::string& dir, FileStamp* stamp) {

@@ -66,6 +66,8 @@ std::unique_ptr<Command> RenameLetter(const Document& doc, LetterId letter, std:
 // file to those of `after` (its letters are ignored).
 std::unique_ptr<Command> ReplaceSettings(const Document& doc, const Alphabet& after,
                                          std::string label);
+// True when `a` and `b` have the same settings (what ReplaceSettings sets).
+bool SameSettings(const Alphabet& a, const Alphabet& b);
 // Sets the letter's reference image (nullopt: none) from `before` to
 // `after`. Consecutive sets of the same letter with the same label (one
 // slider's drag) merge until the step is sealed.
