@@ -5,6 +5,7 @@ add_subdirectory(core)
 
 add_executable(dactyl-editor
   app/browse.cpp
+  app/compare_dialog.cpp
   app/dialogs.cpp
   app/editor_app.cpp
   app/main.cpp

@@ -61,6 +61,7 @@ void EditorApp::DrawDialogs() {
   DrawExportDialogs();
   DrawImportPoseDialog();
   DrawSettingsDialog();
+  DrawCompareAlphabetDialog();
   DrawDiskDialog();
   DrawNewAlphabetDialog();
   DrawOpenDialog();
@@ -130,6 +131,8 @@ void EditorApp::DrawNewAlphabetDialog() {
     if (f.error.empty()) {
       RememberFolder(kAlphabetFolders, f.folder);
       ImGui::CloseCurrentPopup();
+    } else {
+      focus_field_ = &f.folder;  // Enter left the field: back to it, to type again.
     }
   }
   ImGui::SameLine();
@@ -274,6 +277,7 @@ void EditorApp::DrawImportPoseDialog() {
     PoseImport imported = ImportPose(doc(), state_.letter, state_.phase, model_, f.path);
     if (imported.command == nullptr) {
       f.error = imported.problems.empty() ? "nothing imported" : imported.problems[0].ToString();
+      focus_field_ = &f.path;
     } else {
       Execute(std::move(imported.command));
       history().Seal();
@@ -333,6 +337,7 @@ void EditorApp::DrawExportDialogs() {
       const Problems p = ExportWord(f.path, f.gif, 240 + 120 * f.size, f.left);
       if (p.HasErrors()) {
         f.error = p[0].ToString();
+        focus_field_ = &f.path;
       } else {
         RememberFolder(kExportFolders, f.path);
         ImGui::CloseCurrentPopup();

@@ -48,6 +48,7 @@ EditorApp::EditorApp() {
 }
 
 bool EditorApp::Init(const std::string& data_dir, const app::HandMeshChoice& hand) {
+  data_dir_ = data_dir;
   std::optional<HandModel> model = app::LoadHandOrReport(data_dir);
   if (!model) return false;
   model_ = std::move(*model);
@@ -86,8 +87,8 @@ bool EditorApp::Open(std::string dir) {
   state_ = EditorState();
   state_.segments = segments;
   state_.Clamp(doc);
-  framed_letter_ = -1;  // Letter ids start again in every document.
-  compare_letter_ = -1;
+  framed_letter_ = -1;   // Letter ids start again in every document.
+  compare_letter_ = -1;  // The other alphabet compared with stays.
   lookalikes_.reset();
   ++document_;  // A look-alikes check or a tuning still running is of the old one.
   if (const Letter* first = doc.FindLetter(state_.letter)) {

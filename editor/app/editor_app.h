@@ -261,6 +261,11 @@ class EditorApp {
   void DrawImportPoseDialog();
   // Edit -> Alphabet settings (settings_dialog.cpp).
   void DrawSettingsDialog();
+  // View -> Compare with -> Another alphabet (compare_dialog.cpp): reads
+  // the alphabet in `folder` (or a bundled one by name) to compare with;
+  // false and `error` when it cannot be read.
+  void DrawCompareAlphabetDialog();
+  bool LoadCompareAlphabet(const std::string& folder, std::string* error);
   // Looks for files changed on disk and, when there are any, asks about
   // them (`at_save`: the save waits for the answer).
   void AskAboutDisk(bool at_save);
@@ -308,6 +313,9 @@ class EditorApp {
   // ghost) or beside it.
   std::optional<gl::View> second_view_;
   LetterId compare_letter_ = -1;
+  // Compare with another alphabet: its letter of the selected one's name.
+  std::optional<Alphabet> other_alphabet_;
+  std::string data_dir_;  // Where the bundled alphabets are.
   bool compare_beside_ = false;
   LetterId framed_letter_ = -1;  // What the camera was last centred on,
   bool framed_left_ = false;     // and for which hand.
@@ -322,7 +330,7 @@ class EditorApp {
   bool DialogOpen() const {
     return dialog_shown_ || asking_new_ || asking_open_ || asking_to_close_ || asking_to_open_ ||
            asking_to_restore_ || asking_disk_ || asking_export_ || asking_import_ ||
-           asking_settings_;
+           asking_settings_ || asking_compare_;
   }
   bool dialog_shown_ = false;
   bool asking_new_ = false;
@@ -334,6 +342,7 @@ class EditorApp {
   bool asking_export_ = false;
   bool asking_import_ = false;
   bool asking_settings_ = false;
+  bool asking_compare_ = false;
   bool close_allowed_ = false;
   std::string pending_open_;  // A folder to open once the user answers.
   std::string open_path_;     // File -> Open's folder field (and the Open dialog's).
@@ -354,6 +363,10 @@ class EditorApp {
     std::string path;  // Kept: the next import starts in the same folder.
     std::string error;
   } import_;
+  struct CompareFields {
+    std::string folder;
+    std::string error;
+  } compare_;
   struct SettingsFields {
     Alphabet draft;  // The settings being edited (no letters).
   } settings_;

@@ -100,7 +100,10 @@ void EditorApp::DrawMenuBar() {
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Compare with")) {
-      if (ImGui::MenuItem("None", nullptr, compare_letter_ < 0)) compare_letter_ = -1;
+      if (ImGui::MenuItem("None", nullptr, compare_letter_ < 0 && !other_alphabet_)) {
+        compare_letter_ = -1;
+        other_alphabet_.reset();
+      }
       if (ImGui::MenuItem("As a ghost over the hand", nullptr, !compare_beside_)) {
         compare_beside_ = false;
       }
@@ -108,6 +111,13 @@ void EditorApp::DrawMenuBar() {
         compare_beside_ = true;
         second_view_.reset();
       }
+      ImGui::Separator();
+      const std::string other =
+          other_alphabet_ ? "The same letter in " + other_alphabet_->name : "";
+      if (other_alphabet_ && ImGui::MenuItem(other.c_str(), nullptr, compare_letter_ < 0)) {
+        compare_letter_ = -1;
+      }
+      if (ImGui::MenuItem("The same letter in another alphabet...")) asking_compare_ = true;
       ImGui::Separator();
       for (int i = 0; i < doc().letter_count(); ++i) {
         const Letter& l = doc().alphabet().letters[i];

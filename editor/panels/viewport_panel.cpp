@@ -39,6 +39,12 @@ EditorApp::Views EditorApp::ViewRects() const {
 
 const Letter* EditorApp::ComparedLetter() const {
   const Letter* l = doc().FindLetter(compare_letter_);
+  // Or, comparing with another alphabet, its letter of the same name.
+  const Letter* selected = doc().FindLetter(state_.letter);
+  if (compare_letter_ < 0 && other_alphabet_ && selected != nullptr) {
+    const int i = other_alphabet_->FindLetter(selected->name);
+    l = i >= 0 ? &other_alphabet_->letters[i] : nullptr;
+  }
   if (l == nullptr || !l->loaded || !l->gesture.IsValid()) return nullptr;
   return preview_.Shown(state_) == Workspace::kLetter ? l : nullptr;
 }
@@ -69,8 +75,12 @@ void EditorApp::DrawViewportCaption() {
   const Views views = ViewRects();
   const Letter* compared = ComparedLetter();
   const ImU32 blue = IM_COL32(40, 70, 140, 255);
+  // "of German manual alphabet" when it is another alphabet's.
+  const std::string of = compared != nullptr && compare_letter_ < 0 && other_alphabet_
+                             ? " of " + other_alphabet_->name
+                             : "";
   if (compared != nullptr && !compare_beside_) {
-    tag(ImVec2(at.x, at.y + line), "Ghost: " + compared->name + " (hold)", blue);
+    tag(ImVec2(at.x, at.y + line), "Ghost: " + compared->name + " (hold)" + of, blue);
   }
   if (views.second) {
     draw->AddLine(ImVec2(views.second->x, views.second->y),
@@ -79,7 +89,7 @@ void EditorApp::DrawViewportCaption() {
     std::string second = std::string(gl::ViewName(second_view_.value_or(gl::View::kSide)));
     second = static_cast<char>(std::toupper(static_cast<unsigned char>(second[0]))) +
              second.substr(1) + " view";  // "Side view"
-    if (compared != nullptr && compare_beside_) second = compared->name + " (hold), compared";
+    if (compared != nullptr && compare_beside_) second = compared->name + " (hold)" + of;
     tag(ImVec2(views.second->x + 10, views.second->y + 8), second, blue);
   }
   // Which way is up, the thumb side and the viewer, bottom left.

@@ -79,10 +79,12 @@ delete_letter() {
   sleep 0.5
 }
 
-# count_pixels GEOMETRY CONDITION: of a screenshot's GEOMETRY crop, the
-# pixels whose r, g, b (0-255) meet the awk CONDITION ("b > r + 25").
+# count_pixels GEOMETRY CONDITION: of a screenshot's GEOMETRY crop, about
+# how many pixels have r, g, b (0-255) meeting the awk CONDITION ("b > r +
+# 25"): every second pixel each way is looked at, and the count is four
+# times theirs (a quarter of the text to read for awk).
 count_pixels() {
   import -window root "$work/screen.png"
-  convert "$work/screen.png" -crop "$1" +repage -depth 8 txt:- |
-    awk -F'[(),]' "NR > 1 { r = \$3; g = \$4; b = \$5; n += ($2) } END { print n + 0 }"
+  convert "$work/screen.png" -crop "$1" +repage -sample 50% -depth 8 txt:- |
+    awk -F'[(),]' "NR > 1 { r = \$3; g = \$4; b = \$5; n += ($2) } END { print 4 * n }"
 }

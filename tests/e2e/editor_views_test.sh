@@ -4,7 +4,9 @@
 # read back from the screen: View -> Second view -> Side view puts a second
 # hand in the viewport's right half; Compare with -> Side by side, C shows
 # another hand there; As a ghost draws C, blue, over A; deleting C while it
-# is compared takes the ghost away and the editor goes on. Run by ctest as
+# is compared takes the ghost away and the editor goes on; the same letter
+# of another alphabet (the bundled international one) shows as the ghost,
+# and a folder that is not there is refused. Run by ctest as
 #   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_views_test.sh EDITOR FIXTURE DTD
 source "$(dirname "$0")/editor_common.sh"
 # count GEOMETRY CONDITION: count_pixels a second after the last input.
@@ -24,7 +26,7 @@ menu() {
   xdotool mousemove 480 "$1" sleep 0.3 mousemove 480 "$2" sleep 0.3 click 1
   sleep 0.6
 }
-start_editor
+start_editor > "$work/out.txt" 2>&1
 one="$(count "$right_half" "$skin")"
 menu 226 246  # Second view -> Side view
 two="$(count "$right_half" "$skin")"
@@ -32,7 +34,7 @@ two="$(count "$right_half" "$skin")"
 convert "$work/screen.png" -crop "$right_half" +repage "$work/side.png"
 
 menu 246 286  # Compare with -> Side by side
-menu 246 350  # Compare with -> C
+menu 246 374  # Compare with -> C
 beside="$(count "$right_half" "$skin")"
 convert "$work/screen.png" -crop "$right_half" +repage "$work/compared.png"
 ((beside > one + 2000)) || fail "no hand of C on the right: $beside skin pixels"
@@ -55,5 +57,24 @@ press ctrl+z
 xdotool mousemove 13 136 click 1   # A
 back="$(count "630x520+250+40" "$blue")"
 ((back > 1500)) || fail "undoing the delete did not bring the ghost back ($back)"
+
+# The same letter in another alphabet: a folder that is not there is
+# refused in the dialog; the bundled international alphabet's A then shows
+# as the ghost over the fixture's A.
+menu 246 246   # Compare with -> None
+menu 246 310   # Compare with -> The same letter in another alphabet...
+press ctrl+a
+xdotool type --delay 120 "$work/nowhere"
+press Return
+wait_for_line "^Not compared: .*nowhere" "$work/out.txt" || fail "no word on a missing folder"
+grep -q "^Comparing with" "$work/out.txt" && fail "a missing folder was compared with"
+sleep 1  # The field takes the keyboard back a frame or two later.
+press ctrl+a
+xdotool type --delay 120 "international"
+press Return
+wait_for_line "^Comparing with International manual alphabet" "$work/out.txt" ||
+  fail "the international alphabet was not read: $(cat "$work/out.txt")"
+other="$(count "630x520+250+40" "$blue")"
+((other > 1500)) || fail "no ghost of the international A ($other blue pixels)"
 kill -0 "$pid" || fail "the editor died"
 echo "editor views test: 1 passed, 0 failed"
