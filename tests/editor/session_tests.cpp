@@ -4,8 +4,10 @@
 #include "dactyl/editor/session.h"
 
 #include <gtest/gtest.h>
+
 #include <stdlib.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -173,11 +175,23 @@ TEST_F(SessionTest, CreatesACopyOrABlankAlphabet) {
   Session session(RecoveryRoot());
   Open(session, dir);
   const Alphabet original = session.doc().alphabet();
+  ReferenceImage photo;  // A's reference photo, in the alphabet's folder.
+  photo.image = "photos/a.png";
+  session.Execute(SetReference(Id(session, "A"), std::nullopt, photo, "Set reference image"));
 
   const std::string copy = folders_.File("copy/of/it");
   ASSERT_FALSE(session.CreateAlphabet(copy, true).HasErrors());
   EXPECT_EQ(session.doc().dir(), dir);  // Created, not opened.
   Open(session, copy);
+  // The copy shows the same photo, its path now from the copy's folder.
+  const ReferenceImage* copied = session.doc().Reference(Id(session, "A"));
+  ASSERT_NE(copied, nullptr);
+  auto normal = [](const std::string& path) {
+    return std::filesystem::path(path).lexically_normal().string();
+  };
+  EXPECT_EQ(normal(ReferenceImagePath(copy, copied->image)),
+            normal(ReferenceImagePath(dir, "photos/a.png")))
+      << copied->image;
   EXPECT_EQ(session.doc().alphabet().name, "Copy of " + original.name);
   ASSERT_EQ(session.doc().alphabet().letters.size(), original.letters.size());
   for (size_t i = 0; i < original.letters.size(); ++i) {
@@ -209,6 +223,10 @@ TEST_F(SessionTest, OffersTheRecoveryAfterACrash) {
     Alphabet settings = crashed.doc().alphabet();
     settings.timing.hold = 0.5f;  // Edit -> Alphabet settings.
     crashed.Execute(ReplaceSettings(crashed.doc(), settings, "Alphabet settings"));
+    ReferenceImage photo;  // A reference image set on B.
+    photo.image = "photos/b.png";
+    photo.placement = ReferencePlacement::kBeside;
+    crashed.Execute(SetReference(Id(crashed, "B"), std::nullopt, photo, "Set reference image"));
     crashed.Autosave(1);  // Not yet: every 20 s.
     EXPECT_FALSE(Recovery(RecoveryRoot()).Read(dir).has_value());
     crashed.Autosave(60);
@@ -221,9 +239,15 @@ TEST_F(SessionTest, OffersTheRecoveryAfterACrash) {
   next.RestoreRecovery();
   EXPECT_FALSE(next.recovered().has_value());
   EXPECT_EQ(next.doc().FindLetter(Id(next, "B"))->gesture, edited);
-  EXPECT_EQ(next.doc().alphabet().timing.hold, 0.5f);  // The settings came back too.
+  EXPECT_EQ(next.doc().alphabet().timing.hold, 0.5f);                 // The settings came back too,
+  const ReferenceImage* photo = next.doc().Reference(Id(next, "B"));  // and B's photo.
+  ASSERT_NE(photo, nullptr);
+  EXPECT_EQ(photo->image, "photos/b.png");
+  EXPECT_EQ(photo->placement, ReferencePlacement::kBeside);
   EXPECT_TRUE(next.dirty());
-  EXPECT_TRUE(next.Undo());  // The settings, a step of their own.
+  EXPECT_TRUE(next.Undo());  // The photo and the settings, a step each.
+  EXPECT_EQ(next.doc().Reference(Id(next, "B")), nullptr);
+  EXPECT_TRUE(next.Undo());
   EXPECT_TRUE(next.Undo());  // It came back as an ordinary edit.
   EXPECT_EQ(next.doc().FindLetter(Id(next, "B"))->gesture, on_disk);
   // A save removes the recovery: nothing is offered next time.

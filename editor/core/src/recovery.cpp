@@ -32,7 +32,8 @@ std::string Recovery::FolderFor(const std::string& dir) const {
   return JoinPath(root_, name);
 }
 
-Problems Recovery::Write(const std::string& dir, const Alphabet& alphabet) const {
+Problems Recovery::Write(const std::string& dir, const Alphabet& alphabet,
+                         const ReferenceImages& references) const {
   const std::string folder = FolderFor(dir);
   if (!MakeDirs(folder, 0700)) {
     Problems p;
@@ -40,6 +41,9 @@ Problems Recovery::Write(const std::string& dir, const Alphabet& alphabet) const
     return p;
   }
   Problems p = SaveAlphabet(folder, alphabet);
+  // Paths in it stay relative to `dir`, the alphabet's own folder.
+  p.Append(WriteFileIfChanged(JoinPath(folder, kReferencesFileName),
+                              FormatReferenceImages(references), nullptr));
   p.Append(WriteFileIfChanged(JoinPath(folder, "SOURCE"), Absolute(dir) + "\n", nullptr));
   return p;
 }
@@ -54,6 +58,15 @@ std::optional<Alphabet> Recovery::Read(const std::string& dir) const {
   Result<Alphabet> a = LoadAlphabet(folder);
   if (!a.value) return std::nullopt;
   return std::move(*a.value);
+}
+
+std::optional<ReferenceImages> Recovery::ReadReferences(const std::string& dir) const {
+  const std::string folder = FolderFor(dir);
+  struct stat st;
+  if (stat(JoinPath(folder, kReferencesFileName).c_str(), &st) != 0) return std::nullopt;
+  Result<ReferenceImages> r = LoadReferenceImages(folder);
+  if (!r.value) return std::nullopt;
+  return std::move(*r.value);
 }
 
 void Recovery::Remove(const std::string& dir) const {

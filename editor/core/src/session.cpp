@@ -82,6 +82,7 @@ bool Session::Open(std::string dir, std::string* why) {  // A copy: `dir` may be
     SaveRecent();
   }
   recovered_ = recovery_.Read(dir);
+  recovered_references_ = recovery_.ReadReferences(dir);
   autosaved_at_ = -1;
   return true;
 }
@@ -105,7 +106,19 @@ Problems Session::CreateAlphabet(const std::string& dir, bool copy) const {
     problems.AddError(dir, 0, "cannot create the folder");
     return problems;
   }
-  return SaveAlphabet(dir, alphabet);
+  problems = SaveAlphabet(dir, alphabet);
+  // A copy shows the same reference photos: their paths, relative to this
+  // alphabet's folder, made relative to the new one.
+  ReferenceImages references = copy ? doc_.References() : ReferenceImages{};
+  if (!problems.HasErrors() && !references.empty()) {
+    for (LetterReference& r : references) {
+      r.reference.image =
+          ReferenceImageRelativePath(dir, ReferenceImagePath(doc_.dir(), r.reference.image));
+    }
+    problems.Append(WriteFileIfChanged(JoinPath(dir, kReferencesFileName),
+                                       FormatReferenceImages(references), nullptr));
+  }
+  return problems;
 }
 
 void Session::Changed() {
@@ -206,7 +219,7 @@ void Session::Autosave(float dt) {
   if (since_autosave_ < interval) return;
   since_autosave_ = 0;
   if (!dirty() || changes_ == autosaved_at_) return;
-  if (!recovery_.Write(doc_.dir(), doc_.alphabet()).HasErrors()) {
+  if (!recovery_.Write(doc_.dir(), doc_.alphabet(), doc_.References()).HasErrors()) {
     autosaved_at_ = changes_;
   }
 }
@@ -234,12 +247,29 @@ void Session::RestoreRecovery() {
     Execute(ReplaceSettings(doc_, r, "Restore the alphabet settings"));
     history_.Seal();
   }
+  if (recovered_references_) {  // Each letter's reference image as it was.
+    for (int i = 0; i < doc_.letter_count(); ++i) {
+      const LetterId id = doc_.IdAt(i);
+      const std::string& name = doc_.alphabet().letters[i].name;
+      std::optional<ReferenceImage> was;
+      for (const LetterReference& ref : *recovered_references_) {
+        if (ref.letter == name) was = ref.reference;
+      }
+      const ReferenceImage* now = doc_.Reference(id);
+      if ((now == nullptr) != !was || (now != nullptr && *now != *was)) {
+        Execute(SetReference(id, now ? std::optional<ReferenceImage>(*now) : std::nullopt, was,
+                             "Restore the reference image of " + name));
+        history_.Seal();
+      }
+    }
+  }
   const ReleaseTable current = doc_.alphabet().release_table;
   if (current != r.release_table) {
     Execute(ReplaceReleaseTable(current, r.release_table, "Restore the release table"));
   }
   history_.Seal();
   recovered_.reset();
+  recovered_references_.reset();
 }
 
 }  // namespace dactyl::editor

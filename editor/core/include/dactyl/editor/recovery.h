@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "dactyl/io/reference_images_io.h"
 #include "dactyl/motion/alphabet.h"
 #include "dactyl/problem.h"
 
@@ -24,10 +25,15 @@ class Recovery {
 
   // The recovery folder for the alphabet at `dir` (by its absolute path).
   std::string FolderFor(const std::string& dir) const;
-  // Writes `alphabet` (atomically, file by file) as the recovery of `dir`.
-  Problems Write(const std::string& dir, const Alphabet& alphabet) const;
+  // Writes `alphabet` and its letters' reference images (atomically, file
+  // by file) as the recovery of `dir`.
+  Problems Write(const std::string& dir, const Alphabet& alphabet,
+                 const ReferenceImages& references = {}) const;
   // The recovered alphabet of `dir`, if there is one that loads.
   std::optional<Alphabet> Read(const std::string& dir) const;
+  // Its reference images; nothing when the recovery holds none (one
+  // written before they were kept) or they do not load.
+  std::optional<ReferenceImages> ReadReferences(const std::string& dir) const;
   void Remove(const std::string& dir) const;
 
  private:

@@ -110,6 +110,7 @@ class Session {
   void DiscardRecovery() {
     RemoveRecovery();
     recovered_.reset();
+    recovered_references_.reset();
   }
 
  private:
@@ -125,6 +126,7 @@ class Session {
   bool disk_at_save_ = false;
   Recovery recovery_;
   std::optional<Alphabet> recovered_;
+  std::optional<ReferenceImages> recovered_references_;  // Its reference images.
   float since_autosave_ = 0;
   long changes_ = 0;
   long autosaved_at_ = -1;  // changes_ at the last autosave.
