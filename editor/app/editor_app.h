@@ -235,6 +235,9 @@ class EditorApp {
     std::optional<Rect> second;
   };
   Views ViewRects() const;
+  // The camera the viewport draws (and picks) with: the camera, farther
+  // off when the view is split.
+  gl::Camera ViewCamera() const;
   // The letter compared with the selected one (its hold), when it is one
   // still there and the selected letter is shown still.
   const Letter* ComparedLetter() const;

@@ -37,6 +37,15 @@ EditorApp::Views EditorApp::ViewRects() const {
   return {left, right};
 }
 
+gl::Camera EditorApp::ViewCamera() const {
+  // Half as wide, a split view sees the hand from farther, so that a hand
+  // held sideways (H, G) still fits (sqrt 2: between keeping its size and
+  // keeping the width it was framed for).
+  gl::Camera camera = camera_;
+  if (ViewRects().second) camera.set_distance(camera_.distance() * 1.41421356f);
+  return camera;
+}
+
 const Letter* EditorApp::ComparedLetter() const {
   const Letter* l = doc().FindLetter(compare_letter_);
   // Or, comparing with another alphabet, its letter of the same name.
@@ -131,9 +140,10 @@ void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
   const bool with_wrist = ImGui::GetIO().KeyShift;
   std::vector<Transform> nodes(model_.node_count());
   ComputeForwardKinematics(model_, phase, nodes.data(), model_.node_count());
+  const gl::Camera view_camera = ViewCamera();  // As drawn.
   const app::Ray ray =
-      app::RayThrough(camera_, static_cast<float>(mouse.x - v.x), static_cast<float>(mouse.y - v.y),
-                      v.w, v.h, state_.left_hand);
+      app::RayThrough(view_camera, static_cast<float>(mouse.x - v.x),
+                      static_cast<float>(mouse.y - v.y), v.w, v.h, state_.left_hand);
   if (drag_.active) {
     camera_mouse_.Apply(mouse, false, v.h, &camera_);  // Follows the pointer only.
     if (!mouse.left) {
@@ -178,7 +188,7 @@ void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
         hover_node_ >= 0 ? IkDofs(model_, hover_node_, with_wrist) : std::vector<int>{};
   }
   if (pressed && hover_node_ >= 0) {
-    const glm::vec3 forward = camera_.target() - camera_.Eye();
+    const glm::vec3 forward = view_camera.target() - view_camera.Eye();
     drag_.facing = {state_.left_hand ? -forward.x : forward.x, forward.y, forward.z};
     // The point taken hold of: under the pointer, on the plane facing the
     // camera through the part's axis; held in the part's frame, it stays
@@ -267,7 +277,8 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
   options.skeleton = options.joint_axes = state_.skeleton;
   options.mirror = state_.left_hand;
   options.segments = state_.segments;
-  renderer_->DrawInto(nodes_.data(), camera_, x, y, w, h, options);
+  const gl::Camera view_camera = ViewCamera();
+  renderer_->DrawInto(nodes_.data(), view_camera, x, y, w, h, options);
   const Letter* letter = doc().FindLetter(state_.letter);
   const bool still = PhaseShownStill();
   if (state_.ghosts && still && letter != nullptr && letter->loaded) {
@@ -280,7 +291,7 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
       if (p < 0 || p >= static_cast<int>(letter->gesture.phases.size())) continue;
       ComputeForwardKinematics(model_, letter->gesture.phases[p], nodes_.data(),
                                model_.node_count());
-      renderer_->DrawInto(nodes_.data(), camera_, x, y, w, h, ghost);
+      renderer_->DrawInto(nodes_.data(), view_camera, x, y, w, h, ghost);
     }
   }
   const Letter* compared = ComparedLetter();
@@ -294,12 +305,12 @@ void EditorApp::DrawViewport(int fb_width, int fb_height) {
     ghost.opacity = 0.45f;
     ghost.mirror = state_.left_hand;
     ghost.segments = state_.segments;
-    renderer_->DrawInto(nodes_.data(), camera_, x, y, w, h, ghost);
+    renderer_->DrawInto(nodes_.data(), view_camera, x, y, w, h, ghost);
   }
   if (views.second) {
     // The same pose from the second view, or the letter compared from the
     // first one's camera.
-    gl::Camera camera = camera_;
+    gl::Camera camera = view_camera;
     const Phase* shown = &pose;
     if (second_view_) {
       gl::Camera preset;
