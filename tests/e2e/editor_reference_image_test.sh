@@ -16,7 +16,11 @@ a_before="$(cat "$work/alphabet/A.xml")"
 # The Gesture panel's "Reference image" path field (under the phases'
 # buttons), then Enter.
 set_path() {
-  xdotool mousemove 120 640 sleep 0.2 click 1 sleep 0.3
+  xdotool mousemove 120 640 sleep 0.2 click 1 sleep 0.5
+  # Ctrl+A twice, a moment apart: once seen, all is selected (in one CI run
+  # under load the only one was lost and the path typed into the old one).
+  press ctrl+a
+  sleep 0.3
   press ctrl+a
   # Slower than a frame, so that no character waits behind another.
   xdotool type --delay 120 "$1"
