@@ -6,6 +6,7 @@ add_subdirectory(core)
 add_executable(dactyl-editor
   app/browse.cpp
   app/compare_dialog.cpp
+  app/hand_dialog.cpp
   app/dialogs.cpp
   app/editor_app.cpp
   app/main.cpp
@@ -29,4 +30,4 @@ add_executable(dactyl-editor
 )
 target_link_libraries(dactyl-editor PRIVATE dactyl_editor_core dactyl_app_window)
 target_compile_options(dactyl-editor PRIVATE -Wall -Wextra)
-install(TARGETS dactyl-editor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS dactyl-editor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT programs)

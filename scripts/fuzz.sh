@@ -5,7 +5,8 @@
 # alphabet, the hand model and meshes, the malformed-file corpus and the
 # saved crashers in tests/fuzz/corpus/. A crash stops with its input saved
 # as build-fuzz/crash-*; add it to tests/data/malformed (with its expected
-# message) or tests/fuzz/corpus/ once fixed.
+# message) or tests/fuzz/corpus/ once fixed. The fuzzers run as many at a
+# time as there are cores (FUZZ_JOBS), each for the whole SECONDS.
 #   bash scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -40,19 +41,36 @@ declare -A seeds=(
   [gltf_skin]="$(seed gltf_skin "$root"/assets/hand/skin.glb \
     "$root"/tests/js/node_modules/@webxr-input-profiles/assets/dist/profiles/generic-hand/*.glb)"
 )
-status=0
-for target in gesture release_table manifest hand_model obj hand_map gltf_skin landmarks; do
-  corpus="$build/corpus/$target"
+# fuzz TARGET: one fuzzer for SECONDS; what it found goes to
+# $build/TARGET.summary (printed once its batch is done).
+fuzz() {
+  local target="$1" corpus="$build/corpus/$1" max_len=65536
   mkdir -p "$corpus"
-  echo "fuzz: $target for ${seconds}s"
-  max_len=65536
   [[ "$target" == gltf_skin ]] && max_len=131072  # The WebXR hands are 94 kB.
   if ! (cd "$build" && "./tests/fuzz/${target}_fuzzer" -max_total_time="$seconds" \
           -max_len="$max_len" -rss_limit_mb=1024 -timeout=10 -print_final_stats=1 \
           "$corpus" "${seeds[$target]}" > "$build/$target.log" 2>&1); then
-    echo "fuzz: $target FAILED:"; tail -40 "$build/$target.log"; status=1
+    { echo "fuzz: $target FAILED:"; tail -40 "$build/$target.log"; } > "$build/$target.summary"
+    return 1
   fi
   grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb)|cov: " "$build/$target.log" \
-    | tail -3 | sed "s/^/fuzz: $target: /"
+    | tail -3 | sed "s/^/fuzz: $target: /" > "$build/$target.summary"
+}
+# As many fuzzers at once as the machine has cores (FUZZ_JOBS), each for
+# SECONDS: each gets the same time as alone, the run takes a fraction.
+status=0
+targets=(gesture release_table manifest hand_model obj hand_map gltf_skin landmarks)
+batch="${FUZZ_JOBS:-$(nproc)}"
+for ((i = 0; i < ${#targets[@]}; i += batch)); do
+  pids=()
+  for target in "${targets[@]:i:batch}"; do
+    echo "fuzz: $target for ${seconds}s"
+    fuzz "$target" &
+    pids+=($!)
+  done
+  for k in "${!pids[@]}"; do
+    wait "${pids[$k]}" || status=1
+    cat "$build/${targets[i + k]}.summary"
+  done
 done
 exit $status

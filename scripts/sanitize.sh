@@ -3,7 +3,7 @@
 # The whole test suite built with clang's AddressSanitizer (with
 # LeakSanitizer) and UndefinedBehaviorSanitizer, in build-asan/: every
 # unit, end-to-end (the player and the editor under Xvfb, real input
-# included) and CLI test must pass with no memory error, no undefined
+# included) and CLI test but the external ones must pass with no memory error, no undefined
 # behaviour and no leak of Dactyl's own. LeakSanitizer logs every process's
 # leaks to build-asan/lsan/; a leak whose allocation passes through
 # Dactyl's code fails the run, while memory that Mesa's llvmpipe keeps
@@ -33,10 +33,38 @@ symbolizer="$(command -v llvm-symbolizer || ls /usr/lib/llvm-*/bin/llvm-symboliz
 [[ -x "$symbolizer" ]] || { echo "sanitize: llvm-symbolizer not found (Debian: llvm)" >&2; exit 1; }
 export ASAN_SYMBOLIZER_PATH="$symbolizer"
 cd "$build"
-ctest --output-on-failure -j"${JOBS:-$(nproc)}"
+status=0
+# The tests labelled external (another tool reading our files, the install
+# rules and packages, the sources' format: tests/CMakeLists.txt) are left
+# out; the code under them runs here in its own tests.
+# A test that fails runs once more (--repeat until-pass:2): now and then
+# LeakSanitizer cannot stop a process's threads at its exit (its "fatal
+# error") and aborts a process that did nothing wrong (dactyl render, once
+# in about four runs). The first failure is still printed above the retry,
+# and any memory error or undefined behaviour a run logs fails this stage
+# below, retried or not.
+ctest --output-on-failure -j"${JOBS:-$(nproc)}" -LE external --repeat until-pass:2 ||
+  status=$?
+shopt -s nullglob
+# log_path holds every sanitizer report, not only the leaks: a memory error
+# or undefined behaviour that failed a test is printed here, as ctest's
+# output of the test does not have it. So is a fatal error of
+# LeakSanitizer itself (it could not stop the process's threads to look
+# for leaks), counted apart from errors in the code.
+errors=0
+for log in "$build"/lsan/leaks.*; do
+  if grep -qE "ERROR: AddressSanitizer|runtime error:|ERROR: LeakSanitizer: [^d]" "$log"; then
+    echo "sanitize: a report in $log:" >&2
+    head -80 "$log" >&2
+    errors=$((errors + 1))
+  fi
+done
+fatal="$(cat /dev/null "$build"/lsan/leaks.* | grep -c "LeakSanitizer has encountered a fatal error" || true)"
+echo "sanitize: $errors reports of memory errors or undefined behaviour;" \
+     "$fatal processes whose leak check could not run (LeakSanitizer's fatal error)"
+((status == 0 && errors == 0)) || exit 1
 # Leak reports, one paragraph each: ours when a frame is in Dactyl's code
 # (the reports go to stderr, the two counts to stdout).
-shopt -s nullglob
 gtk='lib(gtk|gdk)-3\.so|libgio-2\.0\.so|libgmodule-2\.0\.so|libpango|libcairo|libharfbuzz|libgdk_pixbuf|libatk|libdconf'
 counts="$(awk -v root="$root" -v gtk="$gtk" '
   BEGIN { RS = ""; ours = 0; theirs = 0 }

@@ -11,7 +11,8 @@
 # loader's tests read (@webxr-input-profiles/assets) come from the npm registry at
 # the versions in tests/js/package-lock.json, installed by `npm ci` for
 # `test` only. Nothing is downloaded at configure time. BUILD_DIR (default:
-# build) names the build folder.
+# build) names the build folder; DACTYL_CTEST_ARGS adds arguments to ctest
+# (CI gives -LE real_input: its sanitizer stage runs those tests).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -68,7 +69,8 @@ install_missing
 build_all
 if [[ "$mode" == test ]]; then
   cd "$build"
-  ctest --output-on-failure -j"$(nproc)"
+  # shellcheck disable=SC2086  # DACTYL_CTEST_ARGS is words for ctest.
+  ctest --output-on-failure -j"$(nproc)" ${DACTYL_CTEST_ARGS:-}
 else
   dactyl="$build/runtime/apps/dactyl"
   "$dactyl" check "$root/alphabets/international"

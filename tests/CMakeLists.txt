@@ -18,10 +18,11 @@ add_executable(dactyl_runtime_tests
   runtime/analysis/confusability_tests.cpp
   runtime/german_alphabet_tests.cpp
   runtime/international_alphabet_tests.cpp
+  runtime/export/bvh_export_tests.cpp
+  runtime/export/gltf_alphabet_export_tests.cpp
   runtime/export/gltf_export_tests.cpp
   runtime/export/gltf_skinned_export_tests.cpp
   runtime/io/alphabet_io_tests.cpp
-  runtime/io/crash_safe_save_tests.cpp
   runtime/io/data_paths_tests.cpp
   runtime/io/gesture_io_tests.cpp
   runtime/io/gltf_skin_io_tests.cpp
@@ -39,6 +40,12 @@ add_executable(dactyl_runtime_tests
   runtime/motion/timing_tests.cpp
   runtime/motion/word_rate_tests.cpp
 )
+# A failed write is provoked in a forked child with RLIMIT_FSIZE, which
+# Windows has neither of: those tests are left out of the Windows build
+# (scripts/cross_windows.sh counts them).
+if(NOT WIN32)
+  target_sources(dactyl_runtime_tests PRIVATE runtime/io/crash_safe_save_tests.cpp)
+endif()
 target_link_libraries(dactyl_runtime_tests PRIVATE dactyl_core
   dactyl_test_support GTest::gtest_main)
 target_include_directories(dactyl_runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
@@ -64,13 +71,23 @@ target_compile_definitions(dactyl_collision_tests PRIVATE
   DACTYL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dactyl_collision_tests DISCOVERY_TIMEOUT 60)
 
+# Everything below needs the desktop programs or their tools (the editor,
+# the player, Xvfb, Node.js, Chromium, Blender), and on Windows the tools
+# are Linux programs the tests start: the Windows build has the runtime's
+# and the collision library's tests only.
+if(NOT DACTYL_DESKTOP OR WIN32)
+  return()
+endif()
+
 add_executable(dactyl_gl_tests
   gl/camera_tests.cpp
   gl/image_tests.cpp
   gl/render_golden_tests.cpp
+  gl/skin_culling_tests.cpp
   gl/skinned_render_tests.cpp
+  gl/video_writer_tests.cpp
 )
-target_link_libraries(dactyl_gl_tests PRIVATE dactyl_core dactyl_gl GIF::GIF
+target_link_libraries(dactyl_gl_tests PRIVATE dactyl_core dactyl_gl GIF::GIF PkgConfig::AV
   GTest::gtest_main)
 target_include_directories(dactyl_gl_tests PRIVATE support)
 target_compile_definitions(dactyl_gl_tests PRIVATE
@@ -98,7 +115,7 @@ add_executable(dactyl_app_tests app/camera_mouse_tests.cpp app/framing_tests.cpp
   app/viewport_pick_tests.cpp
   app/load_report_tests.cpp
   app/input_queue_tests.cpp app/options_tests.cpp app/reference_layout_tests.cpp
-  app/release_stats_tests.cpp)
+  app/release_stats_tests.cpp app/text_strip_tests.cpp)
 target_link_libraries(dactyl_app_tests PRIVATE dactyl_app_window GTest::gtest_main)
 target_include_directories(dactyl_app_tests PRIVATE support)
 target_compile_definitions(dactyl_app_tests PRIVATE
@@ -133,14 +150,18 @@ find_program(XDOTOOL xdotool REQUIRED)
 # new connections ("cannot open a window: no display"). -noreset keeps one
 # server state for the whole script.
 set(XVFB_ARGS -a -s "-screen 0 1280x800x24 -noreset")
-# The editor through real input: SCRIPT EDITOR FIXTURE DTD under Xvfb.
+# The tests that drive a program through real input (xdotool) carry the
+# label real_input and run one at a time. CI runs them once, in its
+# sanitizer stage (scripts/sanitize.sh; .ci/run leaves them out of the
+# release stage); the README's test command runs them with the rest.
+# The editor through real input: SCRIPT EDITOR FIXTURE DTD [MORE...] under Xvfb.
 function(add_editor_input_test name script)
   add_test(NAME ${name}
     COMMAND ${XVFB_RUN} ${XVFB_ARGS}
             ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${script}
             $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture
-            ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd)
-  set_tests_properties(${name} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+            ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd ${ARGN})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS real_input)
 endfunction()
 add_editor_input_test(editor_edit_through_real_input editor_edit_test.sh)
 add_editor_input_test(editor_release_grid_through_real_input editor_release_test.sh)
@@ -160,20 +181,16 @@ add_editor_input_test(editor_presets_and_paste_part editor_presets_test.sh)
 add_editor_input_test(editor_word_strip_and_scrubber editor_word_scrub_test.sh)
 add_editor_input_test(editor_tune_release editor_tune_release_test.sh)
 add_editor_input_test(editor_two_views_and_compare editor_views_test.sh)
-add_editor_input_test(editor_lookalikes editor_lookalikes_test.sh)
-add_test(NAME editor_import_pose_through_real_input
-  COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_pose_import_test.sh
-          $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture
-          ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd
-          ${CMAKE_CURRENT_SOURCE_DIR}/data/landmarks/W_world.json)
-set_tests_properties(editor_import_pose_through_real_input PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
-add_test(NAME editor_reference_image_through_real_input
-  COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_reference_image_test.sh
-          $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture
-          ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd
-          ${CMAKE_CURRENT_SOURCE_DIR}/data/reference/letter_a.png)
-set_tests_properties(editor_reference_image_through_real_input PROPERTIES
-  TIMEOUT 120 RUN_SERIAL TRUE)
+# The WebXR generic hand (npm, tests/js) and its mapping file.
+set(WEBXR_RIGHT
+    ${CMAKE_CURRENT_SOURCE_DIR}/js/node_modules/@webxr-input-profiles/assets/dist/profiles/generic-hand/right.glb)
+set(WEBXR_HAND ${WEBXR_RIGHT} ${PROJECT_SOURCE_DIR}/assets/hand/webxr-generic-hand.map.json)
+add_editor_input_test(editor_lookalikes editor_lookalikes_test.sh ${WEBXR_HAND})
+add_editor_input_test(editor_rigged_hand_through_real_input editor_rigged_hand_test.sh ${WEBXR_HAND})
+add_editor_input_test(editor_import_pose_through_real_input editor_pose_import_test.sh
+                      ${CMAKE_CURRENT_SOURCE_DIR}/data/landmarks/W_world.json)
+add_editor_input_test(editor_reference_image_through_real_input editor_reference_image_test.sh
+                      ${CMAKE_CURRENT_SOURCE_DIR}/data/reference/letter_a.png)
 add_test(NAME gif_frame_count_is_one_rule
   COMMAND ${XVFB_RUN} ${XVFB_ARGS} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/gif_frame_count_test.sh
           $<TARGET_FILE:dactyl> $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
@@ -185,13 +202,13 @@ add_test(NAME editor_author_letters_through_real_input
           ${CMAKE_CURRENT_SOURCE_DIR}/e2e/editor_author_test.sh $<TARGET_FILE:dactyl-editor>
           ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd
           $<TARGET_FILE:dactyl> ${PROJECT_SOURCE_DIR}/alphabets/german)
-set_tests_properties(editor_author_letters_through_real_input PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+set_tests_properties(editor_author_letters_through_real_input PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS real_input)
 add_test(NAME left_hand_switched_at_run_time
   COMMAND ${XVFB_RUN} ${XVFB_ARGS}
           ${CMAKE_CURRENT_SOURCE_DIR}/e2e/left_hand_test.sh $<TARGET_FILE:dactyl-play>
           $<TARGET_FILE:dactyl-editor> ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture
           ${PROJECT_SOURCE_DIR}/alphabets/gesture.dtd)
-set_tests_properties(left_hand_switched_at_run_time PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+set_tests_properties(left_hand_switched_at_run_time PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS real_input)
 
 # Every gesture and release-table file in the repository validates against
 # the DTDs.
@@ -329,6 +346,15 @@ add_test(NAME gltf_export_imports_in_blender
           -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/blender/check_gltf.py
           -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/blender_gltf_test.cmake)
 set_tests_properties(gltf_export_imports_in_blender PROPERTIES TIMEOUT 120)
+# The BVH export in Blender: every joint, and fingertips against our FK.
+add_executable(dactyl_fingertips support/fingertip_reference_helper.cpp)
+target_link_libraries(dactyl_fingertips PRIVATE dactyl_app)
+add_test(NAME bvh_export_imports_in_blender
+  COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl> -DBLENDER=${BLENDER}
+          -DREFERENCE=$<TARGET_FILE:dactyl_fingertips>
+          -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/blender/check_bvh.py
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/blender_bvh_test.cmake)
+set_tests_properties(bvh_export_imports_in_blender PROPERTIES TIMEOUT 120)
 add_test(NAME cli_help COMMAND dactyl --help)
 set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION "check DIR.*spell DIR")
 add_test(NAME cli_bad_option COMMAND dactyl spell ${FIXTURE} A --sped 2)
@@ -338,7 +364,7 @@ add_test(NAME cli_render COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl>
   -DWORK=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.cmake)
 add_test(NAME cli_hand_mesh_choices COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl>
   -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}
-  -DWEBXR=${CMAKE_CURRENT_SOURCE_DIR}/js/node_modules/@webxr-input-profiles/assets/dist/profiles/generic-hand/right.glb
+  -DWEBXR=${WEBXR_RIGHT}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/hand_mesh_cli_test.cmake)
 add_test(NAME cli_pose_fit COMMAND ${CMAKE_COMMAND}
   -DDACTYL=$<TARGET_FILE:dactyl> -DFIXTURE=${FIXTURE} -DSOURCE=${PROJECT_SOURCE_DIR}
@@ -347,6 +373,12 @@ add_test(NAME cli_pose_fit COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli_render_export_never_overwrite_an_alphabet COMMAND ${CMAKE_COMMAND}
   -DDACTYL=$<TARGET_FILE:dactyl> -DFIXTURE=${FIXTURE} -DWORK=${PROJECT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/output_files_cli_test.cmake)
+add_test(NAME cli_export_bvh_whole_or_not_at_all COMMAND ${CMAKE_COMMAND}
+  -DDACTYL=$<TARGET_FILE:dactyl> -DWORK=${PROJECT_BINARY_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/bvh_export_cli_test.cmake)
+add_test(NAME cli_export_alphabet_refuses_clearly_and_leaves_no_file COMMAND ${CMAKE_COMMAND}
+  -DDACTYL=$<TARGET_FILE:dactyl> -DFIXTURES=${CMAKE_CURRENT_SOURCE_DIR}/data
+  -DWORK=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/export_alphabet_cli_test.cmake)
 add_test(NAME cli_existing_folder_is_not_the_bundled_alphabet COMMAND ${CMAKE_COMMAND}
   -DDACTYL=$<TARGET_FILE:dactyl> -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${PROJECT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/alphabet_name_cli_test.cmake)
@@ -375,6 +407,12 @@ add_cli_refusal(cli_export_fps_is_whole "dactyl: --fps takes a whole number from
 add_cli_refusal(cli_export_mesh_is_skin_or_segments
   "dactyl: --mesh must be skin or segments, not 'rigid'"
   dactyl export international A --out ${NOWHERE}/a.glb --mesh rigid)
+add_cli_refusal(cli_play_samples_are_a_power_of_two
+  "dactyl-play: --samples must be 0, 2, 4, 8 or 16, not '3'"
+  dactyl-play --alphabet ${FIXTURE} --samples 3 A)
+add_cli_refusal(cli_editor_samples_are_a_power_of_two
+  "dactyl-editor: --samples must be 0, 2, 4, 8 or 16, not '8x'"
+  dactyl-editor ${FIXTURE} --samples 8x)
 add_cli_refusal(cli_play_frames_is_whole
   "dactyl-play: --frames takes a whole number from 1 to 1000000, not '1e9'"
   dactyl-play --alphabet ${FIXTURE} --frames 1e9 A)
@@ -391,15 +429,37 @@ add_test(NAME cli_out_of_memory_is_one_line
 set_tests_properties(cli_out_of_memory_is_one_line PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli_render_interrupted_leaves_no_temporary_gif
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_interrupt_test.sh $<TARGET_FILE:dactyl>)
+# Video export against ffprobe and ffmpeg (Debian's ffmpeg).
+find_program(FFPROBE ffprobe REQUIRED)
+add_test(NAME cli_video_export_checked_by_ffprobe
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video_export_test.sh $<TARGET_FILE:dactyl>)
+set_tests_properties(cli_video_export_checked_by_ffprobe PROPERTIES TIMEOUT 300)
+# Every export onto a full tmpfs (77: no mount namespace could be made).
+add_test(NAME cli_exports_onto_a_full_disk_leave_no_file
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_test.sh $<TARGET_FILE:dactyl>)
+set_tests_properties(cli_exports_onto_a_full_disk_leave_no_file PROPERTIES
+  TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_test(NAME cli_check_international COMMAND dactyl check international)
 set_tests_properties(cli_check_international PROPERTIES
   PASS_REGULAR_EXPRESSION "26 of 26 letters loaded.*release skipped in [0-9]+ of 676 pairs.*0 errors, 0 warnings")
 
-# cmake --install puts programs and data under the prefix, and the installed
-# program finds them there.
+# cmake --install puts programs, libraries, headers, the CMake package and
+# the data under a prefix; the installed program finds its data there (and
+# moved, and zip-style), and an outside program builds against
+# find_package(Dactyl) (tests/install_consumer).
+# The outside program is built as Dactyl was (its compiler and flags).
+set(CONSUMER_ARGS "-DCONSUMER_CXX=${CMAKE_CXX_COMPILER}"
+  "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DCONSUMER_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}")
 add_test(NAME install_tree COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
-  -DPREFIX=${PROJECT_BINARY_DIR}/install-test -DFIXTURE=${FIXTURE}
+  -DSOURCE=${PROJECT_SOURCE_DIR} -DFIXTURE=${FIXTURE} ${CONSUMER_ARGS}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(install_tree PROPERTIES TIMEOUT 180)
+# cpack's two .debs: their files, their Depends, and the programs run from
+# the packages unpacked into a temporary root.
+add_test(NAME package_deb COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+  -DSOURCE=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION} ${CONSUMER_ARGS}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/package_test.cmake)
+set_tests_properties(package_deb PROPERTIES TIMEOUT 180)
 
 if(DACTYL_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
@@ -408,3 +468,12 @@ endif()
 # Every C++ source as .clang-format says (scripts/format.sh --fix mends it).
 add_test(NAME sources_are_clang_formatted
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh)
+
+# The tests whose subject is another tool's reading of our files (the
+# Khronos validator, three.js in Chromium, Blender), the install rules and
+# packages, and the sources' format. The sanitizer build leaves them out
+# (scripts/sanitize.sh): the code that writes those files runs under the
+# sanitizers in its own unit and CLI tests.
+set_tests_properties(gltf_export_passes_the_khronos_validator gltf_export_loads_in_three_js
+  gltf_export_imports_in_blender bvh_export_imports_in_blender install_tree package_deb
+  sources_are_clang_formatted PROPERTIES LABELS external)

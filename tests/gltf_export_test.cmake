@@ -1,14 +1,16 @@
 # SPDX-License-Identifier: MIT
 # dactyl export end to end: "Hello, World" as a skinned .glb, as a
 # left-handed skinned .gltf (+ .bin) and as the segments (--mesh segments),
-# German "Schöne Straße" as straße.glb, and the rest-only skinned hand (no
-# animation), each checked by the Khronos glTF validator (zero errors, zero
-# warnings); with THREE set, the skinned and
-# the segments .glb are also loaded by three.js in headless Chromium, which
-# must see the exported duration and 17 hand nodes and render the hand, and
+# German "Schöne Straße" as straße.glb, the rest-only skinned hand (no
+# animation) and two whole alphabets (--alphabet), each checked by the
+# Khronos glTF validator (zero errors, zero warnings); with THREE set, the
+# skinned and the segments .glb are also loaded by three.js in headless
+# Chromium, which must see the exported duration and 17 hand nodes and
+# render the hand, and
 # for the skinned one (with REFERENCE, tests/support/gltf_reference_helper)
 # put the fingertip and a skinned vertex within 1 mm of our FK at three
-# times (a left-handed .glb too, against our FK mirrored). Run by ctest.
+# times (a left-handed .glb too, against our FK mirrored), and the
+# alphabet's clip "J" is played by name the same way. Run by ctest.
 set(out "${WORK}/gltf-export")
 file(REMOVE_RECURSE "${out}")
 file(MAKE_DIRECTORY "${out}")
@@ -52,6 +54,17 @@ run(${NODE} "${JS_DIR}/validate.mjs" "${out}/hello_segments.glb")
 run(${REFERENCE} --rest "${out}/rest.glb")
 run(${NODE} "${JS_DIR}/validate.mjs" "${out}/rest.glb")
 run(${NODE} "${JS_DIR}/validate.mjs" "${out}/straße.glb")
+# A whole alphabet, a letter's clip and its release clip a letter: the
+# international one as a .glb, the German one (SCH, Ä, ß) left-handed as a
+# .gltf at another rate and speed.
+run(${DACTYL} export international --alphabet --out "${out}/alphabet.glb")
+if(NOT last_output MATCHES "26 letters, 52 clips")
+  message(FATAL_ERROR "the alphabet export did not write 52 clips: ${last_output}")
+endif()
+run(${DACTYL} export german --alphabet --left --fps 30 --speed 1.5
+    --out "${out}/alphabet_german_left.gltf")
+run(${NODE} "${JS_DIR}/validate.mjs" "${out}/alphabet.glb")
+run(${NODE} "${JS_DIR}/validate.mjs" "${out}/alphabet_german_left.gltf")
 if(THREE)
   run(${REFERENCE} international "Hello, World" 60)
   file(WRITE "${out}/reference.json" "${last_output}")
@@ -65,4 +78,11 @@ if(THREE)
       --reference "${out}/reference_left.json")
   run(${NODE} "${JS_DIR}/three_check.mjs" "${out}/hello_segments.glb" "${duration}" 17
       "${out}/three_segments.png")
+  # The alphabet's clip "J" played alone: as long as J spelled alone up to
+  # the end of its hold, and at three times within 1 mm of our FK.
+  run(${REFERENCE} international J 60 --letter-clip)
+  file(WRITE "${out}/reference_j.json" "${last_output}")
+  string(JSON j_duration GET "${last_output}" duration)
+  run(${NODE} "${JS_DIR}/three_check.mjs" "${out}/alphabet.glb" "${j_duration}" 17
+      "${out}/three_alphabet_j.png" --reference "${out}/reference_j.json" --clip J)
 endif()

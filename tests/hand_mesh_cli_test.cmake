@@ -3,7 +3,7 @@
 # the skinned hand by default, the segments with --mesh segments (a
 # different picture), the WebXR hand with --hand and --hand-map; and every
 # wrong choice gets a clear message and no output. Run by ctest with DACTYL,
-# SOURCE, WEBXR (the npm package's right.glb) and WORK.
+# SOURCE, WEBXR (the npm package's right.glb; its left.glb beside it) and WORK.
 set(out "${WORK}/hand-mesh-cli")
 file(REMOVE_RECURSE "${out}")
 file(MAKE_DIRECTORY "${out}")
@@ -33,6 +33,14 @@ file(SHA256 "${out}/segments.png" segments)
 file(SHA256 "${out}/webxr.png" webxr)
 if(skin STREQUAL segments OR skin STREQUAL webxr OR segments STREQUAL webxr)
   message(FATAL_ERROR "the skin, the segments and the WebXR hand drew the same picture")
+endif()
+# The WebXR left hand, worn with its mirroring map, as the left hand.
+get_filename_component(webxr_dir "${WEBXR}" DIRECTORY)
+expect(0 "" render international --text B --out "${out}/webxr-left.png" --size 96x96 --left
+       --hand "${webxr_dir}/left.glb" --hand-map "${SOURCE}/assets/hand/webxr-generic-left-hand.map.json")
+file(SHA256 "${out}/webxr-left.png" webxr_left)
+if(webxr_left STREQUAL webxr)
+  message(FATAL_ERROR "the WebXR left hand with --left drew the right hand's picture")
 endif()
 
 # Wrong choices: a message naming what is wrong, no picture.

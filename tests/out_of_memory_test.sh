@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: MIT
 # Memory running out ends dactyl with one clear line and status 1, never
 # "terminate called after throwing an instance of 'std::bad_alloc'" and an
-# abort: a 256 KB text (its timeline takes over 100 MB) spelled in 100 MB
-# of address space, where a short one still works. Skipped (77) in an
+# abort: a 256 KB text (its timeline takes hundreds of MB) spelled in 300 MB
+# of address space, where a short one still works (the shared libraries
+# alone, FFmpeg's for the video export among them, map about 150 MB). Skipped (77) in an
 # AddressSanitizer build, whose shadow memory alone needs terabytes of
 # address space.
 #   out_of_memory_test.sh DACTYL
@@ -16,7 +17,7 @@ if [[ "$(nm "$dactyl" 2>/dev/null | grep -c __asan_init || true)" != 0 ]]; then
   echo "skipped: an AddressSanitizer build cannot run under an address-space limit"
   exit 77
 fi
-limit=100000
+limit=300000
 yes 'the quick brown fox jumps over the lazy dog' | head -c 260000 > "$work/big.txt" || true
 for command in spell export; do
   extra=()

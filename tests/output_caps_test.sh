@@ -64,5 +64,5 @@ expect 1 "^dactyl: --contact-sheet: 57376x34426 pixels for 26 letters in cells o
 leftovers="$(ls -A "$work" | grep -v -x -e slow -e frames -e big.txt || true)"
 [[ -z "$leftovers" && -z "$(ls -A "$work/frames")" ]] || fail "refused outputs were written: $leftovers"
 # Under the caps all is as before.
-expect 0 "wrote .*ok.gif \(3 frames" render "$fixture" --text A --gif "$work/ok.gif" --size 16x16 --fps 5
+expect 0 "wrote .*ok.gif \(GIF, 16x16, 3 frames" render "$fixture" --text A --gif "$work/ok.gif" --size 16x16 --fps 5
 echo "output caps: refused before rendering, with the estimate and the limit"

@@ -76,7 +76,7 @@ refused("${work}/plain" 2 "alphabet.json: the file name must end in .png"
         render . --contact-sheet alphabet.json ${small})
 refused("${work}/plain" 2 "release.xml: the file name must end in .png"
         render . --text A --out release.xml ${small})
-refused("${work}/plain" 2 "A.xml: the file name must end in .glb or .gltf"
+refused("${work}/plain" 2 "A.xml: the file name must end in .glb, .gltf or .bvh"
         export . --text A --out A.xml)
 
 # Other files are written as before, the alphabet's folder included.

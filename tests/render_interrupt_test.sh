@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# SIGTERM or Ctrl+C (SIGINT) during dactyl render --gif stops it between
-# frames: the temporary file beside the target is removed, the target is
-# never created, and the status is 143 or 130. Without this the temporary
-# file stayed behind, as big as the render had grown it.
+# SIGTERM or Ctrl+C (SIGINT) during dactyl render --gif or --video stops it
+# between frames: the temporary file beside the target is removed, the
+# target is never created, and the status is 143 or 130. Without this the
+# temporary file stayed behind, as big as the render had grown it.
 #   render_interrupt_test.sh DACTYL
 set -euo pipefail
 set -m  # Background jobs get their own process group and keep SIGINT.
@@ -12,19 +12,22 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 text="$(printf 'fingerspelling takes a while %.0s' {1..12})"
-for signal in TERM INT; do
+for output in "--gif long.gif" "--video long.mp4" "--video long.webm"; do
+ read -r flag file <<<"$output"
+ for signal in TERM INT; do
   expected=$((128 + $(kill -l "$signal")))
-  "$dactyl" render international --text "$text" --gif "$work/long.gif" --size 64x64 \
+  "$dactyl" render international --text "$text" "$flag" "$work/$file" --size 64x64 \
     --fps 60 >"$work/log" 2>&1 &
   pid=$!
-  # Until the temporary GIF exists and holds a few frames.
+  # Until the temporary file exists and frames are being added to it (the
+  # progress shows after a second).
   for _ in $(seq 600); do
-    temp="$(ls "$work"/long.gif.tmp.* 2>/dev/null || true)"
-    [[ -n "$temp" && "$(stat -c %s "$temp")" -gt 20000 ]] && break
+    temp="$(ls "$work/$file".tmp.* 2>/dev/null || true)"
+    [[ -n "$temp" ]] && grep -q "rendering frame" "$work/log" && break
     kill -0 "$pid" 2>/dev/null || fail "$signal: the render ended first: $(cat "$work/log")"
     sleep 0.05
   done
-  [[ -n "$temp" ]] || fail "$signal: no temporary GIF appeared"
+  [[ -n "$temp" ]] || fail "$signal: no temporary $file appeared"
   kill -"$signal" "$pid"
   set +e
   wait "$pid"
@@ -34,5 +37,7 @@ for signal in TERM INT; do
   leftovers="$(ls "$work" | grep -v -x log || true)"
   [[ -z "$leftovers" ]] || fail "SIG$signal left $leftovers behind"
   grep -q "dactyl: interrupted" "$work/log" || fail "SIG$signal: no message: $(cat "$work/log")"
+  echo "$flag $file: SIG$signal: status $rc, nothing left"
+ done
 done
-echo "render --gif: SIGTERM and SIGINT remove the unfinished GIF"
+echo "render --gif and --video: SIGTERM and SIGINT remove the unfinished file"

@@ -197,6 +197,18 @@ bool SizeOption(const Args& args, int min_width, int min_height, int* width, int
   return false;
 }
 
+bool SamplesOption(const Args& args, int* samples, const char* program) {
+  if (!args.Has("--samples")) return true;
+  int n = -1;
+  if (ParseInteger(args.Get("--samples"), 0, 16, &n) && (n & (n - 1)) == 0 && n != 1) {
+    *samples = n;
+    return true;
+  }
+  std::fprintf(stderr, "%s: --samples must be 0, 2, 4, 8 or 16, not '%s'\n", program,
+               args.Get("--samples").c_str());
+  return false;
+}
+
 bool FpsOption(const Args& args, int max, int* fps, const char* program) {
   return IntegerOption(args, "--fps", 1, max, fps, program);
 }

@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/app/output_caps.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 namespace dactyl::app {
 
 double FrameCount(double duration, int fps) { return std::ceil(duration * fps) + 1; }
+
+double VideoFrameCount(double duration, int fps) {
+  return std::max(1.0, FrameCount(duration, fps) - 1);
+}
 
 bool CheckFrameCount(const std::string& flag, double duration, int fps, const char* unit) {
   const double count = FrameCount(duration, fps);

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/app/reference_image_cache.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
+
+#include "dactyl/io/platform.h"
 
 namespace dactyl::app {
 namespace {
@@ -14,10 +14,9 @@ constexpr size_t kKeptImages = 6;
 }  // namespace
 
 const gl::ImageQuad* ReferenceImageCache::Get(const std::string& path) {
-  struct stat st;
-  const bool exists = stat(path.c_str(), &st) == 0;
-  const long long mtime = exists ? st.st_mtim.tv_sec * 1000000000LL + st.st_mtim.tv_nsec : 0;
-  const long long size = exists ? static_cast<long long>(st.st_size) : -1;
+  const PathInfo info = StatPath(path);
+  const long long mtime = info.exists ? info.mtime_ns : 0;
+  const long long size = info.exists ? static_cast<long long>(info.size) : -1;
   auto it = std::find_if(entries_.begin(), entries_.end(),
                          [&](const Entry& e) { return e.path == path; });
   if (it != entries_.end() && it->mtime_ns == mtime && it->size == size) {

@@ -18,14 +18,14 @@ namespace {
 
 bool IsFolder(const std::string& path) {
   std::error_code error;
-  return !path.empty() && std::filesystem::is_directory(path, error);
+  return !path.empty() && std::filesystem::is_directory(std::filesystem::u8path(path), error);
 }
 
 // Where a chooser for `field` starts: the folder it names when it ends in
 // a slash, else the folder its path is in; empty when that is no folder.
 std::string FolderOfField(const std::string& field) {
   if (!field.empty() && field.back() == '/' && IsFolder(field)) return field;
-  const std::string folder = std::filesystem::path(field).parent_path().string();
+  const std::string folder = std::filesystem::u8path(field).parent_path().u8string();
   return IsFolder(folder) ? folder : "";
 }
 
@@ -36,7 +36,7 @@ app::ChooserRequest EditorApp::AlphabetChooser(const char* title) const {
   request.kind = app::ChooserKind::kOpenFolder;
   request.title = title;
   // Beside the open alphabet, when no alphabet dialog was used yet.
-  request.folder = std::filesystem::path(doc().dir()).parent_path().string();
+  request.folder = std::filesystem::u8path(doc().dir()).parent_path().u8string();
   return request;
 }
 
@@ -58,7 +58,7 @@ bool EditorApp::BrowseButton(const char* id, app::ChooserRequest request, const 
   if (start.empty()) start = last_folders_.Get(folders);
   if (!start.empty()) request.folder = start;
   if (request.kind == app::ChooserKind::kSaveFile && !field->empty() && field->back() != '/') {
-    request.file_name = std::filesystem::path(*field).filename().string();
+    request.file_name = std::filesystem::u8path(*field).filename().u8string();
   }
   if (!chooser_.Show(request)) {
     status_ = chooser_.why().empty() ? "A file chooser is open already" : chooser_.why();

@@ -46,7 +46,7 @@ void EditorApp::DrawCompareAlphabetDialog() {
       InputString("##folder", "alphabet folder", &f.folder, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
   BrowseButton("browse", AlphabetChooser("Alphabet to compare with"), kAlphabetFolders, &f.folder);
-  if (!f.error.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", f.error.c_str());
+  if (!f.error.empty()) ErrorText(f.error);
   if ((ImGui::Button("Compare") || enter) && !f.folder.empty()) {
     if (LoadCompareAlphabet(f.folder, &f.error)) {
       RememberFolder(kAlphabetFolders, f.folder);

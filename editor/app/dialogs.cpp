@@ -7,6 +7,7 @@
 // (browse.cpp). What they decide is done by the session (editor/core session.h).
 #include <imgui.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +16,8 @@
 
 #include "../panels/panels.h"
 #include "dactyl/editor/pose_import.h"
+#include "dactyl/gl/video_writer.h"
+#include "dactyl/io/platform.h"
 #include "editor_app.h"
 
 namespace dactyl::editor {
@@ -24,17 +27,13 @@ bool EditorApp::BeginDialog(const char* title) {
 }
 namespace {
 
-void ErrorText(const std::string& error) {
-  ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", error.c_str());
-}
-
 // Where a path field starts: the folder dialogs of `folders` last used,
 // else the home folder; with a slash at the end.
 std::string StartFolder(EditorApp& app, const char* folders) {
   std::string folder = app.LastFolder(folders);
   if (folder.empty()) {
-    const char* home = std::getenv("HOME");
-    folder = home ? home : ".";
+    folder = EnvironmentVariable("HOME");
+    if (folder.empty()) folder = ".";
   }
   return folder.back() == '/' ? folder : folder + "/";
 }
@@ -62,6 +61,7 @@ void EditorApp::DrawDialogs() {
   DrawImportPoseDialog();
   DrawSettingsDialog();
   DrawCompareAlphabetDialog();
+  DrawHandDialog();
   DrawDiskDialog();
   DrawNewAlphabetDialog();
   DrawOpenDialog();
@@ -293,22 +293,47 @@ void EditorApp::DrawImportPoseDialog() {
   ImGui::EndPopup();
 }
 
+namespace {
+
+constexpr int kExportFps[] = {25, 30, 60};
+
+// `path` with its extension replaced by `extension` (".mp4"), or added.
+std::string WithExtension(const std::string& path, const char* extension) {
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  const bool has = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  return (has ? path.substr(0, dot) : path) + extension;
+}
+
+}  // namespace
+
 void EditorApp::DrawExportDialogs() {
   ExportFields& f = export_;
+  const bool gif = f.kind == WordExportKind::kGif;
+  const bool video = f.kind == WordExportKind::kVideo;
+  // One dialog a kind: each is centred when first shown with its own
+  // fields (ImGui keeps a dialog where it first stood).
+  const char* title = gif ? "Export word as GIF" : video ? "Export word as video" : "Export word";
   if (asking_export_) {
     // A file name from the word, in the last export's folder (else the
     // home folder), as a start.
     const std::string name = FileNameOf(word().text());
     f.left = state_.left_hand;  // As the viewport shows it; the dialog may change it.
-    f.path = StartFolder(*this, kExportFolders) + (name.empty() ? "word" : name) + "." +
-             (f.gif ? "gif" : "glb");
-    ImGui::OpenPopup("Export word");
+    // A video keeps the last export's format (.mp4 or .webm).
+    const bool webm = video && gl::VideoCodecFor(f.path) == gl::VideoCodec::kVp9;
+    f.path = StartFolder(*this, kExportFolders) + (name.empty() ? "word" : name) +
+             (gif     ? ".gif"
+              : video ? (webm ? ".webm" : ".mp4")
+                      : ".glb");
+    ImGui::OpenPopup(title);
     asking_export_ = false;
   }
-  if (BeginDialog("Export word")) {
+  if (BeginDialog(title)) {
     const app::PlayerState& word = preview_.word();
     ImGui::Text("Export \"%.60s\" as %s", word.text().c_str(),
-                f.gif ? "an animated GIF (the viewport's view)" : "glTF 2.0");
+                gif     ? "an animated GIF (the viewport's view)"
+                : video ? "a video (the viewport's view)"
+                        : "glTF 2.0");
     // The speed is the word preview's: say so, and how long it lasts.
     ImGui::Text("at the word preview's speed, %.2fx: %.1f s", word.speed(),
                 word.spelled().timeline.Duration());
@@ -318,23 +343,45 @@ void EditorApp::DrawExportDialogs() {
     const bool enter = InputString("##file", "", &f.path, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     BrowseButton("browse",
-                 f.gif ? app::FilesRequest(app::ChooserKind::kSaveFile, "Export the word as GIF",
-                                           "GIF", {"*.gif"})
-                       : app::FilesRequest(app::ChooserKind::kSaveFile, "Export the word as glTF",
-                                           "glTF", {"*.glb", "*.gltf"}),
+                 gif ? app::FilesRequest(app::ChooserKind::kSaveFile, "Export the word as GIF",
+                                         "GIF", {"*.gif"})
+                 : video
+                     ? app::FilesRequest(app::ChooserKind::kSaveFile, "Export the word as video",
+                                         "Video", {"*.mp4", "*.webm"})
+                     : app::FilesRequest(app::ChooserKind::kSaveFile, "Export the word as glTF",
+                                         "glTF", {"*.glb", "*.gltf"}),
                  kExportFolders, &f.path);
-    ImGui::TextDisabled(f.gif ? "(.gif)" : "(.glb: one binary file; .gltf: JSON + .bin)");
+    ImGui::TextDisabled(gif     ? "(.gif)"
+                        : video ? "(.mp4: H.264, for slides and the web; .webm: VP9)"
+                                : "(.glb: one binary file; .gltf: JSON + .bin)");
+    if (video) {
+      // The format is the file's extension: the buttons change it.
+      int format = gl::VideoCodecFor(f.path) == gl::VideoCodec::kVp9 ? 1 : 0;
+      const int was = format;
+      ImGui::RadioButton("MP4 (H.264)", &format, 0);
+      ImGui::SameLine();
+      ImGui::RadioButton("WebM (VP9)", &format, 1);
+      if (format != was) f.path = WithExtension(f.path, format == 1 ? ".webm" : ".mp4");
+    }
     ImGui::Checkbox("Left hand (mirrored)", &f.left);
-    if (f.gif) {
+    if (gif || video) {
       ImGui::RadioButton("240 px", &f.size, 0);
       ImGui::SameLine();
       ImGui::RadioButton("360 px", &f.size, 1);
       ImGui::SameLine();
       ImGui::RadioButton("480 px", &f.size, 2);
+      for (int i = 0; i < 3; ++i) {
+        if (i > 0) ImGui::SameLine();
+        char label[16];
+        std::snprintf(label, sizeof label, "%d fps", kExportFps[i]);
+        ImGui::RadioButton(label, &f.fps, i);
+      }
+      ImGui::Checkbox("Letter strip across the top (as the player shows it)", &f.strip);
     }
     if (!f.error.empty()) ErrorText(f.error);
     if (ImGui::Button("Export") || enter) {
-      const Problems p = ExportWord(f.path, f.gif, 240 + 120 * f.size, f.left);
+      const Problems p = ExportWord(f.path, f.kind, 240 + 120 * f.size,
+                                    kExportFps[std::clamp(f.fps, 0, 2)], f.strip, f.left);
       if (p.HasErrors()) {
         f.error = p[0].ToString();
         focus_field_ = &f.path;
@@ -347,20 +394,23 @@ void EditorApp::DrawExportDialogs() {
     if (ImGui::Button("Cancel") || CancelKey()) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
-  // The GIF renders a few frames per editor frame (DrawViewport); its
-  // progress is shown here, with a way out.
-  if (gif_.running()) {
+  // A GIF or a video renders a few frames per editor frame (DrawViewport);
+  // its progress is shown here, with a way out.
+  if (frame_export_.running()) {
     ImGui::SetNextWindowPos(ImVec2(viewport_.x + 12, viewport_.y + 12));
-    ImGui::Begin("Exporting GIF", nullptr,
+    ImGui::Begin(frame_export_.video() ? "Exporting video" : "Exporting GIF", nullptr,
                  ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                      ImGuiWindowFlags_NoCollapse);
-    ImGui::Text("%s", gif_.path().c_str());
+    ImGui::Text("%s", frame_export_.path().c_str());
     char label[64];
-    std::snprintf(label, sizeof label, "frame %d of %d", gif_.done(), gif_.total());
-    ImGui::ProgressBar(gif_.progress(), ImVec2(320, 0), label);
+    std::snprintf(label, sizeof label, "frame %d of %d", frame_export_.done(),
+                  frame_export_.total());
+    ImGui::ProgressBar(frame_export_.progress(), ImVec2(320, 0), label);
     if (ImGui::Button("Cancel export")) {
-      gif_.Cancel();
-      status_ = "GIF export cancelled";
+      status_ = frame_export_.video() ? "Video export cancelled" : "GIF export cancelled";
+      frame_export_.Cancel();
+      std::printf("%s\n", status_.c_str());  // For scripts and tests.
+      std::fflush(stdout);
     }
     ImGui::End();
   }

@@ -9,11 +9,14 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 #include "../panels/panels.h"
 #include "dactyl/app/framing.h"
 #include "dactyl/app/load_report.h"
 #include "dactyl/editor/problem_list.h"
+#include "dactyl/gl/text_raster.h"
+#include "dactyl/gl/video_writer.h"
 #include "dactyl/io/data_paths.h"
 #include "dactyl/io/file_util.h"
 #include "dactyl/io/hand_model_io.h"
@@ -23,9 +26,11 @@
 namespace dactyl::editor {
 namespace {
 
-// Whether `path` ends in .gif: the name says a GIF export.
-bool NamesAGif(const std::string& path) {
-  return path.size() > 4 && path.compare(path.size() - 4, 4, ".gif") == 0;
+// What `path`'s name asks to export.
+EditorApp::WordExportKind KindOf(const std::string& path) {
+  if (gl::VideoCodecFor(path)) return EditorApp::WordExportKind::kVideo;
+  return NamesAFrameExport(path) ? EditorApp::WordExportKind::kGif
+                                 : EditorApp::WordExportKind::kGltf;
 }
 
 // The panels' sizes: fixed in a window of 1280x800 or more, shrinking with
@@ -54,9 +59,16 @@ bool EditorApp::Init(const std::string& data_dir, const app::HandMeshChoice& han
   model_ = std::move(*model);
   std::optional<app::HandMeshes> meshes = app::LoadHandMeshesOrReport(model_, data_dir, hand);
   if (!meshes) return false;
-  lookalike_meshes_ = *meshes;  // The Look-alikes check's own, for its thread.
+  // The Look-alikes check's own hand, for its thread: the bundled skin, as
+  // `dactyl check --confusable`'s, whatever hand is drawn (it judges the
+  // alphabet, not the mesh, and its numbers do not change with the hand).
+  lookalike_meshes_.segments = meshes->segments;
+  lookalike_meshes_.skin =
+      hand.hand.empty() ? meshes->skin : app::LoadSkinOrReport(model_, data_dir, {});
+  if (!hand.hand.empty() && !lookalike_meshes_.skin) return false;
   meshes_ = std::move(meshes->segments);
   skin_ = std::move(meshes->skin);
+  if (!hand.hand.empty()) hand_name_ = std::filesystem::u8path(hand.hand).filename().u8string();
   state_.segments = meshes->segments_drawn;
   renderer_ = std::make_unique<gl::HandRenderer>();
   collisions_ = std::make_unique<CollisionCheck>(model_);
@@ -205,7 +217,17 @@ void EditorApp::AdvancePlayback(float dt) {
     std::snprintf(text, sizeof text, "%d of %zu pairs of letters look alike", lookalikes_->flagged,
                   lookalikes_->pairs.size());
     status_ = text;
-    std::printf("%s\n", text);  // For scripts and tests.
+    if (!lookalikes_->pairs.empty()) {  // Closest first.
+      const LookalikeResult::Pair& p = lookalikes_->pairs[0];
+      std::snprintf(text, sizeof text, "; closest: %s / %s, %.1f mm", p.a.c_str(), p.b.c_str(),
+                    p.likeness.distance * 1000);
+      status_ += text;
+      if (p.likeness.overlap >= 0) {
+        std::snprintf(text, sizeof text, ", %.1f %% overlap", p.likeness.overlap * 100);
+        status_ += text;
+      }
+    }
+    std::printf("%s\n", status_.c_str());  // For scripts and tests.
     std::fflush(stdout);
   }
   std::optional<ReleaseTuner::Outcome> tuned = tuner_->Poll(doc());
@@ -293,30 +315,40 @@ Problems EditorApp::LoadWordFile(const std::string& path) {
   return problems;
 }
 
-void EditorApp::RequestWordExport(bool gif) {
+void EditorApp::RequestWordExport(WordExportKind kind) {
   asking_export_ = true;
-  export_.gif = gif;
+  export_.kind = kind;
   export_.error.clear();
 }
 
-Problems EditorApp::ExportWord(const std::string& path, bool gif, int gif_size, bool left) {
+Problems EditorApp::ExportWord(const std::string& path, WordExportKind kind, int size, int fps,
+                               bool strip, bool left) {
   const Timeline& timeline = word().spelled().timeline;
   Problems p;
-  if (gif && !NamesAGif(path)) {
+  const bool frames = kind != WordExportKind::kGltf;
+  if (kind == WordExportKind::kGif && KindOf(path) != kind) {
     // As dactyl render --gif: a GIF named x.png was written without a word.
     p.AddError(path, 0, "the file name must end in .gif");
+  } else if (kind == WordExportKind::kVideo && KindOf(path) != kind) {
+    p.AddError(path, 0, "the file name must end in .mp4 (H.264) or .webm (VP9)");
+  } else if (frames) {
+    FrameExportOptions options;
+    options.width = options.height = size;
+    options.fps = fps;
+    options.strip = strip;
+    options.font_path = gl::FindDefaultFont(data_dir_);
+    options.camera = camera_;
+    options.look.mirror = left;
+    options.look.segments = state_.segments;
+    p = frame_export_.Start(path, word().text(), word().spelled(), options);
   } else {
-    gl::RenderOptions look;
-    look.mirror = left;
-    look.segments = state_.segments;
-    p = gif ? gif_.Start(path, timeline, gif_size, 25, camera_, look)
-            : ExportWordGltf(path, model_, skin_ && !state_.segments ? &*skin_ : nullptr, meshes_,
-                             timeline, word().text(), left);
+    p = ExportWordGltf(path, model_, skin_ && !state_.segments ? &*skin_ : nullptr, meshes_,
+                       timeline, word().text(), left);
   }
-  // A GIF reports when its last frame is written (DrawViewport).
+  // A GIF or a video reports when its last frame is written (DrawViewport).
   if (p.HasErrors()) {
     std::printf("export failed: %s\n", p[0].ToString().c_str());
-  } else if (!gif) {
+  } else if (!frames) {
     status_ = "Exported " + path;
     std::printf("exported %s\n", path.c_str());
   }
@@ -325,7 +357,7 @@ Problems EditorApp::ExportWord(const std::string& path, bool gif, int gif_size, 
 }
 
 bool EditorApp::StartWordExport(const std::string& path) {
-  return !ExportWord(path, NamesAGif(path), 360, state_.left_hand).HasErrors();
+  return !ExportWord(path, KindOf(path), 360, 25, false, state_.left_hand).HasErrors();
 }
 
 }  // namespace dactyl::editor

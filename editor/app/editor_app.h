@@ -60,6 +60,7 @@ inline constexpr char kExportFolders[] = "export";        // The word's glTF and
 inline constexpr char kTextFolders[] = "text";            // The word preview's text file.
 inline constexpr char kLandmarksFolders[] = "landmarks";  // Import pose.
 inline constexpr char kReferenceFolders[] = "reference";  // A letter's reference image.
+inline constexpr char kHandFolders[] = "hand";            // A rigged hand and its mapping.
 
 class EditorApp {
  public:
@@ -164,13 +165,16 @@ class EditorApp {
   // Reads a text file into the word preview; an error (path: why) when it
   // cannot.
   Problems LoadWordFile(const std::string& path);
-  // Opens the export dialog for the word preview: glTF (`gif` false) or an
-  // animated GIF seen from the viewport's camera.
-  void RequestWordExport(bool gif);
-  // Exports the word preview to `path` without asking (.gif renders over
-  // the next frames); false, with the reason printed, when it cannot start.
+  // What the word preview exports to: glTF, or frames seen from the
+  // viewport's camera as an animated GIF or a video.
+  enum class WordExportKind { kGltf, kGif, kVideo };
+  // Opens the export dialog for the word preview.
+  void RequestWordExport(WordExportKind kind);
+  // Exports the word preview to `path` without asking (.gif, .mp4 and
+  // .webm render over the next frames); false, with the reason printed,
+  // when it cannot start.
   bool StartWordExport(const std::string& path);
-  const GifExport& gif_export() const { return gif_; }
+  const FrameExport& frame_export() const { return frame_export_; }
 
   // A "Browse..." button (ImGui id `id`) beside the path field `field`
   // (browse.cpp): the desktop's file chooser as `request` says, starting in
@@ -269,6 +273,12 @@ class EditorApp {
   // false and `error` when it cannot be read.
   void DrawCompareAlphabetDialog();
   bool LoadCompareAlphabet(const std::string& folder, std::string* error);
+  // View -> Hand mesh -> A rigged hand (hand_dialog.cpp): wears the glTF
+  // hand `hand` (empty: the bundled one) with its mapping file `hand_map`
+  // (empty: none) instead of the skin drawn and exported now; false and
+  // `error` (the file, the line, what is wrong) when it cannot.
+  void DrawHandDialog();
+  bool WearHand(const std::string& hand, const std::string& hand_map, std::string* error);
   // Looks for files changed on disk and, when there are any, asks about
   // them (`at_save`: the save waits for the answer).
   void AskAboutDisk(bool at_save);
@@ -278,9 +288,11 @@ class EditorApp {
   // Hands a closed file chooser's answer to its field (browse.cpp; every
   // frame).
   void PollBrowse();
-  // Starts a GIF (`gif_size` pixels square) or writes a glTF of the word
-  // preview; prints the outcome for scripts and tests.
-  Problems ExportWord(const std::string& path, bool gif, int gif_size, bool left);
+  // Starts a GIF or a video of the word preview (by the name's extension:
+  // `size` pixels square, `fps`, the letter strip when `strip`) or writes
+  // a glTF of it; prints the outcome for scripts and tests.
+  Problems ExportWord(const std::string& path, WordExportKind kind, int size, int fps, bool strip,
+                      bool left);
 
   Session session_;
   Preview preview_{session_.doc().alphabet()};
@@ -289,13 +301,14 @@ class EditorApp {
   HandModel model_;
   std::vector<Mesh> meshes_;
   std::optional<Skin> skin_;  // What Export glTF writes (as dactyl export); none: the segments.
+  std::string hand_name_;     // The rigged hand's file name; empty: the bundled hand.
   std::unique_ptr<gl::HandRenderer> renderer_;
   gl::Camera camera_;
   std::vector<Transform> nodes_;
   std::vector<Contact> contacts_;
   float since_change_ = 0;
   std::string initial_tab_;
-  GifExport gif_;
+  FrameExport frame_export_;
   std::string status_;
   Rect viewport_;
   app::ReferenceImageCache reference_images_;
@@ -333,7 +346,7 @@ class EditorApp {
   bool DialogOpen() const {
     return dialog_shown_ || asking_new_ || asking_open_ || asking_to_close_ || asking_to_open_ ||
            asking_to_restore_ || asking_disk_ || asking_export_ || asking_import_ ||
-           asking_settings_ || asking_compare_;
+           asking_settings_ || asking_compare_ || asking_hand_;
   }
   bool dialog_shown_ = false;
   bool asking_new_ = false;
@@ -346,6 +359,7 @@ class EditorApp {
   bool asking_import_ = false;
   bool asking_settings_ = false;
   bool asking_compare_ = false;
+  bool asking_hand_ = false;
   bool close_allowed_ = false;
   std::string pending_open_;  // A folder to open once the user answers.
   std::string open_path_;     // File -> Open's folder field (and the Open dialog's).
@@ -356,10 +370,12 @@ class EditorApp {
     std::string error;
   } new_alphabet_;
   struct ExportFields {
-    bool gif = false;
+    WordExportKind kind = WordExportKind::kGltf;
     std::string path;
     bool left = false;
-    int size = 1;  // 240, 360, 480 pixels.
+    int size = 1;        // 240, 360, 480 pixels.
+    int fps = 0;         // 25, 30, 60 frames a second.
+    bool strip = false;  // The letter strip across the top of the frames.
     std::string error;
   } export_;
   struct ImportFields {
@@ -370,6 +386,10 @@ class EditorApp {
     std::string folder;
     std::string error;
   } compare_;
+  struct HandFields {
+    std::string hand, hand_map;
+    std::string error;
+  } hand_;
   struct SettingsFields {
     Alphabet draft;  // The settings being edited (no letters).
   } settings_;

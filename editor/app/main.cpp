@@ -8,8 +8,6 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
-#include <sys/stat.h>
-
 #include <time.h>
 
 #include <algorithm>
@@ -29,6 +27,7 @@
 #include "dactyl/gl/text_raster.h"
 #include "dactyl/io/data_paths.h"
 #include "dactyl/io/file_util.h"
+#include "dactyl/io/platform.h"
 #include "editor_app.h"
 
 namespace {
@@ -42,6 +41,8 @@ bundled alphabet; default: international) for editing.
 
 Options:
   --size WxH          window size (default 1600x900)
+  --samples N         multisampling: 0 (off), 2, 4, 8 (default) or 16 samples a
+                      pixel; 0 draws faster on a machine without a GPU
   --frames N          run N frames, then exit (for tests)
   --screenshot FILE   with --frames: save the last frame as a PNG
   --data DIR          folder holding alphabets/ and assets/
@@ -58,8 +59,9 @@ Options:
                       lookalikes
   --release-cell A,B  select the release-table cell A -> B (with --tab release)
   --word TEXT         text for the word preview
-  --export FILE       export the word preview at start: FILE.gif (the
-                      viewport's view, with its progress shown), .glb or .gltf;
+  --export FILE       export the word preview at start: FILE.gif, .mp4 or
+                      .webm (the viewport's view, 360 px at 25 fps, with its
+                      progress shown), .glb or .gltf;
                       with --frames N the run ends once it is written
   --print-phase       print the selected phase's values as the editor shows
                       them (for tests)
@@ -75,7 +77,7 @@ viewport to turn the hand, right- or middle-drag to pan, wheel to zoom.
 std::string WindowFile() { return editor::UserConfigDir() + "/editor-window.txt"; }
 
 bool LoadWindowSize(int* width, int* height) {
-  std::FILE* f = std::fopen(WindowFile().c_str(), "r");
+  std::FILE* f = OpenFile(WindowFile(), "r");
   if (f == nullptr) return false;
   int w = 0, h = 0;
   const bool ok =
@@ -128,9 +130,9 @@ void OnFocus(GLFWwindow* w, int focused) {
 void OnDrop(GLFWwindow* w, int count, const char** paths) {
   if (count < 1) return;
   std::string path = paths[0];
-  struct stat st;
-  if (stat(path.c_str(), &st) == 0 && !S_ISDIR(st.st_mode)) {
-    path = path.substr(0, path.find_last_of('/'));
+  const PathInfo info = StatPath(path);
+  if (info.exists && !info.is_folder) {
+    path = path.substr(0, path.find_last_of(kPathSeparators));
   }
   static_cast<Window*>(glfwGetWindowUserPointer(w))->app->RequestOpen(path);
 }
@@ -142,10 +144,11 @@ void OnScroll(GLFWwindow* w, double, double dy) {
 int Run(int argc, char** argv) {
   using namespace dactyl::app;
   Args args;
-  if (!ParseArgs(argc, argv, 1,
-                 {"--data", "--size", "--frames", "--screenshot", "--letter", "--view", "--tab",
-                  "--release-cell", "--word", "--export", "--mesh", "--hand", "--hand-map"},
-                 {"--ghosts", "--skeleton", "--left", "--print-phase"}, &args)) {
+  if (!ParseArgs(
+          argc, argv, 1,
+          {"--data", "--size", "--frames", "--screenshot", "--letter", "--view", "--tab",
+           "--release-cell", "--word", "--export", "--mesh", "--hand", "--hand-map", "--samples"},
+          {"--ghosts", "--skeleton", "--left", "--print-phase"}, &args)) {
     return kExitUsage;
   }
   if (args.help) {
@@ -157,17 +160,18 @@ int Run(int argc, char** argv) {
   int frames_limit = -1;
   std::optional<gl::View> view;
   HandMeshChoice hand_mesh;
+  int samples = kDefaultSamples;
   constexpr const char* kProgram = "dactyl-editor";
   if (!SizeOption(args, 640, 480, &width, &height, kProgram) ||
       !FramesOption(args, &frames_limit, kProgram) || !ViewOption(args, &view, kProgram) ||
-      !HandMeshOptions(args, &hand_mesh, kProgram)) {
+      !HandMeshOptions(args, &hand_mesh, kProgram) || !SamplesOption(args, &samples, kProgram)) {
     return kExitUsage;
   }
   const std::string data = FindDataDir(args.Get("--data"));
   const std::string dir =
       ResolveAlphabetDir(args.positional.empty() ? "international" : args.positional[0], data);
 
-  GLFWwindow* window = app::OpenGlWindow("dactyl-editor", width, height, "Dactyl editor");
+  GLFWwindow* window = app::OpenGlWindow("dactyl-editor", width, height, "Dactyl editor", samples);
   if (window == nullptr) return kExitProblems;
   glfwSwapInterval(frames_limit > 0 ? 0 : 1);
 
@@ -254,7 +258,7 @@ int Run(int argc, char** argv) {
     const bool exporting = args.Has("--export");
     for (int frame = 1;; ++frame) {
       // A scripted export ends on the frame after the export is written.
-      if (exporting && frames_limit > frame && !app.gif_export().running()) frames_limit = frame;
+      if (exporting && frames_limit > frame && !app.frame_export().running()) frames_limit = frame;
       if (frame == frames_limit) {
         // A scripted run's last frame (its screenshot) shows the finished
         // collision check, however long it takes.

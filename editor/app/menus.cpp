@@ -46,9 +46,15 @@ void EditorApp::DrawMenuBar() {
     if (ImGui::MenuItem("Save", "Ctrl+S", false, dirty())) Save();
     ImGui::Separator();
     const bool word = !preview_.word().spelled().timeline.letters.empty();
-    if (ImGui::MenuItem("Export word as glTF...", nullptr, false, word)) RequestWordExport(false);
-    if (ImGui::MenuItem("Export word as GIF...", nullptr, false, word && !gif_.running())) {
-      RequestWordExport(true);
+    if (ImGui::MenuItem("Export word as glTF...", nullptr, false, word)) {
+      RequestWordExport(WordExportKind::kGltf);
+    }
+    const bool idle = !frame_export_.running();  // One GIF or video at a time.
+    if (ImGui::MenuItem("Export word as GIF...", nullptr, false, word && idle)) {
+      RequestWordExport(WordExportKind::kGif);
+    }
+    if (ImGui::MenuItem("Export word as video...", nullptr, false, word && idle)) {
+      RequestWordExport(WordExportKind::kVideo);
     }
     if (!word) ImGui::TextDisabled("(type a word in the Word preview tab first)");
     ImGui::Separator();
@@ -82,9 +88,23 @@ void EditorApp::DrawMenuBar() {
     ImGui::MenuItem("Skeleton and joint axes", nullptr, &state_.skeleton);
     ImGui::MenuItem("Ghosts of the previous and next phase", nullptr, &state_.ghosts);
     ImGui::MenuItem("Left hand (mirrored)", "Ctrl+L", &state_.left_hand);
-    if (ImGui::BeginMenu("Hand mesh", skin_.has_value())) {
-      if (ImGui::MenuItem("Skinned hand", nullptr, !state_.segments)) state_.segments = false;
+    if (ImGui::BeginMenu("Hand mesh")) {
+      const std::string skinned =
+          hand_name_.empty() ? "Skinned hand" : "Skinned hand (" + hand_name_ + ")";
+      if (ImGui::MenuItem(skinned.c_str(), nullptr, !state_.segments, skin_.has_value())) {
+        state_.segments = false;
+      }
       if (ImGui::MenuItem("Segments", nullptr, state_.segments)) state_.segments = true;
+      ImGui::Separator();
+      if (ImGui::MenuItem("A rigged hand (glTF)...")) asking_hand_ = true;
+      if (ImGui::MenuItem("The bundled hand", nullptr, false, !hand_name_.empty())) {
+        std::string error;
+        if (!WearHand("", "", &error)) {
+          status_ = "Hand not changed: " + error;
+          std::printf("%s\n", status_.c_str());  // For scripts and tests.
+          std::fflush(stdout);
+        }
+      }
       ImGui::EndMenu();
     }
     ImGui::Separator();

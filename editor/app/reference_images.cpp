@@ -3,21 +3,18 @@
 // its problems in the Problems list, and drawing it in the viewport
 // behind or beside the hand (editor_app.h).
 #include <imgui.h>
-#include <sys/stat.h>
 
 #include <cstdio>
 
 #include "dactyl/editor/problem_list.h"
+#include "dactyl/io/platform.h"
 #include "dactyl/io/reference_images_io.h"
 #include "editor_app.h"
 
 namespace dactyl::editor {
 namespace {
 
-bool Exists(const std::string& path) {
-  struct stat st;
-  return stat(path.c_str(), &st) == 0;
-}
+bool Exists(const std::string& path) { return StatPath(path).exists; }
 
 }  // namespace
 

@@ -5,6 +5,8 @@
 #include <cstdio>
 
 #include "dactyl/export/gltf_export.h"
+#include "dactyl/gl/gif_writer.h"
+#include "dactyl/gl/video_writer.h"
 #include "dactyl/motion/sample.h"
 
 namespace dactyl::editor {
@@ -23,51 +25,86 @@ Problems ExportWordGltf(const std::string& path, const HandModel& model, const S
                                          : BuildGltf(model, meshes, timeline, text, options));
 }
 
-Problems GifExport::Start(const std::string& path, const Timeline& timeline, int size, int fps,
-                          const gl::Camera& camera, const gl::RenderOptions& look) {
+bool NamesAFrameExport(const std::string& path) {
+  return gl::VideoCodecFor(path) ||
+         (path.size() > 4 && path.compare(path.size() - 4, 4, ".gif") == 0);
+}
+
+Problems FrameExport::Start(const std::string& path, const std::string& text,
+                            const SpellResult& spelled, const FrameExportOptions& options) {
   Cancel();
   Problems problems;
+  const Timeline& timeline = spelled.timeline;
   if (timeline.letters.empty()) {
     problems.AddError(path, 0, "nothing to export: the word preview spells no letter");
     return problems;
   }
-  // Checked before anything is opened: a word lasting 1e10 s must not
-  // become a 1-frame GIF, nor a frame count that overflows.
-  const double frames = app::FrameCount(timeline.Duration(), fps);  // The CLI's rule.
-  if (!std::isfinite(frames) || frames > kMaxGifFrames) {
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "the word lasts %.0f s: more than the %d frames a GIF export may hold at "
-                  "%d fps",
-                  double(timeline.Duration()), kMaxGifFrames, fps);
-    problems.AddError(path, 0, text);
+  if (!NamesAFrameExport(path)) {
+    problems.AddError(path, 0, "the file name must end in .gif, .mp4 or .webm");
     return problems;
   }
-  for (const Problem& p : frames_.Create(size, size, 4)) {
+  const bool video = gl::VideoCodecFor(path).has_value();
+  // Checked before anything is opened: a word lasting 1e10 s must not
+  // become a 1-frame file, nor a frame count that overflows. The CLI's rules.
+  const double frames = video ? app::VideoFrameCount(timeline.Duration(), options.fps)
+                              : app::FrameCount(timeline.Duration(), options.fps);
+  if (!std::isfinite(frames) || frames > kMaxExportFrames) {
+    char message[160];
+    std::snprintf(message, sizeof message,
+                  "the word lasts %.0f s: more than the %d frames an export may hold at %d fps",
+                  double(timeline.Duration()), kMaxExportFrames, options.fps);
+    problems.AddError(path, 0, message);
+    return problems;
+  }
+  text_ = text;
+  spelled_ = spelled;
+  int hand_height = options.height;
+  if (options.strip) {
+    const Problems font = options.font_path.empty() ? Problems() : font_.Load(options.font_path);
+    if (options.font_path.empty() || font.HasErrors()) {
+      problems.AddError(path, 0, "no font for the letter strip (install fonts-dejavu-core)");
+      return problems;
+    }
+    band_.emplace(font_, text_, spelled_, options.width, options.height);
+    hand_height = band_->hand_height();
+  }
+  for (const Problem& p : frames_.Create(options.width, hand_height, 4)) {
     problems.AddError(path, 0, "cannot render the frames: " + p.message);
   }
   if (problems.HasErrors()) return problems;
-  auto writer = std::make_unique<gl::GifWriter>();
-  problems = writer->Open(path, size, size, static_cast<int>(std::lround(100.0 / fps)));
-  if (problems.HasErrors()) return problems;
+  std::unique_ptr<gl::FrameWriter> writer;
+  if (video) {
+    auto v = std::make_unique<gl::VideoWriter>();
+    problems = v->Open(path, options.width, options.height, options.fps);
+    writer = std::move(v);
+  } else {
+    auto gif = std::make_unique<gl::GifWriter>();
+    problems = gif->Open(path, options.width, options.height,
+                         static_cast<int>(std::lround(100.0 / options.fps)));
+    writer = std::move(gif);
+  }
+  if (problems.HasErrors()) {
+    Cancel();
+    return problems;
+  }
   writer_ = std::move(writer);
-  timeline_ = timeline;
-  camera_ = camera;
+  options_ = options;
   path_ = path;
-  look_ = look;
-  fps_ = fps;
+  video_ = video;
   done_ = 0;
   total_ = static_cast<int>(frames);
   return problems;
 }
 
-Problems GifExport::Step(const HandModel& model, gl::HandRenderer& renderer, int frames) {
+Problems FrameExport::Step(const HandModel& model, gl::HandRenderer& renderer, int frames) {
   Problems problems;
   if (!writer_) return problems;
   Phase pose;
   for (int i = 0; i < frames && done_ < total_; ++i, ++done_) {
-    SampleTimeline(timeline_, static_cast<float>(done_) / fps_, &pose);
-    problems.Append(writer_->AddFrame(frames_.Render(model, renderer, pose, camera_, look_)));
+    const TimelineSample sample =
+        SampleTimeline(spelled_.timeline, static_cast<float>(done_) / options_.fps, &pose);
+    const gl::Image& hand = frames_.Render(model, renderer, pose, options_.camera, options_.look);
+    problems.Append(writer_->AddFrame(band_ ? band_->Compose(hand, sample.letter) : hand));
     if (problems.HasErrors()) break;
   }
   if (problems.HasErrors()) {
@@ -75,14 +112,15 @@ Problems GifExport::Step(const HandModel& model, gl::HandRenderer& renderer, int
   } else if (done_ >= total_) {
     problems.Append(writer_->Finish());
     writer_.reset();
-    frames_.Release();
+    Cancel();
   }
   return problems;
 }
 
-void GifExport::Cancel() {
+void FrameExport::Cancel() {
   writer_.reset();  // Its destructor discards the unfinished file.
   frames_.Release();
+  band_.reset();
   done_ = total_ = 0;
 }
 

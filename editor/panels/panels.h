@@ -40,6 +40,10 @@ void DrawCollisionProgress(const EditorApp& app);
 bool InputString(const char* id, const char* hint, std::string* text,
                  ImGuiInputTextFlags flags = 0);
 
+// A dialog's message of what went wrong, in red.
+inline void ErrorText(const std::string& error) {
+  ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", error.c_str());
+}
 // Esc, pressed this frame: every dialog takes it as Cancel.
 inline bool CancelKey() { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false); }
 // Enter (or the keypad's), pressed this frame: a dialog without a text

@@ -207,16 +207,17 @@ void EditorApp::ViewportMouse(const app::MouseFrame& mouse) {
 }
 
 void EditorApp::DrawViewport(int fb_width, int fb_height) {
-  if (gif_.running()) {
-    const std::string path = gif_.path();
-    const int total = gif_.total();
-    const Problems p = gif_.Step(model_, *renderer_, 3);
+  if (frame_export_.running()) {
+    const std::string path = frame_export_.path();
+    const int total = frame_export_.total();
+    const char* what = frame_export_.video() ? "Video" : "GIF";
+    const Problems p = frame_export_.Step(model_, *renderer_, 3);
     if (p.HasErrors()) {
-      status_ = "GIF not written: " + p[0].ToString();
-    } else if (!gif_.running()) {
+      status_ = std::string(what) + " not written: " + p[0].ToString();
+    } else if (!frame_export_.running()) {
       status_ = "Exported " + path + " (" + std::to_string(total) + " frames)";
     }
-    if (p.HasErrors() || !gif_.running()) {
+    if (p.HasErrors() || !frame_export_.running()) {
       std::printf("%s\n", status_.c_str());
       std::fflush(stdout);
     }

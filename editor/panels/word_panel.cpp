@@ -150,10 +150,12 @@ void DrawWordPreview(EditorApp& app) {
   }
   if (!error.empty()) ImGui::TextColored(ImVec4(0.75f, 0.1f, 0.1f, 1), "%s", error.c_str());
   ImGui::BeginDisabled(word.spelled().timeline.letters.empty());
-  if (ImGui::Button("Export glTF...")) app.RequestWordExport(false);
+  if (ImGui::Button("Export glTF...")) app.RequestWordExport(EditorApp::WordExportKind::kGltf);
   ImGui::SameLine();
-  ImGui::BeginDisabled(app.gif_export().running());
-  if (ImGui::Button("Export GIF...")) app.RequestWordExport(true);
+  ImGui::BeginDisabled(app.frame_export().running());
+  if (ImGui::Button("Export GIF...")) app.RequestWordExport(EditorApp::WordExportKind::kGif);
+  ImGui::SameLine();
+  if (ImGui::Button("Export video...")) app.RequestWordExport(EditorApp::WordExportKind::kVideo);
   ImGui::EndDisabled();
   ImGui::EndDisabled();
 }

@@ -13,10 +13,14 @@ add_library(dactyl_collision STATIC
   src/skin_fit.cpp
   src/transition_sweep.cpp
 )
-target_include_directories(dactyl_collision PUBLIC include
+target_include_directories(dactyl_collision
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE src ${PROJECT_SOURCE_DIR}/runtime/src)
 target_link_libraries(dactyl_collision PUBLIC dactyl_core)
 target_compile_options(dactyl_collision PRIVATE -Wall -Wextra)
+set_target_properties(dactyl_collision PROPERTIES EXPORT_NAME collision)
+add_library(Dactyl::collision ALIAS dactyl_collision)
 # The batch kernels' square roots become one vector instruction when they
 # need not set errno (their arguments are never negative).
 set_source_files_properties(src/batch_kinematics.cpp PROPERTIES

@@ -79,6 +79,25 @@ TEST(InputQueue, AChordTappedInOneFrameIsDownTogether) {
   EXPECT_EQ(Frame(&q), "^65 ^341");
 }
 
+TEST(InputQueue, CtrlLetGoBeforeTheLetterStaysDownWhileTheLetterGoesDown) {
+  // xdotool's ctrl+a as X gave it in a slow frame: Ctrl down in one frame,
+  // then A down, Ctrl up and A up in the next. ImGui reads the modifiers
+  // at the frame's end: A and Ctrl's release in one frame was a plain A
+  // (the typed path went into the middle of the old one).
+  InputQueue q;
+  q.Push(InputQueue::Key(kCtrl, 0, kDown, 0));
+  EXPECT_EQ(Frame(&q), "v341");
+  q.Push(InputQueue::Key(kA, 0, kDown, kCtrlMod));
+  q.Push(InputQueue::Key(kCtrl, 0, kUp, kCtrlMod));
+  q.Push(InputQueue::Key(kA, 0, kUp, 0));
+  EXPECT_EQ(Frame(&q), "v65");
+  EXPECT_EQ(Frame(&q), "^341 ^65");
+  // A modifier's change before the key is no conflict: Shift then A.
+  q.Push(InputQueue::Key(kShift, 0, kDown, 0));
+  q.Push(InputQueue::Key(kB, 0, kDown, kShiftMod));
+  EXPECT_EQ(Frame(&q), "v340 v66");
+}
+
 TEST(InputQueue, TextTypedAfterSelectAllWaitsForTheSelection) {
   // Ctrl+A, then "ab": ImGui takes a frame's text before its keys, so the
   // text must come a frame later or the selection swallows it.
@@ -86,11 +105,9 @@ TEST(InputQueue, TextTypedAfterSelectAllWaitsForTheSelection) {
   TapCtrlA(&q);
   Type(&q, "ab");
   EXPECT_EQ(Frame(&q), "v341 v65");
-  EXPECT_EQ(Frame(&q), "^65 ^341");
-  // A letter's key goes down and up in two frames; its text with either.
-  EXPECT_EQ(Frame(&q), "v65 'a");
-  EXPECT_EQ(Frame(&q), "^65 v66 'b");
-  EXPECT_EQ(Frame(&q), "^66");
+  // A's key comes with Ctrl's release (ImGui only types its character).
+  EXPECT_EQ(Frame(&q), "^65 ^341 v65");
+  EXPECT_EQ(Frame(&q), "'a ^65 v66 'b ^66");
   EXPECT_EQ(q.waiting(), 0u);
 }
 
@@ -99,20 +116,32 @@ TEST(InputQueue, BackspaceAfterTextWaitsForTheText) {
   Type(&q, "ab");
   Tap(&q, kBackspace);
   Type(&q, "b");
-  EXPECT_EQ(Frame(&q), "v65 'a");
-  EXPECT_EQ(Frame(&q), "^65 v66 'b");
-  EXPECT_EQ(Frame(&q), "^66 v259");  // Not with the text: ImGui would erase first.
+  EXPECT_EQ(Frame(&q), "v65 'a ^65 v66 'b ^66");
+  EXPECT_EQ(Frame(&q), "v259");  // Not with the text: ImGui would erase first.
   EXPECT_EQ(Frame(&q), "^259 v66");
   EXPECT_EQ(Frame(&q), "'b ^66");
 }
 
-TEST(InputQueue, TheSameLetterTwiceTakesTwoFrames) {
+TEST(InputQueue, AWordTypedInOneFrameArrivesWhole) {
+  // Letters, digits and signs only type: ImGui takes their characters, so
+  // "aab" typed during a slow frame comes in the next, the same letter
+  // twice too (it came a letter a frame: 4 letters a second at 250 ms).
   InputQueue q;
-  Type(&q, "aa");
-  EXPECT_EQ(Frame(&q), "v65 'a");
-  EXPECT_EQ(Frame(&q), "^65");
-  EXPECT_EQ(Frame(&q), "v65 'a");
-  EXPECT_EQ(Frame(&q), "^65");
+  Type(&q, "aab");
+  EXPECT_EQ(Frame(&q), "v65 'a ^65 v65 'a ^65 v66 'b ^66");
+  EXPECT_EQ(q.waiting(), 0u);
+}
+
+TEST(InputQueue, SpaceStillGoesDownForAFrame) {
+  // The release grid plays on Space, which it asks ImGui about.
+  InputQueue q;
+  Type(&q, "a");
+  Tap(&q, ' ');
+  Tap(&q, ' ');
+  EXPECT_EQ(Frame(&q), "v65 'a ^65 v32");
+  EXPECT_EQ(Frame(&q), "^32");
+  EXPECT_EQ(Frame(&q), "v32");
+  EXPECT_EQ(Frame(&q), "^32");
 }
 
 TEST(InputQueue, ShiftIsDownBeforeTheLetterItChanges) {
@@ -139,14 +168,10 @@ TEST(InputQueue, AClickWaitsForTheTextTypedBeforeIt) {
   Type(&q, "aa");
   Click(&q);
   Type(&q, "b");
-  EXPECT_EQ(Frame(&q), "v65 'a");
-  EXPECT_EQ(Frame(&q), "^65");
-  EXPECT_EQ(Frame(&q), "v65 'a");
-  EXPECT_EQ(Frame(&q), "^65");
+  EXPECT_EQ(Frame(&q), "v65 'a ^65 v65 'a ^65");
   EXPECT_EQ(Frame(&q), "click0");
-  EXPECT_EQ(Frame(&q), "release0");  // A click shorter than a frame: down, then up.
-  EXPECT_EQ(Frame(&q), "v66 'b");    // Text after the click goes where it clicked.
-  EXPECT_EQ(Frame(&q), "^66");
+  EXPECT_EQ(Frame(&q), "release0");    // A click shorter than a frame: down, then up.
+  EXPECT_EQ(Frame(&q), "v66 'b ^66");  // Text after the click goes where it clicked.
 }
 
 TEST(InputQueue, TwoButtonsMayChangeTogetherButNotOneTwice) {

@@ -68,7 +68,8 @@ Args Parse(std::vector<std::string> words) {
   for (std::string& w : words) argv.push_back(w.data());
   Args args;
   EXPECT_TRUE(ParseArgs(static_cast<int>(argv.size()), argv.data(), 1,
-                        {"--speed", "--view", "--frames", "--size", "--fps"}, {}, &args));
+                        {"--speed", "--view", "--frames", "--size", "--fps", "--samples"}, {},
+                        &args));
   return args;
 }
 
@@ -114,6 +115,26 @@ TEST(SharedOptionsTest, GoodValuesAreTaken) {
   EXPECT_EQ(w, 640);
   EXPECT_EQ(h, 480);
   EXPECT_EQ(view, gl::View::kSide);
+}
+
+// --samples: none, or a power of two up to 16; anything else (1, 3, 32,
+// "8x", a sign) is refused with one message and leaves the default.
+TEST(SharedOptionsTest, SamplesAreOffOrAPowerOfTwo) {
+  for (const char* good : {"0", "2", "4", "8", "16"}) {
+    int samples = kDefaultSamples;
+    EXPECT_TRUE(SamplesOption(Parse({"--samples", good}), &samples, "p")) << good;
+    EXPECT_EQ(samples, std::stoi(good));
+  }
+  int samples = kDefaultSamples;
+  EXPECT_TRUE(SamplesOption(Parse({}), &samples, "p"));
+  EXPECT_EQ(samples, 8);
+  for (const char* bad : {"1", "3", "32", "8x", "-2", "", "0x8"}) {
+    EXPECT_EQ(Stderr([&] {
+                EXPECT_FALSE(SamplesOption(Parse({"--samples", bad}), &samples, "dactyl-play"));
+              }),
+              std::string("dactyl-play: --samples must be 0, 2, 4, 8 or 16, not '") + bad + "'\n");
+    EXPECT_EQ(samples, 8);
+  }
 }
 
 // Each program says the same thing about the same mistake, naming itself,

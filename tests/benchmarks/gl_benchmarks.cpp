@@ -4,10 +4,16 @@
 // thread (uniforms, draw calls); BM_DrawHand_Frame a whole frame, finished
 // and read back. BM_DrawSkin_* do the same for the segments (0), the rigid
 // skin of the bundled segments, skinned on the GPU (1), and the bundled
-// skinned hand (2: assets/hand/skin.glb, 38,228 triangles).
+// skinned hand (2: assets/hand/skin.glb, 38,228 triangles; 3: the same
+// with every triangle double-sided, as before the folding triangles were
+// set apart; 4: every back face culled, holes where it folds: the floor;
+// 3 and 4 BM_DrawSkin_Frame only). BM_EncodeVideo
+// times the video encoders alone on rendered 480x480 frames of the hand.
 // Results in docs/benchmarks.md.
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
+
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -18,6 +24,7 @@
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/gl/headless_context.h"
 #include "dactyl/gl/offscreen_target.h"
+#include "dactyl/gl/video_writer.h"
 #include "dactyl/io/gltf_skin_io.h"
 #include "dactyl/io/hand_model_io.h"
 #include "dactyl/io/mesh_io.h"
@@ -27,7 +34,13 @@
 namespace dactyl::gl {
 namespace {
 
-enum class Drawn { kSegments, kRigidSkin, kBundledSkin };
+enum class Drawn {
+  kSegments,
+  kRigidSkin,
+  kBundledSkin,
+  kBundledSkinDoubleSided,
+  kBundledSkinCulled
+};
 
 struct Scene {
   std::unique_ptr<HeadlessContext> context;
@@ -61,7 +74,7 @@ struct Scene {
     std::vector<Transform> rest(model.node_count());
     ComputeForwardKinematics(model, Phase{}, rest.data(), model.node_count());
     Skin skin = SkinFromSegments(model, *meshes.value, rest.data());
-    if (drawn == Drawn::kBundledSkin) {
+    if (drawn >= Drawn::kBundledSkin) {
       Result<Skin> bundled =
           LoadGltfSkin(std::string(DACTYL_SOURCE_DIR) + "/assets/hand/skin.glb", model, nullptr);
       if (!bundled.ok()) {
@@ -118,13 +131,22 @@ void TimeFrame(benchmark::State& state, int size, Drawn drawn) {
     return;
   }
   Image image;
+  RenderOptions options;
+  if (drawn == Drawn::kBundledSkinDoubleSided) options.skin_culling = SkinCulling::kNone;
+  if (drawn == Drawn::kBundledSkinCulled) options.skin_culling = SkinCulling::kAll;
   for (auto _ : state) {
     scene.target.Bind();
-    scene.renderer->Draw(scene.nodes.data(), scene.camera, size, size, {});
+    scene.renderer->Draw(scene.nodes.data(), scene.camera, size, size, options);
     scene.target.Read(&image);
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["triangles"] = scene.renderer->triangle_count();
+  if (scene.renderer->has_skin()) {
+    state.counters["double_sided"] =
+        drawn == Drawn::kBundledSkinDoubleSided ? scene.renderer->triangle_count()
+        : drawn == Drawn::kBundledSkinCulled    ? 0
+                                             : scene.renderer->skin_double_sided_triangle_count();
+  }
 }
 
 // Argument 1: one triangle a segment (17 draw calls, our CPU work alone).
@@ -153,7 +175,44 @@ BENCHMARK(BM_DrawSkin_Cpu)
 void BM_DrawSkin_Frame(benchmark::State& state) {
   TimeFrame(state, 480, static_cast<Drawn>(state.range(0)));
 }
-BENCHMARK(BM_DrawSkin_Frame)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DrawSkin_Frame)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Encoding 480x480 frames of the bundled hand moving its index finger (50
+// frames, rendered once) into a video: argument 0 H.264 in MP4, 1 VP9 in
+// WebM, both as dactyl render --video writes them. Items are frames.
+void BM_EncodeVideo(benchmark::State& state) {
+  Scene scene;
+  std::string error;
+  if (!scene.Init(480, &error, false, Drawn::kBundledSkin)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  std::vector<Image> frames(50);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    Phase pose;
+    pose[Dof::kIndex1x] = 90.f * i / frames.size();
+    pose[Dof::kMiddle1x] = 90.f - 90.f * i / frames.size();
+    ComputeForwardKinematics(scene.model, pose, scene.nodes.data(), scene.model.node_count());
+    scene.target.Bind();
+    scene.renderer->Draw(scene.nodes.data(), scene.camera, 480, 480, {});
+    scene.target.Read(&frames[i]);
+  }
+  const std::string path = std::string("/tmp/dactyl_bench_") + std::to_string(getpid()) +
+                           (state.range(0) == 0 ? ".mp4" : ".webm");
+  for (auto _ : state) {
+    VideoWriter video;
+    Problems p = video.Open(path, 480, 480, 25);
+    for (const Image& f : frames) p.Append(video.AddFrame(f));
+    p.Append(video.Finish());
+    if (p.HasErrors()) {
+      state.SkipWithError(p.ToString().c_str());
+      break;
+    }
+  }
+  unlink(path.c_str());
+  state.SetItemsProcessed(state.iterations() * int64_t(frames.size()));
+}
+BENCHMARK(BM_EncodeVideo)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace dactyl::gl

@@ -5,15 +5,12 @@
 # one mesh object bound to it (an Armature modifier on that armature or the
 # armature as its parent, and vertex groups), and one action whose frame
 # range, at the scene's frame rate, lasts DURATION seconds to within one
-# frame. Exits with 1 on any mismatch (Blender itself exits with 0 when a
-# --python script fails, so every failure ends in sys.exit(1)).
+# frame. Exits with 1 on any mismatch (blender_check.py).
+import os
 import sys
-import traceback
 
-# Debian's numpy has no numpy.bool, which Blender 3.4's glTF importer uses.
-import numpy
-
-numpy.bool = bool
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import blender_check  # noqa: E402 (sets numpy.bool before bpy's importers need it)
 
 import bpy  # noqa: E402
 
@@ -59,22 +56,6 @@ def check(path, duration):
     return problems
 
 
-def main():
-    args = sys.argv[sys.argv.index('--') + 1:] if '--' in sys.argv else []
-    if len(args) != 2:
-        print('usage: blender -b --python check_gltf.py -- FILE.glb DURATION')
-        sys.exit(2)
-    try:
-        problems = check(args[0], float(args[1]))
-    except Exception:  # An importer failure is a failed check, not a pass.
-        traceback.print_exc()
-        problems = ['the import failed']
-    for p in problems:
-        print(f'FAIL: {p}')
-    if problems:
-        sys.exit(1)
-    print(f'{args[0]}: Blender {bpy.app.version_string} imports it as a rigged hand')
-    sys.exit(0)
-
-
-main()
+blender_check.run(lambda path, duration: check(path, float(duration)), 2,
+                  'blender -b --python check_gltf.py -- FILE.glb DURATION',
+                  'imports it as a rigged hand')

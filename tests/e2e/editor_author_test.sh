@@ -27,36 +27,35 @@ name_dialog() {
   local x="$1" y="$2" shifted=0
   shift 2
   [[ "$1" == --shift ]] && { shifted=1; shift; }
-  xdotool mousemove "$x" "$y" click 1
-  sleep 0.6
+  click "$x" "$y"
   press ctrl+a BackSpace
   ((shifted)) && xdotool keydown Shift_L
   xdotool type --delay 150 "$1"
   ((shifted)) && xdotool keyup Shift_L
-  sleep 0.3
+  settle
   press Return
-  sleep 0.5
+  settle
 }
 # type_value X Y KEY...: Ctrl+click the slider at X,Y and type a value.
 type_value() {
   xdotool mousemove "$1" "$2" keydown ctrl sleep 0.15 mousedown 1 sleep 0.15 mouseup 1 \
           sleep 0.15 keyup ctrl
-  sleep 0.5
+  settle
   shift 2
   press "$@" Return
-  sleep 0.3
+  settle
 }
 
 # 1. Adding letters beyond A-Z to the fixture.
 start_editor
 xmodmap -e "keycode 248 = adiaeresis Adiaeresis" || fail "xmodmap could not add a key for ä"
-sleep 0.5
+settle
 manifest="$work/alphabet/alphabet.json"
 name_dialog 25 83 --shift "ä"        # Add: Ä
 name_dialog 25 83 "sch"              # Add: sch
 name_dialog 25 83 "ä"                # Add: ä, refused...
 press Escape                         # ...and left.
-sleep 0.3
+settle
 save
 grep -q '"letter": "Ä"' "$manifest" || fail "the manifest lacks Ä: $(cat "$manifest")"
 grep -q '"letter": "sch"' "$manifest" || fail "the manifest lacks sch"
@@ -78,18 +77,13 @@ grep -v '"letter": "Ö"' "$german/alphabet.json" | grep -v '"file": "Ö.xml"' |
   tr '\n' '\r' | sed 's/{\r *}, *\r//; s/,\r *{\r *}\r/\r/' | tr '\r' '\n' > "$manifest"
 "$dactyl" check "$work/alphabet" --quiet > /dev/null || fail "the alphabet without Ö does not load"
 start_editor
-xdotool mousemove 198 220 click 1    # O
-sleep 0.3
+click 198 220    # O
 name_dialog 44 109 "oe"              # Duplicate O as "oe" (placed after O)
-xdotool mousemove 12 262 click 1     # oe
-sleep 0.3
-xdotool mousemove 60 430 click 1     # Phase 1 (hold)
-sleep 0.3
-xdotool mousemove 44 477 click 1     # Duplicate the phase: the copy is the new hold
-sleep 0.3
+click 12 262     # oe
+click 60 430     # Phase 1 (hold)
+click 44 477     # Duplicate the phase: the copy is the new hold
 type_value 990 125 minus 5           # Down/up -5 cm
-xdotool mousemove 60 470 click 1     # Phase 3 (release)
-sleep 0.3
+click 60 470     # Phase 3 (release)
 type_value 990 125 minus 5
 save
 made="$work/alphabet/oe.xml"

@@ -11,7 +11,7 @@
 # quits. Run by ctest as
 #   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_dialog_keys_test.sh EDITOR FIXTURE DTD
 source "$(dirname "$0")/editor_common.sh"
-"$editor" "$work/alphabet" --word "aba" > "$work/out.txt" &
+"$editor" "$work/alphabet" --samples 0 --word "aba" > "$work/out.txt" &
 pid=$!
 for _ in $(seq 100); do xdotool search --name "Dactyl editor" >/dev/null 2>&1 && break; sleep 0.1; done
 sleep 1
@@ -19,21 +19,22 @@ window="$(xdotool search --name "Dactyl editor" | head -1)"
 read -r w h < <(xdotool getwindowgeometry "$window" | sed -n 's/.*Geometry: \([0-9]*\)x\([0-9]*\).*/\1 \2/p')
 ((w <= 1280 && h <= 800)) || fail "the window is ${w}x${h} on a 1280x800 screen"
 menu_item() {  # menu_item Y: File, then the item at height Y
-  xdotool mousemove 23 11 sleep 0.2 mousedown 1 sleep 0.15 mouseup 1 sleep 0.5 \
-          mousemove 65 "$1" sleep 0.3 mousedown 1 sleep 0.15 mouseup 1 sleep 0.8
+  click 23 11
+  click 65 "$1"
 }
 # Export word as glTF, Esc: nothing exported, and the dialog is gone (the
 # New alphabet dialog below could not open behind it).
 menu_item 147
 press Escape
-sleep 1
+settle
 # New alphabet, Esc: nothing created, the dialog gone.
 menu_item 104
 xdotool type "$work/never"
 press Escape
-sleep 0.5
+settle
 # New alphabet, Enter: created.
 menu_item 104
+press ctrl+a
 press ctrl+a
 xdotool type "$work/made"
 press Return
@@ -50,24 +51,24 @@ made_a="$(cat "$work/made/A.xml")"
 # Enter; until the title marks the edit.
 type_first_slider() {
   xdotool keydown ctrl mousemove 990 100 mousedown 1 sleep 0.15 mouseup 1 keyup ctrl
-  sleep 0.3
+  settle
   press ctrl+a "$1" Return
   for _ in $(seq 50); do [[ "$(xdotool getwindowname "$window")" == *" *" ]] && break; sleep 0.1; done
   [[ "$(xdotool getwindowname "$window")" == *" *" ]] || fail "typing $1 in a phase slider made no edit"
 }
 type_first_slider 4
 press ctrl+q
-sleep 0.8
+settle
 kill -0 "$pid" 2>/dev/null || fail "Ctrl+Q quit with unsaved changes"
 press ctrl+z ctrl+s ctrl+q
-sleep 1
+settle
 kill -0 "$pid" 2>/dev/null || fail "Ctrl+Q under the Unsaved changes dialog quit"
 [[ "$(xdotool getwindowname "$window")" == *" *" ]] ||
   fail "Ctrl+Z or Ctrl+S under the Unsaved changes dialog acted: $(xdotool getwindowname "$window")"
 [[ "$(cat "$work/made/A.xml")" == "$made_a" ]] || fail "Ctrl+S under the dialog saved A.xml"
 # Esc: the dialog gone, the shortcuts work again.
 press Escape
-sleep 0.5
+settle
 press ctrl+z
 for _ in $(seq 50); do [[ "$(xdotool getwindowname "$window")" != *" *" ]] && break; sleep 0.1; done
 [[ "$(xdotool getwindowname "$window")" != *" *" ]] || fail "Ctrl+Z after the dialog did not undo"
@@ -75,7 +76,7 @@ for _ in $(seq 50); do [[ "$(xdotool getwindowname "$window")" != *" *" ]] && br
 # saves and quits.
 type_first_slider 5
 press ctrl+q
-sleep 0.8
+settle
 press Return
 for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
 kill -0 "$pid" 2>/dev/null && fail "Enter in Unsaved changes did not save and quit"

@@ -16,7 +16,7 @@ start() { start_editor; }
 drag() {
   xdotool mousemove 990 100 mousedown 1 mousemove 1010 100 sleep 0.2 \
           mousemove "$1" 100 sleep 0.2 mouseup 1
-  sleep 0.5
+  settle
 }
 
 before_b="$(stat -c %Y.%i "$work/alphabet/B.xml")"
@@ -25,12 +25,12 @@ drag 1040
 save
 [[ "$(hand_tx "$work/alphabet/A.xml")" != 0 ]] || fail "Ctrl+S did not save the dragged value"
 xdotool key ctrl+z
-sleep 0.3
+settle
 save
 [[ "$(hand_tx "$work/alphabet/A.xml")" == 0 ]] || fail "Ctrl+Z then Ctrl+S did not restore the value"
 [[ "$(stat -c %Y.%i "$work/alphabet/B.xml")" == "$before_b" ]] || fail "an unchanged file was rewritten"
 xdotool key ctrl+y
-sleep 0.3
+settle
 save
 saved="$(hand_tx "$work/alphabet/A.xml")"
 [[ "$saved" != 0 ]] || fail "Ctrl+Y then Ctrl+S did not bring the value back"
@@ -47,7 +47,7 @@ start
 # Unsaved work: Ctrl+Q must not quit without an answer...
 drag 1065
 xdotool key ctrl+q
-sleep 1
+settle
 kill -0 "$pid" 2>/dev/null || fail "the editor quit with unsaved changes without asking"
 # ...and after kill -9 the autosave holds it, the user's file untouched.
 sleep 1.5

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The editor's GIF export checks the frame count before it writes: a word
-# too long for the cap is refused with a message, and no file is left.
+# The editor's GIF and video exports check the frame count before they
+# write: a word too long for the cap is refused with a message, and no file
+# is left.
 # Run by ctest under xvfb-run as editor_export_bounds_test.sh EDITOR FIXTURE.
 set -euo pipefail
 editor="$1"
@@ -13,13 +14,16 @@ export XDG_CONFIG_HOME="$work/config" DACTYL_RECOVERY_DIR="$work/recovery"
 sed -i 's/"hold": [0-9.]*/"hold": 10/; s/"word_end_hold_factor": [0-9.]*/"word_end_hold_factor": 10/' \
   "$work/alphabet/alphabet.json"
 word="$(printf 'a %.0s' $(seq 60))"
-if "$editor" "$work/alphabet" --size 1280x800 --word "$word" --export "$work/long.gif" \
-     --frames 2 > "$work/out.txt" 2>&1; then
-  fail=1
-fi
-grep -q "more than the 100000 frames a GIF export may hold" "$work/out.txt" ||
-  { echo "FAIL: no message: $(cat "$work/out.txt")"; exit 1; }
-[[ -z "${fail:-}" ]] || { echo "FAIL: the export of a too long word exited 0"; exit 1; }
-[[ ! -e "$work/long.gif" ]] || { echo "FAIL: a file was left"; exit 1; }
-ls "$work" | grep -q tmp && { echo "FAIL: a temporary file was left"; exit 1; }
-echo "editor export bounds test: 1 passed, 0 failed"
+for file in long.gif long.mp4; do
+  fail=
+  if "$editor" "$work/alphabet" --size 1280x800 --word "$word" --export "$work/$file" \
+       --frames 2 > "$work/out.txt" 2>&1; then
+    fail=1
+  fi
+  grep -q "more than the 100000 frames an export may hold" "$work/out.txt" ||
+    { echo "FAIL: $file: no message: $(cat "$work/out.txt")"; exit 1; }
+  [[ -z "${fail:-}" ]] || { echo "FAIL: the export of a too long word to $file exited 0"; exit 1; }
+  [[ ! -e "$work/$file" ]] || { echo "FAIL: $file was left"; exit 1; }
+  ls "$work" | grep -q tmp && { echo "FAIL: a temporary file was left"; exit 1; }
+done
+echo "editor export bounds test: 2 passed, 0 failed"

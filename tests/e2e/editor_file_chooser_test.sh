@@ -121,6 +121,7 @@ wait_for_line "^browse: no display for GTK" "$log" || fail "no reason given: $(c
 click 120 61
 sleep 0.5
 press ctrl+a
+press ctrl+a
 xdotool type --delay 120 "$work/second"
 press Return
 for _ in $(seq 50); do [[ "$(head -1 "$recent")" == "$work/second" ]] && break; sleep 0.2; done

@@ -14,23 +14,22 @@ title() { xdotool getwindowname "$(xdotool search --name "Dactyl editor" | head 
 # type_folder PATH: File, the folder field, PATH, Enter.
 type_folder() {
   press Escape
-  sleep 0.3
-  # Clicks held across a frame and time for the field to take the focus:
-  # under the sanitizers a frame takes longer than xdotool's click.
-  xdotool mousemove 23 11 mousedown 1 sleep 0.15 mouseup 1 sleep 0.5 \
-          mousemove 120 61 mousedown 1 sleep 0.15 mouseup 1 sleep 0.6
+  settle
+  click 23 11   # File
+  click 120 61  # The folder field
   press ctrl+a
-  # Slower than a frame under load, so that no character overtakes Ctrl+A
-  # (it failed so, typed into the old text, when the machine was busy).
-  xdotool type --delay 120 "$1"
+  press ctrl+a
+  xdotool type "$1"
   press Return
 }
 # open_recent N: File, Open recent, its Nth entry.
 open_recent() {
   press Escape  # Whatever menu is open.
-  sleep 0.3
-  xdotool mousemove 23 11 click 1 sleep 0.5 mousemove 60 38 sleep 0.8 \
-          mousemove 450 38 sleep 0.3 mousemove 450 $((18 + 20 * $1)) sleep 0.3
+  settle
+  click 23 11   # File
+  hover 60 38   # Open recent
+  hover 450 38
+  hover 450 $((18 + 20 * $1))
   [[ -n "${SHOT:-}" ]] && import -window root "$SHOT.$1.png"
   xdotool click 1
 }
@@ -45,7 +44,7 @@ open_recent 2
 first_recent "$work/alphabet"
 open_recent 2
 first_recent "$work/second"
-sleep 0.5
+settle
 [[ "$(cat "$recent")" == "$work/second"$'\n'"$work/alphabet" ]] ||
   fail "recent.txt holds more than the two folders: $(head -c 500 "$recent" | cat -v)"
 
@@ -59,10 +58,10 @@ wait_for_line "^Not opened: $work/missing: error: no such alphabet folder" "$wor
 # while the text is still on its way; it must wait for it (it used to
 # overtake it and create "newalphaaa" for "newalphaaaaaa").
 press Escape
-sleep 0.3
-xdotool mousemove 23 11 sleep 0.2 mousedown 1 sleep 0.15 mouseup 1 sleep 0.5 \
-        mousemove 65 104 sleep 0.3 mousedown 1 sleep 0.15 mouseup 1 sleep 0.8 \
-        mousemove 600 372 sleep 0.2 mousedown 1 sleep 0.15 mouseup 1 sleep 0.3
+settle
+click 23 11    # File
+click 65 104   # New alphabet...
+click 600 372  # Its folder field
 xdotool type "$work/newalphaaaaaa"
 xdotool mousemove 416 450 click 1  # Create
 for _ in $(seq 100); do [[ -e "$work/newalphaaaaaa/alphabet.json" ]] && break; sleep 0.2; done

@@ -11,17 +11,15 @@ source "$(dirname "$0")/editor_common.sh"
 
 # viewport NAME: the middle of the window (the hand) as a PNG.
 viewport() {
-  sleep 0.6
+  settle
   import -window root -crop 560x460+320+80 +repage "$work/$1.png"
 }
 # hand_mesh ITEM_Y: View, Hand mesh, then the submenu item at y.
 hand_mesh() {
-  xdotool mousemove 111 11 mousedown 1 sleep 0.15 mouseup 1
-  sleep 0.5
-  xdotool mousemove 140 202
-  sleep 0.6
-  xdotool mousemove 470 202 sleep 0.2 mousemove 470 "$1" mousedown 1 sleep 0.15 mouseup 1
-  sleep 0.3
+  click 111 11  # View
+  hover 140 202  # Hand mesh
+  hover 470 202
+  click 470 "$1"
 }
 skinned=202
 segments=222
@@ -46,14 +44,14 @@ mkdir -p "$HOME"
 log="$work/editor.log"
 start_editor --tab word --word "Hello" --mesh segments > "$log"
 xdotool mousemove 305 767 click 1   # Export glTF... (the word panel)
-sleep 0.5
+settle
 press Return
 wait_for_line "^exported $HOME/hello.glb" "$log" || fail "no export: $(cat "$log")"
 grep -aq '"skins"' "$HOME/hello.glb" && fail "with --mesh segments the export has a skin"
 rm "$HOME/hello.glb"
 hand_mesh $skinned
 xdotool mousemove 305 767 click 1
-sleep 0.5
+settle
 press Return
 for _ in $(seq 50); do
   [[ "$(grep -c "^exported $HOME/hello.glb" "$log")" -ge 2 && -s "$HOME/hello.glb" ]] && break

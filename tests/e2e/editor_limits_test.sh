@@ -13,9 +13,9 @@ a="$work/alphabet/A.xml"
 pip() { grep -m1 '<index_2x>' "$1" | sed 's/.*<index_2x>\([^<]*\)<.*/\1/'; }
 start_editor
 xdotool keydown ctrl mousemove 990 391 click 1 keyup ctrl
-sleep 0.5
+settle
 press ctrl+a 5 0 0 Return
-sleep 0.5
+settle
 save
 [[ "$(pip "$a")" == 110 ]] || fail "typed 500 saved as '$(pip "$a")', not the limit 110"
 xmllint --noout --dtdvalid "$dtd" "$a" || fail "the saved file does not validate"

@@ -13,12 +13,12 @@ sed -i 's/"rotation_speed": [0-9.]*/"rotation_speed": 100000/; s/"translation_sp
   "$work/alphabet/alphabet.json"
 text="$(python3 -c 'print("ab " * 1400, end="")')"
 start_editor --tab word --word "$text" > "$work/out.txt"
-xdotool mousemove 380 625 sleep 0.2 mousedown 1 sleep 0.15 mouseup 1 sleep 0.5
+click 380 625  # The word field
 press End
 xdotool type "a"
-sleep 1
-xdotool mousemove 23 11 sleep 0.2 mousedown 1 sleep 0.15 mouseup 1 sleep 0.5 \
-        mousemove 80 147 sleep 0.3 mousedown 1 sleep 0.15 mouseup 1 sleep 1
+settle
+click 23 11   # File
+click 80 147  # Export word as glTF...
 press Return
 wait_for_line "^exported " "$work/out.txt" || fail "no export: $(cat "$work/out.txt")"
 glb="$(grep -m1 '^exported ' "$work/out.txt" | cut -d' ' -f2-)"

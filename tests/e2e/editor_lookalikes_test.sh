@@ -4,22 +4,41 @@
 # (pressed twice: one run) finds the fixture's one pair, E / O, as `dactyl
 # check --confusable` does; a click on it selects E with O as a blue ghost
 # over it, read back from the screen; with O deleted, a click on the pair
-# says so and shows no ghost. Run by ctest as
-#   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_lookalikes_test.sh EDITOR FIXTURE DTD
+# says so and shows no ghost. Started with another hand (--hand: the WebXR
+# hand), the check finds the same, to the tenth of a millimetre and of a
+# per cent: it judges the alphabet with the bundled hand, as the CLI. Run
+# by ctest as
+#   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_lookalikes_test.sh EDITOR FIXTURE DTD WEBXR MAP
+webxr="$4"
+map="$5"
 source "$(dirname "$0")/editor_common.sh"
 blue_pixels() {
   xdotool mousemove 700 300  # No tooltip.
   sleep 1
   count_pixels 630x520+250+40 "b > r + 25 && b > 120"
 }
+# check: the Look-alikes tab, Check look-alikes pressed twice (one run).
+check() {
+  xdotool mousemove 1093 41 click 1  # The Look-alikes tab.
+  settle
+  xdotool mousemove 950 70 click 1   # Check look-alikes,
+  sleep 0.1
+  xdotool click 1                    # twice.
+}
+found="^1 of 45 pairs of letters look alike; closest: [^,]+, [0-9.]+ mm, [0-9.]+ % overlap$"
+
+start_editor --hand "$webxr" --hand-map "$map" > "$work/webxr.txt" 2>&1
+check
+wait_for_line "$found" "$work/webxr.txt" ||
+  fail "wearing the WebXR hand, the check did not report one pair: $(cat "$work/webxr.txt")"
+quit_editor
+
 start_editor > "$work/out.txt" 2>&1
-xdotool mousemove 1093 41 click 1  # The Look-alikes tab.
-sleep 0.5
-xdotool mousemove 950 70 click 1   # Check look-alikes,
-sleep 0.1
-xdotool click 1                    # twice.
-wait_for_line "^1 of 45 pairs of letters look alike$" "$work/out.txt" ||
-  fail "the check did not report E / O: $(cat "$work/out.txt")"
+check
+wait_for_line "$found" "$work/out.txt" ||
+  fail "the check did not report one pair: $(cat "$work/out.txt")"
+[[ "$(grep "look alike" "$work/out.txt")" == "$(grep "look alike" "$work/webxr.txt")" ]] ||
+  fail "the worn hand changed the check: $(grep "look alike" "$work/out.txt" "$work/webxr.txt")"
 sleep 1
 (($(grep -c "pairs of letters look alike" "$work/out.txt") == 1)) || fail "two checks ran"
 before="$(blue_pixels)"

@@ -13,14 +13,16 @@ original="$(cat "$a")"
 values() { grep -o "<$1>[^<]*" "$a" | head -1 | cut -d'>' -f2; }
 # drag X0 Y0 DX DY: press, ten moves, release (held across frames).
 drag() {
-  xdotool mousemove "$1" "$2" sleep 0.5 mousedown 1 sleep 0.3
+  hover "$1" "$2"
+  xdotool mousedown 1
+  settle  # The press is taken where the drag starts.
   for i in $(seq 1 10); do
     xdotool mousemove $(($1 + $3 * i / 10)) $(($2 + $4 * i / 10))
     sleep 0.12
   done
-  sleep 0.4
+  settle  # The last move is seen before the release.
   xdotool mouseup 1
-  sleep 0.5
+  settle
 }
 start_editor
 # Beside the hand: the camera turns, the letter stays.
@@ -28,10 +30,10 @@ drag 400 450 60 0
 save
 [[ "$(cat "$a")" == "$original" ]] || fail "a drag beside the hand changed A.xml"
 xdotool key ctrl+z  # Nothing to undo but the camera, which undo leaves alone.
-sleep 0.3
+settle
 # Back to the viewer's view (View menu, first item), then drag the thumb tip.
-xdotool mousemove 111 11 sleep 0.2 mousedown 1 sleep 0.15 mouseup 1 sleep 0.5 \
-        mousemove 150 38 sleep 0.3 mousedown 1 sleep 0.15 mouseup 1 sleep 0.6
+click 111 11  # View
+click 150 38  # Viewer's view
 drag 618 200 80 100
 save
 thumb="$(values thumb_2x)"
@@ -41,7 +43,7 @@ thumb="$(values thumb_2x)"
   || fail "the drag moved more than the thumb: $(cat "$a")"
 xmllint --noout --dtdvalid "$dtd" "$a" || fail "the posed A.xml does not validate"
 xdotool key ctrl+z
-sleep 0.3
+settle
 save
 [[ "$(cat "$a")" == "$original" ]] || fail "Ctrl+Z did not take the drag back in one step"
 # With Shift held the same drag moves the wrist too.

@@ -12,26 +12,27 @@ a="$work/alphabet/A.xml"
 original="$(cat "$a")"
 # File (23, 11), then "Import pose from landmarks..." (the menu's last item).
 import_pose() {
-  xdotool mousemove 23 11 sleep 0.2 mousedown 1 sleep 0.15 mouseup 1 sleep 0.5 \
-          mousemove 120 213 sleep 0.3 mousedown 1 sleep 0.15 mouseup 1 sleep 0.8
+  settle         # What was typed before has reached the editor.
+  click 23 11    # File
+  click 120 232  # Import pose from landmarks...
   press ctrl+a
-  # Slower than a frame, so that no character waits behind another.
-  xdotool type --delay 120 "$1"
-  sleep 0.5
+  press ctrl+a
+  xdotool type "$1"
+  settle
   press Return
-  sleep 1.5
+  settle
 }
 start_editor > "$work/out.txt" 2>&1
 import_pose "$work/missing.json"
 grep -q "^Imported" "$work/out.txt" && fail "a missing file was imported"
 press Escape
-sleep 0.3
+settle
 printf '{"format": "dactyl-hand-landmarks", "version": 1, "space": "world",\n"landmarks": [%s[0, 0, 0]]}\n' \
   "$(for i in $(seq 19); do printf '[%d, 1, 0], ' "$i"; done)" > "$work/twenty.json"
 import_pose "$work/twenty.json"
 grep -q "^Imported" "$work/out.txt" && fail "a file of 20 landmarks was imported"
 press Escape
-sleep 0.3
+settle
 save
 [[ "$(cat "$a")" == "$original" ]] || fail "a refused import changed A.xml"
 import_pose "$landmarks"
@@ -41,7 +42,7 @@ save
 grep -qE "<pinky_1x>9[0-9]" "$a" || fail "A.xml's phase 1 is not the fitted W: $(cat "$a")"
 xmllint --noout --dtdvalid "$dtd" "$a" || fail "the imported A.xml does not validate"
 xdotool key ctrl+z
-sleep 0.3
+settle
 save
 [[ "$(cat "$a")" == "$original" ]] || fail "Ctrl+Z did not take the import back in one step"
 quit_editor

@@ -11,7 +11,7 @@ l="$work/alphabet/L.xml"
 first() { grep -m1 "<$1>" "$2" | sed "s/.*<$1>\([^<]*\)<.*/\1/"; }
 click() {
   xdotool mousemove "$1" "$2" click 1
-  sleep 0.6
+  settle
 }
 start_editor
 original="$(cat "$l")"
@@ -20,7 +20,7 @@ click 100 178  # L
 click 127 555  # Paste part..., disabled: nothing copied yet.
 click 150 631  # Where its Thumb item would be.
 press ctrl+s
-sleep 1
+settle
 [[ "$(cat "$l")" == "$original" ]] || fail "Paste part changed L with nothing copied"
 
 click 58 136   # B

@@ -20,13 +20,15 @@ set_path() {
   # Ctrl+A twice, a moment apart: once seen, all is selected (in one CI run
   # under load the only one was lost and the path typed into the old one).
   press ctrl+a
-  sleep 0.3
+  press ctrl+a
+  settle
+  press ctrl+a
   press ctrl+a
   # Slower than a frame, so that no character waits behind another.
   xdotool type --delay 120 "$1"
-  sleep 0.3
+  settle
   press Return
-  sleep 1
+  settle
 }
 start_editor > "$work/out.txt" 2>&1
 set_path "$work/missing.png"
@@ -43,7 +45,7 @@ wait_for_line "^Reference image of A: \.\./photos/letter_a\.png$" "$work/out.txt
   || fail "the image was not set: $(cat "$work/out.txt")"
 # Beside (the radio button right of Behind).
 xdotool mousemove 112 692 sleep 0.2 click 1
-sleep 0.5
+settle
 save
 [[ -e "$sidecar" ]] || fail "Ctrl+S wrote no references.json"
 grep -q '"letter": "A"' "$sidecar" || fail "references.json lacks A: $(cat "$sidecar")"
@@ -52,7 +54,7 @@ grep -q '"placement": "beside"' "$sidecar" || fail "Beside was not saved: $(cat 
 [[ "$(cat "$work/alphabet/A.xml")" == "$a_before" ]] || fail "the reference image changed A.xml"
 xdotool mousemove 640 300 sleep 0.2  # Off the text field: Ctrl+Z is the editor's.
 xdotool key ctrl+z
-sleep 0.3
+settle
 save
 grep -q '"placement": "behind"' "$sidecar" || fail "Ctrl+Z did not take Beside back: $(cat "$sidecar")"
 quit_editor

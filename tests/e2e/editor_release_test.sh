@@ -23,19 +23,19 @@ sleep 0.5
 # column A at x = 926 (rows from, columns to).
 # Clicks held across a frame; the double click's two presses 0.27 s apart (it takes 0.5).
 xdotool mousemove 970 192 sleep 0.2 mousedown 1 sleep 0.1 mouseup 1
-sleep 0.8
+settle
 save
 has B C && fail "a single click on B -> C toggled it"
 [[ "$(skips)" == "$count" ]] || fail "a single click changed the table"
 xdotool mousedown 1 sleep 0.12 mouseup 1 sleep 0.15 mousedown 1 sleep 0.12 mouseup 1
-sleep 0.5
+settle
 save
 has B C || fail "a double click on B -> C and Ctrl+S did not skip the release in release.xml"
 [[ "$(skips)" == "$((count + 1))" ]] || fail "more than one cell changed"
 xmllint --noout --dtdvalid "$(dirname "$dtd")/release-table.dtd" "$table" \
   || fail "the saved table does not validate"
 xdotool key ctrl+z
-sleep 0.3
+settle
 save
 has B C && fail "Ctrl+Z and Ctrl+S did not take the toggle back"
 [[ "$(skips)" == "$count" ]] || fail "undo left $(skips) skips, not $count"
@@ -43,13 +43,13 @@ has B C && fail "Ctrl+Z and Ctrl+S did not take the toggle back"
 press Right
 sleep 0.2
 press space
-sleep 0.3
+settle
 save
 has B CH || fail "Right then Space did not toggle B -> CH"
 # Space again: the third kind, a partial release, saved as <partial> (with
 # its chains) and still valid; Ctrl+Z takes it back to the skip.
 press space
-sleep 0.3
+settle
 save
 grep -q '<partial from="B" to="CH" chains="[a-z ]*" via="[0-9.]*" at="[0-9.]*"' "$table" \
   || fail "a second Space on B -> CH did not make it partial in release.xml"
@@ -57,15 +57,15 @@ has B CH && fail "B -> CH is both skipped and partial"
 xmllint --noout --dtdvalid "$(dirname "$dtd")/release-table.dtd" "$table" \
   || fail "the table with a partial entry does not validate"
 xdotool key ctrl+z
-sleep 0.3
+settle
 save
 has B CH || fail "Ctrl+Z did not take the partial release back to the skip"
 grep -q '<partial ' "$table" && fail "Ctrl+Z left a partial entry"
 # Space twice more: partial, then the whole release (the cell leaves the file).
 press space
-sleep 0.3
+settle
 press space
-sleep 0.3
+settle
 save
 has B CH && fail "Space from partial did not play the whole release"
 grep -q 'to="CH"' "$table" && grep -q 'from="B" to="CH"' "$table" && fail "B -> CH is still listed"

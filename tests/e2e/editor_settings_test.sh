@@ -16,22 +16,24 @@ print(m["name"] if k=="name" else m.get("timing",{}).get(k))' "$manifest" "$1"
 }
 open_settings() {
   xdotool mousemove 67 11 click 1
-  sleep 0.4
+  settle
   xdotool mousemove 120 85 click 1
-  sleep 0.6
+  settle
 }
 # field Y TEXT: clicks the dialog's field at height Y and types TEXT over it.
 field() {
   xdotool mousemove 550 "$1" click 1
-  sleep 0.3
+  settle
+  press ctrl+a
   press ctrl+a
   xdotool type --delay 120 -- "$2"
-  sleep 0.3
+  settle
 }
 start_editor
 
 open_settings
-press ctrl+a  # The name field has the focus.
+press ctrl+a  # The name field has the focus (twice: a slow frame may drop the first).
+press ctrl+a
 xdotool type --delay 120 "Fixture two"
 field 423 99
 field 475 -5
@@ -53,6 +55,7 @@ save
 # Esc cancels what was typed.
 open_settings
 press ctrl+a
+press ctrl+a
 xdotool type --delay 120 "Cancelled"
 press Escape
 save
@@ -60,6 +63,7 @@ save
 
 # An empty name: Enter does not confirm, the dialog stays; Esc leaves it.
 open_settings
+press ctrl+a  # Twice: on a slow frame the first may come before the field has the focus.
 press ctrl+a BackSpace Return Escape
 save
 [[ "$(value name)" == "Test fixture" ]] || fail "an empty name was confirmed: '$(value name)'"

@@ -15,11 +15,11 @@ start_editor
 xdotool mousemove 990 100 mousedown 1 mousemove 1010 100 sleep 0.2 mousemove 1040 100 \
         sleep 0.2 mouseup 1
 wait_title "* \*" "the slider drag did not edit A"
-# Clicks held across a frame (a click shorter than one is issue 16's item 5).
-xdotool mousemove 424 598 sleep 0.2 mousedown 1 sleep 0.2 mouseup 1 sleep 0.5 \
-        mousemove 380 625 sleep 0.2 mousedown 1 sleep 0.2 mouseup 1 sleep 0.3
+# The Word preview tab, then the word field (each click taken before the next).
+click 424 598  # The Word preview tab
+click 380 625  # The word field
 xdotool type --delay 40 "ab"
-sleep 1
+settle
 [[ -n "${SHOT:-}" ]] && import -window root "$SHOT.png"
 press ctrl+z
 sleep 1.5

@@ -12,7 +12,7 @@ c="$work/alphabet/C.xml"
 phase() { tr -d '\n ' <"$2" | sed 's|</phase>|&\n|g' | sed -n "${1}p"; }
 click() {
   xdotool mousemove "$1" "$2" click 1
-  sleep 0.6
+  settle
 }
 original="$(cat "$c")"
 start_editor > "$work/out.txt" 2>&1

@@ -20,12 +20,12 @@ drag() {
 }
 focus() { xdotool windowraise "$1" windowfocus --sync "$1"; sleep 0.5; }
 
-"$editor" "$work/alphabet" --size 1280x800 > "$work/first.txt" &
+"$editor" "$work/alphabet" --size 1280x800 --samples 0 > "$work/first.txt" &
 pid=$!
 for _ in $(seq 100); do xdotool search --name "Dactyl editor" >/dev/null 2>&1 && break; sleep 0.1; done
 sleep 1
 first="$(xdotool search --name "Dactyl editor" | head -1)"
-"$editor" "$work/alphabet" --size 1280x800 --letter B > "$work/second.txt" &
+"$editor" "$work/alphabet" --size 1280x800 --samples 0 --letter B > "$work/second.txt" &
 second_pid=$!
 trap 'kill -9 "$pid" "$second_pid" 2>/dev/null || true; rm -rf "$work"' EXIT
 for _ in $(seq 100); do

@@ -9,9 +9,9 @@
 # and a folder that is not there is refused. Run by ctest as
 #   xvfb-run -a -s "-screen 0 1280x800x24 -noreset" editor_views_test.sh EDITOR FIXTURE DTD
 source "$(dirname "$0")/editor_common.sh"
-# count GEOMETRY CONDITION: count_pixels a second after the last input.
+# count GEOMETRY CONDITION: count_pixels once the last input was taken.
 count() {
-  sleep 1
+  settle
   count_pixels "$1" "$2"
 }
 skin="(r > 150 && r - b > 35)"
@@ -19,12 +19,10 @@ blue="(b > r + 25 && b > 120)"
 right_half="300x520+580+40"  # The viewport's right half, under the caption.
 # menu ITEM_Y SUB_Y: View -> the submenu at ITEM_Y -> its item at SUB_Y.
 menu() {
-  xdotool mousemove 111 11 click 1
-  sleep 0.5
-  xdotool mousemove 140 "$1"
-  sleep 0.6
-  xdotool mousemove 480 "$1" sleep 0.3 mousemove 480 "$2" sleep 0.3 click 1
-  sleep 0.6
+  click 111 11
+  hover 140 "$1"
+  hover 480 "$1"
+  click 480 "$2"
 }
 start_editor > "$work/out.txt" 2>&1
 one="$(count "$right_half" "$skin")"
@@ -49,12 +47,12 @@ ghost="$(count "630x520+250+40" "$blue")"
 
 # C deleted while compared: no ghost, no crash; Ctrl+Z brings both back.
 delete_letter 104 136  # C
-xdotool mousemove 13 136 click 1   # A
+click 13 136  # A
 gone="$(count "630x520+250+40" "$blue")"
 kill -0 "$pid" 2>/dev/null || fail "the editor died when the compared letter was deleted"
 ((gone < ghost / 4)) || fail "the ghost of a deleted letter stayed ($gone blue pixels)"
 press ctrl+z
-xdotool mousemove 13 136 click 1   # A
+click 13 136  # A
 back="$(count "630x520+250+40" "$blue")"
 ((back > 1500)) || fail "undoing the delete did not bring the ghost back ($back)"
 
@@ -64,13 +62,13 @@ back="$(count "630x520+250+40" "$blue")"
 menu 246 246   # Compare with -> None
 menu 246 310   # Compare with -> The same letter in another alphabet...
 press ctrl+a
-xdotool type --delay 120 "$work/nowhere"
+xdotool type "$work/nowhere"
 press Return
 wait_for_line "^Not compared: .*nowhere" "$work/out.txt" || fail "no word on a missing folder"
 grep -q "^Comparing with" "$work/out.txt" && fail "a missing folder was compared with"
-sleep 1  # The field takes the keyboard back a frame or two later.
+settle  # The field takes the keyboard back a frame or two later.
 press ctrl+a
-xdotool type --delay 120 "international"
+xdotool type "international"
 press Return
 wait_for_line "^Comparing with International manual alphabet" "$work/out.txt" ||
   fail "the international alphabet was not read: $(cat "$work/out.txt")"

@@ -9,7 +9,7 @@
 source "$(dirname "$0")/editor_common.sh"
 click() {
   xdotool mousemove "$1" "$2" click 1
-  sleep 0.8
+  settle
 }
 # highlight: the middle x of the strip's current-letter highlight (its
 # colour, #FFC43C), or nothing.

@@ -11,30 +11,35 @@ player="$1"
 shift
 source "$(dirname "$0")/editor_common.sh"
 
-# play NAME [key KEY] [OPTIONS...]: FRAMES (900) fixed 1/60 s frames of
+# play NAME [key KEY] [OPTIONS...]: FRAMES (300) fixed 1/60 s frames of
 # HELLO, the last one saved as NAME.png; with "key KEY" first, KEY is
-# pressed once the window is up.
+# pressed on the player's first frames (its frame beacon says when: the
+# frames are fixed, so the last one shows the same pose whenever the key
+# came, as long as it came before it).
 play() {
   local name="$1" key=""
   shift
   [[ "${1:-}" == key ]] && { key="$2"; shift 2; }
-  "$player" --size 480x320 --frames "${FRAMES:-900}" --screenshot "$work/$name.png" "$@" HELLO &
+  rm -f "$DACTYL_FRAME_FILE"
+  "$player" --size 480x320 --samples 0 --frames "${FRAMES:-300}" --screenshot "$work/$name.png" "$@" HELLO &
   local p=$!
   if [[ -n "$key" ]]; then
+    # The pointer over the window (no window manager: the keyboard goes
+    # where the pointer is) once it is up, then the key.
     for _ in $(seq 200); do
       xdotool search --name "^Dactyl$" >/dev/null 2>&1 && break
       sleep 0.1
     done
-    # The pointer over the window (no window manager: the keyboard goes
-    # where the pointer is), a moment for the player to be ready, the key.
     xdotool mousemove 240 160
-    sleep 1
+    frames 2
     press "$key"
+    read -r frame _ < <(frame_beacon)
+    ((frame < ${FRAMES:-300} - 10)) || fail "$key came too late for the run ($name, frame $frame)"
   fi
   wait "$p" || fail "the player failed ($name)"
 }
-# (The segments: 900 frames of the skinned hand are slow without a GPU; the
-# renderer's tests mirror the skin.)
+# (The segments: the skinned hand is slow without a GPU; the renderer's
+# tests mirror the skin.)
 play switched key F8 --mesh segments
 play left --left --mesh segments
 play right --mesh segments
@@ -55,9 +60,8 @@ mkdir -p "$HOME"
 log="$work/editor.log"
 start_editor --tab word --word "Hello" > "$log"
 press ctrl+l
-sleep 0.3
-xdotool mousemove 305 767 click 1   # Export glTF... (the word panel)
-sleep 0.5
+settle
+click 305 767  # Export glTF... (the word panel)
 press Return
 wait_for_line "^exported $HOME/hello.glb" "$log" || true
 grep -q "^exported $HOME/hello.glb" "$log" || fail "no glTF export reported: $(cat "$log")"

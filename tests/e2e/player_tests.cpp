@@ -97,6 +97,41 @@ TEST(PlayerSmokeTest, RunsScriptedFramesAndSavesAScreenshot) {
   EXPECT_GT(dark, 30);
 }
 
+// --samples 0: the same frame without multisampling. Its edges are hard:
+// along a row of the viewport, a pixel is the background's colour or the
+// hand's, with few between (a multisampled edge pixel is a blend of the
+// two: near the background's colour, but not it).
+TEST(PlayerSmokeTest, SamplesZeroTurnsMultisamplingOff) {
+  testing::TempDir dir;
+  const auto blended = [](const gl::Image& image) {
+    int n = 0;
+    for (int y = image.height / 4; y < image.height * 3 / 4; ++y) {
+      const unsigned char* background = image.Pixel(2, y);
+      for (int x = 0; x < image.width; ++x) {
+        const unsigned char* p = image.Pixel(x, y);
+        int d = 0;
+        for (int c = 0; c < 3; ++c) d += std::abs(p[c] - background[c]);
+        n += d > 6 && d < 80;
+      }
+    }
+    return n;
+  };
+  int counted[2] = {0, 0};
+  for (int off = 0; off < 2; ++off) {
+    const std::string shot = dir.File(off ? "off.png" : "on.png");
+    ASSERT_EQ(RunPlayer(std::string("--size 320x240 --frames 20 --mesh segments ") +
+                        (off ? "--samples 0 " : "") + "--screenshot '" + shot + "' A"),
+              0);
+    const Result<gl::Image> image = gl::ReadPng(shot);
+    ASSERT_TRUE(image.ok()) << image.problems.ToString();
+    EXPECT_GT(gl::NonBackgroundFraction(*image.value, 40), 0.05);
+    counted[off] = blended(*image.value);
+  }
+  EXPECT_LT(counted[1] * 2, counted[0])
+      << "pixels between the background and the hand: " << counted[0] << " with 8 samples, "
+      << counted[1] << " with none";
+}
+
 TEST(EditorSmokeTest, OpensTheBundledAlphabetAndDrawsItsPanels) {
   testing::TempDir dir;
   const std::string shot = dir.File("editor.png");

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // node three_check.mjs FILE.glb DURATION NODES [SCREENSHOT.png] [--reference REF.json]
+//                      [--clip NAME]
 // Loads FILE with three.js's GLTFLoader in headless Chromium (Debian's
 // /usr/bin/chromium, driven by playwright-core), checks that the animation
 // lasts DURATION seconds (to 1 ms) and that the scene has NODES named nodes
@@ -10,7 +11,10 @@
 // SkinnedMesh, and at each of the reference's times the played animation
 // must put the fingertip (the joint node's world matrix applied to
 // (0, length, 0)) and the skinned vertex (three.js's own skinning) within
-// 1 mm of our FK's. Exits with 1 on any mismatch.
+// 1 mm of our FK's. With --clip (an asset of `dactyl export --alphabet`) the
+// clip named NAME is the one played and checked, a clip "NAME release" must
+// be there too, the hand must move over the clip, and the picture shows
+// its hold. Exits with 1 on any mismatch.
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
@@ -21,10 +25,14 @@ const argv = process.argv.slice(2);
 const refAt = argv.indexOf('--reference');
 const referenceFile = refAt >= 0 ? argv[refAt + 1] : undefined;
 if (refAt >= 0) argv.splice(refAt, 2);
+const clipAt = argv.indexOf('--clip');
+const clipName = clipAt >= 0 ? argv[clipAt + 1] : '';
+if (clipAt >= 0) argv.splice(clipAt, 2);
 const [file, wantDuration, wantNodes, screenshot] = argv;
-if (!file || !wantDuration || !wantNodes || (refAt >= 0 && !referenceFile)) {
+if (!file || !wantDuration || !wantNodes || (refAt >= 0 && !referenceFile) ||
+    (clipAt >= 0 && !clipName)) {
   console.error('usage: node three_check.mjs FILE.glb DURATION NODES [SCREENSHOT.png] ' +
-                '[--reference REF.json]');
+                '[--reference REF.json] [--clip NAME]');
   process.exit(2);
 }
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -36,9 +44,16 @@ const page = `<!doctype html><html><head><meta charset="utf-8">
 </head><body><div id="label"></div><script type="module">
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+const clipName = ${JSON.stringify(clipName)};
 try {
   const gltf = await new GLTFLoader().loadAsync('/asset.glb');
-  const clip = gltf.animations[0];
+  // The clip asked for by name (GLTFLoader names clips as the asset does),
+  // or the only one.
+  const clip = clipName ? THREE.AnimationClip.findByName(gltf.animations, clipName)
+                        : gltf.animations[0];
+  if (!clip) throw new Error('no clip named ' + JSON.stringify(clipName));
+  const clipJson = gltf.parser.json.animations.find((a) => a.name === clip.name);
+  const releaseFound = !!THREE.AnimationClip.findByName(gltf.animations, clipName + ' release');
   const names = new Set();
   gltf.scene.traverse((o) => { if (o.name) names.add(o.name); });
   const meshes = [];
@@ -75,7 +90,23 @@ try {
       compared.push(row);
     }
   }
-  const letters = (gltf.parser.json.animations[0].extras || {}).letters || [];
+  // Over the clip the hand moves: the fingertip's joint at the start and
+  // at seven times within (a looping action at its duration is at 0 again).
+  const moving = gltf.scene.getObjectByName('index_3');
+  const at = (time) => {
+    mixer.setTime(time);
+    gltf.scene.updateMatrixWorld(true);
+    return moving.getWorldPosition(new THREE.Vector3());
+  };
+  const start = at(0);
+  let moved = 0;
+  for (let k = 1; k < 8; ++k) moved = Math.max(moved, start.distanceTo(at((k / 8) * clip.duration)));
+  // A text's clip lists its letters; a letter's clip is its letter, its
+  // times counted from clip_start.
+  const extras = clipJson.extras || {};
+  const letters = extras.letters ||
+    (extras.letter ? [{ text: extras.letter, hold_start: extras.hold_start - extras.clip_start,
+                        hold_end: extras.hold_end - extras.clip_start }] : []);
   const hold = letters.length > 1 ? letters[1] : letters[0];
   const t = hold ? (hold.hold_start + hold.hold_end) / 2 : 0;
   mixer.setTime(t);
@@ -99,6 +130,7 @@ try {
   document.getElementById('label').textContent =
     'three.js ' + THREE.REVISION + ': "' + (hold ? hold.text : '') + '" at ' + t.toFixed(2) + ' s';
   window.result = { duration: clip.duration, tracks: clip.tracks.length, names: [...names],
+                    clip: clip.name, clips: gltf.animations.length, releaseFound, moved,
                     meshes: meshes.length, skinned: skinned.length, compared,
                     letters: letters.length, covered: covered / (480 * 480),
                     revision: THREE.REVISION };
@@ -144,7 +176,8 @@ try {
   const r = await tab.evaluate(() => window.result);
   if (r.error) throw new Error(r.error);
   const hand = r.names.filter((n) => /^(forearm|palm|thumb_\d|index_\d|middle_\d|ring_\d|pinky_\d)$/.test(n));
-  console.log(`three.js r${r.revision}: duration ${r.duration.toFixed(3)} s, ${r.tracks} tracks, ` +
+  console.log(`three.js r${r.revision}: clip "${r.clip}" of ${r.clips}, ` +
+              `duration ${r.duration.toFixed(3)} s, ${r.tracks} tracks, ` +
               `${hand.length} hand nodes, ${r.meshes} meshes (${r.skinned} skinned), ` +
               `${r.letters} letters, ` +
               `hand covers ${(100 * r.covered).toFixed(1)} % of the picture`);
@@ -155,6 +188,11 @@ try {
     console.log(`FAIL: ${hand.length} hand nodes, expected ${wantNodes}`); failed = true;
   }
   if (!(r.covered > 0.02)) { console.log('FAIL: the rendered hand is missing'); failed = true; }
+  if (clipName) {
+    console.log(`index_3 moves up to ${(1000 * r.moved).toFixed(1)} mm from where the clip starts`);
+    if (!r.releaseFound) { console.log(`FAIL: no clip "${clipName} release"`); failed = true; }
+    if (!(r.moved > 1e-3)) { console.log('FAIL: the hand does not move over the clip'); failed = true; }
+  }
   if (referenceFile) {
     if (r.skinned !== 1) { console.log(`FAIL: ${r.skinned} skinned meshes, expected 1`); failed = true; }
     if (r.compared.length !== 3) { console.log('FAIL: the reference has no three times'); failed = true; }

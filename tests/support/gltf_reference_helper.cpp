@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: MIT
-// dactyl_gltf_reference DIR TEXT FPS [--left]: what the exported hand must
-// look like, for the checks in tests/js (three_check.mjs --reference):
+// dactyl_gltf_reference DIR TEXT FPS [--left] [--letter-clip]: what the
+// exported hand must look like, for the checks in tests/js
+// (three_check.mjs --reference):
 // TEXT spelled with the alphabet DIR as `dactyl export` spells it, and at
 // three sample times (whole multiples of 1/FPS, so that a player
 // interpolating the samples lands on one) the index fingertip by our FK
 // (the index_3 node's frame applied to (0, length, 0)) and, by CPU skinning
 // of the skin the CLI exports, the position of the skin vertex farthest
-// along that segment. Prints one JSON object on stdout.
+// along that segment, and the duration those times lie in. Prints one JSON
+// object on stdout. With --letter-clip TEXT is one letter and the times lie
+// in its clip of `dactyl export --alphabet` (the letter spelled alone, up
+// to the end of its hold), and the duration is that clip's.
 // dactyl_gltf_reference --rest FILE.glb: writes the rest-only skinned asset
 // (no animation: what the hand-mesh generator writes as skin.glb), for the
 // validator.
@@ -21,6 +25,7 @@
 #include "dactyl/model/forward_kinematics.h"
 #include "dactyl/motion/sample.h"
 #include "dactyl/motion/speller.h"
+#include "spelled_reference.h"
 
 using namespace dactyl;  // NOLINT: a test program.
 
@@ -44,26 +49,31 @@ int WriteRestOnly(const std::string& path) {
 
 int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--rest") return WriteRestOnly(argv[2]);
-  if (argc < 4) {
-    std::fputs("usage: dactyl_gltf_reference DIR TEXT FPS [--left] | --rest FILE.glb\n", stderr);
-    return 2;
-  }
-  const bool left = argc > 4 && std::string(argv[4]) == "--left";
-  const float fps = std::stof(argv[3]);
-  const std::string data = FindDataDir();
-  const std::optional<Alphabet> alphabet =
-      app::LoadAlphabetOrReport(ResolveAlphabetDir(argv[1], data));
-  const std::optional<HandModel> model = app::LoadHandOrReport(data);
-  if (!alphabet || !model) return 1;
-  const std::optional<Skin> skin = app::LoadSkinOrReport(*model, data, app::HandMeshChoice{});
+  const std::optional<testing::SpelledReference> spelled = testing::LoadSpelledReference(
+      argc, argv,
+      "usage: dactyl_gltf_reference DIR TEXT FPS [--left] [--letter-clip] | --rest FILE.glb\n");
+  if (!spelled) return argc < 4 ? 2 : 1;
+  bool letter_clip = false;
+  for (int i = 4; i < argc; ++i)
+    letter_clip = letter_clip || std::string(argv[i]) == "--letter-clip";
+  const bool left = spelled->left;
+  const float fps = spelled->fps;
+  const HandModel* model = &spelled->model;
+  const Timeline& timeline = spelled->timeline;
+  const std::optional<Skin> skin =
+      app::LoadSkinOrReport(*model, spelled->data, app::HandMeshChoice{});
   if (!skin) return 1;
-  const Timeline timeline = Spell(argv[2], *alphabet).timeline;
   const int node = model->FindNode("index_3");
   int joint = -1;
   for (int j = 0; j < skin->joint_count(); ++j) {
     if (skin->joints[j].node == node) joint = j;
   }
   if (node < 0 || joint < 0 || timeline.Duration() <= 0) return 1;
+  if (letter_clip && timeline.letters.size() != 1) {
+    std::fprintf(stderr, "dactyl_gltf_reference: --letter-clip: '%s' is not one letter\n", argv[2]);
+    return 2;
+  }
+  const float duration = letter_clip ? timeline.letters[0].hold_end : timeline.Duration();
   const float length = model->nodes()[node].length;
   // The vertex bound wholly to the joint farthest along its segment.
   const Transform to_joint = Inverse(skin->joints[joint].bind);
@@ -80,10 +90,12 @@ int main(int argc, char** argv) {
   std::vector<Transform> rest(n), now(n), transforms(skin->joint_count());
   ComputeForwardKinematics(*model, Phase{}, rest.data(), n);
   const float sign = left ? -1.f : 1.f;
-  std::printf("{\"joint\": \"index_3\", \"length\": %.9g, \"vertex\": %d, \"samples\": [", length,
-              vertex);
+  std::printf(
+      "{\"joint\": \"index_3\", \"length\": %.9g, \"vertex\": %d, \"duration\": %.9g, "
+      "\"samples\": [",
+      length, vertex, duration);
   const float step = 1 / fps;
-  const int last = static_cast<int>(std::floor(timeline.Duration() * fps));
+  const int last = static_cast<int>(std::floor(duration * fps));
   for (int k = 0; k < 3; ++k) {
     const float t = static_cast<int>(std::lround(last * (0.3 + 0.25 * k))) * step;
     Phase pose;

@@ -3,12 +3,13 @@
 #ifndef DACTYL_TESTS_SUPPORT_TEST_UTIL_H_
 #define DACTYL_TESTS_SUPPORT_TEST_UTIL_H_
 
-#include <dirent.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
-#include <sys/stat.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -28,34 +29,70 @@ inline std::string SourcePath(const std::string& name) {
 }
 
 inline std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(std::filesystem::u8path(path), std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
 
 inline void WriteAll(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
+  std::ofstream(std::filesystem::u8path(path), std::ios::binary) << text;
 }
 
 // The names in folder `dir` (with . and ..).
 inline std::vector<std::string> ListDir(const std::string& dir) {
   std::vector<std::string> names;
-  if (DIR* d = opendir(dir.c_str())) {
-    while (dirent* e = readdir(d)) names.push_back(e->d_name);
-    closedir(d);
-  }
+  std::error_code error;
+  std::filesystem::directory_iterator it(std::filesystem::u8path(dir), error);
+  if (error) return names;
+  names = {".", ".."};
+  for (const auto& entry : it) names.push_back(entry.path().filename().u8string());
   return names;
 }
 
-// A fresh empty folder under /tmp, removed with the object.
+// Sets (or, with nullptr, removes) an environment variable of this process.
+inline void SetEnvironment(const char* name, const char* value) {
+#ifdef _WIN32
+  _putenv_s(name, value != nullptr ? value : "");
+#else
+  if (value != nullptr) {
+    setenv(name, value, 1);
+  } else {
+    unsetenv(name);
+  }
+#endif
+}
+
+// Copies what folder `from` holds into the existing folder `to`, as
+// `cp -r FROM/. TO` does; false when it cannot.
+inline bool CopyFolderContents(const std::string& from, const std::string& to) {
+  std::error_code error;
+  std::filesystem::copy(std::filesystem::u8path(from), std::filesystem::u8path(to),
+                        std::filesystem::copy_options::recursive, error);
+  return !error;
+}
+
+// A fresh empty folder in the system's temporary folder (/tmp, or $TMPDIR;
+// %TEMP% on Windows), removed with the object.
 class TempDir {
  public:
   TempDir() {
-    char pattern[] = "/tmp/dactyl-test-XXXXXX";
-    path_ = mkdtemp(pattern);
+    namespace fs = std::filesystem;
+    static std::atomic<unsigned> counter{0};
+    const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
+    for (;;) {
+      const fs::path candidate = fs::temp_directory_path() / ("dactyl-test-" + std::to_string(now) +
+                                                              "-" + std::to_string(counter++));
+      if (fs::create_directory(candidate)) {
+        path_ = candidate.generic_u8string();
+        break;
+      }
+    }
   }
-  ~TempDir() { std::system(("rm -rf '" + path_ + "'").c_str()); }
+  ~TempDir() {
+    std::error_code error;
+    std::filesystem::remove_all(std::filesystem::u8path(path_), error);
+  }
   const std::string& path() const { return path_; }
   std::string File(const std::string& name) const { return path_ + "/" + name; }
 

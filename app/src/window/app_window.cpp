@@ -15,6 +15,7 @@
 #include "dactyl/app/input_queue.h"
 #include "dactyl/gl/offscreen_target.h"
 #include "dactyl/gl/text_raster.h"
+#include "frame_beacon.h"
 
 namespace dactyl::app {
 namespace {
@@ -59,7 +60,8 @@ std::string Because() { return glfw_error.empty() ? "" : " (" + glfw_error + ")"
 
 }  // namespace
 
-GLFWwindow* OpenGlWindow(const char* program, int width, int height, const char* title) {
+GLFWwindow* OpenGlWindow(const char* program, int width, int height, const char* title,
+                         int samples) {
   glfwSetErrorCallback(KeepGlfwError);
   if (!glfwInit()) {
     std::fprintf(stderr, "%s: cannot open a window: no display%s\n", program, Because().c_str());
@@ -68,7 +70,7 @@ GLFWwindow* OpenGlWindow(const char* program, int width, int height, const char*
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_SAMPLES, 8);
+  glfwWindowHint(GLFW_SAMPLES, samples);
   // The window fits the screen it opens on (1600x900 asked on a 1280x800
   // screen left the editor's right panel off it).
   if (GLFWmonitor* monitor = glfwGetPrimaryMonitor()) {
@@ -131,6 +133,7 @@ void PollEvents(GLFWwindow* window) {
       imgui_key(window, e.key, e.scancode, e.action, e.mods);
     }
   }
+  ReportFrame(input.waiting());
 }
 
 QueuedButtons ReadQueuedButtons() {

@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/editor/alphabet_files.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
 
 #include "dactyl/io/gesture_io.h"
+#include "dactyl/io/platform.h"
 #include "dactyl/io/release_table_io.h"
 
 namespace dactyl::editor {
@@ -151,7 +150,7 @@ AlphabetFiles::Outcome AlphabetFiles::Save(const Document& doc, bool overwrite) 
     const std::string path = JoinPath(doc.dir(), c.file);
     if (c.remove) {
       if (!letters_ok) continue;
-      if (unlink(path.c_str()) == 0 || errno == ENOENT) {
+      if (RemoveFile(path)) {
         stamps_.erase(c.file);
         gestures_.erase(c.file);
         outcome.written.push_back(c.file);

@@ -16,9 +16,10 @@ std::string FolderOf(std::string path) {
   while (path.size() > 1 && path.back() == '/') path.pop_back();
   if (path.empty()) return "";
   std::error_code error;
-  const std::filesystem::path absolute = std::filesystem::absolute(path, error);
+  const std::filesystem::path absolute =
+      std::filesystem::absolute(std::filesystem::u8path(path), error);
   if (error) return "";
-  return absolute.lexically_normal().parent_path().string();
+  return absolute.lexically_normal().parent_path().u8string();
 }
 
 }  // namespace

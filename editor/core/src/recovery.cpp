@@ -1,10 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/editor/recovery.h"
 
-#include <limits.h>
-#include <stdlib.h>
-#include <sys/stat.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -12,13 +8,14 @@
 #include "dactyl/editor/user_paths.h"
 #include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/file_util.h"
+#include "dactyl/io/platform.h"
 
 namespace dactyl::editor {
 namespace {
 
 std::string Absolute(const std::string& dir) {
-  char buffer[PATH_MAX];
-  return realpath(dir.c_str(), buffer) != nullptr ? std::string(buffer) : dir;
+  const std::string real = RealPath(dir);
+  return real.empty() ? dir : real;
 }
 
 }  // namespace
@@ -62,8 +59,7 @@ std::optional<Alphabet> Recovery::Read(const std::string& dir) const {
 
 std::optional<ReferenceImages> Recovery::ReadReferences(const std::string& dir) const {
   const std::string folder = FolderFor(dir);
-  struct stat st;
-  if (stat(JoinPath(folder, kReferencesFileName).c_str(), &st) != 0) return std::nullopt;
+  if (!StatPath(JoinPath(folder, kReferencesFileName)).exists) return std::nullopt;
   Result<ReferenceImages> r = LoadReferenceImages(folder);
   if (!r.value) return std::nullopt;
   return std::move(*r.value);

@@ -1,31 +1,20 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/editor/review_worker.h"
 
-#if defined(__linux__)
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-#endif
-
 #include <algorithm>
 #include <exception>
 #include <utility>
 
 #include "dactyl/collision/alphabet_collisions.h"
+#include "dactyl/io/platform.h"
 
 namespace dactyl::editor {
 namespace {
 
 // The check gives way to the UI thread and the GL driver's threads (Mesa's
-// llvmpipe rasterizes on as many threads as there are cores): on Linux each
-// thread has a nice value of its own. 10, not 19: against a busy core's
-// other work (a build) the check still gets about a tenth of it, not 1.5 %.
-// Elsewhere it runs at the UI's priority.
-void GiveWayToTheUi() {
-#if defined(__linux__)
-  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
-#endif
-}
+// llvmpipe rasterizes on as many threads as there are cores); the
+// platform's call says how (dactyl/io/platform.h).
+void GiveWayToTheUi() { LowerThreadPriority(); }
 
 }  // namespace
 

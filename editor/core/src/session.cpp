@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/editor/session.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cstdlib>
 
@@ -11,6 +9,7 @@
 #include "dactyl/editor/user_paths.h"
 #include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/file_util.h"
+#include "dactyl/io/platform.h"
 
 namespace dactyl::editor {
 namespace {
@@ -46,7 +45,7 @@ void Session::SaveRecent() const {
 }
 
 bool Session::Open(std::string dir, std::string* why) {  // A copy: `dir` may be in recent_.
-  if (const char* root = std::getenv("DACTYL_RECOVERY_DIR"); root && *root) {
+  if (const std::string root = EnvironmentVariable("DACTYL_RECOVERY_DIR"); !root.empty()) {
     recovery_ = Recovery(root);
   }
   FileStamps stamps;
@@ -89,8 +88,7 @@ bool Session::Open(std::string dir, std::string* why) {  // A copy: `dir` may be
 
 Problems Session::CreateAlphabet(const std::string& dir, bool copy) const {
   Problems problems;
-  struct stat st;
-  if (stat(JoinPath(dir, kManifestFileName).c_str(), &st) == 0) {
+  if (StatPath(JoinPath(dir, kManifestFileName)).exists) {
     problems.AddError(dir, 0, "already holds an alphabet; choose an empty folder");
     return problems;
   }

@@ -1,20 +1,24 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/editor/user_paths.h"
 
-#include <sys/stat.h>
-
-#include <cstdlib>
+#include "dactyl/io/platform.h"
 
 namespace dactyl::editor {
 namespace {
 
-// $variable/dactyl, else $HOME/fallback/dactyl.
+// $variable/dactyl, else $HOME/fallback/dactyl. On Windows %APPDATA%
+// (settings) or %LOCALAPPDATA% (state) takes the place of $HOME/fallback.
 std::string XdgDir(const char* variable, const char* fallback) {
-  if (const char* dir = std::getenv(variable); dir && *dir) {
-    return std::string(dir) + "/dactyl";
+  if (const std::string dir = EnvironmentVariable(variable); !dir.empty()) return dir + "/dactyl";
+#ifdef _WIN32
+  const bool state = std::string(fallback).find("state") != std::string::npos;
+  if (const std::string dir = EnvironmentVariable(state ? "LOCALAPPDATA" : "APPDATA");
+      !dir.empty()) {
+    return dir + "/dactyl";
   }
-  const char* home = std::getenv("HOME");
-  return std::string(home && *home ? home : "/tmp") + "/" + fallback + "/dactyl";
+#endif
+  const std::string home = EnvironmentVariable("HOME");
+  return (home.empty() ? std::string("/tmp") : home) + "/" + fallback + "/dactyl";
 }
 
 }  // namespace
@@ -24,14 +28,12 @@ std::string UserStateDir() { return XdgDir("XDG_STATE_HOME", ".local/state"); }
 
 bool MakeDirs(const std::string& path, unsigned mode) {
   for (size_t at = 1; at <= path.size(); ++at) {
-    if (at == path.size() || path[at] == '/') {
+    if (at == path.size() || IsPathSeparator(path[at])) {
       const std::string part = path.substr(0, at);
-      struct stat st;
-      if (stat(part.c_str(), &st) != 0) mkdir(part.c_str(), mode);
+      if (!StatPath(part).exists) MakeFolder(part, mode);
     }
   }
-  struct stat st;
-  return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+  return StatPath(path).is_folder;
 }
 
 }  // namespace dactyl::editor

@@ -3,6 +3,7 @@
 
 #include <signal.h>
 
+#include <csignal>
 #include <cstdio>
 
 namespace dactyl::cli {
@@ -15,6 +16,13 @@ void Record(int signal) { g_signal = signal; }
 }  // namespace
 
 void CatchInterrupts() {
+#ifdef _WIN32
+  // Windows has no sigaction: its C runtime calls the handler for Ctrl+C
+  // (SIGINT) once and then restores the default, as SA_RESETHAND does.
+  for (int signal : {SIGINT, SIGTERM}) {
+    if (std::signal(signal, Record) == SIG_IGN) std::signal(signal, SIG_IGN);
+  }
+#else
   for (int signal : {SIGINT, SIGTERM}) {
     struct sigaction old;
     if (sigaction(signal, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
@@ -25,6 +33,7 @@ void CatchInterrupts() {
     action.sa_flags = SA_RESTART | SA_RESETHAND;
     sigaction(signal, &action, nullptr);
   }
+#endif
 }
 
 int Interrupted() { return g_signal; }

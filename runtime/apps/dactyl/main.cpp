@@ -24,6 +24,7 @@ Commands:
                         each other; suggest (--write) the release table
   release tune DIR L... tune release phases until every letter can follow
   export DIR TEXT...    the spelled text as glTF 2.0 (--out FILE.glb or .gltf)
+                        or as BVH motion capture (--out FILE.bvh)
   pose fit FILE [DIR]   fit a pose to a photo's hand landmarks (MediaPipe
                         Hands); --letter L --phase N write it into DIR
 

@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "output_files.h"
 
-#include <stdlib.h>
-#include <sys/stat.h>
-
 #include <cstdio>
 
 #include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/file_util.h"
+#include "dactyl/io/platform.h"
 
 namespace dactyl::cli {
 namespace {
@@ -15,15 +13,13 @@ namespace {
 // The real path of `path`'s folder followed by its name, or "" when the
 // folder does not exist.
 std::string RealName(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
+  const size_t slash = path.find_last_of(kPathSeparators);
   const std::string folder = slash == std::string::npos ? "."
                              : slash == 0               ? "/"
                                                         : path.substr(0, slash);
-  char* real = realpath(folder.c_str(), nullptr);
-  if (real == nullptr) return "";
-  const std::string name = JoinPath(real, path.substr(slash + 1));
-  free(real);
-  return name;
+  const std::string real = RealPath(folder);
+  if (real.empty()) return "";
+  return JoinPath(real, path.substr(slash + 1));
 }
 
 }  // namespace
@@ -34,16 +30,18 @@ bool CheckExtension(const std::string& path, const std::vector<std::string>& ext
     if (path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0) {
       return true;
     }
-    listed += (listed.empty() ? "" : " or ") + ext;
+  }
+  for (size_t k = 0; k < extensions.size(); ++k) {
+    listed += (k == 0 ? "" : k + 1 == extensions.size() ? " or " : ", ") + extensions[k];
   }
   std::fprintf(stderr, "dactyl: %s: the file name must end in %s\n", path.c_str(), listed.c_str());
   return false;
 }
 
 bool CheckFolder(const std::string& flag, const std::string& path) {
-  struct stat st;
-  const bool exists = stat(path.c_str(), &st) == 0;
-  if (exists && S_ISDIR(st.st_mode)) return true;
+  const PathInfo info = StatPath(path);
+  const bool exists = info.exists;
+  if (info.is_folder) return true;
   std::fprintf(stderr, "dactyl: %s: %s: %s\n", flag.c_str(),
                exists ? "not a folder" : "no such folder", path.c_str());
   return false;
@@ -54,11 +52,11 @@ AlphabetFiles::AlphabetFiles(const std::string& dir, const Alphabet& alphabet) {
     const std::string path = JoinPath(dir, name);
     File file;
     file.role = role;
-    struct stat st;
-    file.exists = stat(path.c_str(), &st) == 0;
+    const PathInfo info = StatPath(path);
+    file.exists = info.exists;
     if (file.exists) {
-      file.device = st.st_dev;
-      file.inode = st.st_ino;
+      file.device = info.device;
+      file.inode = info.inode;
     } else {
       file.real_name = RealName(path);
     }
@@ -72,11 +70,11 @@ AlphabetFiles::AlphabetFiles(const std::string& dir, const Alphabet& alphabet) {
 }
 
 std::string AlphabetFiles::RoleOf(const std::string& path) const {
-  struct stat st;
-  const bool exists = stat(path.c_str(), &st) == 0;
+  const PathInfo info = StatPath(path);
+  const bool exists = info.exists;
   const std::string real_name = exists ? "" : RealName(path);
   for (const File& file : files_) {
-    if (exists ? file.exists && file.device == st.st_dev && file.inode == st.st_ino
+    if (exists ? file.exists && file.device == info.device && file.inode == info.inode
                : !file.exists && !real_name.empty() && file.real_name == real_name) {
       return file.role;
     }

@@ -7,8 +7,7 @@
 #ifndef DACTYL_APPS_DACTYL_OUTPUT_FILES_H_
 #define DACTYL_APPS_DACTYL_OUTPUT_FILES_H_
 
-#include <sys/types.h>
-
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -18,7 +17,8 @@ namespace dactyl::cli {
 
 // True when `path` ends in one of `extensions` (".png"; case matters) after
 // at least one other character. Otherwise prints
-// "dactyl: PATH: the file name must end in .glb or .gltf" and returns false.
+// "dactyl: PATH: the file name must end in .glb, .gltf or .bvh" and returns
+// false.
 bool CheckExtension(const std::string& path, const std::vector<std::string>& extensions);
 
 // True when `path` is a folder. Otherwise prints "dactyl: FLAG: no such
@@ -46,8 +46,8 @@ class AlphabetFiles {
   struct File {
     std::string role;
     bool exists = false;
-    dev_t device = 0;
-    ino_t inode = 0;
+    uint64_t device = 0;
+    uint64_t inode = 0;
     std::string real_name;  // For a file that does not exist.
   };
   std::vector<File> files_;

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "progress_line.h"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <utility>
+
+#include "dactyl/io/platform.h"
 
 namespace dactyl::cli {
 namespace {
@@ -15,7 +15,9 @@ constexpr int kBarWidth = 30;
 }  // namespace
 
 ProgressLine::ProgressLine(std::string what)
-    : what_(std::move(what)), start_(std::chrono::steady_clock::now()), terminal_(isatty(2)) {}
+    : what_(std::move(what)),
+      start_(std::chrono::steady_clock::now()),
+      terminal_(StderrIsTerminal()) {}
 
 bool ProgressLine::Update(int64_t done, int64_t total) {
   if (total <= 0) return true;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // dactyl render DIR: headless images of the hand (EGL, no X server): one
-// frame, a PNG sequence, an animated GIF or an alphabet's contact sheet.
+// frame, a PNG sequence, an animated GIF, a video or an alphabet's contact
+// sheet.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,10 +16,12 @@
 #include "dactyl/app/load_report.h"
 #include "dactyl/app/output_caps.h"
 #include "dactyl/app/pose_renderer.h"
+#include "dactyl/app/strip_image.h"
 #include "dactyl/app/text_input.h"
 #include "dactyl/gl/camera.h"
 #include "dactyl/gl/gif_writer.h"
 #include "dactyl/gl/text_raster.h"
+#include "dactyl/gl/video_writer.h"
 #include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/data_paths.h"
 #include "dactyl/motion/sample.h"
@@ -31,13 +35,17 @@ namespace {
 
 constexpr const char* kHelp = R"(Usage: dactyl render DIR [TEXT] [OPTIONS]
 
-Renders the hand without any display (EGL on Mesa's surfaceless platform).
-TEXT (or --text, or --file) is spelled with the alphabet in DIR.
+Renders the hand without any display (EGL on Mesa's surfaceless platform;
+on Windows, a hidden window). TEXT (or --text, or --file) is spelled with
+the alphabet in DIR.
 
-Outputs (at least one):
+Outputs (at least one; --frames, --gif and --video may be asked at once and
+share every frame):
   --out FILE.png          one frame at --time (default: the first letter's hold)
   --frames FOLDER         a PNG sequence of the whole text at --fps
   --gif FILE.gif          an animated GIF of the whole text at --fps
+  --video FILE.mp4|.webm  a video of the whole text at --fps: H.264 in MP4 or
+                          VP9 in WebM (the size must be even)
   --contact-sheet FILE.png  every letter's hold phase in a labelled grid
 
 Options:
@@ -47,8 +55,11 @@ Options:
   --view NAME             viewer (default: facing the palm), signer, side, top
   --yaw DEG, --pitch DEG  turn the camera from the chosen view
   --size WxH              image size (default 480x480; contact-sheet cells 240)
-  --fps N                 frames per second for --frames and --gif (default 25)
+  --fps N                 frames per second for --frames, --gif and --video
+                          (default 25)
   --speed S               spelling speed factor (default 1)
+  --strip                 draw the letter strip across the top of each frame
+                          (--out, --frames, --gif, --video), as the player does
   --skeleton              draw bones, joints and joint axes over the hand
   --left                  a left hand (mirrored)
   --mesh KIND             skin (default: the skinned hand) or segments (the rigid
@@ -57,13 +68,15 @@ Options:
   --hand-map FILE.json    how that hand's joints sit on the model (docs/file-formats.md)
   --data DIR              folder holding alphabets/ and assets/
 
-Limits, checked before anything is rendered: --frames and --gif write at
-most 100,000 frames (66 minutes of spelling at 25 fps; at 480x480 about
-40 minutes of rendering and 1 GB of GIF); a contact sheet holds at most
-64 Mpixels (26 letters in cells of up to about 1500 pixels). Outputs end in .png (--out,
---contact-sheet) or .gif and never replace a file of the alphabet read.
+Limits, checked before anything is rendered: --frames, --gif and --video
+write at most 100,000 frames (66 minutes of spelling at 25 fps; at 480x480
+about 40 minutes of rendering and 1 GB of GIF); a contact sheet holds at most
+64 Mpixels (26 letters in cells of up to about 1500 pixels). Outputs end in
+.png (--out, --contact-sheet), .gif or .mp4/.webm and never replace a file of
+the alphabet read. A GIF or a video is written to a temporary file and moved
+into place when whole: a full disk or an error leaves nothing under its name.
 Ctrl+C or SIGTERM stops a render between frames and removes the unfinished
-GIF (status 130 or 143; frames already written to --frames stay).
+GIF and video (status 130 or 143; frames already written to --frames stay).
 )";
 
 struct Size {
@@ -144,18 +157,18 @@ gl::Image ContactSheet(const Alphabet& alphabet, const HandModel& model,
 int RunRender(int argc, char** argv) {
   Args args;
   if (!ParseArgs(argc, argv, 2,
-                 {"--data", "--text", "--file", "--out", "--frames", "--gif", "--contact-sheet",
-                  "--time", "--view", "--yaw", "--pitch", "--size", "--fps", "--speed", "--mesh",
-                  "--hand", "--hand-map"},
-                 {"--skeleton", "--left"}, &args)) {
+                 {"--data", "--text", "--file", "--out", "--frames", "--gif", "--video",
+                  "--contact-sheet", "--time", "--view", "--yaw", "--pitch", "--size", "--fps",
+                  "--speed", "--mesh", "--hand", "--hand-map"},
+                 {"--skeleton", "--left", "--strip"}, &args)) {
     return kExitUsage;
   }
   if (args.help) {
     std::fputs(kHelp, stdout);
     return kExitOk;
   }
-  const bool any_output =
-      args.Has("--out") || args.Has("--frames") || args.Has("--gif") || args.Has("--contact-sheet");
+  const bool animated = args.Has("--frames") || args.Has("--gif") || args.Has("--video");
+  const bool any_output = animated || args.Has("--out") || args.Has("--contact-sheet");
   if (args.positional.empty() || args.positional.size() > 2 || !any_output) {
     std::fputs(kHelp, stderr);
     return kExitUsage;
@@ -175,7 +188,21 @@ int RunRender(int argc, char** argv) {
   if (!HandMeshOptions(args, &hand_mesh, "dactyl")) return kExitUsage;
   if ((args.Has("--out") && !CheckExtension(args.Get("--out"), {".png"})) ||
       (args.Has("--contact-sheet") && !CheckExtension(args.Get("--contact-sheet"), {".png"})) ||
-      (args.Has("--gif") && !CheckExtension(args.Get("--gif"), {".gif"}))) {
+      (args.Has("--gif") && !CheckExtension(args.Get("--gif"), {".gif"})) ||
+      (args.Has("--video") && !CheckExtension(args.Get("--video"), {".mp4", ".webm"}))) {
+    return kExitUsage;
+  }
+  const bool strip = args.Has("--strip");
+  if (strip && args.Has("--contact-sheet")) {
+    std::fputs(
+        "dactyl: --strip draws the text over --out, --frames, --gif and --video frames; "
+        "a contact sheet has no text to show: render it on its own\n",
+        stderr);
+    return kExitUsage;
+  }
+  if (args.Has("--video") && (size.width % 2 != 0 || size.height % 2 != 0)) {
+    std::fprintf(stderr, "dactyl: --video: the size must be even (4:2:0 video), not %dx%d\n",
+                 size.width, size.height);
     return kExitUsage;
   }
   if (args.Has("--frames") && !CheckFolder("--frames", args.Get("--frames"))) {
@@ -197,7 +224,7 @@ int RunRender(int argc, char** argv) {
   const std::optional<Alphabet> alphabet = LoadAlphabetOrReport(dir);
   if (!alphabet) return kExitProblems;
   const AlphabetFiles own_files(dir, *alphabet);
-  for (const char* flag : {"--out", "--contact-sheet", "--gif"}) {
+  for (const char* flag : {"--out", "--contact-sheet", "--gif", "--video"}) {
     if (args.Has(flag) && !own_files.CheckNotOverwritten(flag, args.Get(flag))) {
       return kExitProblems;
     }
@@ -214,8 +241,8 @@ int RunRender(int argc, char** argv) {
   }
   const Timeline& timeline = spelled.timeline;
   int frame_count = 0;
-  if (args.Has("--frames") || args.Has("--gif")) {
-    const char* flag = args.Has("--frames") ? "--frames" : "--gif";
+  if (animated) {
+    const char* flag = args.Has("--frames") ? "--frames" : args.Has("--gif") ? "--gif" : "--video";
     if (!CheckFrameCount(flag, timeline.Duration(), fps, "frames")) return kExitProblems;
     frame_count = static_cast<int>(FrameCount(timeline.Duration(), fps));
   }
@@ -241,6 +268,24 @@ int RunRender(int argc, char** argv) {
   if (!hand) return kExitProblems;
   options.segments = hand->segments_drawn;
 
+  gl::TextRasterizer font;
+  if (sheet || strip) {
+    const std::string font_path = gl::FindDefaultFont(data);
+    const Problems font_problems = font_path.empty() ? Problems() : font.Load(font_path);
+    if (font_path.empty() || font_problems.HasErrors()) {
+      std::fprintf(stderr, "dactyl: no font for the %s (install fonts-dejavu-core)%s%s\n",
+                   sheet ? "labels" : "letter strip", font_problems.HasErrors() ? ": " : "",
+                   font_problems.HasErrors() ? font_problems.ToString().c_str() : "");
+      return kExitProblems;
+    }
+  }
+  // With --strip the hand is drawn below the band, so the frames keep --size.
+  std::optional<app::StripBand> band;
+  if (strip) {
+    band.emplace(font, text, spelled, size.width, size.height);
+    render_size.height = band->hand_height();
+  }
+
   HeadlessPoseRenderer renderer;
   const Problems started = renderer.Create(*model, hand->segments, hand->skin_or_null(),
                                            render_size.width, render_size.height);
@@ -248,18 +293,29 @@ int RunRender(int argc, char** argv) {
     std::fprintf(stderr, "dactyl: cannot render: %s\n", started.begin()->message.c_str());
     return kExitProblems;
   }
+  // The animated files are started before anything is rendered: an
+  // unwritable path fails at once, not after the other outputs.
+  // Each with the frames it takes: a video one fewer (VideoFrameCount).
+  std::vector<std::pair<std::unique_ptr<gl::FrameWriter>, int>> writers;
+  if (args.Has("--gif")) {
+    auto gif = std::make_unique<gl::GifWriter>();
+    if (!ReportProblems(gif->Open(args.Get("--gif"), size.width, size.height,
+                                  static_cast<int>(std::lround(100.f / fps))))) {
+      return kExitProblems;
+    }
+    writers.emplace_back(std::move(gif), frame_count);
+  }
+  if (args.Has("--video")) {
+    auto video = std::make_unique<gl::VideoWriter>();
+    if (!ReportProblems(video->Open(args.Get("--video"), size.width, size.height, fps))) {
+      return kExitProblems;
+    }
+    writers.emplace_back(std::move(video),
+                         static_cast<int>(app::VideoFrameCount(timeline.Duration(), fps)));
+  }
   CatchInterrupts();
 
   if (sheet) {
-    gl::TextRasterizer font;
-    const std::string font_path = gl::FindDefaultFont(data);
-    const Problems font_problems = font_path.empty() ? Problems() : font.Load(font_path);
-    if (font_path.empty() || font_problems.HasErrors()) {
-      std::fprintf(stderr, "dactyl: no font for the labels (install fonts-dejavu-core)%s%s\n",
-                   font_problems.HasErrors() ? ": " : "",
-                   font_problems.HasErrors() ? font_problems.ToString().c_str() : "");
-      return kExitProblems;
-    }
     const std::string view_name = args.Get("--view", "viewer");
     const std::string title =
         alphabet->name + " — hold phases, " +
@@ -276,58 +332,82 @@ int RunRender(int argc, char** argv) {
                 image.height, alphabet->letters.size());
   }
 
+  // The frame at `time`, the strip over it when asked.
   Phase pose;
+  TimelineSampler sampler(timeline);
+  auto frame_at = [&](float at) {
+    const TimelineSample sample = sampler.Sample(at, &pose);
+    gl::Image image = renderer.Render(pose, camera, options);
+    return band ? band->Compose(image, sample.letter) : image;
+  };
   if (args.Has("--out")) {
     if (Interrupted()) return ReportInterrupted(args.Get("--out") + " not written");
     if (time < 0 && !timeline.letters.empty()) {
       const TimelineLetter& first = timeline.letters.front();
       time = (first.hold_start + first.hold_end) / 2;
     }
-    SampleTimeline(timeline, std::max(time, 0.f), &pose);
-    if (!ReportProblems(gl::WritePng(args.Get("--out"), renderer.Render(pose, camera, options)))) {
+    if (!ReportProblems(gl::WritePng(args.Get("--out"), frame_at(std::max(time, 0.f))))) {
       return kExitProblems;
     }
     std::printf("wrote %s\n", args.Get("--out").c_str());
   }
-  if (args.Has("--frames")) {
-    TimelineSampler sampler(timeline);
-    ProgressLine progress("rendering frame");
-    for (int f = 0; f < frame_count; ++f) {
-      if (Interrupted()) {
-        return ReportInterrupted("stopped after " + std::to_string(f) + " of " +
-                                 std::to_string(frame_count) + " frames in " + folder);
+  if (!animated) return kExitOk;
+
+  // Each frame once, to every animated output; the time spent drawing and
+  // the time spent encoding are counted apart (docs/benchmarks.md).
+  using Clock = std::chrono::steady_clock;
+  double render_seconds = 0, encode_seconds = 0;
+  // As many frames as the longest output takes (a video alone: one fewer).
+  int rendered = args.Has("--frames") ? frame_count : 0;
+  for (const auto& writer : writers) rendered = std::max(rendered, writer.second);
+  ProgressLine progress("rendering frame");
+  for (int f = 0; f < rendered; ++f) {
+    // The writers remove their temporary files when they are not finished.
+    if (Interrupted()) {
+      std::string what = args.Has("--frames")
+                             ? "stopped after " + std::to_string(f) + " of " +
+                                   std::to_string(frame_count) + " frames in " + folder
+                             : "stopped";
+      for (const char* flag : {"--gif", "--video"}) {
+        if (args.Has(flag)) what += "; " + args.Get(flag) + " not written";
       }
-      sampler.Sample(f / static_cast<float>(fps), &pose);
-      if (!ReportProblems(
-              gl::WritePng(FramePath(folder, f), renderer.Render(pose, camera, options)))) {
-        return kExitProblems;
-      }
-      progress.Update(f + 1, frame_count);
+      return ReportInterrupted(what);
     }
-    std::printf("wrote %d frames to %s\n", frame_count, folder.c_str());
-  }
-  if (args.Has("--gif")) {
-    gl::GifWriter gif;
-    if (!ReportProblems(gif.Open(args.Get("--gif"), render_size.width, render_size.height,
-                                 static_cast<int>(std::lround(100.f / fps))))) {
+    const Clock::time_point begin = Clock::now();
+    const gl::Image image = frame_at(f / static_cast<float>(fps));
+    const Clock::time_point drawn = Clock::now();
+    render_seconds += std::chrono::duration<double>(drawn - begin).count();
+    if (args.Has("--frames") && !ReportProblems(gl::WritePng(FramePath(folder, f), image))) {
       return kExitProblems;
     }
-    TimelineSampler sampler(timeline);
-    ProgressLine progress("rendering frame");
-    for (int f = 0; f <= frame_count; ++f) {
-      // The GifWriter removes its temporary file when it is not finished.
-      if (Interrupted()) return ReportInterrupted(args.Get("--gif") + " not written");
-      if (f == frame_count) break;
-      sampler.Sample(f / static_cast<float>(fps), &pose);
-      if (!ReportProblems(gif.AddFrame(renderer.Render(pose, camera, options)))) {
+    for (const auto& writer : writers) {
+      if (f < writer.second && !ReportProblems(writer.first->AddFrame(image))) {
         return kExitProblems;
       }
-      progress.Update(f + 1, frame_count);
     }
-    if (!ReportProblems(gif.Finish())) return kExitProblems;
-    std::printf("wrote %s (%d frames, %.2f s)\n", args.Get("--gif").c_str(), frame_count,
-                timeline.Duration());
+    encode_seconds += std::chrono::duration<double>(Clock::now() - drawn).count();
+    progress.Update(f + 1, rendered);
   }
+  const Clock::time_point finishing = Clock::now();
+  for (const auto& writer : writers) {
+    if (!ReportProblems(writer.first->Finish())) return kExitProblems;
+  }
+  encode_seconds += std::chrono::duration<double>(Clock::now() - finishing).count();
+  if (args.Has("--frames")) std::printf("wrote %d frames to %s\n", frame_count, folder.c_str());
+  if (args.Has("--gif")) {
+    std::printf("wrote %s (GIF, %dx%d, %d frames at %d fps, %.3f s spelled at speed %.2fx)\n",
+                args.Get("--gif").c_str(), size.width, size.height, frame_count, fps,
+                timeline.Duration(), speed);
+  }
+  if (args.Has("--video")) {
+    const std::string& path = args.Get("--video");
+    std::printf("wrote %s (%s, %dx%d, %d frames at %d fps, %.3f s spelled at speed %.2fx)\n",
+                path.c_str(), gl::VideoCodecName(*gl::VideoCodecFor(path)), size.width, size.height,
+                writers.back().second, fps, timeline.Duration(), speed);
+  }
+  // Frames a second of each stage, as if it ran alone.
+  std::printf("rendered %d frames: drawing %.1f frames/s, writing %.1f frames/s\n", rendered,
+              rendered / std::max(render_seconds, 1e-9), rendered / std::max(encode_seconds, 1e-9));
   return kExitOk;
 }
 

@@ -51,6 +51,8 @@ Options:
   --hand-map FILE     how its joints sit on the model (docs/file-formats.md)
   --fullscreen        start in full screen
   --size WxH          window size (default 1280x800)
+  --samples N         multisampling: 0 (off), 2, 4, 8 (default) or 16 samples a
+                      pixel; 0 draws faster on a machine without a GPU
   --frames N          run N frames (at a fixed 1/60 s each), then exit
   --screenshot FILE   with --frames: save the last frame as a PNG
   --data DIR          folder holding alphabets/ and assets/
@@ -249,7 +251,7 @@ int Run(int argc, char** argv) {
   Args args;
   if (!ParseArgs(argc, argv, 1,
                  {"--alphabet", "--data", "--file", "--text", "--speed", "--view", "--size",
-                  "--frames", "--screenshot", "--mesh", "--hand", "--hand-map"},
+                  "--frames", "--screenshot", "--mesh", "--hand", "--hand-map", "--samples"},
                  {"--left", "--fullscreen"}, &args)) {
     return kExitUsage;
   }
@@ -270,7 +272,11 @@ int Run(int argc, char** argv) {
     return kExitUsage;
   }
   app::HandMeshChoice hand_mesh;
-  if (!app::HandMeshOptions(args, &hand_mesh, kProgram)) return kExitUsage;
+  int samples = app::kDefaultSamples;
+  if (!app::HandMeshOptions(args, &hand_mesh, kProgram) ||
+      !app::SamplesOption(args, &samples, kProgram)) {
+    return kExitUsage;
+  }
   App app;
   if (view) SetView(app, *view);
 
@@ -285,7 +291,7 @@ int Run(int argc, char** argv) {
   app.segments = hand->segments_drawn;
   app.has_skin = hand->skin.has_value();
 
-  app.window = app::OpenGlWindow("dactyl-play", width, height, "Dactyl");
+  app.window = app::OpenGlWindow("dactyl-play", width, height, "Dactyl", samples);
   if (app.window == nullptr) return kExitProblems;
   glfwSwapInterval(frames_limit > 0 ? 0 : 1);
 

@@ -23,10 +23,6 @@ constexpr float kForearmCapsuleSide = 0.2f;
 
 float Clamp01(float v) { return v < 0 ? 0 : v > 1 ? 1 : v; }
 
-Vec3 Cross(Vec3 a, Vec3 b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-
 bool IsFingerBase(const HandModel& model, int node, int palm) {
   const HandNode& n = model.nodes()[node];
   return n.parent == palm && n.name.rfind("thumb", 0) != 0;

@@ -23,10 +23,6 @@ constexpr float kNearSkin = 0.003f;
 // The hash grid's cell (m).
 constexpr float kCell = 0.004f;
 
-Vec3 Cross(Vec3 a, Vec3 b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-float Length(Vec3 a) { return std::sqrt(Dot(a, a)); }
 Vec3 Normalized(Vec3 a) {
   const float l = Length(a);
   return l > 0 ? a * (1 / l) : Vec3{0, 1, 0};

@@ -19,8 +19,6 @@ namespace {
 using internal::NeedsRefinement;
 using internal::RefinedEighths;
 
-float Length(Vec3 v) { return std::sqrt(Dot(v, v)); }
-
 bool IsAncestorOrSelf(const HandModel& model, int ancestor, int node) {
   for (int n = node; n >= 0; n = model.nodes()[n].parent) {
     if (n == ancestor) return true;

@@ -2,13 +2,13 @@
 #include "dactyl/gl/gif_writer.h"
 
 #include <gif_lib.h>
-#include <stdlib.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <vector>
+
+#include "dactyl/io/platform.h"
 
 namespace dactyl::gl {
 namespace {
@@ -32,7 +32,10 @@ struct GifWriter::State {
 
   Problems Error(const std::string& what, int code) const {
     Problems p;
-    p.AddError(path, 0, what + ": " + GifErrorString(code));
+    // giflib's "Write failed (disk full?)" guesses; the system's error says.
+    const bool write = code == E_GIF_ERR_WRITE_FAILED || code == E_GIF_ERR_DISK_IS_FULL;
+    const char* why = write && errno != 0 ? std::strerror(errno) : GifErrorString(code);
+    p.AddError(path, 0, what + ": " + why);
     return p;
   }
 
@@ -60,7 +63,7 @@ GifWriter::~GifWriter() {
   if (state_ && state_->gif != nullptr) {
     int error = 0;
     EGifCloseFile(state_->gif, &error);
-    unlink(state_->temp_path.c_str());
+    RemoveFile(state_->temp_path);
   }
 }
 
@@ -70,21 +73,16 @@ Problems GifWriter::Open(const std::string& path, int width, int height, int del
   state_->width = width;
   state_->height = height;
   state_->delay_cs = delay_cs;
-  std::vector<char> name(path.begin(), path.end());
-  const char suffix[] = ".tmp.XXXXXX";
-  name.insert(name.end(), suffix, suffix + sizeof suffix);
-  const int fd = mkstemp(name.data());
+  const int fd = CreateTempFileBeside(path, &state_->temp_path);
   if (fd < 0) {
     Problems p;
     p.AddError(path, 0, std::string("cannot write: ") + std::strerror(errno));
     return p;
   }
-  state_->temp_path = name.data();
   int error = 0;
-  fchmod(fd, 0644);
   state_->gif = EGifOpenFileHandle(fd, &error);
   if (state_->gif == nullptr) {
-    unlink(state_->temp_path.c_str());
+    RemoveFile(state_->temp_path);
     return state_->Error("cannot start the GIF", error);
   }
   EGifSetGifVersion(state_->gif, true);
@@ -165,13 +163,13 @@ Problems GifWriter::Finish() {
   const int result = EGifCloseFile(s.gif, &error);
   s.gif = nullptr;
   if (result == GIF_ERROR) {
-    unlink(s.temp_path.c_str());
+    RemoveFile(s.temp_path);
     return s.Error("cannot finish the GIF", error);
   }
-  if (std::rename(s.temp_path.c_str(), s.path.c_str()) != 0) {
+  if (!RenameReplacing(s.temp_path, s.path)) {
     Problems p;
     p.AddError(s.path, 0, std::string("cannot replace: ") + std::strerror(errno));
-    unlink(s.temp_path.c_str());
+    RemoveFile(s.temp_path);
     return p;
   }
   return {};

@@ -10,6 +10,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "dactyl/model/forward_kinematics.h"
+#include "dactyl/model/skin_folds.h"
 
 #include "shader.h"
 
@@ -363,9 +364,12 @@ Problems HandRenderer::InitSkin(const HandModel& model, const Skin& skin) {
       out.joints[k] = skin.joint_indices[v][k];
     }
   }
-  skin_.index_count = static_cast<int>(skin.mesh.indices.size());
+  // The triangles that may fold first, drawn double-sided; the rest culled.
+  const SkinFaceOrder faces = OrderSkinFaces(skin, model);
+  skin_.index_count = static_cast<int>(faces.indices.size());
+  skin_double_sided_indices_ = 3 * faces.double_sided_triangles;
   UploadBuffers(&skin_.vao, &skin_.vbo, &skin_.ibo, vertices.data(),
-                vertices.size() * sizeof(SkinVertex), skin.mesh.indices);
+                vertices.size() * sizeof(SkinVertex), faces.indices);
   const auto offset = [](size_t bytes) { return reinterpret_cast<void*>(bytes); };
   constexpr GLsizei kStride = sizeof(SkinVertex);
   glEnableVertexAttribArray(0);
@@ -443,11 +447,8 @@ void HandRenderer::DrawInto(const Transform* nodes, const Camera& camera, int x,
 
   if (skinned_ && !options.segments) {
     SetShading(skinned_program_, view_projection, eye, key, fill, options.opacity);
-    // Where a bent joint folds the skin, its triangles turn their backs:
-    // drawn too (with their normals turned toward the eye), they close
-    // the fold instead of leaving a hole. A ghost keeps culling: one layer.
-    if (!ghost) glDisable(GL_CULL_FACE);
-    DrawSkin(nodes, mirror);
+    // A ghost culls every back face: one layer.
+    DrawSkin(nodes, mirror, ghost ? SkinCulling::kAll : options.skin_culling);
     glEnable(GL_CULL_FACE);
   } else {
     SetShading(skin_program_, view_projection, eye, key, fill, options.opacity);
@@ -495,7 +496,7 @@ void HandRenderer::DrawSegments(const Transform* nodes, const glm::mat4& mirror)
   }
 }
 
-void HandRenderer::DrawSkin(const Transform* nodes, const glm::mat4& mirror) {
+void HandRenderer::DrawSkin(const Transform* nodes, const glm::mat4& mirror, SkinCulling culling) {
   PoseSkinJoints(skin_joints_, rest_nodes_.data(), nodes, joint_transforms_.data());
   const int n = skin_joints_.joint_count();
   for (int j = 0; j < n; ++j) {
@@ -516,7 +517,21 @@ void HandRenderer::DrawSkin(const Transform* nodes, const glm::mat4& mirror) {
                      glm::value_ptr(normal_matrix));
   if (skin_.index_count == 0) return;
   glBindVertexArray(skin_.vao);
-  glDrawElements(GL_TRIANGLES, skin_.index_count, GL_UNSIGNED_INT, nullptr);
+  // Where bent joints fold the skin, its triangles turn their backs: drawn
+  // (with their normals turned toward the eye) they close the fold instead
+  // of leaving a hole. Elsewhere the closed skin shows only front faces.
+  const int double_sided = culling == SkinCulling::kNone  ? skin_.index_count
+                           : culling == SkinCulling::kAll ? 0
+                                                          : skin_double_sided_indices_;
+  if (double_sided > 0) {
+    glDisable(GL_CULL_FACE);
+    glDrawElements(GL_TRIANGLES, double_sided, GL_UNSIGNED_INT, nullptr);
+  }
+  if (double_sided < skin_.index_count) {
+    glEnable(GL_CULL_FACE);
+    glDrawElements(GL_TRIANGLES, skin_.index_count - double_sided, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(double_sided * sizeof(uint32_t)));
+  }
 }
 
 void HandRenderer::DrawOverlay(const Transform* nodes, const glm::mat4& view_projection,

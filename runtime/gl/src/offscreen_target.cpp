@@ -6,6 +6,21 @@
 #include <algorithm>
 
 namespace dactyl::gl {
+namespace {
+
+// A framebuffer of one RGBA8 colour buffer, one sample a pixel, bound for
+// drawing (the resolve target of a multisampled one). True when complete.
+bool MakeColorFramebuffer(int width, int height, GLuint* fbo, GLuint* color) {
+  glGenFramebuffers(1, fbo);
+  glGenRenderbuffers(1, color);
+  glBindRenderbuffer(GL_RENDERBUFFER, *color);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, *fbo);
+  glFramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, *color);
+  return glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
+}  // namespace
 
 OffscreenTarget::~OffscreenTarget() { Release(); }
 
@@ -37,13 +52,7 @@ Problems OffscreenTarget::Create(int width, int height, int samples) {
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
   bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-  glGenFramebuffers(1, &resolve_fbo_);
-  glGenRenderbuffers(1, &resolve_color_);
-  glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color_);
-  ok = ok && glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  ok = MakeColorFramebuffer(width, height, &resolve_fbo_, &resolve_color_) && ok;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   Problems problems;
   if (!ok) problems.AddError("", 0, "the offscreen framebuffer is incomplete");
@@ -81,10 +90,26 @@ void ReadFramebuffer(int width, int height, Image* image) {
 }
 
 Problems SaveBackBufferPng(int width, int height, const std::string& path) {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glReadBuffer(GL_BACK);
+  GLint sample_buffers = 0;
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &sample_buffers);
   Image image;
+  if (sample_buffers == 0) {
+    ReadFramebuffer(width, height, &image);
+    return WritePng(path, image);
+  }
+  // A multisampled back buffer read as it is gives one sample a pixel
+  // (Mesa): hard edges, not the picture the swap shows. A blit resolves
+  // the samples into a plain framebuffer, which is read.
+  GLuint fbo = 0, color = 0;
+  MakeColorFramebuffer(width, height, &fbo, &color);
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
   ReadFramebuffer(width, height, &image);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &fbo);
+  glDeleteRenderbuffers(1, &color);
   return WritePng(path, image);
 }
 

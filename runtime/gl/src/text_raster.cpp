@@ -2,13 +2,13 @@
 #include "dactyl/gl/text_raster.h"
 
 #include <stb_truetype.h>
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "dactyl/io/file_util.h"
+#include "dactyl/io/platform.h"
 
 namespace dactyl::gl {
 namespace {
@@ -140,8 +140,7 @@ std::string FindDefaultFont(const std::string& data_dir) {
       "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
   };
   for (const std::string& path : candidates) {
-    struct stat st;
-    if (stat(path.c_str(), &st) == 0) return path;
+    if (StatPath(path).exists) return path;
   }
   return "";
 }

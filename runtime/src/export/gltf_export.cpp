@@ -80,8 +80,8 @@ GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
   std::vector<Transform> world(n);
   Phase pose;
   TimelineSampler sampler(timeline);
-  for (float t : times) {
-    sampler.Sample(t, &pose);
+  for (size_t s = 0; s < samples; ++s) {
+    sampler.Sample(times[s], &pose);
     ComputeForwardKinematics(model, pose, world.data(), n);
     for (int i = 0; i < n; ++i) {
       const int parent = model.nodes()[i].parent;
@@ -89,6 +89,11 @@ GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
       AppendRotation(mirror_quat(ToQuat(local)), &rotations[i]);
       const Vec3 tr = mirror_vec(local.t);
       translations[i].insert(translations[i].end(), {tr.x, tr.y, tr.z});
+    }
+    if ((s % 256 == 255 || s + 1 == samples) &&
+        !ReportProgress(options.progress, static_cast<int64_t>(s + 1),
+                        static_cast<int64_t>(samples))) {
+      return {};
     }
   }
 
@@ -130,9 +135,11 @@ GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
     if (Varies(translations[i], 3)) add_channel(i, "translation", translations[i], 3, "VEC3");
   }
   animation["extras"] = gltf::SpellingExtras(timeline, text, options.left);
-  if (!animation["channels"].empty()) gltf["animations"] = json::array({animation});
-
   GltfAsset asset;
+  if (!animation["channels"].empty()) {
+    gltf["animations"] = json::array({animation});
+    asset.animations = 1;
+  }
   asset.bin = buffer.Take();
   gltf["buffers"] = json::array({{{"byteLength", asset.bin.size()}}});
   asset.json = gltf.dump();

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // BuildSkinnedGltf: the hand as one skinned mesh and an armature
-// (dactyl/export/gltf_export.h).
+// (dactyl/export/gltf_export.h), built with gltf::SkinnedRig.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,20 +12,12 @@
 #include "dactyl/model/forward_kinematics.h"
 #include "dactyl/motion/sample.h"
 #include "export/gltf_builder.h"
+#include "export/gltf_skinned_rig.h"
 
 namespace dactyl {
 namespace {
 
 using nlohmann::json;
-
-// S T S with S = diag(-1, 1, 1): the placement x -> -x, still a rotation
-// (no negative scale).
-Transform Mirrored(const Transform& t) {
-  return {{t.x.x, -t.x.y, -t.x.z},
-          {-t.y.x, t.y.y, t.y.z},
-          {-t.z.x, t.z.y, t.z.z},
-          {-t.t.x, t.t.y, t.t.z}};
-}
 
 // The column-major 4x4 matrix of `t`.
 void AppendMatrix(const Transform& t, std::vector<float>* out) {
@@ -79,25 +71,27 @@ void NormalizedInfluences(const std::array<uint8_t, kMaxSkinInfluences>& joints,
   out_weights[used - 1] = rest;
 }
 
+// Joint j's placement local to its parent joint's (the root joint's parent
+// is the root node, at the origin).
+Transform LocalToParent(const Skin& skin, const std::vector<Transform>& placed, int j) {
+  const int parent = skin.joints[j].parent;
+  return parent < 0 ? placed[j] : gltf::Local(placed[parent], placed[j]);
+}
+
 }  // namespace
 
-GltfAsset BuildSkinnedGltf(const HandModel& model, const Skin& skin, const Timeline& timeline,
-                           const std::string& text, const GltfOptions& options) {
-  const int n = model.node_count();
+namespace gltf {
+
+SkinnedRig::SkinnedRig(const HandModel& model, const Skin& skin, const GltfOptions& options)
+    : model_(model),
+      skin_(skin),
+      options_(options),
+      gltf_(NewAsset(!skin.colors.empty())),
+      buffer_(&gltf_) {
   const int joints = skin.joint_count();
   const int vertices = skin.vertex_count();
   const bool left = options.left;
   auto mirror_vec = [&](Vec3 v) { return left ? Vec3{-v.x, v.y, v.z} : v; };
-  auto mirror = [&](const Transform& t) { return left ? Mirrored(t) : t; };
-  // A joint's placement local to its parent joint (the root joint's parent
-  // is the root node, at the origin).
-  auto local_of = [&](const std::vector<Transform>& placed, int j) {
-    const int parent = skin.joints[j].parent;
-    return parent < 0 ? placed[j] : gltf::Local(placed[parent], placed[j]);
-  };
-
-  json gltf = gltf::NewAsset(!skin.colors.empty());
-  gltf::BufferBuilder buffer(&gltf);
 
   // The mesh, in the bind pose.
   std::vector<float> positions, normals, weights, colors;
@@ -128,24 +122,21 @@ GltfAsset BuildSkinnedGltf(const HandModel& model, const Skin& skin, const Timel
     for (size_t t = 0; t + 2 < indices.size(); t += 3) std::swap(indices[t + 1], indices[t + 2]);
   }
   std::vector<float> lo, hi;
-  gltf::Bounds(positions.data(), vertices, 3, &lo, &hi);
+  Bounds(positions.data(), vertices, 3, &lo, &hi);
   json attributes;
   attributes["POSITION"] =
-      buffer.Add(positions.data(), vertices, 3, "VEC3", gltf::kFloat, gltf::kArrayBuffer, &lo, &hi);
-  attributes["NORMAL"] =
-      buffer.Add(normals.data(), vertices, 3, "VEC3", gltf::kFloat, gltf::kArrayBuffer);
+      buffer_.Add(positions.data(), vertices, 3, "VEC3", kFloat, kArrayBuffer, &lo, &hi);
+  attributes["NORMAL"] = buffer_.Add(normals.data(), vertices, 3, "VEC3", kFloat, kArrayBuffer);
   if (!colors.empty()) {
-    attributes["COLOR_0"] =
-        buffer.Add(colors.data(), vertices, 3, "VEC3", gltf::kFloat, gltf::kArrayBuffer);
+    attributes["COLOR_0"] = buffer_.Add(colors.data(), vertices, 3, "VEC3", kFloat, kArrayBuffer);
   }
   // The skin's joint indices are bytes (at most kMaxSkinJoints joints).
-  attributes["JOINTS_0"] = buffer.Add(joint_indices.data(), vertices, 4, "VEC4",
-                                      gltf::kUnsignedByte, gltf::kArrayBuffer);
-  attributes["WEIGHTS_0"] =
-      buffer.Add(weights.data(), vertices, 4, "VEC4", gltf::kFloat, gltf::kArrayBuffer);
-  const int index_accessor = buffer.Add(indices.data(), indices.size(), 1, "SCALAR",
-                                        gltf::kUnsignedInt, gltf::kElementArrayBuffer);
-  gltf["meshes"] = json::array(
+  attributes["JOINTS_0"] =
+      buffer_.Add(joint_indices.data(), vertices, 4, "VEC4", kUnsignedByte, kArrayBuffer);
+  attributes["WEIGHTS_0"] = buffer_.Add(weights.data(), vertices, 4, "VEC4", kFloat, kArrayBuffer);
+  const int index_accessor =
+      buffer_.Add(indices.data(), indices.size(), 1, "SCALAR", kUnsignedInt, kElementArrayBuffer);
+  gltf_["meshes"] = json::array(
       {{{"name", "skin"},
         {"primitives",
          {{{"attributes", attributes}, {"indices", index_accessor}, {"material", 0}}}}}});
@@ -153,95 +144,150 @@ GltfAsset BuildSkinnedGltf(const HandModel& model, const Skin& skin, const Timel
   // The joints in the bind pose: their nodes' rest transforms and the
   // inverse bind matrices.
   std::vector<Transform> bind(joints);
-  for (int j = 0; j < joints; ++j) bind[j] = mirror(skin.joints[j].bind);
+  for (int j = 0; j < joints; ++j)
+    bind[j] = left ? MirroredX(skin.joints[j].bind) : skin.joints[j].bind;
   std::vector<float> inverse_binds;
   for (int j = 0; j < joints; ++j) AppendMatrix(Inverse(bind[j]), &inverse_binds);
-  const int ibm = buffer.Add(inverse_binds.data(), joints, 16, "MAT4", gltf::kFloat, 0);
+  const int ibm = buffer_.Add(inverse_binds.data(), joints, 16, "MAT4", kFloat, 0);
 
   // Node 0 the root, 1 + j joint j, then the mesh's node.
   const int mesh_node = joints + 1;
-  gltf["nodes"] = json::array({{{"name", options.name}}});
-  std::vector<gltf::Quat> bind_rotation(joints);
-  std::vector<Vec3> bind_translation(joints);
+  gltf_["nodes"] = json::array({{{"name", options.name}}});
+  bind_rotation_.resize(joints);
+  bind_translation_.resize(joints);
   for (int j = 0; j < joints; ++j) {
-    const Transform local = local_of(bind, j);
-    const gltf::Quat q = gltf::ToQuat(local);
-    bind_rotation[j] = q;
-    bind_translation[j] = local.t;
-    gltf["nodes"].push_back({{"name", skin.joints[j].name},
-                             {"rotation", {q.x, q.y, q.z, q.w}},
-                             {"translation", {local.t.x, local.t.y, local.t.z}}});
+    const Transform local = LocalToParent(skin, bind, j);
+    const Quat q = ToQuat(local);
+    bind_rotation_[j] = q;
+    bind_translation_[j] = local.t;
+    gltf_["nodes"].push_back({{"name", skin.joints[j].name},
+                              {"rotation", {q.x, q.y, q.z, q.w}},
+                              {"translation", {local.t.x, local.t.y, local.t.z}}});
     const int parent = skin.joints[j].parent;
-    gltf["nodes"][parent < 0 ? 0 : parent + 1]["children"].push_back(j + 1);
+    gltf_["nodes"][parent < 0 ? 0 : parent + 1]["children"].push_back(j + 1);
   }
-  gltf["nodes"].push_back({{"name", options.name + " skin"}, {"mesh", 0}, {"skin", 0}});
+  gltf_["nodes"].push_back({{"name", options.name + " skin"}, {"mesh", 0}, {"skin", 0}});
   json joint_nodes = json::array();
   for (int j = 0; j < joints; ++j) joint_nodes.push_back(j + 1);
-  gltf["skins"] = json::array({{{"name", options.name},
-                                {"inverseBindMatrices", ibm},
-                                {"skeleton", 0},
-                                {"joints", joint_nodes}}});
-  gltf["scenes"] = json::array({{{"name", options.name}, {"nodes", {0, mesh_node}}}});
+  gltf_["skins"] = json::array({{{"name", options.name},
+                                 {"inverseBindMatrices", ibm},
+                                 {"skeleton", 0},
+                                 {"joints", joint_nodes}}});
+  gltf_["scenes"] = json::array({{{"name", options.name}, {"nodes", {0, mesh_node}}}});
 
-  // The animation: every joint's local placement at every sample.
-  GltfAsset asset;
-  if (timeline.Duration() > 0) {
-    const std::vector<float> times = gltf::SampleTimes(timeline.Duration(), options.fps);
-    const size_t samples = times.size();
-    std::vector<std::vector<float>> rotations(joints), translations(joints);
-    std::vector<Transform> rest(n), now(n), transforms(joints), placed(joints);
-    ComputeForwardKinematics(model, Phase{}, rest.data(), n);
-    Phase pose;
-    TimelineSampler sampler(timeline);
-    for (float t : times) {
-      sampler.Sample(t, &pose);
-      ComputeForwardKinematics(model, pose, now.data(), n);
-      PoseSkinJoints(skin, rest.data(), now.data(), transforms.data());
-      for (int j = 0; j < joints; ++j) placed[j] = mirror(transforms[j] * skin.joints[j].bind);
-      for (int j = 0; j < joints; ++j) {
-        const Transform local = local_of(placed, j);
-        gltf::AppendRotation(gltf::ToQuat(local), &rotations[j]);
-        translations[j].insert(translations[j].end(), {local.t.x, local.t.y, local.t.z});
-      }
+  rest_.resize(model.node_count());
+  ComputeForwardKinematics(model, Phase{}, rest_.data(), model.node_count());
+}
+
+bool SkinnedRig::Sample(const Timeline& timeline, float from, float to, SkinnedClip* clip,
+                        const ProgressHook& progress) const {
+  const int n = model_.node_count();
+  const int joints = skin_.joint_count();
+  clip->times = SampleTimes(to - from, options_.fps);
+  const int64_t samples = static_cast<int64_t>(clip->times.size());
+  clip->rotations.assign(joints, {});
+  clip->translations.assign(joints, {});
+  for (int j = 0; j < joints; ++j) {
+    clip->rotations[j].reserve(4 * samples);
+    clip->translations[j].reserve(3 * samples);
+  }
+  std::vector<Transform> now(n), transforms(joints), placed(joints);
+  Phase pose;
+  TimelineSampler sampler(timeline);
+  for (int64_t s = 0; s < samples; ++s) {
+    // The last sample at `to` itself, not `from` plus the clip's length.
+    sampler.Sample(s + 1 == samples ? to : from + clip->times[s], &pose);
+    ComputeForwardKinematics(model_, pose, now.data(), n);
+    PoseSkinJoints(skin_, rest_.data(), now.data(), transforms.data());
+    for (int j = 0; j < joints; ++j) {
+      placed[j] = transforms[j] * skin_.joints[j].bind;
+      if (options_.left) placed[j] = MirroredX(placed[j]);
     }
+    for (int j = 0; j < joints; ++j) {
+      const Transform local = LocalToParent(skin_, placed, j);
+      AppendRotation(ToQuat(local), &clip->rotations[j]);
+      clip->translations[j].insert(clip->translations[j].end(), {local.t.x, local.t.y, local.t.z});
+    }
+    // Told every 256 samples and at the end: a text's sampling is long
+    // only when it has many.
+    if ((s % 256 == 255 || s + 1 == samples) && !ReportProgress(progress, s + 1, samples)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void SkinnedRig::AddAnimations(const std::vector<SkinnedClip>& clips) {
+  const int joints = skin_.joint_count();
+  // A channel for what leaves the bind pose in some clip (a micrometre of
+  // translation is float rounding, not motion).
+  std::vector<bool> turns(joints, false), moves(joints, false);
+  for (int j = 0; j < joints; ++j) {
+    const Quat& q = bind_rotation_[j];
+    const float rotation[4] = {q.x, q.y, q.z, q.w};
+    const Vec3& t = bind_translation_[j];
+    const float translation[3] = {t.x, t.y, t.z};
+    for (const SkinnedClip& clip : clips) {
+      turns[j] = turns[j] || DiffersFrom(clip.rotations[j], rotation, 4, 1e-7f);
+      moves[j] = moves[j] || DiffersFrom(clip.translations[j], translation, 3, 1e-6f);
+    }
+  }
+  if (std::find(turns.begin(), turns.end(), true) == turns.end() &&
+      std::find(moves.begin(), moves.end(), true) == moves.end()) {
+    return;
+  }
+  for (const SkinnedClip& clip : clips) {
+    const size_t samples = clip.times.size();
     json animation = {
-        {"name", "spelling"}, {"channels", json::array()}, {"samplers", json::array()}};
-    const std::vector<float> tmin{times.front()}, tmax{times.back()};
-    const int input = buffer.Add(times.data(), samples, 1, "SCALAR", gltf::kFloat, 0, &tmin, &tmax);
+        {"name", clip.name}, {"channels", json::array()}, {"samplers", json::array()}};
+    const std::vector<float> tmin{clip.times.front()}, tmax{clip.times.back()};
+    const int input = buffer_.Add(clip.times.data(), samples, 1, "SCALAR", kFloat, 0, &tmin, &tmax);
     auto add_channel = [&](int node, const char* path, const std::vector<float>& values,
                            int components, const char* type) {
-      const int output = buffer.Add(values.data(), samples, components, type, gltf::kFloat, 0);
+      const int output = buffer_.Add(values.data(), samples, components, type, kFloat, 0);
       animation["samplers"].push_back(
           {{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
       animation["channels"].push_back({{"sampler", animation["samplers"].size() - 1},
                                        {"target", {{"node", node}, {"path", path}}}});
     };
-    // A channel for what leaves the bind pose (a micrometre of translation
-    // is float rounding, not motion).
     for (int j = 0; j < joints; ++j) {
-      const gltf::Quat& q = bind_rotation[j];
-      const float rotation[4] = {q.x, q.y, q.z, q.w};
-      const float translation[3] = {bind_translation[j].x, bind_translation[j].y,
-                                    bind_translation[j].z};
-      if (DiffersFrom(rotations[j], rotation, 4, 1e-7f)) {
-        add_channel(j + 1, "rotation", rotations[j], 4, "VEC4");
-      }
-      if (DiffersFrom(translations[j], translation, 3, 1e-6f)) {
-        add_channel(j + 1, "translation", translations[j], 3, "VEC3");
-      }
+      if (turns[j]) add_channel(j + 1, "rotation", clip.rotations[j], 4, "VEC4");
+      if (moves[j]) add_channel(j + 1, "translation", clip.translations[j], 3, "VEC3");
     }
-    animation["extras"] = gltf::SpellingExtras(timeline, text, left);
-    if (!animation["channels"].empty()) gltf["animations"] = json::array({animation});
-    asset.samples = static_cast<int>(samples);
-    asset.duration = times.back();
+    animation["extras"] = clip.extras;
+    gltf_["animations"].push_back(animation);
+    samples_ += static_cast<int>(samples);
+    duration_ += clip.times.back();
+    ++animations_;
   }
+}
 
-  asset.bin = buffer.Take();
-  gltf["buffers"] = json::array({{{"byteLength", asset.bin.size()}}});
-  asset.json = gltf.dump();
-  asset.nodes = joints + 2;
-  asset.joints = joints;
+GltfAsset SkinnedRig::Finish() {
+  GltfAsset asset;
+  asset.bin = buffer_.Take();
+  gltf_["buffers"] = json::array({{{"byteLength", asset.bin.size()}}});
+  asset.json = gltf_.dump();
+  asset.nodes = skin_.joint_count() + 2;
+  asset.joints = skin_.joint_count();
+  asset.samples = samples_;
+  asset.duration = duration_;
+  asset.animations = animations_;
   return asset;
+}
+
+}  // namespace gltf
+
+GltfAsset BuildSkinnedGltf(const HandModel& model, const Skin& skin, const Timeline& timeline,
+                           const std::string& text, const GltfOptions& options) {
+  gltf::SkinnedRig rig(model, skin, options);
+  if (timeline.Duration() > 0) {
+    gltf::SkinnedClip clip;
+    clip.name = "spelling";
+    if (!rig.Sample(timeline, 0, timeline.Duration(), &clip, options.progress)) return {};
+    clip.extras = gltf::SpellingExtras(timeline, text, options.left);
+    rig.AddAnimations({clip});
+  }
+  return rig.Finish();
 }
 
 }  // namespace dactyl

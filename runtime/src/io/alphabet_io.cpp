@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/io/alphabet_io.h"
 
-#include <sys/stat.h>
-
 #include <cerrno>
 #include <cstring>
 #include <map>
@@ -10,6 +8,7 @@
 
 #include "dactyl/io/file_util.h"
 #include "dactyl/io/gesture_io.h"
+#include "dactyl/io/platform.h"
 #include "dactyl/io/release_table_io.h"
 #include "dactyl/motion/speller.h"
 #include "io/json_util.h"
@@ -225,10 +224,7 @@ bool ReadString(const json& manifest, const char* key, const std::string& path,
   return true;
 }
 
-bool IsDirectory(const std::string& path) {
-  struct stat st;
-  return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
+bool IsDirectory(const std::string& path) { return StatPath(path).is_folder; }
 
 }  // namespace
 
@@ -566,7 +562,7 @@ Problems SaveAlphabetReleaseTable(const std::string& dir, const Alphabet& alphab
 Problems SaveAlphabet(const std::string& dir, const Alphabet& alphabet, SaveReport* report) {
   Problems problems = CheckFileRoles(alphabet, dir);
   if (problems.HasErrors()) return problems;
-  if (!IsDirectory(dir) && mkdir(dir.c_str(), 0755) != 0) {
+  if (!IsDirectory(dir) && !MakeFolder(dir)) {
     problems.AddError(dir, 0, std::string("cannot create folder: ") + std::strerror(errno));
     return problems;
   }

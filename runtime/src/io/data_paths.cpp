@@ -1,13 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/io/data_paths.h"
 
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cstdlib>
-
 #include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/file_util.h"
+#include "dactyl/io/platform.h"
 
 #ifndef DACTYL_SOURCE_DATA_DIR
 #define DACTYL_SOURCE_DATA_DIR ""
@@ -16,31 +12,25 @@
 namespace dactyl {
 namespace {
 
-bool Exists(const std::string& path) {
-  struct stat st;
-  return stat(path.c_str(), &st) == 0;
-}
+bool Exists(const std::string& path) { return StatPath(path).exists; }
 
 bool HoldsData(const std::string& dir) {
   return !dir.empty() && Exists(JoinPath(dir, "alphabets")) && Exists(JoinPath(dir, "assets"));
-}
-
-std::string ExecutableDir() {
-  char buffer[4096];
-  const ssize_t n = readlink("/proc/self/exe", buffer, sizeof buffer - 1);
-  if (n <= 0) return "";
-  std::string path(buffer, static_cast<size_t>(n));
-  const size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? "" : path.substr(0, slash);
 }
 
 }  // namespace
 
 std::string FindDataDir(const std::string& explicit_dir) {
   if (!explicit_dir.empty()) return explicit_dir;
-  if (const char* env = std::getenv("DACTYL_DATA"); env && *env) return env;
+  if (std::string env = EnvironmentVariable("DACTYL_DATA"); !env.empty()) return env;
+  // The program's real file (symbolic links resolved: /proc/self/exe,
+  // GetModuleFileNameW), so a tree copied or moved anywhere still finds
+  // its data.
   const std::string exe_dir = ExecutableDir();
   if (!exe_dir.empty()) {
+    // A zip-style tree: alphabets/ and assets/ beside the program.
+    if (HoldsData(exe_dir)) return exe_dir;
+    // An installed prefix: <prefix>/bin/dactyl, <prefix>/share/dactyl.
     const std::string installed = exe_dir + "/../share/dactyl";
     if (HoldsData(installed)) return installed;
   }

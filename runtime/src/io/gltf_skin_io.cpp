@@ -409,7 +409,20 @@ bool SortJoints(Skin* skin, std::string* cycle, std::string* start_name) {
   return true;
 }
 
+// A left rig seen in the mirror x -> -x: a right hand, its triangles wound
+// the other way so that they still face out, its joints' frames still
+// rotations (MirroredX).
+void Mirror(Skin* skin) {
+  for (Vec3& p : skin->mesh.positions) p.x = -p.x;
+  for (Vec3& n : skin->mesh.normals) n.x = -n.x;
+  for (size_t i = 0; i + 2 < skin->mesh.indices.size(); i += 3) {
+    std::swap(skin->mesh.indices[i + 1], skin->mesh.indices[i + 2]);
+  }
+  for (SkinJoint& j : skin->joints) j.bind = MirroredX(j.bind);
+}
+
 void Place(const HandMap& map, Skin* skin) {
+  if (map.mirror) Mirror(skin);
   const Transform& r = map.placement;
   for (Vec3& p : skin->mesh.positions) p = r.Apply(p * map.scale);
   for (Vec3& n : skin->mesh.normals) n = r.Rotate(n);

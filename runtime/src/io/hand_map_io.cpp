@@ -61,7 +61,8 @@ bool ParsePlacement(const json& p, const internal::JsonLines& lines, const std::
     problems->AddError(path, line, "'placement' must be an object");
     return false;
   }
-  WarnUnknownKeys(p, {"rotate_deg", "translate", "scale"}, path, line, "placement: ", problems);
+  WarnUnknownKeys(p, {"mirror", "rotate_deg", "translate", "scale"}, path, line,
+                  "placement: ", problems);
   Vec3 rotate, translate;
   double scale = 1;
   bool ok = true;
@@ -80,6 +81,15 @@ bool ParsePlacement(const json& p, const internal::JsonLines& lines, const std::
     problems->AddError(path, lines.Of("scale"),
                        "placement: 'scale' must be a number above 0 (at most 1000)");
     ok = false;
+  }
+  if (p.contains("mirror")) {
+    if (p["mirror"].is_boolean()) {
+      map->mirror = p["mirror"].get<bool>();
+    } else {
+      problems->AddError(path, lines.Of("mirror"),
+                         "placement: 'mirror' must be true (a left hand) or false");
+      ok = false;
+    }
   }
   map->placement = EulerXyzDeg(rotate);
   map->placement.t = translate;
@@ -167,6 +177,11 @@ static Result<HandMap> ParseHandMapUnguarded(std::string_view text_view, const s
     return result;
   }
   for (const auto& [name, entry] : j["joints"].items()) {
+    if (name.empty()) {  // Found by the hand_map fuzzer: "" was taken as a joint.
+      problems.AddError(path, lines.Of("joints"), "a joint's name must not be empty");
+      ok = false;
+      continue;
+    }
     HandMapJoint joint;
     // The file's other keys are found by name too: a joint named like one
     // of them ("node", "scale") is not told apart, so is not called twice.

@@ -204,11 +204,6 @@ void CollectTriangles(const std::vector<tinyobj::shape_t>& shapes, const ObjStat
   }
 }
 
-Vec3 Cross(Vec3 a, Vec3 b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-float Length(Vec3 a) { return std::hypot(a.x, a.y, a.z); }
-
 // Hash of a few floats by their bits; -0 is made +0 first so that it merges
 // with 0.
 template <size_t N>

@@ -1,14 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "dactyl/io/reference_images_io.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <set>
 
+#include "dactyl/io/platform.h"
 #include "io/json_util.h"
 #include "io/number_format.h"
 
@@ -209,11 +208,11 @@ std::string ReferenceImagePath(const std::string& dir, const std::string& image)
 
 std::string ReferenceImageFileProblem(const std::string& dir, const std::string& image) {
   const std::string path = ReferenceImagePath(dir, image);
-  struct stat st;
-  if (stat(path.c_str(), &st) != 0) return "image '" + image + "' not found";
-  if (!S_ISREG(st.st_mode)) return "image '" + image + "' is not a file";
+  const PathInfo info = StatPath(path);
+  if (!info.exists) return "image '" + image + "' not found";
+  if (!info.is_file) return "image '" + image + "' is not a file";
   unsigned char head[8] = {};
-  FILE* f = std::fopen(path.c_str(), "rb");
+  FILE* f = OpenFile(path, "rb");
   if (f == nullptr) return "image '" + image + "' cannot be read";
   const size_t n = std::fread(head, 1, sizeof head, f);
   std::fclose(f);
@@ -227,12 +226,13 @@ std::string ReferenceImageFileProblem(const std::string& dir, const std::string&
 std::string ReferenceImageRelativePath(const std::string& dir, const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  const fs::path image = fs::absolute(path, ec).lexically_normal();
+  // UTF-8 in and out (u8path), whatever the system's narrow encoding.
+  const fs::path image = fs::absolute(fs::u8path(path), ec).lexically_normal();
   if (ec) return path;
-  const fs::path folder = fs::absolute(dir, ec).lexically_normal();
-  if (ec) return image.generic_string();
+  const fs::path folder = fs::absolute(fs::u8path(dir), ec).lexically_normal();
+  if (ec) return image.generic_u8string();
   const fs::path relative = image.lexically_relative(folder);
-  return relative.empty() ? image.generic_string() : relative.generic_string();
+  return relative.empty() ? image.generic_u8string() : relative.generic_u8string();
 }
 
 }  // namespace dactyl

@@ -14,8 +14,6 @@ namespace {
 constexpr int kMaxIterations = 60;
 constexpr float kStep = 0.25f;  // Degrees, for the numeric Jacobian.
 
-float Length(Vec3 v) { return std::sqrt(Dot(v, v)); }
-
 // Every DOF the fit moves: all but the hand's place.
 std::vector<int> FreeDofs() {
   std::vector<int> dofs;

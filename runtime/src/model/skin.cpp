@@ -50,10 +50,6 @@ void MatrixToQuat(const Transform& m, float* q) {
   }
 }
 
-Vec3 Cross(Vec3 a, Vec3 b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-
 // v rotated by the unit quaternion q.
 Vec3 RotateByQuat(const float* q, Vec3 v) {
   const Vec3 u{q[1], q[2], q[3]};

@@ -162,5 +162,21 @@ TEST(GlbLengthTest, TheLengthFieldsNeverWrapAround) {
   EXPECT_EQ(GlbLength(1ull << 31, 1ull << 31), 0u);
 }
 
+TEST_F(GltfExportTest, ProgressCountsTheSamplesAndCanStop) {
+  GltfOptions options;
+  int64_t last = 0, total = 0;
+  options.progress = [&](int64_t done, int64_t all) {
+    last = done;
+    total = all;
+    return true;
+  };
+  const GltfAsset asset = Export("Hello, World", options);
+  EXPECT_EQ(asset.animations, 1);
+  EXPECT_EQ(total, asset.samples);
+  EXPECT_EQ(last, total);
+  options.progress = [](int64_t, int64_t) { return false; };
+  EXPECT_TRUE(Export("Hello, World", options).json.empty());
+}
+
 }  // namespace
 }  // namespace dactyl

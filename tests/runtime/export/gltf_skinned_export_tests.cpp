@@ -14,6 +14,7 @@
 #include "dactyl/motion/sample.h"
 #include "dactyl/motion/speller.h"
 #include "gltf_accessor.h"
+#include "skinned_export_fixture.h"
 #include "test_util.h"
 
 namespace dactyl {
@@ -21,32 +22,14 @@ namespace {
 
 using nlohmann::json;
 
-// The rigid transform of quaternion (x, y, z, w) and translation t.
-Transform FromTrs(const float* q, const float* t) {
-  const float x = q[0], y = q[1], z = q[2], w = q[3];
-  return {{1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w)},
-          {2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w)},
-          {2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y)},
-          {t[0], t[1], t[2]}};
-}
-
 void ExpectNear(Vec3 a, Vec3 b, float tolerance, const std::string& what) {
   EXPECT_NEAR(a.x, b.x, tolerance) << what;
   EXPECT_NEAR(a.y, b.y, tolerance) << what;
   EXPECT_NEAR(a.z, b.z, tolerance) << what;
 }
 
-class GltfSkinnedExportTest : public ::testing::Test {
+class GltfSkinnedExportTest : public testing::SkinnedExportFixture {
  protected:
-  void SetUp() override {
-    model_ = testing::LoadBundledHand();
-    const std::vector<Mesh> meshes =
-        *LoadHandMeshes(model_, testing::SourcePath("assets/hand/hand.json")).value;
-    rest_.resize(model_.node_count());
-    ComputeForwardKinematics(model_, Phase{}, rest_.data(), model_.node_count());
-    skin_ = SkinFromSegments(model_, meshes, rest_.data());
-    alphabet_ = *LoadAlphabet(testing::SourcePath("alphabets/international")).value;
-  }
   GltfAsset Export(const std::string& text, GltfOptions options = {}) {
     timeline_ = Spell(text, alphabet_).timeline;
     return BuildSkinnedGltf(model_, skin_, timeline_, text, options);
@@ -57,50 +40,19 @@ class GltfSkinnedExportTest : public ::testing::Test {
   // The joints' model-space placements from the exported nodes: their
   // default TRS, or the animation's values at sample `sample` (-1: none).
   std::vector<Transform> Placements(const json& g, const GltfAsset& asset, int sample) const {
-    std::vector<Transform> world(skin_.joint_count());
-    for (int j = 0; j < skin_.joint_count(); ++j) {
-      const json& node = g["nodes"][j + 1];
-      float q[4], t[3];
-      for (int c = 0; c < 4; ++c) q[c] = node["rotation"][c];
-      for (int c = 0; c < 3; ++c) t[c] = node["translation"][c];
-      if (sample >= 0) {
-        const json& anim = g["animations"][0];
-        for (const json& ch : anim["channels"]) {
-          if (ch["target"]["node"] != j + 1) continue;
-          const int out = anim["samplers"][ch["sampler"].get<int>()]["output"];
-          if (ch["target"]["path"] == "rotation") {
-            for (int c = 0; c < 4; ++c) q[c] = At(g, asset, out, sample, c, 4);
-          } else {
-            for (int c = 0; c < 3; ++c) t[c] = At(g, asset, out, sample, c, 3);
-          }
-        }
-      }
-      const Transform local = FromTrs(q, t);
-      const int parent = skin_.joints[j].parent;
-      world[j] = parent < 0 ? local : world[parent] * local;
-    }
-    return world;
+    return testing::JointPlacements(g, asset, skin_, 0, sample);
   }
   // Joint j's placement at time t by PoseSkinJoints.
   std::vector<Transform> Reference(float t) const {
     Phase pose;
     SampleTimeline(timeline_, t, &pose);
-    std::vector<Transform> now(model_.node_count()), transforms(skin_.joint_count());
-    ComputeForwardKinematics(model_, pose, now.data(), model_.node_count());
-    PoseSkinJoints(skin_, rest_.data(), now.data(), transforms.data());
-    for (int j = 0; j < skin_.joint_count(); ++j)
-      transforms[j] = transforms[j] * skin_.joints[j].bind;
-    return transforms;
+    return PosedJoints(pose);
   }
   Vec3 Fingertip(const std::vector<Transform>& placements) const {
     const int j = model_.FindNode("index_3");
     return placements[j].Apply({0, model_.nodes()[j].length, 0});
   }
 
-  HandModel model_;
-  std::vector<Transform> rest_;
-  Skin skin_;
-  Alphabet alphabet_;
   Timeline timeline_;
 };
 
@@ -278,6 +230,27 @@ TEST_F(GltfSkinnedExportTest, VertexColoursBecomeColor0OverAWhiteMaterial) {
   ASSERT_TRUE(attributes.contains("COLOR_0"));
   EXPECT_FLOAT_EQ(At(g, asset, attributes["COLOR_0"], 3, 2, 3), 1);  // Clamped.
   EXPECT_EQ(g["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"][1], 1.0);
+}
+
+TEST_F(GltfSkinnedExportTest, ProgressCountsTheSamplesAndCanStop) {
+  // 1,000 letters: several thousand samples, told every 256 and at the end.
+  std::string text;
+  for (int i = 0; i < 200; ++i) text += "hello";
+  GltfOptions options;
+  int64_t last = 0, calls = 0, total = 0;
+  options.progress = [&](int64_t done, int64_t all) {
+    EXPECT_GT(done, last);
+    last = done;
+    total = all;
+    ++calls;
+    return true;
+  };
+  const GltfAsset asset = Export(text, options);
+  EXPECT_EQ(total, asset.samples);
+  EXPECT_EQ(last, total);
+  EXPECT_EQ(calls, (total + 255) / 256);
+  options.progress = [](int64_t done, int64_t) { return done < 512; };
+  EXPECT_TRUE(Export(text, options).json.empty());
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <filesystem>
+
 #include "dactyl/io/gesture_io.h"
 #include "test_util.h"
 
@@ -14,8 +16,7 @@ namespace {
 using testing::TempDir;
 
 void CopyFixtureTo(const TempDir& dir) {
-  const std::string command = "cp -r '" + testing::FixtureDir() + "/.' '" + dir.path() + "'";
-  ASSERT_EQ(std::system(command.c_str()), 0);
+  ASSERT_TRUE(testing::CopyFolderContents(testing::FixtureDir(), dir.path()));
 }
 
 TEST(AlphabetIoTest, LoadsTheFixture) {
@@ -184,11 +185,11 @@ TEST(AlphabetIoTest, SafeFileNames) {
 // A copy of the fixture in a temporary folder.
 struct FixtureCopy {
   testing::TempDir dir;
-  FixtureCopy() {
-    std::system(("cp -r '" + testing::FixtureDir() + "/.' '" + dir.path() + "'").c_str());
-  }
+  FixtureCopy() { testing::CopyFolderContents(testing::FixtureDir(), dir.path()); }
 };
 
+// Windows has neither FIFOs nor alarm(): not built there.
+#ifndef _WIN32
 TEST(AlphabetIoTest, AFifoNeverHangsTheLoader) {
   FixtureCopy copy;
   ASSERT_EQ(unlink(copy.dir.File("B.xml").c_str()), 0);
@@ -205,6 +206,7 @@ TEST(AlphabetIoTest, AFifoNeverHangsTheLoader) {
       << text;
   EXPECT_TRUE(r.value->release_table_read_only);
 }
+#endif
 
 TEST(AlphabetIoTest, AMissingTableIsAWarningAndAnUnreadableOneAnError) {
   FixtureCopy copy;
@@ -212,7 +214,7 @@ TEST(AlphabetIoTest, AMissingTableIsAWarningAndAnUnreadableOneAnError) {
   Result<Alphabet> r = LoadAlphabet(copy.dir.path());
   EXPECT_TRUE(r.ok()) << r.problems.ToString();
   EXPECT_FALSE(r.value->release_table_read_only);
-  ASSERT_EQ(mkdir(copy.dir.File("release.xml").c_str(), 0755), 0);
+  ASSERT_TRUE(std::filesystem::create_directory(copy.dir.File("release.xml")));
   r = LoadAlphabet(copy.dir.path());
   EXPECT_TRUE(r.problems.HasErrors());
   EXPECT_TRUE(r.value->release_table_read_only);

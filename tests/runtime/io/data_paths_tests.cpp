@@ -2,10 +2,9 @@
 #include "dactyl/io/data_paths.h"
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
+#include "dactyl/io/platform.h"
 #include "test_util.h"
 
 namespace dactyl {
@@ -14,25 +13,24 @@ namespace {
 TEST(DataPathsTest, ExplicitFolderWins) { EXPECT_EQ(FindDataDir("/some/where"), "/some/where"); }
 
 TEST(DataPathsTest, EnvironmentComesNext) {
-  setenv("DACTYL_DATA", "/from/env", 1);
+  testing::SetEnvironment("DACTYL_DATA", "/from/env");
   EXPECT_EQ(FindDataDir(), "/from/env");
-  unsetenv("DACTYL_DATA");
+  testing::SetEnvironment("DACTYL_DATA", nullptr);
 }
 
 TEST(DataPathsTest, BuildTreeFindsTheSourceData) {
   // The test binary is not installed: the source tree it was built from
   // holds alphabets/ and assets/.
-  unsetenv("DACTYL_DATA");
+  testing::SetEnvironment("DACTYL_DATA", nullptr);
   const std::string dir = FindDataDir();
   ASSERT_FALSE(dir.empty());
-  struct stat st;
-  EXPECT_EQ(stat(DefaultHandModelPath(dir).c_str(), &st), 0) << dir;
+  EXPECT_TRUE(StatPath(DefaultHandModelPath(dir)).exists) << dir;
 }
 
 TEST(DataPathsTest, AlphabetByPathOrByBundledName) {
   testing::TempDir data;
-  ASSERT_EQ(mkdir(data.File("alphabets").c_str(), 0755), 0);
-  ASSERT_EQ(mkdir(data.File("alphabets/demo").c_str(), 0755), 0);
+  ASSERT_TRUE(MakeFolder(data.File("alphabets")));
+  ASSERT_TRUE(MakeFolder(data.File("alphabets/demo")));
   testing::WriteAll(data.File("alphabets/demo/alphabet.json"), "{}");
   EXPECT_EQ(ResolveAlphabetDir("demo", data.path()), data.File("alphabets/demo"));
   EXPECT_EQ(ResolveAlphabetDir(data.File("alphabets/demo"), "/elsewhere"),
@@ -45,12 +43,12 @@ TEST(DataPathsTest, AlphabetByPathOrByBundledName) {
 
 TEST(DataPathsTest, AnExistingFolderIsNeverSwappedForTheBundledAlphabet) {
   testing::TempDir data, work;
-  ASSERT_EQ(mkdir(data.File("alphabets").c_str(), 0755), 0);
-  ASSERT_EQ(mkdir(data.File("alphabets/demo").c_str(), 0755), 0);
+  ASSERT_TRUE(MakeFolder(data.File("alphabets")));
+  ASSERT_TRUE(MakeFolder(data.File("alphabets/demo")));
   testing::WriteAll(data.File("alphabets/demo/alphabet.json"), "{}");
   // Beside the program's working folder: a demo/ without a manifest and a
   // file named like the alphabet.
-  ASSERT_EQ(mkdir(work.File("demo").c_str(), 0755), 0);
+  ASSERT_TRUE(MakeFolder(work.File("demo")));
   testing::WriteAll(work.File("notes"), "");
   char cwd[4096];
   ASSERT_NE(getcwd(cwd, sizeof cwd), nullptr);

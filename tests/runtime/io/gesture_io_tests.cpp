@@ -7,6 +7,7 @@
 
 #include <random>
 
+#include "dactyl/io/platform.h"
 #include "test_util.h"
 
 namespace dactyl {
@@ -115,14 +116,14 @@ TEST(GestureIoTest, UnchangedFilesAreNotRewritten) {
   bool written = false;
   ASSERT_FALSE(SaveGesture(path, g, &written).HasErrors());
   EXPECT_TRUE(written);
-  struct stat before;
-  ASSERT_EQ(stat(path.c_str(), &before), 0);
+  const PathInfo before = StatPath(path);
+  ASSERT_TRUE(before.exists);
   ASSERT_FALSE(SaveGesture(path, g, &written).HasErrors());
   EXPECT_FALSE(written);
-  struct stat after;
-  ASSERT_EQ(stat(path.c_str(), &after), 0);
-  EXPECT_EQ(before.st_ino, after.st_ino);
-  EXPECT_EQ(before.st_mtim.tv_nsec, after.st_mtim.tv_nsec);
+  const PathInfo after = StatPath(path);
+  ASSERT_TRUE(after.exists);
+  EXPECT_EQ(before.inode, after.inode);
+  EXPECT_EQ(before.mtime_ns, after.mtime_ns);
   g.phases[0][Dof::kWristX] = 10;
   ASSERT_FALSE(SaveGesture(path, g, &written).HasErrors());
   EXPECT_TRUE(written);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <ostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -509,6 +510,10 @@ TEST(HandMapTest, ErrorsCarryTheLine) {
                             "    \"c\": {\"parent\": \"a\"}"))
                 .find("m.json:6: error: joint 'a': parent cycle: a -> b -> c -> a"),
             std::string::npos);
+  // Found by the hand_map fuzzer: an empty name was taken as a joint.
+  EXPECT_NE(
+      text_of(MapText(R"(    "": {"node": "palm"})")).find("a joint's name must not be empty"),
+      std::string::npos);
   EXPECT_NE(text_of(MapText(R"(    "a": {"parent": "a"})"))
                 .find("m.json:6: error: joint 'a': "
                       "parent cycle: a -> a"),
@@ -518,6 +523,9 @@ TEST(HandMapTest, ErrorsCarryTheLine) {
             std::string::npos);
   EXPECT_NE(text_of(MapText(R"(    "a": {"node": "palm"})", R"({"scale": -1})"))
                 .find("m.json:4: error: placement: 'scale' must be a number above 0"),
+            std::string::npos);
+  EXPECT_NE(text_of(MapText(R"(    "a": {"node": "palm"})", R"({"mirror": "left"})"))
+                .find("m.json:4: error: placement: 'mirror' must be true (a left hand) or false"),
             std::string::npos);
   EXPECT_NE(text_of(MapText(R"(    "a": {"node": "palm"})", R"({"translate": "up"})"))
                 .find("m.json:4: error: placement: 'translate' must be [x, y, z] in metres"),
@@ -586,6 +594,43 @@ TEST_F(GltfSkinTest, AMapPlacesTheSkinAndGivesTheTree) {
                    {std::cos(0.174533f), std::sin(0.174533f), 0}));
 }
 
+TEST_F(GltfSkinTest, AMirroredMapMakesALeftRigARightHand) {
+  // The same two joints worn as a left hand: x -> -x before the placement
+  // (none here), triangles wound the other way, joints' frames still
+  // rotations.
+  const Result<HandMap> plain = ParseHandMap(
+      MapText("    \"palm\": {\"node\": \"palm\"},\n    \"index_1\": {\"node\": \"index_1\"}"),
+      "m.json");
+  const Result<HandMap> mirrored = ParseHandMap(
+      MapText("    \"palm\": {\"node\": \"palm\"},\n    \"index_1\": {\"node\": \"index_1\"}",
+              R"({"mirror": true})"),
+      "m.json");
+  ASSERT_TRUE(plain.ok() && mirrored.ok()) << mirrored.problems.ToString();
+  EXPECT_FALSE(plain.value->mirror);
+  EXPECT_TRUE(mirrored.value->mirror);
+  const std::string glb = MakeTwoJointGlb().bytes();
+  const Result<Skin> a = Parse(glb, &*plain.value), b = Parse(glb, &*mirrored.value);
+  ASSERT_TRUE(a.ok() && b.ok()) << b.problems.ToString();
+  ASSERT_EQ(a.value->vertex_count(), b.value->vertex_count());
+  for (int v = 0; v < a.value->vertex_count(); ++v) {
+    const Vec3 p = a.value->mesh.positions[v], n = a.value->mesh.normals[v];
+    EXPECT_TRUE(Near(b.value->mesh.positions[v], {-p.x, p.y, p.z})) << v;
+    EXPECT_TRUE(Near(b.value->mesh.normals[v], {-n.x, n.y, n.z})) << v;
+  }
+  const std::vector<uint32_t>& ia = a.value->mesh.indices;
+  const std::vector<uint32_t>& ib = b.value->mesh.indices;
+  ASSERT_EQ(ia.size(), ib.size());
+  for (size_t i = 0; i + 2 < ia.size(); i += 3) {
+    EXPECT_EQ(ib[i], ia[i]);
+    EXPECT_EQ(ib[i + 1], ia[i + 2]);
+    EXPECT_EQ(ib[i + 2], ia[i + 1]);
+  }
+  const Transform& j = b.value->joints[1].bind;
+  EXPECT_TRUE(Near(j.t, {-a.value->joints[1].bind.t.x, a.value->joints[1].bind.t.y,
+                         a.value->joints[1].bind.t.z}));
+  EXPECT_GT(Dot(Cross(j.x, j.y), j.z), 0.99f);  // A rotation, not a reflection.
+}
+
 // [SECTION] The WebXR generic hand
 
 // SHA-256 (FIPS 180-4), for checking the npm package's file.
@@ -648,41 +693,61 @@ TEST(Sha256Test, KnownDigests) {
   EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
 }
 
-constexpr const char* kWebXrRight =
-    "tests/js/node_modules/@webxr-input-profiles/assets/dist/profiles/generic-hand/right.glb";
-constexpr const char* kWebXrSha256 =
-    "291790c14f7f88a7f9bd35330c47392ed8e8d395ae6728f4bb7089f1bc1f2b96";
+// The WebXR generic hands of @webxr-input-profiles/assets 1.0.20 and
+// their mapping files.
+struct WebXrHand {
+  const char* glb;
+  const char* sha256;
+  const char* map;
+};
+const WebXrHand kWebXrRight{
+    "tests/js/node_modules/@webxr-input-profiles/assets/dist/profiles/generic-hand/right.glb",
+    "291790c14f7f88a7f9bd35330c47392ed8e8d395ae6728f4bb7089f1bc1f2b96",
+    "assets/hand/webxr-generic-hand.map.json"};
+const WebXrHand kWebXrLeft{
+    "tests/js/node_modules/@webxr-input-profiles/assets/dist/profiles/generic-hand/left.glb",
+    "bc67783144944ea1cda54d9247885825ea5fb9d4651469fe7d00be517a5c2b87",
+    "assets/hand/webxr-generic-left-hand.map.json"};
+void PrintTo(const WebXrHand& hand, std::ostream* os) { *os << hand.glb; }
 
-class WebXrHandTest : public ::testing::Test {
+// Reads a WebXR hand and wears it with its map, failing (not skipping)
+// when the npm package is missing or is another version.
+void LoadWebXr(const WebXrHand& hand, const HandModel& model, std::string* bytes, Skin* out) {
+  const std::string path = testing::SourcePath(hand.glb);
+  *bytes = testing::ReadAll(path);
+  ASSERT_FALSE(bytes->empty()) << path
+                               << " is missing: run `npm ci` in tests/js (scripts/setup.sh "
+                                  "test does)";
+  ASSERT_EQ(Sha256Hex(*bytes), hand.sha256)
+      << path << " is not the file of @webxr-input-profiles/assets 1.0.20";
+  const Result<HandMap> map = LoadHandMap(testing::SourcePath(hand.map));
+  ASSERT_TRUE(map.ok()) << map.problems.ToString();
+  ASSERT_TRUE(map.problems.empty()) << map.problems.ToString();
+  Result<Skin> skin = ParseGltfSkin(*bytes, path, model, &*map.value);
+  ASSERT_TRUE(skin.ok()) << skin.problems.ToString();
+  ASSERT_TRUE(skin.problems.empty()) << skin.problems.ToString();
+  *out = std::move(*skin.value);
+}
+
+int JointNamed(const Skin& skin, const std::string& name) {
+  for (int j = 0; j < skin.joint_count(); ++j) {
+    if (skin.joints[j].name == name) return j;
+  }
+  ADD_FAILURE() << "no joint " << name;
+  return 0;
+}
+
+// The right hand, and the left worn as its mirror image: every test holds
+// for both.
+class WebXrHandTest : public ::testing::TestWithParam<WebXrHand> {
  protected:
   void SetUp() override {
     model_ = testing::LoadBundledHand();
-    const std::string path = testing::SourcePath(kWebXrRight);
-    bytes_ = testing::ReadAll(path);
-    // Missing is a failure, not a skip: the test suite needs it.
-    ASSERT_FALSE(bytes_.empty()) << path
-                                 << " is missing: run `npm ci` in tests/js (scripts/setup.sh "
-                                    "test does)";
-    ASSERT_EQ(Sha256Hex(bytes_), kWebXrSha256)
-        << path << " is not the file of @webxr-input-profiles/assets 1.0.20";
-    const Result<HandMap> map =
-        LoadHandMap(testing::SourcePath("assets/hand/webxr-generic-hand.map.json"));
-    ASSERT_TRUE(map.ok()) << map.problems.ToString();
-    ASSERT_TRUE(map.problems.empty()) << map.problems.ToString();
-    Result<Skin> skin = ParseGltfSkin(bytes_, path, model_, &*map.value);
-    ASSERT_TRUE(skin.ok()) << skin.problems.ToString();
-    ASSERT_TRUE(skin.problems.empty()) << skin.problems.ToString();
-    skin_ = std::move(*skin.value);
+    ASSERT_NO_FATAL_FAILURE(LoadWebXr(GetParam(), model_, &bytes_, &skin_));
     rest_.resize(model_.node_count());
     ASSERT_TRUE(ComputeForwardKinematics(model_, Phase{}, rest_.data(), model_.node_count()));
   }
-  int Joint(const std::string& name) const {
-    for (int j = 0; j < skin_.joint_count(); ++j) {
-      if (skin_.joints[j].name == name) return j;
-    }
-    ADD_FAILURE() << "no joint " << name;
-    return 0;
-  }
+  int Joint(const std::string& name) const { return JointNamed(skin_, name); }
   // The skin's vertices at `phase`.
   std::vector<Vec3> Posed(const Phase& phase, std::vector<Vec3>* normals = nullptr) const {
     std::vector<Transform> pose(model_.node_count()), joints(skin_.joint_count());
@@ -711,7 +776,7 @@ class WebXrHandTest : public ::testing::Test {
   std::vector<Transform> rest_;
 };
 
-TEST_F(WebXrHandTest, LoadsWithItsMap) {
+TEST_P(WebXrHandTest, LoadsWithItsMap) {
   EXPECT_EQ(skin_.joint_count(), 25);
   EXPECT_GT(skin_.vertex_count(), 1000);
   for (int v = 0; v < skin_.vertex_count(); ++v) {
@@ -728,7 +793,7 @@ TEST_F(WebXrHandTest, LoadsWithItsMap) {
   EXPECT_TRUE(Near(skin_.joints[Joint("wrist")].bind.t, rest_[model_.FindNode("palm")].t, 1e-3f));
 }
 
-TEST_F(WebXrHandTest, RestPoseIsOurs) {
+TEST_P(WebXrHandTest, RestPoseIsOurs) {
   std::vector<Vec3> normals;
   const std::vector<Vec3> p = Posed(Phase{}, &normals);
   const Vec3 wrist = MeanOf(p, Joint("wrist"));
@@ -757,7 +822,7 @@ TEST_F(WebXrHandTest, RestPoseIsOurs) {
   EXPECT_GT(n_sum.z / len, 0.5f);
 }
 
-TEST_F(WebXrHandTest, IndexFlexionMovesItsTipTowardThePalmSide) {
+TEST_P(WebXrHandTest, IndexFlexionMovesItsTipTowardThePalmSide) {
   const std::vector<Vec3> rest = Posed(Phase{});
   Phase flexed{};
   flexed[Dof::kIndex1x] = 90;
@@ -771,7 +836,7 @@ TEST_F(WebXrHandTest, IndexFlexionMovesItsTipTowardThePalmSide) {
   EXPECT_TRUE(Near(MeanOf(rest, middle), MeanOf(bent, middle), 1e-4f));
 }
 
-TEST_F(WebXrHandTest, RandomByteFlipsNeverCrash) {
+TEST_P(WebXrHandTest, RandomByteFlipsNeverCrash) {
   std::mt19937 rng(7);
   for (int iteration = 0; iteration < 200; ++iteration) {
     std::string bytes = bytes_;
@@ -780,12 +845,62 @@ TEST_F(WebXrHandTest, RandomByteFlipsNeverCrash) {
       const size_t at = f == 0 ? rng() % bytes.size() : 12 + rng() % 6000;
       bytes[at] = char(uint8_t(bytes[at]) ^ uint8_t(1 + rng() % 255));
     }
-    const Result<Skin> r = ParseGltfSkin(bytes, "right.glb", model_, nullptr);
+    const Result<Skin> r = ParseGltfSkin(bytes, GetParam().glb, model_, nullptr);
     if (r.ok()) {
       std::string why;
       EXPECT_TRUE(ValidateSkin(*r.value, model_, &why)) << why;
     }
   }
+}
+
+TEST_P(WebXrHandTest, TrianglesFaceTheWayTheirNormalsDo) {
+  // Wound against its normals (a mirror without rewinding), the hand
+  // would be drawn inside out: culled from the front, lit from behind.
+  const Mesh& m = skin_.mesh;
+  int agree = 0, triangles = 0;
+  for (size_t i = 0; i + 2 < m.indices.size(); i += 3) {
+    const Vec3 a = m.positions[m.indices[i]], b = m.positions[m.indices[i + 1]],
+               c = m.positions[m.indices[i + 2]];
+    const Vec3 n =
+        m.normals[m.indices[i]] + m.normals[m.indices[i + 1]] + m.normals[m.indices[i + 2]];
+    agree += Dot(Cross(b - a, c - a), n) > 0;
+    ++triangles;
+  }
+  EXPECT_GT(agree, triangles * 99 / 100) << agree << " of " << triangles;
+}
+
+INSTANTIATE_TEST_SUITE_P(RightAndLeft, WebXrHandTest, ::testing::Values(kWebXrRight, kWebXrLeft),
+                         [](const ::testing::TestParamInfo<WebXrHand>& info) {
+                           return info.index == 0 ? "right" : "left";
+                         });
+
+TEST(WebXrLeftHandTest, MirroredItStandsAsTheRightHandDoes) {
+  // The left map's corrections give each mirrored joint that follows a node
+  // the rest frame the right map gives the right hand's (the WebXR hands
+  // are mirror images but for a few millimetres), so --left with the left
+  // hand spells as the right. The joints that follow no node (metacarpals,
+  // tips) keep the rig's own frames: up to 5 degrees and 8 mm apart.
+  const HandModel model = testing::LoadBundledHand();
+  std::string bytes;
+  Skin right, left;
+  ASSERT_NO_FATAL_FAILURE(LoadWebXr(kWebXrRight, model, &bytes, &right));
+  ASSERT_NO_FATAL_FAILURE(LoadWebXr(kWebXrLeft, model, &bytes, &left));
+  ASSERT_EQ(left.joint_count(), right.joint_count());
+  int followers = 0;
+  for (const SkinJoint& r : right.joints) {
+    const SkinJoint& l = left.joints[JointNamed(left, r.name)];
+    EXPECT_EQ(l.node, r.node) << r.name;
+    EXPECT_LT(Length(l.bind.t - r.bind.t), 0.008f) << r.name;
+    if (r.node < 0) continue;
+    ++followers;
+    EXPECT_LT(Length(l.bind.t - r.bind.t), 0.004f) << r.name;
+    const Transform rr = Transform{r.bind.x, r.bind.y, r.bind.z, {}} * r.correction;
+    const Transform lr = Transform{l.bind.x, l.bind.y, l.bind.z, {}} * l.correction;
+    // The angle between the two frames, from the trace of lr^T rr.
+    const float trace = Dot(lr.x, rr.x) + Dot(lr.y, rr.y) + Dot(lr.z, rr.z);
+    EXPECT_GT(trace, 1 + 2 * std::cos(0.0175f * 1.f)) << r.name << ": more than 1 degree apart";
+  }
+  EXPECT_EQ(followers, 16);
 }
 
 }  // namespace

@@ -19,11 +19,6 @@ namespace {
 constexpr float kMm = 0.001f;
 constexpr double kPi = 3.14159265358979323846;
 
-Vec3 Cross(Vec3 a, Vec3 b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-float Length(Vec3 a) { return std::sqrt(Dot(a, a)); }
-
 // [SECTION] The bundled hand's meshes
 
 struct BundledHand {

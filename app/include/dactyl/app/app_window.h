@@ -15,9 +15,11 @@ struct ImFont;
 namespace dactyl::app {
 
 // Initializes GLFW and opens a width x height window (at most the primary
-// screen's work area) with a GL 3.3 core context (8x MSAA) made current; null, after a message
+// screen's work area) with a GL 3.3 core context made current, with
+// `samples` samples a pixel (0: no multisampling); null, after a message
 // naming `program`, when there is no display or no such context.
-GLFWwindow* OpenGlWindow(const char* program, int width, int height, const char* title);
+GLFWwindow* OpenGlWindow(const char* program, int width, int height, const char* title,
+                         int samples);
 
 // Sets up ImGui on `window` with DejaVu Sans (Latin, Latin Extended, Greek,
 // Cyrillic) at `font_px` scaled by the monitor's content scale, plus a

@@ -12,7 +12,13 @@
 // those already handed out that frame (as Dear ImGui 1.87's input queue
 // does): a second change of the same key, an editing key (not a printable
 // one: Enter, arrows, modifiers, anything with Ctrl, Alt or Super) after
-// text, or text after an editing key. The rest waits for the next frames.
+// text, text after an editing key, or a modifier's change after another
+// key went down (ImGui takes the modifiers as they are at the frame's end: X can
+// send Ctrl's release before A's, and Ctrl let go in the frame A went down
+// in made Ctrl+A a plain A). The rest waits for the next frames. A key that
+// only types (a letter, digit or sign without Ctrl, Alt or Super; not
+// Space) never conflicts: ImGui takes its character, not its state, so a
+// word typed during a slow frame arrives whole in the next one.
 // Mouse buttons wait their turn too (a click never overtakes the text
 // typed before it, and a click shorter than a frame is down for one frame
 // and up the next): a button change never shares a frame with keys or

@@ -11,18 +11,26 @@
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <string>
+#include <vector>
 
 #include "dactyl/app/options.h"
+#include "dactyl/io/platform.h"
 
 namespace dactyl::app {
 
-// Returns run(argc, argv), or kExitProblems after printing
+// Returns run(argc, argv), argv in UTF-8 (dactyl::ProgramArguments), or
+// kExitProblems after printing
 // "PROGRAM: out of memory: ..." or "PROGRAM: internal error: WHAT" when it
 // throws.
 template <typename Run>
 int RunGuarded(const char* program, Run run, int argc, char** argv) {
   try {
-    return run(argc, argv);
+    std::vector<std::string> args = ProgramArguments(argc, argv);
+    std::vector<char*> pointers;
+    for (std::string& arg : args) pointers.push_back(arg.data());
+    pointers.push_back(nullptr);
+    return run(static_cast<int>(args.size()), pointers.data());
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "%s: out of memory: the input needs more than the memory available\n",
                  program);

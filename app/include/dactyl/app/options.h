@@ -76,6 +76,11 @@ bool SizeOption(const Args& args, int min_width, int min_height, int* width, int
                 const char* program);
 // --fps N: 1..`max`.
 bool FpsOption(const Args& args, int max, int* fps, const char* program);
+// --samples N for the desktop programs' windows: multisampling, 0 (off),
+// 2, 4, 8 (the default) or 16 samples a pixel. On a machine without a GPU
+// (Mesa's llvmpipe) 0 draws a frame two to three times faster.
+inline constexpr int kDefaultSamples = 8;
+bool SamplesOption(const Args& args, int* samples, const char* program);
 
 // Which hand is drawn and exported: the skinned hand (by default the
 // bundled skin, or --hand FILE.glb with its --hand-map FILE.json), or the

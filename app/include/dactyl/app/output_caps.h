@@ -30,6 +30,14 @@ inline constexpr int64_t kMaxSheetPixels = int64_t{64} << 20;
 // that nothing overflows (infinite or NaN when `duration` is).
 double FrameCount(double duration, int fps);
 
+// The frames of a video of `duration` seconds at `fps` a second: frame k
+// shows the time k / fps for 1 / fps seconds, so ceil(duration * fps) of
+// them (at least 1) cover the spelling and the video lasts as long as it,
+// within one frame. One fewer than FrameCount: a video player holds the
+// last frame, where a looping GIF shows the hand's end pose as its own
+// frame.
+double VideoFrameCount(double duration, int fps);
+
 // True when FrameCount(duration, fps) is at most kMaxFrames. Otherwise
 // prints "dactyl: FLAG: the text takes D s: N frames at F fps; the limit is
 // 100000 ..." (`unit` says "frames" or "samples") and returns false.

@@ -24,6 +24,7 @@
 #include "dactyl/model/skin.h"
 #include "dactyl/motion/timeline.h"
 #include "dactyl/problem.h"
+#include "dactyl/progress.h"
 
 namespace dactyl {
 
@@ -31,6 +32,10 @@ struct GltfOptions {
   float fps = 60;     // Samples a second of the animation (plus the last key).
   bool left = false;  // Mirror into a left hand.
   std::string name = "Dactyl hand";
+  // Told how many samples of the animation are taken (the sampling and FK
+  // are what takes the time of a long text); returning false stops the
+  // build, which then returns an empty asset (no JSON).
+  ProgressHook progress;
 };
 
 // The asset: its JSON and its one binary buffer.
@@ -39,8 +44,9 @@ struct GltfAsset {
   std::vector<uint8_t> bin;
   int nodes = 0;       // glTF nodes.
   int joints = 0;      // Joints of the skin (0: the segments export).
-  int samples = 0;     // Keyframes of the animation.
-  float duration = 0;  // Seconds.
+  int samples = 0;     // Keyframes of the animations, all together.
+  float duration = 0;  // Seconds (of all the animations, one after another).
+  int animations = 0;  // glTF animations (0 for a rest-only asset).
 };
 
 // `text` is the spelled text (for the extras; the letters' byte ranges in

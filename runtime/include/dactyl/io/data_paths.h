@@ -8,9 +8,12 @@
 namespace dactyl {
 
 // The folder holding alphabets/ and assets/. In order: `explicit_dir` when
-// not empty; the DACTYL_DATA environment variable; <exe>/../share/dactyl
-// (installed); the source tree the program was built from. Empty when none
-// of them holds the data.
+// not empty; the DACTYL_DATA environment variable; the program's own folder
+// (a zip-style tree: the program with alphabets/ and assets/ beside it);
+// <exe_dir>/../share/dactyl (an installed prefix, wherever it was moved);
+// the source tree the program was built from. <exe_dir> is the folder of
+// the program's real file, symbolic links resolved. Empty when none of them
+// holds the data.
 std::string FindDataDir(const std::string& explicit_dir = "");
 
 // An alphabet folder: `arg` itself when it exists (a folder without

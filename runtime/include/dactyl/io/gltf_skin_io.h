@@ -33,9 +33,13 @@ struct HandMapJoint {
   int line = 0;          // Line of the entry in the mapping file.
 };
 
-// A mapping file: foreign space -> ours is p' = scale * rotation(p) + translation.
+// A mapping file: foreign space -> ours is p' = scale * rotation(p) + translation,
+// after x -> -x when the rig is a left hand (`mirror`): our model is a right
+// hand, and a left rig worn on it is its mirror image (drawn with --left, the
+// renderer's mirror gives back the rig as it was made).
 struct HandMap {
   std::string path;                            // The file, for problems found later with the glTF.
+  bool mirror = false;                         // A left hand: x -> -x first.
   Transform placement;                         // Rotation and translation (metres).
   float scale = 1;                             // Uniform, > 0.
   std::map<std::string, HandMapJoint> joints;  // By foreign joint name.

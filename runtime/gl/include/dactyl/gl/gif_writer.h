@@ -9,24 +9,24 @@
 #include <memory>
 #include <string>
 
+#include "dactyl/gl/frame_writer.h"
 #include "dactyl/gl/image.h"
 #include "dactyl/problem.h"
 
 namespace dactyl::gl {
 
-class GifWriter {
+class GifWriter : public FrameWriter {
  public:
   GifWriter();
-  ~GifWriter();  // Discards the file when Finish was not called.
+  ~GifWriter() override;  // Discards the file when Finish was not called.
   GifWriter(const GifWriter&) = delete;
   GifWriter& operator=(const GifWriter&) = delete;
 
   // Starts `path`; frames are width x height and shown `delay_cs`
   // hundredths of a second each; the animation loops forever.
   Problems Open(const std::string& path, int width, int height, int delay_cs);
-  Problems AddFrame(const Image& frame);
-  // Closes the file and moves it into place.
-  Problems Finish();
+  Problems AddFrame(const Image& frame) override;
+  Problems Finish() override;
 
  private:
   struct State;

@@ -11,7 +11,10 @@
 // skinned on the GPU: the joints' transforms (PoseSkinJoints) go up as
 // unit dual quaternions and the vertex shader blends them exactly as
 // SkinVertices does on the CPU. A node's tint then colours the skin by the
-// vertices' weights, fading across the joints around it.
+// vertices' weights, fading across the joints around it. The skin's
+// triangles that may fold (skin_folds.h) are drawn double-sided, the rest
+// with their back faces culled: the same picture as all double-sided, at
+// less cost.
 #ifndef DACTYL_GL_HAND_RENDERER_H_
 #define DACTYL_GL_HAND_RENDERER_H_
 
@@ -28,6 +31,14 @@
 
 namespace dactyl::gl {
 
+// How the skin's back faces are drawn.
+enum class SkinCulling {
+  kWhereItCannotFold,  // Double-sided where it may fold, culled elsewhere.
+  kNone,               // Every triangle double-sided (tests, benchmarks).
+  kAll,                // Every back face culled: holes where the skin folds
+                       // (the tests' control; a ghost is always drawn so).
+};
+
 struct RenderOptions {
   bool skeleton = false;    // Bones and joints drawn over the hand.
   bool joint_axes = false;  // Each node's x (red), y (green), z (blue) axes.
@@ -36,6 +47,7 @@ struct RenderOptions {
   float opacity = 1;        // Below 1: a see-through "ghost" hand drawn over
                             // the frame (no depth writes, no clearing).
   bool segments = false;    // With a skin uploaded: draw the segments anyway.
+  SkinCulling skin_culling = SkinCulling::kWhereItCannotFold;
 };
 
 class HandRenderer {
@@ -81,6 +93,8 @@ class HandRenderer {
   int triangle_count() const { return has_skin() ? skin_triangle_count() : triangle_count_; }
   int segment_triangle_count() const { return triangle_count_; }
   int skin_triangle_count() const { return skin_.index_count / 3; }
+  // Of those, the ones drawn double-sided (FoldingTriangles in skin_folds.h).
+  int skin_double_sided_triangle_count() const { return skin_double_sided_indices_ / 3; }
 
  private:
   struct Part {
@@ -92,13 +106,14 @@ class HandRenderer {
   void SetShading(unsigned program, const glm::mat4& view_projection, const glm::vec3& eye,
                   const glm::vec3& key, const glm::vec3& fill, float opacity);
   void DrawSegments(const Transform* nodes, const glm::mat4& mirror);
-  void DrawSkin(const Transform* nodes, const glm::mat4& mirror);
+  void DrawSkin(const Transform* nodes, const glm::mat4& mirror, SkinCulling culling);
   Problems InitSkin(const HandModel& model, const Skin& skin);
   void DrawOverlay(const Transform* nodes, const glm::mat4& view_projection,
                    const RenderOptions& options);
 
   std::vector<Part> parts_;
   Part skin_;
+  int skin_double_sided_indices_ = 0;  // The first ones in skin_'s index buffer.
   // The skin's joints, rest-pose FK and per-frame arrays (sized in Init).
   Skin skin_joints_;  // Only the joints: the mesh lives on the GPU.
   std::vector<Transform> rest_nodes_;

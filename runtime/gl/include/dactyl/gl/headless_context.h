@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
-// An OpenGL context without any window or X server: EGL on Mesa's
-// surfaceless platform (EGL_PLATFORM_SURFACELESS_MESA), no config, an
-// OpenGL 3.3+ core context made current on the calling thread. Rendering
-// goes into an OffscreenTarget.
+// An OpenGL context without any visible window: on Linux EGL on Mesa's
+// surfaceless platform (EGL_PLATFORM_SURFACELESS_MESA), no config, no X
+// server; where EGL is missing (Windows) a hidden GLFW window. Either way
+// an OpenGL 3.3+ core context made current on the calling thread.
+// Rendering goes into an OffscreenTarget.
 #ifndef DACTYL_GL_HEADLESS_CONTEXT_H_
 #define DACTYL_GL_HEADLESS_CONTEXT_H_
 
@@ -16,7 +17,7 @@ namespace dactyl::gl {
 class HeadlessContext {
  public:
   // Creates and makes current a context; no value, and an error saying
-  // what failed, when the machine has no usable EGL.
+  // what failed, when the machine has no usable EGL (or window system).
   static Result<std::unique_ptr<HeadlessContext>> Create();
   ~HeadlessContext();
   HeadlessContext(const HeadlessContext&) = delete;
@@ -28,8 +29,8 @@ class HeadlessContext {
 
  private:
   HeadlessContext() = default;
-  void* display_ = nullptr;
-  void* context_ = nullptr;
+  void* display_ = nullptr;  // The EGLDisplay; unused with GLFW.
+  void* context_ = nullptr;  // The EGLContext, or the hidden GLFWwindow.
 };
 
 }  // namespace dactyl::gl
