@@ -19,8 +19,15 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${ASAN_BUILD_DIR:-$root/build-asan}"
 mkdir -p "$build"
 flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+# Every program gets tests/support/lsan_fatal_guard.cpp: a process whose
+# leak check at exit fails in LeakSanitizer itself (its "fatal error")
+# leaves with its own exit status instead of aborting; such processes are
+# counted below, and every report still reaches the logs read below.
+guard="$build/lsan_fatal_guard.o"
+# shellcheck disable=SC2086  # $flags is words for the compiler.
+clang++ $flags -fPIE -c "$root/tests/support/lsan_fatal_guard.cpp" -o "$guard"
 CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None -DDACTYL_BUILD_BENCHMARKS=OFF \
-  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined $guard" \
   > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j"${JOBS:-$(nproc)}" > "$build/build.log" 2>&1 || { tail -40 "$build/build.log"; exit 1; }
 rm -rf "$build/lsan" && mkdir -p "$build/lsan"
@@ -33,16 +40,38 @@ symbolizer="$(command -v llvm-symbolizer || ls /usr/lib/llvm-*/bin/llvm-symboliz
 [[ -x "$symbolizer" ]] || { echo "sanitize: llvm-symbolizer not found (Debian: llvm)" >&2; exit 1; }
 export ASAN_SYMBOLIZER_PATH="$symbolizer"
 cd "$build"
+# The guard at work: under strace LeakSanitizer cannot run (a fatal error
+# each time), and a program that leaves with status 3 must still leave
+# with 3, while an error before the exit still aborts (a test of the
+# guard, so that it cannot stop working unseen).
+check_guard() {
+  local dir probe="$build/lsan_fatal_guard_probe"
+  dir="$(mktemp -d)"
+  printf '%s\n' '#include <cstdlib>' \
+    'int main(int argc, char** argv) { if (argc > 2) { int* p = new int[2]; p[argc] = 1; delete[] p; } return argc > 1 ? 3 : 0; }' \
+    > "$dir/probe.cpp"
+  # shellcheck disable=SC2086  # $flags is words for the compiler.
+  clang++ $flags "$dir/probe.cpp" "$guard" -fsanitize=address,undefined -o "$probe"
+  local status=0 logs="$dir/log"
+  ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" LSAN_OPTIONS="exitcode=0:log_path=$logs" \
+    strace -f -o /dev/null "$probe" x || status=$?
+  grep -q "LeakSanitizer has encountered a fatal error" "$logs".* ||
+    { echo "sanitize: the guard's probe: no fatal error of LeakSanitizer under strace" >&2; exit 1; }
+  ((status == 3)) || { echo "sanitize: the guard's probe left with $status, not 3" >&2; exit 1; }
+  status=0
+  ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" LSAN_OPTIONS="exitcode=0:log_path=$logs" \
+    "$probe" x y 2>/dev/null || status=$?
+  ((status == 134)) || { echo "sanitize: a heap overflow in the guard's probe left with $status, not an abort" >&2; exit 1; }
+  rm -rf "$dir"
+}
+check_guard
 status=0
 # The tests labelled external (another tool reading our files, the install
 # rules and packages, the sources' format: tests/CMakeLists.txt) are left
 # out; the code under them runs here in its own tests.
-# A test that fails runs once more (--repeat until-pass:2): now and then
-# LeakSanitizer cannot stop a process's threads at its exit (its "fatal
-# error") and aborts a process that did nothing wrong (dactyl render, once
-# in about four runs). The first failure is still printed above the retry,
-# and any memory error or undefined behaviour a run logs fails this stage
-# below, retried or not.
+# A test that fails runs once more (--repeat until-pass:2). The first
+# failure is still printed above the retry, and any memory error or
+# undefined behaviour a run logs fails this stage below, retried or not.
 ctest --output-on-failure -j"${JOBS:-$(nproc)}" -LE external --repeat until-pass:2 ||
   status=$?
 shopt -s nullglob

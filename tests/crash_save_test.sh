@@ -41,7 +41,10 @@ kills=0
 for call in write fsync rename; do
   for n in $(seq 1 40); do
     rm -rf "$work/dst" && cp -r "$work/old" "$work/dst"
-    if strace -f -o /dev/null -e trace="$call" -e inject="$call":signal=KILL:when="$n" \
+    # Under strace (ptrace) LeakSanitizer cannot look for leaks at the
+    # exit: in the sanitizer build the helper runs without it here.
+    if ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" \
+         strace -f -o /dev/null -e trace="$call" -e inject="$call":signal=KILL:when="$n" \
          "$helper" "$work/new" "$work/dst" 2>/dev/null; then
       break  # Fewer than n such calls: the save finished.
     fi
