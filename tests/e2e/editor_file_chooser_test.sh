@@ -46,7 +46,7 @@ in_chooser() {
     sleep 0.2
   done
   xdotool windowfocus "$(editor_window)"
-  sleep 0.5
+  settle
 }
 # type_path PATH: Ctrl+L (the location; in a save chooser the name), PATH, Enter.
 type_path() {
@@ -55,7 +55,7 @@ type_path() {
   sleep 0.3
   press Return
 }
-export_gltf() { click 305 767; sleep 0.8; }  # The word panel's Export glTF...
+export_gltf() { click 305 767; settle; }  # The word panel's Export glTF...
 exported() {  # exported PATH: the editor said so and the file is a glTF.
   wait_for_line "^exported $1\$" "$log" || fail "not exported to $1: $(cat "$log")"
   [[ "$(head -c 4 "$1")" == glTF ]] || fail "$1 is not a binary glTF file"
@@ -90,7 +90,7 @@ click 450 740
 title="Text file to spell"
 in_chooser "$title" type_path "$work/words.txt"
 press Return
-sleep 0.5
+settle
 export_gltf
 press Return
 exported "$work/out/bach.glb"
@@ -98,7 +98,7 @@ exported "$work/out/bach.glb"
 # File -> Browse: the folder comes back in the Open dialog; Enter opens it.
 press Escape
 click 23 11
-sleep 0.5
+settle
 click 335 61
 title="Open an alphabet folder"
 in_chooser "$title" type_path "$work/second"
@@ -115,13 +115,12 @@ quit_editor
 # Browse button says so, and a typed folder still opens.
 GDK_BACKEND=wayland WAYLAND_DISPLAY= start_editor > "$log" 2>&1
 click 23 11
-sleep 0.5
+settle
 click 335 61
 wait_for_line "^browse: no display for GTK" "$log" || fail "no reason given: $(cat "$log")"
 click 120 61
-sleep 0.5
-press ctrl+a
-press ctrl+a
+settle
+select_all
 xdotool type --delay 120 "$work/second"
 press Return
 for _ in $(seq 50); do [[ "$(head -1 "$recent")" == "$work/second" ]] && break; sleep 0.2; done
