@@ -4,7 +4,7 @@
 // thread (uniforms, draw calls); BM_DrawHand_Frame a whole frame, finished
 // and read back. BM_DrawSkin_* do the same for the segments (0), the rigid
 // skin of the bundled segments, skinned on the GPU (1), and the bundled
-// skinned hand (2: assets/hand/skin.glb, 38,228 triangles; 3: the same
+// skinned hand (2: assets/hand/skin.glb, 27,452 triangles; 3: the same
 // with every triangle double-sided, as before the folding triangles were
 // set apart; 4: every back face culled, holes where it folds: the floor;
 // 3 and 4 BM_DrawSkin_Frame only). BM_EncodeVideo

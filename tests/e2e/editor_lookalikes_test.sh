@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The Look-alikes tab through real input (xdotool under Xvfb): Check
-# (pressed twice: one run) finds the fixture's one pair, E / O, as `dactyl
-# check --confusable` does; a click on it selects E with O as a blue ghost
+# The Look-alikes tab through real input (xdotool under Xvfb): Check finds
+# the fixture's one pair, E / O, as `dactyl check --confusable` does, once
+# for one press; a click on it selects E with O as a blue ghost
 # over it, read back from the screen; with O deleted, a click on the pair
 # says so and shows no ghost. Started with another hand (--hand: the WebXR
 # hand), the check finds the same, to the tenth of a millimetre and of a
@@ -17,13 +17,15 @@ blue_pixels() {
   sleep 1
   count_pixels 630x520+250+40 "b > r + 25 && b > 120"
 }
-# check: the Look-alikes tab, Check look-alikes pressed twice (one run).
+# check: the Look-alikes tab, Check look-alikes. (It used to be pressed
+# twice, the second press meant to fall on the disabled button while the
+# check ran; with the 27,452-triangle skin the fixture's check can end
+# within the two frames between the presses, and then a second run is
+# right.)
 check() {
   xdotool mousemove 1093 41 click 1  # The Look-alikes tab.
   settle
-  xdotool mousemove 950 70 click 1   # Check look-alikes,
-  sleep 0.1
-  xdotool click 1                    # twice.
+  xdotool mousemove 950 70 click 1   # Check look-alikes.
 }
 found="^1 of 45 pairs of letters look alike; closest: [^,]+, [0-9.]+ mm, [0-9.]+ % overlap$"
 
@@ -40,7 +42,7 @@ wait_for_line "$found" "$work/out.txt" ||
 [[ "$(grep "look alike" "$work/out.txt")" == "$(grep "look alike" "$work/webxr.txt")" ]] ||
   fail "the worn hand changed the check: $(grep "look alike" "$work/out.txt" "$work/webxr.txt")"
 sleep 1
-(($(grep -c "pairs of letters look alike" "$work/out.txt") == 1)) || fail "two checks ran"
+(($(grep -c "pairs of letters look alike" "$work/out.txt") == 1)) || fail "one press, two checks ran"
 before="$(blue_pixels)"
 xdotool mousemove 940 183 click 1  # The pair.
 ghost="$(blue_pixels)"

@@ -35,13 +35,16 @@ constexpr int kSize = 320;
 // for back faces that no fold brings in front. They differ only where a
 // back face ties in depth with a front face along a contour (a finger's
 // edge over the palm, the silhouette) and 8x MSAA samples it: on llvmpipe
-// 301 of 354 renders differ at all, by at most 9 pixels of 102,400 by more
-// than 2/255 (a CPU rasterizer of the skinned mesh found no culled back
-// face nearest to the eye but single contour triangles), while the
-// control's holes take 12 to 105 pixels off by more than 24. So: at most
-// kNoisePixels pixels a render off by more than kChannelTolerance.
+// 363 of 430 renders of the bundled skin (27,452 triangles) differ at all,
+// by at most 11 pixels of 102,400 by more than 2/255, of which at most 3 by
+// more than 24 (X's first phase from the side: scattered pixels along the
+// fingers' contours; with the 38,228-triangle skin before it, 9), while
+// the control's holes take 12 to 105 pixels off by more than 24. (A CPU
+// rasterizer of the skinned mesh found no culled back face nearest to the
+// eye but single contour triangles.) So: at most kNoisePixels pixels a
+// render off by more than kChannelTolerance.
 constexpr int kChannelTolerance = 2;
-constexpr int kNoisePixels = 10;
+constexpr int kNoisePixels = 12;
 // The control's holes: a pose "shows holes" when this many pixels differ
 // by more than kHoleTolerance.
 constexpr int kHoleTolerance = 24;

@@ -51,8 +51,11 @@ using dactyl::Vec3;
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Grid spacing (mm) and how far the grid reaches past the capsules.
-constexpr double kCell = 2.0;
+// Grid spacing (mm) and how far the grid reaches past the capsules. 2.4 mm
+// gives 27,452 triangles: a headless frame 1.27x the segments' on llvmpipe
+// (2.0 mm gave 38,228 and 1.53x, past the 1.5x asked; 2.8 mm 20,432 and
+// 1.09x, with softer nails: docs/benchmarks.md).
+constexpr double kCell = 2.4;
 // Down the forearm, from kFineFrom to kCoarseFrom (mm above the elbow), the
 // cells lengthen to kForearmCell along it, and shorten again below
 // 2 x kElbowFine.
