@@ -18,6 +18,7 @@
 
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/gl/headless_context.h"
+#include "dactyl/gl/image.h"
 #include "dactyl/gl/offscreen_target.h"
 #include "dactyl/io/alphabet_io.h"
 #include "dactyl/io/gltf_skin_io.h"
@@ -91,25 +92,6 @@ void AddDofLimits(std::vector<Pose>* poses) {
       poses->push_back(pose);
     }
   }
-}
-
-struct Difference {
-  int max_channel = 0;  // 0..255.
-  int over = 0;         // Pixels with a channel off by more than the tolerance.
-};
-
-Difference Measure(const Image& a, const Image& b, int tolerance) {
-  Difference d;
-  for (int y = 0; y < a.height; ++y) {
-    for (int x = 0; x < a.width; ++x) {
-      int worst = 0;
-      for (int c = 0; c < 3; ++c)
-        worst = std::max(worst, std::abs(a.Pixel(x, y)[c] - b.Pixel(x, y)[c]));
-      d.max_channel = std::max(d.max_channel, worst);
-      if (worst > tolerance) ++d.over;
-    }
-  }
-  return d;
 }
 
 // `b` with the pixels where `a` differs by more than `tolerance` in red.
@@ -230,14 +212,16 @@ TEST_F(SkinCullingTest, TheSplitDrawsAsAllDoubleSided) {
       const std::string name = pose.name + " " + std::string(ViewName(view));
       const Image split = Render(pose, view, SkinCulling::kWhereItCannotFold);
       const Image all = Render(pose, view, SkinCulling::kNone);
-      const Difference d = Measure(split, all, kChannelTolerance);
-      worst = std::max(worst, d.max_channel);
+      const ImageDifference d = CompareImages(split, all, kChannelTolerance);
+      const int over = static_cast<int>(d.differing_pixels);
+      worst = std::max(worst, d.max_channel_difference);
       ++images;
-      if (d.max_channel > 0) ++with_any;
-      most = std::max(most, d.over);
-      EXPECT_LE(d.over, kNoisePixels) << name << ": " << d.over << " pixels differ by more than "
-                                      << kChannelTolerance << " (max " << d.max_channel << ")";
-      if (d.over > kNoisePixels) {
+      if (d.max_channel_difference > 0) ++with_any;
+      most = std::max(most, over);
+      EXPECT_LE(over, kNoisePixels)
+          << name << ": " << over << " pixels differ by more than " << kChannelTolerance << " (max "
+          << d.max_channel_difference << ")";
+      if (over > kNoisePixels) {
         Save(name + " split", split);
         Save(name + " double_sided", all);
         Save(name + " marked", Marked(split, all, kChannelTolerance));
@@ -261,10 +245,11 @@ TEST_F(SkinCullingTest, CullingEveryBackFaceShowsHolesWhereTheThumbCrossesThePal
       const std::string name = pose.name + " " + std::string(ViewName(view));
       const Image culled = Render(pose, view, SkinCulling::kAll);
       const Image all = Render(pose, view, SkinCulling::kNone);
-      const Difference d = Measure(culled, all, kHoleTolerance);
+      const ImageDifference d = CompareImages(culled, all, kHoleTolerance);
       std::printf("%s, every back face culled: %d pixels off by more than %d (max %d)\n",
-                  name.c_str(), d.over, kHoleTolerance, d.max_channel);
-      if (d.over >= kHolePixels) {
+                  name.c_str(), static_cast<int>(d.differing_pixels), kHoleTolerance,
+                  d.max_channel_difference);
+      if (d.differing_pixels >= kHolePixels) {
         ++with_holes;
         Save(name + " all_culled", culled);
       }
