@@ -13,6 +13,7 @@
 #include "dactyl/gl/offscreen_target.h"
 #include "dactyl/io/mesh_io.h"
 #include "dactyl/model/forward_kinematics.h"
+#include "gl_test_hand.h"
 #include "test_util.h"
 
 namespace dactyl::gl {
@@ -27,25 +28,17 @@ constexpr double kPixelTolerance = 0.005;
 class RenderTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::Create();
-    ASSERT_TRUE(context.ok()) << "no headless OpenGL: " << context.problems.ToString();
-    context_ = context.value->release();
-    model_ = new HandModel(testing::LoadBundledHand());
-    const Result<std::vector<Mesh>> meshes =
-        LoadHandMeshes(*model_, testing::SourcePath("assets/hand/hand.json"));
-    ASSERT_TRUE(meshes.ok()) << meshes.problems.ToString();
-    target_ = new OffscreenTarget;
-    const Problems target = target_->Create(kSize, kSize, 8);
-    ASSERT_FALSE(target.HasErrors()) << target.ToString();
+    gl_ = new testing::GlTestHand;
+    ASSERT_NO_FATAL_FAILURE(testing::SetUpGlTestHand(kSize, gl_));
+    model_ = gl_->model.get();
+    target_ = gl_->target.get();
     renderer_ = new HandRenderer;
-    const Problems drawing = renderer_->Init(*model_, *meshes.value);
+    const Problems drawing = renderer_->Init(*model_, gl_->meshes);
     ASSERT_FALSE(drawing.HasErrors()) << drawing.ToString();
   }
   static void TearDownTestSuite() {
     delete renderer_;
-    delete target_;
-    delete model_;
-    delete context_;
+    delete gl_;
   }
 
   Image Render(const Phase& pose, View view, RenderOptions options = {}) {
@@ -87,19 +80,19 @@ class RenderTest : public ::testing::Test {
         << "); actual image written to " << ::testing::TempDir() << name << "_actual.png";
   }
 
-  static HeadlessContext* context_;
+  static testing::GlTestHand* gl_;
   static HandModel* model_;
   static OffscreenTarget* target_;
   static HandRenderer* renderer_;
 };
 
-HeadlessContext* RenderTest::context_ = nullptr;
+testing::GlTestHand* RenderTest::gl_ = nullptr;
 HandModel* RenderTest::model_ = nullptr;
 OffscreenTarget* RenderTest::target_ = nullptr;
 HandRenderer* RenderTest::renderer_ = nullptr;
 
 TEST_F(RenderTest, ContextIsCoreOpenGL) {
-  EXPECT_NE(context_->Version().find("Core"), std::string::npos) << context_->Version();
+  EXPECT_NE(gl_->context->Version().find("Core"), std::string::npos) << gl_->context->Version();
   EXPECT_GT(renderer_->triangle_count(), 545);  // Smoother than the paper's.
 }
 

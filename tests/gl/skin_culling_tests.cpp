@@ -7,7 +7,6 @@
 // Also the rule itself (skin_folds.h) on small meshes. Renders that differ
 // are written to /tmp/wt-render/ to be looked at.
 #include <gtest/gtest.h>
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <array>
@@ -26,6 +25,7 @@
 #include "dactyl/model/dof.h"
 #include "dactyl/model/forward_kinematics.h"
 #include "dactyl/model/skin_folds.h"
+#include "gl_test_hand.h"
 #include "test_util.h"
 
 namespace dactyl::gl {
@@ -109,42 +109,25 @@ Image Marked(const Image& a, const Image& b, int tolerance) {
   return marked;
 }
 
-void Save(const std::string& name, const Image& image) {
-  mkdir("/tmp/wt-render", 0755);
-  std::string file = name;
-  std::replace(file.begin(), file.end(), ' ', '_');
-  std::replace(file.begin(), file.end(), '/', '_');
-  WritePng("/tmp/wt-render/cull_" + file + ".png", image);
-}
-
 class SkinCullingTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::Create();
-    ASSERT_TRUE(context.ok()) << "no headless OpenGL: " << context.problems.ToString();
-    context_ = context.value->release();
-    model_ = new HandModel(testing::LoadBundledHand());
-    Result<std::vector<Mesh>> meshes =
-        LoadHandMeshes(*model_, testing::SourcePath("assets/hand/hand.json"));
-    ASSERT_TRUE(meshes.ok()) << meshes.problems.ToString();
-    meshes_ = new std::vector<Mesh>(std::move(*meshes.value));
+    gl_ = new testing::GlTestHand;
+    ASSERT_NO_FATAL_FAILURE(testing::SetUpGlTestHand(kSize, gl_));
+    model_ = gl_->model.get();
+    meshes_ = &gl_->meshes;
+    target_ = gl_->target.get();
     Result<Skin> skin = LoadGltfSkin(testing::SourcePath("assets/hand/skin.glb"), *model_, nullptr);
     ASSERT_TRUE(skin.ok()) << skin.problems.ToString();
     skin_ = new Skin(std::move(*skin.value));
-    target_ = new OffscreenTarget;
-    const Problems target = target_->Create(kSize, kSize, 8);
-    ASSERT_FALSE(target.HasErrors()) << target.ToString();
     renderer_ = new HandRenderer;
     const Problems problems = renderer_->Init(*model_, *meshes_, skin_);
     ASSERT_FALSE(problems.HasErrors()) << problems.ToString();
   }
   static void TearDownTestSuite() {
     delete renderer_;
-    delete target_;
     delete skin_;
-    delete meshes_;
-    delete model_;
-    delete context_;
+    delete gl_;
   }
 
   // The pose drawn with `culling`, the camera close on the middle of the
@@ -167,7 +150,7 @@ class SkinCullingTest : public ::testing::Test {
     return image;
   }
 
-  static HeadlessContext* context_;
+  static testing::GlTestHand* gl_;
   static HandModel* model_;
   static std::vector<Mesh>* meshes_;
   static Skin* skin_;
@@ -175,7 +158,7 @@ class SkinCullingTest : public ::testing::Test {
   static HandRenderer* renderer_;
 };
 
-HeadlessContext* SkinCullingTest::context_ = nullptr;
+testing::GlTestHand* SkinCullingTest::gl_ = nullptr;
 HandModel* SkinCullingTest::model_ = nullptr;
 std::vector<Mesh>* SkinCullingTest::meshes_ = nullptr;
 Skin* SkinCullingTest::skin_ = nullptr;
@@ -222,9 +205,9 @@ TEST_F(SkinCullingTest, TheSplitDrawsAsAllDoubleSided) {
           << name << ": " << over << " pixels differ by more than " << kChannelTolerance << " (max "
           << d.max_channel_difference << ")";
       if (over > kNoisePixels) {
-        Save(name + " split", split);
-        Save(name + " double_sided", all);
-        Save(name + " marked", Marked(split, all, kChannelTolerance));
+        testing::SaveForLooking("cull " + name + " split", split);
+        testing::SaveForLooking("cull " + name + " double_sided", all);
+        testing::SaveForLooking("cull " + name + " marked", Marked(split, all, kChannelTolerance));
       }
     }
   }
@@ -251,7 +234,7 @@ TEST_F(SkinCullingTest, CullingEveryBackFaceShowsHolesWhereTheThumbCrossesThePal
                   d.max_channel_difference);
       if (d.differing_pixels >= kHolePixels) {
         ++with_holes;
-        Save(name + " all_culled", culled);
+        testing::SaveForLooking("cull " + name + " all_culled", culled);
       }
     }
   }

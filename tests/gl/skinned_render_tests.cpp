@@ -5,7 +5,6 @@
 // SkinVertices and drawn as one rigid mesh. The renders are written to
 // /tmp/wt-render/ to be looked at.
 #include <gtest/gtest.h>
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +22,7 @@
 #include "dactyl/io/mesh_io.h"
 #include "dactyl/model/forward_kinematics.h"
 #include "dactyl/model/skin.h"
+#include "gl_test_hand.h"
 #include "test_util.h"
 
 namespace dactyl::gl {
@@ -74,11 +74,6 @@ std::string Describe(const Match& m) {
 }
 
 std::ostream& operator<<(std::ostream& out, const Match& m) { return out << Describe(m); }
-
-void Save(const std::string& name, const Image& image) {
-  mkdir("/tmp/wt-render", 0755);
-  WritePng("/tmp/wt-render/" + name + ".png", image);
-}
 
 // Fingers bent, the thumb across, the wrist flexed and turned, the forearm
 // rotated: no segment at its rest placement.
@@ -164,20 +159,14 @@ Changes CountChanges(const Image& before, const Image& after, const Box& box, Is
 class SkinnedRenderTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::Create();
-    ASSERT_TRUE(context.ok()) << "no headless OpenGL: " << context.problems.ToString();
-    context_ = context.value->release();
-    model_ = new HandModel(testing::LoadBundledHand());
-    Result<std::vector<Mesh>> meshes =
-        LoadHandMeshes(*model_, testing::SourcePath("assets/hand/hand.json"));
-    ASSERT_TRUE(meshes.ok()) << meshes.problems.ToString();
-    meshes_ = new std::vector<Mesh>(std::move(*meshes.value));
+    gl_ = new testing::GlTestHand;
+    ASSERT_NO_FATAL_FAILURE(testing::SetUpGlTestHand(kSize, gl_));
+    model_ = gl_->model.get();
+    meshes_ = &gl_->meshes;
+    target_ = gl_->target.get();
     rest_ = new std::vector<Transform>(model_->node_count());
     ASSERT_TRUE(ComputeForwardKinematics(*model_, Phase{}, rest_->data(), model_->node_count()));
     rigid_skin_ = new Skin(SkinFromSegments(*model_, *meshes_, rest_->data()));
-    target_ = new OffscreenTarget;
-    const Problems target = target_->Create(kSize, kSize, 8);
-    ASSERT_FALSE(target.HasErrors()) << target.ToString();
     segments_ = new HandRenderer;
     const Problems plain = segments_->Init(*model_, *meshes_);
     ASSERT_FALSE(plain.HasErrors()) << plain.ToString();
@@ -188,12 +177,9 @@ class SkinnedRenderTest : public ::testing::Test {
   static void TearDownTestSuite() {
     delete skinned_;
     delete segments_;
-    delete target_;
     delete rigid_skin_;
     delete rest_;
-    delete meshes_;
-    delete model_;
-    delete context_;
+    delete gl_;
   }
 
   static std::vector<Transform> Pose(const Phase& phase) {
@@ -233,8 +219,8 @@ class SkinnedRenderTest : public ::testing::Test {
     const std::vector<Transform> nodes = Pose(phase);
     const Image skin = Render(skinned_, nodes, options, view);
     const Image segments = Render(segments_, nodes, options, view);
-    Save(name + "_skin", skin);
-    Save(name + "_segments", segments);
+    testing::SaveForLooking(name + "_skin", skin);
+    testing::SaveForLooking(name + "_segments", segments);
     const Match m = Measure(skin, segments);
     EXPECT_TRUE(m.ok()) << name << ": " << m;
     std::printf("%s: %s\n", name.c_str(), Describe(m).c_str());
@@ -242,7 +228,7 @@ class SkinnedRenderTest : public ::testing::Test {
     EXPECT_GT(NonBackgroundFraction(skin, 40), 0.05) << name;
   }
 
-  static HeadlessContext* context_;
+  static testing::GlTestHand* gl_;
   static HandModel* model_;
   static std::vector<Mesh>* meshes_;
   static std::vector<Transform>* rest_;
@@ -252,7 +238,7 @@ class SkinnedRenderTest : public ::testing::Test {
   static HandRenderer* skinned_;
 };
 
-HeadlessContext* SkinnedRenderTest::context_ = nullptr;
+testing::GlTestHand* SkinnedRenderTest::gl_ = nullptr;
 HandModel* SkinnedRenderTest::model_ = nullptr;
 std::vector<Mesh>* SkinnedRenderTest::meshes_ = nullptr;
 std::vector<Transform>* SkinnedRenderTest::rest_ = nullptr;
@@ -322,8 +308,8 @@ TEST_F(SkinnedRenderTest, GhostsOverlaysAndKeptFramesAsForTheSegments) {
     renderers[r]->DrawInto(ghost.data(), camera, kSize / 2, 0, kSize / 2, kSize, kept);
     target_->Read(&frames[r]);
   }
-  Save("ghost_overlay_skin", frames[0]);
-  Save("ghost_overlay_segments", frames[1]);
+  testing::SaveForLooking("ghost_overlay_skin", frames[0]);
+  testing::SaveForLooking("ghost_overlay_segments", frames[1]);
   const Match m = Measure(frames[0], frames[1]);
   EXPECT_TRUE(m.ok()) << m;
   std::printf("ghost, overlay, kept frame: %s\n", Describe(m).c_str());
@@ -340,8 +326,8 @@ TEST_F(SkinnedRenderTest, TintsColourTheSkinAsTheSegments) {
   const Image tinted_segments = Render(segments_, nodes);
   skinned_->ClearTints();
   segments_->ClearTints();
-  Save("tint_index_3_skin", tinted);
-  Save("tint_index_3_segments", tinted_segments);
+  testing::SaveForLooking("tint_index_3_skin", tinted);
+  testing::SaveForLooking("tint_index_3_segments", tinted_segments);
   const Match m = Measure(tinted, tinted_segments);
   EXPECT_TRUE(m.ok()) << m;
   std::printf("tinted: %s\n", Describe(m).c_str());
@@ -375,7 +361,7 @@ TEST_F(SkinnedRenderTest, PerVertexColoursAreTheAlbedo) {
   const Image plain = Render(skinned_, nodes);
   EXPECT_EQ(CompareImages(plain, Render(&toned_renderer, nodes), 1).differing_pixels, 0);
   const Image blue = Render(&blue_renderer, nodes);
-  Save("colours_blue_tip", blue);
+  testing::SaveForLooking("colours_blue_tip", blue);
   const Box box = ProjectedBox((*meshes_)[tip], nodes[tip], Framing(nodes, View::kViewer, false));
   const Changes changes =
       CountChanges(plain, blue, box, [](const uint8_t* c) { return c[2] > c[0] + 40; });
@@ -545,8 +531,8 @@ TEST_F(BlendedSkinTest, TheShaderBlendsAsSkinVertices) {
     options.mirror = mirrored;
     Image gpu, cpu;
     RenderBoth(BentPose(), Blend::kSkinVertices, options, &gpu, &cpu);
-    Save(name + "_gpu", gpu);
-    Save(name + "_cpu", cpu);
+    testing::SaveForLooking(name + "_gpu", gpu);
+    testing::SaveForLooking(name + "_cpu", cpu);
     const Match m = Measure(gpu, cpu);
     EXPECT_TRUE(m.ok()) << name << ": " << m;
     std::printf("%s: %s\n", name.c_str(), Describe(m).c_str());
@@ -559,7 +545,7 @@ TEST_F(BlendedSkinTest, TheShaderBlendsAsSkinVertices) {
   for (size_t i = 0; i < poses.size(); ++i) {
     Image gpu, cpu;
     RenderBoth(poses[i], Blend::kSkinVertices, {}, &gpu, &cpu);
-    Save("blended_random_" + std::to_string(i) + "_gpu", gpu);
+    testing::SaveForLooking("blended_random_" + std::to_string(i) + "_gpu", gpu);
     const Match m = Measure(gpu, cpu);
     EXPECT_TRUE(m.ok()) << "random pose " << i << ": " << m;
     std::printf("blended random pose %zu: %s\n", i, Describe(m).c_str());
@@ -569,7 +555,7 @@ TEST_F(BlendedSkinTest, TheShaderBlendsAsSkinVertices) {
 TEST_F(BlendedSkinTest, TheComparisonTellsLinearBlendingApart) {
   Image gpu, cpu;
   RenderBoth(BentPose(), Blend::kLinear, {}, &gpu, &cpu);
-  Save("blended_bent_linear_cpu", cpu);
+  testing::SaveForLooking("blended_bent_linear_cpu", cpu);
   const Match m = Measure(gpu, cpu);
   EXPECT_FALSE(m.ok()) << m;
   std::printf("linear blending: %s\n", Describe(m).c_str());
@@ -599,8 +585,8 @@ TEST_F(BlendedSkinTest, TheShaderFlipsAntipodalQuaternions) {
     RenderBoth(poses[best], Blend::kSkinVertices, {}, &gpu, &cpu, view, kWideBand);
     RenderBoth(poses[best], Blend::kDualQuaternionsUnflipped, {}, &gpu, &unflipped, view,
                kWideBand);
-    Save(name + "_gpu", gpu);
-    Save(name + "_unflipped_cpu", unflipped);
+    testing::SaveForLooking(name + "_gpu", gpu);
+    testing::SaveForLooking(name + "_unflipped_cpu", unflipped);
     const Match m = Measure(gpu, cpu);
     EXPECT_TRUE(m.ok()) << name << ": " << m;
     const Match wrong = Measure(gpu, unflipped);
@@ -622,7 +608,7 @@ TEST_F(BlendedSkinTest, ATintFadesAcrossTheJointsAroundItsNode) {
   const Image plain = Render(&renderer, nodes);
   renderer.SetTint(middle, {1, 0, 0, 1});
   const Image tinted = Render(&renderer, nodes);
-  Save("tint_index_2_blended", tinted);
+  testing::SaveForLooking("tint_index_2_blended", tinted);
 
   // At rest the finger points up (-y on the screen): find the rows of the
   // middle phalanx's top (its joint with the tip) and of the tip's top.
