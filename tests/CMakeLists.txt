@@ -24,6 +24,7 @@ add_executable(dactyl_runtime_tests
   runtime/export/gltf_skinned_export_tests.cpp
   runtime/io/alphabet_io_tests.cpp
   runtime/io/data_paths_tests.cpp
+  runtime/io/file_util_tests.cpp
   runtime/io/gesture_io_tests.cpp
   runtime/io/gltf_skin_io_tests.cpp
   runtime/io/hand_model_io_tests.cpp

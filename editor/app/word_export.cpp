@@ -7,6 +7,7 @@
 #include "dactyl/export/gltf_export.h"
 #include "dactyl/gl/gif_writer.h"
 #include "dactyl/gl/video_writer.h"
+#include "dactyl/io/file_util.h"
 #include "dactyl/motion/sample.h"
 
 namespace dactyl::editor {
@@ -26,8 +27,7 @@ Problems ExportWordGltf(const std::string& path, const HandModel& model, const S
 }
 
 bool NamesAFrameExport(const std::string& path) {
-  return gl::VideoCodecFor(path) ||
-         (path.size() > 4 && path.compare(path.size() - 4, 4, ".gif") == 0);
+  return gl::VideoCodecFor(path) || HasExtension(path, ".gif");
 }
 
 Problems FrameExport::Start(const std::string& path, const std::string& text,

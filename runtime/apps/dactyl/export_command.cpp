@@ -14,6 +14,7 @@
 #include "dactyl/export/gltf_alphabet_export.h"
 #include "dactyl/export/gltf_export.h"
 #include "dactyl/io/data_paths.h"
+#include "dactyl/io/file_util.h"
 #include "dactyl/motion/speller.h"
 #include "output_files.h"
 #include "progress_line.h"
@@ -65,10 +66,6 @@ alphabet read.
 }  // namespace
 
 namespace {
-
-bool EndsWith(const std::string& s, const std::string& end) {
-  return s.size() > end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
-}
 
 void PrintSkipped(const std::string& text, const SpellResult& spelled) {
   for (const SkippedText& s : spelled.skipped) {
@@ -174,8 +171,8 @@ int RunExport(int argc, char** argv) {
   }
   const std::string out = args.Get("--out");
   if (!CheckExtension(out, {".glb", ".gltf", ".bvh"})) return kExitUsage;
-  const bool bvh = EndsWith(out, ".bvh");
-  const bool gltf = EndsWith(out, ".gltf");
+  const bool bvh = HasExtension(out, ".bvh");
+  const bool gltf = HasExtension(out, ".gltf");
   if (bvh) {
     for (const char* flag : {"--mesh", "--hand", "--hand-map"}) {
       if (args.Has(flag)) {

@@ -27,9 +27,7 @@ std::string RealName(const std::string& path) {
 bool CheckExtension(const std::string& path, const std::vector<std::string>& extensions) {
   std::string listed;
   for (const std::string& ext : extensions) {
-    if (path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0) {
-      return true;
-    }
+    if (HasExtension(path, ext)) return true;
   }
   for (size_t k = 0; k < extensions.size(); ++k) {
     listed += (k == 0 ? "" : k + 1 == extensions.size() ? " or " : ", ") + extensions[k];

@@ -267,8 +267,7 @@ BvhMotion BuildBvh(const HandModel& model, const Timeline& timeline, const BvhOp
 }
 
 Problems WriteBvh(const std::string& path, const std::string& text) {
-  const std::string ext = ".bvh";
-  if (path.size() <= ext.size() || path.compare(path.size() - ext.size(), ext.size(), ext) != 0) {
+  if (!HasExtension(path, ".bvh")) {
     Problems problems;
     problems.AddError(path, 0, "the file name must end in .bvh");
     return problems;

@@ -56,6 +56,10 @@ Problems WriteFileIfChanged(const std::string& path, const std::string& content,
 // `dir` + "/" + `name` (no separator added when dir is empty).
 std::string JoinPath(const std::string& dir, const std::string& name);
 
+// True when the file name `path` ends in `extension` (".bvh") and has
+// something before it; the case counts.
+bool HasExtension(const std::string& path, const std::string& extension);
+
 // The 1-based line of byte `offset` in `text`.
 int LineOfOffset(const std::string& text, size_t offset);
 
