@@ -21,7 +21,7 @@ constexpr std::array<DofInfo, kDofCount> kDofs = {{
     {"wrist_x", kDeg, -70, 80, "Wrist", "Wrist flexion"},
     {"thumb_1x", kDeg, -20, 60, "Thumb", "Thumb CMC flexion"},
     {"thumb_1y", kDeg, -30, 60, "Thumb", "Thumb CMC rotation"},
-    {"thumb_1z", kDeg, -30, 70, "Thumb", "Thumb CMC abduction"},
+    {"thumb_1z", kDeg, -15, 70, "Thumb", "Thumb CMC abduction"},
     {"thumb_2x", kDeg, -10, 75, "Thumb", "Thumb MCP flexion"},
     {"index_1z", kDeg, -20, 30, "Index", "Index MCP abduction"},
     {"index_1x", kDeg, -30, 100, "Index", "Index MCP flexion"},

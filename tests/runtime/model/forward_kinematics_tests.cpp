@@ -7,6 +7,8 @@
 #include <random>
 #include <vector>
 
+#include "dactyl/model/dof.h"
+#include "dactyl/model/skin.h"
 #include "naive_forward_kinematics.h"
 #include "test_util.h"
 
@@ -81,6 +83,24 @@ TEST_F(ForwardKinematicsTest, RestThumbLiesBesideTheIndex) {
   EXPECT_LT(tip.x, 0.085f);
   EXPECT_GT(tip.y, (kForearm + 60) / 1000);                 // Up beside the palm,
   EXPECT_LT(tip.y, (kForearm + 0.447f * kHl + 45) / 1000);  // not past it.
+}
+
+// At its adduction limit the thumb lies against the side of the index,
+// its IP joint still on the palm's side of the palm's mid-plane (the
+// index's axis): at -15 2.8 mm palmar (its tip 1.2 mm dorsal, sunk into
+// the index's side). The Sancho model's -30 took the IP joint 17.9 mm and
+// the tip 29.2 mm to the back of the hand, through the index's base; -20
+// already 4.2 mm.
+TEST_F(ForwardKinematicsTest, AtItsAdductionLimitTheThumbStaysOnThePalmsSideOfTheIndex) {
+  Phase p;
+  p[Dof::kThumb1z] = GetDofInfo(static_cast<int>(Dof::kThumb1z)).min;
+  Pose(p);
+  const float limit_z = Inverse(Node("palm")).Apply(Node("thumb_3").t).z;
+  EXPECT_GT(limit_z, 0.001f);
+  // And it still adducts: the IP joint comes nearer the palm's mid-plane
+  // than at rest (24.3 mm palmar).
+  Pose(Phase{});
+  EXPECT_LT(limit_z, Inverse(Node("palm")).Apply(Node("thumb_3").t).z - 0.010f);
 }
 
 TEST_F(ForwardKinematicsTest, NinetyDegreeMcpFlexionPointsTheFingerAtTheViewer) {
