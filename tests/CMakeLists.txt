@@ -223,6 +223,14 @@ add_test(NAME bundled_skin_is_what_its_generator_writes
           -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated_skin.glb
           -P ${CMAKE_CURRENT_SOURCE_DIR}/bundled_skin_generated_test.cmake)
 
+# The DOF-limit sheet of docs/hand-meshes.md renders from its script: both
+# limits of the 19 rotational DOFs.
+add_test(NAME skin_limits_sheet_renders_every_limit
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/skin_limits_sheet.sh ${CMAKE_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/skin_limits.png --size 96x96)
+set_tests_properties(skin_limits_sheet_renders_every_limit PROPERTIES
+  PASS_REGULAR_EXPRESSION "wrote .*skin_limits.png \\([0-9]+x[0-9]+, 38 letters\\)")
+
 # The CLI, end to end.
 set(FIXTURE ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
 add_test(NAME cli_editor_frames_is_whole
