@@ -32,6 +32,7 @@ add_executable(dactyl_runtime_tests
   runtime/io/mesh_io_tests.cpp
   runtime/model/dof_tests.cpp
   runtime/model/forward_kinematics_tests.cpp
+  runtime/model/skin_corrective_tests.cpp
   runtime/model/inverse_kinematics_tests.cpp
   runtime/model/pose_fit_tests.cpp
   runtime/motion/partial_release_tests.cpp

@@ -5,7 +5,9 @@
 # one mesh object bound to it (an Armature modifier on that armature or the
 # armature as its parent, and vertex groups), and one action whose frame
 # range, at the scene's frame rate, lasts DURATION seconds to within one
-# frame. Exits with 1 on any mismatch (blender_check.py).
+# frame; a skin with corrective shapes (morph targets) reads as shape keys
+# with an action of their own, as long. Exits with 1 on any mismatch
+# (blender_check.py).
 import os
 import sys
 
@@ -42,10 +44,21 @@ def check(path, duration):
                 problems.append(f'mesh {mesh.name!r} is not bound to the armature')
             if not mesh.vertex_groups:
                 problems.append(f'mesh {mesh.name!r} has no vertex groups')
+    # The corrective shapes: shape keys past the basis, their weights animated.
+    shape_keys = 0
+    for mesh in meshes:
+        keys = mesh.data.shape_keys
+        if keys is None or len(keys.key_blocks) < 2:
+            continue
+        shape_keys = len(keys.key_blocks) - 1
+        print(f'mesh {mesh.name!r}: shape keys {[k.name for k in keys.key_blocks[1:]]}')
+        if keys.animation_data is None or keys.animation_data.action is None:
+            problems.append(f'mesh {mesh.name!r}: its shape keys are not animated')
     actions = list(bpy.data.actions)
     fps = bpy.context.scene.render.fps / bpy.context.scene.render.fps_base
-    if len(actions) != 1:
-        problems.append(f'{len(actions)} actions, expected 1: {[a.name for a in actions]}')
+    expected = 1 + (shape_keys > 0)
+    if len(actions) != expected:
+        problems.append(f'{len(actions)} actions, expected {expected}: {[a.name for a in actions]}')
     for action in actions:
         start, end = action.frame_range
         seconds = (end - start) / fps

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <utility>
 
 #include "dactyl/collision/collision.h"
@@ -44,9 +45,7 @@ class BundledSkinTest : public ::testing::Test {
   // The skin's vertices and normals at `nodes`.
   static void Pose(const std::vector<Transform>& nodes, std::vector<Vec3>* positions,
                    std::vector<Vec3>* normals) {
-    std::vector<Transform> joints(skin_->joint_count());
-    PoseSkinJoints(*skin_, rest_.data(), nodes.data(), joints.data());
-    SkinVertices(*skin_, joints.data(), positions, normals);
+    SkinVerticesAt(*skin_, rest_.data(), nodes.data(), positions, normals);
   }
   static double Volume(const std::vector<Vec3>& p) {
     double v = 0;
@@ -194,6 +193,57 @@ TEST_F(BundledSkinTest, NoDigitJointCollapsesAtTheLimitsOfItsDofs) {
     }
   }
   EXPECT_EQ(checked, 2 * 13);
+}
+
+// The corrective shapes at the heel's limits (docs/hand-meshes.md): at
+// each shape's pose less skin passes into the bones of the wrist (the
+// capsules of the forearm and the palm, by more than 1 mm) than without
+// it: at the wrist's limits at most two thirds as much (measured 222
+// vertices against 356 at 80 degrees, 56 against 321 at -70), where the
+// thumb crosses the palm less (66 against 76). The volume changes by
+// -1.3 % to -0.3 % of the whole skin's (without them -0.5 % to -0.1 %).
+TEST_F(BundledSkinTest, TheHeelsCorrectiveShapesKeepTheSkinOutOfTheWristsBones) {
+  ASSERT_EQ(skin_->correctives.size(), 3u);
+  Skin plain = *skin_;
+  plain.correctives.clear();
+  const CollisionModel collisions(*model_);
+  const int palm = model_->FindNode("palm"), forearm = model_->FindNode("forearm");
+  const double rest_volume = Volume(skin_->mesh.positions);
+  for (const auto& [dof, value, most] :
+       {std::tuple{Dof::kWristX, 80.f, 2 / 3.0}, std::tuple{Dof::kWristX, -70.f, 2 / 3.0},
+        std::tuple{Dof::kThumb1x, 60.f, 1.0}}) {
+    Phase phase;
+    phase[dof] = value;
+    const std::vector<Transform> nodes = Fk(phase);
+    auto sunk = [&](const Skin& skin, double* volume) {
+      std::vector<Vec3> p;
+      SkinVerticesAt(skin, rest_.data(), nodes.data(), &p, nullptr);
+      *volume = Volume(p) / rest_volume - 1;
+      int count = 0;
+      for (const Vec3& v : p) {
+        for (const CollisionCapsule& c : collisions.capsules()) {
+          if (c.node != palm && c.node != forearm) continue;
+          const Vec3 a = nodes[c.node].Apply(c.a), b = nodes[c.node].Apply(c.b);
+          if (std::sqrt(SegmentDistanceSquared(v, v, a, b)) < c.radius - 0.001f) {
+            ++count;
+            break;
+          }
+        }
+      }
+      return count;
+    };
+    double volume = 0, plain_volume = 0;
+    const int with = sunk(*skin_, &volume), without = sunk(plain, &plain_volume);
+    const std::string name =
+        std::string(GetDofInfo(int(dof)).name) + " " + std::to_string(static_cast<int>(value));
+    std::printf(
+        "%s: %d vertices sunk into the wrist's bones with the shapes, %d without; "
+        "volume %+.2f %% with, %+.2f %% without\n",
+        name.c_str(), with, without, volume * 100, plain_volume * 100);
+    EXPECT_LT(with, without) << name;
+    EXPECT_LE(with, most * without) << name;
+    EXPECT_LT(std::abs(volume), 0.02) << name;
+  }
 }
 
 }  // namespace

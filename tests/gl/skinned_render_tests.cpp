@@ -15,6 +15,7 @@
 #include <glm/vec4.hpp>
 #include <memory>
 #include <random>
+#include <tuple>
 
 #include "dactyl/gl/hand_renderer.h"
 #include "dactyl/gl/headless_context.h"
@@ -425,7 +426,7 @@ Mesh CpuSkinned(const Skin& skin, const std::vector<Transform>& joints, Blend bl
   Mesh mesh;
   mesh.indices = skin.mesh.indices;
   if (blend == Blend::kSkinVertices) {
-    SkinVertices(skin, joints.data(), &mesh.positions, &mesh.normals);
+    SkinVertices(skin, joints.data(), nullptr, &mesh.positions, &mesh.normals);
     return mesh;
   }
   for (int v = 0; v < skin.vertex_count(); ++v) {
@@ -549,6 +550,78 @@ TEST_F(BlendedSkinTest, TheShaderBlendsAsSkinVertices) {
     const Match m = Measure(gpu, cpu);
     EXPECT_TRUE(m.ok()) << "random pose " << i << ": " << m;
     std::printf("blended random pose %zu: %s\n", i, Describe(m).c_str());
+  }
+}
+
+// The blended skin with two corrective shapes driven by the wrist's
+// flexion and the index's MCP flexion: the palm's skin near the wrist
+// swells 6 mm along its normals as the wrist flexes to 80 degrees, the
+// index's proximal phalanx 4 mm as it flexes to 90.
+Skin CorrectedSkin(const Skin& blended, const HandModel& model) {
+  Skin skin = blended;
+  const int palm = model.FindNode("palm"), index = model.FindNode("index_1");
+  const float kPi = 3.14159265f;
+  for (const auto& [node, to, swell] :
+       {std::tuple{palm, 80.f, 0.006f}, std::tuple{index, 90.f, 0.004f}}) {
+    SkinCorrective c;
+    c.name = model.nodes()[node].name + " bulge";
+    c.node = node;
+    c.parent = model.nodes()[node].parent;
+    c.from = 0;
+    c.to = to * kPi / 180;
+    c.offsets.assign(skin.vertex_count(), Vec3{});
+    c.normal_offsets.assign(skin.vertex_count(), Vec3{});
+    for (int v = 0; v < skin.vertex_count(); ++v) {
+      if (skin.joint_indices[v][0] != node || skin.weights[v][0] < 0.5f) continue;
+      const Vec3 local = Inverse(skin.joints[node].bind).Apply(skin.mesh.positions[v]);
+      if (local.y > 0.04f) continue;
+      c.offsets[v] = skin.mesh.normals[v] * swell;
+      c.normal_offsets[v] = Vec3{0, 0.3f, 0};
+    }
+    skin.correctives.push_back(std::move(c));
+  }
+  return skin;
+}
+
+TEST_F(BlendedSkinTest, TheShaderAddsCorrectiveShapesAsSkinVertices) {
+  const Skin plain = BlendedSkin(*rigid_skin_, kBand);
+  const Skin skin = CorrectedSkin(plain, *model_);
+  std::string why;
+  ASSERT_TRUE(ValidateSkin(skin, *model_, &why)) << why;
+  HandRenderer corrected, uncorrected;
+  ASSERT_FALSE(corrected.Init(*model_, *meshes_, &skin).HasErrors());
+  ASSERT_FALSE(uncorrected.Init(*model_, *meshes_, &plain).HasErrors());
+  for (float wrist : {0.f, 40.f, 80.f}) {
+    for (bool mirrored : {false, true}) {
+      Phase phase = BentPose();
+      phase[Dof::kWristX] = wrist;
+      phase[Dof::kIndex1x] = 90;
+      const std::string name = "corrected_wrist_" + std::to_string(static_cast<int>(wrist)) +
+                               (mirrored ? "_mirrored" : "");
+      RenderOptions options;
+      options.mirror = mirrored;
+      const std::vector<Transform> nodes = Pose(phase);
+      const Camera camera = Framing(nodes, View::kSide, mirrored);
+      const Image gpu = Render(&corrected, nodes, options, camera);
+      // The CPU's skinning of the same, drawn as one rigid mesh.
+      std::vector<Mesh> one_mesh(model_->node_count());
+      one_mesh[0].indices = skin.mesh.indices;
+      SkinVerticesAt(skin, rest_->data(), nodes.data(), &one_mesh[0].positions,
+                     &one_mesh[0].normals);
+      HandRenderer rigid;
+      ASSERT_FALSE(rigid.Init(*model_, one_mesh).HasErrors());
+      const Image cpu =
+          Render(&rigid, std::vector<Transform>(model_->node_count()), options, camera);
+      testing::SaveForLooking(name + "_gpu", gpu);
+      const Match m = Measure(gpu, cpu);
+      EXPECT_TRUE(m.ok()) << name << ": " << m;
+      // The shapes show (the index always, at 90 degrees), and grow with
+      // the wrist.
+      const Match without = Measure(gpu, Render(&uncorrected, nodes, options, camera));
+      EXPECT_FALSE(without.ok()) << name << " against the skin without them: " << without;
+      std::printf("%s: %s; without the shapes %s\n", name.c_str(), Describe(m).c_str(),
+                  Describe(without).c_str());
+    }
   }
 }
 

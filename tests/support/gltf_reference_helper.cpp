@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
   if (vertex < 0) return 1;
 
   const int n = model->node_count();
-  std::vector<Transform> rest(n), now(n), transforms(skin->joint_count());
+  std::vector<Transform> rest(n), now(n);
   ComputeForwardKinematics(*model, Phase{}, rest.data(), n);
   const float sign = left ? -1.f : 1.f;
   std::printf(
@@ -102,9 +102,8 @@ int main(int argc, char** argv) {
     SampleTimeline(timeline, t, &pose);
     ComputeForwardKinematics(*model, pose, now.data(), n);
     const Vec3 tip = now[node].Apply({0, length, 0});
-    PoseSkinJoints(*skin, rest.data(), now.data(), transforms.data());
     std::vector<Vec3> positions;
-    SkinVertices(*skin, transforms.data(), &positions, nullptr);
+    SkinVerticesAt(*skin, rest.data(), now.data(), &positions, nullptr);
     const Vec3 p = positions[vertex];
     std::printf(
         "%s{\"time\": %.9g, \"fingertip\": [%.9g, %.9g, %.9g], \"vertex\": [%.9g, %.9g, %.9g]}",

@@ -19,10 +19,14 @@
 // distance from that node's surface, so the weights blend smoothly over a
 // few millimetres around each joint) and then posed into the rest pose by
 // the same dual-quaternion skinning the renderer uses; the file holds the
-// rest pose. docs/hand-meshes.md describes the shapes. The output depends
-// only on the input: running the program twice writes the same bytes.
+// rest pose. Where the heel still folds (the wrist at its flexion limits,
+// the thumb's metacarpal flexed across the palm) corrective shapes carry
+// the skin posed there onto the implicit hand posed there.
+// docs/hand-meshes.md describes the shapes. The output depends only on the
+// input: running the program twice writes the same bytes.
 //
-// Sections: geometry, the implicit hand, surface nets, weights, the program.
+// Sections: geometry, the implicit hand, surface nets, weights, corrective
+// shapes, the program.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -37,6 +41,7 @@
 #include "dactyl/collision/skin_fit.h"
 #include "dactyl/export/gltf_export.h"
 #include "dactyl/io/hand_model_io.h"
+#include "dactyl/model/dof.h"
 #include "dactyl/model/forward_kinematics.h"
 #include "dactyl/model/hand_model.h"
 #include "dactyl/model/skin.h"
@@ -650,6 +655,130 @@ Influences Weigh(const ImplicitHand& hand, P3 p) {
   return out;
 }
 
+// [SECTION] Corrective shapes
+
+// Where the heel folds: the wrist at both limits of its flexion, the
+// thumb's metacarpal flexed across the palm. Each is driven by its node's
+// turn about its x axis, from rest to the limit.
+// The thumb's starts only past the alphabets' holds but E's (46.7), which
+// the capsules must fit (the shape pulls the thenar into the fillet the
+// implicit hand makes there).
+struct CorrectiveSpec {
+  const char* name;
+  const char* node;
+  dactyl::Dof dof;
+  double from, to;  // Degrees of the DOF.
+};
+constexpr CorrectiveSpec kCorrectives[] = {
+    {"wrist_x 80", "palm", dactyl::Dof::kWristX, 0, 80},
+    {"wrist_x -70", "palm", dactyl::Dof::kWristX, 0, -70},
+    {"thumb_1x 60", "thumb_1", dactyl::Dof::kThumb1x, 0, 60},
+};
+
+std::vector<Transform> Fk(const HandModel& model, const dactyl::Phase& phase) {
+  std::vector<Transform> out(model.node_count());
+  dactyl::ComputeForwardKinematics(model, phase, out.data(), model.node_count());
+  return out;
+}
+
+// How far (mm) a corrective may move a vertex, how many smoothing rounds
+// even its offsets out over the mesh, and how far (mm) under the posed
+// surface skin sunk into it stays.
+constexpr double kMaxCorrection = 10;
+constexpr int kCorrectionRelaxSteps = 16;
+constexpr double kSunkLayer = 1.0;
+// A vertex bound this much to each of the turning node and its parent
+// takes its whole move; less, less of it.
+constexpr double kFullBlend = 0.05;
+
+// The offsets (model space at rest, metres) and normal offsets that carry
+// `skin` (bound at rest, `rest` its FK) posed at `pose` onto the implicit
+// hand posed there: each vertex moved along the posed surface's gradient
+// until it stands off that surface as far as it stands off the rest one,
+// the moves smoothed over the mesh and turned back into the rest frame by
+// the vertex's own skinning rotation.
+void CorrectiveOffsets(const HandModel& model, const dactyl::Skin& skin,
+                       const std::vector<Transform>& rest, const dactyl::Phase& pose, int node,
+                       std::vector<Vec3>* offsets, std::vector<Vec3>* normal_offsets) {
+  const std::vector<Transform> fk = Fk(model, pose);
+  const ImplicitHand rest_hand(model, rest);
+  const ImplicitHand posed_hand(model, fk);
+  std::vector<Transform> transforms(skin.joint_count());
+  dactyl::PoseSkinJoints(skin, rest.data(), fk.data(), transforms.data());
+  std::vector<Vec3> posed, axes[3];
+  dactyl::SkinVertices(skin, transforms.data(), nullptr, &posed, nullptr);
+  // The vertices' skinning rotations: their columns, as normals.
+  dactyl::Skin probe = skin;
+  const Vec3 units[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int a = 0; a < 3; ++a) {
+    std::fill(probe.mesh.normals.begin(), probe.mesh.normals.end(), units[a]);
+    std::vector<Vec3> unused;
+    dactyl::SkinVertices(probe, transforms.data(), nullptr, &unused, &axes[a]);
+  }
+  const size_t n = posed.size();
+  std::vector<P3> move(n);
+  std::vector<double> fade(n, 0);  // How much of its move a vertex takes.
+  for (size_t v = 0; v < n; ++v) {
+    // Only the joint's own blend moves: skin bound to both the node that
+    // turns and its parent, as the posed hand says; skin bound wholly to
+    // one of them moves with its capsule (which must fit it), and between
+    // the two a little of the move.
+    double driver = 0, parent = 0;
+    for (int k = 0; k < dactyl::kMaxSkinInfluences; ++k) {
+      if (skin.joint_indices[v][k] == node) driver += skin.weights[v][k];
+      if (skin.joint_indices[v][k] == model.nodes()[node].parent) parent += skin.weights[v][k];
+    }
+    fade[v] = Smoothstep(0, kFullBlend, std::min(driver, parent));
+    if (fade[v] <= 0) continue;
+    // Skin that stands out of the posed hand is drawn onto it, and skin
+    // folded into it lifted to kSunkLayer under it (so that two layers
+    // never coincide).
+    double keep = rest_hand.Distance(FromVec(skin.mesh.positions[v]));
+    P3 q = FromVec(posed[v]);
+    if (posed_hand.Distance(q) < keep - kSunkLayer)
+      keep -= kSunkLayer;
+    else if (posed_hand.Distance(q) < keep)
+      keep = posed_hand.Distance(q);
+    for (int it = 0; it < 4; ++it) q = q - posed_hand.Gradient(q) * (posed_hand.Distance(q) - keep);
+    P3 m = q - FromVec(posed[v]);
+    if (Length(m) > kMaxCorrection) m = m * (kMaxCorrection / Length(m));
+    move[v] = m;
+  }
+  std::vector<std::vector<uint32_t>> neighbours(n);
+  for (size_t t = 0; t + 2 < skin.mesh.indices.size(); t += 3) {
+    for (int e = 0; e < 3; ++e) {
+      const uint32_t a = skin.mesh.indices[t + e], b = skin.mesh.indices[t + (e + 1) % 3];
+      neighbours[a].push_back(b);
+      neighbours[b].push_back(a);
+    }
+  }
+  for (int step = 0; step < kCorrectionRelaxSteps; ++step) {
+    std::vector<P3> next(n);
+    for (size_t v = 0; v < n; ++v) {
+      P3 mean;
+      for (uint32_t w : neighbours[v]) mean = mean + move[w];
+      mean = mean * (1.0 / std::max<size_t>(neighbours[v].size(), 1));
+      next[v] = fade[v] > 0 ? move[v] * 0.5 + mean * 0.5 : P3{};
+    }
+    move = std::move(next);
+  }
+  for (size_t v = 0; v < n; ++v) move[v] = move[v] * fade[v];
+  offsets->assign(n, Vec3{});
+  normal_offsets->assign(n, Vec3{});
+  for (size_t v = 0; v < n; ++v) {
+    // R^T m: the rows of R are its columns' components.
+    const P3 c0 = FromVec(axes[0][v]) * 0.001, c1 = FromVec(axes[1][v]) * 0.001,
+             c2 = FromVec(axes[2][v]) * 0.001;
+    const P3 m = move[v];
+    (*offsets)[v] = ToVec(P3{Dot(c0, m), Dot(c1, m), Dot(c2, m)});
+    // The normal turned toward the posed surface's, as much as it moves.
+    if (fade[v] <= 0) continue;
+    const P3 target = posed_hand.Gradient(FromVec(posed[v]) + m);
+    const Vec3 bind_normal = ToDirection(P3{Dot(c0, target), Dot(c1, target), Dot(c2, target)});
+    (*normal_offsets)[v] = (bind_normal - skin.mesh.normals[v]) * static_cast<float>(fade[v]);
+  }
+}
+
 // [SECTION] The program
 
 dactyl::Phase SpreadPose() {
@@ -659,12 +788,6 @@ dactyl::Phase SpreadPose() {
   p[dactyl::Dof::kPinky1z] = kSpreadPinky;
   p[dactyl::Dof::kThumb1z] = kSpreadThumb;
   return p;
-}
-
-std::vector<Transform> Fk(const HandModel& model, const dactyl::Phase& phase) {
-  std::vector<Transform> out(model.node_count());
-  dactyl::ComputeForwardKinematics(model, phase, out.data(), model.node_count());
-  return out;
 }
 
 // The rest-pose surface as Wavefront OBJ (mm), for a look at it.
@@ -717,10 +840,33 @@ int Run(const std::string& model_path, const std::string& out_path, const std::s
   std::vector<Transform> transforms(model.node_count());
   dactyl::PoseSkinJoints(skin, spread.data(), rest.data(), transforms.data());
   std::vector<Vec3> positions, normals;
-  dactyl::SkinVertices(skin, transforms.data(), &positions, &normals);
+  dactyl::SkinVertices(skin, transforms.data(), nullptr, &positions, &normals);
   skin.mesh.positions = std::move(positions);
   skin.mesh.normals = std::move(normals);
   for (int i = 0; i < model.node_count(); ++i) skin.joints[i].bind = rest[i];
+
+  // The corrective shapes of the heel's limits (docs/hand-meshes.md).
+  for (const CorrectiveSpec& spec : kCorrectives) {
+    dactyl::SkinCorrective c;
+    c.name = spec.name;
+    c.node = model.FindNode(spec.node);
+    c.parent = c.node >= 0 ? model.nodes()[c.node].parent : -1;
+    c.axis = {1, 0, 0};
+    c.from = static_cast<float>(spec.from * kPi / 180);
+    c.to = static_cast<float>(spec.to * kPi / 180);
+    dactyl::Phase pose;
+    pose[spec.dof] = static_cast<float>(spec.to);
+    CorrectiveOffsets(model, skin, rest, pose, c.node, &c.offsets, &c.normal_offsets);
+    double most = 0;
+    int moved = 0;
+    for (const Vec3& o : c.offsets) {
+      most = std::max(most, Length(FromVec(o)));
+      moved += Length(FromVec(o)) > 0.1;
+    }
+    std::printf("corrective %-12s %5d vertices moved more than 0.1 mm, at most %.1f mm\n",
+                spec.name, moved, most);
+    skin.correctives.push_back(std::move(c));
+  }
 
   // How closely the capsules follow the skin at rest (docs/hand-meshes.md).
   const dactyl::CollisionModel collisions(model);

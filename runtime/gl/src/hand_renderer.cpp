@@ -43,7 +43,9 @@ void main() {
 }
 )";
 
-// The skin: dual-quaternion skinning as SkinVertices (skin.cpp) does it.
+// The skin: dual-quaternion skinning as SkinVertices (skin.cpp) does it,
+// after adding the corrective shapes' offsets (a_offset[c], a_normal_offset[c])
+// by their amounts at the pose (u_amount[c], 0 for those the skin lacks).
 // Each joint's unit dual quaternion arrives as u_real[j] and u_dual[j],
 // (x, y, z, w) each; a vertex blends those of its joints by weight, flipping
 // any whose rotation lies in the other hemisphere from its first
@@ -51,12 +53,16 @@ void main() {
 // normal with it. u_model is only the mirror. A vertex's tint is the
 // weighted blend of its joints' tints (premultiplied: rgb * a, a).
 static_assert(kMaxSkinJoints == 64, "the skinning shader's arrays hold kMaxSkinJoints");
+static_assert(kMaxSkinCorrectives == 4, "the skinning shader holds kMaxSkinCorrectives");
 constexpr const char* kSkinnedVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec3 a_albedo;
 layout(location = 3) in vec4 a_weights;
 layout(location = 4) in uvec4 a_joints;
+layout(location = 5) in vec3 a_offset[4];
+layout(location = 9) in vec3 a_normal_offset[4];
+uniform float u_amount[4];
 uniform vec4 u_real[64];
 uniform vec4 u_dual[64];
 uniform vec4 u_joint_tint[64];
@@ -93,14 +99,18 @@ void main() {
   }
   vec3 position = a_position;
   vec3 normal = a_normal;
+  for (int c = 0; c < 4; ++c) {
+    position += u_amount[c] * a_offset[c];
+    normal += u_amount[c] * a_normal_offset[c];
+  }
   float len = length(real);
   if (len > 0.0) {
     real /= len;
     dual /= len;
     // Translation: the vector part of 2 * dual * conj(real).
     vec3 t = 2.0 * (real.w * dual.xyz - dual.w * real.xyz + cross(real.xyz, dual.xyz));
-    position = Rotate(real, a_position) + t;
-    normal = Rotate(real, a_normal);
+    position = Rotate(real, position) + t;
+    normal = Rotate(real, normal);
   }
   vec4 world = u_model * vec4(position, 1.0);
   v_position = world.xyz;
@@ -241,6 +251,7 @@ HandRenderer::~HandRenderer() {
     glDeleteVertexArrays(1, &skin_.vao);
     glDeleteBuffers(1, &skin_.vbo);
     glDeleteBuffers(1, &skin_.ibo);
+    glDeleteBuffers(1, &skin_corrective_vbo_);
     glDeleteProgram(skinned_program_);
     glDeleteProgram(skin_program_);
     glDeleteProgram(background_program_);
@@ -340,6 +351,12 @@ Problems HandRenderer::InitSkin(const HandModel& model, const Skin& skin) {
   u_dual_ = glGetUniformLocation(skinned_program_, "u_dual");
   u_joint_tint_ = glGetUniformLocation(skinned_program_, "u_joint_tint");
   skin_joints_.joints = skin.joints;
+  u_amount_ = glGetUniformLocation(skinned_program_, "u_amount");
+  // The corrective shapes' drivers (their offsets go to the GPU below).
+  skin_joints_.correctives.clear();
+  for (const SkinCorrective& c : skin.correctives) {
+    skin_joints_.correctives.push_back({c.name, c.node, c.parent, c.axis, c.from, c.to, {}, {}});
+  }
   tint_nodes_ = TintNodes(skin);
   joint_transforms_.assign(skin.joint_count(), Transform{});
   joint_real_.assign(skin.joint_count(), glm::vec4(0));
@@ -382,6 +399,37 @@ Problems HandRenderer::InitSkin(const HandModel& model, const Skin& skin) {
   glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, kStride, offset(offsetof(SkinVertex, weights)));
   glEnableVertexAttribArray(4);
   glVertexAttribIPointer(4, 4, GL_UNSIGNED_BYTE, kStride, offset(offsetof(SkinVertex, joints)));
+  // The corrective shapes: a vertex's offsets, then its normal offsets, in
+  // a buffer of their own.
+  const int correctives = static_cast<int>(skin.correctives.size());
+  if (correctives > 0) {
+    std::vector<float> offsets;
+    offsets.reserve(static_cast<size_t>(skin.vertex_count()) * correctives * 6);
+    for (int v = 0; v < skin.vertex_count(); ++v) {
+      for (const SkinCorrective& c : skin.correctives) {
+        offsets.insert(offsets.end(), {c.offsets[v].x, c.offsets[v].y, c.offsets[v].z});
+      }
+      for (const SkinCorrective& c : skin.correctives) {
+        const Vec3 d = c.normal_offsets[v];
+        offsets.insert(offsets.end(), {d.x, d.y, d.z});
+      }
+    }
+    glGenBuffers(1, &skin_corrective_vbo_);
+    glBindBuffer(GL_ARRAY_BUFFER, skin_corrective_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, offsets.size() * sizeof(float), offsets.data(), GL_STATIC_DRAW);
+    const GLsizei stride = correctives * 6 * sizeof(float);
+    for (int c = 0; c < correctives; ++c) {
+      glEnableVertexAttribArray(5 + c);
+      glVertexAttribPointer(5 + c, 3, GL_FLOAT, GL_FALSE, stride, offset(c * 3 * sizeof(float)));
+      glEnableVertexAttribArray(9 + c);
+      glVertexAttribPointer(9 + c, 3, GL_FLOAT, GL_FALSE, stride,
+                            offset((correctives + c) * 3 * sizeof(float)));
+    }
+  }
+  for (int c = correctives; c < kMaxSkinCorrectives; ++c) {
+    glVertexAttrib3f(5 + c, 0, 0, 0);
+    glVertexAttrib3f(9 + c, 0, 0, 0);
+  }
   glBindVertexArray(0);
   return problems;
 }
@@ -510,6 +558,9 @@ void HandRenderer::DrawSkin(const Transform* nodes, const glm::mat4& mirror, Ski
   glUniform4fv(u_real_, n, glm::value_ptr(joint_real_[0]));
   glUniform4fv(u_dual_, n, glm::value_ptr(joint_dual_[0]));
   glUniform4fv(u_joint_tint_, n, glm::value_ptr(joint_tints_[0]));
+  float amounts[kMaxSkinCorrectives] = {};
+  CorrectiveAmounts(skin_joints_, rest_nodes_.data(), nodes, amounts);
+  glUniform1fv(u_amount_, kMaxSkinCorrectives, amounts);
   const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(mirror)));
   glUniformMatrix4fv(glGetUniformLocation(skinned_program_, "u_model"), 1, GL_FALSE,
                      glm::value_ptr(mirror));

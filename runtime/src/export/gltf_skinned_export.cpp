@@ -136,10 +136,40 @@ SkinnedRig::SkinnedRig(const HandModel& model, const Skin& skin, const GltfOptio
   attributes["WEIGHTS_0"] = buffer_.Add(weights.data(), vertices, 4, "VEC4", kFloat, kArrayBuffer);
   const int index_accessor =
       buffer_.Add(indices.data(), indices.size(), 1, "SCALAR", kUnsignedInt, kElementArrayBuffer);
-  gltf_["meshes"] = json::array(
-      {{{"name", "skin"},
-        {"primitives",
-         {{{"attributes", attributes}, {"indices", index_accessor}, {"material", 0}}}}}});
+  json primitive = {{"attributes", attributes}, {"indices", index_accessor}, {"material", 0}};
+  json skin_mesh = {{"name", "skin"}};
+  // The corrective shapes as morph targets (their weights animated with the
+  // joints), their drivers in the extras for our own reader.
+  if (!skin.correctives.empty()) {
+    json targets = json::array(), names = json::array(), drivers = json::array();
+    for (const SkinCorrective& c : skin.correctives) {
+      std::vector<float> offsets, normal_offsets;
+      offsets.reserve(3 * vertices);
+      normal_offsets.reserve(3 * vertices);
+      for (int v = 0; v < vertices; ++v) {
+        const Vec3 o = mirror_vec(c.offsets[v]), d = mirror_vec(c.normal_offsets[v]);
+        offsets.insert(offsets.end(), {o.x, o.y, o.z});
+        normal_offsets.insert(normal_offsets.end(), {d.x, d.y, d.z});
+      }
+      std::vector<float> olo, ohi;
+      Bounds(offsets.data(), vertices, 3, &olo, &ohi);
+      targets.push_back({{"POSITION", buffer_.Add(offsets.data(), vertices, 3, "VEC3", kFloat,
+                                                  kArrayBuffer, &olo, &ohi)},
+                         {"NORMAL", buffer_.Add(normal_offsets.data(), vertices, 3, "VEC3", kFloat,
+                                                kArrayBuffer)}});
+      names.push_back(c.name);
+      drivers.push_back({{"name", c.name},
+                         {"node", model.nodes()[c.node].name},
+                         {"axis", {c.axis.x, c.axis.y, c.axis.z}},
+                         {"from", c.from},
+                         {"to", c.to}});
+    }
+    primitive["targets"] = targets;
+    skin_mesh["weights"] = std::vector<float>(skin.correctives.size(), 0.f);
+    skin_mesh["extras"] = {{"targetNames", names}, {"dactyl_correctives", drivers}};
+  }
+  skin_mesh["primitives"] = json::array({primitive});
+  gltf_["meshes"] = json::array({skin_mesh});
 
   // The joints in the bind pose: their nodes' rest transforms and the
   // inverse bind matrices.
@@ -191,6 +221,10 @@ bool SkinnedRig::Sample(const Timeline& timeline, float from, float to, SkinnedC
     clip->rotations[j].reserve(4 * samples);
     clip->translations[j].reserve(3 * samples);
   }
+  const size_t correctives = skin_.correctives.size();
+  clip->corrective_amounts.clear();
+  clip->corrective_amounts.reserve(correctives * samples);
+  float amounts[kMaxSkinCorrectives] = {};
   std::vector<Transform> now(n), transforms(joints), placed(joints);
   Phase pose;
   TimelineSampler sampler(timeline);
@@ -199,6 +233,8 @@ bool SkinnedRig::Sample(const Timeline& timeline, float from, float to, SkinnedC
     sampler.Sample(s + 1 == samples ? to : from + clip->times[s], &pose);
     ComputeForwardKinematics(model_, pose, now.data(), n);
     PoseSkinJoints(skin_, rest_.data(), now.data(), transforms.data());
+    CorrectiveAmounts(skin_, rest_.data(), now.data(), amounts);
+    clip->corrective_amounts.insert(clip->corrective_amounts.end(), amounts, amounts + correctives);
     for (int j = 0; j < joints; ++j) {
       placed[j] = transforms[j] * skin_.joints[j].bind;
       if (options_.left) placed[j] = MirroredX(placed[j]);
@@ -253,6 +289,14 @@ void SkinnedRig::AddAnimations(const std::vector<SkinnedClip>& clips) {
     for (int j = 0; j < joints; ++j) {
       if (turns[j]) add_channel(j + 1, "rotation", clip.rotations[j], 4, "VEC4");
       if (moves[j]) add_channel(j + 1, "translation", clip.translations[j], 3, "VEC3");
+    }
+    if (!skin_.correctives.empty()) {  // The mesh's node: the morph targets' weights.
+      const int output = buffer_.Add(clip.corrective_amounts.data(), clip.corrective_amounts.size(),
+                                     1, "SCALAR", kFloat, 0);
+      animation["samplers"].push_back(
+          {{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
+      animation["channels"].push_back({{"sampler", animation["samplers"].size() - 1},
+                                       {"target", {{"node", joints + 1}, {"path", "weights"}}}});
     }
     animation["extras"] = clip.extras;
     gltf_["animations"].push_back(animation);

@@ -18,12 +18,14 @@
 namespace dactyl::gltf {
 
 // One animation: its name, its sample times (from 0), every joint's local
-// rotations (x, y, z, w a sample) and translations at those times, and its
-// extras.
+// rotations (x, y, z, w a sample) and translations at those times, the
+// corrective shapes' amounts (the morph targets' weights), and its extras.
 struct SkinnedClip {
   std::string name;
   std::vector<float> times;
   std::vector<std::vector<float>> rotations, translations;  // One a joint.
+  // The skin's corrective shapes' amounts, all of them a sample.
+  std::vector<float> corrective_amounts;
   nlohmann::json extras;
 };
 

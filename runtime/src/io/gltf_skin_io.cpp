@@ -296,6 +296,70 @@ bool AppendPrimitive(const Gltf& g, const Primitive& p, int joint_count, const s
   return true;
 }
 
+// The corrective shapes of a skin we wrote (gltf_skinned_export.cpp): the
+// one primitive's morph targets, driven as its mesh's
+// extras.dactyl_correctives say. False after an error.
+bool ReadCorrectives(Gltf& g, const json& mesh, const std::string& what, const HandModel& model,
+                     Skin* skin) {
+  const json& drivers = mesh["extras"]["dactyl_correctives"];
+  const json& primitives = mesh["primitives"];
+  if (!drivers.is_array() || drivers.size() > size_t(kMaxSkinCorrectives)) {
+    return g.Error(what + ": extras.dactyl_correctives is not a list of at most " +
+                   std::to_string(kMaxSkinCorrectives) + " corrective shapes");
+  }
+  if (primitives.size() != 1 || !primitives[0].contains("targets") ||
+      !primitives[0]["targets"].is_array() || primitives[0]["targets"].size() != drivers.size()) {
+    return g.Error(what + ": its corrective shapes need one primitive with one morph target each");
+  }
+  const size_t n = skin->mesh.positions.size();
+  for (size_t c = 0; c < drivers.size(); ++c) {
+    const json& d = drivers[c];
+    const std::string name = "corrective shape " + std::to_string(c) + " of " + what;
+    SkinCorrective k;
+    double axis[3], from = 0, to = 0;
+    if (!d.is_object() || !d.contains("node") || !d["node"].is_string() || !d.contains("axis") ||
+        !d["axis"].is_array() || d["axis"].size() != 3 || !d.contains("from") ||
+        !d.contains("to") || !internal::GetNumber(d["from"], &from) ||
+        !internal::GetNumber(d["to"], &to) || !internal::GetNumber(d["axis"][0], &axis[0]) ||
+        !internal::GetNumber(d["axis"][1], &axis[1]) ||
+        !internal::GetNumber(d["axis"][2], &axis[2])) {
+      return g.Error(name + " needs a \"node\", an \"axis\" of 3 numbers, \"from\" and \"to\"");
+    }
+    k.name = d.contains("name") && d["name"].is_string() ? d["name"].get<std::string>()
+                                                         : "corrective " + std::to_string(c);
+    k.node = model.FindNode(d["node"].get<std::string>());
+    if (k.node < 0) {
+      return g.Error(name + ": no node '" + d["node"].get<std::string>() + "' in the hand model");
+    }
+    k.parent = model.nodes()[k.node].parent;
+    k.axis = {float(axis[0]), float(axis[1]), float(axis[2])};
+    k.from = float(from);
+    k.to = float(to);
+    const json& target = primitives[0]["targets"][c];
+    for (const char* attribute : {"POSITION", "NORMAL"}) {
+      uint64_t index = 0, count = 0;
+      std::vector<double> values;
+      if (!target.is_object() ||
+          !internal::GetField(g, target, attribute, std::nullopt, name, &index) ||
+          !internal::ReadAccessor(g, index, "VEC3", 3, Kind::kFloats,
+                                  std::string(attribute) + " of " + name, &values, &count)) {
+        return false;
+      }
+      if (count != n) {
+        return g.Error(name + ": " + attribute + " has " + std::to_string(count) +
+                       " elements, the mesh " + std::to_string(n));
+      }
+      std::vector<Vec3>& out = attribute[0] == 'P' ? k.offsets : k.normal_offsets;
+      out.reserve(n);
+      for (size_t v = 0; v < n; ++v) {
+        out.push_back({float(values[3 * v]), float(values[3 * v + 1]), float(values[3 * v + 2])});
+      }
+    }
+    skin->correctives.push_back(std::move(k));
+  }
+  return true;
+}
+
 // Smooth normals (area-weighted) where the file gave none or a zero one.
 void FillNormals(Mesh* mesh) {
   std::vector<Vec3> sum(mesh->positions.size());
@@ -607,6 +671,12 @@ static Result<Skin> ParseGltfSkinUnguarded(std::string_view bytes, const std::st
     }
   }
   FillNormals(&skin.mesh);
+  // A foreign rig's morph targets (a face's, say) are not ours to drive.
+  if (map == nullptr && mesh->contains("extras") && (*mesh)["extras"].is_object() &&
+      (*mesh)["extras"].contains("dactyl_correctives") &&
+      !ReadCorrectives(g, *mesh, mesh_name, model, &skin)) {
+    return result;
+  }
 
   if (map != nullptr) {
     if (!ApplyMap(*map, model, path, &skin, &result.problems)) {

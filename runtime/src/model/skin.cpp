@@ -108,6 +108,36 @@ bool ValidateSkin(const Skin& skin, const HandModel& model, std::string* why) {
       return false;
     }
   }
+  if (skin.correctives.size() > static_cast<size_t>(kMaxSkinCorrectives)) {
+    *why = "a skin has at most " + std::to_string(kMaxSkinCorrectives) +
+           " corrective shapes, not " + std::to_string(skin.correctives.size());
+    return false;
+  }
+  for (const SkinCorrective& c : skin.correctives) {
+    if (c.offsets.size() != n || c.normal_offsets.size() != n) {
+      *why = "corrective shape '" + c.name + "' has not one offset a vertex";
+      return false;
+    }
+    if (c.node < 0 || c.node >= model.node_count() || c.parent < 0 ||
+        model.nodes()[c.node].parent != c.parent) {
+      *why = "corrective shape '" + c.name + "' is driven by no joint of the hand model";
+      return false;
+    }
+    const float axis = Length(c.axis);
+    if (!(std::fabs(axis - 1) < 1e-3f) || !(std::fabs(c.to - c.from) > 1e-4f) ||
+        !std::isfinite(c.from) || !std::isfinite(c.to)) {
+      *why = "corrective shape '" + c.name + "' has no unit axis or no range";
+      return false;
+    }
+    for (size_t v = 0; v < n; ++v) {
+      const Vec3 o = c.offsets[v], d = c.normal_offsets[v];
+      if (!std::isfinite(o.x + o.y + o.z + d.x + d.y + d.z)) {
+        *why = "corrective shape '" + c.name + "' moves vertex " + std::to_string(v) +
+               " by a number that is not finite";
+        return false;
+      }
+    }
+  }
   for (const auto& ji : skin.joint_indices) {
     for (uint8_t j : ji) {
       if (j >= skin.joint_count()) {
@@ -156,12 +186,53 @@ void PoseSkinJoints(const Skin& skin, const Transform* rest, const Transform* po
   }
 }
 
-void SkinVertices(const Skin& skin, const Transform* transforms, std::vector<Vec3>* positions,
-                  std::vector<Vec3>* normals) {
+void CorrectiveAmounts(const Skin& skin, const Transform* rest, const Transform* pose,
+                       float* amounts) {
+  for (size_t c = 0; c < skin.correctives.size(); ++c) {
+    const SkinCorrective& k = skin.correctives[c];
+    // The node's turn from rest relative to its parent, in its rest frame
+    // (local(rest)^T * local(pose)), and how far it swings the node's long
+    // axis (y) about `axis`: for axis x, toward the palm (+z). Of the
+    // thumb's CMC (rotate -z, x, y) or the wrist (-z, x) that is exactly
+    // the flexion DOF, whatever the others.
+    const Transform local_rest = Transposed(rest[k.parent]) * RotationOf(rest[k.node]);
+    const Transform local_pose = Transposed(pose[k.parent]) * RotationOf(pose[k.node]);
+    const Transform turn = Transposed(local_rest) * local_pose;
+    const float sine = Dot(turn.y, Cross(k.axis, Vec3{0, 1, 0}));
+    const float swing = std::asin(sine < -1 ? -1 : sine > 1 ? 1 : sine);
+    const float share = (swing - k.from) / (k.to - k.from);
+    amounts[c] = share < 0 ? 0 : share > 1 ? 1 : share;
+  }
+}
+
+void SkinVerticesAt(const Skin& skin, const Transform* rest, const Transform* pose,
+                    std::vector<Vec3>* positions, std::vector<Vec3>* normals) {
+  std::vector<Transform> transforms(skin.joint_count());
+  PoseSkinJoints(skin, rest, pose, transforms.data());
+  float amounts[kMaxSkinCorrectives] = {};
+  CorrectiveAmounts(skin, rest, pose, amounts);
+  SkinVertices(skin, transforms.data(), amounts, positions, normals);
+}
+
+void SkinVertices(const Skin& skin, const Transform* transforms, const float* amounts,
+                  std::vector<Vec3>* positions, std::vector<Vec3>* normals) {
   const int n = skin.vertex_count();
   positions->resize(n);
   if (normals != nullptr) normals->resize(n);
   for (int v = 0; v < n; ++v) {
+    // The bind pose with the corrective shapes the pose takes.
+    Vec3 position = skin.mesh.positions[v], normal = skin.mesh.normals[v];
+    bool corrected = false;
+    for (size_t c = 0; amounts != nullptr && c < skin.correctives.size(); ++c) {
+      if (amounts[c] <= 0) continue;
+      position = position + skin.correctives[c].offsets[v] * amounts[c];
+      normal = normal + skin.correctives[c].normal_offsets[v] * amounts[c];
+      corrected = true;
+    }
+    if (corrected) {
+      const float length = Length(normal);
+      if (length > 0) normal = normal * (1 / length);
+    }
     DualQuaternion blend{{0, 0, 0, 0}, {0, 0, 0, 0}};
     const float* first = nullptr;
     DualQuaternion dq0;
@@ -184,8 +255,8 @@ void SkinVertices(const Skin& skin, const Transform* transforms, std::vector<Vec
     const float len = std::sqrt(blend.real[0] * blend.real[0] + blend.real[1] * blend.real[1] +
                                 blend.real[2] * blend.real[2] + blend.real[3] * blend.real[3]);
     if (len <= 0) {
-      (*positions)[v] = skin.mesh.positions[v];
-      if (normals != nullptr) (*normals)[v] = skin.mesh.normals[v];
+      (*positions)[v] = position;
+      if (normals != nullptr) (*normals)[v] = normal;
       continue;
     }
     for (int c = 0; c < 4; ++c) {
@@ -197,8 +268,8 @@ void SkinVertices(const Skin& skin, const Transform* transforms, std::vector<Vec
     float t[4];
     QuatMul(blend.dual, conj, t);
     const Vec3 translation{2 * t[1], 2 * t[2], 2 * t[3]};
-    (*positions)[v] = RotateByQuat(blend.real, skin.mesh.positions[v]) + translation;
-    if (normals != nullptr) (*normals)[v] = RotateByQuat(blend.real, skin.mesh.normals[v]);
+    (*positions)[v] = RotateByQuat(blend.real, position) + translation;
+    if (normals != nullptr) (*normals)[v] = RotateByQuat(blend.real, normal);
   }
 }
 

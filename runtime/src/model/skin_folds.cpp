@@ -9,6 +9,10 @@
 namespace dactyl {
 namespace {
 
+// A vertex a corrective shape moves more than this (metres) is taken to
+// fold.
+constexpr float kCorrectedLength = 0.0001f;
+
 // Each vertex's number among the distinct positions (glTF files split
 // vertices along seams of normals or colours; the surface is still closed).
 std::vector<uint32_t> WeldedVertices(const Mesh& mesh) {
@@ -66,6 +70,15 @@ std::vector<bool> FoldingTriangles(const Skin& skin, const HandModel& model) {
   const std::vector<uint32_t>& indices = skin.mesh.indices;
   const std::vector<Vec3>& p = skin.mesh.positions;
   const std::vector<Vec3>& n = skin.mesh.normals;
+  // The skin a corrective shape moves (the wrist's crease it lifts, at the
+  // wrist's limits) may fold too.
+  std::vector<bool> corrected(skin.vertex_count(), false);
+  for (const SkinCorrective& c : skin.correctives) {
+    for (int v = 0; v < skin.vertex_count(); ++v) {
+      if (Dot(c.offsets[v], c.offsets[v]) > kCorrectedLength * kCorrectedLength)
+        corrected[v] = true;
+    }
+  }
   std::vector<bool> folding(triangles, false);
   for (int t = 0; t < triangles; ++t) {
     const uint32_t* i = &indices[3 * t];
@@ -90,7 +103,8 @@ std::vector<bool> FoldingTriangles(const Skin& skin, const HandModel& model) {
     // (skin_culling_tests.cpp), and it would double the cost of the split.
     const bool heel_fold = heel > 0 && (thumbs > 0 || digits > 1);
     const Vec3 face = Cross(p[i[1]] - p[i[0]], p[i[2]] - p[i[0]]);
-    folding[t] = heel_fold || Dot(face, n[i[0]] + n[i[1]] + n[i[2]]) < 0;
+    folding[t] = heel_fold || corrected[i[0]] || corrected[i[1]] || corrected[i[2]] ||
+                 Dot(face, n[i[0]] + n[i[1]] + n[i[2]]) < 0;
   }
   // And their neighbours (a vertex in common): where the thumb presses
   // into the palm the palm's own skin beside the fold turns too.

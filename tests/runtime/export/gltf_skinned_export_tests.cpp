@@ -2,12 +2,15 @@
 // BuildSkinnedGltf: one skinned mesh, one skin, the joints' animation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "dactyl/export/gltf_export.h"
+#include "dactyl/io/gltf_skin_io.h"
 #include "dactyl/io/mesh_io.h"
 #include "dactyl/model/forward_kinematics.h"
 #include "dactyl/model/skin.h"
@@ -230,6 +233,131 @@ TEST_F(GltfSkinnedExportTest, VertexColoursBecomeColor0OverAWhiteMaterial) {
   ASSERT_TRUE(attributes.contains("COLOR_0"));
   EXPECT_FLOAT_EQ(At(g, asset, attributes["COLOR_0"], 3, 2, 3), 1);  // Clamped.
   EXPECT_EQ(g["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"][1], 1.0);
+}
+
+// The skin's corrective shapes as one wrist shape: the palm's first
+// vertices moved 5 mm along z as the wrist flexes to 80 degrees.
+void AddWristShape(const HandModel& model, Skin* skin) {
+  SkinCorrective c;
+  c.name = "wrist_x 80";
+  c.node = model.FindNode("palm");
+  c.parent = model.nodes()[c.node].parent;
+  c.from = 0;
+  c.to = 80 * 3.14159265f / 180;
+  c.offsets.assign(skin->vertex_count(), Vec3{});
+  c.normal_offsets.assign(skin->vertex_count(), Vec3{});
+  for (int v = 0; v < 50; ++v) {
+    c.offsets[v] = {0, 0, 0.005f};
+    c.normal_offsets[v] = {0, 0.1f, 0};
+  }
+  skin->correctives.push_back(std::move(c));
+}
+
+// The glb of `asset` as bytes.
+std::string GlbOf(const GltfAsset& asset) {
+  const testing::TempDir temp;
+  EXPECT_FALSE(WriteGltf(temp.File("a.glb"), asset).HasErrors());
+  return testing::ReadAll(temp.File("a.glb"));
+}
+
+TEST_F(GltfSkinnedExportTest, CorrectiveShapesAreMorphTargetsWithAnimatedWeights) {
+  AddWristShape(model_, &skin_);
+  const GltfAsset asset = Export("PQ");  // P and Q bend the wrist.
+  const json g = json::parse(asset.json);
+  const json& mesh = g["meshes"][0];
+  ASSERT_EQ(mesh["primitives"][0]["targets"].size(), 1u);
+  EXPECT_EQ(mesh["weights"], json::array({0.0}));
+  EXPECT_EQ(mesh["extras"]["targetNames"], json::array({"wrist_x 80"}));
+  const int position = mesh["primitives"][0]["targets"][0]["POSITION"];
+  EXPECT_TRUE(g["accessors"][position].contains("min"));  // The validator wants them.
+  EXPECT_FLOAT_EQ(At(g, asset, position, 7, 2, 3), 0.005f);
+  // The weights channel targets the mesh's node and follows
+  // CorrectiveAmounts at every sample.
+  const json& animation = g["animations"][0];
+  int weights = -1;
+  for (const json& channel : animation["channels"]) {
+    if (channel["target"]["path"] == "weights") {
+      EXPECT_EQ(g["nodes"][int(channel["target"]["node"])]["mesh"], 0);
+      weights = animation["samplers"][int(channel["sampler"])]["output"];
+    }
+  }
+  ASSERT_GE(weights, 0);
+  const int input = animation["samplers"][0]["input"];
+  const size_t samples = g["accessors"][input]["count"];
+  EXPECT_EQ(g["accessors"][weights]["count"], samples);
+  float most = 0;
+  for (size_t s = 0; s < samples; ++s) {
+    const float t = At(g, asset, input, s, 0, 1);
+    Phase pose;
+    SampleTimeline(timeline_, t, &pose);
+    std::vector<Transform> now(model_.node_count());
+    ComputeForwardKinematics(model_, pose, now.data(), model_.node_count());
+    float amount = 0;
+    CorrectiveAmounts(skin_, rest_.data(), now.data(), &amount);
+    EXPECT_NEAR(At(g, asset, weights, s, 0, 1), amount, 1e-6) << "sample " << s;
+    most = std::max(most, amount);
+  }
+  EXPECT_GT(most, 0.5f);  // The wrist does bend.
+}
+
+TEST_F(GltfSkinnedExportTest, CorrectiveShapesReadBackAsTheyWereWritten) {
+  AddWristShape(model_, &skin_);
+  const std::string bytes = GlbOf(BuildSkinnedGltf(model_, skin_, Timeline{}, ""));
+  const Result<Skin> back = ParseGltfSkin(bytes, "hand.glb", model_, nullptr);
+  ASSERT_TRUE(back.ok()) << back.problems.ToString();
+  ASSERT_EQ(back.value->correctives.size(), 1u);
+  const SkinCorrective& c = back.value->correctives[0];
+  EXPECT_EQ(c.name, "wrist_x 80");
+  EXPECT_EQ(c.node, model_.FindNode("palm"));
+  EXPECT_EQ(c.parent, model_.FindNode("forearm"));
+  EXPECT_FLOAT_EQ(c.to, skin_.correctives[0].to);
+  EXPECT_FLOAT_EQ(c.axis.x, 1);
+  ASSERT_EQ(c.offsets.size(), size_t(skin_.vertex_count()));
+  EXPECT_FLOAT_EQ(c.offsets[7].z, 0.005f);
+  EXPECT_FLOAT_EQ(c.normal_offsets[7].y, 0.1f);
+  EXPECT_FLOAT_EQ(c.offsets[70].z, 0);
+}
+
+TEST_F(GltfSkinnedExportTest, BadCorrectiveShapesInAFileAreErrors) {
+  AddWristShape(model_, &skin_);
+  const GltfAsset asset = BuildSkinnedGltf(model_, skin_, Timeline{}, "");
+  struct Case {
+    const char* what;
+    void (*spoil)(json*);
+    const char* message;
+  };
+  const Case cases[] = {
+      {"an unknown node",
+       [](json* g) { (*g)["meshes"][0]["extras"]["dactyl_correctives"][0]["node"] = "wing"; },
+       "no node 'wing' in the hand model"},
+      {"no range",
+       [](json* g) { (*g)["meshes"][0]["extras"]["dactyl_correctives"][0].erase("to"); },
+       "needs a \"node\""},
+      {"a flat axis",
+       [](json* g) {
+         (*g)["meshes"][0]["extras"]["dactyl_correctives"][0]["axis"] = {0, 0, 0};
+       },
+       "no unit axis"},
+      {"a shape too many",
+       [](json* g) {
+         json& d = (*g)["meshes"][0]["extras"]["dactyl_correctives"];
+         d.push_back(d[0]);
+       },
+       "one morph target each"},
+      {"not a list", [](json* g) { (*g)["meshes"][0]["extras"]["dactyl_correctives"] = 3; },
+       "not a list"},
+  };
+  for (const Case& k : cases) {
+    GltfAsset spoiled = asset;
+    json g = json::parse(asset.json);
+    k.spoil(&g);
+    spoiled.json = g.dump();
+    const Result<Skin> back = ParseGltfSkin(GlbOf(spoiled), "hand.glb", model_, nullptr);
+    EXPECT_FALSE(back.ok()) << k.what;
+    EXPECT_NE(back.problems.ToString().find(k.message), std::string::npos)
+        << k.what << ": " << back.problems.ToString();
+    EXPECT_NE(back.problems.ToString().find("hand.glb"), std::string::npos) << k.what;
+  }
 }
 
 TEST_F(GltfSkinnedExportTest, ProgressCountsTheSamplesAndCanStop) {

@@ -750,11 +750,10 @@ class WebXrHandTest : public ::testing::TestWithParam<WebXrHand> {
   int Joint(const std::string& name) const { return JointNamed(skin_, name); }
   // The skin's vertices at `phase`.
   std::vector<Vec3> Posed(const Phase& phase, std::vector<Vec3>* normals = nullptr) const {
-    std::vector<Transform> pose(model_.node_count()), joints(skin_.joint_count());
+    std::vector<Transform> pose(model_.node_count());
     ComputeForwardKinematics(model_, phase, pose.data(), model_.node_count());
-    PoseSkinJoints(skin_, rest_.data(), pose.data(), joints.data());
     std::vector<Vec3> positions;
-    SkinVertices(skin_, joints.data(), &positions, normals);
+    SkinVerticesAt(skin_, rest_.data(), pose.data(), &positions, normals);
     return positions;
   }
   // The mean of the vertices bound mostly to `joint`.

@@ -43,6 +43,30 @@ struct SkinJoint {
   Transform correction;  // Rest-pose correction, in the joint's frame (rotation).
 };
 
+// The most corrective shapes a skin may have (the renderer's attributes).
+inline constexpr int kMaxSkinCorrectives = 4;
+
+// A corrective shape (pose-space deformation): offsets of the bind-pose
+// skin that grow as a node turns away from the rest pose relative to its
+// parent. The turn is how far it swings the node's long axis (y, in its
+// rest frame) about `axis` (for axis x: toward +z, the palm: the flexion
+// of the wrist or of the thumb's CMC, whatever their other DOFs). Its
+// amount is 0 up to `from` radians of that swing, 1 from `to` on, linear
+// between; both may be negative (to < from).
+// Its offsets are added to the bind-pose positions and normals, weighted
+// by the amount, before skinning; so a skin bound at the rest pose keeps
+// its rest shape, and at the pose it was made for moves where linear
+// or dual-quaternion blending alone would fold it.
+struct SkinCorrective {
+  std::string name;    // What it corrects: "wrist_x 80".
+  int node = -1;       // The hand-model node whose turn drives it (not the root).
+  int parent = -1;     // That node's parent.
+  Vec3 axis{1, 0, 0};  // Unit, in the node's rest frame, across its y.
+  float from = 0, to = 0;
+  std::vector<Vec3> offsets;         // One a vertex (metres, model space).
+  std::vector<Vec3> normal_offsets;  // One a vertex.
+};
+
 struct Skin {
   Mesh mesh;  // Bind-pose positions and normals (model space, metres).
   // Per vertex: up to four joints and their weights (summing to 1; unused
@@ -52,7 +76,8 @@ struct Skin {
   // Per vertex, optional (empty: all skin): the albedo (linear RGB), for
   // nails and palm creases.
   std::vector<Vec3> colors;
-  std::vector<SkinJoint> joints;  // Parents before children.
+  std::vector<SkinJoint> joints;            // Parents before children.
+  std::vector<SkinCorrective> correctives;  // At most kMaxSkinCorrectives.
 
   int vertex_count() const { return static_cast<int>(mesh.positions.size()); }
   int joint_count() const { return static_cast<int>(joints.size()); }
@@ -90,11 +115,24 @@ std::vector<int> TintNodes(const Skin& skin);
 void PoseSkinJoints(const Skin& skin, const Transform* rest, const Transform* pose,
                     Transform* transforms);
 
+// How much of each of the skin's corrective shapes the pose takes, 0..1:
+// `rest` and `pose` are the FK of the rest pose and of the pose
+// (model.node_count() each); `amounts` has skin.correctives.size()
+// entries. No allocation.
+void CorrectiveAmounts(const Skin& skin, const Transform* rest, const Transform* pose,
+                       float* amounts);
+
 // CPU skinning (the tests, the capsule fit, the exports): every vertex's
 // position and normal at the pose, by dual-quaternion blending of the
-// joints' transforms (as the renderer's vertex shader does).
-void SkinVertices(const Skin& skin, const Transform* transforms, std::vector<Vec3>* positions,
-                  std::vector<Vec3>* normals);
+// joints' transforms (as the renderer's vertex shader does), after adding
+// the corrective shapes' offsets by `amounts` (CorrectiveAmounts; nullptr:
+// none).
+void SkinVertices(const Skin& skin, const Transform* transforms, const float* amounts,
+                  std::vector<Vec3>* positions, std::vector<Vec3>* normals);
+// SkinVertices at the pose whose FK is `pose` (`rest`: the rest pose's),
+// correctives and all: what the renderer draws.
+void SkinVerticesAt(const Skin& skin, const Transform* rest, const Transform* pose,
+                    std::vector<Vec3>* positions, std::vector<Vec3>* normals);
 
 // A rigid skin made of the segment meshes: each node's mesh bound wholly
 // to that node, joints = the model's nodes, bound at `rest` (the FK of the

@@ -41,8 +41,9 @@ bool IsClosedAndOutward(const Mesh& mesh);
 // a triangle whose vertices are weighted to the heel (palm or forearm)
 // together with the thumb (thumb_1 or a node below it: the thenar pad, the
 // thumb's web) or with two other digits' nodes (the webs between fingers),
-// or that faces against its
-// vertices' normals in the bind pose; and every triangle sharing a vertex
+// or that a corrective shape moves (a vertex by more than 0.1 mm), or that
+// faces against its vertices' normals in the bind pose; and every triangle
+// sharing a vertex
 // with one of those (the palm's skin beside the thenar fold turns too). A
 // joint stands for its node or its nearest ancestor's (TintNodes). All
 // triangles when the skin is not closed and outward (IsClosedAndOutward: a

@@ -128,7 +128,8 @@ class HandRenderer {
   unsigned skin_program_ = 0, background_program_ = 0, line_program_ = 0;
   bool skinned_ = false;          // A skin was uploaded.
   unsigned skinned_program_ = 0;  // Only with a skin.
-  int u_real_ = -1, u_dual_ = -1, u_joint_tint_ = -1;
+  int u_real_ = -1, u_dual_ = -1, u_joint_tint_ = -1, u_amount_ = -1;
+  unsigned skin_corrective_vbo_ = 0;  // The corrective shapes' offsets.
   unsigned background_vao_ = 0;
   unsigned overlay_vao_ = 0, overlay_vbo_ = 0;
   int triangle_count_ = 0;
