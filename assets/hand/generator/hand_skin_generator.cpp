@@ -659,10 +659,8 @@ Influences Weigh(const ImplicitHand& hand, P3 p) {
 
 // Where the heel folds: the wrist at both limits of its flexion, the
 // thumb's metacarpal flexed across the palm. Each is driven by its node's
-// turn about its x axis, from rest to the limit.
-// The thumb's starts only past the alphabets' holds but E's (46.7), which
-// the capsules must fit (the shape pulls the thenar into the fillet the
-// implicit hand makes there).
+// flexion (its long axis's swing about its x axis), from rest to the
+// limit.
 struct CorrectiveSpec {
   const char* name;
   const char* node;

@@ -149,10 +149,14 @@ TEST_F(SkinCorrectiveTest, ValidateSkinRefusesBadShapes) {
       {"the root", [](SkinCorrective* c) { c->node = 0, c->parent = -1; }, "driven by no joint"},
       {"a wrong parent", [](SkinCorrective* c) { c->parent = c->node; }, "driven by no joint"},
       {"no node", [](SkinCorrective* c) { c->node = 99; }, "driven by no joint"},
-      {"no axis", [](SkinCorrective* c) { c->axis = {0, 0, 0}; }, "no unit axis"},
+      {"no axis",
+       [](SkinCorrective* c) {
+         c->axis = {0, 0, 0};
+       },
+       "no unit axis"},
       {"no range", [](SkinCorrective* c) { c->to = c->from; }, "no range"},
-      {"a NaN range",
-       [](SkinCorrective* c) { c->to = std::numeric_limits<float>::quiet_NaN(); }, "no range"},
+      {"a NaN range", [](SkinCorrective* c) { c->to = std::numeric_limits<float>::quiet_NaN(); },
+       "no range"},
       {"an infinite offset",
        [](SkinCorrective* c) { c->offsets[3].y = std::numeric_limits<float>::infinity(); },
        "not finite"},
