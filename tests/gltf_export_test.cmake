@@ -9,8 +9,10 @@
 # render the hand, and
 # for the skinned one (with REFERENCE, tests/support/gltf_reference_helper)
 # put the fingertip and a skinned vertex within 1 mm of our FK at three
-# times (a left-handed .glb too, against our FK mirrored), and the
-# alphabet's clip "J" is played by name the same way. Run by ctest.
+# times (a left-handed .glb too, against our FK mirrored), the alphabet's
+# clip "J" is played by name the same way, and "PQ" (the wrist at its
+# limit) checks the vertex the corrective shapes move farthest. Run by
+# ctest.
 set(out "${WORK}/gltf-export")
 file(REMOVE_RECURSE "${out}")
 file(MAKE_DIRECTORY "${out}")
@@ -85,4 +87,12 @@ if(THREE)
   string(JSON j_duration GET "${last_output}" duration)
   run(${NODE} "${JS_DIR}/three_check.mjs" "${out}/alphabet.glb" "${j_duration}" 17
       "${out}/three_alphabet_j.png" --reference "${out}/reference_j.json" --clip J)
+  # P and Q bend the wrist to its limit: the vertex the corrective shapes
+  # move farthest, morphed and skinned by three.js, within 1 mm of ours.
+  run(${DACTYL} export international PQ --out "${out}/pq.glb")
+  run(${REFERENCE} international PQ 60 --corrected)
+  file(WRITE "${out}/reference_pq.json" "${last_output}")
+  string(JSON pq_duration GET "${last_output}" duration)
+  run(${NODE} "${JS_DIR}/three_check.mjs" "${out}/pq.glb" "${pq_duration}" 17
+      "${out}/three_pq.png" --reference "${out}/reference_pq.json")
 endif()
