@@ -690,16 +690,16 @@ constexpr double kSunkLayer = 1.0;
 constexpr double kFullBlend = 0.05;
 
 // The offsets (model space at rest, metres) and normal offsets that carry
-// `skin` (bound at rest, `rest` its FK) posed at `pose` onto the implicit
-// hand posed there: each vertex moved along the posed surface's gradient
-// until it stands off that surface as far as it stands off the rest one,
-// the moves smoothed over the mesh and turned back into the rest frame by
-// the vertex's own skinning rotation.
+// `skin` (bound at rest, `rest` its FK, `rest_hand` the implicit hand
+// there) posed at `pose` onto the implicit hand posed there: each vertex moved along the posed
+// surface's gradient until it stands off that surface as far as it stands off the rest one, the
+// moves smoothed over the mesh and turned back into the rest frame by the vertex's own skinning
+// rotation.
 void CorrectiveOffsets(const HandModel& model, const dactyl::Skin& skin,
-                       const std::vector<Transform>& rest, const dactyl::Phase& pose, int node,
-                       std::vector<Vec3>* offsets, std::vector<Vec3>* normal_offsets) {
+                       const std::vector<Transform>& rest, const ImplicitHand& rest_hand,
+                       const dactyl::Phase& pose, int node, std::vector<Vec3>* offsets,
+                       std::vector<Vec3>* normal_offsets) {
   const std::vector<Transform> fk = Fk(model, pose);
-  const ImplicitHand rest_hand(model, rest);
   const ImplicitHand posed_hand(model, fk);
   std::vector<Transform> transforms(skin.joint_count());
   dactyl::PoseSkinJoints(skin, rest.data(), fk.data(), transforms.data());
@@ -733,10 +733,11 @@ void CorrectiveOffsets(const HandModel& model, const dactyl::Skin& skin,
     // never coincide).
     double keep = rest_hand.Distance(FromVec(skin.mesh.positions[v]));
     P3 q = FromVec(posed[v]);
-    if (posed_hand.Distance(q) < keep - kSunkLayer)
+    const double now = posed_hand.Distance(q);
+    if (now < keep - kSunkLayer)
       keep -= kSunkLayer;
-    else if (posed_hand.Distance(q) < keep)
-      keep = posed_hand.Distance(q);
+    else if (now < keep)
+      keep = now;
     for (int it = 0; it < 4; ++it) q = q - posed_hand.Gradient(q) * (posed_hand.Distance(q) - keep);
     P3 m = q - FromVec(posed[v]);
     if (Length(m) > kMaxCorrection) m = m * (kMaxCorrection / Length(m));
@@ -844,17 +845,23 @@ int Run(const std::string& model_path, const std::string& out_path, const std::s
   for (int i = 0; i < model.node_count(); ++i) skin.joints[i].bind = rest[i];
 
   // The corrective shapes of the heel's limits (docs/hand-meshes.md).
+  const ImplicitHand rest_hand(model, rest);
   for (const CorrectiveSpec& spec : kCorrectives) {
     dactyl::SkinCorrective c;
     c.name = spec.name;
     c.node = model.FindNode(spec.node);
-    c.parent = c.node >= 0 ? model.nodes()[c.node].parent : -1;
+    if (c.node < 0 || model.nodes()[c.node].parent < 0) {
+      std::fprintf(stderr, "%s: the hand model has no node '%s' under another for the shape %s\n",
+                   model_path.c_str(), spec.node, spec.name);
+      return 1;
+    }
+    c.parent = model.nodes()[c.node].parent;
     c.axis = {1, 0, 0};
     c.from = static_cast<float>(spec.from * kPi / 180);
     c.to = static_cast<float>(spec.to * kPi / 180);
     dactyl::Phase pose;
     pose[spec.dof] = static_cast<float>(spec.to);
-    CorrectiveOffsets(model, skin, rest, pose, c.node, &c.offsets, &c.normal_offsets);
+    CorrectiveOffsets(model, skin, rest, rest_hand, pose, c.node, &c.offsets, &c.normal_offsets);
     double most = 0;
     int moved = 0;
     for (const Vec3& o : c.offsets) {

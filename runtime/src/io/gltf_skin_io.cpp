@@ -336,7 +336,9 @@ bool ReadCorrectives(Gltf& g, const json& mesh, const std::string& what, const H
     k.from = float(from);
     k.to = float(to);
     const json& target = primitives[0]["targets"][c];
-    for (const char* attribute : {"POSITION", "NORMAL"}) {
+    const std::pair<const char*, std::vector<Vec3>*> attributes[] = {{"POSITION", &k.offsets},
+                                                                     {"NORMAL", &k.normal_offsets}};
+    for (const auto& [attribute, out] : attributes) {
       uint64_t index = 0, count = 0;
       std::vector<double> values;
       if (!target.is_object() ||
@@ -349,10 +351,9 @@ bool ReadCorrectives(Gltf& g, const json& mesh, const std::string& what, const H
         return g.Error(name + ": " + attribute + " has " + std::to_string(count) +
                        " elements, the mesh " + std::to_string(n));
       }
-      std::vector<Vec3>& out = attribute[0] == 'P' ? k.offsets : k.normal_offsets;
-      out.reserve(n);
+      out->reserve(n);
       for (size_t v = 0; v < n; ++v) {
-        out.push_back({float(values[3 * v]), float(values[3 * v + 1]), float(values[3 * v + 2])});
+        out->push_back({float(values[3 * v]), float(values[3 * v + 1]), float(values[3 * v + 2])});
       }
     }
     skin->correctives.push_back(std::move(k));
