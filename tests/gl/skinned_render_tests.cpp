@@ -371,6 +371,42 @@ TEST_F(SkinnedRenderTest, PerVertexColoursAreTheAlbedo) {
   EXPECT_LE(changes.off_colour, changes.changed / 10);
 }
 
+TEST_F(SkinnedRenderTest, AFoldedTriangleIsShadedAsTheSkinAroundIt) {
+  // A fold turns a triangle's back to the eye while its vertices' normals
+  // still face it: every triangle of `folded` is wound the other way (so
+  // it is not closed and outward, and all drawn double-sided), and it must
+  // draw as the skin, not darkened by a normal turned away from the eye.
+  // Seen from inside (normals turned inward too), a back face turns its
+  // normal toward the eye: the same picture again.
+  Skin folded = *rigid_skin_;
+  for (size_t t = 0; t + 2 < folded.mesh.indices.size(); t += 3) {
+    std::swap(folded.mesh.indices[t + 1], folded.mesh.indices[t + 2]);
+  }
+  Skin inside = folded;
+  for (Vec3& n : inside.mesh.normals) n = n * -1.0f;
+  HandRenderer folded_renderer, inside_renderer;
+  ASSERT_FALSE(folded_renderer.Init(*model_, *meshes_, &folded).HasErrors());
+  ASSERT_FALSE(inside_renderer.Init(*model_, *meshes_, &inside).HasErrors());
+  const std::vector<Transform> nodes = Pose(BentPose());
+  for (const bool mirror : {false, true}) {
+    RenderOptions options;
+    options.mirror = mirror;
+    const Image plain = Render(skinned_, nodes, options);
+    const std::string side = mirror ? "_left" : "";
+    for (HandRenderer* renderer : {&folded_renderer, &inside_renderer}) {
+      const Image image = Render(renderer, nodes, options);
+      testing::SaveForLooking((renderer == &folded_renderer ? "folded" : "inside") + side, image);
+      // Only the contours differ, where the near and the far side of a
+      // segment tie in depth under MSAA; a fold darkened differs all over.
+      const int64_t off = CompareImages(plain, image, 24).differing_pixels;
+      std::printf("%s%s: %lld pixels off by more than 24/255, of %.0f the hand covers\n",
+                  renderer == &folded_renderer ? "folded" : "inside", side.c_str(),
+                  static_cast<long long>(off), NonBackgroundFraction(plain, 40) * kSize * kSize);
+      EXPECT_LE(off, kSize * kSize / 400);
+    }
+  }
+}
+
 TEST_F(SkinnedRenderTest, ASkinThatDoesNotValidateIsRefused) {
   Skin bad_index = *rigid_skin_;
   bad_index.joint_indices[10][0] = static_cast<uint8_t>(bad_index.joint_count());

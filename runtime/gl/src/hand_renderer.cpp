@@ -137,8 +137,11 @@ out vec4 o_color;
 vec3 ToSrgb(vec3 c) { return pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)); }
 void main() {
   vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;
   vec3 v = normalize(u_eye - v_position);
+  // A back face seen is a fold (its vertices' normals still face the eye:
+  // shade it as the skin around it) or the inside of the skin (turn its
+  // normal toward the eye).
+  if (!gl_FrontFacing && dot(n, v) < 0.0) n = -n;
   vec3 albedo = v_albedo * (1.0 - v_tint.a) + v_tint.rgb;
   const float wrap = 0.35;
   float key = max((dot(n, u_key_direction) + wrap) / (1.0 + wrap), 0.0);
