@@ -246,5 +246,68 @@ TEST_F(BundledSkinTest, TheHeelsCorrectiveShapesKeepTheSkinOutOfTheWristsBones) 
   }
 }
 
+// How many edges between two triangles of the thumb's web with the palm
+// (each vertex bound more than 10 % to the palm and to the thumb's nodes)
+// fold by more than 40 degrees in `positions`.
+int SharpWebEdges(const Skin& skin, const HandModel& model, const std::vector<Vec3>& positions) {
+  const int palm = model.FindNode("palm"), thumb = model.FindNode("thumb_1");
+  const std::vector<int> nodes = TintNodes(skin);
+  auto in_web = [&](uint32_t v) {
+    float on_palm = 0, on_thumb = 0;
+    for (int k = 0; k < kMaxSkinInfluences; ++k) {
+      int n = nodes[skin.joint_indices[v][k]];
+      if (n == palm) on_palm += skin.weights[v][k];
+      while (n >= 0 && n != thumb) n = model.nodes()[n].parent;
+      if (n == thumb) on_thumb += skin.weights[v][k];
+    }
+    return on_palm > 0.1f && on_thumb > 0.1f;
+  };
+  const std::vector<uint32_t>& ix = skin.mesh.indices;
+  std::map<std::pair<uint32_t, uint32_t>, std::vector<size_t>> edges;
+  for (size_t t = 0; t + 2 < ix.size(); t += 3) {
+    if (!in_web(ix[t]) || !in_web(ix[t + 1]) || !in_web(ix[t + 2])) continue;
+    for (int e = 0; e < 3; ++e) {
+      const uint32_t a = ix[t + e], b = ix[t + (e + 1) % 3];
+      edges[{std::min(a, b), std::max(a, b)}].push_back(t);
+    }
+  }
+  auto normal = [&](size_t t) {
+    const Vec3 a = positions[ix[t]], b = positions[ix[t + 1]], c = positions[ix[t + 2]];
+    const Vec3 n = Cross(b - a, c - a);
+    return n * (1 / Length(n));
+  };
+  int sharp = 0;
+  for (const auto& [edge, faces] : edges) {
+    if (faces.size() == 2 &&
+        Dot(normal(faces[0]), normal(faces[1])) < std::cos(40 * 3.14159265 / 180))
+      ++sharp;
+  }
+  return sharp;
+}
+
+TEST_F(BundledSkinTest, TheThumbsShapeKeepsItsWebFromCrumplingAcrossThePalm) {
+  // Flexed across the palm, the thumb drags the web between it and the
+  // index over the palm; blended alone, that skin crumples into a faceted
+  // patch. The shape relaxes it over the posed implicit hand (measured: 47
+  // to 62 % of the sharp edges without it, where moving it only onto the
+  // surface left 96 %).
+  Skin plain = *skin_;
+  plain.correctives.clear();
+  for (const float flexion : {20.f, 40.f, 60.f}) {
+    Phase phase;
+    phase[Dof::kThumb1x] = flexion;
+    const std::vector<Transform> nodes = Fk(phase);
+    std::vector<Vec3> with, without;
+    SkinVerticesAt(*skin_, rest_.data(), nodes.data(), &with, nullptr);
+    SkinVerticesAt(plain, rest_.data(), nodes.data(), &without, nullptr);
+    const int sharp = SharpWebEdges(*skin_, *model_, with);
+    const int plain_sharp = SharpWebEdges(plain, *model_, without);
+    std::printf("thumb_1x %.0f: %d sharp edges in the web with the shapes, %d without\n", flexion,
+                sharp, plain_sharp);
+    EXPECT_GT(plain_sharp, 50) << flexion;  // The measure sees the crumpling.
+    EXPECT_LE(sharp, 0.7 * plain_sharp) << flexion;
+  }
+}
+
 }  // namespace
 }  // namespace dactyl

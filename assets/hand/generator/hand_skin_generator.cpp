@@ -679,22 +679,42 @@ std::vector<Transform> Fk(const HandModel& model, const dactyl::Phase& phase) {
   return out;
 }
 
-// How far (mm) a corrective may move a vertex, how many smoothing rounds
-// even its offsets out over the mesh, and how far (mm) under the posed
-// surface skin sunk into it stays.
+// How far (mm) a corrective may move a vertex, how many rounds relax the
+// moved skin over the posed surface and how far each goes toward its
+// neighbours' mean, and how far (mm) under the posed surface skin sunk
+// into it stays.
 constexpr double kMaxCorrection = 10;
-constexpr int kCorrectionRelaxSteps = 16;
+constexpr int kCorrectionRelaxSteps = 100;
+constexpr double kCorrectionRelaxRate = 0.8;
 constexpr double kSunkLayer = 1.0;
 // A vertex bound this much to each of the turning node and its parent
 // takes its whole move; less, less of it.
 constexpr double kFullBlend = 0.05;
 
+// True when node `n` is `top` or below it.
+bool Within(const HandModel& model, int n, int top) {
+  for (; n >= 0; n = model.nodes()[n].parent) {
+    if (n == top) return true;
+  }
+  return false;
+}
+
+// `q` moved along `hand`'s gradient until it stands `distance` (mm) off
+// its surface.
+P3 ToDistance(const ImplicitHand& hand, P3 q, double distance, int steps) {
+  for (int it = 0; it < steps; ++it) q = q - hand.Gradient(q) * (hand.Distance(q) - distance);
+  return q;
+}
+
 // The offsets (model space at rest, metres) and normal offsets that carry
 // `skin` (bound at rest, `rest` its FK, `rest_hand` the implicit hand
-// there) posed at `pose` onto the implicit hand posed there: each vertex moved along the posed
-// surface's gradient until it stands off that surface as far as it stands off the rest one, the
-// moves smoothed over the mesh and turned back into the rest frame by the vertex's own skinning
-// rotation.
+// there) posed at `pose` onto the implicit hand posed there: each vertex
+// of the joint's blend moved along the posed surface's gradient until it
+// stands off that surface as far as it stands off the rest one, then the
+// moved skin relaxed over the posed surface (each vertex toward its
+// neighbours' mean, kept at its distance off it: skin the turn crowds
+// together would otherwise crumple), and the moves turned back into the
+// rest frame by the vertex's own skinning rotation.
 void CorrectiveOffsets(const HandModel& model, const dactyl::Skin& skin,
                        const std::vector<Transform>& rest, const ImplicitHand& rest_hand,
                        const dactyl::Phase& pose, int node, std::vector<Vec3>* offsets,
@@ -715,16 +735,19 @@ void CorrectiveOffsets(const HandModel& model, const dactyl::Skin& skin,
   }
   const size_t n = posed.size();
   std::vector<P3> move(n);
-  std::vector<double> fade(n, 0);  // How much of its move a vertex takes.
+  std::vector<double> fade(n, 0);   // How much of its move a vertex takes.
+  std::vector<double> stand(n, 0);  // How far off the posed surface it stays (mm).
   for (size_t v = 0; v < n; ++v) {
-    // Only the joint's own blend moves: skin bound to both the node that
-    // turns and its parent, as the posed hand says; skin bound wholly to
-    // one of them moves with its capsule (which must fit it), and between
-    // the two a little of the move.
+    // Only the joint's own blend moves: skin bound both to the node that
+    // turns (or a node below it: the web between the thumb's phalanx and
+    // the palm) and to its parent, as the posed hand says; skin bound
+    // wholly to one side moves with its capsules (which must fit it), and
+    // between the two a little of the move.
     double driver = 0, parent = 0;
     for (int k = 0; k < dactyl::kMaxSkinInfluences; ++k) {
-      if (skin.joint_indices[v][k] == node) driver += skin.weights[v][k];
-      if (skin.joint_indices[v][k] == model.nodes()[node].parent) parent += skin.weights[v][k];
+      const int joint = skin.joint_indices[v][k];
+      if (Within(model, joint, node)) driver += skin.weights[v][k];
+      if (joint == model.nodes()[node].parent) parent += skin.weights[v][k];
     }
     fade[v] = Smoothstep(0, kFullBlend, std::min(driver, parent));
     if (fade[v] <= 0) continue;
@@ -738,10 +761,8 @@ void CorrectiveOffsets(const HandModel& model, const dactyl::Skin& skin,
       keep -= kSunkLayer;
     else if (now < keep)
       keep = now;
-    for (int it = 0; it < 4; ++it) q = q - posed_hand.Gradient(q) * (posed_hand.Distance(q) - keep);
-    P3 m = q - FromVec(posed[v]);
-    if (Length(m) > kMaxCorrection) m = m * (kMaxCorrection / Length(m));
-    move[v] = m;
+    stand[v] = keep;
+    move[v] = ToDistance(posed_hand, q, keep, 4) - FromVec(posed[v]);
   }
   std::vector<std::vector<uint32_t>> neighbours(n);
   for (size_t t = 0; t + 2 < skin.mesh.indices.size(); t += 3) {
@@ -751,15 +772,24 @@ void CorrectiveOffsets(const HandModel& model, const dactyl::Skin& skin,
       neighbours[b].push_back(a);
     }
   }
+  std::vector<P3> at(n);
+  for (size_t v = 0; v < n; ++v) at[v] = FromVec(posed[v]) + move[v];
   for (int step = 0; step < kCorrectionRelaxSteps; ++step) {
-    std::vector<P3> next(n);
+    std::vector<P3> next = at;
     for (size_t v = 0; v < n; ++v) {
+      if (fade[v] <= 0 || neighbours[v].empty()) continue;
       P3 mean;
-      for (uint32_t w : neighbours[v]) mean = mean + move[w];
-      mean = mean * (1.0 / std::max<size_t>(neighbours[v].size(), 1));
-      next[v] = fade[v] > 0 ? move[v] * 0.5 + mean * 0.5 : P3{};
+      for (uint32_t w : neighbours[v]) mean = mean + at[w];
+      mean = mean * (1.0 / neighbours[v].size());
+      next[v] = ToDistance(posed_hand, at[v] + (mean - at[v]) * kCorrectionRelaxRate, stand[v], 3);
     }
-    move = std::move(next);
+    at = std::move(next);
+  }
+  for (size_t v = 0; v < n; ++v) {
+    if (fade[v] <= 0) continue;
+    P3 m = at[v] - FromVec(posed[v]);
+    if (Length(m) > kMaxCorrection) m = m * (kMaxCorrection / Length(m));
+    move[v] = m;
   }
   for (size_t v = 0; v < n; ++v) move[v] = move[v] * fade[v];
   offsets->assign(n, Vec3{});
