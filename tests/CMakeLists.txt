@@ -231,6 +231,11 @@ add_test(NAME skin_limits_sheet_renders_every_limit
           ${CMAKE_CURRENT_BINARY_DIR}/skin_limits.png --size 96x96)
 set_tests_properties(skin_limits_sheet_renders_every_limit PROPERTIES
   PASS_REGULAR_EXPRESSION "wrote .*skin_limits.png \\([0-9]+x[0-9]+, 38 letters\\)")
+add_test(NAME readme_hand_renders_eight_cells
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/readme_hand.sh ${CMAKE_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/readme_hand.png 120x132)
+set_tests_properties(readme_hand_renders_eight_cells PROPERTIES
+  PASS_REGULAR_EXPRESSION "wrote .*readme_hand.png \\(496x272, W A Y C")
 
 # The CLI, end to end.
 set(FIXTURE ${CMAKE_CURRENT_SOURCE_DIR}/data/fixture)
