@@ -24,13 +24,20 @@ rows=()
 for view in viewer side; do
   cells=()
   for letter in W A Y C; do
-    "$dactyl" render "$root/alphabets/international" --text "$letter" --view "$view" \
-      --size "$render" --out "$work/$view-$letter.png" >/dev/null
+    "$dactyl" render "$root/alphabets/international" --data "$root" --text "$letter" \
+      --view "$view" --size "$render" --out "$work/$view-$letter.png" >/dev/null
     convert "$work/$view-$letter.png" -crop "$keep" +repage "$work/$view-$letter-cell.png"
+    # The hand's skin is redder than the grey-blue background: at least
+    # 2 % of a cell must be skin.
+    shown=$(convert "$work/$view-$letter-cell.png" -fx 'r - b > 0.08' -format '%[fx:mean > 0.02]' info:)
+    [[ "$shown" == 1 ]] || { echo "$0: no hand in the $view cell of $letter" >&2; exit 1; }
     cells+=("$work/$view-$letter-cell.png")
   done
   convert "${cells[@]}" -bordercolor '#f4f4f4' -border 2 +append "$work/$view.png"
   rows+=("$work/$view.png")
 done
+# The two views differ: the side is not the viewer's view again.
+differ=$(compare -metric AE -fuzz 10% "${rows[0]}" "${rows[1]}" null: 2>&1 || true)
+(( ${differ%% *} > 1000 )) || { echo "$0: the side view draws as the viewer's ($differ pixels differ)" >&2; exit 1; }
 convert "${rows[@]}" -append "$out"
 echo "wrote $out ($(identify -format '%wx%h' "$out"), W A Y C from the viewer's view and the side)"

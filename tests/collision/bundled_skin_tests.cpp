@@ -5,7 +5,9 @@
 // alphabets, and does not collapse at the limits of any DOF.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <tuple>
 #include <utility>
@@ -149,8 +151,8 @@ TEST_F(BundledSkinTest, CapsulesLieWithinOneAndAHalfMillimetresOfTheSkinInEveryH
 
 // At both limits of every DOF of the fingers and of the thumb's MCP and IP
 // (the others at rest) the skin keeps its volume: the change is within 3 %
-// of the volume of the digit that moves (its capsules'; measured -1.4 % to
-// +1.9 %). Linear blending loses 5-6 % at the thumb's IP and a PIP bent
+// of the volume of the digit that moves (its capsules'; measured -1.8 % to
+// +2.0 %). Linear blending loses 5-6 % at the thumb's IP and a PIP bent
 // past 90 degrees, so the test fails when SkinVertices blends linearly.
 // The wrist's and the thumb's CMC
 // DOFs are not held to it: their wide fillets fold (docs/hand-meshes.md,
@@ -160,6 +162,7 @@ TEST_F(BundledSkinTest, NoDigitJointCollapsesAtTheLimitsOfItsDofs) {
   const double rest_volume = Volume(skin_->mesh.positions);
   std::vector<Vec3> positions, normals;
   int checked = 0;
+  double least = 0, most = 0;
   for (int dof = 0; dof < kDofCount; ++dof) {
     const std::string_view group = GetDofInfo(dof).group;
     if (group == "Hand" || group == "Wrist" || (group == "Thumb" && dof != int(Dof::kThumb2x))) {
@@ -189,19 +192,23 @@ TEST_F(BundledSkinTest, NoDigitJointCollapsesAtTheLimitsOfItsDofs) {
       const double change = (Volume(positions) - rest_volume) / digit_volume;
       EXPECT_LT(std::abs(change), 0.03)
           << GetDofInfo(dof).name << " = " << value << ": " << change * 100 << " %";
+      least = std::min(least, change);
+      most = std::max(most, change);
       ++checked;
     }
   }
   EXPECT_EQ(checked, 2 * 13);
+  std::printf("the moving digit's volume changes by %+.1f %% to %+.1f %%\n", least * 100,
+              most * 100);
 }
 
 // The corrective shapes at the heel's limits (docs/hand-meshes.md): at
 // each shape's pose less skin passes into the bones of the wrist (the
 // capsules of the forearm and the palm, by more than 1 mm) than without
-// it: at the wrist's limits at most two thirds as much (measured 222
-// vertices against 356 at 80 degrees, 56 against 321 at -70), where the
-// thumb crosses the palm less (66 against 76). The volume changes by
-// -1.3 % to -0.3 % of the whole skin's (without them -0.5 % to -0.1 %).
+// it: at the wrist's limits at most two thirds as much (measured 140
+// vertices against 356 at 80 degrees, 7 against 321 at -70), where the
+// thumb crosses the palm less (71 against 76). The volume changes by
+// -1.8 % to -0.3 % of the whole skin's (without them -0.5 % to -0.1 %).
 TEST_F(BundledSkinTest, TheHeelsCorrectiveShapesKeepTheSkinOutOfTheWristsBones) {
   ASSERT_EQ(skin_->correctives.size(), 3u);
   Skin plain = *skin_;
@@ -271,15 +278,17 @@ int SharpWebEdges(const Skin& skin, const HandModel& model, const std::vector<Ve
       edges[{std::min(a, b), std::max(a, b)}].push_back(t);
     }
   }
+  // A triangle squeezed to nothing has no normal: its edges count as sharp.
   auto normal = [&](size_t t) {
     const Vec3 a = positions[ix[t]], b = positions[ix[t + 1]], c = positions[ix[t + 2]];
     const Vec3 n = Cross(b - a, c - a);
-    return n * (1 / Length(n));
+    const float length = Length(n);
+    return length > 1e-12f ? n * (1 / length) : Vec3{0, 0, 0};
   };
   int sharp = 0;
   for (const auto& [edge, faces] : edges) {
     if (faces.size() == 2 &&
-        Dot(normal(faces[0]), normal(faces[1])) < std::cos(40 * 3.14159265 / 180))
+        !(Dot(normal(faces[0]), normal(faces[1])) >= std::cos(40 * 3.14159265 / 180)))
       ++sharp;
   }
   return sharp;
@@ -288,8 +297,8 @@ int SharpWebEdges(const Skin& skin, const HandModel& model, const std::vector<Ve
 TEST_F(BundledSkinTest, TheThumbsShapeKeepsItsWebFromCrumplingAcrossThePalm) {
   // Flexed across the palm, the thumb drags the web between it and the
   // index over the palm; blended alone, that skin crumples into a faceted
-  // patch. The shape relaxes it over the posed implicit hand (measured: 47
-  // to 62 % of the sharp edges without it, where moving it only onto the
+  // patch. The shape relaxes it over the posed implicit hand (measured: 32
+  // to 51 % of the sharp edges without it, where moving it only onto the
   // surface left 96 %).
   Skin plain = *skin_;
   plain.correctives.clear();

@@ -14,7 +14,7 @@
 // --corrected the vertex is instead the one the skin's corrective shapes
 // move farthest (three.js must apply the morph targets too), placed by the
 // linear blend skinning glTF prescribes (the vertex blends the palm and
-// the forearm, where our dual quaternions put it 3.7 mm elsewhere at the
+// the forearm, where our dual quaternions put it 3.2 mm elsewhere at the
 // wrist's limit), and the run fails unless some sample time gives a shape
 // more than half its amount.
 // dactyl_gltf_reference --rest FILE.glb: writes the rest-only skinned asset

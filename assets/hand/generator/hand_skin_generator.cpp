@@ -684,7 +684,7 @@ std::vector<Transform> Fk(const HandModel& model, const dactyl::Phase& phase) {
 // neighbours' mean, and how far (mm) under the posed surface skin sunk
 // into it stays.
 constexpr double kMaxCorrection = 10;
-constexpr int kCorrectionRelaxSteps = 100;
+constexpr int kCorrectionRelaxSteps = 25;
 constexpr double kCorrectionRelaxRate = 0.8;
 constexpr double kSunkLayer = 1.0;
 // A vertex bound this much to each of the turning node and its parent
@@ -781,7 +781,14 @@ void CorrectiveOffsets(const HandModel& model, const dactyl::Skin& skin,
       P3 mean;
       for (uint32_t w : neighbours[v]) mean = mean + at[w];
       mean = mean * (1.0 / neighbours[v].size());
-      next[v] = ToDistance(posed_hand, at[v] + (mean - at[v]) * kCorrectionRelaxRate, stand[v], 3);
+      P3 q = ToDistance(posed_hand, at[v] + (mean - at[v]) * kCorrectionRelaxRate, stand[v], 3);
+      // At most kMaxCorrection from where blending puts it, on the surface.
+      const P3 m = q - FromVec(posed[v]);
+      if (Length(m) > kMaxCorrection) {
+        q = ToDistance(posed_hand, FromVec(posed[v]) + m * (kMaxCorrection / Length(m)), stand[v],
+                       3);
+      }
+      next[v] = q;
     }
     at = std::move(next);
   }

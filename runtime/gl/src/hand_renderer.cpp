@@ -572,8 +572,9 @@ void HandRenderer::DrawSkin(const Transform* nodes, const glm::mat4& mirror, Ski
   if (skin_.index_count == 0) return;
   glBindVertexArray(skin_.vao);
   // Where bent joints fold the skin, its triangles turn their backs: drawn
-  // (with their normals turned toward the eye) they close the fold instead
-  // of leaving a hole. Elsewhere the closed skin shows only front faces.
+  // (shaded by their vertices' normals, or those turned toward the eye
+  // when they face away) they close the fold instead of leaving a hole.
+  // Elsewhere the closed skin shows only front faces.
   const int double_sided = culling == SkinCulling::kNone  ? skin_.index_count
                            : culling == SkinCulling::kAll ? 0
                                                           : skin_double_sided_indices_;
