@@ -29,6 +29,18 @@ done
 printf 'AB\xff\xfeC' > "$work/bad.txt"
 out="$("$dactyl" spell international --file "$work/bad.txt")"
 grep -q "skipped .* at byte 2: invalid UTF-8" <<<"$out" || fail "invalid UTF-8 not reported: $out"
+# The exports and the renderer report it alike and still write their files
+# (the glTF's text keeps U+FFFD for the bad bytes).
+for out_file in bad.glb bad.gltf bad.bvh; do
+  out="$("$dactyl" export international --file "$work/bad.txt" --out "$work/$out_file" 2>&1)" ||
+    fail "export to $out_file failed: $out"
+  grep -qF "skipped '\\x??' at byte 2: invalid UTF-8" <<<"$out" || fail "export: not reported: $out"
+  [[ -s "$work/$out_file" ]] || fail "export wrote no $out_file"
+done
+grep -qF $'"text": "AB\xef\xbf\xbd\xef\xbf\xbdC"' "$work/bad.gltf" || fail "the glTF's text is not AB<U+FFFD><U+FFFD>C"
+out="$("$dactyl" render international --file "$work/bad.txt" --size 64x64 --out "$work/bad.png" 2>&1)" ||
+  fail "render failed: $out"
+grep -qF "skipped '\\x??' at byte 2: invalid UTF-8" <<<"$out" || fail "render: not reported: $out"
 # A letter with 100,000 combining marks is shown cut, with its length; a
 # control character as \xNN, so that it forges no line.
 { printf 'A'; for _ in $(seq 1000); do printf '\xcc\x81%.0s' $(seq 100); done; printf '\x1b[2K'; } > "$work/marks.txt"

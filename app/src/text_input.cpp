@@ -63,4 +63,23 @@ std::string ShownSkippedText(const std::string& text, size_t offset, size_t leng
   return shown;
 }
 
+std::string SkippedTextLine(const std::string& text, const SkippedText& skipped) {
+  const char* why = "";
+  switch (skipped.reason) {
+    case SkippedText::Reason::kNotInAlphabet:
+      why = "not in the alphabet";
+      break;
+    case SkippedText::Reason::kLetterNotLoaded:
+      why = "letter failed to load";
+      break;
+    case SkippedText::Reason::kInvalidUtf8:
+      why = "invalid UTF-8";
+      break;
+  }
+  return "skipped '" +
+         ShownSkippedText(text, skipped.offset, skipped.length,
+                          skipped.reason == SkippedText::Reason::kInvalidUtf8) +
+         "' at byte " + std::to_string(skipped.offset) + ": " + why;
+}
+
 }  // namespace dactyl::app

@@ -68,13 +68,8 @@ alphabet read.
 namespace {
 
 void PrintSkipped(const std::string& text, const SpellResult& spelled) {
-  for (const SkippedText& s : spelled.skipped) {
-    std::printf(
-        "skipped '%s' at byte %zu: not spelled\n",
-        ShownSkippedText(text, s.offset, s.length, s.reason == SkippedText::Reason::kInvalidUtf8)
-            .c_str(),
-        s.offset);
-  }
+  for (const SkippedText& s : spelled.skipped)
+    std::printf("%s\n", SkippedTextLine(text, s).c_str());
 }
 
 double SecondsSince(std::chrono::steady_clock::time_point started) {

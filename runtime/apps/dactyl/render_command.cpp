@@ -233,11 +233,7 @@ int RunRender(int argc, char** argv) {
   spell_options.speed = speed;
   const SpellResult spelled = Spell(text, *alphabet, spell_options);
   for (const SkippedText& s : spelled.skipped) {
-    std::fprintf(
-        stderr, "skipped '%s' at byte %zu\n",
-        ShownSkippedText(text, s.offset, s.length, s.reason == SkippedText::Reason::kInvalidUtf8)
-            .c_str(),
-        s.offset);
+    std::fprintf(stderr, "%s\n", SkippedTextLine(text, s).c_str());
   }
   const Timeline& timeline = spelled.timeline;
   int frame_count = 0;

@@ -29,18 +29,6 @@ Options:
 Exit status: 0 spelled, 1 the alphabet or file could not be read, 2 bad usage.
 )";
 
-const char* ReasonText(SkippedText::Reason reason) {
-  switch (reason) {
-    case SkippedText::Reason::kNotInAlphabet:
-      return "not in the alphabet";
-    case SkippedText::Reason::kLetterNotLoaded:
-      return "letter failed to load";
-    case SkippedText::Reason::kInvalidUtf8:
-      return "invalid UTF-8";
-  }
-  return "";
-}
-
 // `utf8` followed by spaces up to `width` characters (printf's %-8s counts
 // bytes, so "ß" or "Č" would shift the columns after it).
 std::string Padded(const std::string& utf8, size_t width) {
@@ -105,13 +93,8 @@ int RunSpell(int argc, char** argv) {
                   k.stop ? "stop" : "");
     }
   }
-  for (const SkippedText& s : spelled.skipped) {
-    std::printf(
-        "skipped '%s' at byte %zu: %s\n",
-        ShownSkippedText(text, s.offset, s.length, s.reason == SkippedText::Reason::kInvalidUtf8)
-            .c_str(),
-        s.offset, ReasonText(s.reason));
-  }
+  for (const SkippedText& s : spelled.skipped)
+    std::printf("%s\n", SkippedTextLine(text, s).c_str());
   const size_t n = timeline.letters.size();
   const float duration = timeline.Duration();
   int releases = 0, partial = 0;

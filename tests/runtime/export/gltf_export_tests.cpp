@@ -67,6 +67,17 @@ TEST_F(GltfExportTest, HoldsTheHierarchyTheMeshesAndTheSpelling) {
   EXPECT_EQ(anim["extras"]["hand"], "right");
 }
 
+TEST_F(GltfExportTest, ATextThatIsNotUtf8IsKeptWithReplacementCharacters) {
+  const std::string text =
+      "A\xff"
+      "B";
+  const GltfAsset asset = Export(text);
+  const json g = json::parse(asset.json);
+  EXPECT_EQ(g["animations"][0]["extras"]["text"],
+            "A\xef\xbf\xbd"
+            "B");
+}
+
 TEST_F(GltfExportTest, TheAnimatedNodesReproduceTheForwardKinematics) {
   const GltfAsset asset = Export("Lb");
   const json g = json::parse(asset.json);

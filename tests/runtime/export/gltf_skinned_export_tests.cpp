@@ -225,6 +225,20 @@ TEST_F(GltfSkinnedExportTest, ARestOnlyAssetHasNoAnimationAndTheSameBytesEachTim
   }
 }
 
+TEST_F(GltfSkinnedExportTest, ATextThatIsNotUtf8IsKeptWithReplacementCharacters) {
+  // The speller skips the bad bytes; the text in the extras must still be
+  // JSON (once an internal error that wrote no file).
+  const std::string text =
+      "A\xff\xfe"
+      "B";
+  const GltfAsset asset = Export(text);
+  const json g = json::parse(asset.json);
+  EXPECT_EQ(g["animations"][0]["extras"]["text"],
+            "A\xef\xbf\xbd\xef\xbf\xbd"
+            "B");
+  EXPECT_EQ(g["animations"][0]["extras"]["letters"].size(), 2u);
+}
+
 TEST_F(GltfSkinnedExportTest, VertexColoursBecomeColor0OverAWhiteMaterial) {
   skin_.colors.assign(skin_.vertex_count(), Vec3{0.9f, 0.6f, 1.5f});
   const GltfAsset asset = Export("A");

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "dactyl/app/options.h"
+#include "dactyl/motion/speller.h"
 
 namespace dactyl::app {
 
@@ -27,6 +28,11 @@ bool GatherText(const Args& args, size_t first_positional, std::string* text);
 // with 100,000 combining marks) cut at a character's start with its length.
 std::string ShownSkippedText(const std::string& text, size_t offset, size_t length,
                              bool invalid_utf8);
+
+// The line every command prints for a stretch of `text` the speller
+// skipped: "skipped 'X' at byte N: not in the alphabet" (or "letter failed
+// to load", "invalid UTF-8"), X as ShownSkippedText shows it.
+std::string SkippedTextLine(const std::string& text, const SkippedText& skipped);
 
 }  // namespace dactyl::app
 
