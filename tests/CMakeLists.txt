@@ -317,6 +317,11 @@ set_tests_properties(cli_release_suggest_counts_three_kinds PROPERTIES
 add_test(NAME cli_spell_reports_skipped COMMAND dactyl spell ${FIXTURE} "A1")
 set_tests_properties(cli_spell_reports_skipped PROPERTIES
   PASS_REGULAR_EXPRESSION "skipped '1' at byte 1: not in the alphabet")
+# Extensions in capitals (a file named on Windows) are taken as in small
+# letters; the .gltf's buffer goes beside it.
+add_test(NAME cli_extensions_in_capitals
+  COMMAND ${CMAKE_COMMAND} -DDACTYL=$<TARGET_FILE:dactyl> -DROOT=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/capitals -P ${CMAKE_CURRENT_SOURCE_DIR}/extensions_in_capitals_test.cmake)
 add_test(NAME hostile_text_is_refused_clearly
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_text_test.sh $<TARGET_FILE:dactyl>)
 

@@ -41,8 +41,6 @@ endif()
 # An unknown extension is a usage error found before anything is loaded.
 export_expecting(2 "dactyl: .*x.bvhx: the file name must end in .glb, .gltf or .bvh"
                  --out "${work}/out/x.bvhx")
-export_expecting(2 "dactyl: .*x.BVH: the file name must end in .glb, .gltf or .bvh"
-                 --out "${work}/out/x.BVH")
 # The glTF's mesh flags mean nothing for a BVH.
 export_expecting(2 "dactyl: .*m.bvh: --mesh shapes a glTF's mesh; a .bvh has none"
                  --out "${work}/out/m.bvh" --mesh segments)

@@ -15,7 +15,7 @@
 
 namespace dactyl::cli {
 
-// True when `path` ends in one of `extensions` (".png"; case matters) after
+// True when `path` ends in one of `extensions` (".png", or ".PNG") after
 // at least one other character. Otherwise prints
 // "dactyl: PATH: the file name must end in .glb, .gltf or .bvh" and returns
 // false.

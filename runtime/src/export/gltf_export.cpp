@@ -163,9 +163,7 @@ std::string GltfBufferPath(const std::string& path) {
 
 Problems WriteGltf(const std::string& path, const GltfAsset& asset) {
   Problems problems;
-  const size_t dot = path.find_last_of('.');
-  const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
-  if (ext == ".gltf") {
+  if (HasExtension(path, ".gltf")) {
     const std::string bin_path = GltfBufferPath(path);
     const size_t slash = bin_path.find_last_of('/');
     json gltf = json::parse(asset.json);
@@ -176,7 +174,7 @@ Problems WriteGltf(const std::string& path, const GltfAsset& asset) {
         WriteFileAtomic(path, gltf.dump(1, ' ', false, json::error_handler_t::replace)));
     return problems;
   }
-  if (ext != ".glb") {
+  if (!HasExtension(path, ".glb")) {
     problems.AddError(path, 0, "the file name must end in .glb or .gltf");
     return problems;
   }

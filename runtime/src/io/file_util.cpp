@@ -4,6 +4,7 @@
 #include "dactyl/io/file_util.h"
 
 #include <algorithm>
+#include <cctype>
 
 namespace dactyl {
 
@@ -50,8 +51,15 @@ std::string JoinPath(const std::string& dir, const std::string& name) {
 }
 
 bool HasExtension(const std::string& path, const std::string& extension) {
-  return path.size() > extension.size() &&
-         path.compare(path.size() - extension.size(), extension.size(), extension) == 0;
+  if (path.size() <= extension.size()) return false;
+  const size_t start = path.size() - extension.size();
+  for (size_t i = 0; i < extension.size(); ++i) {
+    const auto lower = [](char c) {
+      return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    };
+    if (lower(path[start + i]) != lower(extension[i])) return false;
+  }
+  return true;
 }
 
 int LineOfOffset(const std::string& text, size_t offset) {

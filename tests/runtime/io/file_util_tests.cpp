@@ -13,7 +13,9 @@ TEST(HasExtensionTest, TheNameMustEndInItAndHaveSomethingBefore) {
   EXPECT_FALSE(HasExtension(".bvh", ".bvh"));  // Nothing before it.
   EXPECT_FALSE(HasExtension("word.bvh.txt", ".bvh"));
   EXPECT_FALSE(HasExtension("wordbvh", ".bvh"));
-  EXPECT_FALSE(HasExtension("word.BVH", ".bvh"));  // The case counts.
+  EXPECT_TRUE(HasExtension("word.BVH", ".bvh"));  // The case does not count.
+  EXPECT_TRUE(HasExtension("Word.Bvh", ".bvh"));
+  EXPECT_FALSE(HasExtension(".BVH", ".bvh"));
   EXPECT_FALSE(HasExtension("", ".bvh"));
 }
 

@@ -57,7 +57,8 @@ Problems WriteFileIfChanged(const std::string& path, const std::string& content,
 std::string JoinPath(const std::string& dir, const std::string& name);
 
 // True when the file name `path` ends in `extension` (".bvh") and has
-// something before it; the case counts.
+// something before it; the case does not count (".BVH" too, as a file
+// from Windows may be named).
 bool HasExtension(const std::string& path, const std::string& extension);
 
 // The 1-based line of byte `offset` in `text`.
