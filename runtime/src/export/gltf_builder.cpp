@@ -96,6 +96,10 @@ json NewAsset(bool vertex_colors) {
   return gltf;
 }
 
+std::string Serialize(const json& gltf) {
+  return gltf.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
 json SpellingExtras(const Timeline& timeline, const std::string& text, bool left) {
   json letters = json::array();
   for (const TimelineLetter& l : timeline.letters) {

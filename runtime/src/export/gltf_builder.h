@@ -101,6 +101,11 @@ nlohmann::json NewAsset(bool vertex_colors = false);
 // The animation's extras: the text, its letters with their times, the hand.
 nlohmann::json SpellingExtras(const Timeline& timeline, const std::string& text, bool left);
 
+// The asset as glTF's JSON text. The spelled text in its extras is any
+// bytes the user gave: where they are not UTF-8 it is written with U+FFFD
+// rather than thrown on (the speller skipped those bytes).
+std::string Serialize(const nlohmann::json& gltf);
+
 }  // namespace dactyl::gltf
 
 #endif  // DACTYL_EXPORT_GLTF_BUILDER_H_

@@ -142,7 +142,7 @@ GltfAsset BuildGltf(const HandModel& model, const std::vector<Mesh>& meshes,
   }
   asset.bin = buffer.Take();
   gltf["buffers"] = json::array({{{"byteLength", asset.bin.size()}}});
-  asset.json = gltf.dump(-1, ' ', false, json::error_handler_t::replace);
+  asset.json = gltf::Serialize(gltf);
   asset.nodes = n;
   asset.samples = static_cast<int>(samples);
   asset.duration = times.back();
@@ -170,8 +170,7 @@ Problems WriteGltf(const std::string& path, const GltfAsset& asset) {
     gltf["buffers"][0]["uri"] = slash == std::string::npos ? bin_path : bin_path.substr(slash + 1);
     problems.Append(WriteFileAtomic(bin_path, std::string(asset.bin.begin(), asset.bin.end())));
     if (problems.HasErrors()) return problems;
-    problems.Append(
-        WriteFileAtomic(path, gltf.dump(1, ' ', false, json::error_handler_t::replace)));
+    problems.Append(WriteFileAtomic(path, gltf.dump(1)));
     return problems;
   }
   if (!HasExtension(path, ".glb")) {

@@ -310,7 +310,7 @@ GltfAsset SkinnedRig::Finish() {
   GltfAsset asset;
   asset.bin = buffer_.Take();
   gltf_["buffers"] = json::array({{{"byteLength", asset.bin.size()}}});
-  asset.json = gltf_.dump(-1, ' ', false, json::error_handler_t::replace);
+  asset.json = gltf::Serialize(gltf_);
   asset.nodes = skin_.joint_count() + 2;
   asset.joints = skin_.joint_count();
   asset.samples = samples_;

@@ -52,11 +52,9 @@ std::string JoinPath(const std::string& dir, const std::string& name) {
 
 bool HasExtension(const std::string& path, const std::string& extension) {
   if (path.size() <= extension.size()) return false;
+  const auto lower = [](char c) { return std::tolower(static_cast<unsigned char>(c)); };
   const size_t start = path.size() - extension.size();
   for (size_t i = 0; i < extension.size(); ++i) {
-    const auto lower = [](char c) {
-      return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    };
     if (lower(path[start + i]) != lower(extension[i])) return false;
   }
   return true;
